@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(atomplan VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ATOMPLAN_WERROR "Treat warnings as errors" OFF)
+option(ATOMPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ATOMPLAN_BENCH "Build the benchmarks" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(ATOMPLAN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(ATOMPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(absl REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(atomplan_core
+  src/atomspace/types.cc
+  src/atomspace/atom_table.cc
+  src/atomspace/atomspace.cc
+  src/atomese/sexp.cc
+  src/atomese/reader.cc
+  src/atomese/writer.cc
+  src/query/pattern.cc
+  src/query/matcher.cc
+  src/query/executor.cc
+)
+target_include_directories(atomplan_core PUBLIC src)
+target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
+
+add_executable(atomplan src/cli/main.cc)
+target_link_libraries(atomplan PRIVATE atomplan_core CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)
+if(ATOMPLAN_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+add_executable(atomspace_bench atomspace_bench.cc)
+target_link_libraries(atomspace_bench PRIVATE atomplan_core)

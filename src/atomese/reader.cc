@@ -1,0 +1,348 @@
+#include "atomese/reader.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <variant>
+
+#include "atomese/writer.h"
+
+namespace atomplan::atomese {
+
+using atomspace::AtomSpace;
+using atomspace::Handle;
+using atomspace::TruthValue;
+using atomspace::Type;
+using atomspace::TypeRegistry;
+using atomspace::Value;
+namespace types = atomspace::types;
+
+Result<std::string> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{"cannot open file: " + std::string(std::strerror(errno)), path};
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+namespace {
+
+struct EvalError {
+  std::string message;
+  int line;
+  int column;
+};
+
+struct Env;
+using EnvPtr = std::shared_ptr<Env>;
+
+struct Closure {
+  std::vector<std::string> params;
+  std::vector<const Sexp*> body;
+  EnvPtr env;
+  std::string name;
+};
+
+struct Unspecified {};
+struct Symbol {
+  std::string name;
+};
+
+// What a Scheme expression evaluates to.
+using SVal = std::variant<Unspecified, Value, TruthValue, std::string, double, Symbol, std::shared_ptr<Closure>>;
+
+struct Env {
+  std::map<std::string, SVal, std::less<>> vars;
+  EnvPtr parent;
+  SVal* find(std::string_view name) {
+    for (Env* e = this; e != nullptr; e = e->parent.get()) {
+      auto it = e->vars.find(name);
+      if (it != e->vars.end()) return &it->second;
+    }
+    return nullptr;
+  }
+};
+
+std::string describe(const SVal& v) {
+  switch (v.index()) {
+    case 0: return "nothing";
+    case 1: return std::get<Value>(v).is_atom() ? "an atom" : "a value that is not an atom";
+    case 2: return "a truth value";
+    case 3: return "a string";
+    case 4: return "a number";
+    case 5: return "a symbol";
+    default: return "a function";
+  }
+}
+
+}  // namespace
+
+struct Evaluator::Impl {
+  AtomSpace& space;
+  Executor executor;
+  EnvPtr global = std::make_shared<Env>();
+  std::vector<std::unique_ptr<std::vector<Sexp>>> programs;  // kept alive for closures
+  int call_depth = 0;
+
+  Impl(AtomSpace& s, Executor e) : space(s), executor(std::move(e)) {}
+
+  [[noreturn]] static void fail(const Sexp& at, std::string msg) { throw EvalError{std::move(msg), at.line, at.column}; }
+
+  SVal eval(const Sexp& s, const EnvPtr& env) {
+    switch (s.kind) {
+      case Sexp::Kind::kString: return s.text;
+      case Sexp::Kind::kNumber: {
+        double d = 0;
+        auto res = std::from_chars(s.text.data(), s.text.data() + s.text.size(), d);
+        if (res.ec != std::errc() || res.ptr != s.text.data() + s.text.size()) fail(s, "bad number '" + s.text + "'");
+        return d;
+      }
+      case Sexp::Kind::kQuote: {
+        const Sexp& d = s.children[0];
+        if (d.kind == Sexp::Kind::kSymbol) return Symbol{d.text};
+        if (d.kind == Sexp::Kind::kList && d.children.empty()) return Unspecified{};
+        fail(s, "only quoted symbols are supported (as in (Type 'ConceptNode))");
+      }
+      case Sexp::Kind::kSymbol: {
+        if (SVal* v = env->find(s.text)) return *v;
+        if (s.text == "*unspecified*" || s.text == "#t" || s.text == "#f") return Unspecified{};
+        fail(s, "unbound name '" + s.text + "'");
+      }
+      case Sexp::Kind::kList: break;
+    }
+    if (s.children.empty()) fail(s, "empty form '()'");
+    const Sexp& head = s.children[0];
+    if (head.kind != Sexp::Kind::kSymbol) fail(head, "a form must start with a name");
+    const std::string& h = head.text;
+
+    if (h == "define" || h == "define-public") return eval_define(s, env);
+    if (h == "use-modules") return Unspecified{};
+    if (h == "let" || h == "let*") return eval_let(s, env, h == "let*");
+    if (h == "lambda") return make_closure(s, s.children[1], 2, env, "lambda");
+    if (h == "begin") return eval_body(s, 1, env);
+    if (h == "set!") {
+      if (s.children.size() != 3 || s.children[1].kind != Sexp::Kind::kSymbol) fail(s, "set! needs a name and a value");
+      SVal* slot = env->find(s.children[1].text);
+      if (slot == nullptr) fail(s.children[1], "set! of unbound name '" + s.children[1].text + "'");
+      *slot = eval(s.children[2], env);
+      return Unspecified{};
+    }
+    if (h == "stv") return eval_stv(s, env);
+    if (h == "cog-execute!" || h == "cog-evaluate!") return eval_execute(s, env, h == "cog-evaluate!");
+    if (SVal* v = env->find(h)) {
+      if (auto* c = std::get_if<std::shared_ptr<Closure>>(v)) return call(s, **c, env);
+      fail(head, "'" + h + "' is " + describe(*v) + ", not a function");
+    }
+    if (auto type = TypeRegistry::instance().find(h)) return construct(s, *type, env);
+    if (!h.empty() && std::isupper(static_cast<unsigned char>(h[0]))) {
+      fail(head, "unknown atom type '" + h + "'; did you mean '" + TypeRegistry::instance().nearest(h) + "'?");
+    }
+    fail(head, "unsupported Scheme form '" + h + "'");
+  }
+
+  SVal eval_body(const Sexp& s, std::size_t from, const EnvPtr& env) {
+    SVal last = Unspecified{};
+    for (std::size_t i = from; i < s.children.size(); ++i) last = eval(s.children[i], env);
+    return last;
+  }
+
+  SVal make_closure(const Sexp& s, const Sexp& params, std::size_t body_from, const EnvPtr& env, std::string name) {
+    auto c = std::make_shared<Closure>();
+    c->name = std::move(name);
+    if (params.kind != Sexp::Kind::kList) fail(params, "a parameter list must be a list of names");
+    for (const Sexp& p : params.children) {
+      if (p.kind != Sexp::Kind::kSymbol || p.text == ".") fail(p, "parameters must be plain names");
+      c->params.push_back(p.text);
+    }
+    for (std::size_t i = body_from; i < s.children.size(); ++i) c->body.push_back(&s.children[i]);
+    if (c->body.empty()) fail(s, "function '" + c->name + "' has no body");
+    c->env = env;
+    return c;
+  }
+
+  SVal eval_define(const Sexp& s, const EnvPtr& env) {
+    if (s.children.size() < 3) fail(s, "define needs a name and a value");
+    const Sexp& target = s.children[1];
+    if (target.kind == Sexp::Kind::kSymbol) {
+      if (s.children.size() != 3) fail(s, "define of a name takes one value");
+      env->vars[target.text] = eval(s.children[2], env);
+      return Unspecified{};
+    }
+    if (target.kind == Sexp::Kind::kList && !target.children.empty() &&
+        target.children[0].kind == Sexp::Kind::kSymbol) {
+      Sexp params;
+      params.kind = Sexp::Kind::kList;
+      params.line = target.line;
+      params.column = target.column;
+      params.children.assign(target.children.begin() + 1, target.children.end());
+      // The closure keeps pointers into `s`; the parameter list is copied.
+      SVal c = make_closure(s, params, 2, env, target.children[0].text);
+      env->vars[target.children[0].text] = c;
+      return Unspecified{};
+    }
+    fail(target, "define needs a name or (name parameters...)");
+  }
+
+  SVal eval_let(const Sexp& s, const EnvPtr& env, bool sequential) {
+    if (s.children.size() < 3 || s.children[1].kind != Sexp::Kind::kList) fail(s, "let needs bindings and a body");
+    auto inner = std::make_shared<Env>();
+    inner->parent = env;
+    for (const Sexp& b : s.children[1].children) {
+      if (b.kind != Sexp::Kind::kList || b.children.size() != 2 || b.children[0].kind != Sexp::Kind::kSymbol) {
+        fail(b, "a let binding is (name value)");
+      }
+      inner->vars[b.children[0].text] = eval(b.children[1], sequential ? inner : env);
+    }
+    return eval_body(s, 2, inner);
+  }
+
+  SVal call(const Sexp& s, const Closure& c, const EnvPtr& env) {
+    if (s.children.size() - 1 != c.params.size()) {
+      fail(s, "'" + c.name + "' takes " + std::to_string(c.params.size()) + " argument(s), given " +
+                  std::to_string(s.children.size() - 1));
+    }
+    if (call_depth > 500) fail(s, "calls nested deeper than 500 levels (runaway recursion?)");
+    auto frame = std::make_shared<Env>();
+    frame->parent = c.env;
+    for (std::size_t i = 0; i < c.params.size(); ++i) frame->vars[c.params[i]] = eval(s.children[i + 1], env);
+    ++call_depth;
+    SVal last = Unspecified{};
+    for (const Sexp* b : c.body) last = eval(*b, frame);
+    --call_depth;
+    return last;
+  }
+
+  double number_arg(const Sexp& s, const EnvPtr& env) {
+    SVal v = eval(s, env);
+    if (auto* d = std::get_if<double>(&v)) return *d;
+    fail(s, "expected a number, got " + describe(v));
+  }
+
+  SVal eval_stv(const Sexp& s, const EnvPtr& env) {
+    if (s.children.size() != 3) fail(s, "stv takes a strength and a confidence");
+    TruthValue tv{number_arg(s.children[1], env), number_arg(s.children[2], env)};
+    if (tv.strength < 0 || tv.strength > 1 || tv.confidence < 0 || tv.confidence > 1) {
+      fail(s, "stv values must lie between 0 and 1");
+    }
+    return tv;
+  }
+
+  Handle atom_arg(const Sexp& s, const SVal& v) {
+    if (auto* val = std::get_if<Value>(&v); val != nullptr && val->is_atom()) return val->atom;
+    fail(s, "expected an atom, got " + describe(v));
+  }
+
+  SVal eval_execute(const Sexp& s, const EnvPtr& env, bool evaluate) {
+    if (s.children.size() != 2) fail(s, s.children[0].text + " takes one atom");
+    Handle h = atom_arg(s.children[1], eval(s.children[1], env));
+    if (!executor) fail(s, "no executor is available to run " + s.children[0].text);
+    Result<Value> r = executor(space, h, evaluate);
+    if (!r) fail(s, r.error().message);
+    return r.value();
+  }
+
+  SVal construct(const Sexp& s, Type type, const EnvPtr& env) {
+    const auto& reg = TypeRegistry::instance();
+    std::optional<TruthValue> tv;
+    Handle h;
+    try {
+      if (reg.is_node(type)) {
+        std::optional<std::string> name;
+        for (std::size_t i = 1; i < s.children.size(); ++i) {
+          SVal v = eval(s.children[i], env);
+          if (auto* t = std::get_if<TruthValue>(&v)) {
+            tv = *t;
+            continue;
+          }
+          if (name) fail(s.children[i], reg.name(type) + " takes one name");
+          if (auto* str = std::get_if<std::string>(&v)) {
+            name = *str;
+          } else if (auto* sym = std::get_if<Symbol>(&v)) {
+            name = sym->name;
+          } else if (auto* d = std::get_if<double>(&v)) {
+            name = format_number(*d);
+          } else {
+            fail(s.children[i], reg.name(type) + " needs a name (a string), got " + describe(v));
+          }
+          if (type == types::kNumberNode && !std::holds_alternative<double>(v)) {
+            double d = 0;
+            auto res = std::from_chars(name->data(), name->data() + name->size(), d);
+            if (res.ec != std::errc() || res.ptr != name->data() + name->size()) {
+              fail(s.children[i], "NumberNode needs a number, got \"" + *name + "\"");
+            }
+            name = format_number(d);
+          }
+          if (reg.is_a(type, types::kTypeNode) && type == types::kTypeNode && !reg.find(*name)) {
+            fail(s.children[i], "unknown atom type '" + *name + "' in TypeNode; did you mean '" + reg.nearest(*name) + "'?");
+          }
+        }
+        if (!name) fail(s, reg.name(type) + " needs a name");
+        h = space.add_node(type, *name);
+      } else {
+        if (type == types::kAtom || type == types::kLink) fail(s, "'" + reg.name(type) + "' is abstract");
+        std::vector<Handle> out;
+        for (std::size_t i = 1; i < s.children.size(); ++i) {
+          SVal v = eval(s.children[i], env);
+          if (auto* t = std::get_if<TruthValue>(&v)) {
+            tv = *t;
+            continue;
+          }
+          out.push_back(atom_arg(s.children[i], v));
+        }
+        h = space.add_link(type, std::move(out));
+      }
+    } catch (const atomspace::AtomSpaceError& e) {
+      fail(s, e.what());
+    }
+    if (!h) return Unspecified{};
+    if (tv) space.set_tv(h, *tv);
+    return Value::of(h);
+  }
+};
+
+Evaluator::Evaluator(AtomSpace& space, Executor executor)
+    : impl_(std::make_unique<Impl>(space, std::move(executor))) {}
+Evaluator::~Evaluator() = default;
+
+Status Evaluator::load_file(const std::string& path) {
+  Result<std::string> text = read_file(path);
+  if (!text) return text.error();
+  return load_string(text.value(), path);
+}
+
+Status Evaluator::load_string(std::string_view text, const std::string& name) {
+  Result<Value> r = eval_string(text, name);
+  if (!r) return r.error();
+  return Ok{};
+}
+
+Result<Value> Evaluator::eval_string(std::string_view text, const std::string& name) {
+  Result<std::vector<Sexp>> forms = parse_sexps(text, name);
+  if (!forms) return forms.error();
+  impl_->programs.push_back(std::make_unique<std::vector<Sexp>>(std::move(forms.value())));
+  const std::vector<Sexp>& program = *impl_->programs.back();
+  Value last;
+  try {
+    for (const Sexp& form : program) {
+      SVal v = impl_->eval(form, impl_->global);
+      last = std::holds_alternative<Value>(v) ? std::get<Value>(v) : Value::none();
+      if (auto* tv = std::get_if<TruthValue>(&v)) last = Value::truth(*tv);
+      if (sink_ && (form.head() == "cog-execute!" || form.head() == "cog-evaluate!")) sink_(last);
+    }
+  } catch (const EvalError& e) {
+    return Error{e.message, name, e.line, e.column};
+  }
+  return last;
+}
+
+Handle Evaluator::lookup_atom(const std::string& name) const {
+  auto it = impl_->global->vars.find(name);
+  if (it == impl_->global->vars.end()) return Handle();
+  const auto* v = std::get_if<Value>(&it->second);
+  return v != nullptr && v->is_atom() ? v->atom : Handle();
+}
+
+}  // namespace atomplan::atomese

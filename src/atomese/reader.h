@@ -1,0 +1,57 @@
+// The Atomese reader: evaluates OpenCog's Scheme files into an AtomSpace.
+//
+// It understands the part of Scheme that Atomese files use to build atoms:
+// atom constructors by long or short type name, (stv s c), define (of values
+// and of functions), let/let*, lambda, begin, set!, use-modules (ignored), and
+// cog-execute! / cog-evaluate!, which it hands to an Executor so that this
+// module does not depend on the pattern matcher. Any other Scheme form is an
+// "unsupported" error; every error names file:line:column.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "atomese/sexp.h"
+#include "atomspace/atomspace.h"
+#include "atomspace/value.h"
+#include "util/result.h"
+
+namespace atomplan::atomese {
+
+class Evaluator {
+ public:
+  // Executes (or, when `evaluate` is set, evaluates to a truth value) an atom.
+  using Executor =
+      std::function<Result<atomspace::Value>(atomspace::AtomSpace&, atomspace::Handle, bool evaluate)>;
+  // Called with the result of every top-level (cog-execute! ...) form.
+  using ResultSink = std::function<void(const atomspace::Value&)>;
+
+  Evaluator(atomspace::AtomSpace& space, Executor executor);
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  void set_result_sink(ResultSink sink) { sink_ = std::move(sink); }
+
+  Status load_file(const std::string& path);
+  // Evaluates every form of `text`; `name` is used in error messages.
+  Status load_string(std::string_view text, const std::string& name = "");
+  // Evaluates the forms of `text` and returns the value of the last one.
+  Result<atomspace::Value> eval_string(std::string_view text, const std::string& name = "");
+
+  // The atom a top-level (define name <atom>) bound, if any.
+  atomspace::Handle lookup_atom(const std::string& name) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  ResultSink sink_;
+};
+
+// Reads a file's contents; the error names the file.
+Result<std::string> read_file(const std::string& path);
+
+}  // namespace atomplan::atomese

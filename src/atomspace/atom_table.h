@@ -1,0 +1,123 @@
+// AtomTable: the content-addressed store of atoms behind a family of spaces.
+//
+// Every atom that any AtomSpace of a family ever held is interned here exactly
+// once; its Handle is its index. The table only grows: removing an atom from a
+// space clears the space's membership, not the table entry, so handles stay
+// valid for the frames that still see the atom. Which atoms a space holds is
+// the AtomSpace's business (atomspace.h); the table knows content, the type
+// index and incoming sets over all atoms it has interned.
+//
+// Cost model: lookup by content is one hash probe; outgoing() and name() are
+// O(1) views; incoming sets are chains threaded through the outgoing slots, so
+// an atom costs about 28 bytes plus 12 per outgoing slot and its name's bytes.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <absl/container/flat_hash_set.h>
+
+#include "atomspace/handle.h"
+#include "atomspace/types.h"
+
+namespace atomplan::atomspace {
+
+class AtomTable {
+ public:
+  AtomTable();
+  AtomTable(const AtomTable&) = delete;
+  AtomTable& operator=(const AtomTable&) = delete;
+
+  // Interning. `outgoing` must already be in canonical order (AtomSpace sorts
+  // unordered links before calling). Returns the existing handle if present.
+  Handle intern_node(Type type, std::string_view name);
+  Handle intern_link(Type type, std::span<const Handle> outgoing);
+  Handle find_node(Type type, std::string_view name) const;
+  Handle find_link(Type type, std::span<const Handle> outgoing) const;
+
+  std::size_t size() const { return records_.size(); }
+  Type type(Handle h) const { return records_[h.id].type; }
+  bool is_node(Handle h) const { return records_[h.id].is_node; }
+  // True when a VariableNode or GlobNode occurs anywhere inside the atom.
+  bool has_variables(Handle h) const { return records_[h.id].has_vars; }
+  std::string_view name(Handle h) const {
+    const Record& r = records_[h.id];
+    return r.is_node ? std::string_view(arena_).substr(r.begin, r.count) : std::string_view{};
+  }
+  std::span<const Handle> outgoing(Handle h) const {
+    const Record& r = records_[h.id];
+    return r.is_node ? std::span<const Handle>{} : std::span<const Handle>(out_.data() + r.begin, r.count);
+  }
+  std::size_t arity(Handle h) const { return records_[h.id].is_node ? 0 : records_[h.id].count; }
+
+  // Every interned link that has `h` in its outgoing set, each once, oldest
+  // first. Includes links that no space holds any more: callers filter.
+  template <typename F>
+  void for_each_incoming(Handle h, F&& f) const {
+    for (std::uint32_t s = in_head_[h.id]; s != kNoSlot; s = slot_next_[s]) f(Handle(slot_owner_[s]));
+  }
+  std::size_t incoming_count(Handle h) const { return in_count_[h.id]; }
+  const std::vector<Handle>& of_exact_type(Type t) const { return by_type_[t]; }
+
+  // Total order on content, independent of insertion order: type, then name or
+  // outgoing sets. Used to put unordered links in canonical order.
+  int compare(Handle a, Handle b) const;
+
+  std::size_t bytes_used() const;
+
+ private:
+  static constexpr std::uint32_t kNoSlot = 0xffffffffU;
+  struct Record {
+    Type type;
+    bool is_node;
+    bool has_vars;
+    std::uint32_t begin;  // name offset in arena_, or first slot in out_
+    std::uint32_t count;  // name length, or arity
+  };
+  struct NodeKey {
+    Type type;
+    std::string_view name;
+  };
+  struct LinkKey {
+    Type type;
+    std::span<const Handle> out;
+  };
+  std::uint64_t hash_of(const NodeKey& k) const;
+  std::uint64_t hash_of(const LinkKey& k) const;
+
+  struct Hash {
+    using is_transparent = void;
+    const AtomTable* t;
+    std::size_t operator()(std::uint32_t id) const { return t->hashes_[id]; }
+    std::size_t operator()(const NodeKey& k) const { return t->hash_of(k); }
+    std::size_t operator()(const LinkKey& k) const { return t->hash_of(k); }
+  };
+  struct Eq {
+    using is_transparent = void;
+    const AtomTable* t;
+    bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
+    bool operator()(std::uint32_t a, const NodeKey& k) const;
+    bool operator()(const NodeKey& k, std::uint32_t a) const { return (*this)(a, k); }
+    bool operator()(std::uint32_t a, const LinkKey& k) const;
+    bool operator()(const LinkKey& k, std::uint32_t a) const { return (*this)(a, k); }
+  };
+
+  Handle append(Record r, std::uint64_t hash);
+
+  std::vector<Record> records_;
+  std::vector<std::uint64_t> hashes_;
+  std::string arena_;
+  std::vector<Handle> out_;
+  std::vector<std::uint32_t> slot_owner_;
+  std::vector<std::uint32_t> slot_next_;
+  std::vector<std::uint32_t> in_head_;
+  std::vector<std::uint32_t> in_tail_;
+  std::vector<std::uint32_t> in_count_;
+  std::vector<std::vector<Handle>> by_type_;
+  absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
+};
+
+}  // namespace atomplan::atomspace

@@ -1,0 +1,202 @@
+#include "atomspace/atomspace.h"
+
+#include <algorithm>
+
+namespace atomplan::atomspace {
+
+// ---------------------------------------------------------------- AtomView
+
+std::vector<Handle> AtomView::incoming(Handle h) const {
+  std::vector<Handle> r;
+  for_each_incoming(h, [&](Handle l) { r.push_back(l); });
+  return r;
+}
+
+std::vector<Handle> AtomView::incoming_by_type(Handle h, Type t) const {
+  std::vector<Handle> r;
+  for_each_incoming(h, [&](Handle l) {
+    if (type(l) == t) r.push_back(l);
+  });
+  return r;
+}
+
+std::vector<Handle> AtomView::of_type(Type t, bool subtypes) const {
+  std::vector<Handle> r;
+  const auto& reg = TypeRegistry::instance();
+  for (std::size_t s = 0; s < reg.size(); ++s) {
+    auto st = static_cast<Type>(s);
+    if (st == t || (subtypes && reg.is_a(st, t))) for_each_of_type(st, [&](Handle h) { r.push_back(h); });
+  }
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+Handle AtomView::find_node(Type type, std::string_view name) const {
+  Handle h = table_->find_node(type, name);
+  return h && contains(h) ? h : Handle();
+}
+
+Handle AtomView::find_link(Type type, std::vector<Handle> outgoing) const {
+  canonicalize(type, outgoing);
+  Handle h = table_->find_link(type, outgoing);
+  return h && contains(h) ? h : Handle();
+}
+
+void AtomView::canonicalize(Type type, std::vector<Handle>& out) const {
+  if (TypeRegistry::instance().is_unordered(type)) {
+    std::sort(out.begin(), out.end(), [&](Handle a, Handle b) { return table_->compare(a, b) < 0; });
+  }
+}
+
+// ---------------------------------------------------------------- AtomSpace
+
+AtomSpace::AtomSpace() : AtomView(std::make_shared<AtomTable>()) {}
+
+AtomSpace::AtomSpace(FrameTag, std::shared_ptr<const AtomSpace> parent)
+    : AtomView(parent->table_), parent_(std::move(parent)) {}
+
+std::shared_ptr<AtomSpace> AtomSpace::make_frame(std::shared_ptr<const AtomSpace> parent) {
+  return std::make_shared<AtomSpace>(FrameTag{}, std::move(parent));
+}
+
+bool AtomSpace::contains(Handle h) const {
+  for (const AtomSpace* s = this; s != nullptr; s = s->parent_.get()) {
+    if (s->parent_ == nullptr) {
+      std::size_t w = h.id / 64;
+      return w < s->member_bits_.size() && ((s->member_bits_[w] >> (h.id % 64)) & 1U);
+    }
+    if (!s->hidden_.empty() && s->hidden_.contains(h)) return false;
+    if (!s->added_.empty() && s->added_.contains(h)) return true;
+  }
+  return false;
+}
+
+void AtomSpace::insert_member(Handle h) {
+  if (parent_ == nullptr) {
+    std::size_t w = h.id / 64;
+    if (w >= member_bits_.size()) member_bits_.resize(std::max(w + 1, member_bits_.size() * 2), 0);
+    std::uint64_t bit = std::uint64_t{1} << (h.id % 64);
+    if (!(member_bits_[w] & bit)) {
+      member_bits_[w] |= bit;
+      ++member_count_;
+    }
+    return;
+  }
+  if (hidden_.erase(h) > 0 && parent_->contains(h)) return;
+  if (!parent_->contains(h)) added_.insert(h);
+}
+
+void AtomSpace::erase_member(Handle h) {
+  tvs_.erase(h);
+  if (parent_ == nullptr) {
+    member_bits_[h.id / 64] &= ~(std::uint64_t{1} << (h.id % 64));
+    --member_count_;
+    return;
+  }
+  added_.erase(h);
+  if (parent_->contains(h)) hidden_.insert(h);
+}
+
+Handle AtomSpace::add(Handle h) {
+  if (contains(h)) return h;
+  if (!table_->is_node(h)) {
+    for (Handle o : table_->outgoing(h)) add(o);
+  }
+  insert_member(h);
+  return h;
+}
+
+Handle AtomSpace::add_node(Type type, std::string_view name) {
+  Handle h = table_->intern_node(type, name);
+  if (!contains(h)) insert_member(h);
+  return h;
+}
+
+Handle AtomSpace::add_link(Type type, std::vector<Handle> outgoing) {
+  canonicalize(type, outgoing);
+  for (Handle o : outgoing) add(o);
+  if (type == types::kDeleteLink) {
+    bool closed = std::none_of(outgoing.begin(), outgoing.end(), [&](Handle o) { return table_->has_variables(o); });
+    if (closed) {
+      for (Handle o : outgoing) remove(o, true);
+      return Handle();
+    }
+  }
+  Handle h = table_->intern_link(type, outgoing);
+  if (contains(h)) return h;
+  if (type == types::kDefineLink) {
+    if (outgoing.size() != 2) throw AtomSpaceError("DefineLink needs a name and a definition");
+    Handle old = definition(outgoing[0]);
+    if (old && old != outgoing[1]) {
+      throw AtomSpaceError("DefineLink: " + type_name(table_->type(outgoing[0])) + " \"" +
+                           std::string(table_->name(outgoing[0])) + "\" is already defined");
+    }
+  }
+  insert_member(h);
+  if (type == types::kStateLink) apply_unique_link_rules(type, h);
+  return h;
+}
+
+void AtomSpace::apply_unique_link_rules(Type type, Handle h) {
+  auto out = table_->outgoing(h);
+  if (out.size() != 2 || table_->has_variables(h)) return;
+  Handle key = out[0];
+  std::vector<Handle> stale;
+  for_each_incoming(key, [&](Handle l) {
+    if (l != h && table_->type(l) == type && table_->outgoing(l)[0] == key && !table_->has_variables(l)) {
+      stale.push_back(l);
+    }
+  });
+  for (Handle l : stale) remove(l, true);
+}
+
+bool AtomSpace::remove(Handle h, bool recursive) {
+  if (!contains(h)) return false;
+  std::vector<Handle> in = incoming(h);
+  if (!in.empty()) {
+    if (!recursive) return false;
+    for (Handle l : in) remove(l, true);
+  }
+  erase_member(h);
+  return true;
+}
+
+TruthValue AtomSpace::tv(Handle h) const {
+  for (const AtomSpace* s = this; s != nullptr; s = s->parent_.get()) {
+    auto it = s->tvs_.find(h);
+    if (it != s->tvs_.end()) return it->second;
+  }
+  return TruthValue::default_tv();
+}
+
+void AtomSpace::set_tv(Handle h, TruthValue tv) {
+  add(h);
+  if (tv.is_default() && parent_ == nullptr) {
+    tvs_.erase(h);
+  } else {
+    tvs_[h] = tv;
+  }
+}
+
+std::size_t AtomSpace::size() const {
+  if (parent_ == nullptr) return member_count_;
+  return parent_->size() + added_.size() - hidden_.size();
+}
+
+std::vector<Handle> AtomSpace::atoms() const {
+  std::vector<Handle> r;
+  for (std::uint32_t i = 0; i < table_->size(); ++i) {
+    if (contains(Handle(i))) r.emplace_back(i);
+  }
+  return r;
+}
+
+Handle AtomSpace::definition(Handle name) const {
+  Handle def;
+  for_each_incoming(name, [&](Handle l) {
+    if (!def && table_->type(l) == types::kDefineLink && table_->outgoing(l)[0] == name) def = table_->outgoing(l)[1];
+  });
+  return def;
+}
+
+}  // namespace atomplan::atomspace

@@ -1,0 +1,66 @@
+// atomplan: the command-line program. Each subcommand is a thin layer over the
+// library; exit codes are a contract (see README "Exit codes").
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "atomese/reader.h"
+#include "atomese/writer.h"
+#include "atomspace/atomspace.h"
+#include "cli/commands.h"
+#include "query/executor.h"
+
+namespace atomplan::cli {
+
+atomese::Evaluator::Executor matcher_executor() {
+  return [](atomspace::AtomSpace& space, atomspace::Handle h, bool evaluate) {
+    return evaluate ? query::evaluate(space, h) : query::execute(space, h);
+  };
+}
+
+int run_files(const std::vector<std::string>& files) {
+  atomspace::AtomSpace space;
+  atomese::Evaluator eval(space, matcher_executor());
+  bool first = true;
+  eval.set_result_sink([&](const atomspace::Value& v) {
+    if (!first) std::cout << "\n";
+    first = false;
+    std::cout << atomese::write_value(space, v, &space) << "\n";
+  });
+  for (const std::string& f : files) {
+    Status s = eval.load_file(f);
+    if (!s) {
+      std::cout.flush();
+      std::cerr << "atomplan: " << s.error().to_string() << "\n";
+      return kExitBadInput;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace atomplan::cli
+
+int main(int argc, char** argv) {
+  using namespace atomplan::cli;
+  CLI::App app{"atomplan: a robot task planner whose world model is an AtomSpace-style knowledge base"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("atomplan 0.1"));
+
+  std::vector<std::string> run_inputs;
+  CLI::App* run = app.add_subcommand(
+      "run", "Load Atomese files into one space, in order, and print the result of every (cog-execute! ...)");
+  run->add_option("files", run_inputs, "Atomese (.scm) files")->required()->check(CLI::ExistingFile);
+
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  if (run->parsed()) return run_files(run_inputs);
+  return kExitBadInput;
+}

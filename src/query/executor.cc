@@ -1,0 +1,253 @@
+#include "query/executor.h"
+
+#include <algorithm>
+
+#include <absl/container/flat_hash_map.h>
+
+#include "atomese/writer.h"
+
+namespace atomplan::query {
+namespace {
+
+namespace types = atomspace::types;
+
+bool is_decl(const AtomView& v, Handle h) {
+  Type t = v.type(h);
+  return t == types::kVariableList || t == types::kVariableSet || t == types::kTypedVariableLink ||
+         t == types::kVariableNode || t == types::kGlobNode;
+}
+
+Error bad(const AtomView& v, const std::string& msg, Handle h) {
+  return Error{msg + ": " + atomese::write_compact(v, h)};
+}
+
+Handle substitute(AtomSpace& space, const absl::flat_hash_map<Handle, std::vector<Handle>>& map, Handle term,
+                  bool quoted, std::vector<Handle>* splice) {
+  Type t = space.type(term);
+  if (space.is_node(term)) {
+    if (!quoted) {
+      auto it = map.find(term);
+      if (it != map.end()) {
+        if (t == types::kGlobNode && splice != nullptr) {
+          splice->insert(splice->end(), it->second.begin(), it->second.end());
+          return Handle();
+        }
+        if (!it->second.empty()) return it->second.front();
+      }
+    }
+    return term;
+  }
+  if (!space.table().has_variables(term)) return term;
+  if (t == types::kQuoteLink) quoted = true;
+  if (t == types::kUnquoteLink) quoted = false;
+  std::vector<Handle> out;
+  for (Handle o : space.outgoing(term)) {
+    std::size_t before = out.size();
+    Handle r = substitute(space, map, o, quoted, &out);
+    if (r) {
+      out.push_back(r);
+    } else if (out.size() == before && space.type(o) != types::kGlobNode) {
+      return Handle();  // a nested DeleteLink deleted: nothing to build
+    }
+  }
+  return space.add_link(t, std::move(out));
+}
+
+absl::flat_hash_map<Handle, std::vector<Handle>> binding_map(const Pattern& p, const Grounding& g) {
+  absl::flat_hash_map<Handle, std::vector<Handle>> map;
+  for (std::size_t i = 0; i < p.variables().size(); ++i) {
+    if (p.variables()[i].glob && i < g.globs.size()) {
+      map[p.variables()[i].atom] = g.globs[i];
+    } else if (g.values[i]) {
+      map[p.variables()[i].atom] = {g.values[i]};
+    }
+  }
+  return map;
+}
+
+// The atom that stands for a grounding in a GetLink's result.
+Handle grounding_atom(AtomSpace& space, const Pattern& p, const Grounding& g) {
+  std::vector<Handle> items;
+  for (std::size_t i = 0; i < p.variables().size(); ++i) {
+    if (p.variables()[i].glob) {
+      items.push_back(space.add_link(types::kListLink, g.globs[i]));
+    } else {
+      items.push_back(g.values[i]);
+    }
+  }
+  if (items.size() == 1) return items[0];
+  return space.add_link(types::kListLink, std::move(items));
+}
+
+// Drops the groundings of groups in which an AlwaysLink failed; a group is
+// the set of groundings that agree on the variables of `key_terms`.
+std::vector<Grounding> apply_always(const AtomView& v, const Pattern& p, std::vector<Grounding> gs,
+                                    const std::vector<Handle>& key_terms) {
+  if (!p.has_always()) return gs;
+  std::vector<std::size_t> key_vars;
+  for (std::size_t i = 0; i < p.variables().size(); ++i) {
+    bool used = key_terms.empty();
+    std::vector<Handle> stack(key_terms.begin(), key_terms.end());
+    while (!used && !stack.empty()) {
+      Handle h = stack.back();
+      stack.pop_back();
+      if (h == p.variables()[i].atom) used = true;
+      for (Handle o : v.outgoing(h)) stack.push_back(o);
+    }
+    if (used) key_vars.push_back(i);
+  }
+  auto key_of = [&](const Grounding& g) {
+    std::vector<Handle> k;
+    for (std::size_t i : key_vars) k.push_back(g.values[i]);
+    return k;
+  };
+  absl::flat_hash_map<std::vector<Handle>, bool> group_ok;
+  for (const Grounding& g : gs) {
+    auto [it, inserted] = group_ok.try_emplace(key_of(g), true);
+    it->second = it->second && g.always_ok;
+  }
+  std::vector<Grounding> kept;
+  for (Grounding& g : gs) {
+    if (group_ok[key_of(g)]) kept.push_back(std::move(g));
+  }
+  return kept;
+}
+
+Result<Value> execute_put(AtomSpace& space, Handle put) {
+  auto out = space.outgoing(put);
+  if (out.size() != 2) return bad(space, "PutLink takes a body and values", put);
+  Handle body = out[0];
+  Handle decl;
+  if (space.type(body) == types::kLambdaLink) {
+    auto lo = space.outgoing(body);
+    if (lo.size() == 2) {
+      decl = lo[0];
+      body = lo[1];
+    } else if (lo.size() == 1) {
+      body = lo[0];
+    }
+  }
+  Result<Pattern> pat = Pattern::compile(space, decl, body);
+  if (!pat) return pat.error();
+  const std::size_t n = pat->variables().size();
+  std::vector<Handle> arg_sets;
+  Handle args = out[1];
+  bool many = space.type(args) == types::kSetLink;
+  if (many) {
+    auto a = space.outgoing(args);
+    arg_sets.assign(a.begin(), a.end());
+  } else {
+    arg_sets.push_back(args);
+  }
+  std::vector<Handle> results;
+  for (Handle a : arg_sets) {
+    Grounding g;
+    if (n == 1) {
+      g.values = {a};
+    } else if (space.type(a) == types::kListLink && space.outgoing(a).size() == n) {
+      auto ao = space.outgoing(a);
+      g.values.assign(ao.begin(), ao.end());
+    } else {
+      return bad(space, "PutLink needs " + std::to_string(n) + " values (a ListLink) for", a);
+    }
+    bool fits = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Variable& vr = pat->variables()[i];
+      if (vr.typed && std::find(vr.types.begin(), vr.types.end(), space.type(g.values[i])) == vr.types.end()) {
+        fits = false;
+      }
+    }
+    if (!fits) continue;  // OpenCog drops ill-typed arguments
+    Handle r = instantiate(space, pat.value(), g, body);
+    if (r) results.push_back(r);
+  }
+  if (!many) return results.empty() ? Value::none() : Value::of(results[0]);
+  return Value::of(space.add_link(types::kSetLink, std::move(results)));
+}
+
+}  // namespace
+
+Result<QueryParts> split_query(const AtomView& v, Handle q) {
+  auto out = v.outgoing(q);
+  Type t = v.type(q);
+  QueryParts parts;
+  bool rewriting = t == types::kBindLink || t == types::kQueryLink;
+  std::size_t min_size = rewriting ? 2 : 1;
+  if (out.size() < min_size) return bad(v, "too few parts in", q);
+  std::size_t i = 0;
+  if (out.size() > min_size && is_decl(v, out[0])) parts.vardecl = out[i++];
+  parts.body = out[i++];
+  if (!rewriting && i != out.size()) return bad(v, "too many parts in", q);
+  for (; i < out.size(); ++i) parts.rewrites.push_back(out[i]);
+  return parts;
+}
+
+Handle instantiate(AtomSpace& space, const Pattern& pattern, const Grounding& g, Handle term) {
+  auto map = binding_map(pattern, g);
+  std::vector<Handle> spliced;
+  Handle r = substitute(space, map, term, false, &spliced);
+  if (!r && !spliced.empty()) return space.add_link(types::kListLink, spliced);
+  return r;
+}
+
+Result<Value> execute(AtomSpace& space, Handle h) {
+  Type t = space.type(h);
+  if (space.is_node(h)) {
+    Handle def = space.definition(h);
+    if (def) return execute(space, def);
+    return Value::of(h);
+  }
+  if (t == types::kPutLink) return execute_put(space, h);
+  if (t == types::kSatisfactionLink) return evaluate(space, h);
+  if (t != types::kGetLink && t != types::kBindLink && t != types::kQueryLink && t != types::kMeetLink) {
+    return Value::of(h);
+  }
+  Result<QueryParts> parts = split_query(space, h);
+  if (!parts) return parts.error();
+  Result<Pattern> pat = Pattern::compile(space, parts->vardecl, parts->body);
+  if (!pat) return pat.error();
+  std::vector<Grounding> gs = find_groundings(space, pat.value());
+  gs = apply_always(space, pat.value(), std::move(gs), parts->rewrites);
+
+  std::vector<Handle> results;
+  if (t == types::kGetLink || t == types::kMeetLink) {
+    for (const Grounding& g : gs) results.push_back(grounding_atom(space, pat.value(), g));
+  } else {
+    for (const Grounding& g : gs) {
+      for (Handle rw : parts->rewrites) {
+        Handle r = instantiate(space, pat.value(), g, rw);
+        if (r) results.push_back(r);
+      }
+    }
+  }
+  if (t == types::kQueryLink || t == types::kMeetLink) {
+    std::sort(results.begin(), results.end());
+    results.erase(std::unique(results.begin(), results.end()), results.end());
+    return Value::link_value(std::move(results));
+  }
+  return Value::of(space.add_link(types::kSetLink, std::move(results)));
+}
+
+Result<Value> evaluate(AtomSpace& space, Handle h) {
+  Type t = space.type(h);
+  if (t == types::kSatisfactionLink || t == types::kGetLink) {
+    Result<QueryParts> parts = split_query(space, h);
+    if (!parts) return parts.error();
+    Result<Pattern> pat = Pattern::compile(space, parts->vardecl, parts->body);
+    if (!pat) return pat.error();
+    bool sat = satisfiable(space, pat.value());
+    return Value::truth(sat ? atomspace::TruthValue::true_tv() : atomspace::TruthValue::false_tv());
+  }
+  if (space.is_node(h)) {
+    Handle def = space.definition(h);
+    if (def) return evaluate(space, def);
+    return Value::truth(space.tv(h));
+  }
+  // An evaluable link: wrap it as a closed query and ask whether it holds.
+  Result<Pattern> pat = Pattern::compile(space, Handle(), h);
+  if (!pat) return pat.error();
+  bool holds = satisfiable(space, pat.value());
+  return Value::truth(holds ? atomspace::TruthValue::true_tv() : atomspace::TruthValue::false_tv());
+}
+
+}  // namespace atomplan::query

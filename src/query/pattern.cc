@@ -1,0 +1,304 @@
+#include "query/pattern.h"
+
+#include <algorithm>
+
+#include "atomese/writer.h"
+
+namespace atomplan::query {
+
+namespace types = atomspace::types;
+using atomspace::TypeRegistry;
+
+class PatternCompiler {
+ public:
+  PatternCompiler(const AtomView& view, Pattern& p) : v_(view), p_(p) {}
+
+  Status declare(Handle decl) {
+    Type t = v_.type(decl);
+    if (t == types::kVariableList || t == types::kVariableSet) {
+      for (Handle d : v_.outgoing(decl)) {
+        if (Status s = declare(d); !s) return s;
+      }
+      return Ok{};
+    }
+    if (t == types::kVariableNode || t == types::kGlobNode) {
+      add_var(decl, false, {});
+      return Ok{};
+    }
+    if (t == types::kTypedVariableLink) {
+      auto out = v_.outgoing(decl);
+      if (out.size() != 2 || (v_.type(out[0]) != types::kVariableNode && v_.type(out[0]) != types::kGlobNode)) {
+        return err("TypedVariableLink needs a variable and a type", decl);
+      }
+      std::vector<Type> allowed;
+      if (Status s = collect_types(out[1], allowed); !s) return s;
+      add_var(out[0], true, std::move(allowed));
+      return Ok{};
+    }
+    return err("not a variable declaration", decl);
+  }
+
+  Status collect_types(Handle spec, std::vector<Type>& allowed) {
+    Type t = v_.type(spec);
+    const auto& reg = TypeRegistry::instance();
+    if (t == types::kTypeNode) {
+      auto found = reg.find(v_.name(spec));
+      if (!found) return err("unknown type in TypeNode", spec);
+      allowed.push_back(*found);
+      return Ok{};
+    }
+    if (reg.is_a(t, types::kTypeNode)) {  // TypeInhNode etc.: the type and its subtypes
+      auto found = reg.find(v_.name(spec));
+      if (!found) return err("unknown type", spec);
+      for (std::size_t s = 0; s < reg.size(); ++s) {
+        if (reg.is_a(static_cast<Type>(s), *found)) allowed.push_back(static_cast<Type>(s));
+      }
+      return Ok{};
+    }
+    if (t == types::kTypeChoice) {
+      for (Handle c : v_.outgoing(spec)) {
+        if (Status s = collect_types(c, allowed); !s) return s;
+      }
+      return Ok{};
+    }
+    return err("unsupported type restriction (use TypeNode or TypeChoice)", spec);
+  }
+
+  void add_var(Handle atom, bool typed, std::vector<Type> allowed) {
+    if (p_.variable_index(atom) >= 0) return;
+    Variable var;
+    var.atom = atom;
+    var.glob = v_.type(atom) == types::kGlobNode;
+    var.typed = typed;
+    var.types = std::move(allowed);
+    p_.vars_.push_back(std::move(var));
+  }
+
+  void find_free(Handle h, bool quoted) {
+    Type t = v_.type(h);
+    if (v_.is_node(h)) {
+      if (!quoted && (t == types::kVariableNode || t == types::kGlobNode)) add_var(h, false, {});
+      return;
+    }
+    if (t == types::kQuoteLink) quoted = true;
+    if (t == types::kUnquoteLink) quoted = false;
+    for (Handle o : v_.outgoing(h)) find_free(o, quoted);
+  }
+
+  // Compiles `h` into a term; returns its index.
+  int term(Handle h, bool quoted) {
+    Type t = v_.type(h);
+    if (!quoted && t == types::kQuoteLink && v_.outgoing(h).size() == 1) return term(v_.outgoing(h)[0], true);
+    if (quoted && t == types::kUnquoteLink && v_.outgoing(h).size() == 1) return term(v_.outgoing(h)[0], false);
+    Term tm;
+    tm.atom = h;
+    tm.type = t;
+    int var = quoted ? -1 : p_.variable_index(h);
+    if (var >= 0) {
+      tm.kind = Term::Kind::kVar;
+      tm.var = var;
+      tm.vars = {var};
+      return push(std::move(tm));
+    }
+    if (v_.is_node(h) || !needs_structure(h, quoted)) {
+      tm.kind = Term::Kind::kConst;
+      return push(std::move(tm));
+    }
+    tm.kind = (!quoted && t == types::kChoiceLink) ? Term::Kind::kChoice : Term::Kind::kLink;
+    tm.unordered = TypeRegistry::instance().is_unordered(t);
+    std::vector<int> children;
+    for (Handle o : v_.outgoing(h)) children.push_back(term(o, quoted));
+    for (int c : children) {
+      const Term& ct = p_.terms_[static_cast<std::size_t>(c)];
+      if (ct.kind == Term::Kind::kVar && p_.vars_[static_cast<std::size_t>(ct.var)].glob) tm.has_glob = true;
+      for (int vv : ct.vars) {
+        if (std::find(tm.vars.begin(), tm.vars.end(), vv) == tm.vars.end()) tm.vars.push_back(vv);
+      }
+    }
+    tm.children = std::move(children);
+    return push(std::move(tm));
+  }
+
+  // A link needs a structured term when a declared variable or a quote occurs inside.
+  bool needs_structure(Handle h, bool quoted) const {
+    if (v_.is_node(h)) return !quoted && p_.variable_index(h) >= 0;
+    Type t = v_.type(h);
+    if (t == types::kQuoteLink || t == types::kUnquoteLink) return true;
+    if (!v_.table().has_variables(h)) return false;
+    for (Handle o : v_.outgoing(h)) {
+      if (needs_structure(o, quoted)) return true;
+    }
+    return false;
+  }
+
+  int push(Term tm) {
+    p_.terms_.push_back(std::move(tm));
+    return static_cast<int>(p_.terms_.size() - 1);
+  }
+
+  Status body(Handle b) {
+    Type t = v_.type(b);
+    if (t == types::kAndLink) {
+      for (Handle c : v_.outgoing(b)) {
+        if (Status s = body(c); !s) return s;
+      }
+      return Ok{};
+    }
+    if (t == types::kPresentLink) {
+      for (Handle c : v_.outgoing(b)) add_clause(c);
+      return Ok{};
+    }
+    if (t == types::kAbsentLink) {
+      for (Handle c : v_.outgoing(b)) add_check(Check::Kind::kAbsent, c);
+      return Ok{};
+    }
+    if (t == types::kAlwaysLink) {
+      p_.has_always_ = true;
+      for (Handle c : v_.outgoing(b)) add_check(Check::Kind::kAlways, c);
+      return Ok{};
+    }
+    if (v_.is_node(b) && (t == types::kDefinedPredicateNode || t == types::kDefinedSchemaNode)) {
+      const auto* space = dynamic_cast<const atomspace::AtomSpace*>(&v_);
+      Handle def = space ? space->definition(b) : Handle();
+      if (!def) return err("no DefineLink defines this", b);
+      if (v_.type(def) == types::kLambdaLink && v_.outgoing(def).size() == 2) def = v_.outgoing(def)[1];
+      return body(def);
+    }
+    if (is_evaluable(b)) {
+      if (Status s = check_evaluable(b); !s) return s;
+      add_check(Check::Kind::kEvaluate, b);
+      return Ok{};
+    }
+    add_clause(b);
+    return Ok{};
+  }
+
+  static bool is_evaluable(Type t) {
+    return t == types::kEqualLink || t == types::kIdenticalLink || t == types::kGreaterThanLink ||
+           t == types::kNotLink || t == types::kOrLink || t == types::kTrueLink || t == types::kFalseLink ||
+           t == types::kSatisfactionLink;
+  }
+  bool is_evaluable(Handle h) const {
+    Type t = v_.type(h);
+    if (is_evaluable(t)) return true;
+    if (t == types::kEvaluationLink && !v_.outgoing(h).empty()) {
+      return v_.type(v_.outgoing(h)[0]) == types::kGroundedPredicateNode;
+    }
+    return false;
+  }
+
+  Status check_evaluable(Handle h) {
+    Type t = v_.type(h);
+    if (t == types::kSatisfactionLink) return err("SatisfactionLink nested in a query is not supported", h);
+    if (t == types::kEvaluationLink && v_.type(v_.outgoing(h)[0]) == types::kGroundedPredicateNode) {
+      return err("GroundedPredicateNode \"" + std::string(v_.name(v_.outgoing(h)[0])) +
+                     "\" would run Scheme or Python code, which atomplan does not embed",
+                 h);
+    }
+    if (t == types::kNotLink || t == types::kOrLink) {
+      for (Handle o : v_.outgoing(h)) {
+        if (is_evaluable(o)) {
+          if (Status s = check_evaluable(o); !s) return s;
+        }
+      }
+    }
+    return Ok{};
+  }
+
+  void add_clause(Handle h) {
+    int t = term(h, false);
+    const Term& tm = p_.terms_[static_cast<std::size_t>(t)];
+    if (tm.kind == Term::Kind::kConst) {
+      p_.constants_.push_back(h);
+      return;
+    }
+    Clause c;
+    c.term = t;
+    c.vars = tm.vars;
+    if (tm.kind == Term::Kind::kChoice) {
+      c.alternatives = tm.children;
+    } else {
+      c.alternatives = {t};
+    }
+    for (int alt : c.alternatives) c.anchors.push_back(p_.anchors_of(alt));
+    p_.clauses_.push_back(std::move(c));
+  }
+
+  void add_check(Check::Kind kind, Handle h) {
+    Check c;
+    c.kind = kind;
+    c.term = term(h, false);
+    c.vars = p_.terms_[static_cast<std::size_t>(c.term)].vars;
+    p_.checks_.push_back(std::move(c));
+  }
+
+  Status err(std::string msg, Handle at) const {
+    return Error{msg + ": " + atomese::write_compact(v_, at)};
+  }
+
+ private:
+  const AtomView& v_;
+  Pattern& p_;
+};
+
+int Pattern::variable_index(Handle var) const {
+  for (std::size_t i = 0; i < vars_.size(); ++i) {
+    if (vars_[i].atom == var) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<Anchor> Pattern::anchors_of(int root) const {
+  std::vector<Anchor> result;
+  std::vector<std::pair<int, int>> path;
+  auto walk = [&](auto&& self, int t) -> void {
+    const Term& tm = terms_[static_cast<std::size_t>(t)];
+    if (tm.kind == Term::Kind::kConst || tm.kind == Term::Kind::kVar) {
+      if (tm.kind == Term::Kind::kVar && vars_[static_cast<std::size_t>(tm.var)].glob) return;
+      result.push_back(Anchor{t, path});
+      return;
+    }
+    if (tm.kind != Term::Kind::kLink || tm.has_glob) return;
+    for (std::size_t i = 0; i < tm.children.size(); ++i) {
+      path.emplace_back(t, static_cast<int>(i));
+      self(self, tm.children[i]);
+      path.pop_back();
+    }
+  };
+  walk(walk, root);
+  return result;
+}
+
+Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope) {
+  Pattern p;
+  PatternCompiler c(view, p);
+  if (vardecl) {
+    if (Status s = c.declare(vardecl); !s) return s.error();
+  } else {
+    c.find_free(body, false);
+    for (Handle h : scope) c.find_free(h, false);
+  }
+  if (Status s = c.body(body); !s) return s.error();
+
+  // Variables that no mandatory clause grounds range over the whole space,
+  // unless they only occur inside absent/always checks (existential there).
+  std::vector<bool> in_clause(p.vars_.size(), false), in_eval(p.vars_.size(), false), anywhere(p.vars_.size(), false);
+  for (const Clause& cl : p.clauses_) {
+    for (int v : cl.vars) in_clause[static_cast<std::size_t>(v)] = anywhere[static_cast<std::size_t>(v)] = true;
+  }
+  for (const Check& ch : p.checks_) {
+    for (int v : ch.vars) {
+      anywhere[static_cast<std::size_t>(v)] = true;
+      if (ch.kind == Check::Kind::kEvaluate) in_eval[static_cast<std::size_t>(v)] = true;
+    }
+  }
+  for (std::size_t v = 0; v < p.vars_.size(); ++v) {
+    if (!anywhere[v] && vardecl) {
+      return Error{"variable " + atomese::write_compact(view, p.vars_[v].atom) + " is declared but used in no clause"};
+    }
+    if (!in_clause[v] && in_eval[v]) p.implicit_.push_back(static_cast<int>(v));
+  }
+  return p;
+}
+
+}  // namespace atomplan::query

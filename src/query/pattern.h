@@ -1,0 +1,108 @@
+// Pattern: a query body compiled for the matcher.
+//
+// compile() reads a variable declaration and a body the way OpenCog's
+// PatternLink does (see README "Pattern matcher semantics"):
+//   - variables come from the declaration (VariableNode, GlobNode,
+//     TypedVariableLink with TypeNode / TypeChoice, VariableList,
+//     VariableSet); without one, every free variable of the body; with one, an
+//     undeclared VariableNode is a constant;
+//   - the body is one clause or an AndLink of clauses. Plain clauses and the
+//     members of PresentLink must be found; AbsentLink, AlwaysLink, and the
+//     evaluable clauses (EqualLink, IdenticalLink, GreaterThanLink, NotLink,
+//     OrLink, SatisfactionLink) are checked once their variables are bound;
+//     a ChoiceLink is a choice of alternatives.
+// A Pattern is independent of any space once compiled and can be searched on
+// many views (the planner compiles each action once).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "atomspace/atomspace.h"
+#include "util/result.h"
+
+namespace atomplan::query {
+
+using atomspace::AtomView;
+using atomspace::Handle;
+using atomspace::Type;
+
+struct Variable {
+  Handle atom;              // the VariableNode or GlobNode
+  bool glob = false;
+  bool typed = false;       // false: any atom
+  std::vector<Type> types;  // exact types allowed when typed (empty: none)
+};
+
+// A node of the compiled term tree. Terms are stored in one vector and refer
+// to each other by index.
+struct Term {
+  enum class Kind : std::uint8_t { kConst, kVar, kLink, kChoice };
+  Kind kind = Kind::kConst;
+  bool unordered = false;
+  bool has_glob = false;      // a direct child is a glob
+  Type type = 0;
+  int var = -1;               // kVar: index into Pattern::variables
+  Handle atom;                // the atom this term was compiled from
+  std::vector<int> children;  // kLink: outgoing terms; kChoice: alternatives
+  std::vector<int> vars;      // variables occurring inside, each once
+};
+
+// A leaf from which the search can climb to candidate atoms for a term: the
+// (link term, child position) pairs from the term's root down to the leaf.
+struct Anchor {
+  int leaf = -1;  // a kConst or kVar term
+  std::vector<std::pair<int, int>> path;
+};
+
+// A clause the search must ground: a plain clause, a PresentLink member, or a
+// ChoiceLink, whose alternatives each have their own anchors.
+struct Clause {
+  int term = -1;
+  std::vector<int> alternatives;              // the clause's own term, or the choices
+  std::vector<std::vector<Anchor>> anchors;   // per alternative
+  std::vector<int> vars;
+};
+
+// A clause that is evaluated, not searched: absent, always, or virtual.
+struct Check {
+  enum class Kind : std::uint8_t { kAbsent, kAlways, kEvaluate };
+  Kind kind = Kind::kEvaluate;
+  int term = -1;  // for kAbsent: the term that must not be found
+  std::vector<int> vars;
+};
+
+class Pattern {
+ public:
+  // `vardecl` may be undefined (variables are then the body's free ones).
+  // `scope` lists further atoms (e.g. the rewrite) searched for free variables
+  // when there is no declaration.
+  static Result<Pattern> compile(const AtomView& view, Handle vardecl, Handle body,
+                                 const std::vector<Handle>& scope = {});
+
+  const std::vector<Variable>& variables() const { return vars_; }
+  int variable_index(Handle var) const;
+  const std::vector<Term>& terms() const { return terms_; }
+  const std::vector<Clause>& clauses() const { return clauses_; }
+  const std::vector<Check>& checks() const { return checks_; }
+  // Mandatory clauses with no variables: they must simply be present.
+  const std::vector<Handle>& constant_clauses() const { return constants_; }
+  bool has_always() const { return has_always_; }
+  // Anchors for searching any term of this pattern (computed on demand).
+  std::vector<Anchor> anchors_of(int term) const;
+  // Variables grounded by no mandatory clause: they range over the space.
+  const std::vector<int>& implicit_variables() const { return implicit_; }
+
+ private:
+  friend class PatternCompiler;
+  std::vector<Variable> vars_;
+  std::vector<Term> terms_;
+  std::vector<Clause> clauses_;
+  std::vector<Check> checks_;
+  std::vector<Handle> constants_;
+  std::vector<int> implicit_;
+  bool has_always_ = false;
+};
+
+}  // namespace atomplan::query

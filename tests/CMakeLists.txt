@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(ATOMPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the project")
+
+add_executable(atomplan_tests
+  atomspace_test.cc
+  atomese_test.cc
+  matcher_test.cc
+  corpus_test.cc
+)
+target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
+target_compile_definitions(atomplan_tests PRIVATE
+  ATOMPLAN_SHARED_DIR="${ATOMPLAN_SHARED_DIR}"
+  ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(atomplan_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})
