@@ -18,7 +18,11 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # Aggregates such as Error{message} rely on default member initializers.
+  -Wno-missing-field-initializers
+  # g++ 12 reports false -Wrestrict positives on std::string concatenation (GCC bug 105329).
+  -Wno-restrict)
 if(ATOMPLAN_WERROR)
   add_compile_options(-Werror)
 endif()

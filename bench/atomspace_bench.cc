@@ -99,11 +99,11 @@ int main(int argc, char** argv) {
               0.066 / median(bind_s));
   std::printf("| GetLink, %zu groundings | %.3f ms | 40 ms | %.0fx |\n", get_n, median(get_s) * 1e3,
               0.040 / median(get_s));
-  std::printf("| peak memory of the whole run | %.1f MB | 53 MB | %.0fx |\n", peak_kb() / 1024.0,
-              53.0 / (peak_kb() / 1024.0));
+  const double peak_mb = static_cast<double>(peak_kb()) / 1024.0;
+  std::printf("| peak memory of the whole run | %.1f MB | 53 MB | %.0fx |\n", peak_mb, 53.0 / peak_mb);
   std::printf("| bytes per atom (table) | %.0f B | 500-1500 B | %.0fx-%.0fx |\n", bytes_per_atom,
               500 / bytes_per_atom, 1500 / bytes_per_atom);
-  std::printf("| RSS growth per atom (first load) | %.0f B | ~800 B | |\n", rss_growth * 1024.0 / atoms);
+  std::printf("| RSS growth per atom (first load) | %.0f B | ~800 B | |\n", static_cast<double>(rss_growth) * 1024.0 / static_cast<double>(atoms));
   std::printf("\n%d runs, medians; expected %d groundings: %s\n", runs, 3096,
               (bind_n == 3096 && get_n == 3096) ? "yes" : "NO");
   return (bind_n == 3096 && get_n == 3096) ? 0 : 1;

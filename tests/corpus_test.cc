@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include "test_util.h"
 
@@ -112,11 +113,10 @@ TEST(OpenCogCorpus, FilesLoadOrNameTheUnsupportedForm) {
   // Files whose forms are all atoms and supported Scheme.
   const std::set<std::string> must_load = {
       "ex-atomspace__knowledge.scm", "ex-atomspace__bindlink.scm", "ex-atomspace__get-put.scm",
-      "ex-pm__fsm-basic.scm", "ex-pm__fsm-full.scm", "ex-pm__always.scm", "ex-pm__choice.scm",
-      "ex-pm__define.scm", "ex-pm__glob.scm", "tq__get-link.scm", "tq__absent.scm", "tq__absent-pets.scm",
+      "ex-pm__fsm-basic.scm", "ex-pm__fsm-full.scm", "ex-pm__choice.scm", "ex-pm__glob.scm", "tq__get-link.scm", "tq__absent.scm", "tq__absent-pets.scm",
       "tq__present.scm", "tq__always.scm", "tq__choice-link.scm", "tq__choice-typed.scm",
       "tq__unordered-odometer.scm", "tq__glob-basic.scm", "tq__deep-types.scm", "tq__define.scm",
-      "tq__greater_than.scm", "tq__buggy-equal.scm", "tq__substitution.scm", "tq__quote-var.scm",
+      "tq__greater_than.scm", "tq__buggy-equal.scm", "tq__quote-var.scm",
       "tq__finite-state-machine.scm", "tq__sudoku-puzzle.scm", "tq__disco-dancers.scm", "tq__query.scm"};
   int loaded = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(ATOMPLAN_SHARED_DIR) + "/opencog-corpus")) {
@@ -133,6 +133,25 @@ TEST(OpenCogCorpus, FilesLoadOrNameTheUnsupportedForm) {
     loaded += s.ok();
   }
   EXPECT_GE(loaded, static_cast<int>(must_load.size()));
+}
+
+// Files that OpenCog itself rejects, or that need code atomplan does not
+// embed, fail with a located message that says why.
+TEST(OpenCogCorpus, RejectedFilesSayWhy) {
+  struct Case {
+    const char* file;
+    const char* why;
+  };
+  for (const Case& c : {Case{"tq__substitution.scm", "unknown atom type 'ConceptNodeNode'"},
+                        Case{"ex-pm__define.scm", "GroundedPredicateNode"},
+                        Case{"ex-pm__always.scm", "SatisfactionLink nested in a query"},
+                        Case{"ex-atomspace__frame.scm", "unsupported Scheme form"}}) {
+    Kb kb;
+    Status s = kb.eval.load_file(corpus(c.file));
+    ASSERT_FALSE(s.ok()) << c.file;
+    EXPECT_NE(s.error().message.find(c.why), std::string::npos) << s.error().to_string();
+    EXPECT_GT(s.error().line, 0);
+  }
 }
 
 }  // namespace

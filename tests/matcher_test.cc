@@ -60,10 +60,11 @@ TEST(Matcher, DeleteLinkInRewriteRemovesTheGroundedAtom) {
 TEST(Matcher, AbsentRejectsGroundingsWhoseAtomExists) {
   Kb kb;
   kb.load(kBlocks);
-  // Objects with nothing on them.
-  Handle r = kb.atom(R"((cog-execute! (Get (VariableList (TypedVariable (Variable "$x") (Type "ConceptNode")))
+  // Objects with nothing on them ($y only occurs in the AbsentLink: "there is no $y").
+  Handle r = kb.atom(R"((cog-execute! (Bind (VariableList (TypedVariable (Variable "$x") (Type "ConceptNode")) (Variable "$y"))
      (And (Inheritance (Variable "$x") (Concept "object"))
-          (Absent (Evaluation (Predicate "on") (List (Variable "$y") (Variable "$x"))))))))");
+          (Absent (Evaluation (Predicate "on") (List (Variable "$y") (Variable "$x")))))
+     (Variable "$x"))))");
   EXPECT_EQ(r, kb.atom(R"((Set (Concept "A") (Concept "C")))")) << atomese::write_atom(kb.space, r);
 }
 
@@ -102,7 +103,7 @@ TEST(Matcher, EqualityAndGreaterThanAreEvaluated) {
           (Evaluation (Predicate "age") (List (Variable "$q") (Variable "$b")))
           (GreaterThan (Variable "$a") (Variable "$b"))))))");
   EXPECT_EQ(kb.arity(older), 1u);
-  Handle distinct = kb.atom(R"((cog-execute! (Get (VariableList (Variable "$p") (Variable "$q") (Variable "$a") (Variable "$b"))
+  Handle distinct = kb.atom(R"((cog-execute! (Get (VariableList (TypedVariable (Variable "$p") (Type "ConceptNode")) (TypedVariable (Variable "$q") (Type "ConceptNode")) (Variable "$a") (Variable "$b"))
      (And (Evaluation (Predicate "age") (List (Variable "$p") (Variable "$a")))
           (Evaluation (Predicate "age") (List (Variable "$q") (Variable "$b")))
           (Not (Equal (Variable "$p") (Variable "$q")))))))");
@@ -127,15 +128,34 @@ TEST(Matcher, WithParametersBindsVariablesInAdvance) {
   EXPECT_TRUE(query::find_groundings(kb.space, p.value(), wrong).empty());
 }
 
-TEST(Matcher, ConstantClauseMustBePresent) {
+// OpenCog's surprise, kept: reading a query adds its constant clauses to the
+// space, so in the query's own space they always hold.
+TEST(Matcher, ConstantClauseIsSatisfiedByTheQueryItself) {
   Kb kb;
   kb.load(kBlocks);
-  Handle yes = kb.atom(R"((cog-execute! (Get (Variable "$x") (And (Evaluation (Predicate "clear") (List (Concept "A")))
-                                                                    (Evaluation (Predicate "clear") (List (Variable "$x")))))))");
-  EXPECT_EQ(kb.arity(yes), 2u);
-  Handle no = kb.atom(R"((cog-execute! (Get (Variable "$x") (And (Evaluation (Predicate "clear") (List (Concept "B")))
-                                                                   (Evaluation (Predicate "clear") (List (Variable "$x")))))))");
-  EXPECT_EQ(kb.arity(no), 0u);
+  Handle r = kb.atom(R"((cog-execute! (Get (Variable "$x") (And (Evaluation (Predicate "clear") (List (Concept "B")))
+                                                                  (Evaluation (Predicate "clear") (List (Variable "$x")))))))");
+  EXPECT_EQ(kb.arity(r), 3u);  // A, C, and B, whose clear(B) the query itself brought in
+}
+
+// On a view that does not hold them, constant clauses must be present.
+TEST(Matcher, ConstantClauseMustBePresentInTheView) {
+  auto root = std::make_shared<atomspace::AtomSpace>();
+  atomese::Evaluator ev(*root, testing::executor());
+  ASSERT_TRUE(ev.load_string(kBlocks).ok());
+  Handle body = ev.eval_string(R"((And (Evaluation (Predicate "clear") (List (Concept "B")))
+                                       (Evaluation (Predicate "clear") (List (Variable "$x")))))").value().atom;
+  Handle clear_b = root->outgoing(body)[0];
+  if (root->type(root->outgoing(clear_b)[1]) != types::kListLink ||
+      root->name(root->outgoing(root->outgoing(clear_b)[1])[0]) != "B") {
+    clear_b = root->outgoing(body)[1];
+  }
+  auto frame = atomspace::AtomSpace::make_frame(root);
+  ASSERT_TRUE(frame->remove(clear_b, true));  // takes the query's AndLink out of the frame too
+  auto p = query::Pattern::compile(*root, Handle(), body);
+  ASSERT_TRUE(p.ok());
+  EXPECT_TRUE(query::find_groundings(*frame, p.value()).empty());
+  EXPECT_EQ(query::find_groundings(*root, p.value()).size(), 3u);
 }
 
 TEST(Matcher, ResultsAreDeterministic) {

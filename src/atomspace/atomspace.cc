@@ -113,6 +113,12 @@ Handle AtomSpace::add_node(Type type, std::string_view name) {
 }
 
 Handle AtomSpace::add_link(Type type, std::vector<Handle> outgoing) {
+  for (Handle o : outgoing) {
+    if (!o.valid() || o.id >= table_->size()) throw AtomSpaceError("add_link: an outgoing atom is undefined");
+  }
+  if (TypeRegistry::instance().is_node(type) || type == types::kAtom || type == types::kLink) {
+    throw AtomSpaceError("add_link: " + type_name(type) + " is not a link type");
+  }
   canonicalize(type, outgoing);
   for (Handle o : outgoing) add(o);
   if (type == types::kDeleteLink) {

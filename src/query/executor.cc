@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <absl/container/flat_hash_map.h>
+#include <absl/container/flat_hash_set.h>
 
 #include "atomese/writer.h"
 
@@ -72,7 +73,9 @@ Handle grounding_atom(AtomSpace& space, const Pattern& p, const Grounding& g) {
     if (p.variables()[i].glob) {
       items.push_back(space.add_link(types::kListLink, g.globs[i]));
     } else {
-      items.push_back(g.values[i]);
+      // A variable that only occurs in an AbsentLink has no grounding; like
+      // OpenCog's instantiation, leave the variable itself in its place.
+      items.push_back(g.values[i] ? g.values[i] : p.variables()[i].atom);
     }
   }
   if (items.size() == 1) return items[0];
@@ -115,9 +118,10 @@ std::vector<Grounding> apply_always(const AtomView& v, const Pattern& p, std::ve
 
 Result<Value> execute_put(AtomSpace& space, Handle put) {
   auto out = space.outgoing(put);
-  if (out.size() != 2) return bad(space, "PutLink takes a body and values", put);
-  Handle body = out[0];
-  Handle decl;
+  if (out.size() != 2 && out.size() != 3) return bad(space, "PutLink takes [variables] body values", put);
+  Handle decl = out.size() == 3 ? out[0] : Handle();
+  Handle body = out[out.size() - 2];
+  Handle values = out.back();
   if (space.type(body) == types::kLambdaLink) {
     auto lo = space.outgoing(body);
     if (lo.size() == 2) {
@@ -127,11 +131,18 @@ Result<Value> execute_put(AtomSpace& space, Handle put) {
       body = lo[0];
     }
   }
-  Result<Pattern> pat = Pattern::compile(space, decl, body);
+  Result<Pattern> pat = Pattern::variables_only(space, decl, body);
   if (!pat) return pat.error();
   const std::size_t n = pat->variables().size();
   std::vector<Handle> arg_sets;
-  Handle args = out[1];
+  Handle args = values;
+  Type vt = space.type(values);
+  if (vt == types::kGetLink || vt == types::kBindLink || vt == types::kPutLink) {  // values computed first
+    Result<Value> computed = execute(space, values);
+    if (!computed) return computed.error();
+    if (!computed->is_atom()) return bad(space, "PutLink values did not give an atom", values);
+    args = computed->atom;
+  }
   bool many = space.type(args) == types::kSetLink;
   if (many) {
     auto a = space.outgoing(args);
@@ -220,11 +231,10 @@ Result<Value> execute(AtomSpace& space, Handle h) {
       }
     }
   }
-  if (t == types::kQueryLink || t == types::kMeetLink) {
-    std::sort(results.begin(), results.end());
-    results.erase(std::unique(results.begin(), results.end()), results.end());
-    return Value::link_value(std::move(results));
-  }
+  // Results are sets: each distinct atom once, in the order first found.
+  absl::flat_hash_set<Handle> seen;
+  std::erase_if(results, [&](Handle r) { return !seen.insert(r).second; });
+  if (t == types::kQueryLink || t == types::kMeetLink) return Value::link_value(std::move(results));
   return Value::of(space.add_link(types::kSetLink, std::move(results)));
 }
 

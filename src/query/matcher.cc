@@ -87,7 +87,9 @@ class Search {
         }
         return true;
       case Term::Kind::kLink: {
-        if (tab_.type(a) != t.type || tab_.is_node(a)) return true;
+        // A link term never matches the pattern's own atom (OpenCog: a query
+        // does not find its own body).
+        if (tab_.type(a) != t.type || tab_.is_node(a) || a == t.atom) return true;
         auto out = tab_.outgoing(a);
         if (t.unordered && !t.has_glob) {
           if (out.size() != t.children.size()) return true;

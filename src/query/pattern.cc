@@ -269,6 +269,17 @@ std::vector<Anchor> Pattern::anchors_of(int root) const {
   return result;
 }
 
+Result<Pattern> Pattern::variables_only(const AtomView& view, Handle vardecl, Handle body) {
+  Pattern p;
+  PatternCompiler c(view, p);
+  if (vardecl) {
+    if (Status s = c.declare(vardecl); !s) return s.error();
+  } else {
+    c.find_free(body, false);
+  }
+  return p;
+}
+
 Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope) {
   Pattern p;
   PatternCompiler c(view, p);

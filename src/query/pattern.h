@@ -80,6 +80,8 @@ class Pattern {
   // when there is no declaration.
   static Result<Pattern> compile(const AtomView& view, Handle vardecl, Handle body,
                                  const std::vector<Handle>& scope = {});
+  // Only the variables (for PutLink and LambdaLink): no clauses are built.
+  static Result<Pattern> variables_only(const AtomView& view, Handle vardecl, Handle body);
 
   const std::vector<Variable>& variables() const { return vars_; }
   int variable_index(Handle var) const;
