@@ -69,7 +69,7 @@ TEST(AtomSpace, IncomingSetsAndTypeIndex) {
   Handle l = as.add_link(kListLink, {a, b});
   Handle e = as.add_link(kEvaluationLink, {on, l});
   Handle same = as.add_link(kListLink, {a, a});
-  EXPECT_EQ(as.incoming(a), (std::vector<Handle>{l, same}));  // a link holding A twice counts once
+  EXPECT_EQ(as.incoming(a), (std::vector<Handle>{same, l}));  // newest first; a link holding A twice counts once
   EXPECT_EQ(as.incoming(l), std::vector<Handle>{e});
   EXPECT_EQ(as.incoming_by_type(a, kEvaluationLink), std::vector<Handle>{});
   EXPECT_EQ(as.of_type(kConceptNode), (std::vector<Handle>{a, b}));
@@ -168,7 +168,7 @@ TEST(Frames, SeeParentAddOwnHideWithoutChangingParent) {
   EXPECT_TRUE(frame->contains(c));
   EXPECT_FALSE(root->contains(c));
   EXPECT_FALSE(root->contains(ac));
-  EXPECT_EQ(frame->incoming(a), (std::vector<Handle>{ab, ac}));
+  EXPECT_EQ(frame->incoming(a), (std::vector<Handle>{ac, ab}));  // newest first
   EXPECT_EQ(root->incoming(a), std::vector<Handle>{ab});
 
   EXPECT_TRUE(frame->remove(ab));

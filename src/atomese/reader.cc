@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <variant>
 
@@ -84,10 +85,98 @@ struct Evaluator::Impl {
   AtomSpace& space;
   Executor executor;
   EnvPtr global = std::make_shared<Env>();
-  std::vector<std::unique_ptr<std::vector<Sexp>>> programs;  // kept alive for closures
+  std::vector<std::unique_ptr<Sexp>> programs;  // kept alive for closures
   int call_depth = 0;
 
   Impl(AtomSpace& s, Executor e) : space(s), executor(std::move(e)) {}
+
+  // The fast path: builds the atom written at text[pos] if it is a plain atom
+  // -- type constructors, string and number names, (stv s c) -- with no
+  // comments, escapes or Scheme names inside. Returns undefined (and builds
+  // nothing more) when it is not; the general evaluator then reads the form
+  // and reports any error with its position. `end` is set past the form.
+  Handle fast_atom(std::string_view t, std::size_t pos, std::size_t& end, std::optional<TruthValue>& tv, int depth) {
+    auto ws = [&](std::size_t& p) {
+      while (p < t.size() && (t[p] == ' ' || t[p] == '\n' || t[p] == '\t' || t[p] == '\r')) ++p;
+    };
+    auto delim = [&](char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '(' || c == ')'; };
+    if (depth > 200 || pos >= t.size() || t[pos] != '(') return Handle();
+    std::size_t p = pos + 1;
+    std::size_t name_start = p;
+    while (p < t.size() && !delim(t[p]) && t[p] != '"' && t[p] != ';') ++p;
+    std::string_view head = t.substr(name_start, p - name_start);
+    if (head == "stv") {
+      double v[2];
+      for (double& d : v) {
+        ws(p);
+        std::size_t q = p;
+        while (q < t.size() && !delim(t[q])) ++q;
+        auto res = std::from_chars(t.data() + p, t.data() + q, d);
+        if (res.ec != std::errc() || res.ptr != t.data() + q || d < 0 || d > 1) return Handle();
+        p = q;
+      }
+      ws(p);
+      if (p >= t.size() || t[p] != ')') return Handle();
+      tv = TruthValue{v[0], v[1]};
+      end = p + 1;
+      return Handle();  // a truth value, not an atom: `tv` is set
+    }
+    auto type = TypeRegistry::instance().find(head);
+    if (!type || *type == types::kAtom || *type == types::kLink || global->find(head) != nullptr) return Handle();
+    std::optional<TruthValue> my_tv;
+    if (TypeRegistry::instance().is_node(*type)) {
+      ws(p);
+      if (p >= t.size()) return Handle();
+      std::string_view node_name;
+      std::string number;
+      if (t[p] == '"') {
+        std::size_t q = p + 1;
+        while (q < t.size() && t[q] != '"' && t[q] != '\\') ++q;
+        if (q >= t.size() || t[q] != '"') return Handle();
+        node_name = t.substr(p + 1, q - p - 1);
+        p = q + 1;
+      } else {
+        return Handle();
+      }
+      if (*type == types::kNumberNode || *type == types::kTypeNode) return Handle();  // names need checking
+      ws(p);
+      if (p < t.size() && t[p] == '(') {
+        std::size_t q = 0;
+        fast_atom(t, p, q, my_tv, depth + 1);
+        if (!my_tv) return Handle();
+        p = q;
+        ws(p);
+      }
+      if (p >= t.size() || t[p] != ')') return Handle();
+      Handle h = space.add_node(*type, node_name);
+      if (my_tv) space.set_tv(h, *my_tv);
+      end = p + 1;
+      return h;
+    }
+    std::vector<Handle> out;
+    for (;;) {
+      ws(p);
+      if (p >= t.size()) return Handle();
+      if (t[p] == ')') break;
+      if (t[p] != '(') return Handle();
+      std::size_t q = 0;
+      std::optional<TruthValue> child_tv;
+      Handle c = fast_atom(t, p, q, child_tv, depth + 1);
+      if (child_tv && !c) {
+        my_tv = child_tv;
+      } else if (!c) {
+        return Handle();
+      } else {
+        out.push_back(c);
+      }
+      p = q;
+    }
+    if (*type == types::kDefineLink || *type == types::kDeleteLink) return Handle();  // may fail or vanish
+    Handle h = space.add_link(*type, std::move(out));
+    if (my_tv) space.set_tv(h, *my_tv);
+    end = p + 1;
+    return h;
+  }
 
   [[noreturn]] static void fail(const Sexp& at, std::string msg) { throw EvalError{std::move(msg), at.line, at.column}; }
 
@@ -320,17 +409,29 @@ Status Evaluator::load_string(std::string_view text, const std::string& name) {
 }
 
 Result<Value> Evaluator::eval_string(std::string_view text, const std::string& name) {
-  Result<std::vector<Sexp>> forms = parse_sexps(text, name);
-  if (!forms) return forms.error();
-  impl_->programs.push_back(std::make_unique<std::vector<Sexp>>(std::move(forms.value())));
-  const std::vector<Sexp>& program = *impl_->programs.back();
+  SexpReader reader(text, name);
   Value last;
   try {
-    for (const Sexp& form : program) {
-      SVal v = impl_->eval(form, impl_->global);
+    for (;;) {
+      if (Status st = reader.skip_space(); !st) return st.error();
+      if (reader.at_end()) break;
+      // Plain atoms (most of any data file) are built straight from the text.
+      std::size_t end = 0;
+      std::optional<TruthValue> unused;
+      Handle fast = impl_->fast_atom(text, reader.offset(), end, unused, 0);
+      if (fast) {
+        reader.skip_to(end);
+        last = Value::of(fast);
+        continue;
+      }
+      Result<Sexp> form = reader.next();
+      if (!form) return form.error();
+      impl_->programs.push_back(std::make_unique<Sexp>(std::move(form.value())));
+      const Sexp& f = *impl_->programs.back();
+      SVal v = impl_->eval(f, impl_->global);
       last = std::holds_alternative<Value>(v) ? std::get<Value>(v) : Value::none();
       if (auto* tv = std::get_if<TruthValue>(&v)) last = Value::truth(*tv);
-      if (sink_ && (form.head() == "cog-execute!" || form.head() == "cog-evaluate!")) sink_(last);
+      if (sink_ && (f.head() == "cog-execute!" || f.head() == "cog-evaluate!")) sink_(last);
     }
   } catch (const EvalError& e) {
     return Error{e.message, name, e.line, e.column};

@@ -3,186 +3,192 @@
 #include <cctype>
 
 namespace atomplan::atomese {
-namespace {
 
-class Parser {
- public:
-  Parser(std::string_view text, const std::string& file) : s_(text), file_(file) {}
-
-  Result<std::vector<Sexp>> parse_all() {
-    std::vector<Sexp> forms;
-    for (;;) {
-      if (auto e = skip_space(); !e.message.empty()) return e;
-      if (pos_ >= s_.size()) return forms;
-      if (s_[pos_] == ')') return error("unexpected ')' with no matching '('");
-      Sexp form;
-      if (auto e = parse(form, 0); !e.message.empty()) return e;
-      forms.push_back(std::move(form));
-    }
+char SexpReader::get() {
+  char c = s_[pos_++];
+  if (c == '\n') {
+    ++line_;
+    col_ = 1;
+  } else {
+    ++col_;
   }
+  return c;
+}
 
- private:
-  static constexpr int kMaxDepth = 2000;
-
-  Error error(std::string msg) const { return Error{std::move(msg), file_, line_, col_}; }
-  Error error_at(std::string msg, int line, int col) const { return Error{std::move(msg), file_, line, col}; }
-
-  char get() {
-    char c = s_[pos_++];
-    if (c == '\n') {
-      ++line_;
-      col_ = 1;
-    } else {
-      ++col_;
-    }
-    return c;
-  }
-
-  Error skip_space() {
-    while (pos_ < s_.size()) {
-      char c = s_[pos_];
-      if (std::isspace(static_cast<unsigned char>(c))) {
-        get();
-      } else if (c == ';') {
-        while (pos_ < s_.size() && s_[pos_] != '\n') get();
-      } else if (c == '#' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '|') {
-        int l = line_, k = col_;
-        get();
-        get();
-        int depth = 1;
-        while (depth > 0) {
-          if (pos_ + 1 >= s_.size()) return error_at("unterminated block comment '#|'", l, k);
-          if (s_[pos_] == '|' && s_[pos_ + 1] == '#') {
-            get();
-            get();
-            --depth;
-          } else if (s_[pos_] == '#' && s_[pos_ + 1] == '|') {
-            get();
-            get();
-            ++depth;
-          } else {
-            get();
-          }
-        }
-      } else if (c == '#' && pos_ + 1 < s_.size() && s_[pos_ + 1] == ';') {
-        get();
-        get();
-        Sexp ignored;
-        if (auto e = skip_space(); !e.message.empty()) return e;
-        if (pos_ >= s_.size()) return error("'#;' comments out nothing");
-        if (auto e = parse(ignored, 0); !e.message.empty()) return e;
-      } else {
-        break;
-      }
-    }
-    return {};
-  }
-
-  Error parse(Sexp& out, int depth) {
-    if (depth > kMaxDepth) return error("expressions nested deeper than 2000 levels");
-    out.line = line_;
-    out.column = col_;
+Error SexpReader::skip_space_impl() {
+  while (pos_ < s_.size()) {
     char c = s_[pos_];
-    if (c == '(' || c == '[') {
-      char close = c == '(' ? ')' : ']';
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      get();
+    } else if (c == ';') {
+      while (pos_ < s_.size() && s_[pos_] != '\n') get();
+    } else if (c == '#' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '|') {
       int l = line_, k = col_;
       get();
-      out.kind = Sexp::Kind::kList;
-      for (;;) {
-        if (auto e = skip_space(); !e.message.empty()) return e;
-        if (pos_ >= s_.size()) return error_at(std::string("'") + c + "' is never closed", l, k);
-        if (s_[pos_] == ')' || s_[pos_] == ']') {
-          if (s_[pos_] != close) return error(std::string("'") + s_[pos_] + "' closes '" + c + "'");
+      get();
+      int depth = 1;
+      while (depth > 0) {
+        if (pos_ + 1 >= s_.size()) return error_at("unterminated block comment '#|'", l, k);
+        if (s_[pos_] == '|' && s_[pos_ + 1] == '#') {
           get();
-          return {};
+          get();
+          --depth;
+        } else if (s_[pos_] == '#' && s_[pos_ + 1] == '|') {
+          get();
+          get();
+          ++depth;
+        } else {
+          get();
         }
-        Sexp child;
-        if (auto e = parse(child, depth + 1); !e.message.empty()) return e;
-        out.children.push_back(std::move(child));
       }
-    }
-    if (c == '"') return parse_string(out);
-    if (c == '\'' || c == '`') {
+    } else if (c == '#' && pos_ + 1 < s_.size() && s_[pos_ + 1] == ';') {
       get();
-      out.kind = Sexp::Kind::kQuote;
-      if (auto e = skip_space(); !e.message.empty()) return e;
-      if (pos_ >= s_.size()) return error("quote with nothing after it");
-      Sexp datum;
-      if (auto e = parse(datum, depth + 1); !e.message.empty()) return e;
-      out.children.push_back(std::move(datum));
-      return {};
-    }
-    // A symbol or a number: everything up to a delimiter.
-    std::size_t start = pos_;
-    while (pos_ < s_.size()) {
-      char d = s_[pos_];
-      if (std::isspace(static_cast<unsigned char>(d)) || d == '(' || d == ')' || d == '[' || d == ']' ||
-          d == '"' || d == ';') {
-        break;
-      }
       get();
+      Sexp ignored;
+      if (auto e = skip_space_impl(); !e.message.empty()) return e;
+      if (pos_ >= s_.size()) return error("'#;' comments out nothing");
+      if (auto e = parse(ignored, 0); !e.message.empty()) return e;
+    } else {
+      break;
     }
-    out.text = std::string(s_.substr(start, pos_ - start));
-    out.kind = looks_numeric(out.text) ? Sexp::Kind::kNumber : Sexp::Kind::kSymbol;
-    return {};
   }
+  return {};
+}
 
-  static bool looks_numeric(const std::string& t) {
-    std::size_t i = (t[0] == '-' || t[0] == '+') ? 1 : 0;
-    if (i >= t.size()) return false;
-    bool digit = false;
-    for (; i < t.size(); ++i) {
-      char d = t[i];
-      if (std::isdigit(static_cast<unsigned char>(d))) {
-        digit = true;
-      } else if (d != '.' && d != 'e' && d != 'E' && d != '-' && d != '+') {
-        return false;
-      }
-    }
-    return digit;
-  }
-
-  Error parse_string(Sexp& out) {
+Error SexpReader::parse(Sexp& out, int depth) {
+  if (depth > kMaxDepth) return error("expressions nested deeper than 2000 levels");
+  out.line = line_;
+  out.column = col_;
+  char c = s_[pos_];
+  if (c == '(' || c == '[') {
+    char close = c == '(' ? ')' : ']';
     int l = line_, k = col_;
     get();
-    out.kind = Sexp::Kind::kString;
+    out.kind = Sexp::Kind::kList;
     for (;;) {
-      if (pos_ >= s_.size()) return error_at("unterminated string", l, k);
-      char c = get();
-      if (c == '"') return {};
-      if (c != '\\') {
-        out.text.push_back(c);
-        continue;
+      if (auto e = skip_space_impl(); !e.message.empty()) return e;
+      if (pos_ >= s_.size()) return error_at(std::string("'") + c + "' is never closed", l, k);
+      if (s_[pos_] == ')' || s_[pos_] == ']') {
+        if (s_[pos_] != close) return error(std::string("'") + s_[pos_] + "' closes '" + c + "'");
+        get();
+        return {};
       }
-      if (pos_ >= s_.size()) return error_at("unterminated string", l, k);
-      char e = get();
-      switch (e) {
-        case 'n': out.text.push_back('\n'); break;
-        case 't': out.text.push_back('\t'); break;
-        case 'r': out.text.push_back('\r'); break;
-        case '0': out.text.push_back('\0'); break;
-        case '\\': out.text.push_back('\\'); break;
-        case '"': out.text.push_back('"'); break;
-        case '\n':  // line continuation
-          while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t')) get();
-          break;
-        default:
-          return error(std::string("unknown escape '\\") + e + "' in string");
-      }
+      Sexp child;
+      if (auto e = parse(child, depth + 1); !e.message.empty()) return e;
+      out.children.push_back(std::move(child));
     }
   }
+  if (c == '"') return parse_string(out);
+  if (c == '\'' || c == '`') {
+    get();
+    out.kind = Sexp::Kind::kQuote;
+    if (auto e = skip_space_impl(); !e.message.empty()) return e;
+    if (pos_ >= s_.size()) return error("quote with nothing after it");
+    Sexp datum;
+    if (auto e = parse(datum, depth + 1); !e.message.empty()) return e;
+    out.children.push_back(std::move(datum));
+    return {};
+  }
+  // A symbol or a number: everything up to a delimiter.
+  std::size_t start = pos_;
+  while (pos_ < s_.size()) {
+    char d = s_[pos_];
+    if (std::isspace(static_cast<unsigned char>(d)) || d == '(' || d == ')' || d == '[' || d == ']' || d == '"' ||
+        d == ';') {
+      break;
+    }
+    get();
+  }
+  out.text = std::string(s_.substr(start, pos_ - start));
+  out.kind = looks_numeric(out.text) ? Sexp::Kind::kNumber : Sexp::Kind::kSymbol;
+  return {};
+}
 
-  std::string_view s_;
-  const std::string& file_;
-  std::size_t pos_ = 0;
-  int line_ = 1;
-  int col_ = 1;
-};
+bool SexpReader::looks_numeric(const std::string& t) {
+  std::size_t i = (t[0] == '-' || t[0] == '+') ? 1 : 0;
+  if (i >= t.size()) return false;
+  bool digit = false;
+  for (; i < t.size(); ++i) {
+    char d = t[i];
+    if (std::isdigit(static_cast<unsigned char>(d))) {
+      digit = true;
+    } else if (d != '.' && d != 'e' && d != 'E' && d != '-' && d != '+') {
+      return false;
+    }
+  }
+  return digit;
+}
 
-}  // namespace
+Error SexpReader::parse_string(Sexp& out) {
+  int l = line_, k = col_;
+  get();
+  out.kind = Sexp::Kind::kString;
+  for (;;) {
+    if (pos_ >= s_.size()) return error_at("unterminated string", l, k);
+    char c = get();
+    if (c == '"') return {};
+    if (c != '\\') {
+      out.text.push_back(c);
+      continue;
+    }
+    if (pos_ >= s_.size()) return error_at("unterminated string", l, k);
+    char e = get();
+    switch (e) {
+      case 'n':
+        out.text.push_back('\n');
+        break;
+      case 't':
+        out.text.push_back('\t');
+        break;
+      case 'r':
+        out.text.push_back('\r');
+        break;
+      case '0':
+        out.text.push_back('\0');
+        break;
+      case '\\':
+        out.text.push_back('\\');
+        break;
+      case '"':
+        out.text.push_back('"');
+        break;
+      case '\n':  // line continuation
+        while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t')) get();
+        break;
+      default:
+        return error(std::string("unknown escape '\\") + e + "' in string");
+    }
+  }
+}
+
+Status SexpReader::skip_space() {
+  Error e = skip_space_impl();
+  if (!e.message.empty()) return e;
+  return Ok{};
+}
+
+void SexpReader::skip_to(std::size_t offset) {
+  while (pos_ < offset && pos_ < s_.size()) get();
+}
+
+Result<Sexp> SexpReader::next() {
+  if (at_end()) return error("expected a form, found the end of the text");
+  if (s_[pos_] == ')') return error("unexpected ')' with no matching '('");
+  Sexp form;
+  if (Error e = parse(form, 0); !e.message.empty()) return e;
+  return form;
+}
 
 Result<std::vector<Sexp>> parse_sexps(std::string_view text, const std::string& file) {
-  return Parser(text, file).parse_all();
+  SexpReader r(text, file);
+  std::vector<Sexp> forms;
+  for (;;) {
+    if (Status s = r.skip_space(); !s) return s.error();
+    if (r.at_end()) return forms;
+    Result<Sexp> f = r.next();
+    if (!f) return f.error();
+    forms.push_back(std::move(f.value()));
+  }
 }
 
 }  // namespace atomplan::atomese

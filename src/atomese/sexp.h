@@ -30,6 +30,41 @@ struct Sexp {
   }
 };
 
+// Reads the top-level forms of a text one at a time, so that a caller can
+// also take a form by another route (the reader's fast path for plain atoms)
+// and skip over it. Errors carry the file, line and column.
+class SexpReader {
+ public:
+  SexpReader(std::string_view text, std::string file) : s_(text), file_(std::move(file)) {}
+
+  // Skips whitespace and comments; false (with the error) on a bad comment.
+  Status skip_space();
+  bool at_end() const { return pos_ >= s_.size(); }
+  std::size_t offset() const { return pos_; }
+  int line() const { return line_; }
+  int column() const { return col_; }
+  // Moves forward to `offset`, keeping line and column right.
+  void skip_to(std::size_t offset);
+  // Parses the form at the current position (after skip_space()).
+  Result<Sexp> next();
+
+ private:
+  static constexpr int kMaxDepth = 2000;
+  Error error(std::string msg) const { return Error{std::move(msg), file_, line_, col_}; }
+  Error error_at(std::string msg, int line, int col) const { return Error{std::move(msg), file_, line, col}; }
+  char get();
+  Error skip_space_impl();
+  Error parse(Sexp& out, int depth);
+  Error parse_string(Sexp& out);
+  static bool looks_numeric(const std::string& t);
+
+  std::string_view s_;
+  std::string file_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+  int col_ = 1;
+};
+
 // Parses every top-level form of `text`. Errors carry `file`, line and column.
 Result<std::vector<Sexp>> parse_sexps(std::string_view text, const std::string& file = "");
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <absl/container/flat_hash_set.h>
+
 namespace atomplan::atomspace {
 namespace {
 
@@ -24,6 +26,12 @@ AtomTable::AtomTable()
     : by_type_(TypeRegistry::instance().size()), index_(0, Hash{this}, Eq{this}) {}
 
 std::uint64_t AtomTable::hash_of(const NodeKey& k) const { return mix(k.type, hash_bytes(k.name)); }
+
+std::uint64_t AtomTable::hash_of(std::uint32_t id) const {
+  const Record& r = records_[id];
+  if (r.is_node) return hash_of(NodeKey{r.type, name(Handle(id))});
+  return hash_of(LinkKey{r.type, outgoing(Handle(id))});
+}
 
 std::uint64_t AtomTable::hash_of(const LinkKey& k) const {
   std::uint64_t h = mix(0x51ed27ULL, k.type);
@@ -53,16 +61,13 @@ Handle AtomTable::find_link(Type type, std::span<const Handle> outgoing) const {
   return it == index_.end() ? Handle() : Handle(*it);
 }
 
-Handle AtomTable::append(Record r, std::uint64_t hash) {
+Handle AtomTable::append(Record r) {
   if (records_.size() >= Handle::kUndefined - 1) throw std::length_error("AtomTable: too many atoms");
   Handle h(static_cast<std::uint32_t>(records_.size()));
   records_.push_back(r);
-  hashes_.push_back(hash);
   in_head_.push_back(kNoSlot);
-  in_tail_.push_back(kNoSlot);
   in_count_.push_back(0);
   by_type_[r.type].push_back(h);
-  index_.insert(h.id);
   return h;
 }
 
@@ -75,7 +80,9 @@ Handle AtomTable::intern_node(Type type, std::string_view name) {
   Record r{type, true, type == types::kVariableNode || type == types::kGlobNode,
            static_cast<std::uint32_t>(arena_.size()), static_cast<std::uint32_t>(name.size())};
   arena_.append(name);
-  return append(r, hash);
+  Handle h = append(r);
+  index_.insert(h.id);
+  return h;
 }
 
 Handle AtomTable::intern_link(Type type, std::span<const Handle> outgoing) {
@@ -88,28 +95,32 @@ Handle AtomTable::intern_link(Type type, std::span<const Handle> outgoing) {
   for (Handle o : outgoing) vars = vars || records_[o.id].has_vars;
   auto first = static_cast<std::uint32_t>(out_.size());
   Record r{type, false, vars, first, static_cast<std::uint32_t>(outgoing.size())};
-  // Copy first: `outgoing` may point into out_ itself.
-  std::vector<Handle> copy(outgoing.begin(), outgoing.end());
-  Handle h = append(r, hash);
+  // `outgoing` may point into out_ itself, which the push_backs below may move.
+  std::vector<Handle> alias_copy;
+  if (!outgoing.empty() && outgoing.data() >= out_.data() && outgoing.data() < out_.data() + out_.size()) {
+    alias_copy.assign(outgoing.begin(), outgoing.end());
+    outgoing = alias_copy;
+  }
+  const std::span<const Handle> copy = outgoing;
+  Handle h = append(r);
+  // An atom that occurs twice in one link gets that link in its incoming set once.
+  absl::flat_hash_set<Handle> seen;  // only for wide links; short ones are scanned
   for (std::size_t i = 0; i < copy.size(); ++i) {
     Handle target = copy[i];
     out_.push_back(target);
     slot_owner_.push_back(h.id);
     slot_next_.push_back(kNoSlot);
-    // An atom that occurs twice in one link gets that link in its incoming set once.
-    if (std::find(copy.begin(), copy.begin() + static_cast<std::ptrdiff_t>(i), target) !=
-        copy.begin() + static_cast<std::ptrdiff_t>(i)) {
-      continue;
-    }
+    bool repeat = copy.size() <= 16 ? std::find(copy.begin(), copy.begin() + static_cast<std::ptrdiff_t>(i), target) !=
+                                          copy.begin() + static_cast<std::ptrdiff_t>(i)
+                                    : !seen.insert(target).second;
+    if (repeat) continue;
+    // Newest first: prepending keeps a chain that is being walked unchanged.
     auto slot = static_cast<std::uint32_t>(out_.size() - 1);
-    if (in_tail_[target.id] == kNoSlot) {
-      in_head_[target.id] = slot;
-    } else {
-      slot_next_[in_tail_[target.id]] = slot;
-    }
-    in_tail_[target.id] = slot;
+    slot_next_[slot] = in_head_[target.id];
+    in_head_[target.id] = slot;
     ++in_count_[target.id];
   }
+  index_.insert(h.id);  // after the outgoing set is stored: the hash reads it
   return h;
 }
 
@@ -133,10 +144,10 @@ int AtomTable::compare(Handle a, Handle b) const {
 }
 
 std::size_t AtomTable::bytes_used() const {
-  std::size_t bytes = records_.capacity() * sizeof(Record) + hashes_.capacity() * sizeof(std::uint64_t) +
+  std::size_t bytes = records_.capacity() * sizeof(Record) +
                       arena_.capacity() + out_.capacity() * sizeof(Handle) +
                       (slot_owner_.capacity() + slot_next_.capacity()) * sizeof(std::uint32_t) +
-                      (in_head_.capacity() + in_tail_.capacity() + in_count_.capacity()) * sizeof(std::uint32_t) +
+                      (in_head_.capacity() + in_count_.capacity()) * sizeof(std::uint32_t) +
                       index_.capacity() * (sizeof(std::uint32_t) + 1);
   for (const auto& v : by_type_) bytes += v.capacity() * sizeof(Handle);
   return bytes;

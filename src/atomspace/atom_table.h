@@ -9,7 +9,8 @@
 //
 // Cost model: lookup by content is one hash probe; outgoing() and name() are
 // O(1) views; incoming sets are chains threaded through the outgoing slots, so
-// an atom costs about 28 bytes plus 12 per outgoing slot and its name's bytes.
+// an atom costs about 20 bytes plus 12 per outgoing slot and its name's bytes
+// (and the hash index's share, about 6 bytes).
 #pragma once
 
 #include <cstdint>
@@ -53,7 +54,7 @@ class AtomTable {
   }
   std::size_t arity(Handle h) const { return records_[h.id].is_node ? 0 : records_[h.id].count; }
 
-  // Every interned link that has `h` in its outgoing set, each once, oldest
+  // Every interned link that has `h` in its outgoing set, each once, newest
   // first. Includes links that no space holds any more: callers filter.
   template <typename F>
   void for_each_incoming(Handle h, F&& f) const {
@@ -85,13 +86,14 @@ class AtomTable {
     Type type;
     std::span<const Handle> out;
   };
+  std::uint64_t hash_of(std::uint32_t id) const;  // from the stored content
   std::uint64_t hash_of(const NodeKey& k) const;
   std::uint64_t hash_of(const LinkKey& k) const;
 
   struct Hash {
     using is_transparent = void;
     const AtomTable* t;
-    std::size_t operator()(std::uint32_t id) const { return t->hashes_[id]; }
+    std::size_t operator()(std::uint32_t id) const { return t->hash_of(id); }
     std::size_t operator()(const NodeKey& k) const { return t->hash_of(k); }
     std::size_t operator()(const LinkKey& k) const { return t->hash_of(k); }
   };
@@ -105,16 +107,14 @@ class AtomTable {
     bool operator()(const LinkKey& k, std::uint32_t a) const { return (*this)(a, k); }
   };
 
-  Handle append(Record r, std::uint64_t hash);
+  Handle append(Record r);
 
   std::vector<Record> records_;
-  std::vector<std::uint64_t> hashes_;
   std::string arena_;
   std::vector<Handle> out_;
   std::vector<std::uint32_t> slot_owner_;
   std::vector<std::uint32_t> slot_next_;
   std::vector<std::uint32_t> in_head_;
-  std::vector<std::uint32_t> in_tail_;
   std::vector<std::uint32_t> in_count_;
   std::vector<std::vector<Handle>> by_type_;
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;

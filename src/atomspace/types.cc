@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include <absl/container/flat_hash_map.h>
+#include <absl/strings/string_view.h>
+
 namespace atomplan::atomspace {
 namespace {
 
@@ -129,9 +132,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-const std::unordered_map<std::string, Type>& name_index(const std::vector<TypeInfo>& info) {
-  static const std::unordered_map<std::string, Type> index = [&] {
-    std::unordered_map<std::string, Type> m;
+const absl::flat_hash_map<std::string, Type>& name_index(const std::vector<TypeInfo>& info) {
+  static const absl::flat_hash_map<std::string, Type> index = [&] {
+    absl::flat_hash_map<std::string, Type> m;
     for (std::size_t i = 0; i < info.size(); ++i) {
       m.emplace(info[i].name, static_cast<Type>(i));
       m.emplace(info[i].short_name, static_cast<Type>(i));
@@ -186,7 +189,7 @@ const TypeRegistry& TypeRegistry::instance() {
 
 std::optional<Type> TypeRegistry::find(std::string_view name) const {
   const auto& index = name_index(info_);
-  auto it = index.find(std::string(name));
+  auto it = index.find(absl::string_view(name.data(), name.size()));
   if (it == index.end()) return std::nullopt;
   return it->second;
 }
