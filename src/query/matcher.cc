@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <absl/container/flat_hash_set.h>
+#include <absl/container/inlined_vector.h>
 #include <absl/functional/function_ref.h>
 
 namespace atomplan::query {
@@ -93,7 +94,7 @@ class Search {
         auto out = tab_.outgoing(a);
         if (t.unordered && !t.has_glob) {
           if (out.size() != t.children.size()) return true;
-          std::vector<char> used(out.size(), 0);
+          Used used(out.size(), 0);
           return match_unordered(t, 0, out, used, k);
         }
         if (!t.has_glob && out.size() != t.children.size()) return true;
@@ -137,7 +138,8 @@ class Search {
     return true;
   }
 
-  bool match_unordered(const Term& t, std::size_t j, std::span<const Handle> out, std::vector<char>& used, Cont k) {
+  using Used = absl::InlinedVector<char, 8>;
+  bool match_unordered(const Term& t, std::size_t j, std::span<const Handle> out, Used& used, Cont k) {
     if (j == t.children.size()) return k();
     for (std::size_t s = 0; s < out.size(); ++s) {
       if (used[s]) continue;
@@ -212,7 +214,9 @@ class Search {
       if (v_.contains(start)) out.push_back(start);
       return;
     }
-    std::vector<Handle> cur{start}, next;
+    std::vector<Handle>& cur = scratch_cur_;
+    std::vector<Handle>& next = scratch_next_;
+    cur.assign(1, start);
     for (std::size_t i = a.path.size(); i-- > 0;) {
       const auto [lt, pos] = a.path[i];
       const Term& lk = terms_[static_cast<std::size_t>(lt)];
@@ -233,18 +237,19 @@ class Search {
       std::swap(cur, next);
       if (cur.empty()) return;
     }
-    out = std::move(cur);
+    out.assign(cur.begin(), cur.end());
   }
 
   // ------------------------------------------------------------ search
+  using Anchors = absl::InlinedVector<std::size_t, 4>;
   bool solve() {
     std::size_t best = kScan, best_cost = kScan;
-    std::vector<std::size_t> best_anchors;
+    Anchors best_anchors;
     for (std::size_t c = 0; c < p_.clauses().size(); ++c) {
       if (clause_done_[c]) continue;
       const Clause& cl = p_.clauses()[c];
       std::size_t cost = 0;
-      std::vector<std::size_t> chosen;
+      Anchors chosen;
       for (std::size_t a = 0; a < cl.alternatives.size(); ++a) {
         auto [ac, ai] = best_anchor(cl.alternatives[a], cl.anchors[a]);
         cost += ac;
@@ -262,7 +267,9 @@ class Search {
     clause_done_[best] = 1;
     ++depth_;
     bool keep_going = true;
-    std::vector<Handle> cands;
+    if (cand_bufs_.size() <= static_cast<std::size_t>(clause_level_)) cand_bufs_.resize(clause_level_ + 1);
+    std::vector<Handle>& cands = cand_bufs_[static_cast<std::size_t>(clause_level_)];
+    ++clause_level_;
     for (std::size_t a = 0; a < cl.alternatives.size() && keep_going; ++a) {
       candidates(cl.alternatives[a], cl.anchors[a], best_anchors[a], cands);
       for (Handle cand : cands) {
@@ -270,6 +277,7 @@ class Search {
         if (!keep_going) break;
       }
     }
+    --clause_level_;
     --depth_;
     clause_done_[best] = 0;
     return keep_going;
@@ -334,7 +342,8 @@ class Search {
 
   bool report() {
     // Remaining checks: existential absents, and the always clauses.
-    Grounding g;
+    Grounding& g = grounding_;
+    g.always_ok = true;
     for (std::size_t i = 0; i < p_.checks().size(); ++i) {
       const Check& ch = p_.checks()[i];
       if (ch.kind == Check::Kind::kAlways) {
@@ -343,17 +352,17 @@ class Search {
         return true;
       }
     }
-    g.values = val_;
-    bool any_glob = std::any_of(p_.variables().begin(), p_.variables().end(), [](const Variable& x) { return x.glob; });
-    std::vector<Handle> key = val_;
-    if (any_glob) {
-      g.globs = glob_;
+    g.values.assign(val_.begin(), val_.end());
+    if (p_.has_globs()) g.globs = glob_;
+    if (p_.needs_dedup()) {
+      // Choices, unordered links and globs can reach one grounding twice.
+      std::vector<Handle> key = val_;
       for (const auto& seq : glob_) {
         key.insert(key.end(), seq.begin(), seq.end());
         key.push_back(Handle());
       }
+      if (!seen_.insert(std::move(key)).second) return true;
     }
-    if (!seen_.insert(std::move(key)).second) return true;
     return sink_(g);
   }
 
@@ -470,6 +479,10 @@ class Search {
   std::vector<char> clause_done_;
   std::vector<int> check_done_at_;
   int depth_ = 0;
+  int clause_level_ = 0;
+  std::vector<std::vector<Handle>> cand_bufs_;  // one candidate list per clause level
+  mutable std::vector<Handle> scratch_cur_, scratch_next_;  // candidates() work space
+  Grounding grounding_;
   const GroundingSink& sink_;
   absl::flat_hash_set<std::vector<Handle>> seen_;
 };

@@ -290,6 +290,11 @@ Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle bo
     for (Handle h : scope) c.find_free(h, false);
   }
   if (Status s = c.body(body); !s) return s.error();
+  for (const Variable& var : p.vars_) p.has_globs_ = p.has_globs_ || var.glob;
+  p.needs_dedup_ = p.has_globs_;
+  for (const Term& t : p.terms_) {
+    if (t.kind == Term::Kind::kChoice || (t.kind == Term::Kind::kLink && t.unordered)) p.needs_dedup_ = true;
+  }
 
   // Variables that no mandatory clause grounds range over the whole space,
   // unless they only occur inside absent/always checks (existential there).

@@ -91,6 +91,10 @@ class Pattern {
   // Mandatory clauses with no variables: they must simply be present.
   const std::vector<Handle>& constant_clauses() const { return constants_; }
   bool has_always() const { return has_always_; }
+  bool has_globs() const { return has_globs_; }
+  // True when one grounding may be reached by two search paths (choices,
+  // unordered links, globs), so the search must remember what it reported.
+  bool needs_dedup() const { return needs_dedup_; }
   // Anchors for searching any term of this pattern (computed on demand).
   std::vector<Anchor> anchors_of(int term) const;
   // Variables grounded by no mandatory clause: they range over the space.
@@ -105,6 +109,8 @@ class Pattern {
   std::vector<Handle> constants_;
   std::vector<int> implicit_;
   bool has_always_ = false;
+  bool has_globs_ = false;
+  bool needs_dedup_ = false;
 };
 
 }  // namespace atomplan::query
