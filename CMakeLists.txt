@@ -44,12 +44,18 @@ add_library(atomplan_core
   src/query/pattern.cc
   src/query/matcher.cc
   src/query/executor.cc
+  src/planner/task.cc
+  src/planner/state_view.cc
+  src/planner/successors.cc
+  src/planner/search.cc
+  src/planner/validate.cc
 )
 target_include_directories(atomplan_core PUBLIC src)
 target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
 
-add_executable(atomplan src/cli/main.cc)
-target_link_libraries(atomplan PRIVATE atomplan_core CLI11::CLI11)
+find_package(nlohmann_json REQUIRED)
+add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc)
+target_link_libraries(atomplan PRIVATE atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 enable_testing()
 add_subdirectory(tests)

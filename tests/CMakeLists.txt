@@ -8,6 +8,7 @@ add_executable(atomplan_tests
   atomese_test.cc
   matcher_test.cc
   corpus_test.cc
+  planner_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 target_compile_definitions(atomplan_tests PRIVATE

@@ -422,6 +422,7 @@ Result<Value> Evaluator::eval_string(std::string_view text, const std::string& n
       if (fast) {
         reader.skip_to(end);
         last = Value::of(fast);
+        if (top_sink_) top_sink_(fast);
         continue;
       }
       Result<Sexp> form = reader.next();
@@ -431,12 +432,26 @@ Result<Value> Evaluator::eval_string(std::string_view text, const std::string& n
       SVal v = impl_->eval(f, impl_->global);
       last = std::holds_alternative<Value>(v) ? std::get<Value>(v) : Value::none();
       if (auto* tv = std::get_if<TruthValue>(&v)) last = Value::truth(*tv);
-      if (sink_ && (f.head() == "cog-execute!" || f.head() == "cog-evaluate!")) sink_(last);
+      bool executes = f.head() == "cog-execute!" || f.head() == "cog-evaluate!";
+      if (sink_ && executes) sink_(last);
+      if (top_sink_ && !executes && last.is_atom()) top_sink_(last.atom);
     }
   } catch (const EvalError& e) {
     return Error{e.message, name, e.line, e.column};
   }
   return last;
+}
+
+Result<Value> Evaluator::eval_form(const Sexp& form, const std::string& name) {
+  impl_->programs.push_back(std::make_unique<Sexp>(form));
+  try {
+    SVal v = impl_->eval(*impl_->programs.back(), impl_->global);
+    if (auto* val = std::get_if<Value>(&v)) return *val;
+    if (auto* tv = std::get_if<TruthValue>(&v)) return Value::truth(*tv);
+    return Value::none();
+  } catch (const EvalError& e) {
+    return Error{e.message, name, e.line, e.column};
+  }
 }
 
 Handle Evaluator::lookup_atom(const std::string& name) const {

@@ -35,12 +35,18 @@ class Evaluator {
   Evaluator& operator=(const Evaluator&) = delete;
 
   void set_result_sink(ResultSink sink) { sink_ = std::move(sink); }
+  // Called with the atom of every top-level form that is an atom (facts,
+  // DefineLinks, ...), but not with atoms made inside defines or executions.
+  void set_top_level_sink(std::function<void(atomspace::Handle)> sink) { top_sink_ = std::move(sink); }
 
   Status load_file(const std::string& path);
   // Evaluates every form of `text`; `name` is used in error messages.
   Status load_string(std::string_view text, const std::string& name = "");
   // Evaluates the forms of `text` and returns the value of the last one.
   Result<atomspace::Value> eval_string(std::string_view text, const std::string& name = "");
+
+  // Evaluates one already parsed form.
+  Result<atomspace::Value> eval_form(const Sexp& form, const std::string& name = "");
 
   // The atom a top-level (define name <atom>) bound, if any.
   atomspace::Handle lookup_atom(const std::string& name) const;
@@ -49,6 +55,7 @@ class Evaluator {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   ResultSink sink_;
+  std::function<void(atomspace::Handle)> top_sink_;
 };
 
 // Reads a file's contents; the error names the file.

@@ -49,6 +49,10 @@ class AtomView {
   AtomView& operator=(const AtomView&) = delete;
 
   const AtomTable& table() const { return *table_; }
+  // The table itself, to intern atoms that no space holds (e.g. the facts of
+  // planner states); interning changes no space's contents.
+  AtomTable& shared_table() const { return *table_; }
+  std::shared_ptr<AtomTable> shared_table_ptr() const { return table_; }
   virtual bool contains(Handle h) const = 0;
 
   Type type(Handle h) const { return table_->type(h); }

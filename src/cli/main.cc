@@ -55,6 +55,11 @@ int main(int argc, char** argv) {
   run->add_option("files", run_inputs, "Atomese (.scm) files")->required()->check(CLI::ExistingFile);
 
 
+  PlanOptions plan_opts;
+  CLI::App* plan = add_plan_command(app, plan_opts);
+  ValidateOptions val_opts;
+  CLI::App* validate = add_validate_command(app, val_opts);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,5 +67,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   if (run->parsed()) return run_files(run_inputs);
+  if (plan->parsed()) return run_plan(plan_opts);
+  if (validate->parsed()) return run_validate(val_opts);
   return kExitBadInput;
 }

@@ -280,7 +280,8 @@ Result<Pattern> Pattern::variables_only(const AtomView& view, Handle vardecl, Ha
   return p;
 }
 
-Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope) {
+Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope,
+                                 bool allow_unused) {
   Pattern p;
   PatternCompiler c(view, p);
   if (vardecl) {
@@ -309,7 +310,7 @@ Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle bo
     }
   }
   for (std::size_t v = 0; v < p.vars_.size(); ++v) {
-    if (!anywhere[v] && vardecl) {
+    if (!anywhere[v] && vardecl && !allow_unused) {
       return Error{"variable " + atomese::write_compact(view, p.vars_[v].atom) + " is declared but used in no clause"};
     }
     if (!in_clause[v] && in_eval[v]) p.implicit_.push_back(static_cast<int>(v));

@@ -78,8 +78,10 @@ class Pattern {
   // `vardecl` may be undefined (variables are then the body's free ones).
   // `scope` lists further atoms (e.g. the rewrite) searched for free variables
   // when there is no declaration.
+  // `allow_unused`: a declared variable need not occur in the body (used to
+  // test one clause of a larger query on its own).
   static Result<Pattern> compile(const AtomView& view, Handle vardecl, Handle body,
-                                 const std::vector<Handle>& scope = {});
+                                 const std::vector<Handle>& scope = {}, bool allow_unused = false);
   // Only the variables (for PutLink and LambdaLink): no clauses are built.
   static Result<Pattern> variables_only(const AtomView& view, Handle vardecl, Handle body);
 

@@ -1,0 +1,174 @@
+// `atomplan plan` and `atomplan validate`.
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "atomese/reader.h"
+#include "atomese/writer.h"
+#include "cli/commands.h"
+#include "planner/search.h"
+#include "planner/successors.h"
+#include "planner/task.h"
+#include "planner/validate.h"
+
+namespace atomplan::cli {
+
+CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
+  CLI::App* c = app.add_subcommand("plan", "Find a plan: the shortest sequence of actions from the facts to the goal");
+  c->add_option("domain", o.domain, "Atomese domain: actions as (DefineLink (DefinedSchemaNode ...) (QueryLink ...))")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("problem", o.problem, "Atomese problem: facts, and (DefineLink (DefinedPredicateNode \"goal\") ...)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--search", o.search,
+                "bfs: breadth-first graph search, optimal in plan length (default); "
+                "paper: the tree search of Thiella et al. 2021, section 3")
+      ->check(CLI::IsMember({"bfs", "paper"}))
+      ->capture_default_str();
+  c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
+  c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
+  c->add_option("--time-limit", o.time_limit, "Seconds before the search gives up")->capture_default_str();
+  c->add_option("--memory-limit", o.memory_limit_mb, "Megabytes of memory the search may use")->capture_default_str();
+  c->add_option("--max-expansions", o.max_expansions, "Expansions before the search gives up (-1: no limit)")
+      ->capture_default_str();
+  c->add_flag("-q,--quiet", o.quiet, "No statistics or progress on stderr");
+  c->footer(
+      "Exit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
+      "4 a limit was reached without a plan.");
+  return c;
+}
+
+namespace {
+
+int exit_code(planner::SearchStatus s) {
+  switch (s) {
+    case planner::SearchStatus::kSolved: return kExitOk;
+    case planner::SearchStatus::kUnsolvable: return kExitUnsolvable;
+    default: return kExitLimit;
+  }
+}
+
+}  // namespace
+
+int run_plan(const PlanOptions& o) {
+  auto loaded = planner::load_task({o.domain, o.problem});
+  if (!loaded) {
+    std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  const planner::Task& task = *loaded.value();
+  std::vector<std::string> why = planner::diagnose(task);
+  bool contradiction = false;
+  for (const std::string& w : why) contradiction = contradiction || w.rfind("contradictory", 0) == 0;
+  auto report_no_plan = [&](const std::string& status, const std::vector<std::string>& reasons) {
+    if (o.json) {
+      nlohmann::json j{{"solved", false}, {"status", status}, {"reasons", reasons}, {"plan", nlohmann::json::array()}};
+      std::cout << j.dump() << "\n";
+    }
+    std::cerr << "atomplan: no plan: " << status << "\n";
+    for (const std::string& r : reasons) std::cerr << "  " << r << "\n";
+  };
+  if (!why.empty()) {
+    report_no_plan(contradiction ? "bad input" : "unsolvable", why);
+    return contradiction ? kExitBadInput : kExitUnsolvable;
+  }
+
+  planner::SearchLimits limits{o.time_limit, static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024),
+                               o.max_expansions};
+  planner::LiftedSuccessorGenerator gen(task);
+  std::unique_ptr<planner::SearchAlgorithm> search;
+  if (o.search == "paper") {
+    search = std::make_unique<planner::PaperSearch>(task, gen, limits);
+  } else {
+    search = std::make_unique<planner::BreadthFirstSearch>(task, gen, limits);
+  }
+  if (!o.quiet) {
+    search->set_progress([](const planner::SearchStatistics& s) {
+      std::cerr << "[" << s.seconds << " s] expanded " << s.expanded << ", generated " << s.generated << ", states "
+                << s.states << ", memory " << s.peak_bytes / (1024 * 1024) << " MB\n";
+    });
+  }
+  planner::SearchStatus status = search->run();
+  const planner::SearchStatistics& st = search->statistics();
+  if (!o.quiet) {
+    std::cerr << "search " << o.search << ": " << planner::to_string(status) << "; expanded " << st.expanded
+              << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000 << " ms, peak "
+              << st.peak_bytes / 1024 << " KB\n";
+  }
+  if (status != planner::SearchStatus::kSolved) {
+    std::string reason = status == planner::SearchStatus::kUnsolvable
+                             ? "the search space is exhausted: " + std::to_string(st.states) +
+                                   " reachable states, none satisfies the goal"
+                             : planner::to_string(status) + " reached after " + std::to_string(st.expanded) +
+                                   " expansions";
+    report_no_plan(planner::to_string(status), {reason});
+    return exit_code(status);
+  }
+  std::string text;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const planner::Transition& t : search->plan()) {
+    const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
+    text += task.step_text(a, t.values) + "\n";
+    nlohmann::json args = nlohmann::json::array();
+    for (atomspace::Handle h : task.step_args(a, t.values)) args.push_back(std::string(task.kb->name(h)));
+    steps.push_back({{"action", a.name}, {"args", args}});
+  }
+  if (o.json) {
+    nlohmann::json j{{"solved", true},
+                     {"plan", steps},
+                     {"length", search->plan().size()},
+                     {"expanded", st.expanded},
+                     {"generated", st.generated},
+                     {"seconds", st.seconds},
+                     {"search", o.search}};
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << text;
+  }
+  if (!o.plan_file.empty()) {
+    std::ofstream out(o.plan_file);
+    out << text;
+    if (!out) {
+      std::cerr << "atomplan: cannot write " << o.plan_file << "\n";
+      return kExitBadInput;
+    }
+  }
+  return kExitOk;
+}
+
+CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o) {
+  CLI::App* c = app.add_subcommand("validate", "Replay a plan through the matcher and say whether it reaches the goal");
+  c->add_option("domain", o.domain, "Atomese domain")->required()->check(CLI::ExistingFile);
+  c->add_option("problem", o.problem, "Atomese problem")->required()->check(CLI::ExistingFile);
+  c->add_option("plan", o.plan, "The plan, a step a line: (stack (ConceptNode \"a\") (ConceptNode \"b\"))")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->footer("Exit codes: 0 the plan is valid, 2 bad input, 5 the plan fails (the message says where).");
+  return c;
+}
+
+int run_validate(const ValidateOptions& o) {
+  auto loaded = planner::load_task({o.domain, o.problem});
+  if (!loaded) {
+    std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  planner::Task& task = *loaded.value();
+  Result<std::string> text = atomese::read_file(o.plan);
+  if (!text) {
+    std::cerr << "atomplan: " << text.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  auto plan = planner::parse_plan(task, text.value(), o.plan);
+  if (!plan) {
+    std::cerr << "atomplan: " << plan.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  planner::ValidationReport r = planner::validate_plan(task, plan.value());
+  (r.valid ? std::cout : std::cerr) << (r.valid ? "valid: " : "invalid: ") << r.message << "\n";
+  return r.valid ? kExitOk : kExitInvalidPlan;
+}
+
+}  // namespace atomplan::cli

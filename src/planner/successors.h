@@ -1,0 +1,47 @@
+// Successor generation: the component the search asks for a state's
+// successors (as Powerlifted does), so that the lifted generator below -- the
+// pattern matcher executing each action's QueryLink on the state -- and a
+// grounded one can be swapped and compared.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "planner/state_view.h"
+#include "planner/task.h"
+
+namespace atomplan::planner {
+
+// One applicable grounded action: the action and a value per variable.
+struct Transition {
+  int action = -1;
+  std::vector<Handle> values;
+};
+
+class SuccessorGenerator {
+ public:
+  virtual ~SuccessorGenerator() = default;
+  // Appends each applicable transition and the state it leads to.
+  virtual void expand(const State& s, std::vector<Transition>& transitions, std::vector<State>& next) = 0;
+  virtual bool is_goal(const State& s) = 0;
+  // The state after `t` (its preconditions are not checked).
+  virtual State apply(const State& s, const Transition& t) = 0;
+};
+
+class LiftedSuccessorGenerator : public SuccessorGenerator {
+ public:
+  explicit LiftedSuccessorGenerator(const Task& task) : task_(task), view_(task) {}
+  void expand(const State& s, std::vector<Transition>& transitions, std::vector<State>& next) override;
+  bool is_goal(const State& s) override;
+  State apply(const State& s, const Transition& t) override;
+  // Groundings of one action on a state, with `prebound` values fixed
+  // ("with parameters" mode when given, "without parameters" when empty).
+  std::vector<std::vector<Handle>> groundings(const State& s, int action, const std::vector<Handle>& prebound = {});
+
+ private:
+  const Task& task_;
+  StateView view_;
+  std::vector<Handle> scratch_;
+};
+
+}  // namespace atomplan::planner

@@ -1,0 +1,74 @@
+// Task: a planning problem read from Atomese, with nothing of its domain in C++.
+//
+// load_task() reads a domain and a problem file into one knowledge base and
+// finds in it:
+//   - the actions: every (DefineLink (DefinedSchemaNode N) (QueryLink ...)),
+//     compiled once; a QueryLink's rewrite terms are its effects, a DeleteLink
+//     effect removes, any other adds; (Evaluation (Predicate "parameters")
+//     (List (DefinedSchema N) (List vars...))) names the plan-step arguments
+//     (default: every declared variable);
+//   - the goal: (DefineLink (DefinedPredicateNode "goal") <pattern>);
+//   - the facts: every top-level atom of the files that is not a definition
+//     and has no variable. Facts that some effect could add or delete are
+//     fluents (the state); the others are static and shared by all states.
+// A State is the sorted list of its fluents' handles; StateView (state.h)
+// shows static facts plus one state to the matcher.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "atomspace/atomspace.h"
+#include "query/pattern.h"
+#include "util/result.h"
+
+namespace atomplan::planner {
+
+using atomspace::AtomSpace;
+using atomspace::Handle;
+
+using State = std::vector<Handle>;  // sorted by handle, no duplicates
+
+struct Action {
+  std::string name;
+  Handle schema;                 // the DefinedSchemaNode
+  Handle query;                  // the QueryLink
+  query::Pattern pattern;        // preconditions
+  std::vector<Handle> adds;      // effect templates (with the action's variables)
+  std::vector<Handle> deletes;   // the atoms inside the DeleteLinks
+  std::vector<Handle> rewrites;  // the rewrite terms as written (paper search executes these)
+  std::vector<int> parameters;   // indices into pattern.variables()
+  std::vector<int> successors;   // actions that may follow (paper search); empty: any
+};
+
+struct Task {
+  std::shared_ptr<AtomSpace> kb;
+  std::vector<Action> actions;
+  Handle goal_atom;              // the goal pattern's body
+  query::Pattern goal;
+  std::vector<Handle> static_facts;
+  State initial;
+  // Fact-shape templates: an atom is a fluent iff it matches one of these
+  // (every effect atom, add or delete).
+  std::vector<Handle> fluent_templates;
+  // Declared constraints: predicates whose facts must not contradict.
+  std::vector<Handle> functional, irreflexive, acyclic, at_most_one;
+
+  bool is_fluent(Handle h) const;
+  // Interns a fact built from an effect template and a grounding.
+  Handle instantiate(const Action& a, const std::vector<Handle>& values, Handle templ) const;
+  std::string step_text(const Action& a, const std::vector<Handle>& values) const;  // (stack (ConceptNode "a") ...)
+  std::vector<Handle> step_args(const Action& a, const std::vector<Handle>& values) const;
+  const Action* find_action(const std::string& name) const;
+};
+
+// `paths` are Atomese files, loaded in order into one knowledge base.
+Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths);
+
+// Explains why the task cannot be solved without searching, if it can tell:
+// contradictory facts, goal atoms naming unknown objects, goal facts that no
+// action adds and the initial state lacks. Empty when nothing is found.
+std::vector<std::string> diagnose(const Task& task);
+
+}  // namespace atomplan::planner

@@ -1,0 +1,32 @@
+// Plan validation: replays a plan through the matcher ("with parameters"
+// mode) and says whether it reaches the goal, or which precondition of which
+// step fails.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/successors.h"
+#include "planner/task.h"
+#include "util/result.h"
+
+namespace atomplan::planner {
+
+struct PlanStep {
+  std::string action;
+  std::vector<Handle> args;
+  int line = 0;
+};
+
+struct ValidationReport {
+  bool valid = false;
+  std::string message;  // what failed, or "the plan reaches the goal in N steps"
+};
+
+// Parses a plan in the paper's format, a step a line:
+//   (unstack (ConceptNode "SnapRing1") (ConceptNode "SnapRing2"))
+Result<std::vector<PlanStep>> parse_plan(Task& task, const std::string& text, const std::string& file);
+
+ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan);
+
+}  // namespace atomplan::planner

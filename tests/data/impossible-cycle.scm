@@ -1,0 +1,13 @@
+; Unsolvable: A on B and B on A can never both hold; the search space is finite.
+(Inheritance (Concept "robot") (Concept "robot"))
+(Evaluation (Predicate "hand-free") (Concept "robot"))
+(Inheritance (Concept "A") (Concept "object"))
+(Inheritance (Concept "B") (Concept "object"))
+(Inheritance (Concept "table") (Concept "fixed-object"))
+(Evaluation (Predicate "on") (List (Concept "A") (Concept "table")))
+(Evaluation (Predicate "on") (List (Concept "B") (Concept "table")))
+(Evaluation (Predicate "clear") (Concept "A"))
+(Evaluation (Predicate "clear") (Concept "B"))
+(DefineLink (DefinedPredicate "goal")
+  (And (Evaluation (Predicate "on") (List (Concept "A") (Concept "B")))
+       (Evaluation (Predicate "on") (List (Concept "B") (Concept "A")))))

@@ -1,0 +1,8 @@
+(Evaluation (Predicate "at") (Concept "hall"))
+(Evaluation (Predicate "door") (List (Concept "hall") (Concept "kitchen")))
+(Evaluation (Predicate "door") (List (Concept "kitchen") (Concept "hall")))
+(Evaluation (Predicate "door") (List (Concept "kitchen") (Concept "pantry")))
+(Evaluation (Predicate "door") (List (Concept "pantry") (Concept "kitchen")))
+(DefineLink (DefinedPredicate "goal")
+  (And (Evaluation (Predicate "lit") (Concept "pantry"))
+       (Evaluation (Predicate "lit") (Concept "hall"))))

@@ -1,0 +1,13 @@
+; A small manipulation problem: B is on A in the RedBin; build A on B on the workbench.
+(Inheritance (Concept "robot") (Concept "robot"))
+(Evaluation (Predicate "hand-free") (Concept "robot"))
+(Inheritance (Concept "A") (Concept "object"))
+(Inheritance (Concept "B") (Concept "object"))
+(Inheritance (Concept "workbench") (Concept "fixed-object"))
+(Inheritance (Concept "RedBin") (Concept "fixed-object"))
+(Evaluation (Predicate "on") (List (Concept "A") (Concept "RedBin")))
+(Evaluation (Predicate "on") (List (Concept "B") (Concept "A")))
+(Evaluation (Predicate "clear") (Concept "B"))
+(DefineLink (DefinedPredicate "goal")
+  (And (Evaluation (Predicate "on") (List (Concept "B") (Concept "workbench")))
+       (Evaluation (Predicate "on") (List (Concept "A") (Concept "B")))))

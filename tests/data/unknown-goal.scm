@@ -1,0 +1,10 @@
+; The goal names an object nobody mentioned, and a predicate no action makes true.
+(Inheritance (Concept "robot") (Concept "robot"))
+(Evaluation (Predicate "hand-free") (Concept "robot"))
+(Inheritance (Concept "A") (Concept "object"))
+(Inheritance (Concept "table") (Concept "fixed-object"))
+(Evaluation (Predicate "on") (List (Concept "A") (Concept "table")))
+(Evaluation (Predicate "clear") (Concept "A"))
+(DefineLink (DefinedPredicate "goal")
+  (And (Evaluation (Predicate "on") (List (Concept "A") (Concept "Ghost")))
+       (Evaluation (Predicate "painted") (Concept "A"))))

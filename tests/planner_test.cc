@@ -1,0 +1,285 @@
+// The planner on the paper's task and on small problems, with every plan
+// checked by an independent replay of the manipulation semantics (plain C++
+// over names, no matcher).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "atomese/writer.h"
+#include "planner/search.h"
+#include "planner/successors.h"
+#include "planner/task.h"
+#include "planner/validate.h"
+
+namespace atomplan::planner {
+namespace {
+
+namespace types = atomspace::types;
+
+std::string src(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/" + p; }
+std::string domain() { return src("domains/manipulation.scm"); }
+
+std::shared_ptr<Task> load(const std::vector<std::string>& files) {
+  auto t = load_task(files);
+  EXPECT_TRUE(t.ok()) << (t.ok() ? "" : t.error().to_string());
+  return t.ok() ? t.value() : nullptr;
+}
+
+struct Outcome {
+  SearchStatus status;
+  std::vector<Transition> plan;
+  SearchStatistics stats;
+};
+
+Outcome solve(const Task& task, const std::string& algo, SearchLimits limits = {}) {
+  LiftedSuccessorGenerator gen(task);
+  std::unique_ptr<SearchAlgorithm> s;
+  if (algo == "paper") {
+    s = std::make_unique<PaperSearch>(task, gen, limits);
+  } else {
+    s = std::make_unique<BreadthFirstSearch>(task, gen, limits);
+  }
+  SearchStatus st = s->run();
+  return {st, s->plan(), s->statistics()};
+}
+
+// The manipulation semantics of issue 3, replayed over names.
+class ManipulationReplay {
+ public:
+  explicit ManipulationReplay(const Task& t) : t_(t) {
+    const auto& kb = *t.kb;
+    for (Handle f : t.static_facts) {
+      if (kb.type(f) == types::kInheritanceLink) {
+        std::string what(kb.name(kb.outgoing(f)[1]));
+        if (what == "object") objects_.insert(name(kb.outgoing(f)[0]));
+        if (what == "fixed-object") fixed_.insert(name(kb.outgoing(f)[0]));
+      }
+    }
+    for (Handle f : t.initial) {
+      auto out = kb.outgoing(f);
+      std::string pred(kb.name(out[0]));
+      if (pred == "on") on_[name(kb.outgoing(out[1])[0])] = name(kb.outgoing(out[1])[1]);
+      if (pred == "clear") clear_.insert(name(out[1]));
+      if (pred == "in-hand") held_ = name(out[1]);
+      if (pred == "hand-free") hand_free_ = true;
+    }
+  }
+
+  // Returns "" if the step is legal (and applies it), else what is wrong.
+  std::string step(const std::string& action, const std::vector<std::string>& a) {
+    if (a.size() != 2) return action + ": expected 2 arguments";
+    const std::string &x = a[0], &y = a[1];
+    if (action == "pickup") {
+      if (!objects_.count(x) || !fixed_.count(y) || !clear_.count(x) || on_[x] != y || !hand_free_) return "pickup " + x;
+      on_.erase(x), clear_.erase(x), hand_free_ = false, held_ = x;
+    } else if (action == "unstack") {
+      if (!objects_.count(x) || !objects_.count(y) || !clear_.count(x) || on_[x] != y || !hand_free_) return "unstack " + x;
+      on_.erase(x), clear_.erase(x), clear_.insert(y), hand_free_ = false, held_ = x;
+    } else if (action == "place") {
+      if (held_ != x || !fixed_.count(y)) return "place " + x;
+      on_[x] = y, clear_.insert(x), hand_free_ = true, held_.clear();
+    } else if (action == "stack") {
+      if (held_ != x || !objects_.count(y) || !clear_.count(y)) return "stack " + x + " " + y;
+      on_[x] = y, clear_.insert(x), clear_.erase(y), hand_free_ = true, held_.clear();
+    } else {
+      return "unknown action " + action;
+    }
+    return "";
+  }
+  std::string on(const std::string& x) const {
+    auto it = on_.find(x);
+    return it == on_.end() ? "" : it->second;
+  }
+  bool anything_on(const std::string& y) const {
+    for (const auto& [a, b] : on_) {
+      if (b == y) return true;
+    }
+    return false;
+  }
+
+  // Replays the whole plan; "" if every step is legal.
+  std::string replay(const std::vector<Transition>& plan) {
+    for (const Transition& tr : plan) {
+      const Action& act = t_.actions[static_cast<std::size_t>(tr.action)];
+      std::vector<std::string> args;
+      for (Handle h : t_.step_args(act, tr.values)) args.push_back(name(h));
+      std::string e = step(act.name, args);
+      if (!e.empty()) return "illegal step: " + e;
+    }
+    return "";
+  }
+
+ private:
+  std::string name(Handle h) const { return std::string(t_.kb->name(h)); }
+  const Task& t_;
+  std::set<std::string> objects_, fixed_, clear_;
+  std::map<std::string, std::string> on_;
+  std::string held_;
+  bool hand_free_ = false;
+};
+
+TEST(PaperTask, BreadthFirstFindsTheOptimalTenStepPlan) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  EXPECT_EQ(task->actions.size(), 4u);
+  Outcome o = solve(*task, "bfs");
+  ASSERT_EQ(o.status, SearchStatus::kSolved);
+  EXPECT_EQ(o.plan.size(), 10u);
+  ManipulationReplay r(*task);
+  EXPECT_EQ(r.replay(o.plan), "");
+  EXPECT_EQ(r.on("SnapRing1"), "workbench");
+  EXPECT_EQ(r.on("BearingSleeve1"), "SnapRing1");
+  EXPECT_EQ(r.on("RecirculatingBallSleeve"), "BearingSleeve1");
+  EXPECT_EQ(r.on("BearingSleeve2"), "RecirculatingBallSleeve");
+  EXPECT_EQ(r.on("SnapRing2"), "BearingSleeve2");
+  EXPECT_EQ(task->step_text(task->actions[static_cast<std::size_t>(o.plan[0].action)], o.plan[0].values),
+            R"((unstack (ConceptNode "SnapRing1") (ConceptNode "SnapRing2")))");
+}
+
+TEST(PaperTask, ThePaperSearchReproducesTheOptimalLengthOnSmallerTasks) {
+  for (const char* p : {"tests/data/two-blocks.scm", "tests/data/three-blocks.scm"}) {
+    auto task = load({domain(), src(p)});
+    ASSERT_TRUE(task);
+    Outcome bfs = solve(*task, "bfs");
+    Outcome paper = solve(*task, "paper");
+    ASSERT_EQ(bfs.status, SearchStatus::kSolved) << p;
+    ASSERT_EQ(paper.status, SearchStatus::kSolved) << p;
+    EXPECT_EQ(paper.plan.size(), bfs.plan.size()) << p;
+    EXPECT_EQ(ManipulationReplay(*task).replay(paper.plan), "") << p;
+    EXPECT_EQ(ManipulationReplay(*task).replay(bfs.plan), "") << p;
+    // The tree search without duplicate detection expands more.
+    EXPECT_GE(paper.stats.generated, bfs.stats.generated) << p;
+  }
+}
+
+TEST(PaperTask, ThePaperSearchOnThePaperTaskIsBoundedByItsLimits) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  Outcome o = solve(*task, "paper", SearchLimits{60, std::size_t{1} << 32, 2000});
+  EXPECT_EQ(o.status, SearchStatus::kExpansionLimit);
+  EXPECT_EQ(o.stats.expanded, 2000);
+  EXPECT_TRUE(o.plan.empty());
+}
+
+TEST(Goals, VariablesAndAbsence) {
+  auto task = load({domain(), src("tests/data/variable-goal.scm")});
+  ASSERT_TRUE(task);
+  Outcome o = solve(*task, "bfs");
+  ASSERT_EQ(o.status, SearchStatus::kSolved);
+  // Unstack B from A and put it on the workbench: two steps.
+  EXPECT_EQ(o.plan.size(), 2u);
+  ManipulationReplay r(*task);
+  EXPECT_EQ(r.replay(o.plan), "");
+  EXPECT_FALSE(r.anything_on("A"));
+  EXPECT_EQ(r.on("B"), "workbench");
+}
+
+TEST(Goals, ExhaustedSearchProvesUnsolvable) {
+  auto task = load({domain(), src("tests/data/impossible-cycle.scm")});
+  ASSERT_TRUE(task);
+  EXPECT_TRUE(diagnose(*task).empty());
+  Outcome o = solve(*task, "bfs");
+  EXPECT_EQ(o.status, SearchStatus::kUnsolvable);
+  // Both on the table, A held, B held, A on B, B on A.
+  EXPECT_EQ(o.stats.states, 5);
+}
+
+TEST(Goals, LimitsEndTheSearch) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  Outcome o = solve(*task, "bfs", SearchLimits{60, std::size_t{1} << 32, 100});
+  EXPECT_EQ(o.status, SearchStatus::kExpansionLimit);
+  Outcome t = solve(*task, "bfs", SearchLimits{0.0, std::size_t{1} << 32, -1});
+  EXPECT_EQ(t.status, SearchStatus::kTimeLimit);
+}
+
+TEST(Diagnosis, ContradictoryFacts) {
+  auto task = load({domain(), src("tests/data/contradictions.scm")});
+  ASSERT_TRUE(task);
+  std::vector<std::string> why = diagnose(*task);
+  auto has = [&](const std::string& s) {
+    for (const auto& w : why) {
+      if (w.find(s) != std::string::npos) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(has(R"((ConceptNode "A") is on both)")) << ::testing::PrintToString(why);
+  EXPECT_TRUE(has(R"((ConceptNode "B") is on itself)")) << ::testing::PrintToString(why);
+  EXPECT_TRUE(has("a cycle of on")) << ::testing::PrintToString(why);
+  EXPECT_TRUE(has("in-hand holds for both")) << ::testing::PrintToString(why);
+}
+
+TEST(Diagnosis, GoalNamesUnknownObjectsAndUnreachablePredicates) {
+  auto task = load({domain(), src("tests/data/unknown-goal.scm")});
+  ASSERT_TRUE(task);
+  std::vector<std::string> why = diagnose(*task);
+  std::string all = ::testing::PrintToString(why);
+  EXPECT_NE(all.find(R"(names (ConceptNode \"Ghost\"))"), std::string::npos) << all;
+  EXPECT_NE(all.find("painted"), std::string::npos) << all;
+}
+
+TEST(Domains, ANewDomainIsJustAtomese) {
+  auto task = load({src("tests/data/lights-domain.scm"), src("tests/data/lights-problem.scm")});
+  ASSERT_TRUE(task);
+  EXPECT_EQ(task->actions.size(), 2u);
+  Outcome o = solve(*task, "bfs");
+  ASSERT_EQ(o.status, SearchStatus::kSolved);
+  // switch-on hall, walk to kitchen, walk to pantry, switch-on pantry.
+  EXPECT_EQ(o.plan.size(), 4u);
+  std::vector<PlanStep> steps;
+  for (const Transition& t : o.plan) {
+    const Action& a = task->actions[static_cast<std::size_t>(t.action)];
+    steps.push_back(PlanStep{a.name, task->step_args(a, t.values), 0});
+  }
+  EXPECT_TRUE(validate_plan(*task, steps).valid);
+}
+
+TEST(Validate, AcceptsGoodPlansAndNamesTheFailingPrecondition) {
+  auto task = load({domain(), src("tests/data/two-blocks.scm")});
+  ASSERT_TRUE(task);
+  std::string good = R"(
+(unstack (ConceptNode "B") (ConceptNode "A"))
+(place (ConceptNode "B") (ConceptNode "workbench"))
+(pickup (ConceptNode "A") (ConceptNode "RedBin"))
+(stack (ConceptNode "A") (ConceptNode "B")))";
+  auto plan = parse_plan(*task, good, "good.plan");
+  ASSERT_TRUE(plan.ok()) << plan.error().to_string();
+  ValidationReport r = validate_plan(*task, plan.value());
+  EXPECT_TRUE(r.valid) << r.message;
+
+  std::string bad = "(pickup (ConceptNode \"A\") (ConceptNode \"RedBin\"))\n";
+  auto bad_plan = parse_plan(*task, bad, "bad.plan");
+  ASSERT_TRUE(bad_plan.ok());
+  ValidationReport rb = validate_plan(*task, bad_plan.value());
+  EXPECT_FALSE(rb.valid);
+  EXPECT_NE(rb.message.find("step 1"), std::string::npos) << rb.message;
+  EXPECT_NE(rb.message.find("clear"), std::string::npos) << rb.message;
+
+  std::string short_plan = "(unstack (ConceptNode \"B\") (ConceptNode \"A\"))\n";
+  ValidationReport rs = validate_plan(*task, parse_plan(*task, short_plan, "s.plan").value());
+  EXPECT_FALSE(rs.valid);
+  EXPECT_NE(rs.message.find("goal does not hold"), std::string::npos) << rs.message;
+
+  auto unknown = parse_plan(*task, "\n(fly (ConceptNode \"A\"))", "u.plan");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().line, 2);
+}
+
+TEST(Task, FactsAreSplitIntoStaticAndFluent) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  // 8 on/clear facts + hand-free are fluents; Inheritance and declarations are static.
+  EXPECT_EQ(task->initial.size(), 9u);
+  for (Handle f : task->initial) EXPECT_EQ(task->kb->type(f), types::kEvaluationLink);
+  for (const Action& a : task->actions) EXPECT_EQ(a.parameters.size(), 2u) << a.name;
+}
+
+TEST(Task, BadDomainsAreReported) {
+  auto none = load_task({src("tests/data/two-blocks.scm")});
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error().message.find("no actions"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace atomplan::planner
