@@ -19,7 +19,12 @@ build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
+	@echo "== The knowledge base: facts and queries (examples/facts-and-queries.scm)"
 	./$(BUILD)/atomplan run examples/facts-and-queries.scm
+	@echo
+	@echo "== The paper's 5-object assembly task (examples/paper-assembly/problem.scm)"
+	./$(BUILD)/atomplan plan domains/manipulation.scm examples/paper-assembly/problem.scm --plan-file $(BUILD)/paper-assembly.plan
+	./$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-assembly.plan
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
@@ -34,6 +39,7 @@ test-sanitize: deps $(ASAN_BUILD)/build.ninja
 
 bench: build
 	./$(BUILD)/bench/atomspace_bench ../shared/benchmarks/atomspace
+	./bench/planner_bench.sh $(BUILD)/atomplan
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

@@ -43,5 +43,39 @@ if diff -u "$tmp/want" "$tmp/out"; then passes=$((passes+1)); else echo "FAIL tw
 
 check corpus-getlink 0 "$bin" run "$shared/opencog-corpus/ex-atomspace__bindlink.scm"
 
+# Planning.
+dom="$src/domains/manipulation.scm"
+paper="$src/examples/paper-assembly/problem.scm"
+check plan-help 0 "$bin" plan --help && contains plan-help "$tmp/out" "--search"
+check plan-paper-task 0 "$bin" plan "$dom" "$paper" --plan-file "$tmp/plan.txt"
+contains plan-paper-task "$tmp/out" '(unstack (ConceptNode "SnapRing1") (ConceptNode "SnapRing2"))'
+contains plan-paper-task "$tmp/err" "expanded"
+[ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan length"; fails=$((fails+1)); }
+cmp -s "$tmp/out" "$tmp/plan.txt" && passes=$((passes+1)) || { echo "FAIL plan-file differs"; fails=$((fails+1)); }
+check validate-own-plan 0 "$bin" validate "$dom" "$paper" "$tmp/plan.txt"
+contains validate-own-plan "$tmp/out" "reaches the goal in 10 steps"
+head -n 3 "$tmp/plan.txt" >"$tmp/short.txt"
+check validate-short 5 "$bin" validate "$dom" "$paper" "$tmp/short.txt"
+contains validate-short "$tmp/err" "goal does not hold"
+
+check plan-json 0 "$bin" plan "$dom" "$paper" --json -q
+contains plan-json "$tmp/out" '"solved":true'
+contains plan-json "$tmp/out" '"length":10'
+contains plan-json "$tmp/out" '{"action":"unstack","args":["SnapRing1","SnapRing2"]}'
+
+check plan-unsolvable 3 "$bin" plan "$dom" "$src/tests/data/impossible-cycle.scm"
+contains plan-unsolvable "$tmp/err" "search space is exhausted"
+check plan-unknown-goal 3 "$bin" plan "$dom" "$src/tests/data/unknown-goal.scm"
+contains plan-unknown-goal "$tmp/err" 'the goal names (ConceptNode "Ghost")'
+check plan-contradiction 2 "$bin" plan "$dom" "$src/tests/data/contradictions.scm"
+contains plan-contradiction "$tmp/err" "contradictory"
+check plan-limit 4 "$bin" plan "$dom" "$paper" --max-expansions 10
+contains plan-limit "$tmp/err" "expansion limit"
+check plan-paper-limit 4 "$bin" plan "$dom" "$paper" --search paper --time-limit 0.2 -q
+check plan-bad-search 2 "$bin" plan "$dom" "$paper" --search dfs
+check plan-bad-domain 2 "$bin" plan "$tmp/bad.scm" "$paper"
+contains plan-bad-domain "$tmp/err" "bad.scm:2:2"
+check plan-small-paper 0 "$bin" plan "$dom" "$src/tests/data/three-blocks.scm" --search paper
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -6,24 +6,27 @@
 
 namespace atomplan::planner {
 
+LiftedSuccessorGenerator::LiftedSuccessorGenerator(const Task& task) : task_(task), view_(task), goal_(task.goal) {
+  for (const Action& a : task.actions) actions_.emplace_back(a.pattern);
+}
+
 void LiftedSuccessorGenerator::expand(const State& s, std::vector<Transition>& transitions,
                                       std::vector<State>& next) {
   view_.load(s);
   const std::size_t first = transitions.size();
   for (std::size_t a = 0; a < task_.actions.size(); ++a) {
-    const Action& act = task_.actions[a];
     query::GroundingSink sink = [&](const query::Grounding& g) {
       transitions.push_back(Transition{static_cast<int>(a), g.values});
       return true;
     };
-    query::match(view_, act.pattern, {}, sink);
+    actions_[a].run(view_, {}, sink);
   }
   for (std::size_t i = first; i < transitions.size(); ++i) next.push_back(apply(s, transitions[i]));
 }
 
 bool LiftedSuccessorGenerator::is_goal(const State& s) {
   view_.load(s);
-  return query::satisfiable(view_, task_.goal);
+  return goal_.satisfiable(view_);
 }
 
 State LiftedSuccessorGenerator::apply(const State& s, const Transition& t) {
@@ -53,7 +56,7 @@ std::vector<std::vector<Handle>> LiftedSuccessorGenerator::groundings(const Stat
     r.push_back(g.values);
     return true;
   };
-  query::match(view_, task_.actions[static_cast<std::size_t>(action)].pattern, prebound, sink);
+  actions_[static_cast<std::size_t>(action)].run(view_, prebound, sink);
   return r;
 }
 

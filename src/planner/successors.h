@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/state_view.h"
+#include "query/matcher.h"
 #include "planner/task.h"
 
 namespace atomplan::planner {
@@ -30,7 +31,7 @@ class SuccessorGenerator {
 
 class LiftedSuccessorGenerator : public SuccessorGenerator {
  public:
-  explicit LiftedSuccessorGenerator(const Task& task) : task_(task), view_(task) {}
+  explicit LiftedSuccessorGenerator(const Task& task);
   void expand(const State& s, std::vector<Transition>& transitions, std::vector<State>& next) override;
   bool is_goal(const State& s) override;
   State apply(const State& s, const Transition& t) override;
@@ -41,6 +42,8 @@ class LiftedSuccessorGenerator : public SuccessorGenerator {
  private:
   const Task& task_;
   StateView view_;
+  std::vector<query::Matcher> actions_;  // one reusable search per action
+  query::Matcher goal_;
   std::vector<Handle> scratch_;
 };
 

@@ -9,6 +9,7 @@
 #include <absl/functional/function_ref.h>
 
 namespace atomplan::query {
+
 namespace {
 
 namespace types = atomspace::types;
@@ -21,23 +22,28 @@ bool number_of(const AtomView& v, Handle h, double& out) {
   return res.ec == std::errc();
 }
 
+}  // namespace
+
+// The state of one search; reused across runs by Matcher.
 class Search {
  public:
-  Search(const AtomView& view, const Pattern& p, const GroundingSink& sink)
-      : v_(view),
-        tab_(view.table()),
-        p_(p),
+  explicit Search(const Pattern& p)
+      : p_(p),
         terms_(p.terms()),
         val_(p.variables().size()),
         glob_(p.variables().size()),
         glob_bound_(p.variables().size(), 0),
         clause_done_(p.clauses().size(), 0),
-        check_done_at_(p.checks().size(), -1),
-        sink_(sink) {}
+        check_done_at_(p.checks().size(), -1) {}
 
-  bool run(std::span<const Handle> prebound) {
+  bool run(const AtomView& view, std::span<const Handle> prebound, const GroundingSink& sink) {
+    v_ = &view;
+    tab_ = &view.table();
+    sink_ = &sink;
+    seen_.clear();
+    std::fill(val_.begin(), val_.end(), Handle());
     for (Handle c : p_.constant_clauses()) {
-      if (!v_.contains(c)) return true;
+      if (!v_->contains(c)) return true;
     }
     if (!prebound.empty()) {
       for (std::size_t i = 0; i < val_.size() && i < prebound.size(); ++i) {
@@ -64,7 +70,7 @@ class Search {
     const Variable& vr = p_.variables()[static_cast<std::size_t>(var)];
     if (a == vr.atom) return false;  // never ground a variable by itself
     if (!vr.typed) return true;
-    Type t = tab_.type(a);
+    Type t = tab_->type(a);
     return std::find(vr.types.begin(), vr.types.end(), t) != vr.types.end();
   }
 
@@ -90,8 +96,8 @@ class Search {
       case Term::Kind::kLink: {
         // A link term never matches the pattern's own atom (OpenCog: a query
         // does not find its own body).
-        if (tab_.type(a) != t.type || tab_.is_node(a) || a == t.atom) return true;
-        auto out = tab_.outgoing(a);
+        if (tab_->type(a) != t.type || tab_->is_node(a) || a == t.atom) return true;
+        auto out = tab_->outgoing(a);
         if (t.unordered && !t.has_glob) {
           if (out.size() != t.children.size()) return true;
           Used used(out.size(), 0);
@@ -164,7 +170,7 @@ class Search {
       const Term& leaf = terms_[static_cast<std::size_t>(anchors[i].leaf)];
       Handle h = leaf.kind == Term::Kind::kConst ? leaf.atom : val_[static_cast<std::size_t>(leaf.var)];
       if (!h) continue;
-      std::size_t cost = anchors[i].path.empty() ? 1 : tab_.incoming_count(h);
+      std::size_t cost = anchors[i].path.empty() ? 1 : tab_->incoming_count(h);
       if (best == kScan || cost < best_cost) {
         best = i;
         best_cost = cost;
@@ -177,13 +183,13 @@ class Search {
     const Term& t = terms_[static_cast<std::size_t>(ti)];
     if (t.kind == Term::Kind::kVar) {
       const Variable& vr = p_.variables()[static_cast<std::size_t>(t.var)];
-      if (!vr.typed) return tab_.size();
+      if (!vr.typed) return tab_->size();
       std::size_t n = 0;
-      for (Type ty : vr.types) n += tab_.of_exact_type(ty).size();
+      for (Type ty : vr.types) n += tab_->of_exact_type(ty).size();
       return n;
     }
-    if (t.kind == Term::Kind::kChoice) return tab_.size();
-    return tab_.of_exact_type(t.type).size();
+    if (t.kind == Term::Kind::kChoice) return tab_->size();
+    return tab_->of_exact_type(t.type).size();
   }
 
   void candidates(int ti, const std::vector<Anchor>& anchors, std::size_t anchor, std::vector<Handle>& out) const {
@@ -191,19 +197,19 @@ class Search {
     const Term& t = terms_[static_cast<std::size_t>(ti)];
     if (anchor == kScan) {
       if (t.kind == Term::Kind::kConst) {
-        if (v_.contains(t.atom)) out.push_back(t.atom);
+        if (v_->contains(t.atom)) out.push_back(t.atom);
       } else if (t.kind == Term::Kind::kVar) {
         const Variable& vr = p_.variables()[static_cast<std::size_t>(t.var)];
         if (vr.typed) {
-          for (Type ty : vr.types) v_.for_each_of_type(ty, [&](Handle h) { out.push_back(h); });
+          for (Type ty : vr.types) v_->for_each_of_type(ty, [&](Handle h) { out.push_back(h); });
           if (vr.types.size() > 1) std::sort(out.begin(), out.end());
         } else {
-          for (std::uint32_t i = 0; i < tab_.size(); ++i) {
-            if (v_.contains(Handle(i))) out.emplace_back(i);
+          for (std::uint32_t i = 0; i < tab_->size(); ++i) {
+            if (v_->contains(Handle(i))) out.emplace_back(i);
           }
         }
       } else if (t.kind == Term::Kind::kLink) {
-        v_.for_each_of_type(t.type, [&](Handle h) { out.push_back(h); });
+        v_->for_each_of_type(t.type, [&](Handle h) { out.push_back(h); });
       }
       return;
     }
@@ -211,7 +217,7 @@ class Search {
     const Term& leaf = terms_[static_cast<std::size_t>(a.leaf)];
     Handle start = leaf.kind == Term::Kind::kConst ? leaf.atom : val_[static_cast<std::size_t>(leaf.var)];
     if (a.path.empty()) {
-      if (v_.contains(start)) out.push_back(start);
+      if (v_->contains(start)) out.push_back(start);
       return;
     }
     std::vector<Handle>& cur = scratch_cur_;
@@ -222,9 +228,9 @@ class Search {
       const Term& lk = terms_[static_cast<std::size_t>(lt)];
       next.clear();
       for (Handle x : cur) {
-        v_.for_each_incoming(x, [&](Handle l) {
-          if (tab_.type(l) != lk.type) return;
-          auto o = tab_.outgoing(l);
+        v_->for_each_incoming(x, [&](Handle l) {
+          if (tab_->type(l) != lk.type) return;
+          auto o = tab_->outgoing(l);
           if (o.size() != lk.children.size()) return;
           if (!lk.unordered && o[static_cast<std::size_t>(pos)] != x) return;
           next.push_back(l);
@@ -323,11 +329,11 @@ class Search {
     probe.kind = Term::Kind::kVar;
     const Variable& vr = p_.variables()[static_cast<std::size_t>(var)];
     if (vr.typed) {
-      for (Type ty : vr.types) v_.for_each_of_type(ty, [&](Handle h) { cands.push_back(h); });
+      for (Type ty : vr.types) v_->for_each_of_type(ty, [&](Handle h) { cands.push_back(h); });
       std::sort(cands.begin(), cands.end());
     } else {
-      for (std::uint32_t h = 0; h < tab_.size(); ++h) {
-        if (v_.contains(Handle(h))) cands.emplace_back(h);
+      for (std::uint32_t h = 0; h < tab_->size(); ++h) {
+        if (v_->contains(Handle(h))) cands.emplace_back(h);
       }
     }
     for (Handle c : cands) {
@@ -363,7 +369,7 @@ class Search {
       }
       if (!seen_.insert(std::move(key)).second) return true;
     }
-    return sink_(g);
+    return (*sink_)(g);
   }
 
   // ------------------------------------------------------------ evaluation
@@ -388,8 +394,8 @@ class Search {
       if (!h) return Handle();
       out.push_back(h);
     }
-    if (t.unordered) std::sort(out.begin(), out.end(), [&](Handle a, Handle b) { return tab_.compare(a, b) < 0; });
-    return tab_.find_link(t.type, out);
+    if (t.unordered) std::sort(out.begin(), out.end(), [&](Handle a, Handle b) { return tab_->compare(a, b) < 0; });
+    return tab_->find_link(t.type, out);
   }
 
   // Is there an atom in the view matching term `ti` (free variables existential)?
@@ -397,7 +403,7 @@ class Search {
     const Term& t = terms_[static_cast<std::size_t>(ti)];
     if (all_bound(t.vars)) {
       Handle h = substitute(ti);
-      return h && v_.contains(h);
+      return h && v_->contains(h);
     }
     std::vector<Anchor> anchors = p_.anchors_of(ti);
     auto [cost, anchor] = best_anchor(ti, anchors);
@@ -441,36 +447,36 @@ class Search {
       case types::kGreaterThanLink: {
         if (t.children.size() != 2) return false;
         double a = 0, b = 0;
-        return number_of(v_, substitute(t.children[0]), a) && number_of(v_, substitute(t.children[1]), b) && a > b;
+        return number_of(*v_, substitute(t.children[0]), a) && number_of(*v_, substitute(t.children[1]), b) && a > b;
       }
       default: return exists(ti);
     }
   }
 
   bool evaluate_atom(Handle h) const {
-    Type t = tab_.type(h);
-    auto out = tab_.outgoing(h);
+    Type t = tab_->type(h);
+    auto out = tab_->outgoing(h);
     switch (t) {
       case types::kTrueLink: return true;
       case types::kFalseLink: return false;
       case types::kNotLink: return !std::all_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
       case types::kOrLink: return std::any_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
       case types::kAndLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
-      case types::kPresentLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return v_.contains(o); });
-      case types::kAbsentLink: return std::none_of(out.begin(), out.end(), [&](Handle o) { return v_.contains(o); });
+      case types::kPresentLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return v_->contains(o); });
+      case types::kAbsentLink: return std::none_of(out.begin(), out.end(), [&](Handle o) { return v_->contains(o); });
       case types::kEqualLink:
       case types::kIdenticalLink:
         return std::all_of(out.begin(), out.end(), [&](Handle o) { return o == out[0]; });
       case types::kGreaterThanLink: {
         double a = 0, b = 0;
-        return out.size() == 2 && number_of(v_, out[0], a) && number_of(v_, out[1], b) && a > b;
+        return out.size() == 2 && number_of(*v_, out[0], a) && number_of(*v_, out[1], b) && a > b;
       }
-      default: return v_.contains(h);
+      default: return v_->contains(h);
     }
   }
 
-  const AtomView& v_;
-  const atomspace::AtomTable& tab_;
+  const AtomView* v_ = nullptr;
+  const atomspace::AtomTable* tab_ = nullptr;
   const Pattern& p_;
   const std::vector<Term>& terms_;
   std::vector<Handle> val_;
@@ -483,15 +489,31 @@ class Search {
   std::vector<std::vector<Handle>> cand_bufs_;  // one candidate list per clause level
   mutable std::vector<Handle> scratch_cur_, scratch_next_;  // candidates() work space
   Grounding grounding_;
-  const GroundingSink& sink_;
+  const GroundingSink* sink_ = nullptr;
   absl::flat_hash_set<std::vector<Handle>> seen_;
 };
 
-}  // namespace
+Matcher::Matcher(const Pattern& pattern) : search_(std::make_unique<Search>(pattern)) {}
+Matcher::~Matcher() = default;
+Matcher::Matcher(Matcher&&) noexcept = default;
+
+bool Matcher::run(const AtomView& view, std::span<const Handle> prebound, const GroundingSink& sink) {
+  return search_->run(view, prebound, sink);
+}
+
+bool Matcher::satisfiable(const AtomView& view, std::span<const Handle> prebound) {
+  bool found = false;
+  GroundingSink sink = [&](const Grounding&) {
+    found = true;
+    return false;
+  };
+  search_->run(view, prebound, sink);
+  return found;
+}
 
 bool match(const AtomView& view, const Pattern& pattern, std::span<const Handle> prebound, const GroundingSink& sink) {
-  Search s(view, pattern, sink);
-  return s.run(prebound);
+  Search s(pattern);
+  return s.run(view, prebound, sink);
 }
 
 std::vector<Grounding> find_groundings(const AtomView& view, const Pattern& pattern, std::span<const Handle> prebound) {

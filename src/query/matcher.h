@@ -14,6 +14,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -32,6 +33,22 @@ struct Grounding {
 
 // Reports a grounding; return false to stop the search.
 using GroundingSink = std::function<bool(const Grounding&)>;
+
+class Search;
+
+// A reusable search for one pattern: it keeps its buffers between runs, which
+// pays when one query runs on many views (the planner's states).
+class Matcher {
+ public:
+  explicit Matcher(const Pattern& pattern);  // `pattern` must outlive the Matcher
+  ~Matcher();
+  Matcher(Matcher&&) noexcept;
+  bool run(const AtomView& view, std::span<const Handle> prebound, const GroundingSink& sink);
+  bool satisfiable(const AtomView& view, std::span<const Handle> prebound = {});
+
+ private:
+  std::unique_ptr<Search> search_;
+};
 
 // Runs `pattern` on `view`. `prebound` is empty, or has one entry per variable:
 // a defined handle fixes that variable in advance ("with parameters" mode).
