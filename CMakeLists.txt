@@ -47,6 +47,7 @@ add_library(atomplan_core
   src/planner/task.cc
   src/planner/state_view.cc
   src/planner/successors.cc
+  src/planner/grounded.cc
   src/planner/search.cc
   src/planner/validate.cc
 )

@@ -35,8 +35,15 @@ struct Outcome {
 Outcome solve(const Task& task, const std::string& algo, SearchLimits limits = {}) {
   LiftedSuccessorGenerator gen(task);
   std::unique_ptr<SearchAlgorithm> s;
+  std::unique_ptr<GroundedTask> grounded;
   if (algo == "paper") {
     s = std::make_unique<PaperSearch>(task, gen, limits);
+  } else if (algo == "grounded") {
+    auto g = GroundedTask::ground(task);
+    EXPECT_TRUE(g.ok()) << (g.ok() ? "" : g.error().message);
+    if (!g.ok()) return {SearchStatus::kInProgress, {}, {}};
+    grounded = std::move(g.value());
+    s = std::make_unique<GroundedBreadthFirstSearch>(task, *grounded, limits);
   } else {
     s = std::make_unique<BreadthFirstSearch>(task, gen, limits);
   }
@@ -264,6 +271,58 @@ TEST(Validate, AcceptsGoodPlansAndNamesTheFailingPrecondition) {
   auto unknown = parse_plan(*task, "\n(fly (ConceptNode \"A\"))", "u.plan");
   ASSERT_FALSE(unknown.ok());
   EXPECT_EQ(unknown.error().line, 2);
+}
+
+// The grounded engine runs the same breadth-first search on packed states:
+// it must find plans of the same (optimal) length, with the same effort.
+TEST(GroundedEngine, SamePlansAsTheLiftedEngine) {
+  for (std::vector<std::string> files :
+       {std::vector<std::string>{domain(), src("examples/paper-assembly/problem.scm")},
+        {domain(), src("tests/data/three-blocks.scm")},
+        {domain(), src("tests/data/variable-goal.scm")},
+        {src("tests/data/lights-domain.scm"), src("tests/data/lights-problem.scm")}}) {
+    auto task = load(files);
+    ASSERT_TRUE(task);
+    Outcome lifted = solve(*task, "bfs");
+    Outcome grounded = solve(*task, "grounded");
+    ASSERT_EQ(grounded.status, SearchStatus::kSolved) << files[1];
+    EXPECT_EQ(grounded.plan.size(), lifted.plan.size()) << files[1];
+    EXPECT_EQ(grounded.stats.expanded, lifted.stats.expanded) << files[1];
+    std::vector<PlanStep> steps;
+    for (const Transition& t : grounded.plan) {
+      const Action& a = task->actions[static_cast<std::size_t>(t.action)];
+      steps.push_back(PlanStep{a.name, task->step_args(a, t.values), 0});
+    }
+    EXPECT_TRUE(validate_plan(*task, steps).valid) << files[1];
+  }
+  auto cycle = load({domain(), src("tests/data/impossible-cycle.scm")});
+  ASSERT_TRUE(cycle);
+  EXPECT_EQ(solve(*cycle, "grounded").status, SearchStatus::kUnsolvable);
+}
+
+TEST(GroundedEngine, GroundsThePaperTaskIntoOperators) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  // pickup and place: 5 objects x 6 surfaces; stack and unstack: 5 x 5 objects
+  // (X on X is reachable in the delete relaxation, though never in a real state).
+  std::map<std::string, int> per_action;
+  for (const Operator& op : g.value()->operators()) ++per_action[task->actions[static_cast<std::size_t>(op.action)].name];
+  EXPECT_EQ(per_action, (std::map<std::string, int>{{"pickup", 30}, {"place", 30}, {"stack", 25}, {"unstack", 25}}));
+  for (const Operator& op : g.value()->operators()) {
+    EXPECT_FALSE(op.pre.empty());
+    EXPECT_FALSE(op.add.empty());
+  }
+}
+
+TEST(GroundedEngine, DomainsItCannotExpressAreRefused) {
+  auto task = load({src("tests/data/choice-domain.scm"), src("tests/data/lights-problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_FALSE(g.ok());
+  EXPECT_NE(g.error().message.find("ChoiceLink"), std::string::npos);
+  EXPECT_EQ(solve(*task, "bfs").status, SearchStatus::kSolved);  // the lifted engine still plans
 }
 
 TEST(Task, FactsAreSplitIntoStaticAndFluent) {

@@ -88,7 +88,25 @@ struct Evaluator::Impl {
   std::vector<std::unique_ptr<Sexp>> programs;  // kept alive for closures
   int call_depth = 0;
 
+  std::vector<std::weak_ptr<Env>> envs;  // every environment made, to break closure cycles at the end
+
   Impl(AtomSpace& s, Executor e) : space(s), executor(std::move(e)) {}
+  ~Impl() {
+    // A closure holds its environment, which may hold the closure: clear them all.
+    global->vars.clear();
+    for (auto& w : envs) {
+      if (auto e = w.lock()) e->vars.clear();
+    }
+  }
+  EnvPtr make_env(const EnvPtr& parent) {
+    auto e = std::make_shared<Env>();
+    e->parent = parent;
+    if ((envs.size() & (envs.size() - 1)) == 0) {
+      std::erase_if(envs, [](const std::weak_ptr<Env>& w) { return w.expired(); });
+    }
+    envs.push_back(e);
+    return e;
+  }
 
   // The fast path: builds the atom written at text[pos] if it is a plain atom
   // -- type constructors, string and number names, (stv s c) -- with no
@@ -277,8 +295,7 @@ struct Evaluator::Impl {
 
   SVal eval_let(const Sexp& s, const EnvPtr& env, bool sequential) {
     if (s.children.size() < 3 || s.children[1].kind != Sexp::Kind::kList) fail(s, "let needs bindings and a body");
-    auto inner = std::make_shared<Env>();
-    inner->parent = env;
+    EnvPtr inner = make_env(env);
     for (const Sexp& b : s.children[1].children) {
       if (b.kind != Sexp::Kind::kList || b.children.size() != 2 || b.children[0].kind != Sexp::Kind::kSymbol) {
         fail(b, "a let binding is (name value)");
@@ -294,8 +311,7 @@ struct Evaluator::Impl {
                   std::to_string(s.children.size() - 1));
     }
     if (call_depth > 500) fail(s, "calls nested deeper than 500 levels (runaway recursion?)");
-    auto frame = std::make_shared<Env>();
-    frame->parent = c.env;
+    EnvPtr frame = make_env(c.env);
     for (std::size_t i = 0; i < c.params.size(); ++i) frame->vars[c.params[i]] = eval(s.children[i + 1], env);
     ++call_depth;
     SVal last = Unspecified{};

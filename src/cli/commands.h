@@ -23,6 +23,7 @@ struct PlanOptions {
   std::string domain;
   std::string problem;
   std::string search = "bfs";
+  std::string engine = "auto";
   bool json = false;
   std::string plan_file;
   double time_limit = 60;

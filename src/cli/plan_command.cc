@@ -27,6 +27,11 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
                 "paper: the tree search of Thiella et al. 2021, section 3")
       ->check(CLI::IsMember({"bfs", "paper"}))
       ->capture_default_str();
+  c->add_option("--engine", o.engine,
+                "Successor generation for bfs: lifted (the matcher runs the QueryLinks on each state), grounded "
+                "(operators ground once, packed states), auto (grounded where the domain allows it)")
+      ->check(CLI::IsMember({"auto", "lifted", "grounded"}))
+      ->capture_default_str();
   c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
   c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
   c->add_option("--time-limit", o.time_limit, "Seconds before the search gives up")->capture_default_str();
@@ -78,9 +83,25 @@ int run_plan(const PlanOptions& o) {
   planner::SearchLimits limits{o.time_limit, static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024),
                                o.max_expansions};
   planner::LiftedSuccessorGenerator gen(task);
+  std::unique_ptr<planner::GroundedTask> grounded;
+  std::string engine = "lifted";
+  if (o.search == "bfs" && o.engine != "lifted") {
+    auto g = planner::GroundedTask::ground(task);
+    if (g) {
+      grounded = std::move(g.value());
+      engine = "grounded";
+    } else if (o.engine == "grounded") {
+      std::cerr << "atomplan: the grounded engine cannot run this domain: " << g.error().message << "\n";
+      return kExitBadInput;
+    } else if (!o.quiet) {
+      std::cerr << "atomplan: using the lifted engine: " << g.error().message << "\n";
+    }
+  }
   std::unique_ptr<planner::SearchAlgorithm> search;
   if (o.search == "paper") {
     search = std::make_unique<planner::PaperSearch>(task, gen, limits);
+  } else if (grounded) {
+    search = std::make_unique<planner::GroundedBreadthFirstSearch>(task, *grounded, limits);
   } else {
     search = std::make_unique<planner::BreadthFirstSearch>(task, gen, limits);
   }
@@ -93,7 +114,9 @@ int run_plan(const PlanOptions& o) {
   planner::SearchStatus status = search->run();
   const planner::SearchStatistics& st = search->statistics();
   if (!o.quiet) {
-    std::cerr << "search " << o.search << ": " << planner::to_string(status) << "; expanded " << st.expanded
+    std::cerr << "search " << o.search << " (" << engine;
+    if (grounded) std::cerr << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
+    std::cerr << "): " << planner::to_string(status) << "; expanded " << st.expanded
               << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000 << " ms, peak "
               << st.peak_bytes / 1024 << " KB\n";
   }
@@ -122,7 +145,8 @@ int run_plan(const PlanOptions& o) {
                      {"expanded", st.expanded},
                      {"generated", st.generated},
                      {"seconds", st.seconds},
-                     {"search", o.search}};
+                     {"search", o.search},
+                     {"engine", engine}};
     std::cout << j.dump() << "\n";
   } else {
     std::cout << text;

@@ -105,7 +105,7 @@ std::size_t StateRegistry::bytes() const {
 // ---------------------------------------------------------------- BFS
 
 BreadthFirstSearch::BreadthFirstSearch(const Task& task, SuccessorGenerator& gen, SearchLimits limits)
-    : SearchAlgorithm(task, gen, limits) {}
+    : SearchAlgorithm(task, limits), gen_(gen) {}
 
 std::size_t BreadthFirstSearch::memory_bytes() const {
   std::size_t via = 0;
@@ -149,10 +149,77 @@ SearchStatus BreadthFirstSearch::step() {
   return SearchStatus::kInProgress;
 }
 
+// ---------------------------------------------------------------- grounded BFS
+
+GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits)
+    : SearchAlgorithm(task, limits),
+      g_(grounded),
+      words_(grounded.words()),
+      scratch_(grounded.words()),
+      index_(0, Hash{this}, Eq{this}) {}
+
+std::size_t GroundedBreadthFirstSearch::hash_words(const std::uint64_t* w) const {
+  std::uint64_t h = 0x243f6a8885a308d3ULL;
+  for (std::size_t i = 0; i < words_; ++i) {
+    h = (h ^ w[i]) * 0x9e3779b97f4a7c15ULL;
+    h ^= h >> 31;
+  }
+  return static_cast<std::size_t>(h);
+}
+
+std::size_t GroundedBreadthFirstSearch::memory_bytes() const {
+  return data_.capacity() * 8 + (parent_.capacity() + op_.capacity()) * 4 + index_.capacity() * 5;
+}
+
+std::pair<std::uint32_t, bool> GroundedBreadthFirstSearch::insert_scratch() {
+  auto it = index_.find(scratch_.data());
+  if (it != index_.end()) return {*it, false};
+  auto id = static_cast<std::uint32_t>(parent_.size());
+  data_.insert(data_.end(), scratch_.begin(), scratch_.end());
+  index_.insert(id);
+  return {id, true};
+}
+
+SearchStatus GroundedBreadthFirstSearch::step() {
+  if (!started_) {
+    started_ = true;
+    scratch_ = g_.pack(task_.initial);
+    insert_scratch();
+    parent_.push_back(0);
+    op_.push_back(0);
+    stats_.states = 1;
+    if (g_.is_goal(scratch_.data())) return SearchStatus::kSolved;
+    if (!g_.goal_reachable()) return SearchStatus::kUnsolvable;
+  }
+  if (next_ >= parent_.size()) return SearchStatus::kUnsolvable;
+  auto id = static_cast<std::uint32_t>(next_++);
+  ++stats_.expanded;
+  const auto& ops = g_.operators();
+  for (std::size_t o = 0; o < ops.size(); ++o) {
+    if (!g_.applicable(ops[o], bits(id))) continue;
+    ++stats_.generated;
+    g_.apply(ops[o], bits(id), scratch_.data());
+    auto [sid, fresh] = insert_scratch();
+    if (!fresh) continue;
+    parent_.push_back(id);
+    op_.push_back(static_cast<std::uint32_t>(o));
+    ++stats_.states;
+    if (g_.is_goal(bits(sid))) {
+      for (std::uint32_t s = sid; s != 0; s = parent_[s]) {
+        const Operator& op = ops[op_[s]];
+        plan_.push_back(Transition{op.action, op.values});
+      }
+      std::reverse(plan_.begin(), plan_.end());
+      return SearchStatus::kSolved;
+    }
+  }
+  return SearchStatus::kInProgress;
+}
+
 // ---------------------------------------------------------------- paper
 
 PaperSearch::PaperSearch(const Task& task, LiftedSuccessorGenerator& gen, SearchLimits limits)
-    : SearchAlgorithm(task, gen, limits), lifted_(gen) {
+    : SearchAlgorithm(task, limits), lifted_(gen) {
   // The root node: the knowledge base with only its facts visible (the
   // actions' and the goal's own atoms hidden, so that no query matches them).
   base_ = AtomSpace::make_frame(task.kb);

@@ -23,6 +23,7 @@
 
 #include <absl/container/flat_hash_set.h>
 
+#include "planner/grounded.h"
 #include "planner/successors.h"
 #include "planner/task.h"
 
@@ -47,8 +48,7 @@ struct SearchStatistics {
 
 class SearchAlgorithm {
  public:
-  SearchAlgorithm(const Task& task, SuccessorGenerator& gen, SearchLimits limits)
-      : task_(task), gen_(gen), limits_(limits) {}
+  SearchAlgorithm(const Task& task, SearchLimits limits) : task_(task), limits_(limits) {}
   virtual ~SearchAlgorithm() = default;
 
   SearchStatus run();
@@ -62,7 +62,6 @@ class SearchAlgorithm {
   virtual std::size_t memory_bytes() const = 0;
 
   const Task& task_;
-  SuccessorGenerator& gen_;
   SearchLimits limits_;
   SearchStatistics stats_;
   std::vector<Transition> plan_;
@@ -113,6 +112,7 @@ class BreadthFirstSearch : public SearchAlgorithm {
 
  private:
   void extract_plan(std::uint32_t goal);
+  SuccessorGenerator& gen_;
   StateRegistry registry_;
   std::vector<std::uint32_t> parent_;
   std::vector<Transition> via_;
@@ -120,6 +120,47 @@ class BreadthFirstSearch : public SearchAlgorithm {
   bool started_ = false;
   std::vector<Transition> transitions_;
   std::vector<State> successors_;
+};
+
+// Breadth-first graph search on the grounded engine's packed states: the
+// same algorithm as BreadthFirstSearch (same plans), at a fraction of the cost.
+class GroundedBreadthFirstSearch : public SearchAlgorithm {
+ public:
+  GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits);
+
+ protected:
+  SearchStatus step() override;
+  std::size_t memory_bytes() const override;
+
+ private:
+  struct Hash {
+    using is_transparent = void;
+    const GroundedBreadthFirstSearch* s;
+    std::size_t operator()(std::uint32_t id) const { return s->hash_words(s->bits(id)); }
+    std::size_t operator()(const std::uint64_t* w) const { return s->hash_words(w); }
+  };
+  struct Eq {
+    using is_transparent = void;
+    const GroundedBreadthFirstSearch* s;
+    bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
+    bool operator()(std::uint32_t a, const std::uint64_t* w) const {
+      return std::equal(w, w + s->words_, s->bits(a));
+    }
+    bool operator()(const std::uint64_t* w, std::uint32_t a) const { return (*this)(a, w); }
+  };
+  const std::uint64_t* bits(std::uint32_t id) const { return data_.data() + std::size_t{id} * words_; }
+  std::size_t hash_words(const std::uint64_t* w) const;
+  // The id of the state in `scratch_`, and whether it is new.
+  std::pair<std::uint32_t, bool> insert_scratch();
+
+  GroundedTask& g_;
+  std::size_t words_;
+  std::vector<std::uint64_t> data_;
+  std::vector<std::uint64_t> scratch_;
+  std::vector<std::uint32_t> parent_, op_;
+  absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
+  std::size_t next_ = 0;
+  bool started_ = false;
 };
 
 class PaperSearch : public SearchAlgorithm {

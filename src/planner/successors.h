@@ -38,6 +38,8 @@ class LiftedSuccessorGenerator : public SuccessorGenerator {
   // Groundings of one action on a state, with `prebound` values fixed
   // ("with parameters" mode when given, "without parameters" when empty).
   std::vector<std::vector<Handle>> groundings(const State& s, int action, const std::vector<Handle>& prebound = {});
+  // Makes the structure inside a fluent made elsewhere (e.g. by grounding) visible.
+  void add_structure(Handle fluent) { view_.add_structure(fluent); }
 
  private:
   const Task& task_;

@@ -248,6 +248,13 @@ int Pattern::variable_index(Handle var) const {
   return -1;
 }
 
+Pattern Pattern::without_negative_checks() const {
+  Pattern p = *this;
+  std::erase_if(p.checks_, [](const Check& c) { return c.kind != Check::Kind::kEvaluate; });
+  p.has_always_ = false;
+  return p;
+}
+
 std::vector<Anchor> Pattern::anchors_of(int root) const {
   std::vector<Anchor> result;
   std::vector<std::pair<int, int>> path;

@@ -97,6 +97,10 @@ class Pattern {
   // True when one grounding may be reached by two search paths (choices,
   // unordered links, globs), so the search must remember what it reported.
   bool needs_dedup() const { return needs_dedup_; }
+  // The same pattern without its AbsentLink and AlwaysLink checks: the
+  // delete relaxation used to ground actions over a reachability fixpoint.
+  Pattern without_negative_checks() const;
+
   // Anchors for searching any term of this pattern (computed on demand).
   std::vector<Anchor> anchors_of(int term) const;
   // Variables grounded by no mandatory clause: they range over the space.

@@ -1,0 +1,217 @@
+#include "planner/grounded.h"
+
+#include <algorithm>
+
+#include <absl/container/flat_hash_set.h>
+
+#include "atomese/writer.h"
+#include "query/matcher.h"
+
+namespace atomplan::planner {
+namespace {
+
+namespace types = atomspace::types;
+
+// An evaluable check that reads only its variables' values (not the state).
+bool reads_no_state(const query::Pattern& p, int ti) {
+  const query::Term& t = p.terms()[static_cast<std::size_t>(ti)];
+  if (t.kind == query::Term::Kind::kVar) return true;
+  if (t.kind == query::Term::Kind::kConst) {
+    return t.type != types::kPresentLink && t.type != types::kAbsentLink;
+  }
+  if (t.kind != query::Term::Kind::kLink) return false;
+  switch (t.type) {
+    case types::kNotLink:
+    case types::kOrLink:
+    case types::kAndLink:
+    case types::kEqualLink:
+    case types::kIdenticalLink:
+    case types::kGreaterThanLink:
+      return std::all_of(t.children.begin(), t.children.end(), [&](int c) {
+        const query::Term& ct = p.terms()[static_cast<std::size_t>(c)];
+        return ct.kind == query::Term::Kind::kVar || ct.kind == query::Term::Kind::kConst || reads_no_state(p, c);
+      });
+    default: return false;
+  }
+}
+
+Status supported(const Action& a) {
+  for (const query::Clause& c : a.pattern.clauses()) {
+    if (c.alternatives.size() != 1 || c.alternatives[0] != c.term) {
+      return Error{"action \"" + a.name + "\" has a ChoiceLink precondition"};
+    }
+  }
+  for (const query::Check& ch : a.pattern.checks()) {
+    if (ch.kind == query::Check::Kind::kAlways) return Error{"action \"" + a.name + "\" has an AlwaysLink"};
+    if (ch.kind == query::Check::Kind::kEvaluate && !reads_no_state(a.pattern, ch.term)) {
+      return Error{"action \"" + a.name + "\" has an evaluable precondition that reads the state"};
+    }
+  }
+  return Ok{};
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task) {
+  for (const Action& a : task.actions) {
+    if (Status s = supported(a); !s) return s.error();
+  }
+  std::unique_ptr<GroundedTask> g(new GroundedTask(task));
+
+  // The delete-relaxed fixpoint.
+  std::vector<query::Pattern> relaxed;
+  for (const Action& a : task.actions) relaxed.push_back(a.pattern.without_negative_checks());
+  std::vector<query::Matcher> matchers;
+  for (const query::Pattern& p : relaxed) matchers.emplace_back(p);
+  StateView view(task);
+  absl::flat_hash_set<Handle> reached(task.initial.begin(), task.initial.end());
+  std::vector<std::vector<std::vector<Handle>>> groundings(task.actions.size());
+  for (bool changed = true; changed;) {
+    changed = false;
+    State current(reached.begin(), reached.end());
+    std::sort(current.begin(), current.end());
+    view.load(current);
+    for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
+      const Action& a = task.actions[ai];
+      groundings[ai].clear();
+      query::GroundingSink sink = [&](const query::Grounding& gr) {
+        groundings[ai].push_back(gr.values);
+        return true;
+      };
+      matchers[ai].run(view, {}, sink);
+      for (const auto& values : groundings[ai]) {
+        for (Handle add : a.adds) {
+          Handle h = task.instantiate(a, values, add);
+          view.add_structure(h);
+          if (reached.insert(h).second) changed = true;
+        }
+      }
+    }
+  }
+
+  // Facts, numbered in handle order.
+  g->facts_.assign(reached.begin(), reached.end());
+  std::sort(g->facts_.begin(), g->facts_.end());
+  for (std::size_t i = 0; i < g->facts_.size(); ++i) {
+    g->fact_id_[g->facts_[i]] = static_cast<std::uint32_t>(i);
+    g->lifted_.add_structure(g->facts_[i]);
+  }
+  g->words_ = std::max<std::size_t>(1, (g->facts_.size() + 63) / 64);
+  absl::flat_hash_set<Handle> statics(task.static_facts.begin(), task.static_facts.end());
+
+  for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
+    const Action& a = task.actions[ai];
+    for (const auto& values : groundings[ai]) {
+      Operator op{static_cast<int>(ai), values, {}, {}, {}, {}};
+      bool possible = true;
+      auto fluent_id = [&](Handle h, std::vector<std::uint32_t>& into) {
+        auto it = g->fact_id_.find(h);
+        if (it == g->fact_id_.end()) return false;
+        into.push_back(it->second);
+        return true;
+      };
+      for (const query::Clause& c : a.pattern.clauses()) {
+        Handle h = task.instantiate(a, values, a.pattern.terms()[static_cast<std::size_t>(c.term)].atom);
+        if (task.is_fluent(h) && !fluent_id(h, op.pre)) possible = false;
+      }
+      for (Handle h : a.pattern.constant_clauses()) {
+        if (task.is_fluent(h) && !fluent_id(h, op.pre)) possible = false;
+      }
+      for (const query::Check& ch : a.pattern.checks()) {
+        if (ch.kind != query::Check::Kind::kAbsent) continue;
+        Handle h = task.instantiate(a, values, a.pattern.terms()[static_cast<std::size_t>(ch.term)].atom);
+        if (task.kb->table().has_variables(h)) {
+          return Error{"action \"" + a.name + "\" has an AbsentLink with a variable of its own"};
+        }
+        if (task.is_fluent(h)) {
+          fluent_id(h, op.neg);  // a fact that can never hold never blocks
+        } else if (statics.contains(h)) {
+          possible = false;
+        }
+      }
+      if (!possible) continue;
+      for (Handle add : a.adds) fluent_id(task.instantiate(a, values, add), op.add);
+      for (Handle del : a.deletes) fluent_id(task.instantiate(a, values, del), op.del);
+      std::erase_if(op.del, [&](std::uint32_t f) { return std::find(op.add.begin(), op.add.end(), f) != op.add.end(); });
+      for (auto* v : {&op.pre, &op.neg, &op.add, &op.del}) {
+        std::sort(v->begin(), v->end());
+        v->erase(std::unique(v->begin(), v->end()), v->end());
+      }
+      g->ops_.push_back(std::move(op));
+    }
+  }
+
+  // A goal without variables is a set of facts that must (not) hold.
+  const query::Pattern& goal = task.goal;
+  bool ground_goal = goal.variables().empty() && goal.clauses().empty();
+  for (const query::Check& ch : goal.checks()) ground_goal = ground_goal && ch.kind == query::Check::Kind::kAbsent;
+  if (ground_goal) {
+    g->goal_is_ground_ = true;
+    for (Handle h : goal.constant_clauses()) {
+      auto it = g->fact_id_.find(h);
+      if (it != g->fact_id_.end()) {
+        g->goal_pos_.push_back(it->second);
+      } else if (!statics.contains(h)) {
+        g->goal_reachable_ = false;
+      }
+    }
+    for (const query::Check& ch : goal.checks()) {
+      Handle h = goal.terms()[static_cast<std::size_t>(ch.term)].atom;
+      auto it = g->fact_id_.find(h);
+      if (it != g->fact_id_.end()) {
+        g->goal_neg_.push_back(it->second);
+      } else if (statics.contains(h)) {
+        g->goal_reachable_ = false;
+      }
+    }
+  }
+  return g;
+}
+
+std::vector<std::uint64_t> GroundedTask::pack(const State& s) const {
+  std::vector<std::uint64_t> bits(words_, 0);
+  for (Handle h : s) {
+    auto it = fact_id_.find(h);
+    if (it != fact_id_.end()) bits[it->second / 64] |= std::uint64_t{1} << (it->second % 64);
+  }
+  return bits;
+}
+
+State GroundedTask::unpack(const std::uint64_t* bits) const {
+  State s;
+  for (std::uint32_t f = 0; f < facts_.size(); ++f) {
+    if (test(bits, f)) s.push_back(facts_[f]);
+  }
+  return s;  // facts_ is in handle order, so s is sorted
+}
+
+bool GroundedTask::applicable(const Operator& op, const std::uint64_t* bits) const {
+  for (std::uint32_t f : op.pre) {
+    if (!test(bits, f)) return false;
+  }
+  for (std::uint32_t f : op.neg) {
+    if (test(bits, f)) return false;
+  }
+  return true;
+}
+
+void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const {
+  std::copy(bits, bits + words_, out);
+  for (std::uint32_t f : op.del) out[f / 64] &= ~(std::uint64_t{1} << (f % 64));
+  for (std::uint32_t f : op.add) out[f / 64] |= std::uint64_t{1} << (f % 64);
+}
+
+bool GroundedTask::is_goal(const std::uint64_t* bits) {
+  if (goal_is_ground_) {
+    for (std::uint32_t f : goal_pos_) {
+      if (!test(bits, f)) return false;
+    }
+    for (std::uint32_t f : goal_neg_) {
+      if (test(bits, f)) return false;
+    }
+    return true;
+  }
+  return lifted_.is_goal(unpack(bits));
+}
+
+}  // namespace atomplan::planner

@@ -1,0 +1,70 @@
+// The grounded engine: the actions' QueryLinks ground once into operators
+// over numbered facts, and the search runs on packed bit-vector states.
+//
+// Grounding uses the pattern matcher itself, over a relaxed (delete-free)
+// reachability fixpoint: starting from the initial facts, every action is
+// matched (its AbsentLink preconditions ignored) and its add effects added,
+// until nothing new appears. Each grounding of the final round is an
+// operator: positive preconditions, negative ones (AbsentLinks of bound
+// atoms), adds and deletes, as fact numbers. Static preconditions held when
+// the operator was found and are not checked again.
+//
+// Domains the grounding cannot express exactly (a ChoiceLink precondition,
+// an AbsentLink with a variable of its own, an evaluable clause that reads
+// the state) are reported by ground() as an error, and the planner keeps the
+// lifted engine for them.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <absl/container/flat_hash_map.h>
+
+#include "planner/successors.h"
+#include "planner/task.h"
+#include "util/result.h"
+
+namespace atomplan::planner {
+
+struct Operator {
+  int action = -1;
+  std::vector<Handle> values;  // a value per action variable
+  std::vector<std::uint32_t> pre, neg, add, del;
+};
+
+class GroundedTask {
+ public:
+  static Result<std::unique_ptr<GroundedTask>> ground(const Task& task);
+
+  std::size_t num_facts() const { return facts_.size(); }
+  std::size_t words() const { return words_; }
+  const std::vector<Operator>& operators() const { return ops_; }
+  Handle fact(std::uint32_t id) const { return facts_[id]; }
+
+  // Packed states: words() 64-bit words, bit i = fact i.
+  std::vector<std::uint64_t> pack(const State& s) const;
+  State unpack(const std::uint64_t* bits) const;
+  bool applicable(const Operator& op, const std::uint64_t* bits) const;
+  void apply(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const;
+  // The goal test; falls back on the matcher for goals with variables.
+  bool is_goal(const std::uint64_t* bits);
+  // False when some fact the goal needs can never hold.
+  bool goal_reachable() const { return goal_reachable_; }
+
+ private:
+  explicit GroundedTask(const Task& task) : task_(task), lifted_(task) {}
+  static bool test(const std::uint64_t* bits, std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; }
+
+  const Task& task_;
+  LiftedSuccessorGenerator lifted_;  // for goals that are patterns with variables
+  std::vector<Handle> facts_;
+  absl::flat_hash_map<Handle, std::uint32_t> fact_id_;
+  std::size_t words_ = 1;
+  std::vector<Operator> ops_;
+  bool goal_is_ground_ = false;
+  bool goal_reachable_ = true;
+  std::vector<std::uint32_t> goal_pos_, goal_neg_;
+};
+
+}  // namespace atomplan::planner
