@@ -76,6 +76,8 @@ struct BadInput {
   const char* message_part;
 };
 
+void PrintTo(const BadInput& b, std::ostream* os) { *os << "'" << b.message_part << "'"; }
+
 class ReaderErrors : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(ReaderErrors, NameFileLineColumnAndCause) {

@@ -67,16 +67,19 @@ int run_plan(const PlanOptions& o) {
   std::vector<std::string> why = planner::diagnose(task);
   bool contradiction = false;
   for (const std::string& w : why) contradiction = contradiction || w.rfind("contradictory", 0) == 0;
-  auto report_no_plan = [&](const std::string& status, const std::vector<std::string>& reasons) {
+  auto report_no_plan = [&](const std::string& status, const std::vector<std::string>& reasons,
+                            const planner::SearchStatistics& st) {
     if (o.json) {
-      nlohmann::json j{{"solved", false}, {"status", status}, {"reasons", reasons}, {"plan", nlohmann::json::array()}};
+      nlohmann::json j{{"solved", false},   {"status", status},         {"reasons", reasons},
+                       {"plan", nlohmann::json::array()}, {"expanded", st.expanded}, {"generated", st.generated},
+                       {"seconds", st.seconds}};
       std::cout << j.dump() << "\n";
     }
     std::cerr << "atomplan: no plan: " << status << "\n";
     for (const std::string& r : reasons) std::cerr << "  " << r << "\n";
   };
   if (!why.empty()) {
-    report_no_plan(contradiction ? "bad input" : "unsolvable", why);
+    report_no_plan(contradiction ? "bad input" : "unsolvable", why, {});
     return contradiction ? kExitBadInput : kExitUnsolvable;
   }
 
@@ -126,7 +129,7 @@ int run_plan(const PlanOptions& o) {
                                    " reachable states, none satisfies the goal"
                              : planner::to_string(status) + " reached after " + std::to_string(st.expanded) +
                                    " expansions";
-    report_no_plan(planner::to_string(status), {reason});
+    report_no_plan(planner::to_string(status), {reason}, st);
     return exit_code(status);
   }
   std::string text;

@@ -141,6 +141,24 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task) {
     }
   }
 
+  // The applicability index.
+  std::vector<std::uint32_t> uses(g->facts_.size(), 0);
+  for (const Operator& op : g->ops_) {
+    for (std::uint32_t f : op.pre) ++uses[f];
+  }
+  g->ops_by_key_.assign(g->facts_.size(), {});
+  for (std::size_t o = 0; o < g->ops_.size(); ++o) {
+    const auto& pre = g->ops_[o].pre;
+    if (pre.empty()) {
+      g->keyless_.push_back(static_cast<std::uint32_t>(o));
+      continue;
+    }
+    std::uint32_t key = *std::min_element(pre.begin(), pre.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return uses[a] < uses[b];
+    });
+    g->ops_by_key_[key].push_back(static_cast<std::uint32_t>(o));
+  }
+
   // A goal without variables is a set of facts that must (not) hold.
   const query::Pattern& goal = task.goal;
   bool ground_goal = goal.variables().empty() && goal.clauses().empty();
@@ -193,6 +211,22 @@ bool GroundedTask::applicable(const Operator& op, const std::uint64_t* bits) con
     if (test(bits, f)) return false;
   }
   return true;
+}
+
+void GroundedTask::applicable_operators(const std::uint64_t* bits, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  for (std::uint32_t o : keyless_) {
+    if (applicable(ops_[o], bits)) out.push_back(o);
+  }
+  for (std::size_t w = 0; w < words_; ++w) {
+    for (std::uint64_t word = bits[w]; word != 0; word &= word - 1) {
+      auto f = static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
+      for (std::uint32_t o : ops_by_key_[f]) {
+        if (applicable(ops_[o], bits)) out.push_back(o);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
 }
 
 void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const {

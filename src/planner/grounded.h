@@ -46,6 +46,10 @@ class GroundedTask {
   std::vector<std::uint64_t> pack(const State& s) const;
   State unpack(const std::uint64_t* bits) const;
   bool applicable(const Operator& op, const std::uint64_t* bits) const;
+  // The operators applicable in `bits`, in operator order. Each operator is
+  // indexed under its rarest precondition, so only operators whose key fact
+  // holds are tested.
+  void applicable_operators(const std::uint64_t* bits, std::vector<std::uint32_t>& out) const;
   void apply(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const;
   // The goal test; falls back on the matcher for goals with variables.
   bool is_goal(const std::uint64_t* bits);
@@ -62,6 +66,8 @@ class GroundedTask {
   absl::flat_hash_map<Handle, std::uint32_t> fact_id_;
   std::size_t words_ = 1;
   std::vector<Operator> ops_;
+  std::vector<std::vector<std::uint32_t>> ops_by_key_;  // fact -> operators keyed by it
+  std::vector<std::uint32_t> keyless_;                   // operators with no precondition
   bool goal_is_ground_ = false;
   bool goal_reachable_ = true;
   std::vector<std::uint32_t> goal_pos_, goal_neg_;

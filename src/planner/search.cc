@@ -168,14 +168,17 @@ std::size_t GroundedBreadthFirstSearch::hash_words(const std::uint64_t* w) const
 }
 
 std::size_t GroundedBreadthFirstSearch::memory_bytes() const {
-  return data_.capacity() * 8 + (parent_.capacity() + op_.capacity()) * 4 + index_.capacity() * 5;
+  return (data_.capacity() + hashes_.capacity()) * 8 + (parent_.capacity() + op_.capacity()) * 4 +
+         index_.capacity() * 5;
 }
 
 std::pair<std::uint32_t, bool> GroundedBreadthFirstSearch::insert_scratch() {
-  auto it = index_.find(scratch_.data());
+  const std::size_t h = hash_words(scratch_.data());
+  auto it = index_.find(scratch_.data(), h);
   if (it != index_.end()) return {*it, false};
-  auto id = static_cast<std::uint32_t>(parent_.size());
+  auto id = static_cast<std::uint32_t>(hashes_.size());
   data_.insert(data_.end(), scratch_.begin(), scratch_.end());
+  hashes_.push_back(h);
   index_.insert(id);
   return {id, true};
 }
@@ -195,14 +198,14 @@ SearchStatus GroundedBreadthFirstSearch::step() {
   auto id = static_cast<std::uint32_t>(next_++);
   ++stats_.expanded;
   const auto& ops = g_.operators();
-  for (std::size_t o = 0; o < ops.size(); ++o) {
-    if (!g_.applicable(ops[o], bits(id))) continue;
+  g_.applicable_operators(bits(id), applicable_);
+  for (std::uint32_t o : applicable_) {
     ++stats_.generated;
     g_.apply(ops[o], bits(id), scratch_.data());
     auto [sid, fresh] = insert_scratch();
     if (!fresh) continue;
     parent_.push_back(id);
-    op_.push_back(static_cast<std::uint32_t>(o));
+    op_.push_back(o);
     ++stats_.states;
     if (g_.is_goal(bits(sid))) {
       for (std::uint32_t s = sid; s != 0; s = parent_[s]) {

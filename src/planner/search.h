@@ -136,7 +136,7 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   struct Hash {
     using is_transparent = void;
     const GroundedBreadthFirstSearch* s;
-    std::size_t operator()(std::uint32_t id) const { return s->hash_words(s->bits(id)); }
+    std::size_t operator()(std::uint32_t id) const { return s->hashes_[id]; }
     std::size_t operator()(const std::uint64_t* w) const { return s->hash_words(w); }
   };
   struct Eq {
@@ -158,6 +158,8 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   std::vector<std::uint64_t> data_;
   std::vector<std::uint64_t> scratch_;
   std::vector<std::uint32_t> parent_, op_;
+  std::vector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
+  std::vector<std::uint32_t> applicable_;
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
   std::size_t next_ = 0;
   bool started_ = false;
