@@ -32,6 +32,31 @@ if(ATOMPLAN_SANITIZE)
 endif()
 
 find_package(absl REQUIRED)
+# Debian ships abseil as ~30 small shared libraries; resolving them costs a
+# couple of milliseconds at every start, which matters for a planner that a
+# robot calls in its loop. Link the static archives instead (same package).
+option(ATOMPLAN_STATIC_ABSL "Link abseil's static archives" ON)
+if(ATOMPLAN_STATIC_ABSL)
+  get_property(_absl_targets DIRECTORY PROPERTY IMPORTED_TARGETS)
+  foreach(_t IN LISTS _absl_targets)
+    if(NOT _t MATCHES "^absl::")
+      continue()
+    endif()
+    get_target_property(_type ${_t} TYPE)
+    if(NOT _type STREQUAL "SHARED_LIBRARY")
+      continue()
+    endif()
+    foreach(_cfg NONE NOCONFIG RELEASE)
+      get_target_property(_loc ${_t} IMPORTED_LOCATION_${_cfg})
+      if(_loc)
+        string(REGEX REPLACE "\\.so(\\.[0-9.]+)?$" ".a" _static "${_loc}")
+        if(EXISTS "${_static}")
+          set_target_properties(${_t} PROPERTIES IMPORTED_LOCATION_${_cfg} "${_static}")
+        endif()
+      endif()
+    endforeach()
+  endforeach()
+endif()
 find_package(CLI11 REQUIRED)
 
 add_library(atomplan_core
@@ -48,6 +73,7 @@ add_library(atomplan_core
   src/planner/state_view.cc
   src/planner/successors.cc
   src/planner/grounded.cc
+  src/planner/symmetry.cc
   src/planner/search.cc
   src/planner/validate.cc
 )
@@ -57,6 +83,9 @@ target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_s
 find_package(nlohmann_json REQUIRED)
 add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc)
 target_link_libraries(atomplan PRIVATE atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(NOT ATOMPLAN_SANITIZE)
+  target_link_options(atomplan PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

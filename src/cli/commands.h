@@ -24,6 +24,7 @@ struct PlanOptions {
   std::string problem;
   std::string search = "bfs";
   std::string engine = "auto";
+  bool no_symmetry = false;
   bool json = false;
   std::string plan_file;
   double time_limit = 60;

@@ -1,4 +1,5 @@
 // `atomplan plan` and `atomplan validate`.
+#include <chrono>
 #include <fstream>
 #include <iostream>
 
@@ -9,6 +10,7 @@
 #include "cli/commands.h"
 #include "planner/search.h"
 #include "planner/successors.h"
+#include "planner/symmetry.h"
 #include "planner/task.h"
 #include "planner/validate.h"
 
@@ -32,6 +34,8 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
                 "(operators ground once, packed states), auto (grounded where the domain allows it)")
       ->check(CLI::IsMember({"auto", "lifted", "grounded"}))
       ->capture_default_str();
+  c->add_flag("--no-symmetry", o.no_symmetry,
+              "Grounded bfs: do not merge states that differ only by interchangeable objects (e.g. empty bins)");
   c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
   c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
   c->add_option("--time-limit", o.time_limit, "Seconds before the search gives up")->capture_default_str();
@@ -58,6 +62,9 @@ int exit_code(planner::SearchStatus s) {
 }  // namespace
 
 int run_plan(const PlanOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+  const auto t_load = Clock::now();
   auto loaded = planner::load_task({o.domain, o.problem});
   if (!loaded) {
     std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
@@ -85,6 +92,8 @@ int run_plan(const PlanOptions& o) {
 
   planner::SearchLimits limits{o.time_limit, static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024),
                                o.max_expansions};
+  const double load_ms = ms_since(t_load);
+  const auto t_ground = Clock::now();
   planner::LiftedSuccessorGenerator gen(task);
   std::unique_ptr<planner::GroundedTask> grounded;
   std::string engine = "lifted";
@@ -101,10 +110,12 @@ int run_plan(const PlanOptions& o) {
     }
   }
   std::unique_ptr<planner::SearchAlgorithm> search;
+  planner::ObjectSymmetries symmetries;
   if (o.search == "paper") {
     search = std::make_unique<planner::PaperSearch>(task, gen, limits);
   } else if (grounded) {
-    search = std::make_unique<planner::GroundedBreadthFirstSearch>(task, *grounded, limits);
+    if (!o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
+    search = std::make_unique<planner::GroundedBreadthFirstSearch>(task, *grounded, limits, &symmetries);
   } else {
     search = std::make_unique<planner::BreadthFirstSearch>(task, gen, limits);
   }
@@ -114,14 +125,16 @@ int run_plan(const PlanOptions& o) {
                 << s.states << ", memory " << s.peak_bytes / (1024 * 1024) << " MB\n";
     });
   }
+  const double ground_ms = ms_since(t_ground);
   planner::SearchStatus status = search->run();
   const planner::SearchStatistics& st = search->statistics();
   if (!o.quiet) {
     std::cerr << "search " << o.search << " (" << engine;
     if (grounded) std::cerr << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
+    for (const auto& cls : symmetries.classes()) std::cerr << ", " << cls.size() << " interchangeable objects";
     std::cerr << "): " << planner::to_string(status) << "; expanded " << st.expanded
               << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000 << " ms, peak "
-              << st.peak_bytes / 1024 << " KB\n";
+              << st.peak_bytes / 1024 << " KB (load " << load_ms << " ms, grounding " << ground_ms << " ms)\n";
   }
   if (status != planner::SearchStatus::kSolved) {
     std::string reason = status == planner::SearchStatus::kUnsolvable

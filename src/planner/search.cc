@@ -151,11 +151,14 @@ SearchStatus BreadthFirstSearch::step() {
 
 // ---------------------------------------------------------------- grounded BFS
 
-GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits)
+GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                                                       const ObjectSymmetries* symmetries)
     : SearchAlgorithm(task, limits),
       g_(grounded),
+      symmetries_(symmetries != nullptr && !symmetries->empty() ? symmetries : nullptr),
       words_(grounded.words()),
       scratch_(grounded.words()),
+      canon_scratch_(grounded.words()),
       index_(0, Hash{this}, Eq{this}) {}
 
 std::size_t GroundedBreadthFirstSearch::hash_words(const std::uint64_t* w) const {
@@ -168,16 +171,22 @@ std::size_t GroundedBreadthFirstSearch::hash_words(const std::uint64_t* w) const
 }
 
 std::size_t GroundedBreadthFirstSearch::memory_bytes() const {
-  return (data_.capacity() + hashes_.capacity()) * 8 + (parent_.capacity() + op_.capacity()) * 4 +
+  return (data_.capacity() + canon_.capacity() + hashes_.capacity()) * 8 + (parent_.capacity() + op_.capacity()) * 4 +
          index_.capacity() * 5;
 }
 
 std::pair<std::uint32_t, bool> GroundedBreadthFirstSearch::insert_scratch() {
-  const std::size_t h = hash_words(scratch_.data());
-  auto it = index_.find(scratch_.data(), h);
+  const std::uint64_t* k = scratch_.data();
+  if (symmetries_) {
+    symmetries_->canonicalize(scratch_.data(), canon_scratch_.data());
+    k = canon_scratch_.data();
+  }
+  const std::size_t h = hash_words(k);
+  auto it = index_.find(k, h);
   if (it != index_.end()) return {*it, false};
   auto id = static_cast<std::uint32_t>(hashes_.size());
   data_.insert(data_.end(), scratch_.begin(), scratch_.end());
+  if (symmetries_) canon_.insert(canon_.end(), canon_scratch_.begin(), canon_scratch_.end());
   hashes_.push_back(h);
   index_.insert(id);
   return {id, true};

@@ -25,6 +25,7 @@
 
 #include "planner/grounded.h"
 #include "planner/successors.h"
+#include "planner/symmetry.h"
 #include "planner/task.h"
 
 namespace atomplan::planner {
@@ -126,7 +127,10 @@ class BreadthFirstSearch : public SearchAlgorithm {
 // same algorithm as BreadthFirstSearch (same plans), at a fraction of the cost.
 class GroundedBreadthFirstSearch : public SearchAlgorithm {
  public:
-  GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits);
+  // With `symmetries`, duplicates are detected on canonical forms (fewer
+  // states, the same plan length); the states stored are those reached.
+  GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                             const ObjectSymmetries* symmetries = nullptr);
 
  protected:
   SearchStatus step() override;
@@ -144,19 +148,25 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
     const GroundedBreadthFirstSearch* s;
     bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
     bool operator()(std::uint32_t a, const std::uint64_t* w) const {
-      return std::equal(w, w + s->words_, s->bits(a));
+      return std::equal(w, w + s->words_, s->key(a));
     }
     bool operator()(const std::uint64_t* w, std::uint32_t a) const { return (*this)(a, w); }
   };
   const std::uint64_t* bits(std::uint32_t id) const { return data_.data() + std::size_t{id} * words_; }
+  // The form duplicates are detected on: the state itself, or its canonical form.
+  const std::uint64_t* key(std::uint32_t id) const {
+    return symmetries_ ? canon_.data() + std::size_t{id} * words_ : bits(id);
+  }
   std::size_t hash_words(const std::uint64_t* w) const;
   // The id of the state in `scratch_`, and whether it is new.
   std::pair<std::uint32_t, bool> insert_scratch();
 
   GroundedTask& g_;
+  const ObjectSymmetries* symmetries_;
   std::size_t words_;
   std::vector<std::uint64_t> data_;
-  std::vector<std::uint64_t> scratch_;
+  std::vector<std::uint64_t> canon_;  // with symmetries: the canonical form of each state
+  std::vector<std::uint64_t> scratch_, canon_scratch_;
   std::vector<std::uint32_t> parent_, op_;
   std::vector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
   std::vector<std::uint32_t> applicable_;
