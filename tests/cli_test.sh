@@ -75,6 +75,15 @@ check plan-paper-limit 4 "$bin" plan "$dom" "$paper" --search paper --time-limit
 check plan-bad-search 2 "$bin" plan "$dom" "$paper" --search dfs
 check plan-bad-domain 2 "$bin" plan "$tmp/bad.scm" "$paper"
 contains plan-bad-domain "$tmp/err" "bad.scm:2:2"
+# Both engines run the same breadth-first search: the same plan.
+check plan-lifted 0 "$bin" plan "$dom" "$paper" --engine lifted -q
+mv "$tmp/out" "$tmp/lifted.txt"
+check plan-grounded 0 "$bin" plan "$dom" "$paper" --engine grounded --no-symmetry -q
+cmp -s "$tmp/out" "$tmp/lifted.txt" && passes=$((passes+1)) || { echo "FAIL lifted and grounded plans differ"; fails=$((fails+1)); }
+check plan-grounded-choice 2 "$bin" plan "$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm" --engine grounded
+contains plan-grounded-choice "$tmp/err" "ChoiceLink"
+check plan-auto-choice 0 "$bin" plan "$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm"
+contains plan-auto-choice "$tmp/err" "using the lifted engine"
 check plan-small-paper 0 "$bin" plan "$dom" "$src/tests/data/three-blocks.scm" --search paper
 
 echo "$passes passed, $fails failed"

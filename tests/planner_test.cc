@@ -9,6 +9,7 @@
 #include "atomese/writer.h"
 #include "planner/search.h"
 #include "planner/successors.h"
+#include "planner/symmetry.h"
 #include "planner/task.h"
 #include "planner/validate.h"
 
@@ -36,14 +37,17 @@ Outcome solve(const Task& task, const std::string& algo, SearchLimits limits = {
   LiftedSuccessorGenerator gen(task);
   std::unique_ptr<SearchAlgorithm> s;
   std::unique_ptr<GroundedTask> grounded;
+  ObjectSymmetries symmetries;
   if (algo == "paper") {
     s = std::make_unique<PaperSearch>(task, gen, limits);
-  } else if (algo == "grounded") {
+  } else if (algo == "grounded" || algo == "grounded+symmetry") {
     auto g = GroundedTask::ground(task);
     EXPECT_TRUE(g.ok()) << (g.ok() ? "" : g.error().message);
     if (!g.ok()) return {SearchStatus::kInProgress, {}, {}};
     grounded = std::move(g.value());
-    s = std::make_unique<GroundedBreadthFirstSearch>(task, *grounded, limits);
+    symmetries = ObjectSymmetries::find(task, *grounded);
+    s = std::make_unique<GroundedBreadthFirstSearch>(task, *grounded, limits,
+                                                     algo == "grounded" ? nullptr : &symmetries);
   } else {
     s = std::make_unique<BreadthFirstSearch>(task, gen, limits);
   }
@@ -323,6 +327,64 @@ TEST(GroundedEngine, DomainsItCannotExpressAreRefused) {
   ASSERT_FALSE(g.ok());
   EXPECT_NE(g.error().message.find("ChoiceLink"), std::string::npos);
   EXPECT_EQ(solve(*task, "bfs").status, SearchStatus::kSolved);  // the lifted engine still plans
+}
+
+TEST(Symmetry, TheEmptyBinsOfThePaperTaskAreInterchangeable) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  ObjectSymmetries sym = ObjectSymmetries::find(*task, *g.value());
+  const std::vector<std::vector<Handle>> classes = sym.classes();
+  ASSERT_EQ(classes.size(), 1u);
+  std::set<std::string> names;
+  for (Handle h : classes[0]) names.insert(std::string(task->kb->name(h)));
+  // The workbench is in the goal; the objects are in the goal; the five bins are alike.
+  EXPECT_EQ(names, (std::set<std::string>{"BlueBin", "GreenBin", "PurpleBin", "RedBin", "YellowBin"}));
+}
+
+TEST(Symmetry, CanonicalFormsMergeSymmetricStatesOnly) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  ObjectSymmetries sym = ObjectSymmetries::find(*task, *g.value());
+  const AtomSpace& kb = *task->kb;
+  auto canon = [&](State s) {
+    std::sort(s.begin(), s.end());
+    std::vector<std::uint64_t> bits = g.value()->pack(s), out(bits.size());
+    sym.canonicalize(bits.data(), out.data());
+    return out;
+  };
+  Handle on = kb.find_node(types::kPredicateNode, "on");
+  auto on_fact = [&](const char* x, const char* y) {
+    std::vector<Handle> pair{kb.find_node(types::kConceptNode, x), kb.find_node(types::kConceptNode, y)};
+    Handle list = task->kb->table().find_link(types::kListLink, pair);
+    return task->kb->table().find_link(types::kEvaluationLink, std::vector<Handle>{on, list});
+  };
+  Handle a = on_fact("SnapRing1", "PurpleBin"), b = on_fact("SnapRing1", "YellowBin");
+  Handle c = on_fact("SnapRing2", "PurpleBin"), w = on_fact("SnapRing1", "workbench");
+  ASSERT_TRUE(a && b && c && w);
+  EXPECT_EQ(canon({a}), canon({b}));        // the same object in either empty bin
+  EXPECT_NE(canon({a}), canon({c}));        // different objects
+  EXPECT_NE(canon({a}), canon({w}));        // the workbench is not a bin
+  EXPECT_EQ(canon({a, on_fact("SnapRing2", "YellowBin")}), canon({b, c}));  // swapped bins
+  EXPECT_NE(canon({a, c}), canon({b, c}));  // together vs apart
+}
+
+TEST(Symmetry, SameOptimalLengthWithFewerStates) {
+  for (const char* p : {"examples/paper-assembly/problem.scm", "tests/data/three-blocks.scm"}) {
+    auto task = load({domain(), src(p)});
+    ASSERT_TRUE(task);
+    Outcome plain = solve(*task, "grounded");
+    Outcome reduced = solve(*task, "grounded+symmetry");
+    ASSERT_EQ(reduced.status, SearchStatus::kSolved) << p;
+    EXPECT_EQ(reduced.plan.size(), plain.plan.size()) << p;
+    EXPECT_LE(reduced.stats.states, plain.stats.states) << p;
+    EXPECT_EQ(ManipulationReplay(*task).replay(reduced.plan), "") << p;
+  }
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  EXPECT_LT(solve(*task, "grounded+symmetry").stats.states * 5, solve(*task, "grounded").stats.states);
 }
 
 TEST(Task, FactsAreSplitIntoStaticAndFluent) {
