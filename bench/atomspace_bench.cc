@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   // The query file ends with two cog-execute! forms; define the queries only.
   std::string defs = queries.value().substr(0, queries.value().find("(cog-execute!"));
 
-  std::vector<double> load_s, bind_s, get_s;
+  std::vector<double> load_s, bind_s, get_s, search_s;
   std::size_t atoms = 0, bind_n = 0, get_n = 0, table_bytes = 0;
   long rss_before = rss_kb(), rss_growth = 0;
   for (int r = 0; r < runs; ++r) {
@@ -85,6 +85,15 @@ int main(int argc, char** argv) {
     auto get = ev.eval_string("(cog-execute! which-clear)");
     auto t4 = Clock::now();
     if (!bind || !get) return 2;
+    // The join alone: the matcher's groundings, no result atoms built.
+    atomspace::Handle q = ev.lookup_atom("which-clear");
+    auto parts = query::split_query(space, q);
+    auto pat = query::Pattern::compile(space, parts->vardecl, parts->body);
+    auto t5 = Clock::now();
+    std::size_t n = query::find_groundings(space, pat.value()).size();
+    auto t6 = Clock::now();
+    if (n != 3096) return 1;
+    search_s.push_back(std::chrono::duration<double>(t6 - t5).count());
     bind_n = space.outgoing(bind.value().atom).size();
     get_n = space.outgoing(get.value().atom).size();
     load_s.push_back(std::chrono::duration<double>(t1 - t0).count());
@@ -100,6 +109,7 @@ int main(int argc, char** argv) {
   std::printf("| GetLink, %zu groundings | %.3f ms | 40 ms | %.0fx |\n", get_n, median(get_s) * 1e3,
               0.040 / median(get_s));
   const double peak_mb = static_cast<double>(peak_kb()) / 1024.0;
+  std::printf("| the join alone (matcher groundings, no result atoms) | %.3f ms | | |\n", median(search_s) * 1e3);
   std::printf("| peak memory of the whole run | %.1f MB | 53 MB | %.0fx |\n", peak_mb, 53.0 / peak_mb);
   std::printf("| bytes per atom (table) | %.0f B | 500-1500 B | %.0fx-%.0fx |\n", bytes_per_atom,
               500 / bytes_per_atom, 1500 / bytes_per_atom);

@@ -54,11 +54,17 @@ TEST(AtomSpace, UnorderedLinksIgnoreMemberOrder) {
   EXPECT_EQ(as.add_link(kSetLink, {a, b, c}), as.add_link(kSetLink, {c, a, b}));
   EXPECT_EQ(as.add_link(kAndLink, {b, a}), as.add_link(kAndLink, {a, b}));
   EXPECT_NE(as.add_link(kListLink, {b, a}), as.add_link(kListLink, {a, b}));
-  // The canonical order is by content, not by creation.
+  // The canonical order is by content, not by creation: another space that
+  // creates the atoms in another order stores the same order.
   Handle s = as.add_link(kSetLink, {c, b, a});
+  AtomSpace other;
+  Handle c2 = other.add_node(kConceptNode, "C");
+  Handle a2 = other.add_node(kConceptNode, "A");
+  Handle b2 = other.add_node(kConceptNode, "B");
+  auto out2 = other.outgoing(other.add_link(kSetLink, {a2, b2, c2}));
   auto out = as.outgoing(s);
-  EXPECT_EQ(as.name(out[0]), "A");
-  EXPECT_EQ(as.name(out[2]), "C");
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(as.name(out[i]), other.name(out2[i]));
+  EXPECT_EQ(as.table().content_hash(s), other.table().content_hash(other.find_link(kSetLink, {c2, b2, a2})));
 }
 
 TEST(AtomSpace, IncomingSetsAndTypeIndex) {

@@ -22,20 +22,19 @@ std::uint64_t hash_bytes(std::string_view s) {
 
 }  // namespace
 
-AtomTable::AtomTable()
-    : by_type_(TypeRegistry::instance().size()), index_(0, Hash{this}, Eq{this}) {}
+AtomTable::AtomTable() : index_(0, Hash{this}, Eq{this}) {}
+
+void AtomTable::build_type_index() const {
+  by_type_.assign(TypeRegistry::instance().size(), {});
+  for (std::uint32_t i = 0; i < records_.size(); ++i) by_type_[records_[i].type].emplace_back(i);
+  by_type_built_ = true;
+}
 
 std::uint64_t AtomTable::hash_of(const NodeKey& k) const { return mix(k.type, hash_bytes(k.name)); }
 
-std::uint64_t AtomTable::hash_of(std::uint32_t id) const {
-  const Record& r = records_[id];
-  if (r.is_node) return hash_of(NodeKey{r.type, name(Handle(id))});
-  return hash_of(LinkKey{r.type, outgoing(Handle(id))});
-}
-
 std::uint64_t AtomTable::hash_of(const LinkKey& k) const {
   std::uint64_t h = mix(0x51ed27ULL, k.type);
-  for (Handle o : k.out) h = mix(h, o.id);
+  for (Handle o : k.out) h = mix(h, chash_[o.id]);
   return h;
 }
 
@@ -61,13 +60,14 @@ Handle AtomTable::find_link(Type type, std::span<const Handle> outgoing) const {
   return it == index_.end() ? Handle() : Handle(*it);
 }
 
-Handle AtomTable::append(Record r) {
+Handle AtomTable::append(Record r, std::uint64_t hash) {
   if (records_.size() >= Handle::kUndefined - 1) throw std::length_error("AtomTable: too many atoms");
   Handle h(static_cast<std::uint32_t>(records_.size()));
   records_.push_back(r);
   in_head_.push_back(kNoSlot);
   in_count_.push_back(0);
-  by_type_[r.type].push_back(h);
+  chash_.push_back(hash);
+  if (by_type_built_) by_type_[r.type].push_back(h);
   return h;
 }
 
@@ -80,7 +80,7 @@ Handle AtomTable::intern_node(Type type, std::string_view name) {
   Record r{type, true, type == types::kVariableNode || type == types::kGlobNode,
            static_cast<std::uint32_t>(arena_.size()), static_cast<std::uint32_t>(name.size())};
   arena_.append(name);
-  Handle h = append(r);
+  Handle h = append(r, hash);
   index_.insert(h.id);
   return h;
 }
@@ -102,7 +102,7 @@ Handle AtomTable::intern_link(Type type, std::span<const Handle> outgoing) {
     outgoing = alias_copy;
   }
   const std::span<const Handle> copy = outgoing;
-  Handle h = append(r);
+  Handle h = append(r, hash);
   // An atom that occurs twice in one link gets that link in its incoming set once.
   absl::flat_hash_set<Handle> seen;  // only for wide links; short ones are scanned
   for (std::size_t i = 0; i < copy.size(); ++i) {
@@ -126,6 +126,7 @@ Handle AtomTable::intern_link(Type type, std::span<const Handle> outgoing) {
 
 int AtomTable::compare(Handle a, Handle b) const {
   if (a == b) return 0;
+  if (chash_[a.id] != chash_[b.id]) return chash_[a.id] < chash_[b.id] ? -1 : 1;
   const Record& ra = records_[a.id];
   const Record& rb = records_[b.id];
   if (ra.type != rb.type) return ra.type < rb.type ? -1 : 1;
@@ -144,7 +145,7 @@ int AtomTable::compare(Handle a, Handle b) const {
 }
 
 std::size_t AtomTable::bytes_used() const {
-  std::size_t bytes = records_.capacity() * sizeof(Record) +
+  std::size_t bytes = records_.capacity() * sizeof(Record) + chash_.capacity() * sizeof(std::uint64_t) +
                       arena_.capacity() + out_.capacity() * sizeof(Handle) +
                       (slot_owner_.capacity() + slot_next_.capacity()) * sizeof(std::uint32_t) +
                       (in_head_.capacity() + in_count_.capacity()) * sizeof(std::uint32_t) +

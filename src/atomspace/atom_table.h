@@ -9,8 +9,9 @@
 //
 // Cost model: lookup by content is one hash probe; outgoing() and name() are
 // O(1) views; incoming sets are chains threaded through the outgoing slots, so
-// an atom costs about 20 bytes plus 12 per outgoing slot and its name's bytes
-// (and the hash index's share, about 6 bytes).
+// an atom costs about 24 bytes plus 12 per outgoing slot and its name's bytes
+// (and the hash index's share, about 6 bytes; the type index, 4 more, once
+// something scans by type).
 #pragma once
 
 #include <cstdint>
@@ -61,11 +62,19 @@ class AtomTable {
     for (std::uint32_t s = in_head_[h.id]; s != kNoSlot; s = slot_next_[s]) f(Handle(slot_owner_[s]));
   }
   std::size_t incoming_count(Handle h) const { return in_count_[h.id]; }
-  const std::vector<Handle>& of_exact_type(Type t) const { return by_type_[t]; }
+  // Built on first use (most uses of a table never scan by type).
+  const std::vector<Handle>& of_exact_type(Type t) const {
+    if (!by_type_built_) build_type_index();
+    return by_type_[t];
+  }
 
-  // Total order on content, independent of insertion order: type, then name or
-  // outgoing sets. Used to put unordered links in canonical order.
+  // Total order on content, independent of insertion order: by content hash
+  // (as OpenCog orders unordered links), then by type, name and outgoing
+  // sets. Used to put unordered links in canonical order.
   int compare(Handle a, Handle b) const;
+  // A hash of the atom's content (type, name or members' content), not of
+  // its handle: equal for equal atoms in any table.
+  std::uint64_t content_hash(Handle h) const { return chash_[h.id]; }
 
   std::size_t bytes_used() const;
 
@@ -86,14 +95,13 @@ class AtomTable {
     Type type;
     std::span<const Handle> out;
   };
-  std::uint64_t hash_of(std::uint32_t id) const;  // from the stored content
   std::uint64_t hash_of(const NodeKey& k) const;
   std::uint64_t hash_of(const LinkKey& k) const;
 
   struct Hash {
     using is_transparent = void;
     const AtomTable* t;
-    std::size_t operator()(std::uint32_t id) const { return t->hash_of(id); }
+    std::size_t operator()(std::uint32_t id) const { return t->chash_[id]; }
     std::size_t operator()(const NodeKey& k) const { return t->hash_of(k); }
     std::size_t operator()(const LinkKey& k) const { return t->hash_of(k); }
   };
@@ -107,7 +115,8 @@ class AtomTable {
     bool operator()(const LinkKey& k, std::uint32_t a) const { return (*this)(a, k); }
   };
 
-  Handle append(Record r);
+  Handle append(Record r, std::uint64_t hash);
+  void build_type_index() const;
 
   std::vector<Record> records_;
   std::string arena_;
@@ -116,7 +125,9 @@ class AtomTable {
   std::vector<std::uint32_t> slot_next_;
   std::vector<std::uint32_t> in_head_;
   std::vector<std::uint32_t> in_count_;
-  std::vector<std::vector<Handle>> by_type_;
+  std::vector<std::uint64_t> chash_;
+  mutable std::vector<std::vector<Handle>> by_type_;
+  mutable bool by_type_built_ = false;
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
 };
 
