@@ -165,7 +165,7 @@ class Search {
 
   // The cost and the anchor (or kScan) for searching term `ti` now.
   std::pair<std::size_t, std::size_t> best_anchor(int ti, const std::vector<Anchor>& anchors) const {
-    std::size_t best = kScan, best_cost = scan_cost(ti);
+    std::size_t best = kScan, best_cost = kScan;
     for (std::size_t i = 0; i < anchors.size(); ++i) {
       const Term& leaf = terms_[static_cast<std::size_t>(anchors[i].leaf)];
       Handle h = leaf.kind == Term::Kind::kConst ? leaf.atom : val_[static_cast<std::size_t>(leaf.var)];
@@ -176,6 +176,8 @@ class Search {
         best_cost = cost;
       }
     }
+    // Only a clause with nothing to anchor on is answered by scanning a type.
+    if (best == kScan) best_cost = scan_cost(ti);
     return {best_cost, best};
   }
 
