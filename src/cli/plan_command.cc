@@ -132,7 +132,8 @@ int run_plan(const PlanOptions& o) {
     std::cerr << "search " << o.search << " (" << engine;
     if (grounded) std::cerr << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
     for (const auto& cls : symmetries.classes()) std::cerr << ", " << cls.size() << " interchangeable objects";
-    std::cerr << "): " << planner::to_string(status) << "; expanded " << st.expanded
+    std::cerr << "): " << planner::to_string(status) << "; " << (o.search == "paper" ? "iterations (expanded) " : "expanded ")
+              << st.expanded
               << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000 << " ms, peak "
               << st.peak_bytes / 1024 << " KB (load " << load_ms << " ms, grounding " << ground_ms << " ms)\n";
   }

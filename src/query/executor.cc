@@ -22,18 +22,22 @@ Error bad(const AtomView& v, const std::string& msg, Handle h) {
   return Error{msg + ": " + atomese::write_compact(v, h)};
 }
 
-Handle substitute(AtomSpace& space, const absl::flat_hash_map<Handle, std::vector<Handle>>& map, Handle term,
-                  bool quoted, std::vector<Handle>* splice) {
+// OpenCog's instantiation: the grounding's values put in place of the
+// pattern's variables (a glob's sequence spliced into its link).
+Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle term, bool quoted,
+                  std::vector<Handle>* splice) {
   Type t = space.type(term);
   if (space.is_node(term)) {
-    if (!quoted) {
-      auto it = map.find(term);
-      if (it != map.end()) {
-        if (t == types::kGlobNode && splice != nullptr) {
-          splice->insert(splice->end(), it->second.begin(), it->second.end());
+    if (!quoted && (t == types::kVariableNode || t == types::kGlobNode)) {
+      int i = p.variable_index(term);
+      if (i >= 0) {
+        auto vi = static_cast<std::size_t>(i);
+        if (p.variables()[vi].glob && vi < g.globs.size()) {
+          if (splice == nullptr) return term;
+          splice->insert(splice->end(), g.globs[vi].begin(), g.globs[vi].end());
           return Handle();
         }
-        if (!it->second.empty()) return it->second.front();
+        if (g.values[vi]) return g.values[vi];
       }
     }
     return term;
@@ -44,7 +48,7 @@ Handle substitute(AtomSpace& space, const absl::flat_hash_map<Handle, std::vecto
   std::vector<Handle> out;
   for (Handle o : space.outgoing(term)) {
     std::size_t before = out.size();
-    Handle r = substitute(space, map, o, quoted, &out);
+    Handle r = substitute(space, p, g, o, quoted, &out);
     if (r) {
       out.push_back(r);
     } else if (out.size() == before && space.type(o) != types::kGlobNode) {
@@ -52,18 +56,6 @@ Handle substitute(AtomSpace& space, const absl::flat_hash_map<Handle, std::vecto
     }
   }
   return space.add_link(t, std::move(out));
-}
-
-absl::flat_hash_map<Handle, std::vector<Handle>> binding_map(const Pattern& p, const Grounding& g) {
-  absl::flat_hash_map<Handle, std::vector<Handle>> map;
-  for (std::size_t i = 0; i < p.variables().size(); ++i) {
-    if (p.variables()[i].glob && i < g.globs.size()) {
-      map[p.variables()[i].atom] = g.globs[i];
-    } else if (g.values[i]) {
-      map[p.variables()[i].atom] = {g.values[i]};
-    }
-  }
-  return map;
 }
 
 // The atom that stands for a grounding in a GetLink's result.
@@ -194,9 +186,8 @@ Result<QueryParts> split_query(const AtomView& v, Handle q) {
 }
 
 Handle instantiate(AtomSpace& space, const Pattern& pattern, const Grounding& g, Handle term) {
-  auto map = binding_map(pattern, g);
   std::vector<Handle> spliced;
-  Handle r = substitute(space, map, term, false, &spliced);
+  Handle r = substitute(space, pattern, g, term, false, &spliced);
   if (!r && !spliced.empty()) return space.add_link(types::kListLink, spliced);
   return r;
 }
@@ -217,14 +208,38 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   if (!parts) return parts.error();
   Result<Pattern> pat = Pattern::compile(space, parts->vardecl, parts->body);
   if (!pat) return pat.error();
-  std::vector<Grounding> gs = find_groundings(space, pat.value());
-  gs = apply_always(space, pat.value(), std::move(gs), parts->rewrites);
+  // The groundings: as Grounding objects where globs or AlwaysLinks need them,
+  // else kept flat (one value per variable per grounding, no allocation per
+  // grounding). Nothing is added to the space during the search.
+  std::vector<Grounding> gs;
+  std::vector<Handle> flat;
+  const std::size_t n = pat->variables().size();
+  std::size_t count = 0;
+  if (pat->has_always() || pat->has_globs() || n == 0) {
+    gs = apply_always(space, pat.value(), find_groundings(space, pat.value()), parts->rewrites);
+    count = gs.size();
+  } else {
+    GroundingSink sink = [&](const Grounding& g) {
+      flat.insert(flat.end(), g.values.begin(), g.values.end());
+      return true;
+    };
+    match(space, pat.value(), {}, sink);
+    count = flat.size() / n;
+  }
+  Grounding cur;
+  auto grounding = [&](std::size_t i) -> const Grounding& {
+    if (!gs.empty()) return gs[i];
+    cur.values.assign(flat.begin() + static_cast<long>(i * n), flat.begin() + static_cast<long>((i + 1) * n));
+    return cur;
+  };
 
   std::vector<Handle> results;
+  results.reserve(count);
   if (t == types::kGetLink || t == types::kMeetLink) {
-    for (const Grounding& g : gs) results.push_back(grounding_atom(space, pat.value(), g));
+    for (std::size_t i = 0; i < count; ++i) results.push_back(grounding_atom(space, pat.value(), grounding(i)));
   } else {
-    for (const Grounding& g : gs) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const Grounding& g = grounding(i);
       for (Handle rw : parts->rewrites) {
         Handle r = instantiate(space, pat.value(), g, rw);
         if (r) results.push_back(r);
@@ -232,8 +247,12 @@ Result<Value> execute(AtomSpace& space, Handle h) {
     }
   }
   // Results are sets: each distinct atom once, in the order first found.
-  absl::flat_hash_set<Handle> seen;
-  std::erase_if(results, [&](Handle r) { return !seen.insert(r).second; });
+  // Distinct groundings of a GetLink are distinct atoms already.
+  bool distinct = (t == types::kGetLink || t == types::kMeetLink) && !pat->needs_dedup();
+  if (!distinct) {
+    absl::flat_hash_set<Handle> seen;
+    std::erase_if(results, [&](Handle r) { return !seen.insert(r).second; });
+  }
   if (t == types::kQueryLink || t == types::kMeetLink) return Value::link_value(std::move(results));
   return Value::of(space.add_link(types::kSetLink, std::move(results)));
 }
