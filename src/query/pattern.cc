@@ -276,14 +276,20 @@ std::vector<Anchor> Pattern::anchors_of(int root) const {
   return result;
 }
 
+namespace {
+// The variables: the declaration's, or else the free ones of body and scope.
+Status declare_variables(PatternCompiler& c, Handle vardecl, Handle body, const std::vector<Handle>& scope) {
+  if (vardecl) return c.declare(vardecl);
+  c.find_free(body, false);
+  for (Handle h : scope) c.find_free(h, false);
+  return Ok{};
+}
+}  // namespace
+
 Result<Pattern> Pattern::variables_only(const AtomView& view, Handle vardecl, Handle body) {
   Pattern p;
   PatternCompiler c(view, p);
-  if (vardecl) {
-    if (Status s = c.declare(vardecl); !s) return s.error();
-  } else {
-    c.find_free(body, false);
-  }
+  if (Status s = declare_variables(c, vardecl, body, {}); !s) return s.error();
   return p;
 }
 
@@ -291,12 +297,7 @@ Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle bo
                                  bool allow_unused) {
   Pattern p;
   PatternCompiler c(view, p);
-  if (vardecl) {
-    if (Status s = c.declare(vardecl); !s) return s.error();
-  } else {
-    c.find_free(body, false);
-    for (Handle h : scope) c.find_free(h, false);
-  }
+  if (Status s = declare_variables(c, vardecl, body, scope); !s) return s.error();
   if (Status s = c.body(body); !s) return s.error();
   for (const Variable& var : p.vars_) p.has_globs_ = p.has_globs_ || var.glob;
   p.needs_dedup_ = p.has_globs_;
