@@ -36,17 +36,19 @@ SearchStatus SearchAlgorithm::run() {
     if ((n & 255) == 0) {
       auto now = Clock::now();
       stats_.seconds = std::chrono::duration<double>(now - start).count();
-      std::size_t own = memory_bytes() + task_.kb->table().bytes_used();
-      std::size_t rss = resident_bytes();
-      std::size_t used = std::max(own, rss > base_rss ? rss - base_rss : 0);
-      stats_.peak_bytes = std::max(stats_.peak_bytes, used);
       if (stats_.seconds > limits_.seconds) {
         status = SearchStatus::kTimeLimit;
         break;
       }
-      if (used > limits_.memory_bytes) {
-        status = SearchStatus::kMemoryLimit;
-        break;
+      if ((n & 4095) == 0) {  // memory: reading /proc costs more than a clock
+        std::size_t own = memory_bytes() + task_.kb->table().bytes_used();
+        std::size_t rss = resident_bytes();
+        std::size_t used = std::max(own, rss > base_rss ? rss - base_rss : 0);
+        stats_.peak_bytes = std::max(stats_.peak_bytes, used);
+        if (used > limits_.memory_bytes) {
+          status = SearchStatus::kMemoryLimit;
+          break;
+        }
       }
       if (progress_ && now - last_progress > std::chrono::seconds(1)) {
         progress_(stats_);
@@ -108,9 +110,7 @@ BreadthFirstSearch::BreadthFirstSearch(const Task& task, SuccessorGenerator& gen
     : SearchAlgorithm(task, limits), gen_(gen) {}
 
 std::size_t BreadthFirstSearch::memory_bytes() const {
-  std::size_t via = 0;
-  for (const Transition& t : via_) via += sizeof(Transition) + t.values.capacity() * sizeof(Handle);
-  return registry_.bytes() + parent_.capacity() * 4 + via;
+  return registry_.bytes() + parent_.capacity() * 4 + via_.capacity() * sizeof(Transition) + via_values_bytes_;
 }
 
 void BreadthFirstSearch::extract_plan(std::uint32_t goal) {
@@ -139,6 +139,7 @@ SearchStatus BreadthFirstSearch::step() {
     auto [sid, fresh] = registry_.insert(successors_[i]);
     if (!fresh) continue;
     parent_.push_back(id);
+    via_values_bytes_ += transitions_[i].values.capacity() * sizeof(Handle);
     via_.push_back(std::move(transitions_[i]));
     ++stats_.states;
     if (gen_.is_goal(successors_[i])) {

@@ -117,6 +117,7 @@ class BreadthFirstSearch : public SearchAlgorithm {
   StateRegistry registry_;
   std::vector<std::uint32_t> parent_;
   std::vector<Transition> via_;
+  std::size_t via_values_bytes_ = 0;
   std::size_t next_ = 0;  // the queue is the registry's id order
   bool started_ = false;
   std::vector<Transition> transitions_;
