@@ -230,7 +230,7 @@ void GroundedTask::applicable_operators(const std::uint64_t* bits, std::vector<s
 }
 
 void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const {
-  std::copy(bits, bits + words_, out);
+  for (std::size_t i = 0; i < words_; ++i) out[i] = bits[i];
   for (std::uint32_t f : op.del) out[f / 64] &= ~(std::uint64_t{1} << (f % 64));
   for (std::uint32_t f : op.add) out[f / 64] |= std::uint64_t{1} << (f % 64);
 }

@@ -158,6 +158,8 @@ GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, Grounde
       g_(grounded),
       symmetries_(symmetries != nullptr && !symmetries->empty() ? symmetries : nullptr),
       words_(grounded.words()),
+      data_(grounded.words()),
+      canon_(grounded.words()),
       scratch_(grounded.words()),
       canon_scratch_(grounded.words()),
       index_(0, Hash{this}, Eq{this}) {}
@@ -172,8 +174,7 @@ std::size_t GroundedBreadthFirstSearch::hash_words(const std::uint64_t* w) const
 }
 
 std::size_t GroundedBreadthFirstSearch::memory_bytes() const {
-  return (data_.capacity() + canon_.capacity() + hashes_.capacity()) * 8 + (parent_.capacity() + op_.capacity()) * 4 +
-         index_.capacity() * 5;
+  return data_.bytes() + canon_.bytes() + hashes_.bytes() + parent_.bytes() + op_.bytes() + index_.capacity() * 5;
 }
 
 std::pair<std::uint32_t, bool> GroundedBreadthFirstSearch::insert_scratch() {
@@ -186,9 +187,9 @@ std::pair<std::uint32_t, bool> GroundedBreadthFirstSearch::insert_scratch() {
   auto it = index_.find(k, h);
   if (it != index_.end()) return {*it, false};
   auto id = static_cast<std::uint32_t>(hashes_.size());
-  data_.insert(data_.end(), scratch_.begin(), scratch_.end());
-  if (symmetries_) canon_.insert(canon_.end(), canon_scratch_.begin(), canon_scratch_.end());
-  hashes_.push_back(h);
+  data_.push_back(scratch_.data());
+  if (symmetries_) canon_.push_back(canon_scratch_.data());
+  *hashes_.push_back() = h;
   index_.insert(id);
   return {id, true};
 }
@@ -198,8 +199,8 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     started_ = true;
     scratch_ = g_.pack(task_.initial);
     insert_scratch();
-    parent_.push_back(0);
-    op_.push_back(0);
+    *parent_.push_back() = 0;
+    *op_.push_back() = 0;
     stats_.states = 1;
     if (g_.is_goal(scratch_.data())) return SearchStatus::kSolved;
     if (!g_.goal_reachable()) return SearchStatus::kUnsolvable;
@@ -214,12 +215,12 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     g_.apply(ops[o], bits(id), scratch_.data());
     auto [sid, fresh] = insert_scratch();
     if (!fresh) continue;
-    parent_.push_back(id);
-    op_.push_back(o);
+    *parent_.push_back() = id;
+    *op_.push_back() = o;
     ++stats_.states;
     if (g_.is_goal(bits(sid))) {
-      for (std::uint32_t s = sid; s != 0; s = parent_[s]) {
-        const Operator& op = ops[op_[s]];
+      for (std::uint32_t s = sid; s != 0; s = *parent_[s]) {
+        const Operator& op = ops[*op_[s]];
         plan_.push_back(Transition{op.action, op.values});
       }
       std::reverse(plan_.begin(), plan_.end());

@@ -27,6 +27,7 @@
 #include "planner/successors.h"
 #include "planner/symmetry.h"
 #include "planner/task.h"
+#include "util/chunked_vector.h"
 
 namespace atomplan::planner {
 
@@ -141,7 +142,7 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   struct Hash {
     using is_transparent = void;
     const GroundedBreadthFirstSearch* s;
-    std::size_t operator()(std::uint32_t id) const { return s->hashes_[id]; }
+    std::size_t operator()(std::uint32_t id) const { return *s->hashes_[id]; }
     std::size_t operator()(const std::uint64_t* w) const { return s->hash_words(w); }
   };
   struct Eq {
@@ -149,15 +150,17 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
     const GroundedBreadthFirstSearch* s;
     bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
     bool operator()(std::uint32_t a, const std::uint64_t* w) const {
-      return std::equal(w, w + s->words_, s->key(a));
+      const std::uint64_t* k = s->key(a);
+      for (std::size_t i = 0; i < s->words_; ++i) {
+        if (k[i] != w[i]) return false;
+      }
+      return true;
     }
     bool operator()(const std::uint64_t* w, std::uint32_t a) const { return (*this)(a, w); }
   };
-  const std::uint64_t* bits(std::uint32_t id) const { return data_.data() + std::size_t{id} * words_; }
+  const std::uint64_t* bits(std::uint32_t id) const { return data_[id]; }
   // The form duplicates are detected on: the state itself, or its canonical form.
-  const std::uint64_t* key(std::uint32_t id) const {
-    return symmetries_ ? canon_.data() + std::size_t{id} * words_ : bits(id);
-  }
+  const std::uint64_t* key(std::uint32_t id) const { return symmetries_ ? canon_[id] : bits(id); }
   std::size_t hash_words(const std::uint64_t* w) const;
   // The id of the state in `scratch_`, and whether it is new.
   std::pair<std::uint32_t, bool> insert_scratch();
@@ -165,11 +168,11 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   GroundedTask& g_;
   const ObjectSymmetries* symmetries_;
   std::size_t words_;
-  std::vector<std::uint64_t> data_;
-  std::vector<std::uint64_t> canon_;  // with symmetries: the canonical form of each state
+  ChunkedVector<std::uint64_t> data_;   // the states as reached, words_ words each
+  ChunkedVector<std::uint64_t> canon_;  // with symmetries: the canonical form of each state
   std::vector<std::uint64_t> scratch_, canon_scratch_;
-  std::vector<std::uint32_t> parent_, op_;
-  std::vector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
+  ChunkedVector<std::uint32_t> parent_, op_;
+  ChunkedVector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
   std::vector<std::uint32_t> applicable_;
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
   std::size_t next_ = 0;
