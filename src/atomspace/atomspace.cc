@@ -43,14 +43,26 @@ Handle AtomView::find_link(Type type, std::vector<Handle> outgoing) const {
 }
 
 void AtomView::canonicalize(Type type, std::vector<Handle>& out) const {
-  if (TypeRegistry::instance().is_unordered(type)) {
+  if (!TypeRegistry::instance().is_unordered(type)) return;
+  if (out.size() <= 16) {
     std::sort(out.begin(), out.end(), [&](Handle a, Handle b) { return table_->compare(a, b) < 0; });
+    return;
   }
+  // Wide links (e.g. a query's SetLink of results): sort on the content
+  // hashes gathered once, not fetched at every comparison.
+  std::vector<std::pair<std::uint64_t, Handle>> keyed;
+  keyed.reserve(out.size());
+  for (Handle h : out) keyed.emplace_back(table_->content_hash(h), h);
+  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return table_->compare(a.second, b.second) < 0;
+  });
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = keyed[i].second;
 }
 
 // ---------------------------------------------------------------- AtomSpace
 
-AtomSpace::AtomSpace() : AtomView(std::make_shared<AtomTable>()) {}
+AtomSpace::AtomSpace() : AtomView(std::make_shared<AtomTable>()) { bits_[0] = &member_bits_; }
 
 AtomSpace::AtomSpace(FrameTag, std::shared_ptr<const AtomSpace> parent)
     : AtomView(parent->table_), parent_(std::move(parent)) {}
@@ -59,7 +71,7 @@ std::shared_ptr<AtomSpace> AtomSpace::make_frame(std::shared_ptr<const AtomSpace
   return std::make_shared<AtomSpace>(FrameTag{}, std::move(parent));
 }
 
-bool AtomSpace::contains(Handle h) const {
+bool AtomSpace::contains_slow(Handle h) const {
   for (const AtomSpace* s = this; s != nullptr; s = s->parent_.get()) {
     if (s->parent_ == nullptr) {
       std::size_t w = h.id / 64;

@@ -49,11 +49,16 @@ class AtomView {
   AtomView& operator=(const AtomView&) = delete;
 
   const AtomTable& table() const { return *table_; }
+  // Is `h` in this view? Views whose membership is one or two bitsets (a root
+  // space, a planner state) answer without a virtual call.
+  bool contains(Handle h) const {
+    if (bits_[0] != nullptr) return test_bit(*bits_[0], h) || (bits_[1] != nullptr && test_bit(*bits_[1], h));
+    return contains_slow(h);
+  }
   // The table itself, to intern atoms that no space holds (e.g. the facts of
   // planner states); interning changes no space's contents.
   AtomTable& shared_table() const { return *table_; }
   std::shared_ptr<AtomTable> shared_table_ptr() const { return table_; }
-  virtual bool contains(Handle h) const = 0;
 
   Type type(Handle h) const { return table_->type(h); }
   std::string_view name(Handle h) const { return table_->name(h); }
@@ -84,7 +89,15 @@ class AtomView {
   void canonicalize(Type type, std::vector<Handle>& out) const;
 
  protected:
+  // Membership when bits_ is not set (e.g. a frame walking up its parents).
+  virtual bool contains_slow(Handle h) const = 0;
+  static bool test_bit(const std::vector<std::uint64_t>& bits, Handle h) {
+    std::size_t w = h.id / 64;
+    return w < bits.size() && ((bits[w] >> (h.id % 64)) & 1U);
+  }
+
   std::shared_ptr<AtomTable> table_;
+  const std::vector<std::uint64_t>* bits_[2] = {nullptr, nullptr};
 };
 
 class AtomSpace : public AtomView {
@@ -98,7 +111,7 @@ class AtomSpace : public AtomView {
 
   bool is_frame() const { return parent_ != nullptr; }
   const AtomSpace* parent() const { return parent_.get(); }
-  bool contains(Handle h) const override;
+  using AtomView::contains;
 
   Handle add_node(Type type, std::string_view name);
   // Adds a link over atoms of this family; makes its outgoing atoms members
@@ -123,6 +136,9 @@ class AtomSpace : public AtomView {
   // The definition of a DefinedSchemaNode / DefinedPredicateNode (or any
   // node named by a DefineLink); undefined if none.
   Handle definition(Handle name) const;
+
+ protected:
+  bool contains_slow(Handle h) const override;
 
  private:
   void insert_member(Handle h);

@@ -3,6 +3,8 @@
 namespace atomplan::planner {
 
 StateView::StateView(const Task& task) : AtomView(task.kb->shared_table_ptr()), task_(task) {
+  bits_[0] = &shared_;
+  bits_[1] = &state_;
   for (Handle f : task.static_facts) add_closure(f);
   for (Handle f : task.initial) add_structure(f);
 }

@@ -20,13 +20,14 @@ class StateView : public atomspace::AtomView {
  public:
   explicit StateView(const Task& task);
 
-  bool contains(Handle h) const override {
-    return test(shared_, h) || test(state_, h);
-  }
+  using AtomView::contains;  // two bit tests, set up in the constructor
   // Shows `s` (and hides the previously loaded state).
   void load(const State& s);
   // Makes the proper sub-atoms of a fluent visible as structure.
   void add_structure(Handle fluent);
+
+ protected:
+  bool contains_slow(Handle h) const override { return test(shared_, h) || test(state_, h); }
 
  private:
   static bool test(const std::vector<std::uint64_t>& bits, Handle h) {

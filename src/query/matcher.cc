@@ -77,6 +77,13 @@ class Search {
   // ------------------------------------------------------------ unification
   bool match(int ti, Handle a, Cont k) {
     const Term& t = terms_[static_cast<std::size_t>(ti)];
+    if (t.simple) {
+      // One way to match at most: unify directly, then continue once.
+      const std::size_t mark = trail_.size();
+      bool r = unify(t, a) ? k() : true;
+      undo(mark);
+      return r;
+    }
     switch (t.kind) {
       case Term::Kind::kConst: return t.atom == a ? k() : true;
       case Term::Kind::kVar: {
@@ -108,6 +115,38 @@ class Search {
       }
     }
     return true;
+  }
+
+  // Matches a simple term (see Term::simple); bindings go on trail_.
+  bool unify(const Term& t, Handle a) {
+    switch (t.kind) {
+      case Term::Kind::kConst: return t.atom == a;
+      case Term::Kind::kVar: {
+        Handle& slot = val_[static_cast<std::size_t>(t.var)];
+        if (slot) return slot == a;
+        if (!type_ok(t.var, a)) return false;
+        slot = a;
+        trail_.push_back(t.var);
+        return true;
+      }
+      case Term::Kind::kLink: {
+        if (tab_->type(a) != t.type || tab_->is_node(a) || a == t.atom) return false;
+        auto out = tab_->outgoing(a);
+        if (out.size() != t.children.size()) return false;
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          if (!unify(terms_[static_cast<std::size_t>(t.children[i])], out[i])) return false;
+        }
+        return true;
+      }
+      case Term::Kind::kChoice: return false;  // never simple
+    }
+    return false;
+  }
+  void undo(std::size_t mark) {
+    while (trail_.size() > mark) {
+      val_[static_cast<std::size_t>(trail_.back())] = Handle();
+      trail_.pop_back();
+    }
   }
 
   bool match_seq(const Term& t, std::size_t ci, std::span<const Handle> out, std::size_t oi, Cont k) {
@@ -489,6 +528,7 @@ class Search {
   int depth_ = 0;
   int clause_level_ = 0;
   std::vector<std::vector<Handle>> cand_bufs_;  // one candidate list per clause level
+  std::vector<int> trail_;                       // variables bound by unify(), to undo
   mutable std::vector<Handle> scratch_cur_, scratch_next_;  // candidates() work space
   Grounding grounding_;
   const GroundingSink* sink_ = nullptr;

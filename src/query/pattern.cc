@@ -98,10 +98,12 @@ class PatternCompiler {
       tm.kind = Term::Kind::kVar;
       tm.var = var;
       tm.vars = {var};
+      tm.simple = !p_.vars_[static_cast<std::size_t>(var)].glob;
       return push(std::move(tm));
     }
     if (v_.is_node(h) || !needs_structure(h, quoted)) {
       tm.kind = Term::Kind::kConst;
+      tm.simple = true;
       return push(std::move(tm));
     }
     tm.kind = (!quoted && t == types::kChoiceLink) ? Term::Kind::kChoice : Term::Kind::kLink;
@@ -115,6 +117,9 @@ class PatternCompiler {
         if (std::find(tm.vars.begin(), tm.vars.end(), vv) == tm.vars.end()) tm.vars.push_back(vv);
       }
     }
+    tm.simple = tm.kind == Term::Kind::kLink && !tm.unordered && !tm.has_glob &&
+                std::all_of(children.begin(), children.end(),
+                            [&](int c) { return p_.terms_[static_cast<std::size_t>(c)].simple; });
     tm.children = std::move(children);
     return push(std::move(tm));
   }

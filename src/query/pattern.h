@@ -42,6 +42,7 @@ struct Term {
   Kind kind = Kind::kConst;
   bool unordered = false;
   bool has_glob = false;      // a direct child is a glob
+  bool simple = false;        // no unordered link, glob or choice inside: one way to match
   Type type = 0;
   int var = -1;               // kVar: index into Pattern::variables
   Handle atom;                // the atom this term was compiled from
