@@ -69,6 +69,7 @@ add_library(atomplan_core
   src/query/pattern.cc
   src/query/matcher.cc
   src/query/executor.cc
+  src/pddl/pddl.cc
   src/planner/task.cc
   src/planner/state_view.cc
   src/planner/successors.cc

@@ -84,6 +84,14 @@ check plan-grounded-choice 2 "$bin" plan "$src/tests/data/choice-domain.scm" "$s
 contains plan-grounded-choice "$tmp/err" "ChoiceLink"
 check plan-auto-choice 0 "$bin" plan "$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm"
 contains plan-auto-choice "$tmp/err" "using the lifted engine"
+# PDDL in, FF's plan format out.
+bw="$shared/benchmarks/ipc2000-blocks"
+check plan-pddl 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl" --plan-file "$tmp/bw.plan"
+contains plan-pddl "$tmp/out" "(pick-up b)"
+[ "$(wc -l <"$tmp/bw.plan")" -eq 6 ] && passes=$((passes+1)) || { echo "FAIL pddl plan length"; fails=$((fails+1)); }
+check validate-pddl 0 "$bin" validate "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl" "$tmp/bw.plan"
+check plan-pddl-unsupported 2 "$bin" plan "$src/tests/data/pddl/adl-domain.pddl" "$src/tests/data/pddl/tiny-problem.pddl"
+contains plan-pddl-unsupported "$tmp/err" "adl-domain.pddl:2:26: unsupported requirement :conditional-effects"
 check plan-small-paper 0 "$bin" plan "$dom" "$src/tests/data/three-blocks.scm" --search paper
 
 echo "$passes passed, $fails failed"

@@ -155,6 +155,14 @@ Handle AtomSpace::add_link(Type type, std::vector<Handle> outgoing) {
   return h;
 }
 
+Handle AtomSpace::add_pending_delete(Handle target) {
+  add(target);
+  std::vector<Handle> out{target};
+  Handle h = table_->intern_link(types::kDeleteLink, out);
+  if (!contains(h)) insert_member(h);
+  return h;
+}
+
 void AtomSpace::apply_unique_link_rules(Type type, Handle h) {
   auto out = table_->outgoing(h);
   if (out.size() != 2 || table_->has_variables(h)) return;

@@ -118,6 +118,9 @@ class AtomSpace : public AtomView {
   // too. Applies the StateLink, DefineLink and DeleteLink rules above; returns
   // an undefined handle for a DeleteLink that deleted at once.
   Handle add_link(Type type, std::vector<Handle> outgoing);
+  // Adds a closed DeleteLink as an atom, without deleting: for front ends
+  // (PDDL) that build an action's effects, which must wait for the action.
+  Handle add_pending_delete(Handle target);
   // Makes an atom of the family (e.g. one from a parent or sibling) a member.
   Handle add(Handle h);
 

@@ -8,6 +8,7 @@
 #include "atomese/reader.h"
 #include "atomese/writer.h"
 #include "cli/commands.h"
+#include "pddl/pddl.h"
 #include "planner/search.h"
 #include "planner/successors.h"
 #include "planner/symmetry.h"
@@ -61,16 +62,35 @@ int exit_code(planner::SearchStatus s) {
 
 }  // namespace
 
+// Atomese or PDDL, by the files' extension.
+Result<std::shared_ptr<planner::Task>> load_any_task(const std::string& domain, const std::string& problem) {
+  if (!pddl::is_pddl_file(domain) && !pddl::is_pddl_file(problem)) return planner::load_task({domain, problem});
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = pddl::translate(*kb, domain, problem);
+  if (!top) return top.error();
+  return planner::make_task(std::move(kb), top.value());
+}
+
+// A plan step: the paper's format for Atomese tasks, FF's for PDDL ones.
+std::string step_line(const planner::Task& task, const planner::Transition& t, bool pddl_style) {
+  const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
+  if (!pddl_style) return task.step_text(a, t.values);
+  std::string s = "(" + a.name;
+  for (atomspace::Handle h : task.step_args(a, t.values)) s += " " + std::string(task.kb->name(h));
+  return s + ")";
+}
+
 int run_plan(const PlanOptions& o) {
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const auto t_load = Clock::now();
-  auto loaded = planner::load_task({o.domain, o.problem});
+  auto loaded = load_any_task(o.domain, o.problem);
   if (!loaded) {
     std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
     return kExitBadInput;
   }
   const planner::Task& task = *loaded.value();
+  const bool pddl_style = pddl::is_pddl_file(o.domain);
   std::vector<std::string> why = planner::diagnose(task);
   bool contradiction = false;
   for (const std::string& w : why) contradiction = contradiction || w.rfind("contradictory", 0) == 0;
@@ -150,7 +170,7 @@ int run_plan(const PlanOptions& o) {
   nlohmann::json steps = nlohmann::json::array();
   for (const planner::Transition& t : search->plan()) {
     const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
-    text += task.step_text(a, t.values) + "\n";
+    text += step_line(task, t, pddl_style) + "\n";
     nlohmann::json args = nlohmann::json::array();
     for (atomspace::Handle h : task.step_args(a, t.values)) args.push_back(std::string(task.kb->name(h)));
     steps.push_back({{"action", a.name}, {"args", args}});
@@ -191,7 +211,7 @@ CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o) {
 }
 
 int run_validate(const ValidateOptions& o) {
-  auto loaded = planner::load_task({o.domain, o.problem});
+  auto loaded = load_any_task(o.domain, o.problem);
   if (!loaded) {
     std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
     return kExitBadInput;

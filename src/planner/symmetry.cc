@@ -41,6 +41,11 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g)
   absl::flat_hash_set<Handle> named;
   nodes_of(kb, task.goal_atom, named);
   for (const Action& a : task.actions) nodes_of(kb, a.query, named);
+  // Kinds (the targets of InheritanceLinks: "object", a PDDL type) are not
+  // objects: they relate every member of a class.
+  for (Handle f : task.static_facts) {
+    if (kb.type(f) == atomspace::types::kInheritanceLink && kb.outgoing(f).size() == 2) named.insert(kb.outgoing(f)[1]);
+  }
   std::vector<Handle> facts = task.static_facts;
   for (std::uint32_t f = 0; f < g.num_facts(); ++f) facts.push_back(g.fact(f));
   absl::flat_hash_set<Handle> candidates, entangled;

@@ -120,10 +120,8 @@ const Action* Task::find_action(const std::string& name) const {
 }
 
 Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths) {
-  auto task = std::make_shared<Task>();
-  task->kb = std::make_shared<AtomSpace>();
-  AtomSpace& kb = *task->kb;
-  atomese::Evaluator eval(kb, [](AtomSpace& s, Handle h, bool evaluate) {
+  auto kb = std::make_shared<AtomSpace>();
+  atomese::Evaluator eval(*kb, [](AtomSpace& s, Handle h, bool evaluate) {
     return evaluate ? query::evaluate(s, h) : query::execute(s, h);
   });
   std::vector<Handle> top;
@@ -131,6 +129,13 @@ Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths) {
   for (const std::string& p : paths) {
     if (Status s = eval.load_file(p); !s) return s.error();
   }
+  return make_task(std::move(kb), top);
+}
+
+Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const std::vector<Handle>& top) {
+  auto task = std::make_shared<Task>();
+  task->kb = std::move(space);
+  AtomSpace& kb = *task->kb;
 
   // Actions and the goal, from the DefineLinks.
   std::vector<std::pair<Handle, Handle>> params = declared_pairs(kb, top, "parameters");

@@ -65,6 +65,9 @@ struct Task {
 
 // `paths` are Atomese files, loaded in order into one knowledge base.
 Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths);
+// A task from a knowledge base that another front end (e.g. PDDL) filled;
+// `top` are its top-level atoms (facts, DefineLinks, declarations).
+Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> kb, const std::vector<Handle>& top);
 
 // Explains why the task cannot be solved without searching, if it can tell:
 // contradictory facts, goal atoms naming unknown objects, goal facts that no

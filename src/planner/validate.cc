@@ -1,5 +1,8 @@
 #include "planner/validate.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include "atomese/reader.h"
 #include "atomese/sexp.h"
 #include "atomese/writer.h"
@@ -17,12 +20,23 @@ Result<std::vector<PlanStep>> parse_plan(Task& task, const std::string& text, co
     if (f.kind != atomese::Sexp::Kind::kList || f.head().empty()) {
       return Error{"a plan step is (action argument...)", file, f.line, f.column};
     }
-    PlanStep step{std::string(f.head()), {}, f.line};
+    std::string name(f.head());
+    if (task.find_action(name) == nullptr) {  // PDDL names are read in lower case
+      std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+    }
+    PlanStep step{name, {}, f.line};
     if (task.find_action(step.action) == nullptr) {
       return Error{"unknown action '" + step.action + "'", file, f.line, f.column};
     }
     for (std::size_t i = 1; i < f.children.size(); ++i) {
       const atomese::Sexp& arg = f.children[i];
+      if (arg.kind == atomese::Sexp::Kind::kSymbol || arg.kind == atomese::Sexp::Kind::kNumber) {
+        // FF's format, (stack b1 b2): a bare name is the object of that name.
+        std::string n = arg.text;
+        std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
+        step.args.push_back(task.kb->add_node(atomspace::types::kConceptNode, n));
+        continue;
+      }
       Result<atomspace::Value> v = eval.eval_form(arg, file);
       if (!v || !v->is_atom()) {
         return Error{"a plan step's arguments are atoms such as (ConceptNode \"a\")", file, arg.line, arg.column};

@@ -42,6 +42,15 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
     }
     return term;
   }
+  if (t == types::kDeleteLink && !quoted) {
+    // A rewrite's DeleteLink removes its grounded atoms (even one that was
+    // closed from the start, as a PDDL translation writes them).
+    for (Handle o : space.outgoing(term)) {
+      Handle target = substitute(space, p, g, o, quoted, nullptr);
+      if (target) space.remove(target, true);
+    }
+    return Handle();
+  }
   if (!space.table().has_variables(term)) return term;
   if (t == types::kQuoteLink) quoted = true;
   if (t == types::kUnquoteLink) quoted = false;

@@ -1,0 +1,342 @@
+#include "pddl/pddl.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+
+#include "atomese/reader.h"
+#include "atomese/sexp.h"
+
+namespace atomplan::pddl {
+namespace {
+
+using atomese::Sexp;
+using atomspace::AtomSpace;
+using atomspace::Handle;
+namespace types = atomspace::types;
+
+struct Failure {
+  std::string message;
+  int line, column;
+};
+[[noreturn]] void fail(const Sexp& at, std::string msg) { throw Failure{std::move(msg), at.line, at.column}; }
+
+bool is_symbol(const Sexp& s) { return s.kind == Sexp::Kind::kSymbol || s.kind == Sexp::Kind::kNumber; }
+const std::string& symbol(const Sexp& s, const char* what) {
+  if (!is_symbol(s)) fail(s, std::string("expected ") + what);
+  return s.text;
+}
+
+// A typed list: names with "- type" separators; the type is a name or (either t...).
+std::vector<std::pair<std::string, std::vector<std::string>>> typed_list(const std::vector<Sexp>& items,
+                                                                         std::size_t from) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> out;
+  std::size_t pending = out.size();
+  for (std::size_t i = from; i < items.size(); ++i) {
+    const Sexp& it = items[i];
+    if (is_symbol(it) && it.text == "-") {
+      if (i + 1 >= items.size()) fail(it, "'-' must be followed by a type");
+      const Sexp& t = items[++i];
+      std::vector<std::string> ts;
+      if (t.kind == Sexp::Kind::kList) {
+        if (t.head() != "either") fail(t, "a type is a name or (either type...)");
+        for (std::size_t k = 1; k < t.children.size(); ++k) ts.push_back(symbol(t.children[k], "a type name"));
+      } else {
+        ts.push_back(symbol(t, "a type name"));
+      }
+      for (std::size_t k = pending; k < out.size(); ++k) out[k].second = ts;
+      pending = out.size();
+      continue;
+    }
+    out.emplace_back(symbol(it, "a name"), std::vector<std::string>{"object"});
+  }
+  return out;
+}
+
+class Translator {
+ public:
+  Translator(AtomSpace& kb) : kb_(kb) {}
+
+  void domain(const Sexp& d) {
+    expect_define(d, "domain");
+    for (std::size_t i = 2; i < d.children.size(); ++i) {
+      const Sexp& sec = d.children[i];
+      std::string_view h = sec.head();
+      if (h == ":requirements") {
+        for (std::size_t k = 1; k < sec.children.size(); ++k) {
+          const std::string& r = symbol(sec.children[k], "a requirement");
+          static const std::set<std::string> ok = {":strips", ":typing", ":negative-preconditions", ":equality"};
+          if (!ok.count(r)) fail(sec.children[k], "unsupported requirement " + r);
+        }
+      } else if (h == ":types") {
+        for (auto& [name, parents] : typed_list(sec.children, 1)) {
+          if (parents.size() != 1) fail(sec, "a type's parent cannot be an either-type");
+          parent_[name] = parents[0];
+        }
+        // A parent that is not declared itself is a type of its own, under object.
+        std::vector<std::string> implicit;
+        for (auto& [name, par] : parent_) {
+          if (par != "object" && !parent_.count(par)) implicit.push_back(par);
+        }
+        for (const std::string& t : implicit) parent_.emplace(t, "object");
+      } else if (h == ":constants") {
+        for (auto& [name, ts] : typed_list(sec.children, 1)) declare_object(sec, name, ts);
+      } else if (h == ":predicates") {
+        for (std::size_t k = 1; k < sec.children.size(); ++k) {
+          const Sexp& p = sec.children[k];
+          if (p.kind != Sexp::Kind::kList || p.head().empty()) fail(p, "a predicate is (name ?arg...)");
+          predicates_[std::string(p.head())] = typed_list(p.children, 1).size();
+        }
+      } else if (h == ":action") {
+        actions_.push_back(&sec);
+      } else {
+        fail(sec, "unsupported domain section " + (h.empty() ? std::string("()") : std::string(h)));
+      }
+    }
+  }
+
+  void problem(const Sexp& p) {
+    expect_define(p, "problem");
+    for (std::size_t i = 2; i < p.children.size(); ++i) {
+      const Sexp& sec = p.children[i];
+      std::string_view h = sec.head();
+      if (h == ":domain" || h == ":requirements") {
+        continue;
+      } else if (h == ":objects") {
+        for (auto& [name, ts] : typed_list(sec.children, 1)) declare_object(sec, name, ts);
+      } else if (h == ":init") {
+        for (std::size_t k = 1; k < sec.children.size(); ++k) top_.push_back(fact(sec.children[k], {}));
+      } else if (h == ":goal") {
+        if (sec.children.size() != 2) fail(sec, "(:goal <formula>)");
+        std::vector<Handle> clauses;
+        condition(sec.children[1], {}, clauses, false);
+        Handle body = kb_.add_link(types::kAndLink, clauses);
+        top_.push_back(kb_.add_link(types::kDefineLink, {kb_.add_node(types::kDefinedPredicateNode, "goal"), body}));
+      } else {
+        fail(sec, "unsupported problem section " + (h.empty() ? std::string("()") : std::string(h)));
+      }
+    }
+  }
+
+  // The actions are translated last: their types need the problem's objects.
+  void actions() {
+    for (const Sexp* a : actions_) action(*a);
+  }
+
+  std::vector<Handle> take_top() { return std::move(top_); }
+
+ private:
+  static void expect_define(const Sexp& d, const char* what) {
+    if (d.head() != "define" || d.children.size() < 2 || d.children[1].head() != what) {
+      fail(d, std::string("expected (define (") + what + " name) ...)");
+    }
+  }
+
+  Handle concept_node(const std::string& n) { return kb_.add_node(types::kConceptNode, n); }
+
+  // The types an object of declared types `ts` belongs to, with supertypes.
+  std::vector<std::string> closure(const Sexp& at, std::vector<std::string> ts) {
+    std::vector<std::string> all;
+    while (!ts.empty()) {
+      std::string t = ts.back();
+      ts.pop_back();
+      if (std::find(all.begin(), all.end(), t) != all.end()) continue;
+      all.push_back(t);
+      if (t == "object") continue;
+      auto it = parent_.find(t);
+      if (it == parent_.end()) fail(at, "unknown type " + t);
+      ts.push_back(it->second);
+    }
+    return all;
+  }
+
+  // An `either` type is a type of its own: the union of its members.
+  std::string type_name(const std::vector<std::string>& ts) {
+    if (ts.size() == 1) return ts[0];
+    std::string n = "either";
+    for (const std::string& t : ts) n += "-" + t;
+    if (either_.emplace(n, ts).second) {
+      std::vector<std::pair<std::string, std::string>> known(typed_.begin(), typed_.end());
+      for (auto& [obj, type] : known) {
+        if (std::find(ts.begin(), ts.end(), type) != ts.end()) member(obj, n);
+      }
+    }
+    return n;
+  }
+
+  void declare_object(const Sexp& at, const std::string& name, const std::vector<std::string>& ts) {
+    objects_.insert(name);
+    for (const std::string& t : closure(at, ts)) member(name, t);
+  }
+  void member(const std::string& obj, const std::string& type) {
+    if (!typed_.insert({obj, type}).second) return;
+    top_.push_back(kb_.add_link(types::kInheritanceLink, {concept_node(obj), concept_node(type)}));
+    for (auto& [either, members] : either_) {
+      if (std::find(members.begin(), members.end(), type) != members.end()) member(obj, either);
+    }
+  }
+
+  Handle argument(const Sexp& a, const std::map<std::string, Handle>& vars) {
+    const std::string& n = symbol(a, "a name or a ?variable");
+    if (!n.empty() && n[0] == '?') {
+      auto it = vars.find(n);
+      if (it == vars.end()) fail(a, "variable " + n + " is not a parameter");
+      return it->second;
+    }
+    if (!objects_.count(n)) fail(a, "unknown object or constant " + n);
+    return concept_node(n);
+  }
+
+  Handle fact(const Sexp& f, const std::map<std::string, Handle>& vars) {
+    if (f.kind != Sexp::Kind::kList || f.head().empty()) fail(f, "expected an atom (predicate argument...)");
+    std::string pred(f.head());
+    auto it = predicates_.find(pred);
+    if (it == predicates_.end()) fail(f, "unknown predicate " + pred);
+    if (it->second != f.children.size() - 1) {
+      fail(f, "predicate " + pred + " takes " + std::to_string(it->second) + " arguments");
+    }
+    std::vector<Handle> args;
+    for (std::size_t i = 1; i < f.children.size(); ++i) args.push_back(argument(f.children[i], vars));
+    return kb_.add_link(types::kEvaluationLink,
+                        {kb_.add_node(types::kPredicateNode, pred), kb_.add_link(types::kListLink, args)});
+  }
+
+  // Appends the clauses of a precondition or goal: atoms (in a PresentLink),
+  // AbsentLinks for negated atoms, EqualLinks.
+  void condition(const Sexp& f, const std::map<std::string, Handle>& vars, std::vector<Handle>& out, bool negated) {
+    if (f.kind != Sexp::Kind::kList) fail(f, "expected a formula");
+    if (f.children.empty()) return;  // () : no condition
+    std::string_view h = f.head();
+    if (h == "and" && !negated) {
+      for (std::size_t i = 1; i < f.children.size(); ++i) condition(f.children[i], vars, out, false);
+    } else if (h == "not") {
+      if (f.children.size() != 2 || negated) fail(f, "(not <atom>)");
+      condition(f.children[1], vars, out, true);
+    } else if (h == "=") {
+      if (f.children.size() != 3) fail(f, "(= a b)");
+      Handle eq = kb_.add_link(types::kEqualLink, {argument(f.children[1], vars), argument(f.children[2], vars)});
+      out.push_back(negated ? kb_.add_link(types::kNotLink, {eq}) : eq);
+    } else if (h == "or" || h == "imply" || h == "forall" || h == "exists" || h == "when") {
+      fail(f, "unsupported formula (" + std::string(h) + " ...): atomplan reads STRIPS conditions");
+    } else {
+      Handle a = fact(f, vars);
+      out.push_back(kb_.add_link(negated ? types::kAbsentLink : types::kPresentLink, {a}));
+    }
+  }
+
+  void effect(const Sexp& f, const std::map<std::string, Handle>& vars, std::vector<Handle>& out) {
+    if (f.kind != Sexp::Kind::kList) fail(f, "expected an effect");
+    if (f.children.empty()) return;
+    std::string_view h = f.head();
+    if (h == "and") {
+      for (std::size_t i = 1; i < f.children.size(); ++i) effect(f.children[i], vars, out);
+    } else if (h == "not") {
+      if (f.children.size() != 2) fail(f, "(not <atom>)");
+      out.push_back(kb_.add_pending_delete(fact(f.children[1], vars)));
+    } else if (h == "forall" || h == "when" || h == "increase" || h == "decrease" || h == "assign") {
+      fail(f, "unsupported effect (" + std::string(h) + " ...): atomplan reads STRIPS effects");
+    } else {
+      out.push_back(fact(f, vars));
+    }
+  }
+
+  void action(const Sexp& a) {
+    if (a.children.size() < 2) fail(a, "(:action name ...)");
+    const std::string& name = symbol(a.children[1], "an action name");
+    const Sexp* params = nullptr;
+    const Sexp* pre = nullptr;
+    const Sexp* eff = nullptr;
+    for (std::size_t i = 2; i < a.children.size(); i += 2) {
+      const std::string& key = symbol(a.children[i], "an action key (:parameters, :precondition, :effect)");
+      if (i + 1 >= a.children.size()) fail(a.children[i], key + " needs a value");
+      const Sexp* v = &a.children[i + 1];
+      if (key == ":parameters") {
+        params = v;
+      } else if (key == ":precondition") {
+        pre = v;
+      } else if (key == ":effect") {
+        eff = v;
+      } else {
+        fail(a.children[i], "unsupported action key " + key);
+      }
+    }
+    std::map<std::string, Handle> vars;
+    std::vector<Handle> decl, clauses, param_vars;
+    if (params != nullptr) {
+      if (params->kind != Sexp::Kind::kList) fail(*params, ":parameters takes a list");
+      for (auto& [v, ts] : typed_list(params->children, 0)) {
+        if (v.empty() || v[0] != '?') fail(*params, "parameter " + v + " must start with '?'");
+        Handle var = kb_.add_node(types::kVariableNode, v);
+        vars[v] = var;
+        param_vars.push_back(var);
+        decl.push_back(kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "ConceptNode")}));
+        clauses.push_back(kb_.add_link(
+            types::kPresentLink, {kb_.add_link(types::kInheritanceLink, {var, concept_node(type_name(ts))})}));
+      }
+    }
+    if (pre != nullptr) condition(*pre, vars, clauses, false);
+    std::vector<Handle> effects;
+    if (eff != nullptr) effect(*eff, vars, effects);
+    if (effects.empty()) fail(a, "action " + name + " has no effects");
+    std::vector<Handle> query{kb_.add_link(types::kVariableList, decl), kb_.add_link(types::kAndLink, clauses)};
+    query.insert(query.end(), effects.begin(), effects.end());
+    Handle schema = kb_.add_node(types::kDefinedSchemaNode, name);
+    top_.push_back(kb_.add_link(types::kDefineLink, {schema, kb_.add_link(types::kQueryLink, query)}));
+    top_.push_back(kb_.add_link(
+        types::kEvaluationLink,
+        {kb_.add_node(types::kPredicateNode, "parameters"),
+         kb_.add_link(types::kListLink, {schema, kb_.add_link(types::kListLink, param_vars)})}));
+  }
+
+  AtomSpace& kb_;
+  std::map<std::string, std::string> parent_;
+  std::map<std::string, std::vector<std::string>> either_;
+  std::map<std::string, std::size_t> predicates_;
+  std::set<std::string> objects_;
+  std::set<std::pair<std::string, std::string>> typed_;
+  std::vector<const Sexp*> actions_;
+  std::vector<Handle> top_;
+};
+
+Result<Sexp> read_one(const std::string& path, std::string& text) {
+  Result<std::string> t = atomese::read_file(path);
+  if (!t) return t.error();
+  text = t.value();
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  Result<std::vector<Sexp>> forms = atomese::parse_sexps(text, path);
+  if (!forms) return forms.error();
+  if (forms->size() != 1) return Error{"a PDDL file holds one (define ...)", path, forms->empty() ? 1 : (*forms)[1].line,
+                                       forms->empty() ? 1 : (*forms)[1].column};
+  return std::move((*forms)[0]);
+}
+
+}  // namespace
+
+bool is_pddl_file(const std::string& path) {
+  return path.size() > 5 && path.substr(path.size() - 5) == ".pddl";
+}
+
+Result<std::vector<Handle>> translate(AtomSpace& kb, const std::string& domain_file, const std::string& problem_file) {
+  std::string dtext, ptext;
+  Result<Sexp> d = read_one(domain_file, dtext);
+  if (!d) return d.error();
+  Result<Sexp> p = read_one(problem_file, ptext);
+  if (!p) return p.error();
+  Translator tr(kb);
+  const std::string* at = &domain_file;
+  try {
+    tr.domain(d.value());
+    at = &problem_file;
+    tr.problem(p.value());
+    at = &domain_file;
+    tr.actions();
+  } catch (const Failure& f) {
+    return Error{f.message, *at, f.line, f.column};
+  } catch (const atomspace::AtomSpaceError& e) {
+    return Error{e.what(), *at};
+  }
+  return tr.take_top();
+}
+
+}  // namespace atomplan::pddl

@@ -1,0 +1,5 @@
+(define (problem light-the-far-room)
+  (:domain rooms)
+  (:objects r2d2 - robot hall - corridor lab - room)
+  (:init (at r2d2 home) (door home hall) (door hall home) (door hall lab) (door lab hall) (door lab lab))
+  (:goal (and (lit lab) (lit home) (not (at r2d2 lab)))))

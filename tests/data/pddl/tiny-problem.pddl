@@ -1,0 +1,1 @@
+(define (problem tiny) (:domain any) (:objects) (:init (p)) (:goal (q)))

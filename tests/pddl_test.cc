@@ -1,0 +1,110 @@
+// PDDL in: the IPC-2000 blocks world and the paper's task in PDDL run through
+// the same planner; unsupported PDDL is named with file:line:column.
+#include <gtest/gtest.h>
+
+#include "pddl/pddl.h"
+#include "planner/grounded.h"
+#include "planner/search.h"
+#include "planner/task.h"
+#include "planner/validate.h"
+
+namespace atomplan::pddl {
+namespace {
+
+using planner::SearchStatus;
+
+std::string shared(const std::string& p) { return std::string(ATOMPLAN_SHARED_DIR) + "/benchmarks/" + p; }
+std::string data(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/pddl/" + p; }
+
+Result<std::shared_ptr<planner::Task>> load(const std::string& d, const std::string& p) {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = translate(*kb, d, p);
+  if (!top) return top.error();
+  return planner::make_task(std::move(kb), top.value());
+}
+
+// Plans with grounded BFS and checks the plan by replaying it through the
+// matcher from the FF-format text, as `atomplan validate` does.
+std::size_t plan_length(const std::string& d, const std::string& p) {
+  auto task = load(d, p);
+  EXPECT_TRUE(task.ok()) << (task.ok() ? "" : task.error().to_string());
+  if (!task.ok()) return 0;
+  auto g = planner::GroundedTask::ground(*task.value());
+  EXPECT_TRUE(g.ok());
+  planner::ObjectSymmetries sym = planner::ObjectSymmetries::find(*task.value(), *g.value());
+  planner::GroundedBreadthFirstSearch search(*task.value(), *g.value(), {}, &sym);
+  EXPECT_EQ(search.run(), SearchStatus::kSolved);
+  std::string text;
+  for (const planner::Transition& t : search.plan()) {
+    const planner::Action& a = task.value()->actions[static_cast<std::size_t>(t.action)];
+    text += "(" + a.name;
+    for (atomspace::Handle h : task.value()->step_args(a, t.values)) text += " " + std::string(task.value()->kb->name(h));
+    text += ")\n";
+  }
+  auto steps = planner::parse_plan(*task.value(), text, "plan");
+  EXPECT_TRUE(steps.ok());
+  planner::ValidationReport r = planner::validate_plan(*task.value(), steps.value());
+  EXPECT_TRUE(r.valid) << r.message;
+  return search.plan().size();
+}
+
+TEST(Pddl, IpcBlocksWorldOptimalLengths) {
+  const std::string domain = shared("ipc2000-blocks/domain.pddl");
+  EXPECT_EQ(plan_length(domain, shared("ipc2000-blocks/track1/probBLOCKS-4-0.pddl")), 6u);
+  EXPECT_EQ(plan_length(domain, shared("ipc2000-blocks/track1/probBLOCKS-5-0.pddl")), 12u);
+  EXPECT_EQ(plan_length(domain, shared("ipc2000-blocks/track1/probBLOCKS-6-0.pddl")), 12u);
+}
+
+TEST(Pddl, ThePaperTaskInPddlHasTheSameOptimum) {
+  EXPECT_EQ(plan_length(shared("paper-assembly/domain.pddl"), shared("paper-assembly/problem.pddl")), 10u);
+}
+
+TEST(Pddl, NegativePreconditionsEqualityConstantsAndEither) {
+  // Light home and lab, and end outside the lab: 5 steps.
+  EXPECT_EQ(plan_length(data("rooms-domain.pddl"), data("rooms-problem.pddl")), 5u);
+}
+
+TEST(Pddl, TranslatesIntoQueryLinksAndFacts) {
+  auto task = load(shared("ipc2000-blocks/domain.pddl"), shared("ipc2000-blocks/track1/probBLOCKS-4-0.pddl"));
+  ASSERT_TRUE(task.ok());
+  const planner::Task& t = *task.value();
+  ASSERT_EQ(t.actions.size(), 4u);
+  EXPECT_NE(t.find_action("pick-up"), nullptr);
+  EXPECT_EQ(t.find_action("stack")->parameters.size(), 2u);
+  EXPECT_EQ(t.kb->type(t.find_action("stack")->query), atomspace::types::kQueryLink);
+  // 4 clear, 4 ontable, handempty.
+  EXPECT_EQ(t.initial.size(), 9u);
+}
+
+struct BadPddl {
+  const char* domain;
+  const char* problem;
+  const char* file;
+  int line;
+  int column;
+  const char* message;
+};
+
+TEST(Pddl, ErrorsNameTheFileLineAndWhatIsUnsupported) {
+  for (const BadPddl& b : {BadPddl{"adl-domain.pddl", "tiny-problem.pddl", "adl-domain.pddl", 2, 26,
+                                   "unsupported requirement :conditional-effects"},
+                           BadPddl{"bad-formula-domain.pddl", "tiny-problem.pddl", "bad-formula-domain.pddl", 6, 19,
+                                   "unsupported formula (or ...)"},
+                           BadPddl{"rooms-domain.pddl", "unknown-predicate-problem.pddl",
+                                   "unknown-predicate-problem.pddl", 2, 25, "unknown predicate flying"}}) {
+    auto t = load(data(b.domain), data(b.problem));
+    ASSERT_FALSE(t.ok()) << b.domain;
+    EXPECT_EQ(t.error().file, data(b.file));
+    EXPECT_EQ(t.error().line, b.line) << t.error().to_string();
+    EXPECT_EQ(t.error().column, b.column) << t.error().to_string();
+    EXPECT_NE(t.error().message.find(b.message), std::string::npos) << t.error().to_string();
+  }
+}
+
+TEST(Pddl, RecognisesFilesByExtension) {
+  EXPECT_TRUE(is_pddl_file("x/domain.pddl"));
+  EXPECT_FALSE(is_pddl_file("domain.scm"));
+}
+
+}  // namespace
+}  // namespace atomplan::pddl
