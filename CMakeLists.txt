@@ -75,6 +75,7 @@ add_library(atomplan_core
   src/planner/successors.cc
   src/planner/grounded.cc
   src/planner/symmetry.cc
+  src/planner/heuristics.cc
   src/planner/search.cc
   src/planner/validate.cc
 )

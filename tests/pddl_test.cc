@@ -4,6 +4,7 @@
 
 #include "pddl/pddl.h"
 #include "planner/grounded.h"
+#include "planner/heuristics.h"
 #include "planner/search.h"
 #include "planner/task.h"
 #include "planner/validate.h"
@@ -108,3 +109,93 @@ TEST(Pddl, RecognisesFilesByExtension) {
 
 }  // namespace
 }  // namespace atomplan::pddl
+
+namespace atomplan::planner {
+namespace {
+
+std::string bench(const std::string& p) { return std::string(ATOMPLAN_SHARED_DIR) + "/benchmarks/" + p; }
+
+struct SearchRun {
+  SearchStatus status;
+  std::vector<Transition> plan;
+  SearchStatistics stats;
+};
+
+SearchRun best_first(const Task& task, GroundedBestFirstSearch::Kind kind, const std::string& h) {
+  auto g = GroundedTask::ground(task);
+  EXPECT_TRUE(g.ok());
+  auto heur = make_heuristic(h, *g.value());
+  EXPECT_TRUE(heur.ok()) << (heur.ok() ? "" : heur.error().message);
+  GroundedBestFirstSearch s(task, *g.value(), {}, kind, std::move(heur.value()));
+  SearchStatus st = s.run();
+  return {st, s.plan(), s.statistics()};
+}
+
+SearchRun bfs(const Task& task) {
+  auto g = GroundedTask::ground(task);
+  GroundedBreadthFirstSearch s(task, *g.value(), {});
+  SearchStatus st = s.run();
+  return {st, s.plan(), s.statistics()};
+}
+
+bool valid(const Task& task, const std::vector<Transition>& plan) {
+  std::vector<PlanStep> steps;
+  for (const Transition& t : plan) {
+    const Action& a = task.actions[static_cast<std::size_t>(t.action)];
+    steps.push_back(PlanStep{a.name, task.step_args(a, t.values), 0});
+  }
+  ValidationReport r = validate_plan(task, steps);
+  EXPECT_TRUE(r.valid) << r.message;
+  return r.valid;
+}
+
+std::shared_ptr<Task> blocks(const std::string& problem) {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = pddl::translate(*kb, bench("ipc2000-blocks/domain.pddl"), bench("ipc2000-blocks/track1/" + problem));
+  EXPECT_TRUE(top.ok());
+  return make_task(std::move(kb), top.value()).value();
+}
+
+// A* with an admissible heuristic finds plans as short as breadth-first
+// search; h_max expands fewer states than blind search.
+TEST(HeuristicSearch, AStarIsOptimal) {
+  for (const char* p : {"probBLOCKS-4-0.pddl", "probBLOCKS-5-1.pddl", "probBLOCKS-6-2.pddl"}) {
+    auto task = blocks(p);
+    SearchRun base = bfs(*task);
+    SearchRun hmax = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "hmax");
+    SearchRun blind = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "blind");
+    ASSERT_EQ(hmax.status, SearchStatus::kSolved) << p;
+    EXPECT_EQ(hmax.plan.size(), base.plan.size()) << p;
+    EXPECT_EQ(blind.plan.size(), base.plan.size()) << p;
+    EXPECT_LE(hmax.stats.expanded, blind.stats.expanded) << p;
+    EXPECT_TRUE(valid(*task, hmax.plan)) << p;
+  }
+}
+
+TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
+  auto task = blocks("probBLOCKS-10-0.pddl");
+  SearchRun ff = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
+  ASSERT_EQ(ff.status, SearchStatus::kSolved);
+  EXPECT_TRUE(valid(*task, ff.plan));
+  EXPECT_GE(ff.plan.size(), 34u);  // the optimum is 34
+  SearchRun add = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hadd");
+  ASSERT_EQ(add.status, SearchStatus::kSolved);
+  EXPECT_TRUE(valid(*task, add.plan));
+}
+
+TEST(HeuristicSearch, RelaxedUnreachableGoalsAreDeadEnds) {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = pddl::translate(*kb, std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/pddl/rooms-domain.pddl",
+                             std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/pddl/rooms-problem.pddl");
+  ASSERT_TRUE(top.ok());
+  auto task = make_task(std::move(kb), top.value()).value();
+  auto g = GroundedTask::ground(*task);
+  auto h = make_heuristic("hmax", *g.value());
+  ASSERT_TRUE(h.ok());
+  std::vector<std::uint64_t> init = g.value()->pack(task->initial);
+  EXPECT_GT(h.value()->compute(init.data()), 0);
+  EXPECT_FALSE(make_heuristic("hgoodluck", *g.value()).ok());
+}
+
+}  // namespace
+}  // namespace atomplan::planner

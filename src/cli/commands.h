@@ -23,6 +23,7 @@ struct PlanOptions {
   std::string domain;
   std::string problem;
   std::string search = "bfs";
+  std::string alias;
   std::string engine = "auto";
   bool no_symmetry = false;
   bool json = false;

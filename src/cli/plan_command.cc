@@ -9,6 +9,7 @@
 #include "atomese/writer.h"
 #include "cli/commands.h"
 #include "pddl/pddl.h"
+#include "planner/heuristics.h"
 #include "planner/search.h"
 #include "planner/successors.h"
 #include "planner/symmetry.h"
@@ -25,11 +26,19 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   c->add_option("problem", o.problem, "Atomese problem: facts, and (DefineLink (DefinedPredicateNode \"goal\") ...)")
       ->required()
       ->check(CLI::ExistingFile);
+  std::string heuristics;
+  for (const auto& h : planner::heuristic_registry()) {
+    heuristics += "\n    " + h.name + "(): " + h.description;
+  }
   c->add_option("--search", o.search,
                 "bfs: breadth-first graph search, optimal in plan length (default); "
-                "paper: the tree search of Thiella et al. 2021, section 3")
-      ->check(CLI::IsMember({"bfs", "paper"}))
+                "paper: the tree search of Thiella et al. 2021, section 3; "
+                "astar(H()): A*, optimal with an admissible H; gbfs(H()): greedy best-first "
+                "(grounded engine). Heuristics H:" +
+                    heuristics)
       ->capture_default_str();
+  c->add_option("--alias", o.alias, "fast = gbfs(hff()), optimal = astar(hmax())")
+      ->check(CLI::IsMember({"fast", "optimal"}));
   c->add_option("--engine", o.engine,
                 "Successor generation for bfs: lifted (the matcher runs the QueryLinks on each state), grounded "
                 "(operators ground once, packed states), auto (grounded where the domain allows it)")
@@ -81,6 +90,23 @@ std::string step_line(const planner::Task& task, const planner::Transition& t, b
 }
 
 int run_plan(const PlanOptions& o) {
+  // The search: bfs, paper, astar(h()), gbfs(h()), or an alias.
+  std::string search_name = o.search, heuristic_name;
+  if (o.alias == "fast") search_name = "gbfs(hff())";
+  if (o.alias == "optimal") search_name = "astar(hmax())";
+  if (search_name != "bfs" && search_name != "paper") {
+    auto open = search_name.find('(');
+    std::string algo = search_name.substr(0, open);
+    bool shape_ok = open != std::string::npos && search_name.size() > open + 4 &&
+                    search_name.compare(search_name.size() - 3, 3, "())") == 0 && (algo == "astar" || algo == "gbfs");
+    if (!shape_ok) {
+      std::cerr << "atomplan: unknown search '" << search_name
+                << "': use bfs, paper, astar(H()) or gbfs(H()) (see plan --help)\n";
+      return kExitBadInput;
+    }
+    heuristic_name = search_name.substr(open + 1, search_name.size() - open - 4);
+    search_name = algo;
+  }
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const auto t_load = Clock::now();
@@ -117,12 +143,17 @@ int run_plan(const PlanOptions& o) {
   planner::LiftedSuccessorGenerator gen(task);
   std::unique_ptr<planner::GroundedTask> grounded;
   std::string engine = "lifted";
-  if (o.search == "bfs" && o.engine != "lifted") {
+  const bool heuristic_search = search_name == "astar" || search_name == "gbfs";
+  if (heuristic_search && o.engine == "lifted") {
+    std::cerr << "atomplan: " << search_name << " runs on the grounded engine only\n";
+    return kExitBadInput;
+  }
+  if (search_name != "paper" && o.engine != "lifted") {
     auto g = planner::GroundedTask::ground(task);
     if (g) {
       grounded = std::move(g.value());
       engine = "grounded";
-    } else if (o.engine == "grounded") {
+    } else if (o.engine == "grounded" || heuristic_search) {
       std::cerr << "atomplan: the grounded engine cannot run this domain: " << g.error().message << "\n";
       return kExitBadInput;
     } else if (!o.quiet) {
@@ -131,8 +162,19 @@ int run_plan(const PlanOptions& o) {
   }
   std::unique_ptr<planner::SearchAlgorithm> search;
   planner::ObjectSymmetries symmetries;
-  if (o.search == "paper") {
+  if (search_name == "paper") {
     search = std::make_unique<planner::PaperSearch>(task, gen, limits);
+  } else if (heuristic_search) {
+    auto h = planner::make_heuristic(heuristic_name, *grounded);
+    if (!h) {
+      std::cerr << "atomplan: " << h.error().message << "\n";
+      return kExitBadInput;
+    }
+    if (!o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
+    auto kind = search_name == "astar" ? planner::GroundedBestFirstSearch::Kind::kAStar
+                                       : planner::GroundedBestFirstSearch::Kind::kGreedy;
+    search = std::make_unique<planner::GroundedBestFirstSearch>(task, *grounded, limits, kind, std::move(h.value()),
+                                                                &symmetries);
   } else if (grounded) {
     if (!o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
     search = std::make_unique<planner::GroundedBreadthFirstSearch>(task, *grounded, limits, &symmetries);
@@ -142,17 +184,19 @@ int run_plan(const PlanOptions& o) {
   if (!o.quiet) {
     search->set_progress([](const planner::SearchStatistics& s) {
       std::cerr << "[" << s.seconds << " s] expanded " << s.expanded << ", generated " << s.generated << ", states "
-                << s.states << ", memory " << s.peak_bytes / (1024 * 1024) << " MB\n";
+                << s.states;
+      if (s.best_h >= 0) std::cerr << ", best h " << s.best_h;
+      std::cerr << ", memory " << s.peak_bytes / (1024 * 1024) << " MB\n";
     });
   }
   const double ground_ms = ms_since(t_ground);
   planner::SearchStatus status = search->run();
   const planner::SearchStatistics& st = search->statistics();
   if (!o.quiet) {
-    std::cerr << "search " << o.search << " (" << engine;
+    std::cerr << "search " << (o.alias.empty() ? o.search : o.alias) << " (" << engine;
     if (grounded) std::cerr << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
     for (const auto& cls : symmetries.classes()) std::cerr << ", " << cls.size() << " interchangeable objects";
-    std::cerr << "): " << planner::to_string(status) << "; " << (o.search == "paper" ? "iterations (expanded) " : "expanded ")
+    std::cerr << "): " << planner::to_string(status) << "; " << (search_name == "paper" ? "iterations (expanded) " : "expanded ")
               << st.expanded
               << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000 << " ms, peak "
               << st.peak_bytes / 1024 << " KB (load " << load_ms << " ms, grounding " << ground_ms << " ms)\n";
@@ -182,7 +226,7 @@ int run_plan(const PlanOptions& o) {
                      {"expanded", st.expanded},
                      {"generated", st.generated},
                      {"seconds", st.seconds},
-                     {"search", o.search},
+                     {"search", o.alias.empty() ? o.search : o.alias},
                      {"engine", engine}};
     std::cout << j.dump() << "\n";
   } else {

@@ -55,6 +55,9 @@ class GroundedTask {
   bool is_goal(const std::uint64_t* bits);
   // False when some fact the goal needs can never hold.
   bool goal_reachable() const { return goal_reachable_; }
+  // A goal without variables: facts that must hold (goal_facts) and must not.
+  bool goal_is_ground() const { return goal_is_ground_; }
+  const std::vector<std::uint32_t>& goal_facts() const { return goal_pos_; }
 
  private:
   explicit GroundedTask(const Task& task) : task_(task), lifted_(task) {}

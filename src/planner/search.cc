@@ -150,21 +150,18 @@ SearchStatus BreadthFirstSearch::step() {
   return SearchStatus::kInProgress;
 }
 
-// ---------------------------------------------------------------- grounded BFS
+// ---------------------------------------------------------------- packed states
 
-GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                                                       const ObjectSymmetries* symmetries)
-    : SearchAlgorithm(task, limits),
-      g_(grounded),
+PackedStates::PackedStates(std::size_t words, const ObjectSymmetries* symmetries)
+    : words_(words),
       symmetries_(symmetries != nullptr && !symmetries->empty() ? symmetries : nullptr),
-      words_(grounded.words()),
-      data_(grounded.words()),
-      canon_(grounded.words()),
-      scratch_(grounded.words()),
-      canon_scratch_(grounded.words()),
+      data_(words),
+      canon_(words),
+      scratch_(words),
+      canon_scratch_(words),
       index_(0, Hash{this}, Eq{this}) {}
 
-std::size_t GroundedBreadthFirstSearch::hash_words(const std::uint64_t* w) const {
+std::size_t PackedStates::hash_words(const std::uint64_t* w) const {
   std::uint64_t h = 0x243f6a8885a308d3ULL;
   for (std::size_t i = 0; i < words_; ++i) {
     h = (h ^ w[i]) * 0x9e3779b97f4a7c15ULL;
@@ -173,11 +170,11 @@ std::size_t GroundedBreadthFirstSearch::hash_words(const std::uint64_t* w) const
   return static_cast<std::size_t>(h);
 }
 
-std::size_t GroundedBreadthFirstSearch::memory_bytes() const {
+std::size_t PackedStates::bytes() const {
   return data_.bytes() + canon_.bytes() + hashes_.bytes() + parent_.bytes() + op_.bytes() + index_.capacity() * 5;
 }
 
-std::pair<std::uint32_t, bool> GroundedBreadthFirstSearch::insert_scratch() {
+std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::uint32_t op) {
   const std::uint64_t* k = scratch_.data();
   if (symmetries_) {
     symmetries_->canonicalize(scratch_.data(), canon_scratch_.data());
@@ -190,41 +187,133 @@ std::pair<std::uint32_t, bool> GroundedBreadthFirstSearch::insert_scratch() {
   data_.push_back(scratch_.data());
   if (symmetries_) canon_.push_back(canon_scratch_.data());
   *hashes_.push_back() = h;
+  *parent_.push_back() = parent;
+  *op_.push_back() = op;
   index_.insert(id);
   return {id, true};
 }
 
+std::vector<Transition> PackedStates::path(std::uint32_t id, const GroundedTask& g) const {
+  std::vector<Transition> plan;
+  for (std::uint32_t s = id; s != 0; s = parent(s)) {
+    const Operator& o = g.operators()[op(s)];
+    plan.push_back(Transition{o.action, o.values});
+  }
+  std::reverse(plan.begin(), plan.end());
+  return plan;
+}
+
+// ---------------------------------------------------------------- grounded BFS
+
+GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                                                       const ObjectSymmetries* symmetries)
+    : SearchAlgorithm(task, limits), g_(grounded), states_(grounded.words(), symmetries) {}
+
 SearchStatus GroundedBreadthFirstSearch::step() {
   if (!started_) {
     started_ = true;
-    scratch_ = g_.pack(task_.initial);
-    insert_scratch();
-    *parent_.push_back() = 0;
-    *op_.push_back() = 0;
+    std::vector<std::uint64_t> init = g_.pack(task_.initial);
+    std::copy(init.begin(), init.end(), states_.scratch());
+    states_.insert(0, 0);
     stats_.states = 1;
-    if (g_.is_goal(scratch_.data())) return SearchStatus::kSolved;
+    if (g_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
     if (!g_.goal_reachable()) return SearchStatus::kUnsolvable;
   }
-  if (next_ >= parent_.size()) return SearchStatus::kUnsolvable;
+  if (next_ >= states_.size()) return SearchStatus::kUnsolvable;
   auto id = static_cast<std::uint32_t>(next_++);
   ++stats_.expanded;
-  const auto& ops = g_.operators();
-  g_.applicable_operators(bits(id), applicable_);
+  g_.applicable_operators(states_.bits(id), applicable_);
   for (std::uint32_t o : applicable_) {
     ++stats_.generated;
-    g_.apply(ops[o], bits(id), scratch_.data());
-    auto [sid, fresh] = insert_scratch();
+    g_.apply(g_.operators()[o], states_.bits(id), states_.scratch());
+    auto [sid, fresh] = states_.insert(id, o);
     if (!fresh) continue;
-    *parent_.push_back() = id;
-    *op_.push_back() = o;
     ++stats_.states;
-    if (g_.is_goal(bits(sid))) {
-      for (std::uint32_t s = sid; s != 0; s = *parent_[s]) {
-        const Operator& op = ops[*op_[s]];
-        plan_.push_back(Transition{op.action, op.values});
-      }
-      std::reverse(plan_.begin(), plan_.end());
+    if (g_.is_goal(states_.bits(sid))) {
+      plan_ = states_.path(sid, g_);
       return SearchStatus::kSolved;
+    }
+  }
+  return SearchStatus::kInProgress;
+}
+
+// ---------------------------------------------------------------- best-first
+
+GroundedBestFirstSearch::GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                                                 Kind kind, std::unique_ptr<Heuristic> h,
+                                                 const ObjectSymmetries* symmetries)
+    : SearchAlgorithm(task, limits), gt_(grounded), kind_(kind), h_(std::move(h)), states_(grounded.words(), symmetries) {}
+
+void GroundedBestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, int h) {
+  int key = kind_ == Kind::kAStar ? static_cast<int>(g) + h : h;
+  q.push(Entry{key, h, g, id});
+}
+
+SearchStatus GroundedBestFirstSearch::step() {
+  if (!started_) {
+    started_ = true;
+    std::vector<std::uint64_t> init = gt_.pack(task_.initial);
+    std::copy(init.begin(), init.end(), states_.scratch());
+    states_.insert(0, 0);
+    stats_.states = 1;
+    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
+    int h = h_->compute(states_.bits(0));
+    if (h == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
+    stats_.best_h = h;
+    g_of_.push_back(0);
+    closed_.push_back(0);
+    if (kind_ == Kind::kGreedy && gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
+    push(open_, 0, 0, h);
+  }
+  // Take from the preferred list every other time, when it has something.
+  bool from_preferred = !preferred_open_.empty() && ((pops_++ & 1) != 0 || open_.empty());
+  Queue& q = from_preferred ? preferred_open_ : open_;
+  if (q.empty()) return SearchStatus::kUnsolvable;
+  Entry e = q.top();
+  q.pop();
+  if (closed_[e.id] || e.g != g_of_[e.id]) return SearchStatus::kInProgress;  // stale entry
+  closed_[e.id] = 1;
+  if (kind_ == Kind::kAStar && gt_.is_goal(states_.bits(e.id))) {
+    plan_ = states_.path(e.id, gt_);
+    return SearchStatus::kSolved;
+  }
+  ++stats_.expanded;
+  // The state's own preferred operators (h_FF) were computed when it was
+  // generated; recompute here so that they belong to this state.
+  std::vector<std::uint32_t> preferred;
+  if (kind_ == Kind::kGreedy) {
+    h_->compute(states_.bits(e.id));
+    preferred = h_->preferred();
+    std::sort(preferred.begin(), preferred.end());
+  }
+  gt_.applicable_operators(states_.bits(e.id), applicable_);
+  const std::vector<std::uint32_t> ops = applicable_;
+  for (std::uint32_t o : ops) {
+    ++stats_.generated;
+    gt_.apply(gt_.operators()[o], states_.bits(e.id), states_.scratch());
+    const std::uint32_t g = e.g + 1;
+    auto [sid, fresh] = states_.insert(e.id, o);
+    if (!fresh) {
+      if (kind_ == Kind::kAStar && !closed_[sid] && g < g_of_[sid]) {  // a shorter path to an open state
+        g_of_[sid] = g;
+        states_.set_parent(sid, e.id, o);
+        push(open_, sid, g, h_->compute(states_.bits(sid)));
+      }
+      continue;
+    }
+    ++stats_.states;
+    g_of_.push_back(g);
+    closed_.push_back(0);
+    if (kind_ == Kind::kGreedy && gt_.is_goal(states_.bits(sid))) {
+      plan_ = states_.path(sid, gt_);
+      return SearchStatus::kSolved;
+    }
+    int h = h_->compute(states_.bits(sid));
+    if (h == Heuristic::kInfinity) continue;  // a dead end, even relaxed
+    if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
+    push(open_, sid, g, h);
+    if (kind_ == Kind::kGreedy && std::binary_search(preferred.begin(), preferred.end(), o)) {
+      push(preferred_open_, sid, g, h);
     }
   }
   return SearchStatus::kInProgress;

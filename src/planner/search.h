@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <functional>
+#include <queue>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include <absl/container/flat_hash_set.h>
 
 #include "planner/grounded.h"
+#include "planner/heuristics.h"
 #include "planner/successors.h"
 #include "planner/symmetry.h"
 #include "planner/task.h"
@@ -41,6 +43,7 @@ struct SearchLimits {
 };
 
 struct SearchStatistics {
+  int best_h = -1;  // heuristic searches: the best h seen so far
   long long expanded = 0;
   long long generated = 0;
   long long states = 0;  // distinct states stored (BFS) / nodes stored (paper)
@@ -125,6 +128,64 @@ class BreadthFirstSearch : public SearchAlgorithm {
   std::vector<State> successors_;
 };
 
+// The grounded searches' store of packed states: each state once (by its
+// canonical form when symmetries are given), with the parent and operator
+// that first reached it, in chunked storage that never moves.
+class PackedStates {
+ public:
+  PackedStates(std::size_t words, const ObjectSymmetries* symmetries);
+  std::size_t words() const { return words_; }
+  std::size_t size() const { return hashes_.size(); }
+  const std::uint64_t* bits(std::uint32_t id) const { return data_[id]; }
+  std::uint32_t parent(std::uint32_t id) const { return *parent_[id]; }
+  std::uint32_t op(std::uint32_t id) const { return *op_[id]; }
+  void set_parent(std::uint32_t id, std::uint32_t parent, std::uint32_t op) {
+    *parent_[id] = parent;
+    *op_[id] = op;
+  }
+  // Where a successor is written before insert().
+  std::uint64_t* scratch() { return scratch_.data(); }
+  // The id of the state in scratch(), and whether it is new (a new state
+  // gets `parent` and `op`).
+  std::pair<std::uint32_t, bool> insert(std::uint32_t parent, std::uint32_t op);
+  // The transitions from state 0 to `id`.
+  std::vector<Transition> path(std::uint32_t id, const GroundedTask& g) const;
+  std::size_t bytes() const;
+
+ private:
+  struct Hash {
+    using is_transparent = void;
+    const PackedStates* s;
+    std::size_t operator()(std::uint32_t id) const { return *s->hashes_[id]; }
+    std::size_t operator()(const std::uint64_t* w) const { return s->hash_words(w); }
+  };
+  struct Eq {
+    using is_transparent = void;
+    const PackedStates* s;
+    bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
+    bool operator()(std::uint32_t a, const std::uint64_t* w) const {
+      const std::uint64_t* k = s->key(a);
+      for (std::size_t i = 0; i < s->words_; ++i) {
+        if (k[i] != w[i]) return false;
+      }
+      return true;
+    }
+    bool operator()(const std::uint64_t* w, std::uint32_t a) const { return (*this)(a, w); }
+  };
+  // The form duplicates are detected on: the state itself, or its canonical form.
+  const std::uint64_t* key(std::uint32_t id) const { return symmetries_ ? canon_[id] : bits(id); }
+  std::size_t hash_words(const std::uint64_t* w) const;
+
+  std::size_t words_;
+  const ObjectSymmetries* symmetries_;
+  ChunkedVector<std::uint64_t> data_;   // the states as reached, words_ words each
+  ChunkedVector<std::uint64_t> canon_;  // with symmetries: the canonical form of each state
+  std::vector<std::uint64_t> scratch_, canon_scratch_;
+  ChunkedVector<std::uint32_t> parent_, op_;
+  ChunkedVector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
+  absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
+};
+
 // Breadth-first graph search on the grounded engine's packed states: the
 // same algorithm as BreadthFirstSearch (same plans), at a fraction of the cost.
 class GroundedBreadthFirstSearch : public SearchAlgorithm {
@@ -136,47 +197,54 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
 
  protected:
   SearchStatus step() override;
-  std::size_t memory_bytes() const override;
+  std::size_t memory_bytes() const override { return states_.bytes(); }
 
  private:
-  struct Hash {
-    using is_transparent = void;
-    const GroundedBreadthFirstSearch* s;
-    std::size_t operator()(std::uint32_t id) const { return *s->hashes_[id]; }
-    std::size_t operator()(const std::uint64_t* w) const { return s->hash_words(w); }
-  };
-  struct Eq {
-    using is_transparent = void;
-    const GroundedBreadthFirstSearch* s;
-    bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
-    bool operator()(std::uint32_t a, const std::uint64_t* w) const {
-      const std::uint64_t* k = s->key(a);
-      for (std::size_t i = 0; i < s->words_; ++i) {
-        if (k[i] != w[i]) return false;
-      }
-      return true;
-    }
-    bool operator()(const std::uint64_t* w, std::uint32_t a) const { return (*this)(a, w); }
-  };
-  const std::uint64_t* bits(std::uint32_t id) const { return data_[id]; }
-  // The form duplicates are detected on: the state itself, or its canonical form.
-  const std::uint64_t* key(std::uint32_t id) const { return symmetries_ ? canon_[id] : bits(id); }
-  std::size_t hash_words(const std::uint64_t* w) const;
-  // The id of the state in `scratch_`, and whether it is new.
-  std::pair<std::uint32_t, bool> insert_scratch();
-
   GroundedTask& g_;
-  const ObjectSymmetries* symmetries_;
-  std::size_t words_;
-  ChunkedVector<std::uint64_t> data_;   // the states as reached, words_ words each
-  ChunkedVector<std::uint64_t> canon_;  // with symmetries: the canonical form of each state
-  std::vector<std::uint64_t> scratch_, canon_scratch_;
-  ChunkedVector<std::uint32_t> parent_, op_;
-  ChunkedVector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
+  PackedStates states_;
   std::vector<std::uint32_t> applicable_;
-  absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
   std::size_t next_ = 0;
   bool started_ = false;
+};
+
+// Best-first search on packed states with a heuristic: A* (f = g + h, the
+// goal tested at expansion; optimal with an admissible, consistent h such as
+// hmax or blind) or greedy best-first (h alone, the goal tested when a state
+// is generated; with preferred operators, which h_FF gives, their successors
+// also go to a second open list that is taken from in turn).
+class GroundedBestFirstSearch : public SearchAlgorithm {
+ public:
+  enum class Kind { kAStar, kGreedy };
+  GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, Kind kind,
+                          std::unique_ptr<Heuristic> h, const ObjectSymmetries* symmetries = nullptr);
+
+ protected:
+  SearchStatus step() override;
+  std::size_t memory_bytes() const override { return states_.bytes() + g_of_.capacity() * 8; }
+
+ private:
+  struct Entry {
+    int key, h;
+    std::uint32_t g, id;
+    bool operator>(const Entry& o) const {
+      if (key != o.key) return key > o.key;
+      if (h != o.h) return h > o.h;
+      return id > o.id;
+    }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+  void push(Queue& q, std::uint32_t id, std::uint32_t g, int h);
+
+  GroundedTask& gt_;
+  Kind kind_;
+  std::unique_ptr<Heuristic> h_;
+  PackedStates states_;
+  std::vector<std::uint32_t> g_of_;
+  std::vector<char> closed_;
+  Queue open_, preferred_open_;
+  std::vector<std::uint32_t> applicable_;
+  bool started_ = false;
+  long long pops_ = 0;
 };
 
 class PaperSearch : public SearchAlgorithm {

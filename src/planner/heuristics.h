@@ -1,0 +1,46 @@
+// Heuristics on the grounded engine's states (delete relaxation).
+//
+// A Heuristic implements one compute(state): an estimate of the number of
+// actions to the goal, or kInfinity when the goal is unreachable even with
+// deletes ignored (a proven dead end). h_max and h_add are computed by one
+// relaxed exploration (a Dijkstra over facts, unit costs); h_FF extracts a
+// relaxed plan from h_add's best supporters and reports its operators that
+// apply in the state as preferred. h_max is admissible (and consistent);
+// h_add and h_FF are not. All need a goal without variables.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/grounded.h"
+
+namespace atomplan::planner {
+
+class Heuristic {
+ public:
+  static constexpr int kInfinity = std::numeric_limits<int>::max();
+  virtual ~Heuristic() = default;
+  virtual int compute(const std::uint64_t* state) = 0;
+  // Operators the last compute() recommends (h_FF only).
+  const std::vector<std::uint32_t>& preferred() const { return preferred_; }
+  virtual bool admissible() const = 0;
+
+ protected:
+  std::vector<std::uint32_t> preferred_;
+};
+
+struct HeuristicInfo {
+  std::string name;         // as written in --search, e.g. "hmax"
+  std::string description;  // for --help
+  bool admissible;
+};
+const std::vector<HeuristicInfo>& heuristic_registry();
+
+// Makes the named heuristic ("blind", "hmax", "hadd", "hff"); an error for
+// an unknown name or a goal it cannot handle.
+Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GroundedTask& task);
+
+}  // namespace atomplan::planner
