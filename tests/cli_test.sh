@@ -92,6 +92,16 @@ contains plan-pddl "$tmp/out" "(pick-up b)"
 check validate-pddl 0 "$bin" validate "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl" "$tmp/bw.plan"
 check plan-pddl-unsupported 2 "$bin" plan "$src/tests/data/pddl/adl-domain.pddl" "$src/tests/data/pddl/tiny-problem.pddl"
 contains plan-pddl-unsupported "$tmp/err" "adl-domain.pddl:2:26: unsupported requirement :conditional-effects"
+# Heuristic search.
+check plan-optimal 0 "$bin" plan "$dom" "$paper" --alias optimal -q
+[ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL astar(hmax()) length"; fails=$((fails+1)); }
+check plan-fast 0 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --plan-file "$tmp/fast.plan" -q
+check validate-fast 0 "$bin" validate "$dom" "$paper" "$tmp/fast.plan"
+check plan-bad-heuristic 2 "$bin" plan "$dom" "$paper" --search "astar(hgoodluck())"
+contains plan-bad-heuristic "$tmp/err" "unknown heuristic 'hgoodluck'"
+check plan-bad-search-shape 2 "$bin" plan "$dom" "$paper" --search "astar(hmax("
+contains plan-bad-search-shape "$tmp/err" "unknown search"
+check plan-heuristic-lifted 2 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --engine lifted
 check plan-small-paper 0 "$bin" plan "$dom" "$src/tests/data/three-blocks.scm" --search paper
 
 echo "$passes passed, $fails failed"

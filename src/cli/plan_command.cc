@@ -20,10 +20,13 @@ namespace atomplan::cli {
 
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   CLI::App* c = app.add_subcommand("plan", "Find a plan: the shortest sequence of actions from the facts to the goal");
-  c->add_option("domain", o.domain, "Atomese domain: actions as (DefineLink (DefinedSchemaNode ...) (QueryLink ...))")
+  c->add_option("domain", o.domain,
+                "Atomese domain (.scm): actions as (DefineLink (DefinedSchemaNode ...) (QueryLink ...)); or a PDDL "
+                "domain (.pddl)")
       ->required()
       ->check(CLI::ExistingFile);
-  c->add_option("problem", o.problem, "Atomese problem: facts, and (DefineLink (DefinedPredicateNode \"goal\") ...)")
+  c->add_option("problem", o.problem,
+                "Atomese problem: facts, and (DefineLink (DefinedPredicateNode \"goal\") ...); or a PDDL problem")
       ->required()
       ->check(CLI::ExistingFile);
   std::string heuristics;
