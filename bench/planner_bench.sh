@@ -20,6 +20,11 @@ for n in 4-0 5-0 6-0 7-0 8-0; do
   python3 "$here/blocks_to_atomese.py" "$shared/benchmarks/ipc2000-blocks/track1/probBLOCKS-$n.pddl" >"$tmp/$n.scm"
   instances+=("probBLOCKS-$n:$tmp/$n.scm")
 done
+# Larger instances, read as PDDL (heuristic searches only).
+bw=$shared/benchmarks/ipc2000-blocks
+for p in track1/probBLOCKS-10-0 track1/probBLOCKS-12-0 track1/probBLOCKS-15-0 track2/probblocks-25-0; do
+  instances+=("$(basename "$p"):$bw/$p.pddl")
+done
 
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
@@ -27,15 +32,18 @@ echo "| instance | search | engine | solved | length | expanded | search time | 
 echo "|---|---|---|---|---|---|---|---|---|"
 for entry in "${instances[@]}"; do
   name=${entry%%:*}; prob=${entry#*:}
-  for config in "bfs grounded" "bfs lifted" "paper lifted"; do
+  for config in "bfs grounded" "bfs lifted" "paper lifted" "astar(hmax()) grounded" "gbfs(hff()) grounded"; do
     set -- $config; search=$1; engine=$2
     # The tree search is exponential in the plan length: run it where it can end.
-    case "$search:$name" in paper:probBLOCKS-7-0|paper:probBLOCKS-8-0) continue ;; esac
+    case "$search:$name" in paper:probBLOCKS-7-0|paper:probBLOCKS-8-0|paper:probBLOCKS-1*|paper:probblocks*) continue ;; esac
+    # Blind searches do not end on the larger instances.
+    case "$search:$name" in bfs:probBLOCKS-1*|bfs:probblocks*|astar*:probblocks*) continue ;; esac
     limit=60; n=$runs
     if [ "$search" = paper ]; then limit=$paper_limit; n=1; fi
     : >"$tmp/times"
     for _ in $(seq "$n"); do
-      /usr/bin/time -f "%e %M" -o "$tmp/time" "$bin" plan "$dom" "$prob" --search "$search" --engine "$engine" \
+      d=$dom; case "$prob" in *.pddl) d=$bw/domain.pddl ;; esac
+      /usr/bin/time -f "%e %M" -o "$tmp/time" "$bin" plan "$d" "$prob" --search "$search" --engine "$engine" \
         --time-limit "$limit" --json -q >"$tmp/out" 2>/dev/null
       awk '{print $1}' "$tmp/time" >>"$tmp/times"
     done

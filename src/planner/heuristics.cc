@@ -1,7 +1,6 @@
 #include "planner/heuristics.h"
 
 #include <algorithm>
-#include <queue>
 
 namespace atomplan::planner {
 namespace {
@@ -71,15 +70,22 @@ class Relaxed : public Heuristic {
   }
 
  private:
+  // A Dijkstra over facts with unit-cost operators: costs are small
+  // integers, so the queue is a list of buckets.
   void explore(const std::uint64_t* s) {
     const auto& ops = t_.operators();
     std::fill(cost_.begin(), cost_.end(), kInfinity);
-    using Item = std::pair<int, std::uint32_t>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    for (std::uint32_t f = 0; f < t_.num_facts(); ++f) {
-      if ((s[f / 64] >> (f % 64)) & 1U) {
-        cost_[f] = 0;
-        queue.emplace(0, f);
+    for (auto& b : buckets_) b.clear();
+    auto reach = [&](std::uint32_t f, int c, std::uint32_t by) {
+      if (c >= cost_[f]) return;
+      cost_[f] = c;
+      supporter_[f] = by;
+      if (static_cast<std::size_t>(c) >= buckets_.size()) buckets_.resize(static_cast<std::size_t>(c) + 1);
+      buckets_[static_cast<std::size_t>(c)].push_back(f);
+    };
+    for (std::size_t w = 0; w < t_.words(); ++w) {
+      for (std::uint64_t word = s[w]; word != 0; word &= word - 1) {
+        reach(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word))), 0, 0);
       }
     }
     for (std::uint32_t o = 0; o < ops.size(); ++o) {
@@ -87,23 +93,17 @@ class Relaxed : public Heuristic {
       op_cost_[o] = 0;
     }
     auto fire = [&](std::uint32_t o) {
-      int c = op_cost_[o] + 1;
-      for (std::uint32_t a : ops[o].add) {
-        if (c < cost_[a]) {
-          cost_[a] = c;
-          supporter_[a] = o;
-          queue.emplace(c, a);
-        }
-      }
+      for (std::uint32_t a : ops[o].add) reach(a, op_cost_[o] + 1, o);
     };
     for (std::uint32_t o : no_pre_) fire(o);
-    while (!queue.empty()) {
-      auto [c, f] = queue.top();
-      queue.pop();
-      if (c > cost_[f]) continue;
-      for (std::uint32_t o : by_pre_[f]) {
-        op_cost_[o] = kind_ == Kind::kMax ? std::max(op_cost_[o], c) : op_cost_[o] + c;
-        if (--unsat_[o] == 0) fire(o);
+    for (std::size_t c = 0; c < buckets_.size(); ++c) {
+      for (std::size_t i = 0; i < buckets_[c].size(); ++i) {  // the bucket may grow while read
+        std::uint32_t f = buckets_[c][i];
+        if (cost_[f] != static_cast<int>(c)) continue;  // reached more cheaply since
+        for (std::uint32_t o : by_pre_[f]) {
+          op_cost_[o] = kind_ == Kind::kMax ? std::max(op_cost_[o], static_cast<int>(c)) : op_cost_[o] + static_cast<int>(c);
+          if (--unsat_[o] == 0) fire(o);
+        }
       }
     }
   }
@@ -115,6 +115,7 @@ class Relaxed : public Heuristic {
   std::vector<int> cost_, op_cost_;
   std::vector<std::uint32_t> supporter_, unsat_;
   std::vector<char> marked_, seen_;
+  std::vector<std::vector<std::uint32_t>> buckets_;
 };
 
 }  // namespace

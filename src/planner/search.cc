@@ -278,11 +278,15 @@ SearchStatus GroundedBestFirstSearch::step() {
     return SearchStatus::kSolved;
   }
   ++stats_.expanded;
-  // The state's own preferred operators (h_FF) were computed when it was
-  // generated; recompute here so that they belong to this state.
+  // Greedy search evaluates lazily, as LAMA does: a state's h (and its
+  // preferred operators) is computed when it is expanded, and its successors
+  // wait in the open lists under their parent's h.
   std::vector<std::uint32_t> preferred;
+  int parent_h = e.h;
   if (kind_ == Kind::kGreedy) {
-    h_->compute(states_.bits(e.id));
+    parent_h = h_->compute(states_.bits(e.id));
+    if (parent_h == Heuristic::kInfinity) return SearchStatus::kInProgress;  // a dead end, even relaxed
+    if (stats_.best_h < 0 || parent_h < stats_.best_h) stats_.best_h = parent_h;
     preferred = h_->preferred();
     std::sort(preferred.begin(), preferred.end());
   }
@@ -304,17 +308,19 @@ SearchStatus GroundedBestFirstSearch::step() {
     ++stats_.states;
     g_of_.push_back(g);
     closed_.push_back(0);
-    if (kind_ == Kind::kGreedy && gt_.is_goal(states_.bits(sid))) {
-      plan_ = states_.path(sid, gt_);
-      return SearchStatus::kSolved;
+    if (kind_ == Kind::kGreedy) {
+      if (gt_.is_goal(states_.bits(sid))) {
+        plan_ = states_.path(sid, gt_);
+        return SearchStatus::kSolved;
+      }
+      push(open_, sid, g, parent_h);
+      if (std::binary_search(preferred.begin(), preferred.end(), o)) push(preferred_open_, sid, g, parent_h);
+      continue;
     }
     int h = h_->compute(states_.bits(sid));
     if (h == Heuristic::kInfinity) continue;  // a dead end, even relaxed
     if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
     push(open_, sid, g, h);
-    if (kind_ == Kind::kGreedy && std::binary_search(preferred.begin(), preferred.end(), o)) {
-      push(preferred_open_, sid, g, h);
-    }
   }
   return SearchStatus::kInProgress;
 }
