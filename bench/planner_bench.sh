@@ -45,10 +45,11 @@ for entry in "${instances[@]}"; do
       d=$dom; case "$prob" in *.pddl) d=$bw/domain.pddl ;; esac
       /usr/bin/time -f "%e %M" -o "$tmp/time" "$bin" plan "$d" "$prob" --search "$search" --engine "$engine" \
         --time-limit "$limit" --json -q >"$tmp/out" 2>/dev/null
-      awk '{print $1}' "$tmp/time" >>"$tmp/times"
+      tail -n 1 "$tmp/time" | awk '{print $1}' >>"$tmp/times"
+      grep -q '"solved":true' "$tmp/out" || break  # a run that hit its limit is not repeated
     done
     wall=$(median <"$tmp/times")
-    rss=$(awk '{printf "%.1f MB", $2/1024}' "$tmp/time")
+    rss=$(tail -n 1 "$tmp/time" | awk '{printf "%.1f MB", $2/1024}')
     json=$(cat "$tmp/out")
     solved=$(echo "$json" | grep -o '"solved":[a-z]*' | cut -d: -f2)
     length=$(echo "$json" | grep -o '"length":[0-9]*' | cut -d: -f2)
