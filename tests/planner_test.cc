@@ -320,6 +320,15 @@ TEST(GroundedEngine, GroundsThePaperTaskIntoOperators) {
   }
 }
 
+TEST(GroundedEngine, TooManyOperatorsIsAnErrorNotAnExplosion) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task, 50);  // the task needs 110
+  ASSERT_FALSE(g.ok());
+  EXPECT_NE(g.error().message.find("more than 50 operators"), std::string::npos) << g.error().message;
+  EXPECT_TRUE(GroundedTask::ground(*task, 110).ok());
+}
+
 TEST(GroundedEngine, DomainsItCannotExpressAreRefused) {
   auto task = load({src("tests/data/choice-domain.scm"), src("tests/data/lights-problem.scm")});
   ASSERT_TRUE(task);

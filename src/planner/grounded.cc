@@ -52,7 +52,7 @@ Status supported(const Action& a) {
 
 }  // namespace
 
-Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task) {
+Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std::size_t max_operators) {
   for (const Action& a : task.actions) {
     if (Status s = supported(a); !s) return s.error();
   }
@@ -66,8 +66,10 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task) {
   StateView view(task);
   absl::flat_hash_set<Handle> reached(task.initial.begin(), task.initial.end());
   std::vector<std::vector<std::vector<Handle>>> groundings(task.actions.size());
+  std::size_t total = 0;
   for (bool changed = true; changed;) {
     changed = false;
+    total = 0;
     State current(reached.begin(), reached.end());
     std::sort(current.begin(), current.end());
     view.load(current);
@@ -76,9 +78,13 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task) {
       groundings[ai].clear();
       query::GroundingSink sink = [&](const query::Grounding& gr) {
         groundings[ai].push_back(gr.values);
-        return true;
+        return ++total <= max_operators;  // stop the matcher at the limit
       };
       matchers[ai].run(view, {}, sink);
+      if (total > max_operators) {
+        return Error{"the actions ground into more than " + std::to_string(max_operators) + " operators (action \"" +
+                     a.name + "\" alone has " + std::to_string(groundings[ai].size()) + "+)"};
+      }
       for (const auto& values : groundings[ai]) {
         for (Handle add : a.adds) {
           Handle h = task.instantiate(a, values, add);

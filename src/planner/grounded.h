@@ -35,7 +35,11 @@ struct Operator {
 
 class GroundedTask {
  public:
-  static Result<std::unique_ptr<GroundedTask>> ground(const Task& task);
+  // Fails (rather than running out of memory) when the actions would ground
+  // into more than `max_operators` operators; the planner then stays lifted.
+  static constexpr std::size_t kDefaultMaxOperators = 2'000'000;
+  static Result<std::unique_ptr<GroundedTask>> ground(const Task& task,
+                                                      std::size_t max_operators = kDefaultMaxOperators);
 
   std::size_t num_facts() const { return facts_.size(); }
   std::size_t words() const { return words_; }
