@@ -380,7 +380,7 @@ struct Evaluator::Impl {
             }
             name = format_number(d);
           }
-          if (reg.is_a(type, types::kTypeNode) && type == types::kTypeNode && !reg.find(*name)) {
+          if (type == types::kTypeNode && !reg.find(*name)) {
             fail(s.children[i], "unknown atom type '" + *name + "' in TypeNode; did you mean '" + reg.nearest(*name) + "'?");
           }
         }

@@ -233,6 +233,19 @@ class Search {
     return tab_->of_exact_type(t.type).size();
   }
 
+  // Every atom of the view a variable may take (its types, or any atom), in handle order.
+  void atoms_for(int var, std::vector<Handle>& out) const {
+    const Variable& vr = p_.variables()[static_cast<std::size_t>(var)];
+    if (vr.typed) {
+      for (Type ty : vr.types) v_->for_each_of_type(ty, [&](Handle h) { out.push_back(h); });
+      if (vr.types.size() > 1) std::sort(out.begin(), out.end());
+      return;
+    }
+    for (std::uint32_t h = 0; h < tab_->size(); ++h) {
+      if (v_->contains(Handle(h))) out.emplace_back(h);
+    }
+  }
+
   void candidates(int ti, const std::vector<Anchor>& anchors, std::size_t anchor, std::vector<Handle>& out) const {
     out.clear();
     const Term& t = terms_[static_cast<std::size_t>(ti)];
@@ -240,15 +253,7 @@ class Search {
       if (t.kind == Term::Kind::kConst) {
         if (v_->contains(t.atom)) out.push_back(t.atom);
       } else if (t.kind == Term::Kind::kVar) {
-        const Variable& vr = p_.variables()[static_cast<std::size_t>(t.var)];
-        if (vr.typed) {
-          for (Type ty : vr.types) v_->for_each_of_type(ty, [&](Handle h) { out.push_back(h); });
-          if (vr.types.size() > 1) std::sort(out.begin(), out.end());
-        } else {
-          for (std::uint32_t i = 0; i < tab_->size(); ++i) {
-            if (v_->contains(Handle(i))) out.emplace_back(i);
-          }
-        }
+        atoms_for(t.var, out);
       } else if (t.kind == Term::Kind::kLink) {
         v_->for_each_of_type(t.type, [&](Handle h) { out.push_back(h); });
       }
@@ -366,17 +371,7 @@ class Search {
     if (i == imp.size()) return report();
     int var = imp[i];
     std::vector<Handle> cands;
-    Term probe;
-    probe.kind = Term::Kind::kVar;
-    const Variable& vr = p_.variables()[static_cast<std::size_t>(var)];
-    if (vr.typed) {
-      for (Type ty : vr.types) v_->for_each_of_type(ty, [&](Handle h) { cands.push_back(h); });
-      std::sort(cands.begin(), cands.end());
-    } else {
-      for (std::uint32_t h = 0; h < tab_->size(); ++h) {
-        if (v_->contains(Handle(h))) cands.emplace_back(h);
-      }
-    }
+    atoms_for(var, cands);
     for (Handle c : cands) {
       if (!type_ok(var, c)) continue;
       val_[static_cast<std::size_t>(var)] = c;
