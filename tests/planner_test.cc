@@ -361,7 +361,7 @@ TEST(Symmetry, CanonicalFormsMergeSymmetricStatesOnly) {
   const AtomSpace& kb = *task->kb;
   auto canon = [&](State s) {
     std::sort(s.begin(), s.end());
-    std::vector<std::uint64_t> bits = g.value()->pack(s), out(bits.size());
+    std::vector<std::uint64_t> bits = g.value()->pack(s), out(sym.key_words());
     sym.canonicalize(bits.data(), out.data());
     return out;
   };

@@ -155,15 +155,16 @@ SearchStatus BreadthFirstSearch::step() {
 PackedStates::PackedStates(std::size_t words, const ObjectSymmetries* symmetries)
     : words_(words),
       symmetries_(symmetries != nullptr && !symmetries->empty() ? symmetries : nullptr),
+      key_words_(symmetries_ ? symmetries_->key_words() : words),
       data_(words),
-      canon_(words),
+      canon_(key_words_),
       scratch_(words),
-      canon_scratch_(words),
+      canon_scratch_(key_words_),
       index_(0, Hash{this}, Eq{this}) {}
 
 std::size_t PackedStates::hash_words(const std::uint64_t* w) const {
   std::uint64_t h = 0x243f6a8885a308d3ULL;
-  for (std::size_t i = 0; i < words_; ++i) {
+  for (std::size_t i = 0; i < key_words_; ++i) {
     h = (h ^ w[i]) * 0x9e3779b97f4a7c15ULL;
     h ^= h >> 31;
   }

@@ -165,7 +165,7 @@ class PackedStates {
     bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
     bool operator()(std::uint32_t a, const std::uint64_t* w) const {
       const std::uint64_t* k = s->key(a);
-      for (std::size_t i = 0; i < s->words_; ++i) {
+      for (std::size_t i = 0; i < s->key_words_; ++i) {
         if (k[i] != w[i]) return false;
       }
       return true;
@@ -178,8 +178,9 @@ class PackedStates {
 
   std::size_t words_;
   const ObjectSymmetries* symmetries_;
+  std::size_t key_words_;  // words_, or the symmetries' key length
   ChunkedVector<std::uint64_t> data_;   // the states as reached, words_ words each
-  ChunkedVector<std::uint64_t> canon_;  // with symmetries: the canonical form of each state
+  ChunkedVector<std::uint64_t> canon_;  // with symmetries: the key of each state
   std::vector<std::uint64_t> scratch_, canon_scratch_;
   ChunkedVector<std::uint32_t> parent_, op_;
   ChunkedVector<std::size_t> hashes_;  // per state, so that rehashing never reads the states

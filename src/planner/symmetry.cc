@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/flat_hash_set.h>
@@ -96,16 +95,21 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g)
     // Nothing to reorder if no state fact is about the class; signatures are
     // 64-bit masks, so wider classes are left alone.
     if (cl.templates == 0 || cl.templates > 64) continue;
-    cl.slot.assign(members.size(), std::vector<std::int32_t>(cl.templates, -1));
-    cl.present.assign(members.size(), 0);
+    cl.slot.assign(members.size() * cl.templates, -1);
     for (std::size_t i = 0; i < members.size(); ++i) {
-      for (auto [j, f] : per_member[i]) {
-        cl.slot[i][j] = static_cast<std::int32_t>(f);
-        cl.present[i] |= std::uint64_t{1} << j;
-      }
+      for (auto [j, f] : per_member[i]) cl.slot[i * cl.templates + j] = static_cast<std::int32_t>(f);
     }
     sym.classes_.push_back(std::move(cl));
   }
+  sym.outside_.assign(sym.words_, ~std::uint64_t{0});
+  std::size_t sig_bits = 0;
+  for (const Class& c : sym.classes_) {
+    for (std::int32_t f : c.slot) {
+      if (f >= 0) sym.outside_[f >> 6] &= ~(std::uint64_t{1} << (f & 63));
+    }
+    sig_bits += c.members.size() * c.templates;
+  }
+  sym.key_words_ = sym.words_ + (sig_bits + 63) / 64;
   return sym;
 }
 
@@ -116,40 +120,34 @@ std::vector<std::vector<Handle>> ObjectSymmetries::classes() const {
 }
 
 void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* out) const {
-  auto test = [&](std::int32_t f) { return f >= 0 && ((bits[f / 64] >> (f % 64)) & 1U); };
-  std::copy(bits, bits + words_, out);
+  for (std::size_t w = 0; w < words_; ++w) out[w] = bits[w] & outside_[w];
+  std::fill(out + words_, out + key_words_, 0);
+  std::size_t at = 0;  // the next bit of the signature part
+  auto append = [&](std::uint64_t value, std::size_t width) {
+    std::uint64_t* word = out + words_ + at / 64;
+    const std::size_t shift = at % 64;
+    word[0] |= value << shift;
+    if (shift + width > 64) word[1] |= value >> (64 - shift);
+    at += width;
+  };
   std::vector<std::uint64_t>& sig = sig_;
-  std::vector<std::uint32_t>& order = order_;
   for (const Class& c : classes_) {
     const std::size_t k = c.members.size();
-    sig.assign(k, 0);
+    const std::size_t t = c.templates;
+    sig.resize(k);
+    // Each member's signature, kept sorted (insertion; classes are small).
     for (std::size_t i = 0; i < k; ++i) {
-      for (std::size_t j = 0; j < c.templates; ++j) {
-        if (test(c.slot[i][j])) sig[i] |= std::uint64_t{1} << j;
+      const std::int32_t* slot = c.slot.data() + i * t;
+      std::uint64_t s = 0;
+      for (std::size_t j = 0; j < t; ++j) {
+        const std::int32_t f = slot[j];
+        if (f >= 0) s |= ((bits[f >> 6] >> (f & 63)) & 1U) << j;
       }
+      std::size_t p = i;
+      for (; p > 0 && sig[p - 1] < s; --p) sig[p] = sig[p - 1];
+      sig[p] = s;
     }
-    order.resize(k);
-    std::iota(order.begin(), order.end(), 0U);
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return sig[a] != sig[b] ? sig[a] > sig[b] : a < b;
-    });
-    // Member order[i]'s facts move to member i; keep the class as it is if
-    // some moved fact does not exist.
-    bool representable = true;
-    for (std::size_t i = 0; i < k && representable; ++i) representable = (sig[order[i]] & ~c.present[i]) == 0;
-    if (!representable) continue;
-    for (std::size_t i = 0; i < k; ++i) {
-      for (std::size_t j = 0; j < c.templates; ++j) {
-        std::int32_t f = c.slot[i][j];
-        if (f < 0) continue;
-        std::uint64_t bit = std::uint64_t{1} << (f % 64);
-        if ((sig[order[i]] >> j) & 1U) {
-          out[f / 64] |= bit;
-        } else {
-          out[f / 64] &= ~bit;
-        }
-      }
-    }
+    for (std::size_t i = 0; i < k; ++i) append(sig[i], t);
   }
 }
 
