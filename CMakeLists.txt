@@ -70,6 +70,7 @@ add_library(atomplan_core
   src/query/matcher.cc
   src/query/executor.cc
   src/pddl/pddl.cc
+  src/pddl/export.cc
   src/planner/task.cc
   src/planner/state_view.cc
   src/planner/successors.cc
@@ -83,7 +84,7 @@ target_include_directories(atomplan_core PUBLIC src)
 target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
 
 find_package(nlohmann_json REQUIRED)
-add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc)
+add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc src/cli/export_command.cc)
 target_link_libraries(atomplan PRIVATE atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(NOT ATOMPLAN_SANITIZE)
   target_link_options(atomplan PRIVATE -static-libstdc++ -static-libgcc)

@@ -10,6 +10,7 @@ add_executable(atomplan_tests
   corpus_test.cc
   planner_test.cc
   pddl_test.cc
+  export_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 target_compile_definitions(atomplan_tests PRIVATE

@@ -104,5 +104,15 @@ contains plan-bad-search-shape "$tmp/err" "unknown search"
 check plan-heuristic-lifted 2 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --engine lifted
 check plan-small-paper 0 "$bin" plan "$dom" "$src/tests/data/three-blocks.scm" --search paper
 
+# PDDL out: the exported paper task plans to the same 10 steps.
+check export-help 0 "$bin" export-pddl --help && contains export-help "$tmp/out" "outdir"
+check export-paper 0 "$bin" export-pddl "$dom" "$paper" "$tmp/pddl"
+contains export-paper "$tmp/pddl/domain.pddl" "(define (domain manipulation)"
+contains export-paper "$tmp/pddl/problem.pddl" "(define (problem paper-assembly)"
+check plan-exported 0 "$bin" plan "$tmp/pddl/domain.pddl" "$tmp/pddl/problem.pddl" -q
+[ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL exported plan length"; fails=$((fails+1)); }
+check export-choice 2 "$bin" export-pddl "$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm" "$tmp/choice"
+contains export-choice "$tmp/err" "ChoiceLink"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

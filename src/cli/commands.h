@@ -44,4 +44,12 @@ struct ValidateOptions {
 CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o);
 int run_validate(const ValidateOptions& o);
 
+struct ExportOptions {
+  std::string domain;
+  std::string problem;
+  std::string outdir;
+};
+CLI::App* add_export_command(CLI::App& app, ExportOptions& o);
+int run_export(const ExportOptions& o);
+
 }  // namespace atomplan::cli

@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   CLI::App* plan = add_plan_command(app, plan_opts);
   ValidateOptions val_opts;
   CLI::App* validate = add_validate_command(app, val_opts);
+  ExportOptions export_opts;
+  CLI::App* export_pddl = add_export_command(app, export_opts);
 
   try {
     app.parse(argc, argv);
@@ -69,5 +71,6 @@ int main(int argc, char** argv) {
   if (run->parsed()) return run_files(run_inputs);
   if (plan->parsed()) return run_plan(plan_opts);
   if (validate->parsed()) return run_validate(val_opts);
+  if (export_pddl->parsed()) return run_export(export_opts);
   return kExitBadInput;
 }

@@ -222,6 +222,15 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
   return task;
 }
 
+bool is_declaration(const AtomSpace& kb, Handle fact) {
+  if (kb.type(fact) != types::kEvaluationLink || kb.outgoing(fact).size() != 2) return false;
+  Handle p = kb.outgoing(fact)[0];
+  if (kb.type(p) != types::kPredicateNode) return false;
+  static constexpr std::string_view kinds[] = {"parameters", "follows", "functional", "irreflexive", "acyclic",
+                                               "at-most-one"};
+  return std::find(std::begin(kinds), std::end(kinds), kb.name(p)) != std::end(kinds);
+}
+
 std::vector<std::string> diagnose(const Task& task) {
   std::vector<std::string> why;
   const AtomSpace& kb = *task.kb;

@@ -69,6 +69,11 @@ Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths);
 // `top` are its top-level atoms (facts, DefineLinks, declarations).
 Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> kb, const std::vector<Handle>& top);
 
+// True for the planner's own declarations among the facts: (Evaluation
+// (Predicate K) ...) with K one of parameters, follows, functional,
+// irreflexive, acyclic, at-most-one.
+bool is_declaration(const AtomSpace& kb, Handle fact);
+
 // Explains why the task cannot be solved without searching, if it can tell:
 // contradictory facts, goal atoms naming unknown objects, goal facts that no
 // action adds and the initial state lacks. Empty when nothing is found.
