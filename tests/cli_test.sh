@@ -94,7 +94,7 @@ check plan-pddl-unsupported 2 "$bin" plan "$src/tests/data/pddl/adl-domain.pddl"
 contains plan-pddl-unsupported "$tmp/err" "adl-domain.pddl:2:26: unsupported requirement :conditional-effects"
 # Heuristic search.
 check plan-optimal 0 "$bin" plan "$dom" "$paper" --alias optimal -q
-[ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL astar(hmax()) length"; fails=$((fails+1)); }
+[ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL astar(lmcut()) length"; fails=$((fails+1)); }
 check plan-fast 0 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --plan-file "$tmp/fast.plan" -q
 check validate-fast 0 "$bin" validate "$dom" "$paper" "$tmp/fast.plan"
 check plan-bad-heuristic 2 "$bin" plan "$dom" "$paper" --search "astar(hgoodluck())"

@@ -172,6 +172,52 @@ TEST(HeuristicSearch, AStarIsOptimal) {
   }
 }
 
+// LM-cut is admissible (never above the true distance, checked along optimal
+// plans), dominates h_max, and A* with it stays optimal with fewer expansions.
+TEST(HeuristicSearch, LmCutIsAdmissibleAndStrongerThanHmax) {
+  for (const char* p : {"probBLOCKS-4-0.pddl", "probBLOCKS-5-1.pddl", "probBLOCKS-6-2.pddl", "probBLOCKS-7-0.pddl"}) {
+    auto task = blocks(p);
+    auto g = GroundedTask::ground(*task);
+    ASSERT_TRUE(g.ok());
+    SearchRun base = bfs(*task);
+    ASSERT_EQ(base.status, SearchStatus::kSolved);
+    auto lmcut = make_heuristic("lmcut", *g.value());
+    auto hmax = make_heuristic("hmax", *g.value());
+    ASSERT_TRUE(lmcut.ok() && hmax.ok());
+    EXPECT_TRUE(lmcut.value()->admissible());
+    // Along the optimal plan: h(s) <= remaining steps, and hmax <= lmcut.
+    std::vector<std::uint64_t> s = g.value()->pack(task->initial), next(s.size());
+    bool stronger_somewhere = false;
+    for (std::size_t i = 0; i <= base.plan.size(); ++i) {
+      int lc = lmcut.value()->compute(s.data());
+      int hm = hmax.value()->compute(s.data());
+      EXPECT_LE(lc, static_cast<int>(base.plan.size() - i)) << p << " step " << i;
+      EXPECT_GE(lc, hm) << p << " step " << i;
+      stronger_somewhere = stronger_somewhere || lc > hm;
+      if (i == base.plan.size()) {
+        EXPECT_EQ(lc, 0) << p;
+        break;
+      }
+      const Transition& t = base.plan[i];
+      const Operator* op = nullptr;
+      for (const Operator& o : g.value()->operators()) {
+        if (o.action == t.action && o.values == t.values) op = &o;
+      }
+      ASSERT_NE(op, nullptr);
+      ASSERT_TRUE(g.value()->applicable(*op, s.data()));
+      g.value()->apply(*op, s.data(), next.data());
+      s = next;
+    }
+    EXPECT_TRUE(stronger_somewhere) << p;
+    SearchRun a = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "lmcut");
+    SearchRun b = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "hmax");
+    ASSERT_EQ(a.status, SearchStatus::kSolved) << p;
+    EXPECT_EQ(a.plan.size(), base.plan.size()) << p;
+    EXPECT_LE(a.stats.expanded, b.stats.expanded) << p;
+    EXPECT_TRUE(valid(*task, a.plan)) << p;
+  }
+}
+
 TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
   auto task = blocks("probBLOCKS-10-0.pddl");
   SearchRun ff = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");

@@ -40,7 +40,7 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
                 "(grounded engine). Heuristics H:" +
                     heuristics)
       ->capture_default_str();
-  c->add_option("--alias", o.alias, "fast = gbfs(hff()), optimal = astar(hmax())")
+  c->add_option("--alias", o.alias, "fast = gbfs(hff()), optimal = astar(lmcut())")
       ->check(CLI::IsMember({"fast", "optimal"}));
   c->add_option("--engine", o.engine,
                 "Successor generation for bfs: lifted (the matcher runs the QueryLinks on each state), grounded "
@@ -96,7 +96,7 @@ int run_plan(const PlanOptions& o) {
   // The search: bfs, paper, astar(h()), gbfs(h()), or an alias.
   std::string search_name = o.search, heuristic_name;
   if (o.alias == "fast") search_name = "gbfs(hff())";
-  if (o.alias == "optimal") search_name = "astar(hmax())";
+  if (o.alias == "optimal") search_name = "astar(lmcut())";
   if (search_name != "bfs" && search_name != "paper") {
     auto open = search_name.find('(');
     std::string algo = search_name.substr(0, open);

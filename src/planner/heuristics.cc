@@ -118,12 +118,224 @@ class Relaxed : public Heuristic {
   std::vector<std::vector<std::uint32_t>> buckets_;
 };
 
+// LM-cut (Helmert & Domshlak 2009): repeatedly computes h_max, takes the
+// cut of operators that cross from the facts reachable without the "goal
+// zone" into it (in the justification graph of h_max's precondition choices),
+// adds the cut's cheapest cost to h and subtracts it from the cut's costs.
+// Every cut is a disjunctive action landmark, so the sum is admissible.
+// After a cut, h_max is updated incrementally (values only fall). The
+// operators' lists are flattened into arrays for locality; marks are
+// generation stamps, so nothing is cleared between rounds.
+class LmCut : public Heuristic {
+ public:
+  explicit LmCut(const GroundedTask& t) : t_(t) {
+    const auto& ops = t.operators();
+    const std::size_t nf = t.num_facts();
+    auto flatten = [&](auto member, std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& data) {
+      begin.assign(1, 0);
+      for (const Operator& o : ops) {
+        const std::vector<std::uint32_t>& v = o.*member;
+        data.insert(data.end(), v.begin(), v.end());
+        begin.push_back(static_cast<std::uint32_t>(data.size()));
+      }
+    };
+    flatten(&Operator::pre, pre_begin_, pre_);
+    flatten(&Operator::add, add_begin_, add_);
+    // Fact -> operators, for preconditions and for add effects.
+    auto invert = [&](const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& data,
+                      std::vector<std::uint32_t>& inv_begin, std::vector<std::uint32_t>& inv) {
+      inv_begin.assign(nf + 1, 0);
+      for (std::uint32_t f : data) ++inv_begin[f + 1];
+      for (std::size_t f = 0; f < nf; ++f) inv_begin[f + 1] += inv_begin[f];
+      inv.resize(data.size());
+      std::vector<std::uint32_t> at(inv_begin.begin(), inv_begin.end() - 1);
+      for (std::uint32_t o = 0; o < ops.size(); ++o) {
+        for (std::uint32_t i = begin[o]; i < begin[o + 1]; ++i) inv[at[data[i]]++] = o;
+      }
+    };
+    invert(pre_begin_, pre_, by_pre_begin_, by_pre_);
+    invert(add_begin_, add_, by_add_begin_, by_add_);
+    for (std::uint32_t o = 0; o < ops.size(); ++o) {
+      if (pre_begin_[o] == pre_begin_[o + 1]) no_pre_.push_back(o);
+    }
+    value_.resize(nf);
+    zone_.assign(nf, 0);
+    reached_.assign(nf, 0);
+    cost_.resize(ops.size());
+    unsat_.resize(ops.size());
+    pcf_.resize(ops.size());
+  }
+  bool admissible() const override { return true; }
+
+  int compute(const std::uint64_t* s) override {
+    std::fill(cost_.begin(), cost_.end(), 1);
+    int h = 0;
+    explore(s);
+    const std::uint32_t* pcf = pcf_.data();
+    const std::uint32_t* unsat = unsat_.data();
+    std::uint32_t* zone = zone_.data();
+    std::uint32_t* reached = reached_.data();
+    for (;;) {
+      std::uint32_t top = 0;
+      int gmax = -1;
+      for (std::uint32_t g : t_.goal_facts()) {
+        if (value_[g] == kInfinity) return kInfinity;
+        if (value_[g] > gmax) gmax = value_[g], top = g;
+      }
+      if (gmax <= 0) return h;
+      const std::uint32_t stamp = ++stamp_;
+      // The goal zone: back from the costliest goal through zero-cost
+      // operators' precondition choices.
+      std::vector<std::uint32_t>& stack = stack_;
+      stack.assign(1, top);
+      zone[top] = stamp;
+      while (!stack.empty()) {
+        std::uint32_t f = stack.back();
+        stack.pop_back();
+        for (std::uint32_t i = by_add_begin_[f]; i < by_add_begin_[f + 1]; ++i) {
+          std::uint32_t o = by_add_[i];
+          if (cost_[o] != 0 || unsat[o] != 0 || pcf[o] == kNone) continue;
+          std::uint32_t p = pcf[o];
+          if (zone[p] != stamp) zone[p] = stamp, stack.push_back(p);
+        }
+      }
+      // Forward from the state without entering the zone; the operators that
+      // would enter it are the cut.
+      cut_.clear();
+      stack.clear();
+      for (std::size_t w = 0; w < t_.words(); ++w) {
+        for (std::uint64_t word = s[w]; word != 0; word &= word - 1) {
+          auto f = static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
+          reached[f] = stamp;
+          stack.push_back(f);
+        }
+      }
+      auto follow = [&](std::uint32_t o) {
+        bool in_cut = false;
+        for (std::uint32_t i = add_begin_[o]; i < add_begin_[o + 1]; ++i) {
+          std::uint32_t e = add_[i];
+          if (zone[e] == stamp) {
+            in_cut = true;
+          } else if (reached[e] != stamp) {
+            reached[e] = stamp;
+            stack.push_back(e);
+          }
+        }
+        if (in_cut) cut_.push_back(o);
+      };
+      for (std::uint32_t o : no_pre_) follow(o);
+      while (!stack.empty()) {
+        std::uint32_t f = stack.back();
+        stack.pop_back();
+        for (std::uint32_t i = by_pre_begin_[f]; i < by_pre_begin_[f + 1]; ++i) {
+          std::uint32_t o = by_pre_[i];
+          if (pcf[o] == f && unsat[o] == 0) follow(o);
+        }
+      }
+      if (cut_.empty()) return h;  // cannot happen with a finite h_max; be safe
+      int m = kInfinity;
+      for (std::uint32_t o : cut_) m = std::min(m, cost_[o]);
+      h += m;
+      for (std::uint32_t o : cut_) cost_[o] -= m;
+      update_after_cut();
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+  void push(std::uint32_t f, int c) {
+    value_[f] = c;
+    if (static_cast<std::size_t>(c) >= buckets_.size()) buckets_.resize(static_cast<std::size_t>(c) + 1);
+    buckets_[static_cast<std::size_t>(c)].push_back(f);
+  }
+
+  // h_max under cost_, with each reached operator's precondition choice
+  // (its costliest precondition; kNone for none).
+  void explore(const std::uint64_t* s) {
+    std::fill(value_.begin(), value_.end(), kInfinity);
+    for (auto& b : buckets_) b.clear();
+    for (std::size_t w = 0; w < t_.words(); ++w) {
+      for (std::uint64_t word = s[w]; word != 0; word &= word - 1) {
+        push(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word))), 0);
+      }
+    }
+    for (std::uint32_t o = 0; o < unsat_.size(); ++o) {
+      unsat_[o] = pre_begin_[o + 1] - pre_begin_[o];
+      pcf_[o] = kNone;
+    }
+    auto fire = [&](std::uint32_t o, int at) {
+      const int c = at + cost_[o];
+      for (std::uint32_t i = add_begin_[o]; i < add_begin_[o + 1]; ++i) {
+        if (c < value_[add_[i]]) push(add_[i], c);
+      }
+    };
+    for (std::uint32_t o : no_pre_) fire(o, 0);
+    for (std::size_t c = 0; c < buckets_.size(); ++c) {
+      for (std::size_t i = 0; i < buckets_[c].size(); ++i) {  // the bucket may grow while read
+        std::uint32_t f = buckets_[c][i];
+        if (value_[f] != static_cast<int>(c)) continue;
+        for (std::uint32_t j = by_pre_begin_[f]; j < by_pre_begin_[f + 1]; ++j) {
+          std::uint32_t o = by_pre_[j];
+          if (--unsat_[o] == 0) {
+            pcf_[o] = f;  // the last precondition reached is a costliest one
+            fire(o, static_cast<int>(c));
+          }
+        }
+      }
+    }
+  }
+
+  // After the cut's costs fell: h_max values can only fall, so the decreases
+  // are propagated from the cut's effects in increasing order (as Fast
+  // Downward does), and an operator's precondition choice is recomputed
+  // when its chosen precondition fell.
+  void update_after_cut() {
+    for (auto& b : buckets_) b.clear();
+    auto lower = [&](std::uint32_t o, int base) {
+      const int c = base + cost_[o];
+      for (std::uint32_t i = add_begin_[o]; i < add_begin_[o + 1]; ++i) {
+        if (c < value_[add_[i]]) push(add_[i], c);
+      }
+    };
+    for (std::uint32_t o : cut_) lower(o, pcf_[o] == kNone ? 0 : value_[pcf_[o]]);
+    for (std::size_t c = 0; c < buckets_.size(); ++c) {
+      for (std::size_t i = 0; i < buckets_[c].size(); ++i) {
+        std::uint32_t f = buckets_[c][i];
+        if (value_[f] != static_cast<int>(c)) continue;
+        for (std::uint32_t j = by_pre_begin_[f]; j < by_pre_begin_[f + 1]; ++j) {
+          std::uint32_t o = by_pre_[j];
+          if (unsat_[o] != 0 || pcf_[o] != f) continue;
+          int best = -1;
+          std::uint32_t arg = f;
+          for (std::uint32_t k = pre_begin_[o]; k < pre_begin_[o + 1]; ++k) {
+            if (value_[pre_[k]] > best) best = value_[pre_[k]], arg = pre_[k];
+          }
+          pcf_[o] = arg;
+          lower(o, best);
+        }
+      }
+    }
+  }
+
+  const GroundedTask& t_;
+  std::vector<std::uint32_t> pre_begin_, pre_, add_begin_, add_;
+  std::vector<std::uint32_t> by_pre_begin_, by_pre_, by_add_begin_, by_add_;
+  std::vector<std::uint32_t> no_pre_;
+  std::vector<int> value_, cost_;
+  std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_;
+  std::uint32_t stamp_ = 0;
+  std::vector<std::vector<std::uint32_t>> buckets_;
+};
+
 }  // namespace
 
 const std::vector<HeuristicInfo>& heuristic_registry() {
   static const std::vector<HeuristicInfo> r = {
       {"blind", "0 at the goal, 1 elsewhere", true},
       {"hmax", "the costliest goal fact under the delete relaxation (admissible)", true},
+      {"lmcut", "LM-cut: a sum of disjunctive action landmarks from h_max cuts (admissible, much stronger than hmax)",
+       true},
       {"hadd", "the sum of the goal facts' relaxed costs", false},
       {"hff", "the length of a relaxed plan (FF's heuristic), with preferred operators", false},
   };
@@ -136,6 +348,7 @@ Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const
   }
   if (name == "blind") return std::unique_ptr<Heuristic>(std::make_unique<Blind>(task));
   if (name == "hmax") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kMax));
+  if (name == "lmcut") return std::unique_ptr<Heuristic>(std::make_unique<LmCut>(task));
   if (name == "hadd") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kAdd));
   if (name == "hff") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kFF));
   return Error{"unknown heuristic '" + name + "'"};
