@@ -78,6 +78,8 @@ add_library(atomplan_core
   src/planner/symmetry.cc
   src/planner/heuristics.cc
   src/planner/search.cc
+  src/planner/search_factory.cc
+  src/planner/plan_shortening.cc
   src/planner/validate.cc
 )
 target_include_directories(atomplan_core PUBLIC src)

@@ -102,6 +102,13 @@ contains plan-bad-heuristic "$tmp/err" "unknown heuristic 'hgoodluck'"
 check plan-bad-search-shape 2 "$bin" plan "$dom" "$paper" --search "astar(hmax("
 contains plan-bad-search-shape "$tmp/err" "unknown search"
 check plan-heuristic-lifted 2 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --engine lifted
+check plan-help-registry 0 "$bin" plan --help
+for word in "astar(H())" "ehc(H())" "anytime(H())" "lmcut()" "optimal = astar(lmcut())"; do contains plan-help-registry "$tmp/out" "$word"; done
+check plan-ehc 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-10-0.pddl" --alias fast --plan-file "$tmp/ehc.plan"
+check validate-ehc 0 "$bin" validate "$bw/domain.pddl" "$bw/track1/probBLOCKS-10-0.pddl" "$tmp/ehc.plan"
+check plan-anytime 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-6-0.pddl" --alias anytime --time-limit 5
+contains plan-anytime "$tmp/err" "a plan of"
+check plan-bad-alias 2 "$bin" plan "$dom" "$paper" --alias slow
 check plan-small-paper 0 "$bin" plan "$dom" "$src/tests/data/three-blocks.scm" --search paper
 
 # PDDL out: the exported paper task plans to the same 10 steps.

@@ -5,6 +5,8 @@
 #include "pddl/pddl.h"
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
+#include "planner/plan_shortening.h"
+#include "planner/search_factory.h"
 #include "planner/search.h"
 #include "planner/task.h"
 #include "planner/validate.h"
@@ -227,6 +229,97 @@ TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
   SearchRun add = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hadd");
   ASSERT_EQ(add.status, SearchStatus::kSolved);
   EXPECT_TRUE(valid(*task, add.plan));
+}
+
+SearchRun configured(const Task& task, const std::string& text, SearchLimits limits = {}) {
+  auto g = GroundedTask::ground(task);
+  EXPECT_TRUE(g.ok());
+  auto spec = parse_search(text);
+  EXPECT_TRUE(spec.ok()) << text;
+  LiftedSuccessorGenerator lifted(task);
+  auto search = make_search(spec.value(), {task, g.value().get(), lifted, nullptr, limits});
+  EXPECT_TRUE(search.ok()) << (search.ok() ? "" : search.error().message);
+  SearchStatus st = search.value()->run();
+  return {st, search.value()->plan(), search.value()->statistics()};
+}
+
+TEST(HeuristicSearch, HillClimbingSolvesWhatFfDoesNot) {
+  // FF itself finds no plan for probBLOCKS-15-0 (REFERENCE.md); the
+  // hill-climbing falls back to greedy search where it gets stuck.
+  for (const char* p : {"probBLOCKS-10-0.pddl", "probBLOCKS-15-0.pddl"}) {
+    auto task = blocks(p);
+    SearchRun r = configured(*task, "ehc(hff())");
+    ASSERT_EQ(r.status, SearchStatus::kSolved) << p;
+    EXPECT_TRUE(valid(*task, r.plan)) << p;
+  }
+}
+
+TEST(HeuristicSearch, ShorteningKeepsPlansValidAndRemovesDetours) {
+  auto task = blocks("probBLOCKS-12-0.pddl");
+  auto g = GroundedTask::ground(*task);
+  SearchRun r = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
+  ASSERT_EQ(r.status, SearchStatus::kSolved);
+  std::vector<Transition> shorter = shorten_plan(*g.value(), *task, r.plan);
+  EXPECT_LE(shorter.size(), r.plan.size());
+  EXPECT_GE(shorter.size(), 34u);  // the optimum
+  EXPECT_TRUE(valid(*task, shorter));
+  // A detour (an action and its inverse) put in front of an optimal plan is removed.
+  auto small = blocks("probBLOCKS-4-0.pddl");
+  auto gs = GroundedTask::ground(*small);
+  SearchRun base = bfs(*small);
+  ASSERT_EQ(base.status, SearchStatus::kSolved);
+  const std::vector<std::uint64_t> init = gs.value()->pack(small->initial);
+  std::vector<std::uint64_t> mid(init.size()), back_to(init.size());
+  const auto& ops = gs.value()->operators();
+  const Operator* there = nullptr;
+  const Operator* back = nullptr;
+  for (const Operator& o : ops) {
+    if (there || !gs.value()->applicable(o, init.data())) continue;
+    gs.value()->apply(o, init.data(), mid.data());
+    for (const Operator& p : ops) {
+      if (!gs.value()->applicable(p, mid.data())) continue;
+      gs.value()->apply(p, mid.data(), back_to.data());
+      if (back_to == init) there = &o, back = &p;
+    }
+  }
+  ASSERT_TRUE(there && back);
+  std::vector<Transition> longer{Transition{there->action, there->values}, Transition{back->action, back->values}};
+  longer.insert(longer.end(), base.plan.begin(), base.plan.end());
+  ASSERT_TRUE(valid(*small, longer));
+  std::vector<Transition> cut = shorten_plan(*gs.value(), *small, longer);
+  EXPECT_EQ(cut.size(), base.plan.size());
+  EXPECT_TRUE(valid(*small, cut));
+}
+
+TEST(HeuristicSearch, AnytimeKeepsTheBestPlanAtTheLimit) {
+  auto task = blocks("probBLOCKS-7-0.pddl");
+  SearchRun r = configured(*task, "anytime(hff())", SearchLimits{20, std::size_t{1} << 30, -1});
+  ASSERT_EQ(r.status, SearchStatus::kSolved);
+  EXPECT_TRUE(valid(*task, r.plan));
+  EXPECT_GE(r.plan.size(), 20u);  // the optimum
+  // A tiny expansion limit still ends with the first plan, not with nothing.
+  SearchRun early = configured(*task, "anytime(hff())", SearchLimits{60, std::size_t{1} << 30, 400});
+  EXPECT_EQ(early.status, SearchStatus::kSolved);
+  EXPECT_TRUE(valid(*task, early.plan));
+  EXPECT_LE(r.plan.size(), early.plan.size());
+}
+
+TEST(SearchRegistry, ParsesEveryRegisteredSearchAndRefusesOthers) {
+  for (const SearchInfo& s : search_registry()) {
+    auto spec = parse_search(s.takes_heuristic ? s.name + "(hff())" : s.name);
+    ASSERT_TRUE(spec.ok()) << s.name;
+    EXPECT_EQ(spec->algorithm, s.name);
+  }
+  EXPECT_EQ(parse_search("astar(lmcut())")->heuristic, "lmcut");
+  EXPECT_FALSE(parse_search("astar").ok());
+  EXPECT_FALSE(parse_search("astar(lmcut(").ok());
+  EXPECT_FALSE(parse_search("bfs(hff())").ok());
+  EXPECT_FALSE(parse_search("dfs").ok());
+  for (const AliasInfo& a : search_aliases()) EXPECT_TRUE(parse_search(expand_alias(a.name).value()).ok()) << a.name;
+  EXPECT_FALSE(expand_alias("slow").ok());
+  const std::string help = search_help();
+  for (const HeuristicInfo& h : heuristic_registry()) EXPECT_NE(help.find(h.name + "()"), std::string::npos);
+  for (const SearchInfo& s : search_registry()) EXPECT_NE(help.find(s.syntax), std::string::npos);
 }
 
 TEST(HeuristicSearch, RelaxedUnreachableGoalsAreDeadEnds) {

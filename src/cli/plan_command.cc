@@ -11,6 +11,8 @@
 #include "pddl/pddl.h"
 #include "planner/heuristics.h"
 #include "planner/search.h"
+#include "planner/plan_shortening.h"
+#include "planner/search_factory.h"
 #include "planner/successors.h"
 #include "planner/symmetry.h"
 #include "planner/task.h"
@@ -29,19 +31,12 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
                 "Atomese problem: facts, and (DefineLink (DefinedPredicateNode \"goal\") ...); or a PDDL problem")
       ->required()
       ->check(CLI::ExistingFile);
-  std::string heuristics;
-  for (const auto& h : planner::heuristic_registry()) {
-    heuristics += "\n    " + h.name + "(): " + h.description;
-  }
-  c->add_option("--search", o.search,
-                "bfs: breadth-first graph search, optimal in plan length (default); "
-                "paper: the tree search of Thiella et al. 2021, section 3; "
-                "astar(H()): A*, optimal with an admissible H; gbfs(H()): greedy best-first "
-                "(grounded engine). Heuristics H:" +
-                    heuristics)
+  c->add_option("--search", o.search, "The search: bfs (default), paper, or ALGORITHM(H()); listed below")
       ->capture_default_str();
-  c->add_option("--alias", o.alias, "fast = gbfs(hff()), optimal = astar(lmcut())")
-      ->check(CLI::IsMember({"fast", "optimal"}));
+  std::vector<std::string> aliases;
+  for (const auto& a : planner::search_aliases()) aliases.push_back(a.name);
+  c->add_option("--alias", o.alias, "A named configuration, listed below; overrides --search")
+      ->check(CLI::IsMember(aliases));
   c->add_option("--engine", o.engine,
                 "Successor generation for bfs: lifted (the matcher runs the QueryLinks on each state), grounded "
                 "(operators ground once, packed states), auto (grounded where the domain allows it)")
@@ -56,9 +51,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   c->add_option("--max-expansions", o.max_expansions, "Expansions before the search gives up (-1: no limit)")
       ->capture_default_str();
   c->add_flag("-q,--quiet", o.quiet, "No statistics or progress on stderr");
-  c->footer(
-      "Exit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
-      "4 a limit was reached without a plan.");
+  c->footer(planner::search_help() +
+            "\nExit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
+            "4 a limit was reached without a plan.");
   return c;
 }
 
@@ -93,23 +88,22 @@ std::string step_line(const planner::Task& task, const planner::Transition& t, b
 }
 
 int run_plan(const PlanOptions& o) {
-  // The search: bfs, paper, astar(h()), gbfs(h()), or an alias.
-  std::string search_name = o.search, heuristic_name;
-  if (o.alias == "fast") search_name = "gbfs(hff())";
-  if (o.alias == "optimal") search_name = "astar(lmcut())";
-  if (search_name != "bfs" && search_name != "paper") {
-    auto open = search_name.find('(');
-    std::string algo = search_name.substr(0, open);
-    bool shape_ok = open != std::string::npos && search_name.size() > open + 4 &&
-                    search_name.compare(search_name.size() - 3, 3, "())") == 0 && (algo == "astar" || algo == "gbfs");
-    if (!shape_ok) {
-      std::cerr << "atomplan: unknown search '" << search_name
-                << "': use bfs, paper, astar(H()) or gbfs(H()) (see plan --help)\n";
+  // The search: a registered configuration, or an alias for one.
+  std::string search_text = o.search;
+  if (!o.alias.empty()) {
+    auto expanded = planner::expand_alias(o.alias);
+    if (!expanded) {
+      std::cerr << "atomplan: " << expanded.error().message << "\n";
       return kExitBadInput;
     }
-    heuristic_name = search_name.substr(open + 1, search_name.size() - open - 4);
-    search_name = algo;
+    search_text = expanded.value();
   }
+  auto spec = planner::parse_search(search_text);
+  if (!spec) {
+    std::cerr << "atomplan: " << spec.error().message << "\n";
+    return kExitBadInput;
+  }
+  const std::string& search_name = spec->algorithm;
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const auto t_load = Clock::now();
@@ -146,7 +140,7 @@ int run_plan(const PlanOptions& o) {
   planner::LiftedSuccessorGenerator gen(task);
   std::unique_ptr<planner::GroundedTask> grounded;
   std::string engine = "lifted";
-  const bool heuristic_search = search_name == "astar" || search_name == "gbfs";
+  const bool heuristic_search = !spec->heuristic.empty();
   if (heuristic_search && o.engine == "lifted") {
     std::cerr << "atomplan: " << search_name << " runs on the grounded engine only\n";
     return kExitBadInput;
@@ -163,26 +157,18 @@ int run_plan(const PlanOptions& o) {
       std::cerr << "atomplan: using the lifted engine: " << g.error().message << "\n";
     }
   }
-  std::unique_ptr<planner::SearchAlgorithm> search;
   planner::ObjectSymmetries symmetries;
-  if (search_name == "paper") {
-    search = std::make_unique<planner::PaperSearch>(task, gen, limits);
-  } else if (heuristic_search) {
-    auto h = planner::make_heuristic(heuristic_name, *grounded);
-    if (!h) {
-      std::cerr << "atomplan: " << h.error().message << "\n";
-      return kExitBadInput;
-    }
-    if (!o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
-    auto kind = search_name == "astar" ? planner::GroundedBestFirstSearch::Kind::kAStar
-                                       : planner::GroundedBestFirstSearch::Kind::kGreedy;
-    search = std::make_unique<planner::GroundedBestFirstSearch>(task, *grounded, limits, kind, std::move(h.value()),
-                                                                &symmetries);
-  } else if (grounded) {
-    if (!o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
-    search = std::make_unique<planner::GroundedBreadthFirstSearch>(task, *grounded, limits, &symmetries);
-  } else {
-    search = std::make_unique<planner::BreadthFirstSearch>(task, gen, limits);
+  if (grounded && !o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
+  auto made = planner::make_search(spec.value(), {task, grounded.get(), gen, &symmetries, limits});
+  if (!made) {
+    std::cerr << "atomplan: " << made.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::unique_ptr<planner::SearchAlgorithm> search = std::move(made.value());
+  if (auto* anytime = dynamic_cast<planner::AnytimeSearch*>(search.get()); anytime && !o.quiet) {
+    anytime->set_on_plan([](const std::vector<planner::Transition>& plan, const planner::SearchStatistics& s) {
+      std::cerr << "[" << s.seconds << " s] a plan of " << plan.size() << " steps (expanded " << s.expanded << ")\n";
+    });
   }
   if (!o.quiet) {
     search->set_progress([](const planner::SearchStatistics& s) {
@@ -196,7 +182,7 @@ int run_plan(const PlanOptions& o) {
   planner::SearchStatus status = search->run();
   const planner::SearchStatistics& st = search->statistics();
   if (!o.quiet) {
-    std::cerr << "search " << (o.alias.empty() ? o.search : o.alias) << " (" << engine;
+    std::cerr << "search " << search_text << " (" << engine;
     if (grounded) std::cerr << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
     for (const auto& cls : symmetries.classes()) std::cerr << ", " << cls.size() << " interchangeable objects";
     std::cerr << "): " << planner::to_string(status) << "; " << (search_name == "paper" ? "iterations (expanded) " : "expanded ")
@@ -213,9 +199,18 @@ int run_plan(const PlanOptions& o) {
     report_no_plan(planner::to_string(status), {reason}, st);
     return exit_code(status);
   }
+  // A satisficing search's plan loses its loops and redundant actions.
+  std::vector<planner::Transition> plan = search->plan();
+  if (grounded && (search_name == "gbfs" || search_name == "ehc")) {
+    plan = planner::shorten_plan(*grounded, task, plan);
+    if (!o.quiet && plan.size() < search->plan().size()) {
+      std::cerr << "plan shortened from " << search->plan().size() << " to " << plan.size()
+                << " steps (loops and redundant actions removed)\n";
+    }
+  }
   std::string text;
   nlohmann::json steps = nlohmann::json::array();
-  for (const planner::Transition& t : search->plan()) {
+  for (const planner::Transition& t : plan) {
     const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
     text += step_line(task, t, pddl_style) + "\n";
     nlohmann::json args = nlohmann::json::array();
@@ -225,11 +220,11 @@ int run_plan(const PlanOptions& o) {
   if (o.json) {
     nlohmann::json j{{"solved", true},
                      {"plan", steps},
-                     {"length", search->plan().size()},
+                     {"length", plan.size()},
                      {"expanded", st.expanded},
                      {"generated", st.generated},
                      {"seconds", st.seconds},
-                     {"search", o.alias.empty() ? o.search : o.alias},
+                     {"search", search_text},
                      {"engine", engine}};
     std::cout << j.dump() << "\n";
   } else {

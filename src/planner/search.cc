@@ -1,5 +1,7 @@
 #include "planner/search.h"
 
+#include "planner/plan_shortening.h"
+
 #include <algorithm>
 
 #include "query/executor.h"
@@ -30,14 +32,14 @@ SearchStatus SearchAlgorithm::run() {
   SearchStatus status = SearchStatus::kInProgress;
   for (long long n = 0; status == SearchStatus::kInProgress; ++n) {
     if (limits_.max_expansions >= 0 && stats_.expanded >= limits_.max_expansions) {
-      status = SearchStatus::kExpansionLimit;
+      status = at_limit(SearchStatus::kExpansionLimit);
       break;
     }
     if ((n & 255) == 0) {
       auto now = Clock::now();
       stats_.seconds = std::chrono::duration<double>(now - start).count();
       if (stats_.seconds > limits_.seconds) {
-        status = SearchStatus::kTimeLimit;
+        status = at_limit(SearchStatus::kTimeLimit);
         break;
       }
       if ((n & 4095) == 0) {  // memory: reading /proc costs more than a clock
@@ -46,7 +48,7 @@ SearchStatus SearchAlgorithm::run() {
         std::size_t used = std::max(own, rss > base_rss ? rss - base_rss : 0);
         stats_.peak_bytes = std::max(stats_.peak_bytes, used);
         if (used > limits_.memory_bytes) {
-          status = SearchStatus::kMemoryLimit;
+          status = at_limit(SearchStatus::kMemoryLimit);
           break;
         }
       }
@@ -246,14 +248,14 @@ GroundedBestFirstSearch::GroundedBestFirstSearch(const Task& task, GroundedTask&
     : SearchAlgorithm(task, limits), gt_(grounded), kind_(kind), h_(std::move(h)), states_(grounded.words(), symmetries) {}
 
 void GroundedBestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, int h) {
-  int key = kind_ == Kind::kAStar ? static_cast<int>(g) + h : h;
+  int key = kind_ == Kind::kAStar ? static_cast<int>(g) + weight_ * h : h;
   q.push(Entry{key, h, g, id});
 }
 
 SearchStatus GroundedBestFirstSearch::step() {
   if (!started_) {
     started_ = true;
-    std::vector<std::uint64_t> init = gt_.pack(task_.initial);
+    std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
     std::copy(init.begin(), init.end(), states_.scratch());
     states_.insert(0, 0);
     stats_.states = 1;
@@ -266,8 +268,10 @@ SearchStatus GroundedBestFirstSearch::step() {
     if (kind_ == Kind::kGreedy && gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
     push(open_, 0, 0, h);
   }
-  // Take from the preferred list every other time, when it has something.
-  bool from_preferred = !preferred_open_.empty() && ((pops_++ & 1) != 0 || open_.empty());
+  // Alternate between the lists as Fast Downward does: take from the one
+  // with the lower priority counter; progress boosts the preferred list.
+  bool from_preferred = !preferred_open_.empty() && (open_.empty() || priority_[1] < priority_[0]);
+  ++priority_[from_preferred ? 1 : 0];
   Queue& q = from_preferred ? preferred_open_ : open_;
   if (q.empty()) return SearchStatus::kUnsolvable;
   Entry e = q.top();
@@ -287,7 +291,10 @@ SearchStatus GroundedBestFirstSearch::step() {
   if (kind_ == Kind::kGreedy) {
     parent_h = h_->compute(states_.bits(e.id));
     if (parent_h == Heuristic::kInfinity) return SearchStatus::kInProgress;  // a dead end, even relaxed
-    if (stats_.best_h < 0 || parent_h < stats_.best_h) stats_.best_h = parent_h;
+    if (stats_.best_h < 0 || parent_h < stats_.best_h) {
+      if (stats_.best_h >= 0) priority_[1] -= kBoost;  // progress: trust the preferred operators
+      stats_.best_h = parent_h;
+    }
     preferred = h_->preferred();
     std::sort(preferred.begin(), preferred.end());
   }
@@ -297,6 +304,7 @@ SearchStatus GroundedBestFirstSearch::step() {
     ++stats_.generated;
     gt_.apply(gt_.operators()[o], states_.bits(e.id), states_.scratch());
     const std::uint32_t g = e.g + 1;
+    if (g >= bound_) continue;
     auto [sid, fresh] = states_.insert(e.id, o);
     if (!fresh) {
       if (kind_ == Kind::kAStar && !closed_[sid] && g < g_of_[sid]) {  // a shorter path to an open state
@@ -323,6 +331,171 @@ SearchStatus GroundedBestFirstSearch::step() {
     if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
     push(open_, sid, g, h);
   }
+  return SearchStatus::kInProgress;
+}
+
+// ---------------------------------------------------------------- hill-climbing
+
+GroundedHillClimbing::GroundedHillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                                           std::unique_ptr<Heuristic> h, std::unique_ptr<Heuristic> fallback_h,
+                                           const ObjectSymmetries* symmetries)
+    : SearchAlgorithm(task, limits),
+      gt_(grounded),
+      h_(std::move(h)),
+      fallback_h_(std::move(fallback_h)),
+      symmetries_(symmetries) {}
+
+std::size_t GroundedHillClimbing::memory_bytes() const {
+  if (fallback_) return fallback_->memory();
+  std::size_t b = phase_ ? phase_->bytes() : 0;
+  for (const auto& v : helpful_) b += v.capacity() * sizeof(std::uint32_t) + sizeof(v);
+  return b;
+}
+
+void GroundedHillClimbing::start_phase(const std::uint64_t* root) {
+  std::vector<std::uint64_t> copy(root, root + gt_.words());
+  phase_ = std::make_unique<PackedStates>(gt_.words(), symmetries_);
+  std::copy(copy.begin(), copy.end(), phase_->scratch());
+  phase_->insert(0, 0);
+  helpful_.assign(1, h_->preferred());
+  next_ = 0;
+}
+
+SearchStatus GroundedHillClimbing::fall_back(bool from_initial) {
+  before_fallback_ = stats_;
+  std::unique_ptr<Heuristic> h = std::move(fallback_h_);
+  if (!h) h = std::move(h_);  // the second fallback takes the hill-climbing's own
+  fallback_ = std::make_unique<GroundedBestFirstSearch>(task_, gt_, limits_, GroundedBestFirstSearch::Kind::kGreedy,
+                                                        std::move(h), symmetries_);
+  fallback_from_initial_ = from_initial;
+  if (from_initial) {
+    prefix_.clear();
+  } else {
+    prefix_ = plan_;
+    fallback_->set_start(std::vector<std::uint64_t>(phase_->bits(0), phase_->bits(0) + gt_.words()));
+  }
+  plan_.clear();
+  return SearchStatus::kInProgress;
+}
+
+SearchStatus GroundedHillClimbing::step() {
+  if (fallback_) {
+    SearchStatus s = fallback_->advance();
+    const SearchStatistics& f = fallback_->statistics();
+    stats_.expanded = before_fallback_.expanded + f.expanded;
+    stats_.generated = before_fallback_.generated + f.generated;
+    stats_.states = before_fallback_.states + f.states;
+    stats_.best_h = f.best_h;
+    if (s == SearchStatus::kSolved) {
+      plan_ = prefix_;
+      plan_.insert(plan_.end(), fallback_->plan().begin(), fallback_->plan().end());
+    }
+    if (s == SearchStatus::kUnsolvable && !fallback_from_initial_) {
+      // The hill-climbing's state is a dead end: start over, completely.
+      stats_.best_h = -1;
+      SearchStatistics kept = stats_;
+      fallback_.reset();
+      stats_ = kept;
+      return fall_back(true);
+    }
+    return s;
+  }
+  if (!started_) {
+    started_ = true;
+    std::vector<std::uint64_t> init = gt_.pack(task_.initial);
+    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
+    if (gt_.is_goal(init.data())) return SearchStatus::kSolved;
+    best_h_ = h_->compute(init.data());
+    if (best_h_ == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
+    stats_.best_h = best_h_;
+    stats_.states = 1;
+    start_phase(init.data());
+  }
+  if (next_ > kPhaseBudget) return fall_back(true);  // a wide plateau
+  if (next_ >= phase_->size()) {
+    if (all_operators_) return fall_back(true);  // stuck: no better state reachable from here
+    all_operators_ = true;                   // retry the phase with every operator
+    std::vector<std::uint64_t> root(phase_->bits(0), phase_->bits(0) + gt_.words());
+    h_->compute(root.data());
+    start_phase(root.data());
+  }
+  auto id = static_cast<std::uint32_t>(next_++);
+  ++stats_.expanded;
+  gt_.applicable_operators(phase_->bits(id), applicable_);
+  std::vector<std::uint32_t> ops;
+  if (all_operators_) {
+    ops = applicable_;
+  } else {
+    std::vector<std::uint32_t> helpful = helpful_[id];
+    std::sort(helpful.begin(), helpful.end());
+    for (std::uint32_t o : applicable_) {
+      if (std::binary_search(helpful.begin(), helpful.end(), o)) ops.push_back(o);
+    }
+  }
+  for (std::uint32_t o : ops) {
+    ++stats_.generated;
+    gt_.apply(gt_.operators()[o], phase_->bits(id), phase_->scratch());
+    auto [sid, fresh] = phase_->insert(id, o);
+    if (!fresh) continue;
+    ++stats_.states;
+    const std::uint64_t* bits = phase_->bits(sid);
+    const bool goal = gt_.is_goal(bits);
+    const int h = goal ? 0 : h_->compute(bits);
+    helpful_.push_back(h_->preferred());
+    if (h == Heuristic::kInfinity) continue;
+    if (goal || h < best_h_) {  // better: the path joins the plan and a new phase starts here
+      std::vector<Transition> path = phase_->path(sid, gt_);
+      plan_.insert(plan_.end(), path.begin(), path.end());
+      if (goal) return SearchStatus::kSolved;
+      best_h_ = h;
+      stats_.best_h = h;
+      all_operators_ = false;
+      std::vector<std::uint64_t> root(bits, bits + gt_.words());
+      start_phase(root.data());
+      return SearchStatus::kInProgress;
+    }
+  }
+  return SearchStatus::kInProgress;
+}
+
+// ---------------------------------------------------------------- anytime
+
+AnytimeSearch::AnytimeSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                             std::unique_ptr<SearchAlgorithm> first, HeuristicMaker make_h,
+                             const ObjectSymmetries* symmetries, std::vector<int> weights)
+    : SearchAlgorithm(task, limits),
+      gt_(grounded),
+      current_(std::move(first)),
+      make_h_(std::move(make_h)),
+      symmetries_(symmetries),
+      weights_(std::move(weights)) {}
+
+SearchStatus AnytimeSearch::step() {
+  if (!current_) return plan_.empty() ? SearchStatus::kUnsolvable : SearchStatus::kSolved;
+  SearchStatus s = current_->advance();
+  const SearchStatistics& c = current_->statistics();
+  stats_.expanded = done_.expanded + c.expanded;
+  stats_.generated = done_.generated + c.generated;
+  stats_.states = done_.states + c.states;
+  stats_.best_h = c.best_h;
+  if (s == SearchStatus::kInProgress) return s;
+  done_.expanded = stats_.expanded;
+  done_.generated = stats_.generated;
+  done_.states = stats_.states;
+  if (s == SearchStatus::kSolved && (plan_.empty() || current_->plan().size() < plan_.size())) {
+    plan_ = shorten_plan(gt_, task_, current_->plan());  // a tighter bound for the next search
+    ++improvements_;
+    if (on_plan_) on_plan_(plan_, stats_);
+  } else if (plan_.empty()) {
+    return s;  // no first plan: as the first search says
+  }
+  current_.reset();
+  if (next_weight_ >= weights_.size() || plan_.size() <= 1) return SearchStatus::kSolved;
+  auto next = std::make_unique<GroundedBestFirstSearch>(task_, gt_, limits_, GroundedBestFirstSearch::Kind::kAStar,
+                                                        make_h_(), symmetries_);
+  next->set_weight(weights_[next_weight_++]);
+  next->set_bound(static_cast<std::uint32_t>(plan_.size()));
+  current_ = std::move(next);
   return SearchStatus::kInProgress;
 }
 

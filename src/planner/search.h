@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <memory>
 #include <string>
@@ -57,6 +58,9 @@ class SearchAlgorithm {
   virtual ~SearchAlgorithm() = default;
 
   SearchStatus run();
+  // One step without the limits (for searches made of other searches).
+  SearchStatus advance() { return step(); }
+  std::size_t memory() const { return memory_bytes(); }
   const std::vector<Transition>& plan() const { return plan_; }
   const SearchStatistics& statistics() const { return stats_; }
   // Called about once a second during run().
@@ -65,6 +69,9 @@ class SearchAlgorithm {
  protected:
   virtual SearchStatus step() = 0;
   virtual std::size_t memory_bytes() const = 0;
+  // What a limit ends with: by default, no plan; an anytime search keeps
+  // the best it has.
+  virtual SearchStatus at_limit(SearchStatus limit) { return limit; }
 
   const Task& task_;
   SearchLimits limits_;
@@ -218,6 +225,12 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
   enum class Kind { kAStar, kGreedy };
   GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, Kind kind,
                           std::unique_ptr<Heuristic> h, const ObjectSymmetries* symmetries = nullptr);
+  // A*: f = g + weight * h (weighted A* for weight > 1).
+  void set_weight(int weight) { weight_ = weight; }
+  // Only plans shorter than `bound` steps: longer paths are pruned.
+  void set_bound(std::uint32_t bound) { bound_ = bound; }
+  // Search from this packed state instead of the initial one.
+  void set_start(std::vector<std::uint64_t> start) { start_ = std::move(start); }
 
  protected:
   SearchStatus step() override;
@@ -238,6 +251,9 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
 
   GroundedTask& gt_;
   Kind kind_;
+  int weight_ = 1;
+  std::uint32_t bound_ = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint64_t> start_;
   std::unique_ptr<Heuristic> h_;
   PackedStates states_;
   std::vector<std::uint32_t> g_of_;
@@ -245,7 +261,78 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
   Queue open_, preferred_open_;
   std::vector<std::uint32_t> applicable_;
   bool started_ = false;
-  long long pops_ = 0;
+  static constexpr long long kBoost = 1000;
+  long long priority_[2] = {0, 0};  // regular, preferred
+};
+
+// Enforced hill-climbing (Hoffmann & Nebel's FF): from the current state, a
+// breadth-first search over the heuristic's preferred ("helpful") operators
+// until a state with a lower h appears, which becomes the current state;
+// its path joins the plan. A phase that runs dry retries with every
+// operator. When that fails too, or a phase exceeds its budget of
+// expansions (a wide plateau), greedy best-first search takes over from the
+// current state, and if that state proves a dead end, from the initial
+// state: complete, fast where h_FF guides well, and with short plans.
+class GroundedHillClimbing : public SearchAlgorithm {
+ public:
+  GroundedHillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<Heuristic> h,
+                       std::unique_ptr<Heuristic> fallback_h, const ObjectSymmetries* symmetries = nullptr);
+  bool fell_back() const { return fallback_ != nullptr; }
+
+ protected:
+  SearchStatus step() override;
+  std::size_t memory_bytes() const override;
+
+ private:
+  void start_phase(const std::uint64_t* root);
+  SearchStatus fall_back(bool from_initial);
+
+  GroundedTask& gt_;
+  std::unique_ptr<Heuristic> h_, fallback_h_;
+  const ObjectSymmetries* symmetries_;
+  std::unique_ptr<PackedStates> phase_;       // this phase's states, from its root
+  std::vector<std::vector<std::uint32_t>> helpful_;  // per phase state
+  std::size_t next_ = 0;
+  int best_h_ = 0;
+  bool all_operators_ = false;  // the retry of a phase that ran dry
+  bool started_ = false;
+  std::vector<std::uint32_t> applicable_;
+  std::unique_ptr<GroundedBestFirstSearch> fallback_;
+  bool fallback_from_initial_ = false;
+  std::vector<Transition> prefix_;  // the hill-climbing's plan, when falling back from its state
+  SearchStatistics before_fallback_;
+  static constexpr std::size_t kPhaseBudget = 2000;  // expansions
+};
+
+// An anytime search, as LAMA: a first plan from `first`, then weighted A*
+// searches (weights 5, 3, 2, 1 by default) that look only for shorter plans,
+// until the last one ends or a limit is reached; the best plan is kept and
+// reported through on_plan as it improves.
+class AnytimeSearch : public SearchAlgorithm {
+ public:
+  using HeuristicMaker = std::function<std::unique_ptr<Heuristic>()>;
+  AnytimeSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<SearchAlgorithm> first,
+                HeuristicMaker make_h, const ObjectSymmetries* symmetries, std::vector<int> weights = {5, 3, 2, 1});
+  void set_on_plan(std::function<void(const std::vector<Transition>&, const SearchStatistics&)> f) {
+    on_plan_ = std::move(f);
+  }
+  int improvements() const { return improvements_; }
+
+ protected:
+  SearchStatus step() override;
+  std::size_t memory_bytes() const override { return current_ ? current_->memory() : 0; }
+  SearchStatus at_limit(SearchStatus limit) override { return plan_.empty() ? limit : SearchStatus::kSolved; }
+
+ private:
+  GroundedTask& gt_;
+  std::unique_ptr<SearchAlgorithm> current_;
+  HeuristicMaker make_h_;
+  const ObjectSymmetries* symmetries_;
+  std::vector<int> weights_;
+  std::size_t next_weight_ = 0;
+  SearchStatistics done_;  // of the searches that ended
+  int improvements_ = 0;
+  std::function<void(const std::vector<Transition>&, const SearchStatistics&)> on_plan_;
 };
 
 class PaperSearch : public SearchAlgorithm {

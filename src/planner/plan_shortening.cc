@@ -1,0 +1,85 @@
+#include "planner/plan_shortening.h"
+
+#include <absl/container/flat_hash_map.h>
+
+namespace atomplan::planner {
+namespace {
+
+using Bits = std::vector<std::uint64_t>;
+
+struct BitsHash {
+  std::size_t operator()(const Bits& b) const {
+    std::uint64_t h = 0x243f6a8885a308d3ULL;
+    for (std::uint64_t w : b) h = (h ^ w) * 0x9e3779b97f4a7c15ULL, h ^= h >> 31;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+// Cuts out every stretch between two visits of one state.
+std::vector<std::uint32_t> without_loops(const GroundedTask& g, const Bits& init, std::vector<std::uint32_t> ops) {
+  std::vector<Bits> states{init};
+  for (std::uint32_t o : ops) {
+    Bits next(g.words());
+    g.apply(g.operators()[o], states.back().data(), next.data());
+    states.push_back(std::move(next));
+  }
+  absl::flat_hash_map<Bits, std::size_t, BitsHash> last;  // state -> its last position
+  for (std::size_t i = 0; i < states.size(); ++i) last[states[i]] = i;
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < ops.size();) {
+    std::size_t j = last[states[i]];
+    if (j > i) {
+      i = j;  // skip the loop back to this state
+      continue;
+    }
+    out.push_back(ops[i]);
+    ++i;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Transition> shorten_plan(GroundedTask& g, const Task& task, const std::vector<Transition>& plan) {
+  // The plan's steps as operators.
+  absl::flat_hash_map<std::pair<int, std::vector<Handle>>, std::uint32_t> wanted;
+  for (const Transition& t : plan) wanted.emplace(std::pair{t.action, t.values}, UINT32_MAX);
+  std::size_t found = 0;
+  for (std::uint32_t o = 0; o < g.operators().size() && found < wanted.size(); ++o) {
+    auto it = wanted.find(std::pair{g.operators()[o].action, g.operators()[o].values});
+    if (it != wanted.end() && it->second == UINT32_MAX) it->second = o, ++found;
+  }
+  if (found < wanted.size()) return plan;
+  std::vector<std::uint32_t> ops;
+  for (const Transition& t : plan) ops.push_back(wanted.at(std::pair{t.action, t.values}));
+
+  const Bits init = g.pack(task.initial);
+  ops = without_loops(g, init, std::move(ops));
+  // Greedy action elimination, from the front.
+  Bits s = init, t(g.words());
+  for (std::size_t i = 0; i < ops.size();) {
+    // Try without ops[i], dropping what becomes inapplicable.
+    std::vector<std::uint32_t> kept;
+    Bits cur = s;
+    for (std::size_t k = i + 1; k < ops.size(); ++k) {
+      const Operator& op = g.operators()[ops[k]];
+      if (!g.applicable(op, cur.data())) continue;
+      g.apply(op, cur.data(), t.data());
+      cur.swap(t);
+      kept.push_back(ops[k]);
+    }
+    if (g.is_goal(cur.data())) {
+      ops.resize(i);
+      ops.insert(ops.end(), kept.begin(), kept.end());
+      continue;  // try the new ops[i] from the same state
+    }
+    g.apply(g.operators()[ops[i]], s.data(), t.data());
+    s.swap(t);
+    ++i;
+  }
+  std::vector<Transition> out;
+  for (std::uint32_t o : ops) out.push_back(Transition{g.operators()[o].action, g.operators()[o].values});
+  return out;
+}
+
+}  // namespace atomplan::planner

@@ -1,0 +1,60 @@
+// Search configurations by name: the registry behind `--search` and
+// `--alias`, a parser for their syntax, and a factory.
+//
+// Syntax: `bfs`, `paper`, or ALGORITHM(HEURISTIC()), e.g. "astar(lmcut())",
+// "gbfs(hff())", "ehc(hff())", "anytime(hff())". The registries are the one
+// source of what exists; `--help` is generated from them.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/grounded.h"
+#include "planner/search.h"
+#include "planner/successors.h"
+#include "planner/symmetry.h"
+#include "planner/task.h"
+#include "util/result.h"
+
+namespace atomplan::planner {
+
+struct SearchInfo {
+  std::string name;         // "astar"
+  std::string syntax;       // "astar(H())"
+  std::string description;  // for --help
+  bool takes_heuristic;
+  bool grounded_only;
+};
+const std::vector<SearchInfo>& search_registry();
+
+struct AliasInfo {
+  std::string name;     // "fast"
+  std::string search;   // what it stands for: "ehc(hff())"
+  std::string purpose;  // for --help
+};
+const std::vector<AliasInfo>& search_aliases();
+
+struct SearchSpec {
+  std::string algorithm;  // a search_registry() name
+  std::string heuristic;  // a heuristic_registry() name, or empty
+};
+// Reads "astar(lmcut())" and the like; the error says what is expected.
+Result<SearchSpec> parse_search(std::string_view text);
+// What an alias stands for; an error for an unknown alias.
+Result<std::string> expand_alias(std::string_view alias);
+
+struct SearchContext {
+  const Task& task;
+  GroundedTask* grounded;              // null: only the lifted engine
+  LiftedSuccessorGenerator& lifted;
+  const ObjectSymmetries* symmetries;  // may be null
+  SearchLimits limits;
+};
+Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& context);
+
+// The searches, heuristics and aliases, a line each, for --help.
+std::string search_help();
+
+}  // namespace atomplan::planner
