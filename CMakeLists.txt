@@ -80,6 +80,7 @@ add_library(atomplan_core
   src/planner/search.cc
   src/planner/search_factory.cc
   src/planner/plan_shortening.cc
+  src/planner/landmarks.cc
   src/planner/validate.cc
 )
 target_include_directories(atomplan_core PUBLIC src)

@@ -2,9 +2,14 @@
 // the same planner; unsupported PDDL is named with file:line:column.
 #include <gtest/gtest.h>
 
+#include <set>
+
+#include "atomese/writer.h"
+
 #include "pddl/pddl.h"
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
+#include "planner/landmarks.h"
 #include "planner/plan_shortening.h"
 #include "planner/search_factory.h"
 #include "planner/search.h"
@@ -304,13 +309,76 @@ TEST(HeuristicSearch, AnytimeKeepsTheBestPlanAtTheLimit) {
   EXPECT_LE(r.plan.size(), early.plan.size());
 }
 
+// The landmarks of stacking: every goal, and what all first achievers of a
+// landmark share (holding the block, the target clear, the hand empty).
+TEST(Landmarks, BackChainingFindsSharedPreconditions) {
+  auto task = blocks("probBLOCKS-4-0.pddl");
+  auto g = GroundedTask::ground(*task);
+  std::vector<std::uint64_t> init = g.value()->pack(task->initial);
+  LandmarkGraph lg = LandmarkGraph::find(*g.value(), init.data());
+  std::set<std::string> names;
+  for (std::uint32_t f : lg.facts) names.insert(atomese::write_compact(*task->kb, g.value()->fact(f)));
+  for (std::uint32_t f : g.value()->goal_facts()) {
+    EXPECT_TRUE(names.contains(atomese::write_compact(*task->kb, g.value()->fact(f))));
+  }
+  EXPECT_GT(lg.facts.size(), g.value()->goal_facts().size());
+  auto has = [&](const std::string& pred, const std::string& arg) {
+    return std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+      return n.find("\"" + pred + "\"") != std::string::npos && n.find("\"" + arg + "\"") != std::string::npos;
+    });
+  };
+  // probBLOCKS-4-0's goal stacks d on c, c on b, b on a: d must be held.
+  EXPECT_TRUE(has("holding", "d"));
+  for (std::size_t i = 0; i < lg.facts.size(); ++i) {
+    for (std::uint32_t p : lg.parents[i]) EXPECT_NE(p, i);
+  }
+}
+
+TEST(Landmarks, CountFallsToZeroAlongAPlanAndGuidesGreedySearch) {
+  auto task = blocks("probBLOCKS-6-0.pddl");
+  auto g = GroundedTask::ground(*task);
+  SearchRun base = bfs(*task);
+  ASSERT_EQ(base.status, SearchStatus::kSolved);
+  LandmarkCount lm(*g.value());
+  std::vector<std::uint64_t> s = g.value()->pack(task->initial), next(s.size());
+  lm.on_initial(0, s.data());
+  const int h0 = lm.compute_for(0, s.data());
+  EXPECT_GT(h0, 0);
+  std::uint32_t id = 0;
+  for (const Transition& t : base.plan) {
+    const Operator* op = nullptr;
+    for (const Operator& o : g.value()->operators()) {
+      if (o.action == t.action && o.values == t.values) op = &o;
+    }
+    ASSERT_NE(op, nullptr);
+    g.value()->apply(*op, s.data(), next.data());
+    lm.on_reach(id, id + 1, true, next.data());
+    ++id;
+    s = next;
+  }
+  EXPECT_EQ(lm.compute_for(id, s.data()), 0);  // at the goal every landmark is accepted and true
+  SearchRun r = configured(*task, "gbfs(hff(), lmcount())");
+  ASSERT_EQ(r.status, SearchStatus::kSolved);
+  EXPECT_TRUE(valid(*task, r.plan));
+  SearchRun alone = configured(*task, "gbfs(lmcount())");
+  ASSERT_EQ(alone.status, SearchStatus::kSolved);
+  EXPECT_TRUE(valid(*task, alone.plan));
+  // Path-dependent: refused where the search does not report paths.
+  LiftedSuccessorGenerator lifted(*task);
+  EXPECT_FALSE(make_search(parse_search("astar(lmcount())").value(), {*task, g.value().get(), lifted, nullptr, {}}).ok());
+}
+
 TEST(SearchRegistry, ParsesEveryRegisteredSearchAndRefusesOthers) {
   for (const SearchInfo& s : search_registry()) {
     auto spec = parse_search(s.takes_heuristic ? s.name + "(hff())" : s.name);
     ASSERT_TRUE(spec.ok()) << s.name;
     EXPECT_EQ(spec->algorithm, s.name);
   }
-  EXPECT_EQ(parse_search("astar(lmcut())")->heuristic, "lmcut");
+  EXPECT_EQ(parse_search("astar(lmcut())")->heuristics, std::vector<std::string>{"lmcut"});
+  EXPECT_EQ(parse_search("gbfs(hff(), lmcount())")->heuristics, (std::vector<std::string>{"hff", "lmcount"}));
+  EXPECT_FALSE(parse_search("astar(hff(), lmcut())").ok());
+  EXPECT_FALSE(parse_search("gbfs(hff(),)").ok());
+  EXPECT_FALSE(parse_search("gbfs()").ok());
   EXPECT_FALSE(parse_search("astar").ok());
   EXPECT_FALSE(parse_search("astar(lmcut(").ok());
   EXPECT_FALSE(parse_search("bfs(hff())").ok());

@@ -140,7 +140,7 @@ int run_plan(const PlanOptions& o) {
   planner::LiftedSuccessorGenerator gen(task);
   std::unique_ptr<planner::GroundedTask> grounded;
   std::string engine = "lifted";
-  const bool heuristic_search = !spec->heuristic.empty();
+  const bool heuristic_search = !spec->heuristics.empty();
   if (heuristic_search && o.engine == "lifted") {
     std::cerr << "atomplan: " << search_name << " runs on the grounded engine only\n";
     return kExitBadInput;

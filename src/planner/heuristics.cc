@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planner/landmarks.h"
+
 namespace atomplan::planner {
 namespace {
 
@@ -338,6 +340,7 @@ const std::vector<HeuristicInfo>& heuristic_registry() {
        true},
       {"hadd", "the sum of the goal facts' relaxed costs", false},
       {"hff", "the length of a relaxed plan (FF's heuristic), with preferred operators", false},
+      {"lmcount", "landmarks still to reach (LAMA's), with preferred operators; path-dependent: gbfs only", false},
   };
   return r;
 }
@@ -348,6 +351,7 @@ Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const
   }
   if (name == "blind") return std::unique_ptr<Heuristic>(std::make_unique<Blind>(task));
   if (name == "hmax") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kMax));
+  if (name == "lmcount") return std::unique_ptr<Heuristic>(std::make_unique<LandmarkCount>(task));
   if (name == "lmcut") return std::unique_ptr<Heuristic>(std::make_unique<LmCut>(task));
   if (name == "hadd") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kAdd));
   if (name == "hff") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kFF));

@@ -24,9 +24,18 @@ class Heuristic {
   static constexpr int kInfinity = std::numeric_limits<int>::max();
   virtual ~Heuristic() = default;
   virtual int compute(const std::uint64_t* state) = 0;
-  // Operators the last compute() recommends (h_FF only).
+  // Operators the last compute() recommends (h_FF, lmcount).
   const std::vector<std::uint32_t>& preferred() const { return preferred_; }
   virtual bool admissible() const = 0;
+
+  // Path-dependent heuristics (lmcount) keep information per search state:
+  // the search numbers its states and reports how it reached each one, then
+  // asks for h by number.
+  virtual bool path_dependent() const { return false; }
+  virtual void on_initial(std::uint32_t /*id*/, const std::uint64_t* /*bits*/) {}
+  virtual void on_reach(std::uint32_t /*parent*/, std::uint32_t /*child*/, bool /*fresh*/,
+                        const std::uint64_t* /*child_bits*/) {}
+  virtual int compute_for(std::uint32_t /*id*/, const std::uint64_t* bits) { return compute(bits); }
 
  protected:
   std::vector<std::uint32_t> preferred_;

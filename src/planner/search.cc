@@ -245,7 +245,9 @@ SearchStatus GroundedBreadthFirstSearch::step() {
 GroundedBestFirstSearch::GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
                                                  Kind kind, std::unique_ptr<Heuristic> h,
                                                  const ObjectSymmetries* symmetries)
-    : SearchAlgorithm(task, limits), gt_(grounded), kind_(kind), h_(std::move(h)), states_(grounded.words(), symmetries) {}
+    : SearchAlgorithm(task, limits), gt_(grounded), kind_(kind), states_(grounded.words(), symmetries) {
+  hs_.push_back(std::move(h));
+}
 
 void GroundedBestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, int h) {
   int key = kind_ == Kind::kAStar ? static_cast<int>(g) + weight_ * h : h;
@@ -253,27 +255,39 @@ void GroundedBestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, 
 }
 
 SearchStatus GroundedBestFirstSearch::step() {
+  Heuristic& h0 = *hs_[0];
   if (!started_) {
     started_ = true;
+    if (kind_ == Kind::kAStar) hs_.resize(1);
+    queues_.resize(2 * hs_.size());
+    priority_.assign(queues_.size(), 0);
+    best_.assign(hs_.size(), Heuristic::kInfinity);
+    h_values_.resize(hs_.size());
     std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
     std::copy(init.begin(), init.end(), states_.scratch());
     states_.insert(0, 0);
     stats_.states = 1;
     if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
-    int h = h_->compute(states_.bits(0));
+    for (auto& h : hs_) {
+      if (h->path_dependent()) h->on_initial(0, states_.bits(0));
+    }
+    int h = h0.compute_for(0, states_.bits(0));
     if (h == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
     stats_.best_h = h;
     g_of_.push_back(0);
     closed_.push_back(0);
     if (kind_ == Kind::kGreedy && gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
-    push(open_, 0, 0, h);
+    push(queues_[0], 0, 0, h);
   }
   // Alternate between the lists as Fast Downward does: take from the one
-  // with the lower priority counter; progress boosts the preferred list.
-  bool from_preferred = !preferred_open_.empty() && (open_.empty() || priority_[1] < priority_[0]);
-  ++priority_[from_preferred ? 1 : 0];
-  Queue& q = from_preferred ? preferred_open_ : open_;
-  if (q.empty()) return SearchStatus::kUnsolvable;
+  // with the lowest priority counter; progress boosts the preferred lists.
+  std::size_t qi = queues_.size();
+  for (std::size_t i = 0; i < queues_.size(); ++i) {
+    if (!queues_[i].empty() && (qi == queues_.size() || priority_[i] < priority_[qi])) qi = i;
+  }
+  if (qi == queues_.size()) return SearchStatus::kUnsolvable;
+  ++priority_[qi];
+  Queue& q = queues_[qi];
   Entry e = q.top();
   q.pop();
   if (closed_[e.id] || e.g != g_of_[e.id]) return SearchStatus::kInProgress;  // stale entry
@@ -283,19 +297,26 @@ SearchStatus GroundedBestFirstSearch::step() {
     return SearchStatus::kSolved;
   }
   ++stats_.expanded;
-  // Greedy search evaluates lazily, as LAMA does: a state's h (and its
-  // preferred operators) is computed when it is expanded, and its successors
-  // wait in the open lists under their parent's h.
+  // Greedy search evaluates lazily, as LAMA does: a state's h values (and
+  // preferred operators) are computed when it is expanded, and its
+  // successors wait in the open lists under their parent's values.
   std::vector<std::uint32_t> preferred;
-  int parent_h = e.h;
   if (kind_ == Kind::kGreedy) {
-    parent_h = h_->compute(states_.bits(e.id));
-    if (parent_h == Heuristic::kInfinity) return SearchStatus::kInProgress;  // a dead end, even relaxed
-    if (stats_.best_h < 0 || parent_h < stats_.best_h) {
-      if (stats_.best_h >= 0) priority_[1] -= kBoost;  // progress: trust the preferred operators
-      stats_.best_h = parent_h;
+    bool progress = false;
+    for (std::size_t i = 0; i < hs_.size(); ++i) {
+      int h = hs_[i]->compute_for(e.id, states_.bits(e.id));
+      if (h == Heuristic::kInfinity) return SearchStatus::kInProgress;  // a dead end, even relaxed
+      h_values_[i] = h;
+      if (h < best_[i]) {
+        progress = progress || best_[i] != Heuristic::kInfinity;
+        best_[i] = h;
+      }
+      preferred.insert(preferred.end(), hs_[i]->preferred().begin(), hs_[i]->preferred().end());
     }
-    preferred = h_->preferred();
+    if (progress) {
+      for (std::size_t i = 1; i < queues_.size(); i += 2) priority_[i] -= kBoost;  // trust the preferred operators
+    }
+    stats_.best_h = best_[0];
     std::sort(preferred.begin(), preferred.end());
   }
   gt_.applicable_operators(states_.bits(e.id), applicable_);
@@ -306,30 +327,40 @@ SearchStatus GroundedBestFirstSearch::step() {
     const std::uint32_t g = e.g + 1;
     if (g >= bound_) continue;
     auto [sid, fresh] = states_.insert(e.id, o);
+    if (fresh) {
+      g_of_.push_back(g);
+      closed_.push_back(0);
+    }
+    if (!closed_[sid]) {
+      for (auto& h : hs_) {
+        if (h->path_dependent()) h->on_reach(e.id, sid, fresh, states_.bits(sid));
+      }
+    }
     if (!fresh) {
       if (kind_ == Kind::kAStar && !closed_[sid] && g < g_of_[sid]) {  // a shorter path to an open state
         g_of_[sid] = g;
         states_.set_parent(sid, e.id, o);
-        push(open_, sid, g, h_->compute(states_.bits(sid)));
+        push(queues_[0], sid, g, h0.compute_for(sid, states_.bits(sid)));
       }
       continue;
     }
     ++stats_.states;
-    g_of_.push_back(g);
-    closed_.push_back(0);
     if (kind_ == Kind::kGreedy) {
       if (gt_.is_goal(states_.bits(sid))) {
         plan_ = states_.path(sid, gt_);
         return SearchStatus::kSolved;
       }
-      push(open_, sid, g, parent_h);
-      if (std::binary_search(preferred.begin(), preferred.end(), o)) push(preferred_open_, sid, g, parent_h);
+      const bool is_preferred = std::binary_search(preferred.begin(), preferred.end(), o);
+      for (std::size_t i = 0; i < hs_.size(); ++i) {
+        push(queues_[2 * i], sid, g, h_values_[i]);
+        if (is_preferred) push(queues_[2 * i + 1], sid, g, h_values_[i]);
+      }
       continue;
     }
-    int h = h_->compute(states_.bits(sid));
+    int h = h0.compute_for(sid, states_.bits(sid));
     if (h == Heuristic::kInfinity) continue;  // a dead end, even relaxed
     if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
-    push(open_, sid, g, h);
+    push(queues_[0], sid, g, h);
   }
   return SearchStatus::kInProgress;
 }
@@ -337,16 +368,16 @@ SearchStatus GroundedBestFirstSearch::step() {
 // ---------------------------------------------------------------- hill-climbing
 
 GroundedHillClimbing::GroundedHillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                                           std::unique_ptr<Heuristic> h, std::unique_ptr<Heuristic> fallback_h,
+                                           std::unique_ptr<Heuristic> h, std::unique_ptr<SearchAlgorithm> fallback,
                                            const ObjectSymmetries* symmetries)
     : SearchAlgorithm(task, limits),
       gt_(grounded),
       h_(std::move(h)),
-      fallback_h_(std::move(fallback_h)),
-      symmetries_(symmetries) {}
+      symmetries_(symmetries),
+      fallback_(std::move(fallback)) {}
 
 std::size_t GroundedHillClimbing::memory_bytes() const {
-  if (fallback_) return fallback_->memory();
+  if (falling_back_) return fallback_->memory();
   std::size_t b = phase_ ? phase_->bytes() : 0;
   for (const auto& v : helpful_) b += v.capacity() * sizeof(std::uint32_t) + sizeof(v);
   return b;
@@ -361,45 +392,25 @@ void GroundedHillClimbing::start_phase(const std::uint64_t* root) {
   next_ = 0;
 }
 
-SearchStatus GroundedHillClimbing::fall_back(bool from_initial) {
-  before_fallback_ = stats_;
-  std::unique_ptr<Heuristic> h = std::move(fallback_h_);
-  if (!h) h = std::move(h_);  // the second fallback takes the hill-climbing's own
-  fallback_ = std::make_unique<GroundedBestFirstSearch>(task_, gt_, limits_, GroundedBestFirstSearch::Kind::kGreedy,
-                                                        std::move(h), symmetries_);
-  fallback_from_initial_ = from_initial;
-  if (from_initial) {
-    prefix_.clear();
-  } else {
-    prefix_ = plan_;
-    fallback_->set_start(std::vector<std::uint64_t>(phase_->bits(0), phase_->bits(0) + gt_.words()));
-  }
-  plan_.clear();
-  return SearchStatus::kInProgress;
-}
-
 SearchStatus GroundedHillClimbing::step() {
-  if (fallback_) {
+  if (falling_back_) {
     SearchStatus s = fallback_->advance();
     const SearchStatistics& f = fallback_->statistics();
     stats_.expanded = before_fallback_.expanded + f.expanded;
     stats_.generated = before_fallback_.generated + f.generated;
     stats_.states = before_fallback_.states + f.states;
     stats_.best_h = f.best_h;
-    if (s == SearchStatus::kSolved) {
-      plan_ = prefix_;
-      plan_.insert(plan_.end(), fallback_->plan().begin(), fallback_->plan().end());
-    }
-    if (s == SearchStatus::kUnsolvable && !fallback_from_initial_) {
-      // The hill-climbing's state is a dead end: start over, completely.
-      stats_.best_h = -1;
-      SearchStatistics kept = stats_;
-      fallback_.reset();
-      stats_ = kept;
-      return fall_back(true);
-    }
+    if (s == SearchStatus::kSolved) plan_ = fallback_->plan();
     return s;
   }
+  auto fall_back = [&]() {
+    falling_back_ = true;
+    before_fallback_ = stats_;
+    plan_.clear();
+    phase_.reset();
+    helpful_.clear();
+    return SearchStatus::kInProgress;
+  };
   if (!started_) {
     started_ = true;
     std::vector<std::uint64_t> init = gt_.pack(task_.initial);
@@ -411,9 +422,9 @@ SearchStatus GroundedHillClimbing::step() {
     stats_.states = 1;
     start_phase(init.data());
   }
-  if (next_ > kPhaseBudget) return fall_back(true);  // a wide plateau
+  if (next_ > kPhaseBudget) return fall_back();  // a wide plateau
   if (next_ >= phase_->size()) {
-    if (all_operators_) return fall_back(true);  // stuck: no better state reachable from here
+    if (all_operators_) return fall_back();  // stuck: no better state reachable from here
     all_operators_ = true;                   // retry the phase with every operator
     std::vector<std::uint64_t> root(phase_->bits(0), phase_->bits(0) + gt_.words());
     h_->compute(root.data());

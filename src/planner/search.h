@@ -231,6 +231,9 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
   void set_bound(std::uint32_t bound) { bound_ = bound; }
   // Search from this packed state instead of the initial one.
   void set_start(std::vector<std::uint64_t> start) { start_ = std::move(start); }
+  // Greedy search: one more heuristic, with open lists of its own that the
+  // search alternates with (as LAMA alternates h_FF and landmarks).
+  void add_heuristic(std::unique_ptr<Heuristic> h) { hs_.push_back(std::move(h)); }
 
  protected:
   SearchStatus step() override;
@@ -254,15 +257,17 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
   int weight_ = 1;
   std::uint32_t bound_ = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint64_t> start_;
-  std::unique_ptr<Heuristic> h_;
+  std::vector<std::unique_ptr<Heuristic>> hs_;  // hs_[0] is the search's; greedy search may have more
   PackedStates states_;
   std::vector<std::uint32_t> g_of_;
   std::vector<char> closed_;
-  Queue open_, preferred_open_;
+  std::vector<Queue> queues_;        // per heuristic i: 2i all successors, 2i + 1 preferred ones
+  std::vector<long long> priority_;  // per queue: taken from when lowest
+  std::vector<int> best_;            // per heuristic: the best h expanded
+  std::vector<int> h_values_;
   std::vector<std::uint32_t> applicable_;
   bool started_ = false;
   static constexpr long long kBoost = 1000;
-  long long priority_[2] = {0, 0};  // regular, preferred
 };
 
 // Enforced hill-climbing (Hoffmann & Nebel's FF): from the current state, a
@@ -270,14 +275,14 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
 // until a state with a lower h appears, which becomes the current state;
 // its path joins the plan. A phase that runs dry retries with every
 // operator. When that fails too, or a phase exceeds its budget of
-// expansions (a wide plateau), greedy best-first search takes over from the
-// current state, and if that state proves a dead end, from the initial
-// state: complete, fast where h_FF guides well, and with short plans.
+// expansions (a wide plateau), the given complete search (a greedy
+// best-first search) takes over from the initial state: complete, fast where
+// h_FF guides well, and with short plans.
 class GroundedHillClimbing : public SearchAlgorithm {
  public:
   GroundedHillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<Heuristic> h,
-                       std::unique_ptr<Heuristic> fallback_h, const ObjectSymmetries* symmetries = nullptr);
-  bool fell_back() const { return fallback_ != nullptr; }
+                       std::unique_ptr<SearchAlgorithm> fallback, const ObjectSymmetries* symmetries = nullptr);
+  bool fell_back() const { return falling_back_; }
 
  protected:
   SearchStatus step() override;
@@ -285,21 +290,19 @@ class GroundedHillClimbing : public SearchAlgorithm {
 
  private:
   void start_phase(const std::uint64_t* root);
-  SearchStatus fall_back(bool from_initial);
 
   GroundedTask& gt_;
-  std::unique_ptr<Heuristic> h_, fallback_h_;
+  std::unique_ptr<Heuristic> h_;
   const ObjectSymmetries* symmetries_;
-  std::unique_ptr<PackedStates> phase_;       // this phase's states, from its root
+  std::unique_ptr<PackedStates> phase_;              // this phase's states, from its root
   std::vector<std::vector<std::uint32_t>> helpful_;  // per phase state
   std::size_t next_ = 0;
   int best_h_ = 0;
   bool all_operators_ = false;  // the retry of a phase that ran dry
   bool started_ = false;
   std::vector<std::uint32_t> applicable_;
-  std::unique_ptr<GroundedBestFirstSearch> fallback_;
-  bool fallback_from_initial_ = false;
-  std::vector<Transition> prefix_;  // the hill-climbing's plan, when falling back from its state
+  std::unique_ptr<SearchAlgorithm> fallback_;
+  bool falling_back_ = false;
   SearchStatistics before_fallback_;
   static constexpr std::size_t kPhaseBudget = 2000;  // expansions
 };

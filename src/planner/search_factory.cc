@@ -15,7 +15,8 @@ const std::vector<SearchInfo>& search_registry() {
        "greedy best-first, lazy evaluation, preferred operators boosted on progress (as LAMA's first search)", true,
        true},
       {"ehc", "ehc(H())",
-       "enforced hill-climbing over helpful operators (FF), falling back to gbfs(H()) when it gets stuck", true, true},
+       "enforced hill-climbing over helpful operators (FF), falling back to gbfs(H(), lmcount()) when it gets stuck",
+       true, true},
       {"anytime", "anytime(H())",
        "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1) for shorter plans until the time limit", true,
        true},
@@ -54,15 +55,32 @@ Result<SearchSpec> parse_search(std::string_view text) {
   }
   if (!it->takes_heuristic) {
     if (open != std::string_view::npos) return bad(algo + " takes no heuristic");
-    return SearchSpec{algo, ""};
+    return SearchSpec{algo, {}};
   }
-  // ALGO(NAME())
-  if (open == std::string_view::npos || text.size() < open + 5 || text.substr(text.size() - 3) != "())") {
+  // ALGO(NAME(), NAME(), ...)
+  if (open == std::string_view::npos || text.back() != ')') {
     return bad("write it as " + it->syntax + ", e.g. " + algo + "(hff())");
   }
-  std::string h(text.substr(open + 1, text.size() - open - 4));
-  if (h.empty() || h.find_first_of("() ,") != std::string::npos) return bad("write it as " + it->syntax);
-  return SearchSpec{algo, h};
+  std::string_view inner = text.substr(open + 1, text.size() - open - 2);
+  SearchSpec spec{algo, {}};
+  while (!inner.empty()) {
+    while (!inner.empty() && inner.front() == ' ') inner.remove_prefix(1);
+    const std::size_t end = inner.find("()");
+    if (end == std::string_view::npos || end == 0) return bad("write each heuristic as NAME(), e.g. hff()");
+    std::string name(inner.substr(0, end));
+    if (name.find_first_of("(), ") != std::string::npos) return bad("write each heuristic as NAME(), e.g. hff()");
+    spec.heuristics.push_back(name);
+    inner.remove_prefix(end + 2);
+    while (!inner.empty() && inner.front() == ' ') inner.remove_prefix(1);
+    if (!inner.empty()) {
+      if (inner.front() != ',') return bad("separate heuristics with commas");
+      inner.remove_prefix(1);
+      if (inner.find_first_not_of(' ') == std::string_view::npos) return bad("a heuristic is missing after ','");
+    }
+  }
+  if (spec.heuristics.empty()) return bad("write it as " + it->syntax + ", e.g. " + algo + "(hff())");
+  if (spec.heuristics.size() > 1 && algo != "gbfs") return bad(algo + " takes one heuristic; gbfs takes several");
+  return spec;
 }
 
 Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& c) {
@@ -73,23 +91,34 @@ Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, con
     return Ptr(std::make_unique<BreadthFirstSearch>(c.task, c.lifted, c.limits));
   }
   if (!c.grounded) return Error{spec.algorithm + " runs on the grounded engine only"};
-  auto heuristic = [&]() { return make_heuristic(spec.heuristic, *c.grounded); };
-  auto h = heuristic();
-  if (!h) return h.error();
+  GroundedTask* g = c.grounded;
+  std::vector<std::unique_ptr<Heuristic>> hs;
+  for (const std::string& name : spec.heuristics) {
+    auto h = make_heuristic(name, *g);
+    if (!h) return h.error();
+    if (h.value()->path_dependent() && spec.algorithm != "gbfs") {
+      return Error{name + "() depends on the path to a state: use it with gbfs"};
+    }
+    hs.push_back(std::move(h.value()));
+  }
+  const std::string& first = spec.heuristics[0];
   using Kind = GroundedBestFirstSearch::Kind;
   if (spec.algorithm == "astar" || spec.algorithm == "gbfs") {
     Kind kind = spec.algorithm == "astar" ? Kind::kAStar : Kind::kGreedy;
-    return Ptr(std::make_unique<GroundedBestFirstSearch>(c.task, *c.grounded, c.limits, kind, std::move(h.value()),
-                                                         c.symmetries));
+    auto search = std::make_unique<GroundedBestFirstSearch>(c.task, *g, c.limits, kind, std::move(hs[0]), c.symmetries);
+    for (std::size_t i = 1; i < hs.size(); ++i) search->add_heuristic(std::move(hs[i]));
+    return Ptr(std::move(search));
   }
-  auto ehc = std::make_unique<GroundedHillClimbing>(c.task, *c.grounded, c.limits, std::move(h.value()),
-                                                    std::move(heuristic().value()), c.symmetries);
+  // The hill-climbing falls back on gbfs with h and landmarks, as LAMA.
+  auto fallback = std::make_unique<GroundedBestFirstSearch>(c.task, *g, c.limits, Kind::kGreedy,
+                                                            std::move(make_heuristic(first, *g).value()), c.symmetries);
+  if (g->goal_is_ground()) fallback->add_heuristic(std::move(make_heuristic("lmcount", *g).value()));
+  auto ehc = std::make_unique<GroundedHillClimbing>(c.task, *g, c.limits, std::move(hs[0]), std::move(fallback),
+                                                    c.symmetries);
   if (spec.algorithm == "ehc") return Ptr(std::move(ehc));
   if (spec.algorithm == "anytime") {
-    GroundedTask* g = c.grounded;
-    std::string name = spec.heuristic;
     return Ptr(std::make_unique<AnytimeSearch>(
-        c.task, *g, c.limits, std::move(ehc), [g, name]() { return std::move(make_heuristic(name, *g).value()); },
+        c.task, *g, c.limits, std::move(ehc), [g, first]() { return std::move(make_heuristic(first, *g).value()); },
         c.symmetries));
   }
   return Error{"unknown search '" + spec.algorithm + "'"};

@@ -2,7 +2,8 @@
 // `--alias`, a parser for their syntax, and a factory.
 //
 // Syntax: `bfs`, `paper`, or ALGORITHM(HEURISTIC()), e.g. "astar(lmcut())",
-// "gbfs(hff())", "ehc(hff())", "anytime(hff())". The registries are the one
+// "gbfs(hff())", "ehc(hff())", "anytime(hff())"; gbfs takes a list,
+// "gbfs(hff(), lmcount())", and alternates between them. The registries are the one
 // source of what exists; `--help` is generated from them.
 #pragma once
 
@@ -37,10 +38,11 @@ struct AliasInfo {
 const std::vector<AliasInfo>& search_aliases();
 
 struct SearchSpec {
-  std::string algorithm;  // a search_registry() name
-  std::string heuristic;  // a heuristic_registry() name, or empty
+  std::string algorithm;                // a search_registry() name
+  std::vector<std::string> heuristics;  // heuristic_registry() names; gbfs alone takes several
 };
-// Reads "astar(lmcut())" and the like; the error says what is expected.
+// Reads "astar(lmcut())", "gbfs(hff(), lmcount())" and the like; the error
+// says what is expected.
 Result<SearchSpec> parse_search(std::string_view text);
 // What an alias stands for; an error for an unknown alias.
 Result<std::string> expand_alias(std::string_view alias);

@@ -1,0 +1,201 @@
+#include "planner/landmarks.h"
+
+#include <algorithm>
+#include <deque>
+
+#include <absl/container/flat_hash_map.h>
+
+namespace atomplan::planner {
+namespace {
+
+// The facts reachable from `init` in the delete relaxation, never firing an
+// operator that adds `without`.
+std::vector<char> reachable_without(const GroundedTask& t, const std::vector<std::vector<std::uint32_t>>& by_pre,
+                                    const std::uint64_t* init, std::uint32_t without) {
+  const auto& ops = t.operators();
+  std::vector<char> reached(t.num_facts(), 0);
+  std::vector<std::uint32_t> unsat(ops.size());
+  std::vector<std::uint32_t> queue;
+  auto fire = [&](std::uint32_t o) {
+    const auto& add = ops[o].add;
+    if (std::find(add.begin(), add.end(), without) != add.end()) return;
+    for (std::uint32_t f : add) {
+      if (!reached[f]) reached[f] = 1, queue.push_back(f);
+    }
+  };
+  for (std::uint32_t f = 0; f < t.num_facts(); ++f) {
+    if ((init[f / 64] >> (f % 64)) & 1U) reached[f] = 1, queue.push_back(f);
+  }
+  for (std::uint32_t o = 0; o < ops.size(); ++o) {
+    unsat[o] = static_cast<std::uint32_t>(ops[o].pre.size());
+    if (unsat[o] == 0) fire(o);
+  }
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    for (std::uint32_t o : by_pre[queue[i]]) {
+      if (--unsat[o] == 0) fire(o);
+    }
+  }
+  return reached;
+}
+
+}  // namespace
+
+LandmarkGraph LandmarkGraph::find(const GroundedTask& t, const std::uint64_t* init) {
+  const auto& ops = t.operators();
+  std::vector<std::vector<std::uint32_t>> by_pre(t.num_facts()), adders(t.num_facts());
+  for (std::uint32_t o = 0; o < ops.size(); ++o) {
+    for (std::uint32_t f : ops[o].pre) by_pre[f].push_back(o);
+    for (std::uint32_t f : ops[o].add) adders[f].push_back(o);
+  }
+  LandmarkGraph g;
+  absl::flat_hash_map<std::uint32_t, std::uint32_t> index;  // fact -> landmark
+  std::deque<std::uint32_t> open;
+  auto add = [&](std::uint32_t fact, bool goal) {
+    auto [it, fresh] = index.try_emplace(fact, static_cast<std::uint32_t>(g.facts.size()));
+    if (fresh) {
+      g.facts.push_back(fact);
+      g.parents.emplace_back();
+      g.is_goal.push_back(goal ? 1 : 0);
+      open.push_back(it->second);
+    }
+    if (goal) g.is_goal[it->second] = 1;
+    return it->second;
+  };
+  for (std::uint32_t f : t.goal_facts()) add(f, true);
+  while (!open.empty()) {
+    const std::uint32_t lm = open.front();
+    open.pop_front();
+    const std::uint32_t fact = g.facts[lm];
+    if ((init[fact / 64] >> (fact % 64)) & 1U) continue;  // true at the start: nothing before it
+    std::vector<char> reach = reachable_without(t, by_pre, init, fact);
+    std::vector<std::uint32_t> shared;
+    bool first = true;
+    for (std::uint32_t o : adders[fact]) {
+      const auto& pre = ops[o].pre;
+      if (!std::all_of(pre.begin(), pre.end(), [&](std::uint32_t p) { return reach[p] != 0; })) continue;
+      std::vector<std::uint32_t> sorted(pre.begin(), pre.end());
+      std::sort(sorted.begin(), sorted.end());
+      if (first) {
+        shared = sorted;
+        first = false;
+      } else {
+        std::vector<std::uint32_t> both;
+        std::set_intersection(shared.begin(), shared.end(), sorted.begin(), sorted.end(), std::back_inserter(both));
+        shared.swap(both);
+      }
+    }
+    for (std::uint32_t p : shared) {
+      std::uint32_t before = add(p, false);
+      auto& ps = g.parents[lm];
+      if (before != lm && std::find(ps.begin(), ps.end(), before) == ps.end()) ps.push_back(before);
+    }
+  }
+  return g;
+}
+
+LandmarkCount::LandmarkCount(const GroundedTask& task) : task_(task) {}
+
+void LandmarkCount::prepare(const std::uint64_t* init) {
+  if (prepared_) return;
+  prepared_ = true;
+  graph_ = LandmarkGraph::find(task_, init);
+  words_ = std::max<std::size_t>(1, (graph_.facts.size() + 63) / 64);
+  achievers_.assign(graph_.facts.size(), {});
+  absl::flat_hash_map<std::uint32_t, std::uint32_t> index;
+  for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) index[graph_.facts[i]] = i;
+  const auto& ops = task_.operators();
+  for (std::uint32_t o = 0; o < ops.size(); ++o) {
+    for (std::uint32_t f : ops[o].add) {
+      auto it = index.find(f);
+      if (it != index.end()) achievers_[it->second].push_back(o);
+    }
+  }
+  children_.assign(graph_.facts.size(), {});
+  for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) {
+    for (std::uint32_t p : graph_.parents[i]) children_[p].push_back(i);
+  }
+  scratch_.assign(words_, 0);
+}
+
+std::uint64_t* LandmarkCount::accepted(std::uint32_t id) {
+  if (known_.size() <= id) {
+    known_.resize(id + 1, 0);
+    accepted_.resize((id + 1) * words_, 0);
+  }
+  return accepted_.data() + id * words_;
+}
+
+void LandmarkCount::on_initial(std::uint32_t id, const std::uint64_t* bits) {
+  prepare(bits);
+  std::uint64_t* acc = accepted(id);
+  std::fill(acc, acc + words_, 0);
+  for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) {
+    if (holds(bits, graph_.facts[i])) acc[i / 64] |= std::uint64_t{1} << (i % 64);
+  }
+  known_[id] = 1;
+}
+
+void LandmarkCount::on_reach(std::uint32_t parent, std::uint32_t child, bool fresh, const std::uint64_t* child_bits) {
+  if (!prepared_) return;
+  std::copy(accepted(parent), accepted(parent) + words_, scratch_.begin());
+  const std::uint64_t* from = accepted(parent);
+  for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) {
+    if (((from[i / 64] >> (i % 64)) & 1U) || !holds(child_bits, graph_.facts[i])) continue;
+    const auto& ps = graph_.parents[i];
+    if (std::all_of(ps.begin(), ps.end(), [&](std::uint32_t p) { return (from[p / 64] >> (p % 64)) & 1U; })) {
+      scratch_[i / 64] |= std::uint64_t{1} << (i % 64);
+    }
+  }
+  std::uint64_t* acc = accepted(child);
+  if (fresh || !known_[child]) {
+    std::copy(scratch_.begin(), scratch_.end(), acc);
+  } else {
+    for (std::size_t w = 0; w < words_; ++w) acc[w] &= scratch_[w];  // accepted on every path
+  }
+  known_[child] = 1;
+}
+
+int LandmarkCount::compute(const std::uint64_t* bits) {
+  prepare(bits);
+  std::fill(scratch_.begin(), scratch_.end(), 0);
+  for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) {
+    if (holds(bits, graph_.facts[i])) scratch_[i / 64] |= std::uint64_t{1} << (i % 64);
+  }
+  std::vector<std::uint64_t> acc = scratch_;
+  return count(acc.data(), bits);
+}
+
+int LandmarkCount::compute_for(std::uint32_t id, const std::uint64_t* bits) {
+  if (!prepared_ || id >= known_.size() || !known_[id]) return compute(bits);
+  return count(accepted(id), bits);
+}
+
+int LandmarkCount::count(const std::uint64_t* acc, const std::uint64_t* bits) {
+  auto is_accepted = [&](std::uint32_t i) { return ((acc[i / 64] >> (i % 64)) & 1U) != 0; };
+  int h = 0;
+  preferred_.clear();
+  for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) {
+    const bool true_now = holds(bits, graph_.facts[i]);
+    if (!is_accepted(i)) {
+      ++h;
+      // A next landmark: its achievers that apply now are preferred.
+      const auto& ps = graph_.parents[i];
+      if (std::all_of(ps.begin(), ps.end(), is_accepted)) {
+        for (std::uint32_t o : achievers_[i]) {
+          if (task_.applicable(task_.operators()[o], bits)) preferred_.push_back(o);
+        }
+      }
+      continue;
+    }
+    if (true_now) continue;
+    // Accepted but false: needed again if a goal, or before an unaccepted one.
+    bool again = graph_.is_goal[i] != 0;
+    for (std::size_t k = 0; !again && k < children_[i].size(); ++k) again = !is_accepted(children_[i][k]);
+    if (again) ++h;
+  }
+  std::sort(preferred_.begin(), preferred_.end());
+  preferred_.erase(std::unique(preferred_.begin(), preferred_.end()), preferred_.end());
+  return h;
+}
+
+}  // namespace atomplan::planner

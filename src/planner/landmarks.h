@@ -1,0 +1,65 @@
+// Fact landmarks and the landmark-count heuristic (as LAMA's, Richter &
+// Westphal 2010, with the landmarks found by back-chaining).
+//
+// A landmark is a fact that every plan makes true at some point. The goals
+// are landmarks; for a landmark L, the operators that can achieve it first
+// are those whose preconditions are reachable in the delete relaxation
+// without L; the preconditions they all share are landmarks too, ordered
+// (greedy-necessarily) before L. Found once, with one relaxed exploration
+// per landmark.
+//
+// lmcount(): a state's landmarks are "accepted" along the path that reached
+// it (true once, after all their predecessors); h = the landmarks not yet
+// accepted + the accepted ones needed again (false goals, or false
+// predecessors of an unaccepted landmark). Preferred operators: the
+// applicable ones that achieve a next landmark (unaccepted, predecessors
+// accepted). Not admissible; path-dependent.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/grounded.h"
+#include "planner/heuristics.h"
+
+namespace atomplan::planner {
+
+struct LandmarkGraph {
+  std::vector<std::uint32_t> facts;                 // landmark i is facts[i]
+  std::vector<std::vector<std::uint32_t>> parents;  // landmarks ordered before i
+  std::vector<char> is_goal;
+
+  // Landmarks of reaching the goal from `init`.
+  static LandmarkGraph find(const GroundedTask& task, const std::uint64_t* init);
+};
+
+class LandmarkCount : public Heuristic {
+ public:
+  explicit LandmarkCount(const GroundedTask& task);
+  bool admissible() const override { return false; }
+  bool path_dependent() const override { return true; }
+  int compute(const std::uint64_t* state) override;  // as if only the state's true landmarks were accepted
+  void on_initial(std::uint32_t id, const std::uint64_t* bits) override;
+  void on_reach(std::uint32_t parent, std::uint32_t child, bool fresh, const std::uint64_t* child_bits) override;
+  int compute_for(std::uint32_t id, const std::uint64_t* bits) override;
+  std::size_t size() const { return graph_.facts.size(); }
+
+ private:
+  // The landmarks are found from the first state the heuristic sees.
+  void prepare(const std::uint64_t* init);
+  int count(const std::uint64_t* accepted, const std::uint64_t* bits);
+  std::uint64_t* accepted(std::uint32_t id);
+  bool holds(const std::uint64_t* bits, std::uint32_t fact) const { return (bits[fact / 64] >> (fact % 64)) & 1U; }
+
+  const GroundedTask& task_;
+  bool prepared_ = false;
+  LandmarkGraph graph_;
+  std::vector<std::vector<std::uint32_t>> children_;  // landmarks ordered after i
+  std::size_t words_ = 1;                       // per accepted set
+  std::vector<std::uint64_t> accepted_;         // words_ per state id
+  std::vector<char> known_;                     // per state id: accepted set filled
+  std::vector<std::vector<std::uint32_t>> achievers_;  // per landmark
+  std::vector<std::uint64_t> scratch_;
+};
+
+}  // namespace atomplan::planner
