@@ -86,9 +86,22 @@ add_library(atomplan_core
 target_include_directories(atomplan_core PUBLIC src)
 target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
 
+# English: Link Grammar (LGPL), linked dynamically.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+add_library(atomplan_language
+  src/language/link_parser.cc
+  src/language/english.cc
+  src/language/dialogue.cc
+)
+target_link_libraries(atomplan_language PUBLIC atomplan_core PRIVATE PkgConfig::LINKGRAMMAR)
+
 find_package(nlohmann_json REQUIRED)
-add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc src/cli/export_command.cc)
-target_link_libraries(atomplan PRIVATE atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc src/cli/export_command.cc
+  src/cli/language_commands.cc)
+target_link_libraries(atomplan PRIVATE atomplan_language CLI11::CLI11 nlohmann_json::nlohmann_json
+  PkgConfig::LIBEDIT)
 if(NOT ATOMPLAN_SANITIZE)
   target_link_options(atomplan PRIVATE -static-libstdc++ -static-libgcc)
 endif()

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libcli11-dev nlohmann-json3-dev libabsl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  liblink-grammar-dev link-grammar-dictionaries-en libedit-dev
 )
 
 missing=()

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "atomese/reader.h"
+#include "planner/task.h"
 
 namespace atomplan::cli {
 
@@ -16,6 +17,7 @@ inline constexpr int kExitBadInput = 2;           // malformed input or usage
 inline constexpr int kExitUnsolvable = 3;         // proven: no plan exists
 inline constexpr int kExitLimit = 4;              // a time/memory/expansion limit ended the search
 inline constexpr int kExitInvalidPlan = 5;        // validate: the plan does not reach the goal
+inline constexpr int kExitNotUnderstood = 1;      // parse: some sentence was not understood
 
 atomese::Evaluator::Executor matcher_executor();
 
@@ -32,9 +34,31 @@ struct PlanOptions {
   double memory_limit_mb = 4096;
   long long max_expansions = -1;
   bool quiet = false;
+  std::string facts;  // English problem input
+  std::string goal;
 };
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o);
 int run_plan(const PlanOptions& o);
+// Plans a loaded task and prints the plan (the second half of run_plan).
+int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms);
+// A task from an Atomese domain and English facts and goal (files, or the
+// goal's sentences themselves); on failure, the message is printed and
+// `exit_code` says why.
+Result<std::shared_ptr<planner::Task>> english_task(const std::string& domain, const std::string& facts,
+                                                    const std::string& goal, int& exit_code);
+
+struct ParseOptions {
+  std::string text;
+  bool json = false;
+};
+CLI::App* add_parse_command(CLI::App& app, ParseOptions& o);
+int run_parse(const ParseOptions& o);
+
+struct ShellOptions {
+  std::string domain = "domains/manipulation.scm";
+};
+CLI::App* add_shell_command(CLI::App& app, ShellOptions& o);
+int run_shell(const ShellOptions& o);
 
 struct ValidateOptions {
   std::string domain;

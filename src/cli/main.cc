@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
   CLI::App* validate = add_validate_command(app, val_opts);
   ExportOptions export_opts;
   CLI::App* export_pddl = add_export_command(app, export_opts);
+  ParseOptions parse_opts;
+  CLI::App* parse = add_parse_command(app, parse_opts);
+  ShellOptions shell_opts;
+  CLI::App* shell = add_shell_command(app, shell_opts);
 
   try {
     app.parse(argc, argv);
@@ -72,5 +76,7 @@ int main(int argc, char** argv) {
   if (plan->parsed()) return run_plan(plan_opts);
   if (validate->parsed()) return run_validate(val_opts);
   if (export_pddl->parsed()) return run_export(export_opts);
+  if (parse->parsed()) return run_parse(parse_opts);
+  if (shell->parsed()) return run_shell(shell_opts);
   return kExitBadInput;
 }

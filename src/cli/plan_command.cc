@@ -29,8 +29,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
       ->check(CLI::ExistingFile);
   c->add_option("problem", o.problem,
                 "Atomese problem: facts, and (DefineLink (DefinedPredicateNode \"goal\") ...); or a PDDL problem")
-      ->required()
       ->check(CLI::ExistingFile);
+  c->add_option("--facts", o.facts, "The facts in English instead of a PROBLEM file: a text file (- for stdin)");
+  c->add_option("--goal", o.goal, "The goal in English: a text file, or the sentences themselves");
   c->add_option("--search", o.search, "The search: bfs (default), paper, or ALGORITHM(H()); listed below")
       ->capture_default_str();
   std::vector<std::string> aliases;
@@ -87,7 +88,7 @@ std::string step_line(const planner::Task& task, const planner::Transition& t, b
   return s + ")";
 }
 
-int run_plan(const PlanOptions& o) {
+int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms) {
   // The search: a registered configuration, or an alias for one.
   std::string search_text = o.search;
   if (!o.alias.empty()) {
@@ -106,14 +107,6 @@ int run_plan(const PlanOptions& o) {
   const std::string& search_name = spec->algorithm;
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
-  const auto t_load = Clock::now();
-  auto loaded = load_any_task(o.domain, o.problem);
-  if (!loaded) {
-    std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
-    return kExitBadInput;
-  }
-  const planner::Task& task = *loaded.value();
-  const bool pddl_style = pddl::is_pddl_file(o.domain);
   std::vector<std::string> why = planner::diagnose(task);
   bool contradiction = false;
   for (const std::string& w : why) contradiction = contradiction || w.rfind("contradictory", 0) == 0;
@@ -135,7 +128,6 @@ int run_plan(const PlanOptions& o) {
 
   planner::SearchLimits limits{o.time_limit, static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024),
                                o.max_expansions};
-  const double load_ms = ms_since(t_load);
   const auto t_ground = Clock::now();
   planner::LiftedSuccessorGenerator gen(task);
   std::unique_ptr<planner::GroundedTask> grounded;
@@ -239,6 +231,37 @@ int run_plan(const PlanOptions& o) {
     }
   }
   return kExitOk;
+}
+
+int run_plan(const PlanOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_load = Clock::now();
+  Result<std::shared_ptr<planner::Task>> loaded = Error{""};
+  if (!o.facts.empty() || !o.goal.empty()) {
+    if (!o.problem.empty()) {
+      std::cerr << "atomplan: give a PROBLEM file or --facts and --goal, not both\n";
+      return kExitBadInput;
+    }
+    if (o.facts.empty() || o.goal.empty()) {
+      std::cerr << "atomplan: English problems need both --facts and --goal\n";
+      return kExitBadInput;
+    }
+    int code = kExitOk;
+    loaded = english_task(o.domain, o.facts, o.goal, code);
+    if (!loaded) return code;
+  } else {
+    if (o.problem.empty()) {
+      std::cerr << "atomplan: plan needs a PROBLEM file (or --facts and --goal); see plan --help\n";
+      return kExitBadInput;
+    }
+    loaded = load_any_task(o.domain, o.problem);
+    if (!loaded) {
+      std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
+      return kExitBadInput;
+    }
+  }
+  const double load_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_load).count();
+  return plan_task(*loaded.value(), o, pddl::is_pddl_file(o.domain), load_ms);
 }
 
 CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o) {

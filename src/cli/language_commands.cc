@@ -1,0 +1,283 @@
+// `atomplan parse`, `atomplan shell`, and English problems for `atomplan plan`.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <editline/readline.h>
+#include <nlohmann/json.hpp>
+
+#include "atomese/reader.h"
+#include "atomese/writer.h"
+#include "cli/commands.h"
+#include "language/dialogue.h"
+#include "language/english.h"
+#include "language/link_parser.h"
+#include "planner/task.h"
+
+namespace atomplan::cli {
+namespace {
+
+namespace types = atomspace::types;
+using language::Dialogue;
+using language::Fact;
+
+Result<std::string> read_text(const std::string& path) {
+  if (path == "-") {
+    std::stringstream ss;
+    ss << std::cin.rdbuf();
+    return ss.str();
+  }
+  std::ifstream in(path);
+  if (!in) return Error{"cannot read " + path};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A domain loaded into a fresh knowledge base, with its top-level atoms.
+struct Domain {
+  std::shared_ptr<atomspace::AtomSpace> kb = std::make_shared<atomspace::AtomSpace>();
+  std::vector<atomspace::Handle> top;
+  std::vector<std::string> concept_names() const {
+    std::vector<std::string> names;
+    for (atomspace::Handle h : kb->of_type(types::kConceptNode)) names.emplace_back(kb->name(h));
+    return names;
+  }
+};
+
+Result<Domain> load_domain(const std::string& path) {
+  Domain d;
+  atomese::Evaluator eval(*d.kb, matcher_executor());
+  eval.set_top_level_sink([&](atomspace::Handle h) { d.top.push_back(h); });
+  if (Status s = eval.load_file(path); !s) return s.error();
+  return d;
+}
+
+// The domain plus the dialogue's facts (completed) and goal, as a task.
+Result<std::shared_ptr<planner::Task>> dialogue_task(Domain d, const Dialogue& dialogue) {
+  if (dialogue.goal().empty()) return Error{"no goal yet: say what you want, e.g. \"Put SnapRing1 on the workbench.\""};
+  for (const Fact& f : dialogue.completed_facts()) d.top.push_back(language::fact_atom(*d.kb, f));
+  std::vector<atomspace::Handle> goal;
+  for (const Fact& f : dialogue.goal()) goal.push_back(language::fact_atom(*d.kb, f));
+  atomspace::Handle body = d.kb->add_link(types::kAndLink, goal);
+  d.top.push_back(d.kb->add_link(types::kDefineLink, {d.kb->add_node(types::kDefinedPredicateNode, "goal"), body}));
+  return planner::make_task(d.kb, d.top);
+}
+
+std::unique_ptr<language::LinkParser> open_parser(int& exit_code) {
+  auto p = language::LinkParser::open();
+  if (!p) {
+    std::cerr << "atomplan: " << p.error().message << "\n";
+    exit_code = kExitBadInput;
+    return nullptr;
+  }
+  return std::move(p.value());
+}
+
+nlohmann::json fact_json(const Fact& f) {
+  nlohmann::json j = nlohmann::json::array({f.predicate});
+  for (const std::string& a : f.args) j.push_back(a);
+  return j;
+}
+
+}  // namespace
+
+Result<std::shared_ptr<planner::Task>> english_task(const std::string& domain, const std::string& facts,
+                                                    const std::string& goal, int& exit_code) {
+  exit_code = kExitBadInput;
+  auto d = load_domain(domain);
+  if (!d) {
+    std::cerr << "atomplan: " << d.error().to_string() << "\n";
+    return d.error();
+  }
+  auto parser = open_parser(exit_code);
+  if (!parser) return Error{"no parser"};
+  language::Interpreter interpreter(*parser);
+  Dialogue dialogue(interpreter);
+  dialogue.set_domain_names(d->concept_names());
+  auto facts_text = read_text(facts);
+  if (!facts_text) {
+    std::cerr << "atomplan: " << facts_text.error().message << "\n";
+    return facts_text.error();
+  }
+  std::string goal_text = goal;
+  if (std::filesystem::is_regular_file(goal)) {
+    auto t = read_text(goal);
+    if (!t) return t.error();
+    goal_text = t.value();
+  }
+  for (auto [text, as_goal, name] : {std::tuple{facts_text.value(), false, facts}, std::tuple{goal_text, true, goal}}) {
+    int n = 0;
+    for (const Dialogue::Reply& r : dialogue.tell_text(text, as_goal)) {
+      ++n;
+      const auto kind = r.interpretation.kind;
+      if (!r.understood || (!r.changed && r.text.rfind("That contradicts", 0) == 0) ||
+          kind == language::SentenceKind::kQuestion) {
+        std::string why = kind == language::SentenceKind::kQuestion ? "a question is not a fact or a goal" : r.text;
+        std::cerr << "atomplan: " << (as_goal ? "goal" : "facts") << ", sentence " << n << " (\""
+                  << r.interpretation.sentence << "\"): " << why << "\n";
+        return Error{why};
+      }
+    }
+  }
+  auto task = dialogue_task(std::move(d.value()), dialogue);
+  if (!task) std::cerr << "atomplan: " << task.error().to_string() << "\n";
+  return task;
+}
+
+CLI::App* add_parse_command(CLI::App& app, ParseOptions& o) {
+  CLI::App* c = app.add_subcommand("parse", "Interpret English sentences (Link Grammar) as facts, goals and questions");
+  c->add_option("text", o.text, "The sentences, or - to read them from stdin")->required();
+  c->add_flag("--json", o.json,
+              "One JSON object a sentence: sentence, kind, facts ([\"on\", \"X\", \"Y\"], ...), atoms, error");
+  c->footer(
+      "Kinds: fact, goal (a command), question, retraction (\"X is not on Y\"), unknown.\n"
+      "Exit codes: 0 every sentence understood, 1 some sentence not understood, 2 bad input.");
+  return c;
+}
+
+int run_parse(const ParseOptions& o) {
+  std::string text = o.text;
+  if (text == "-") text = read_text("-").value();
+  int code = kExitOk;
+  auto parser = open_parser(code);
+  if (!parser) return code;
+  language::Interpreter interpreter(*parser);
+  atomspace::AtomSpace kb;
+  for (const language::Interpretation& in : interpreter.interpret_text(text)) {
+    std::vector<std::string> atoms;
+    for (const Fact& f : in.facts) atoms.push_back(atomese::write_compact(kb, language::fact_atom(kb, f)));
+    if (in.question) atoms.push_back(language::question_atomese(*in.question));
+    if (in.kind == language::SentenceKind::kUnknown) code = kExitNotUnderstood;
+    if (o.json) {
+      nlohmann::json facts = nlohmann::json::array();
+      for (const Fact& f : in.facts) facts.push_back(fact_json(f));
+      nlohmann::json j{{"sentence", in.sentence},
+                       {"kind", language::to_string(in.kind)},
+                       {"facts", facts},
+                       {"atoms", atoms},
+                       {"error", in.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.error)}};
+      std::cout << j.dump() << "\n";
+      continue;
+    }
+    std::cout << language::to_string(in.kind) << ": " << in.sentence << "\n";
+    if (in.kind == language::SentenceKind::kUnknown) {
+      std::cout << "  I did not understand it: " << in.error << ".\n";
+    }
+    for (const std::string& a : atoms) std::cout << "  " << a << "\n";
+  }
+  return code;
+}
+
+CLI::App* add_shell_command(CLI::App& app, ShellOptions& o) {
+  CLI::App* c = app.add_subcommand(
+      "shell", "Talk to the planner in English: tell facts, set goals, ask questions, plan (reads stdin when piped)");
+  c->add_option("domain", o.domain, "Atomese domain whose actions `plan` uses")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  c->footer(
+      "Lines are English sentences, or commands: plan, show, goal, undo, save FILE, load FILE, help, quit.\n"
+      "Exit codes: 0 at the end of input or after quit, 2 bad input (the domain).");
+  return c;
+}
+
+int run_shell(const ShellOptions& o) {
+  auto d = load_domain(o.domain);
+  if (!d) {
+    std::cerr << "atomplan: " << d.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  int code = kExitOk;
+  auto parser = open_parser(code);
+  if (!parser) return code;
+  language::Interpreter interpreter(*parser);
+  Dialogue dialogue(interpreter);
+  dialogue.set_domain_names(d->concept_names());
+  const bool tty = isatty(STDIN_FILENO) != 0;
+  if (tty) std::cout << "atomplan shell: tell me facts and goals in English; `help` lists the commands.\n";
+  auto next_line = [&](std::string& line) {
+    if (tty) {
+      char* l = readline("> ");
+      if (!l) return false;
+      line = l;
+      if (*l) add_history(l);
+      std::free(l);
+      return true;
+    }
+    return static_cast<bool>(std::getline(std::cin, line));
+  };
+  std::string line;
+  while (next_line(line)) {
+    std::string cmd = line;
+    while (!cmd.empty() && std::isspace(static_cast<unsigned char>(cmd.back()))) cmd.pop_back();
+    cmd.erase(0, cmd.find_first_not_of(" \t"));
+    if (cmd.empty() || cmd[0] == '#') continue;
+    const std::string word = cmd.substr(0, cmd.find(' '));
+    const std::string arg = cmd.size() > word.size() ? cmd.substr(cmd.find_first_not_of(' ', word.size())) : "";
+    if (word == "quit" || word == "exit") break;
+    if (word == "help") {
+      std::cout << "Say facts (\"SnapRing1 is on SnapRing2.\"), goals (\"Put SnapRing1 on the workbench.\"),\n"
+                   "corrections (\"SnapRing1 is not on SnapRing2.\") and questions (\"Where is SnapRing1?\").\n"
+                   "Commands: plan, show (the facts), goal, undo, save FILE, load FILE, quit.\n";
+    } else if (word == "show") {
+      std::cout << dialogue.to_atomese();
+    } else if (word == "goal") {
+      if (dialogue.goal().empty()) std::cout << "No goal yet.\n";
+      for (const Fact& f : dialogue.goal()) std::cout << f.to_string() << "\n";
+    } else if (word == "undo") {
+      std::cout << (dialogue.undo() ? "Undone.\n" : "Nothing to undo.\n");
+    } else if (word == "save") {
+      std::ofstream out(arg);
+      out << dialogue.to_atomese();
+      std::cout << (out && !arg.empty() ? "Saved to " + arg + ".\n" : "Cannot write '" + arg + "'.\n");
+    } else if (word == "load") {
+      atomspace::AtomSpace kb;
+      atomese::Evaluator eval(kb, matcher_executor());
+      std::vector<atomspace::Handle> top;
+      eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
+      if (Status s = eval.load_file(arg); !s) {
+        std::cout << "Cannot load: " << s.error().to_string() << "\n";
+        continue;
+      }
+      std::vector<Fact> facts, goal;
+      for (atomspace::Handle h : top) {
+        if (kb.type(h) == types::kDefineLink && kb.name(kb.outgoing(h)[0]) == "goal") {
+          atomspace::Handle body = kb.outgoing(h)[1];
+          std::vector<atomspace::Handle> parts{body};
+          if (kb.type(body) == types::kAndLink) parts.assign(kb.outgoing(body).begin(), kb.outgoing(body).end());
+          for (atomspace::Handle g : parts) {
+            if (auto f = language::atom_fact(kb, g)) goal.push_back(*f);
+          }
+        } else if (auto f = language::atom_fact(kb, h)) {
+          facts.push_back(*f);
+        }
+      }
+      dialogue.replace(std::move(facts), std::move(goal));
+      std::cout << "Loaded " << dialogue.facts().size() << " facts and a goal of " << dialogue.goal().size()
+                << " facts from " << arg << ".\n";
+    } else if (word == "plan") {
+      auto fresh = load_domain(o.domain);  // a clean knowledge base for each plan
+      auto task = dialogue_task(std::move(fresh.value()), dialogue);
+      if (!task) {
+        std::cout << "Cannot plan: " << task.error().message << "\n";
+        continue;
+      }
+      PlanOptions po;
+      po.quiet = true;
+      po.domain = o.domain;
+      std::cout.flush();
+      int rc = plan_task(*task.value(), po, false, 0);
+      if (rc != kExitOk) std::cout << "No plan (exit code " << rc << "; see the message above).\n";
+    } else {
+      for (const Dialogue::Reply& r : dialogue.tell_text(cmd)) std::cout << r.text << "\n";
+    }
+    std::cout.flush();
+  }
+  return kExitOk;
+}
+
+}  // namespace atomplan::cli

@@ -1,0 +1,227 @@
+#include "language/dialogue.h"
+
+#include <algorithm>
+#include <set>
+
+#include "atomese/writer.h"
+
+namespace atomplan::language {
+namespace {
+
+bool is_kind(const std::vector<Fact>& facts, const std::string& x, const std::string& kind) {
+  return std::find(facts.begin(), facts.end(), Fact{"is-a", {x, kind}}) != facts.end();
+}
+
+std::string quote(const std::string& s) { return "\"" + s + "\""; }
+
+}  // namespace
+
+Dialogue::Dialogue(Interpreter& interpreter) : interpreter_(interpreter) { refresh_names(); }
+
+void Dialogue::set_domain_names(std::vector<std::string> names) {
+  domain_names_ = std::move(names);
+  refresh_names();
+}
+
+void Dialogue::refresh_names() {
+  std::set<std::string> names(domain_names_.begin(), domain_names_.end());
+  for (const auto* list : {&facts_, &goal_}) {
+    for (const Fact& f : *list) names.insert(f.args.begin(), f.args.end());
+  }
+  names.insert({"object", "fixed-object", "robot", "workbench"});
+  interpreter_.set_known_names(std::vector<std::string>(names.begin(), names.end()));
+}
+
+bool Dialogue::holds(const std::vector<Fact>& facts, const Fact& f) const {
+  return std::find(facts.begin(), facts.end(), f) != facts.end();
+}
+
+std::string Dialogue::conflict(const Fact& f, const std::vector<Fact>& facts,
+                               const std::vector<std::string>& said) const {
+  auto earlier = [&](std::size_t i) { return " (you said: \"" + said[i] + "\")"; };
+  const std::string& x = f.args.empty() ? std::string() : f.args[0];
+  for (std::size_t i = 0; i < facts.size(); ++i) {
+    const Fact& g = facts[i];
+    if (g == f) continue;
+    if (f.predicate == "on") {
+      const std::string& y = f.args[1];
+      if (x == y) return x + " cannot be on itself";
+      if (g.predicate == "on" && g.args[0] == x) return x + " is already on " + g.args[1] + earlier(i);
+      if (g.predicate == "in-hand" && (g.args[0] == x || g.args[0] == y)) {
+        return "the robot is holding " + g.args[0] + earlier(i);
+      }
+      if (g.predicate == "on" && g.args[1] == y && is_kind(facts, y, "object")) {
+        return g.args[0] + " is already on " + y + earlier(i);
+      }
+      if (g.predicate == "clear" && g.args[0] == y && is_kind(facts, y, "object")) {
+        return y + " is clear" + earlier(i);
+      }
+      if (g == Fact{"is-a", {x, "fixed-object"}}) return x + " is a fixed object, which rests on nothing" + earlier(i);
+    }
+    if (f.predicate == "in-hand") {
+      if (g.predicate == "in-hand") return "the robot is already holding " + g.args[0] + earlier(i);
+      if (g.predicate == "hand-free") return "the gripper is empty" + earlier(i);
+      if (g.predicate == "on" && (g.args[0] == x || g.args[1] == x)) return g.args[0] + " is on " + g.args[1] + earlier(i);
+      if (g == Fact{"is-a", {x, "fixed-object"}}) return x + " is a fixed object, which cannot be held" + earlier(i);
+    }
+    if (f.predicate == "hand-free" && g.predicate == "in-hand") return "the robot is holding " + g.args[0] + earlier(i);
+    if (f.predicate == "clear" && g.predicate == "on" && g.args[1] == x) {
+      return g.args[0] + " is on " + x + earlier(i);
+    }
+    if (f.predicate == "is-a") {
+      const std::string& k = f.args[1];
+      if (k == "fixed-object" && g == Fact{"is-a", {x, "object"}}) return x + " is a movable object" + earlier(i);
+      if (k == "object" && g == Fact{"is-a", {x, "fixed-object"}}) return x + " is a fixed object" + earlier(i);
+      if (k == "fixed-object" && g.predicate == "in-hand" && g.args[0] == x) return "the robot is holding " + x + earlier(i);
+      if (k == "fixed-object" && g.predicate == "on" && g.args[0] == x) return x + " is on " + g.args[1] + earlier(i);
+    }
+  }
+  if (f.predicate == "on") {  // a cycle through the new fact
+    std::string at = f.args[1];
+    for (std::size_t steps = 0; steps <= facts.size(); ++steps) {
+      auto it = std::find_if(facts.begin(), facts.end(),
+                             [&](const Fact& g) { return g.predicate == "on" && g.args[0] == at; });
+      if (it == facts.end()) break;
+      at = it->args[1];
+      if (at == x) return "that would make a cycle: " + f.args[1] + " rests on " + x + earlier(it - facts.begin());
+    }
+  }
+  return "";
+}
+
+void Dialogue::remember() { history_.push_back(Change{facts_, goal_, said_, goal_said_}); }
+
+bool Dialogue::undo() {
+  if (history_.empty()) return false;
+  Change c = std::move(history_.back());
+  history_.pop_back();
+  facts_ = std::move(c.facts);
+  goal_ = std::move(c.goal);
+  said_ = std::move(c.said);
+  goal_said_ = std::move(c.goal_said);
+  refresh_names();
+  return true;
+}
+
+Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
+  Reply r;
+  r.interpretation = interpreter_.interpret(sentence, as_goal);
+  const Interpretation& in = r.interpretation;
+  switch (in.kind) {
+    case SentenceKind::kUnknown:
+      r.text = "I did not understand \"" + sentence + "\": " + in.error + ".";
+      return r;
+    case SentenceKind::kQuestion:
+      r.understood = true;
+      r.text = answer(*in.question, knowledge());
+      return r;
+    case SentenceKind::kRetraction: {
+      r.understood = true;
+      std::vector<Fact> kept;
+      std::vector<std::string> kept_said;
+      for (std::size_t i = 0; i < facts_.size(); ++i) {
+        if (!holds(in.facts, facts_[i])) kept.push_back(facts_[i]), kept_said.push_back(said_[i]);
+      }
+      if (kept.size() == facts_.size()) {
+        r.text = "I did not know that; nothing changed.";
+        return r;
+      }
+      remember();
+      facts_ = std::move(kept);
+      said_ = std::move(kept_said);
+      r.changed = true;
+      r.text = "Noted: no longer " + in.facts[0].to_string() + ".";
+      refresh_names();
+      return r;
+    }
+    case SentenceKind::kFact:
+    case SentenceKind::kGoal: {
+      r.understood = true;
+      const bool goal = in.kind == SentenceKind::kGoal;
+      std::vector<Fact> next = goal ? goal_ : facts_;
+      std::vector<std::string> next_said = goal ? goal_said_ : said_;
+      std::size_t added = 0;
+      for (const Fact& f : in.facts) {
+        if (holds(next, f)) continue;
+        std::string why = conflict(f, next, next_said);
+        if (!why.empty()) {
+          r.understood = true;
+          r.text = "That contradicts what I know: " + why + ". Nothing changed.";
+          return r;
+        }
+        next.push_back(f);
+        next_said.push_back(sentence);
+        ++added;
+      }
+      if (added == 0) {
+        r.text = goal ? "That is already part of the goal." : "I know.";
+        return r;
+      }
+      remember();
+      (goal ? goal_ : facts_) = std::move(next);
+      (goal ? goal_said_ : said_) = std::move(next_said);
+      r.changed = true;
+      std::string list;
+      for (const Fact& f : in.facts) list += (list.empty() ? "" : ", ") + f.to_string();
+      r.text = (goal ? "Goal: " : "Noted: ") + list + ".";
+      refresh_names();
+      return r;
+    }
+  }
+  return r;
+}
+
+std::vector<Dialogue::Reply> Dialogue::tell_text(const std::string& text, bool as_goal) {
+  std::vector<Reply> out;
+  for (const std::string& s : split_sentences(text)) out.push_back(tell(s, as_goal));
+  return out;
+}
+
+std::vector<Fact> Dialogue::completed_facts() const {
+  std::vector<Fact> all = facts_;
+  auto add = [&](Fact f) {
+    if (!holds(all, f)) all.push_back(std::move(f));
+  };
+  add({"is-a", {"robot", "robot"}});
+  bool holding = false;
+  for (const Fact& f : facts_) holding = holding || f.predicate == "in-hand";
+  if (!holding) add({"hand-free", {}});
+  for (const Fact& f : facts_) {
+    if (f.predicate != "is-a" || f.args[1] != "object") continue;
+    const std::string& x = f.args[0];
+    bool covered = std::any_of(facts_.begin(), facts_.end(), [&](const Fact& g) {
+      return (g.predicate == "on" && g.args[1] == x) || (g.predicate == "in-hand" && g.args[0] == x);
+    });
+    if (!covered) add({"clear", {x}});
+  }
+  return all;
+}
+
+std::shared_ptr<atomspace::AtomSpace> Dialogue::knowledge() const {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  for (const Fact& f : completed_facts()) fact_atom(*kb, f);
+  return kb;
+}
+
+std::string Dialogue::to_atomese() const {
+  atomspace::AtomSpace kb;
+  std::string s = ";; The operator's facts and goal, written by atomplan shell.\n";
+  for (const Fact& f : facts_) s += atomese::write_atom(kb, fact_atom(kb, f)) + "\n";
+  if (!goal_.empty()) {
+    s += "(DefineLink\n  (DefinedPredicateNode " + quote("goal") + ")\n  (AndLink";
+    for (const Fact& f : goal_) s += "\n    " + atomese::write_compact(kb, fact_atom(kb, f));
+    s += "))\n";
+  }
+  return s;
+}
+
+void Dialogue::replace(std::vector<Fact> facts, std::vector<Fact> goal) {
+  remember();
+  facts_ = std::move(facts);
+  goal_ = std::move(goal);
+  said_.assign(facts_.size(), "loaded from a file");
+  goal_said_.assign(goal_.size(), "loaded from a file");
+  refresh_names();
+}
+
+}  // namespace atomplan::language

@@ -1,0 +1,73 @@
+// A conversation with the operator: sentences add facts, set goals, correct
+// earlier facts and ask questions; contradictions are caught as a fact
+// arrives and leave the knowledge unchanged; every change can be undone.
+//
+// Contradictions (each names the earlier sentence it conflicts with): an
+// object on two things, on itself, a cycle of "on", a second object on an
+// object, something on a held object, two objects in the hand, a fixed
+// object held or on something, a held object said to rest somewhere, the
+// gripper said empty while holding, an object both movable and fixed, a
+// clear object with something on it.
+//
+// For planning, the stated facts are completed under a closed world: every
+// object that nothing is on and that is not held is clear; the hand is free
+// when nothing is held; the robot exists (the domain's actions name it).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "atomspace/atomspace.h"
+#include "language/english.h"
+
+namespace atomplan::language {
+
+class Dialogue {
+ public:
+  explicit Dialogue(Interpreter& interpreter);
+
+  struct Reply {
+    Interpretation interpretation;
+    std::string text;       // what to say to the operator
+    bool understood = false;
+    bool changed = false;   // the facts or the goal changed
+  };
+  // One sentence. `as_goal`: a declarative sentence states a goal.
+  Reply tell(const std::string& sentence, bool as_goal = false);
+  // Every sentence of a text.
+  std::vector<Reply> tell_text(const std::string& text, bool as_goal = false);
+  // Takes back the last change; false if there is none.
+  bool undo();
+
+  const std::vector<Fact>& facts() const { return facts_; }
+  const std::vector<Fact>& goal() const { return goal_; }
+  // The facts with what follows from them (see above).
+  std::vector<Fact> completed_facts() const;
+  // A knowledge base of the completed facts (for questions).
+  std::shared_ptr<atomspace::AtomSpace> knowledge() const;
+  // Why `f` cannot join `facts` (a goal joins the goal's facts); empty if it can.
+  std::string conflict(const Fact& f, const std::vector<Fact>& facts, const std::vector<std::string>& said) const;
+  // Facts and goal in Atomese, and back (save / load).
+  std::string to_atomese() const;
+  void replace(std::vector<Fact> facts, std::vector<Fact> goal);
+  // Names the interpreter should match (besides the facts' own).
+  void set_domain_names(std::vector<std::string> names);
+
+ private:
+  struct Change {
+    std::vector<Fact> facts, goal;
+    std::vector<std::string> said, goal_said;
+  };
+  void remember();
+  void refresh_names();
+  bool holds(const std::vector<Fact>& facts, const Fact& f) const;
+
+  Interpreter& interpreter_;
+  std::vector<Fact> facts_, goal_;
+  std::vector<std::string> said_, goal_said_;  // the sentence each fact came from
+  std::vector<Change> history_;
+  std::vector<std::string> domain_names_;
+};
+
+}  // namespace atomplan::language

@@ -1,0 +1,674 @@
+#include "language/english.h"
+
+#include <algorithm>
+#include <cctype>
+#include <initializer_list>
+
+#include "atomese/writer.h"
+#include "query/matcher.h"
+#include "query/pattern.h"
+
+namespace atomplan::language {
+namespace {
+
+namespace types = atomspace::types;
+using atomspace::AtomSpace;
+using atomspace::Handle;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Letters and digits only, lower case: the key names are matched on.
+std::string key(std::string_view s) {
+  std::string k;
+  for (char c : s) {
+    if (std::isalnum(static_cast<unsigned char>(c))) k += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return k;
+}
+
+bool one_of(const std::string& s, std::initializer_list<std::string_view> options) {
+  return std::any_of(options.begin(), options.end(), [&](std::string_view o) { return s == o; });
+}
+
+bool is_robot(const std::string& name) { return one_of(lower(name), {"robot", "gripper", "hand"}); }
+
+// Reads one linkage: words are marked as they are explained.
+class Reader {
+ public:
+  explicit Reader(const Linkage& l) : l_(l), used_(l.words.size(), 0) {
+    for (std::size_t i = 0; i < l.words.size(); ++i) {
+      const Word& w = l.words[i];
+      if (w.wall || (one_of(w.base, {".", "?", "!", ";", ":"})) || (w.base == "," && w.subscript.empty())) used_[i] = 1;
+    }
+  }
+  const Word& word(int i) const { return l_.words[static_cast<std::size_t>(i)]; }
+  const std::string& base(int i) const { return word(i).base; }
+  void use(int i) { used_[static_cast<std::size_t>(i)] = 1; }
+
+  // The single word linked to the right (or left) of w by a link of type
+  // `type`: its capitals ("S", "MV": Ss*s, MVp) or, with a subtype letter,
+  // the label's beginning ("Wg", "Qd").
+  int right(int w, std::string_view type) const { return find(w, type, true); }
+  int left(int w, std::string_view type) const { return find(w, type, false); }
+  bool question_mark() const {
+    for (const Word& wd : l_.words) {
+      if (wd.base == "?") return true;
+    }
+    return false;
+  }
+
+  // The names a noun phrase at word w stands for: one, or several joined by
+  // "and" / commas. Determiners are dropped; adjectives and noun modifiers
+  // join the head with '-' ("fixed object" -> fixed-object); proper-noun
+  // compounds join without ("Blue Bin" -> BlueBin).
+  std::optional<std::vector<std::string>> names(int w) {
+    if (w < 0) return std::nullopt;
+    const Word& wd = word(w);
+    if ((wd.base == "and" || wd.base == ",") && wd.subscript.rfind('j', 0) == 0) {
+      if (used_[static_cast<std::size_t>(w)]) return std::vector<std::string>{};
+      use(w);
+      std::vector<std::string> all;
+      for (int m : l_.linked(w, "SJ")) {
+        if (used_[static_cast<std::size_t>(m)]) continue;
+        auto part = names(m);
+        if (!part) return std::nullopt;
+        all.insert(all.end(), part->begin(), part->end());
+      }
+      if (all.empty()) return std::nullopt;
+      return all;
+    }
+    const bool noun = wd.capitalized || wd.subscript.empty() || wd.subscript.rfind('n', 0) == 0 ||
+                      wd.entry.find("[?]") != std::string::npos;
+    if (!noun || wd.wall || one_of(wd.base, {"i", "you", "it", "what", "which", "where"})) return std::nullopt;
+    use(w);
+    for (int d : determiners(w)) {
+      if (!one_of(base(d), {"which", "what"})) use(d);  // a question's word is not an article
+    }
+    std::vector<int> compound, modifiers;
+    std::vector<int> todo{w};
+    while (!todo.empty()) {
+      int x = todo.back();
+      todo.pop_back();
+      for (int g : l_.linked_left(x, "G")) {
+        compound.push_back(g);
+        todo.push_back(g);
+        use(g);
+        for (int d : determiners(g)) use(d);
+      }
+    }
+    for (const char* h : {"A", "AN"}) {
+      for (int a : l_.linked_left(w, h)) {
+        modifiers.push_back(a);
+        use(a);
+      }
+    }
+    std::sort(compound.begin(), compound.end());
+    std::sort(modifiers.begin(), modifiers.end());
+    std::string name;
+    for (int c : compound) name += word(c).text;
+    if (!modifiers.empty()) {
+      for (int m : modifiers) name += lower(word(m).text) + "-";
+      name += lower(wd.text);
+    } else {
+      name += wd.text;
+    }
+    return std::vector<std::string>{name};
+  }
+
+  // One name, or nothing.
+  std::optional<std::string> name(int w) {
+    auto n = names(w);
+    if (!n || n->size() != 1) return std::nullopt;
+    return n->front();
+  }
+
+  // The first word no rule used, or empty when all are explained.
+  std::string unexplained() const {
+    for (std::size_t i = 0; i < used_.size(); ++i) {
+      if (!used_[i]) return l_.words[i].text;
+    }
+    return "";
+  }
+
+  // Words tied to w by Link Grammar's idiom links ("on top of").
+  std::vector<int> idiom(int w) const {
+    std::vector<int> out, todo{w};
+    while (!todo.empty()) {
+      int x = todo.back();
+      todo.pop_back();
+      for (const Link& k : l_.links) {
+        if (k.label.empty() || k.label[0] != '_') continue;
+        int other = k.left == x ? k.right : k.right == x ? k.left : -1;
+        if (other >= 0 && std::find(out.begin(), out.end(), other) == out.end()) {
+          out.push_back(other);
+          todo.push_back(other);
+        }
+      }
+    }
+    return out;
+  }
+
+  const Linkage& linkage() const { return l_; }
+
+  // The determiners of a noun: D, DG, Ds, Dmc ... links from its left.
+  std::vector<int> determiners(int w) const {
+    std::vector<int> out;
+    for (const Link& k : l_.links) {
+      if (k.right == w && !k.label.empty() && k.label[0] == 'D' && k.left < w) out.push_back(k.left);
+    }
+    return out;
+  }
+
+ private:
+  int find(int w, std::string_view type, bool to_right) const {
+    const bool subtype = std::any_of(type.begin(), type.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); });
+    for (const Link& k : l_.links) {
+      if ((to_right ? k.left : k.right) != w) continue;
+      if (subtype ? k.label.rfind(type, 0) == 0 : k.head() == type) return to_right ? k.right : k.left;
+    }
+    return -1;
+  }
+
+  const Linkage& l_;
+  std::vector<char> used_;
+};
+
+enum class Support { kNone, kOn, kUnder };
+
+// A preposition of support, and what it says.
+Support support(Reader& r, int p) {
+  const std::string& b = r.base(p);
+  if (one_of(b, {"on", "onto", "upon", "in", "into", "inside", "atop", "to"})) return Support::kOn;
+  if (one_of(b, {"under", "beneath", "below", "underneath"})) return Support::kUnder;
+  if (b == "of") {  // "on top of"
+    std::vector<int> id = r.idiom(p);
+    bool top = false, on = false;
+    for (int i : id) top = top || r.base(i) == "top", on = on || r.base(i) == "on";
+    if (top && on) {
+      for (int i : id) r.use(i);
+      return Support::kOn;
+    }
+  }
+  return Support::kNone;
+}
+
+// The object of a preposition.
+std::optional<std::string> prep_object(Reader& r, int p) { return r.name(r.right(p, "J")); }
+
+// Where a command or wish puts its object: the first preposition of support
+// after the verb or the object; "from" phrases are read and set aside.
+std::optional<std::string> destination(Reader& r, int verb, int object) {
+  std::vector<int> preps;
+  for (const char* h : {"MV", "P"}) {
+    for (int p : r.linkage().linked_right(verb, h)) preps.push_back(p);
+  }
+  if (object >= 0) {
+    for (int p : r.linkage().linked_right(object, "M")) preps.push_back(p);
+  }
+  std::optional<std::string> to;
+  for (int p : preps) {
+    if (r.base(p) == "from") {
+      r.use(p);
+      if (!prep_object(r, p)) return std::nullopt;
+      continue;
+    }
+    if (support(r, p) != Support::kOn || to) continue;
+    r.use(p);
+    to = prep_object(r, p);
+  }
+  return to;
+}
+
+struct Meaning {
+  SentenceKind kind = SentenceKind::kUnknown;
+  std::vector<Fact> facts;
+  std::optional<Question> question;
+};
+
+// "X is on Y", "X is a K", "X is clear", "the robot is holding X", ...
+std::optional<Meaning> declarative(Reader& r, bool as_goal) {
+  if (r.question_mark()) return std::nullopt;
+  int v = r.right(0, "WV");
+  if (v < 0) return std::nullopt;
+  int s = r.left(v, "S");
+  auto subjects = r.names(s);
+  if (!subjects) return std::nullopt;
+  r.use(v);
+  bool negated = false;
+  for (const char* h : {"EB", "N"}) {
+    for (int n : r.linkage().linked_right(v, h)) {
+      if (r.base(n) == "not") negated = true, r.use(n);
+    }
+  }
+  Meaning m;
+  m.kind = negated ? SentenceKind::kRetraction : as_goal ? SentenceKind::kGoal : SentenceKind::kFact;
+  const bool robot = subjects->size() == 1 && is_robot(subjects->front());
+  const std::string& verb = r.base(v);
+  if (one_of(verb, {"is", "are"})) {
+    if (int p = r.right(v, "P"); p >= 0) {
+      r.use(p);
+      const std::string& pb = r.base(p);
+      if (pb == "holding") {
+        auto x = r.name(r.right(p, "O"));
+        if (!robot || !x) return std::nullopt;
+        m.facts.push_back({"in-hand", {*x}});
+        return m;
+      }
+      if (pb == "clear") {
+        for (const std::string& x : *subjects) m.facts.push_back({"clear", {x}});
+        return m;
+      }
+      if (one_of(pb, {"empty", "free"})) {
+        if (!robot) return std::nullopt;
+        m.facts.push_back({"hand-free", {}});
+        return m;
+      }
+      Support sup = support(r, p);
+      auto y = prep_object(r, p);
+      if (sup == Support::kNone || !y) return std::nullopt;
+      for (const std::string& x : *subjects) {
+        if (sup == Support::kOn) m.facts.push_back({"on", {x, *y}});
+        if (sup == Support::kUnder) m.facts.push_back({"on", {*y, x}});
+      }
+      return m;
+    }
+    if (int o = r.right(v, "O"); o >= 0) {
+      auto kind = r.name(o);
+      if (!kind) return std::nullopt;
+      std::string k = *kind;
+      if (verb == "are" && k.size() > 1 && k.back() == 's') k.pop_back();  // "objects" -> object
+      for (const std::string& x : *subjects) m.facts.push_back({"is-a", {x, k}});
+      return m;
+    }
+    return std::nullopt;
+  }
+  if (one_of(verb, {"holds", "has", "hold", "have"}) && robot) {
+    auto x = r.name(r.right(v, "O"));
+    if (!x) return std::nullopt;
+    m.facts.push_back({"in-hand", {*x}});
+    return m;
+  }
+  if (verb == "want" && subjects->size() == 1 && lower(subjects->front()) == "i") return std::nullopt;
+  return std::nullopt;
+}
+
+// "Put X on Y", "Move X from A to Y", "Pick up X", "I want X on Y".
+std::optional<Meaning> command(Reader& r) {
+  if (r.question_mark()) return std::nullopt;
+  int v = r.right(0, "Wg");
+  if (v < 0) v = r.right(0, "Wi");
+  if (v < 0) {  // "I want X on Y"
+    int w = r.right(0, "WV");
+    if (w < 0 || r.base(w) != "want") return std::nullopt;
+    int s = r.left(w, "S");
+    if (s < 0 || r.base(s) != "i") return std::nullopt;
+    r.use(s);
+    v = w;
+  } else if (!one_of(r.base(v), {"put", "stack", "place", "set", "move", "pick", "lay", "bring"})) {
+    return std::nullopt;
+  }
+  r.use(v);
+  int o = r.right(v, "O");
+  auto x = r.names(o);
+  if (!x) return std::nullopt;
+  Meaning m;
+  m.kind = SentenceKind::kGoal;
+  if (r.base(v) == "pick") {
+    int up = r.right(v, "K");
+    if (up < 0 || r.base(up) != "up" || x->size() != 1) return std::nullopt;
+    r.use(up);
+    m.facts.push_back({"in-hand", {x->front()}});
+    return m;
+  }
+  auto y = destination(r, v, o);
+  if (!y) return std::nullopt;
+  for (const std::string& n : *x) m.facts.push_back({"on", {n, *y}});
+  return m;
+}
+
+std::optional<Meaning> question(Reader& r) {
+  Meaning m;
+  m.kind = SentenceKind::kQuestion;
+  if (int w = r.right(0, "Wq"); w >= 0 && r.base(w) == "where") {  // Where is X?
+    int v = r.right(w, "Q");
+    if (v < 0) return std::nullopt;
+    r.use(w), r.use(v);
+    auto x = r.name(r.right(v, "SI"));
+    if (!x) return std::nullopt;
+    m.question = Question{Question::Type::kWhere, {*x}};
+    return m;
+  }
+  if (int v = r.right(0, "Qd"); v >= 0 && one_of(r.base(v), {"is", "are"})) {  // Is X on Y?
+    r.use(v);
+    int xs = r.right(v, "SI");
+    auto x = r.name(xs);
+    if (!x) return std::nullopt;
+    std::vector<int> preps = r.linkage().linked_right(xs, "M");
+    for (int p : r.linkage().linked_right(v, "P")) preps.push_back(p);
+    for (int p : preps) {
+      Support s = support(r, p);
+      if (s == Support::kNone) continue;
+      r.use(p);
+      auto y = prep_object(r, p);
+      if (!y) return std::nullopt;
+      m.question = s == Support::kOn ? Question{Question::Type::kIsOn, {*x, *y}}
+                                     : Question{Question::Type::kIsOn, {*y, *x}};
+      return m;
+    }
+    return std::nullopt;
+  }
+  int q = r.right(0, "Ws");
+  if (q < 0) return std::nullopt;
+  r.use(q);
+  if (r.base(q) == "what") {
+    int v = r.right(q, "S");
+    if (v < 0) return std::nullopt;
+    r.use(v);
+    if (int p = r.right(v, "P"); p >= 0 && support(r, p) == Support::kOn) {  // What is on Y?
+      r.use(p);
+      auto y = prep_object(r, p);
+      if (!y) return std::nullopt;
+      m.question = Question{Question::Type::kWhatOn, {*y}};
+      return m;
+    }
+    // What is the robot holding?
+    for (const char* h : {"O", "S"}) {
+      int s = r.right(v, h);
+      if (s < 0) continue;
+      auto who = r.name(s);
+      if (!who || !is_robot(*who)) return std::nullopt;
+      for (const char* hh : {"M", "P"}) {
+        int g = r.right(s, hh);
+        if (g < 0) g = r.right(v, hh);
+        if (g >= 0 && r.base(g) == "holding") {
+          r.use(g);
+          m.question = Question{Question::Type::kHolding, {}};
+          return m;
+        }
+      }
+    }
+    return std::nullopt;
+  }
+  if (r.base(q) == "which") {  // Which Ks are in Y?
+    int n = r.right(q, "D");
+    if (n < 0) n = r.right(q, "Dmc");
+    auto kind = r.name(n);
+    if (!kind) return std::nullopt;
+    int v = r.right(n, "S");
+    if (v < 0) return std::nullopt;
+    r.use(v);
+    int p = r.right(v, "P");
+    if (p < 0 || support(r, p) != Support::kOn) return std::nullopt;
+    r.use(p);
+    auto y = prep_object(r, p);
+    if (!y) return std::nullopt;
+    std::string k = *kind;
+    if (r.base(v) == "are" && k.size() > 1 && k.back() == 's') k.pop_back();
+    m.question = Question{Question::Type::kWhichOn, {k, *y}};
+    return m;
+  }
+  return std::nullopt;
+}
+
+Handle concept_node(AtomSpace& kb, const std::string& n) { return kb.add_node(types::kConceptNode, n); }
+
+Handle evaluation(AtomSpace& kb, const std::string& pred, std::vector<Handle> args) {
+  Handle p = kb.add_node(types::kPredicateNode, pred);
+  Handle arg = args.size() == 1 ? args[0] : kb.add_link(types::kListLink, std::move(args));
+  return kb.add_link(types::kEvaluationLink, {p, arg});
+}
+
+}  // namespace
+
+std::string Fact::to_string() const {
+  std::string s = predicate + "(";
+  for (std::size_t i = 0; i < args.size(); ++i) s += (i ? ", " : "") + args[i];
+  return s + ")";
+}
+
+std::string to_string(SentenceKind k) {
+  switch (k) {
+    case SentenceKind::kFact: return "fact";
+    case SentenceKind::kGoal: return "goal";
+    case SentenceKind::kQuestion: return "question";
+    case SentenceKind::kRetraction: return "retraction";
+    case SentenceKind::kUnknown: return "unknown";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> split_sentences(std::string_view text) {
+  std::vector<std::string> out;
+  std::string cur;
+  auto flush = [&]() {
+    std::size_t a = cur.find_first_not_of(" \t\r\n");
+    if (a != std::string::npos) {
+      std::size_t b = cur.find_last_not_of(" \t\r\n");
+      out.push_back(cur.substr(a, b - a + 1));
+    }
+    cur.clear();
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (c == '\n') {
+      flush();
+      continue;
+    }
+    cur += c;
+    const bool end = c == '?' || c == '!' || (c == '.' && (i + 1 == text.size() || std::isspace(static_cast<unsigned char>(text[i + 1]))));
+    if (end) flush();
+  }
+  flush();
+  return out;
+}
+
+void Interpreter::set_known_names(std::vector<std::string> names) { known_ = std::move(names); }
+
+std::string Interpreter::resolve(const std::string& name) const {
+  const std::string k = key(name);
+  for (const std::string& n : known_) {
+    if (key(n) == k) return n;
+  }
+  return name;
+}
+
+std::optional<Interpretation> Interpreter::explain(const Linkage& l, bool as_goal, std::string& why) const {
+  using Rule = std::optional<Meaning> (*)(Reader&, bool);
+  static const Rule rules[] = {
+      [](Reader& r, bool) { return question(r); },
+      [](Reader& r, bool) { return command(r); },
+      [](Reader& r, bool g) { return declarative(r, g); },
+  };
+  for (Rule rule : rules) {
+    Reader r(l);
+    std::optional<Meaning> m = rule(r, as_goal);
+    if (!m) continue;
+    std::string left = r.unexplained();
+    if (!left.empty()) {
+      if (why.empty()) why = "the word '" + left + "' is not part of anything I understand";
+      continue;
+    }
+    Interpretation in;
+    in.kind = m->kind;
+    in.facts = m->facts;
+    in.question = m->question;
+    for (Fact& f : in.facts) {
+      for (std::string& a : f.args) a = resolve(a);
+    }
+    if (in.question) {
+      for (std::string& a : in.question->args) a = resolve(a);
+    }
+    return in;
+  }
+  return std::nullopt;
+}
+
+Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
+  Interpretation result;
+  result.sentence = std::string(sentence);
+  std::vector<Linkage> linkages = parser_.parse(sentence);
+  std::string why;
+  for (const Linkage& l : linkages) {
+    if (auto in = explain(l, as_goal, why)) {
+      in->sentence = result.sentence;
+      return *in;
+    }
+  }
+  // Two clauses joined by "and": each on its own.
+  std::string s(sentence);
+  for (std::size_t at = s.find(" and "); at != std::string::npos; at = s.find(" and ", at + 1)) {
+    std::string a = s.substr(0, at), b = s.substr(at + 5);
+    while (!a.empty() && a.back() == ',') a.pop_back();
+    const char end = s.empty() ? '.' : s.back();
+    if (a.empty() || b.empty()) continue;
+    if (!std::ispunct(static_cast<unsigned char>(a.back()))) a += (end == '?' ? '?' : '.');
+    Interpretation x = interpret(a, as_goal), y = interpret(b, as_goal);
+    if (x.kind != SentenceKind::kUnknown && x.kind == y.kind && x.kind != SentenceKind::kQuestion) {
+      x.sentence = result.sentence;
+      x.facts.insert(x.facts.end(), y.facts.begin(), y.facts.end());
+      return x;
+    }
+  }
+  result.error = linkages.empty() ? "the sentence does not parse"
+                                  : (why.empty() ? "it is not a statement, a command or a question I know" : why);
+  return result;
+}
+
+std::vector<Interpretation> Interpreter::interpret_text(std::string_view text, bool as_goal) {
+  std::vector<Interpretation> out;
+  for (const std::string& s : split_sentences(text)) out.push_back(interpret(s, as_goal));
+  return out;
+}
+
+Handle fact_atom(AtomSpace& kb, const Fact& f) {
+  if (f.predicate == "on" && f.args.size() == 2) return evaluation(kb, "on", {concept_node(kb, f.args[0]), concept_node(kb, f.args[1])});
+  if (f.predicate == "is-a" && f.args.size() == 2) {
+    return kb.add_link(types::kInheritanceLink, {concept_node(kb, f.args[0]), concept_node(kb, f.args[1])});
+  }
+  if ((f.predicate == "in-hand" || f.predicate == "clear") && f.args.size() == 1) {
+    return evaluation(kb, f.predicate, {concept_node(kb, f.args[0])});
+  }
+  if (f.predicate == "hand-free") return evaluation(kb, "hand-free", {concept_node(kb, "robot")});
+  return Handle();
+}
+
+std::optional<Fact> atom_fact(const atomspace::AtomView& kb, Handle h) {
+  if (!kb.contains(h) || kb.is_node(h)) return std::nullopt;
+  auto out = kb.outgoing(h);
+  auto concept_name = [&](Handle x) -> std::optional<std::string> {
+    if (kb.type(x) != types::kConceptNode) return std::nullopt;
+    return std::string(kb.name(x));
+  };
+  if (kb.type(h) == types::kInheritanceLink && out.size() == 2) {
+    auto a = concept_name(out[0]), b = concept_name(out[1]);
+    if (a && b) return Fact{"is-a", {*a, *b}};
+    return std::nullopt;
+  }
+  if (kb.type(h) != types::kEvaluationLink || out.size() != 2 || kb.type(out[0]) != types::kPredicateNode) {
+    return std::nullopt;
+  }
+  const std::string pred(kb.name(out[0]));
+  if (pred == "on" && kb.type(out[1]) == types::kListLink && kb.outgoing(out[1]).size() == 2) {
+    auto a = concept_name(kb.outgoing(out[1])[0]), b = concept_name(kb.outgoing(out[1])[1]);
+    if (a && b) return Fact{"on", {*a, *b}};
+  }
+  if (pred == "in-hand" || pred == "clear") {
+    if (auto a = concept_name(out[1])) return Fact{pred, {*a}};
+  }
+  if (pred == "hand-free") return Fact{"hand-free", {}};
+  return std::nullopt;
+}
+
+namespace {
+
+// The names that ground `var` in `body` (a pattern over the knowledge base).
+std::vector<std::string> ask(const std::shared_ptr<AtomSpace>& kb, Handle body, Handle var) {
+  std::vector<std::string> names;
+  auto pattern = query::Pattern::compile(*kb, Handle(), body);
+  if (!pattern) return names;
+  int i = pattern->variable_index(var);
+  for (const query::Grounding& g : query::find_groundings(*kb, *pattern)) {
+    if (i >= 0 && g.values[static_cast<std::size_t>(i)]) names.emplace_back(kb->name(g.values[static_cast<std::size_t>(i)]));
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::string list(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    s += names[i];
+    if (i + 2 < names.size()) s += ", ";
+    if (i + 2 == names.size()) s += " and ";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
+  // The question's pattern lives in a frame over the knowledge base, which
+  // it leaves unchanged.
+  std::shared_ptr<AtomSpace> f = AtomSpace::make_frame(kb);
+  AtomSpace& s = *f;
+  Handle x = s.add_node(types::kVariableNode, "$x");
+  auto on = [&](Handle a, Handle b) { return evaluation(s, "on", {a, b}); };
+  switch (q.type) {
+    case Question::Type::kWhere: {
+      auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
+      if (!below.empty()) return q.args[0] + " is on " + list(below) + ".";
+      if (!ask(f, evaluation(s, "in-hand", {x}), x).empty() &&
+          ask(f, evaluation(s, "in-hand", {x}), x) == std::vector<std::string>{q.args[0]}) {
+        return "The robot is holding " + q.args[0] + ".";
+      }
+      return "I do not know where " + q.args[0] + " is.";
+    }
+    case Question::Type::kWhatOn: {
+      auto above = ask(f, on(x, concept_node(s, q.args[0])), x);
+      if (above.empty()) return "Nothing is on " + q.args[0] + ".";
+      return list(above) + (above.size() == 1 ? " is on " : " are on ") + q.args[0] + ".";
+    }
+    case Question::Type::kIsOn: {
+      auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
+      if (std::find(below.begin(), below.end(), q.args[1]) != below.end()) return "Yes.";
+      if (!below.empty()) return "No: " + q.args[0] + " is on " + list(below) + ".";
+      return "No.";
+    }
+    case Question::Type::kHolding: {
+      auto held = ask(f, evaluation(s, "in-hand", {x}), x);
+      if (held.empty()) return "The robot is holding nothing.";
+      return "The robot is holding " + list(held) + ".";
+    }
+    case Question::Type::kWhichOn: {
+      Handle body = s.add_link(types::kAndLink, {s.add_link(types::kInheritanceLink, {x, concept_node(s, q.args[0])}),
+                                                 on(x, concept_node(s, q.args[1]))});
+      auto which = ask(f, body, x);
+      if (which.empty()) return "No " + q.args[0] + " is on " + q.args[1] + ".";
+      return list(which) + (which.size() == 1 ? " is on " : " are on ") + q.args[1] + ".";
+    }
+  }
+  return "";
+}
+
+std::string question_atomese(const Question& q) {
+  auto c = [](const std::string& n) { return "(Concept \"" + n + "\")"; };
+  auto on = [](const std::string& a, const std::string& b) {
+    return "(Evaluation (Predicate \"on\") (List " + a + " " + b + "))";
+  };
+  const std::string x = "(Variable \"$x\")";
+  switch (q.type) {
+    case Question::Type::kWhere: return "(Get " + on(c(q.args[0]), x) + ")";
+    case Question::Type::kWhatOn: return "(Get " + on(x, c(q.args[0])) + ")";
+    case Question::Type::kIsOn: return "(Satisfaction " + on(c(q.args[0]), c(q.args[1])) + ")";
+    case Question::Type::kHolding: return "(Get (Evaluation (Predicate \"in-hand\") " + x + "))";
+    case Question::Type::kWhichOn:
+      return "(Get (And (Inheritance " + x + " " + c(q.args[0]) + ") " + on(x, c(q.args[1])) + "))";
+  }
+  return "";
+}
+
+}  // namespace atomplan::language
