@@ -5,7 +5,7 @@ ASAN_BUILD ?= build-asan
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build demo test test-slow test-sanitize bench clean
+.PHONY: all deps build demo test test-slow test-sanitize bench bench-suite clean
 
 all: build
 
@@ -25,6 +25,11 @@ demo: build
 	@echo "== The paper's 5-object assembly task (examples/paper-assembly/problem.scm)"
 	./$(BUILD)/atomplan plan domains/manipulation.scm examples/paper-assembly/problem.scm --plan-file $(BUILD)/paper-assembly.plan
 	./$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-assembly.plan
+	@echo
+	@echo "== The same task told in English (examples/paper-assembly/facts.txt and goal.txt, the paper's sentences)"
+	./$(BUILD)/atomplan parse "$$(cat examples/paper-assembly/goal.txt)"
+	./$(BUILD)/atomplan plan domains/manipulation.scm --facts examples/paper-assembly/facts.txt --goal examples/paper-assembly/goal.txt --plan-file $(BUILD)/paper-english.plan
+	./$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-english.plan
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow
@@ -43,7 +48,13 @@ test-sanitize: deps $(ASAN_BUILD)/build.ninja
 
 bench: build
 	./$(BUILD)/bench/atomspace_bench ../shared/benchmarks/atomspace
+	./$(BUILD)/bench/search_bench
+	./$(BUILD)/bench/language_bench
 	./bench/planner_bench.sh $(BUILD)/atomplan
+
+# The whole benchmark suite (about 40 minutes): bench/suite.sh.
+bench-suite: build
+	./bench/suite.sh $(BUILD)/atomplan 60
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

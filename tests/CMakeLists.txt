@@ -13,6 +13,10 @@ add_executable(atomplan_tests
   export_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
+
+add_executable(atomplan_language_tests language_test.cc)
+target_link_libraries(atomplan_language_tests PRIVATE atomplan_language GTest::gtest_main)
+gtest_discover_tests(atomplan_language_tests DISCOVERY_TIMEOUT 60)
 target_compile_definitions(atomplan_tests PRIVATE
   ATOMPLAN_SHARED_DIR="${ATOMPLAN_SHARED_DIR}"
   ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

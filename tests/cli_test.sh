@@ -121,5 +121,57 @@ check plan-exported 0 "$bin" plan "$tmp/pddl/domain.pddl" "$tmp/pddl/problem.pdd
 check export-choice 2 "$bin" export-pddl "$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm" "$tmp/choice"
 contains export-choice "$tmp/err" "ChoiceLink"
 
+# English.
+check parse-help 0 "$bin" parse --help && contains parse-help "$tmp/out" "--json"
+check parse-fact 0 "$bin" parse "SnapRing1 is on SnapRing2."
+contains parse-fact "$tmp/out" '(EvaluationLink (PredicateNode "on") (ListLink (ConceptNode "SnapRing1") (ConceptNode "SnapRing2")))'
+check parse-json 0 "$bin" parse --json "The workbench is a fixed-object. Where is SnapRing2?"
+contains parse-json "$tmp/out" '"facts":[["is-a","workbench","fixed-object"]]'
+contains parse-json "$tmp/out" '"kind":"question"'
+check parse-unknown 1 "$bin" parse --json "SnapRing1 is on SnapRing2. Flurble the wug."
+contains parse-unknown "$tmp/out" '"kind":"unknown"'
+echo "Put Gear7 on Shaft2." | "$bin" parse - >"$tmp/out" 2>&1 && passes=$((passes+1)) || { echo "FAIL parse stdin"; fails=$((fails+1)); }
+contains parse-stdin "$tmp/out" "goal: Put Gear7 on Shaft2."
+ex="$src/examples/paper-assembly"
+check plan-english 0 "$bin" plan "$dom" --facts "$ex/facts.txt" --goal "$ex/goal.txt" --plan-file "$tmp/en.plan"
+[ "$(wc -l <"$tmp/en.plan")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL English plan length"; fails=$((fails+1)); }
+check validate-english 0 "$bin" validate "$dom" "$paper" "$tmp/en.plan"
+check plan-english-goal-text 0 "$bin" plan "$dom" --facts "$ex/facts.txt" --goal "Put SnapRing1 on the workbench." -q
+[ "$(wc -l <"$tmp/out")" -eq 2 ] && passes=$((passes+1)) || { echo "FAIL English goal text"; fails=$((fails+1)); }
+printf 'SnapRing1 is on SnapRing2.\nSnapRing1 is on the RedBin.\n' >"$tmp/bad-facts.txt"
+check plan-english-contradiction 2 "$bin" plan "$dom" --facts "$tmp/bad-facts.txt" --goal "$ex/goal.txt"
+contains plan-english-contradiction "$tmp/err" "sentence 2"
+contains plan-english-contradiction "$tmp/err" "already on SnapRing2"
+printf 'Flurble the wug.\n' >"$tmp/odd-facts.txt"
+check plan-english-unknown 2 "$bin" plan "$dom" --facts "$tmp/odd-facts.txt" --goal "$ex/goal.txt"
+contains plan-english-unknown "$tmp/err" "did not understand"
+check plan-english-half 2 "$bin" plan "$dom" --facts "$ex/facts.txt"
+cat >"$tmp/session.txt" <<'EOS'
+Gear7 and Shaft2 are objects.
+The workbench and the BlueCrate are fixed objects.
+Shaft2 is in the BlueCrate.
+Gear7 is on Shaft2.
+Gear7 is on the workbench.
+Where is Gear7?
+Put Shaft2 on Gear7.
+plan
+undo
+goal
+save SESSION
+quit
+Gear7 is clear.
+EOS
+sed -i "s#SESSION#$tmp/saved.scm#" "$tmp/session.txt"
+check shell-script 0 "$bin" shell "$dom" <"$tmp/session.txt"
+contains shell-script "$tmp/out" "Noted: on(Gear7, Shaft2)."
+contains shell-script "$tmp/out" "That contradicts what I know: Gear7 is already on Shaft2"
+contains shell-script "$tmp/out" "Gear7 is on Shaft2."
+contains shell-script "$tmp/out" '(stack (ConceptNode "Shaft2") (ConceptNode "Gear7"))'
+contains shell-script "$tmp/out" "No goal yet."
+contains shell-script "$tmp/saved.scm" '(ConceptNode "Gear7")'
+if grep -q "Noted: clear" "$tmp/out"; then echo "FAIL shell went on after quit"; fails=$((fails+1)); else passes=$((passes+1)); fi
+printf 'load %s\nWhere is Gear7?\n' "$tmp/saved.scm" | "$bin" shell "$dom" >"$tmp/out" 2>&1
+contains shell-load "$tmp/out" "Gear7 is on Shaft2."
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,0 +1,195 @@
+// English in: a table of sentences (every shape, with names other than the
+// paper's) and what they must mean; sentences that must be refused; the
+// dialogue's contradictions, corrections and undo; answers from the
+// knowledge base.
+#include <gtest/gtest.h>
+
+#include "language/dialogue.h"
+#include "language/english.h"
+#include "language/link_parser.h"
+
+namespace atomplan::language {
+namespace {
+
+LinkParser& parser() {
+  static std::unique_ptr<LinkParser> p = [] {
+    auto r = LinkParser::open();
+    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
+    return r.ok() ? std::move(r.value()) : nullptr;
+  }();
+  return *p;
+}
+
+using K = SentenceKind;
+struct Case {
+  const char* sentence;
+  K kind;
+  std::vector<Fact> facts;
+};
+
+class Sentences : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Sentences, MeanWhatTheySay) {
+  const Case& c = GetParam();
+  Interpreter in(parser());
+  in.set_known_names({"BlueCrate", "workbench", "object", "fixed-object"});
+  Interpretation r = in.interpret(c.sentence);
+  EXPECT_EQ(to_string(r.kind), to_string(c.kind)) << c.sentence << ": " << r.error;
+  EXPECT_EQ(r.facts, c.facts) << c.sentence;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, Sentences,
+    ::testing::Values(
+        Case{"Gear7 is on Shaft2.", K::kFact, {{"on", {"Gear7", "Shaft2"}}}},
+        Case{"Gear7 is in the BlueCrate.", K::kFact, {{"on", {"Gear7", "BlueCrate"}}}},
+        Case{"Gear7 is in the blue crate.", K::kFact, {{"on", {"Gear7", "BlueCrate"}}}},  // a known name
+        Case{"Gear7 is on top of Shaft2.", K::kFact, {{"on", {"Gear7", "Shaft2"}}}},
+        Case{"Shaft2 is under Gear7.", K::kFact, {{"on", {"Gear7", "Shaft2"}}}},
+        Case{"The workbench is a fixed-object.", K::kFact, {{"is-a", {"workbench", "fixed-object"}}}},
+        Case{"The BlueCrate is a fixed object.", K::kFact, {{"is-a", {"BlueCrate", "fixed-object"}}}},
+        Case{"Gear7 is an object.", K::kFact, {{"is-a", {"Gear7", "object"}}}},
+        Case{"Gear7, Shaft2 and Nut5 are objects.", K::kFact,
+             {{"is-a", {"Gear7", "object"}}, {"is-a", {"Shaft2", "object"}}, {"is-a", {"Nut5", "object"}}}},
+        Case{"The robot is holding Nut5.", K::kFact, {{"in-hand", {"Nut5"}}}},
+        Case{"The robot holds Nut5.", K::kFact, {{"in-hand", {"Nut5"}}}},
+        Case{"The gripper is empty.", K::kFact, {{"hand-free", {}}}},
+        Case{"Nut5 is clear.", K::kFact, {{"clear", {"Nut5"}}}},
+        Case{"Gear7 and Nut5 are on the workbench.", K::kFact,
+             {{"on", {"Gear7", "workbench"}}, {"on", {"Nut5", "workbench"}}}},
+        Case{"Gear7 is on Shaft2 and Nut5 is on Gear7.", K::kFact,
+             {{"on", {"Gear7", "Shaft2"}}, {"on", {"Nut5", "Gear7"}}}},
+        Case{"Gear7 is not on Shaft2.", K::kRetraction, {{"on", {"Gear7", "Shaft2"}}}},
+        Case{"Put Gear7 on Shaft2.", K::kGoal, {{"on", {"Gear7", "Shaft2"}}}},
+        Case{"Stack Nut5 on Gear7.", K::kGoal, {{"on", {"Nut5", "Gear7"}}}},
+        Case{"Place Nut5 onto the workbench.", K::kGoal, {{"on", {"Nut5", "workbench"}}}},
+        Case{"Move Gear7 to the workbench.", K::kGoal, {{"on", {"Gear7", "workbench"}}}},
+        Case{"Move Gear7 from the BlueCrate to the workbench.", K::kGoal, {{"on", {"Gear7", "workbench"}}}},
+        Case{"Pick up Nut5.", K::kGoal, {{"in-hand", {"Nut5"}}}},
+        Case{"I want Gear7 on Shaft2.", K::kGoal, {{"on", {"Gear7", "Shaft2"}}}},
+        Case{"Where is Gear7?", K::kQuestion, {}},
+        Case{"What is on Shaft2?", K::kQuestion, {}},
+        Case{"Is Gear7 on Shaft2?", K::kQuestion, {}},
+        Case{"What is the robot holding?", K::kQuestion, {}},
+        Case{"Which objects are in the BlueCrate?", K::kQuestion, {}},
+        // Refused: no parse, or no rule explains every word.
+        Case{"Flurble the wug.", K::kUnknown, {}},
+        Case{"Colorless green ideas sleep furiously.", K::kUnknown, {}},
+        Case{"Gear7 is on.", K::kUnknown, {}},
+        Case{"Gear7 is on Shaft2 because of gravity.", K::kUnknown, {}},
+        Case{"Paint Gear7 red.", K::kUnknown, {}},
+        Case{"Gear7 on Shaft2.", K::kUnknown, {}}));
+
+TEST(Questions, AreParsedIntoTheirShape) {
+  Interpreter in(parser());
+  auto q = [&](const char* s) { return in.interpret(s).question; };
+  ASSERT_TRUE(q("Where is Gear7?"));
+  EXPECT_EQ(q("Where is Gear7?")->type, Question::Type::kWhere);
+  EXPECT_EQ(q("Where is Gear7?")->args, std::vector<std::string>{"Gear7"});
+  EXPECT_EQ(q("Is Gear7 on Shaft2?")->args, (std::vector<std::string>{"Gear7", "Shaft2"}));
+  EXPECT_EQ(q("Which objects are in the BlueCrate?")->args, (std::vector<std::string>{"object", "BlueCrate"}));
+  EXPECT_EQ(q("What is the robot holding?")->type, Question::Type::kHolding);
+}
+
+TEST(Sentences, SplitAfterEndMarksAndLines) {
+  EXPECT_EQ(split_sentences("A is on B. Where is C? Put D on E!\nF is clear"),
+            (std::vector<std::string>{"A is on B.", "Where is C?", "Put D on E!", "F is clear"}));
+  EXPECT_TRUE(split_sentences("  \n ").empty());
+}
+
+TEST(Sentences, DeclarativesAreGoalsWhenAskedTo) {
+  Interpreter in(parser());
+  Interpretation r = in.interpret("Gear7 is on the workbench.", true);
+  EXPECT_EQ(r.kind, K::kGoal);
+  EXPECT_EQ(r.facts, (std::vector<Fact>{{"on", {"Gear7", "workbench"}}}));
+}
+
+struct Session {
+  Interpreter in{parser()};
+  Dialogue d{in};
+  std::string say(const std::string& s) {
+    auto replies = d.tell_text(s);
+    return replies.empty() ? "" : replies.back().text;
+  }
+};
+
+TEST(Dialogue, ContradictionsNameTheEarlierSentenceAndChangeNothing) {
+  Session s;
+  s.say("Gear7, Shaft2 and Nut5 are objects. The BlueCrate is a fixed object.");
+  s.say("Gear7 is on Shaft2.");
+  const auto before = s.d.facts();
+  std::string r = s.say("Gear7 is on the BlueCrate.");
+  EXPECT_NE(r.find("Gear7 is already on Shaft2"), std::string::npos) << r;
+  EXPECT_NE(r.find("you said: \"Gear7 is on Shaft2.\""), std::string::npos) << r;
+  EXPECT_EQ(s.d.facts(), before);
+  EXPECT_NE(s.say("Nut5 is on Nut5.").find("cannot be on itself"), std::string::npos);
+  EXPECT_NE(s.say("Shaft2 is on Gear7.").find("cycle"), std::string::npos);
+  EXPECT_NE(s.say("Nut5 is on Shaft2.").find("already on Shaft2"), std::string::npos);  // one object on an object
+  s.say("The robot is holding Nut5.");
+  EXPECT_NE(s.say("The robot holds Bolt1.").find("already holding Nut5"), std::string::npos);
+  EXPECT_NE(s.say("The gripper is empty.").find("holding Nut5"), std::string::npos);
+  Session t;
+  t.say("The BlueCrate is a fixed object.");
+  EXPECT_NE(t.say("The robot is holding the BlueCrate.").find("fixed object"), std::string::npos);
+  EXPECT_NE(t.say("The BlueCrate is an object.").find("fixed object"), std::string::npos);
+  EXPECT_EQ(s.d.facts().size(), before.size() + 1);  // only the held nut was added
+}
+
+TEST(Dialogue, CorrectionsUndoAndTheClosedWorld) {
+  Session s;
+  s.say("Gear7 and Shaft2 are objects. The workbench is a fixed-object.");
+  s.say("Shaft2 is on the workbench. Gear7 is on Shaft2.");
+  EXPECT_EQ(s.say("Gear7 is not on Shaft2."), "Noted: no longer on(Gear7, Shaft2).");
+  EXPECT_EQ(s.say("Gear7 is not on Shaft2."), "I did not know that; nothing changed.");
+  EXPECT_TRUE(s.d.undo());
+  EXPECT_EQ(s.say("Is Gear7 on Shaft2?"), "Yes.");
+  // Completed: the top of the stack is clear, the one below is not; the hand is free.
+  std::vector<Fact> all = s.d.completed_facts();
+  auto has = [&](const Fact& f) { return std::find(all.begin(), all.end(), f) != all.end(); };
+  EXPECT_TRUE(has({"clear", {"Gear7"}}));
+  EXPECT_FALSE(has({"clear", {"Shaft2"}}));
+  EXPECT_TRUE(has({"hand-free", {}}));
+  EXPECT_TRUE(has({"is-a", {"robot", "robot"}}));
+  const std::size_t n = s.d.facts().size();
+  EXPECT_NE(s.say("Flurble the wug.").find("I did not understand"), std::string::npos);
+  EXPECT_EQ(s.d.facts().size(), n);  // nothing stored from what was not understood
+}
+
+TEST(Dialogue, QuestionsAreAnsweredFromTheKnowledgeBase) {
+  Session s;
+  s.say("Gear7, Shaft2 and Nut5 are objects. The BlueCrate and the workbench are fixed objects.");
+  s.say("Shaft2 and Nut5 are in the BlueCrate. Gear7 is on Shaft2.");
+  EXPECT_EQ(s.say("Where is Gear7?"), "Gear7 is on Shaft2.");
+  EXPECT_EQ(s.say("What is on Shaft2?"), "Gear7 is on Shaft2.");
+  EXPECT_EQ(s.say("What is on Gear7?"), "Nothing is on Gear7.");
+  EXPECT_EQ(s.say("Is Gear7 on Nut5?"), "No: Gear7 is on Shaft2.");
+  EXPECT_EQ(s.say("Which objects are in the blue crate?"), "Nut5 and Shaft2 are on BlueCrate.");
+  EXPECT_EQ(s.say("What is the robot holding?"), "The robot is holding nothing.");
+  EXPECT_EQ(s.say("Where is Bolt9?"), "I do not know where Bolt9 is.");
+}
+
+TEST(Dialogue, GoalsAccumulateAndSaveAsAtomese) {
+  Session s;
+  s.say("Gear7 and Shaft2 are objects.");
+  EXPECT_EQ(s.say("Put Gear7 on Shaft2."), "Goal: on(Gear7, Shaft2).");
+  EXPECT_EQ(s.say("Put Gear7 on Shaft2."), "That is already part of the goal.");
+  EXPECT_EQ(s.d.goal(), (std::vector<Fact>{{"on", {"Gear7", "Shaft2"}}}));
+  const std::string a = s.d.to_atomese();
+  EXPECT_NE(a.find("(DefinedPredicateNode \"goal\")"), std::string::npos);
+  EXPECT_NE(a.find("(ConceptNode \"Gear7\")"), std::string::npos);
+}
+
+TEST(Facts, AtomsRoundTrip) {
+  atomspace::AtomSpace kb;
+  for (const Fact& f : std::vector<Fact>{{"on", {"a", "b"}}, {"is-a", {"a", "object"}}, {"in-hand", {"a"}},
+                                         {"clear", {"b"}}, {"hand-free", {}}}) {
+    atomspace::Handle h = fact_atom(kb, f);
+    ASSERT_TRUE(h);
+    auto back = atom_fact(kb, h);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(*back, f);
+  }
+}
+
+}  // namespace
+}  // namespace atomplan::language
