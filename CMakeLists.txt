@@ -97,10 +97,25 @@ add_library(atomplan_language
 )
 target_link_libraries(atomplan_language PUBLIC atomplan_core PRIVATE PkgConfig::LINKGRAMMAR)
 
+# Perception and acting: apriltag (BSD) and cairo.
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(atomplan_robot
+  src/world/world.cc
+  src/perception/scene.cc
+  src/perception/camera.cc
+  src/perception/perception.cc
+  src/robot/executor.cc
+  src/robot/loop.cc
+  src/pictures/pictures.cc
+)
+find_library(APRILTAG_UTILS apriltag-utils REQUIRED)  # image_u8_*: Debian ships them apart
+target_link_libraries(atomplan_robot PUBLIC atomplan_language PRIVATE PkgConfig::APRILTAG ${APRILTAG_UTILS} PkgConfig::CAIRO)
+
 find_package(nlohmann_json REQUIRED)
 add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc src/cli/export_command.cc
-  src/cli/language_commands.cc)
-target_link_libraries(atomplan PRIVATE atomplan_language CLI11::CLI11 nlohmann_json::nlohmann_json
+  src/cli/language_commands.cc src/cli/robot_commands.cc)
+target_link_libraries(atomplan PRIVATE atomplan_robot CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::LIBEDIT)
 if(NOT ATOMPLAN_SANITIZE)
   target_link_options(atomplan PRIVATE -static-libstdc++ -static-libgcc)

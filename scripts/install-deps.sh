@@ -8,6 +8,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libabsl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liblink-grammar-dev link-grammar-dictionaries-en libedit-dev
+  libapriltag-dev libcairo2-dev
 )
 
 missing=()

@@ -18,6 +18,7 @@ inline constexpr int kExitUnsolvable = 3;         // proven: no plan exists
 inline constexpr int kExitLimit = 4;              // a time/memory/expansion limit ended the search
 inline constexpr int kExitInvalidPlan = 5;        // validate: the plan does not reach the goal
 inline constexpr int kExitNotUnderstood = 1;      // parse: some sentence was not understood
+inline constexpr int kExitNotReached = 6;         // demo: the run ended without reaching the goal
 
 atomese::Evaluator::Executor matcher_executor();
 
@@ -75,5 +76,30 @@ struct ExportOptions {
 };
 CLI::App* add_export_command(CLI::App& app, ExportOptions& o);
 int run_export(const ExportOptions& o);
+
+struct PerceiveOptions {
+  std::string image, scene;
+};
+CLI::App* add_perceive_command(CLI::App& app, PerceiveOptions& o);
+int run_perceive(const PerceiveOptions& o);
+
+struct RenderOptions {
+  std::string state, output, scene;
+  double noise = 0, rotation = 0;
+  unsigned seed = 1;
+};
+CLI::App* add_render_command(CLI::App& app, RenderOptions& o);
+int run_render(const RenderOptions& o);
+
+struct DemoOptions {
+  std::string example = "examples/paper-assembly";
+  std::string domain = "domains/manipulation.scm";
+  std::string out = "demo-output";
+  double fault_rate = 0;
+  unsigned seed = 1;
+  bool interactive = false;
+};
+CLI::App* add_demo_command(CLI::App& app, DemoOptions& o);
+int run_demo(const DemoOptions& o);
 
 }  // namespace atomplan::cli

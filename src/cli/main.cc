@@ -65,6 +65,12 @@ int main(int argc, char** argv) {
   CLI::App* parse = add_parse_command(app, parse_opts);
   ShellOptions shell_opts;
   CLI::App* shell = add_shell_command(app, shell_opts);
+  PerceiveOptions perceive_opts;
+  CLI::App* perceive = add_perceive_command(app, perceive_opts);
+  RenderOptions render_opts;
+  CLI::App* render = add_render_command(app, render_opts);
+  DemoOptions demo_opts;
+  CLI::App* demo = add_demo_command(app, demo_opts);
 
   try {
     app.parse(argc, argv);
@@ -78,5 +84,8 @@ int main(int argc, char** argv) {
   if (export_pddl->parsed()) return run_export(export_opts);
   if (parse->parsed()) return run_parse(parse_opts);
   if (shell->parsed()) return run_shell(shell_opts);
+  if (perceive->parsed()) return run_perceive(perceive_opts);
+  if (render->parsed()) return run_render(render_opts);
+  if (demo->parsed()) return run_demo(demo_opts);
   return kExitBadInput;
 }

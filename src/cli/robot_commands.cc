@@ -1,0 +1,227 @@
+// `atomplan perceive`, `atomplan render` and `atomplan demo`: the sense-plan-act loop.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "atomese/reader.h"
+#include "atomese/writer.h"
+#include "cli/commands.h"
+#include "language/english.h"
+#include "language/link_parser.h"
+#include "perception/perception.h"
+#include "pictures/pictures.h"
+#include "robot/executor.h"
+#include "robot/loop.h"
+#include "world/world.h"
+
+namespace atomplan::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using language::Fact;
+
+// The facts of an Atomese file (its goal, if any, in `goal`).
+Result<std::vector<Fact>> read_facts(const std::string& path, std::vector<Fact>* goal = nullptr) {
+  atomspace::AtomSpace kb;
+  atomese::Evaluator eval(kb, matcher_executor());
+  std::vector<atomspace::Handle> top;
+  eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
+  if (Status s = eval.load_file(path); !s) return s.error();
+  std::vector<Fact> facts;
+  for (atomspace::Handle h : top) {
+    if (kb.type(h) == atomspace::types::kDefineLink) {
+      if (goal && kb.name(kb.outgoing(h)[0]) == "goal") {
+        atomspace::Handle body = kb.outgoing(h)[1];
+        std::vector<atomspace::Handle> parts{body};
+        if (kb.type(body) == atomspace::types::kAndLink) parts.assign(kb.outgoing(body).begin(), kb.outgoing(body).end());
+        for (atomspace::Handle g : parts) {
+          if (auto f = language::atom_fact(kb, g)) goal->push_back(*f);
+        }
+      }
+      continue;
+    }
+    if (auto f = language::atom_fact(kb, h)) facts.push_back(*f);
+  }
+  return facts;
+}
+
+class TerminalOperator : public robot::Operator {
+ public:
+  std::string answer(const std::string& question) override {
+    std::cout << "robot: " << question << "\n> " << std::flush;
+    std::string line;
+    std::getline(std::cin, line);
+    return line.empty() ? "I do not know." : line;
+  }
+};
+
+}  // namespace
+
+CLI::App* add_perceive_command(CLI::App& app, PerceiveOptions& o) {
+  CLI::App* c = app.add_subcommand("perceive", "Detect the AprilTags in a camera image and print the facts perceived");
+  c->add_option("image", o.image, "The camera image (PNG)")->required()->check(CLI::ExistingFile);
+  c->add_option("--scene", o.scene, "Atomese scene file: tags, surface regions, camera, sizes")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->footer("Exit codes: 0 perceived, 2 bad input (an unreadable image or scene).");
+  return c;
+}
+
+int run_perceive(const PerceiveOptions& o) {
+  auto scene = perception::Scene::load(o.scene);
+  if (!scene) {
+    std::cerr << "atomplan: " << scene.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  auto img = perception::read_png(o.image);
+  if (!img) {
+    std::cerr << "atomplan: " << img.error().message << "\n";
+    return kExitBadInput;
+  }
+  perception::Percept p = perception::perceive(perception::detect_tags(img.value(), scene.value()), scene.value());
+  for (const std::string& line : p.report()) std::cout << "; " << line << "\n";
+  atomspace::AtomSpace kb;
+  for (const Fact& f : p.facts()) std::cout << atomese::write_compact(kb, language::fact_atom(kb, f)) << "\n";
+  return kExitOk;
+}
+
+CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
+  CLI::App* c = app.add_subcommand("render", "Draw a state: a side view, or with --camera the camera's image");
+  c->add_option("state", o.state, "Atomese facts: on, in-hand, is-a (a problem file will do)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("-o,--output", o.output, "The PNG to write")->required();
+  c->add_option("--camera", o.scene, "Render the top-down camera image for this scene file instead")
+      ->check(CLI::ExistingFile);
+  c->add_option("--noise", o.noise, "Camera: pixel noise (standard deviation, grey levels)")->capture_default_str();
+  c->add_option("--rotation", o.rotation, "Camera: markers turned by up to this many degrees")->capture_default_str();
+  c->add_option("--seed", o.seed, "Camera: the seed of noise and rotation")->capture_default_str();
+  c->footer("Exit codes: 0 written, 2 bad input (facts that are not stacks, an unwritable file).");
+  return c;
+}
+
+int run_render(const RenderOptions& o) {
+  auto facts = read_facts(o.state);
+  if (!facts) {
+    std::cerr << "atomplan: " << facts.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  auto w = world::World::from_facts(facts.value());
+  if (!w) {
+    std::cerr << "atomplan: " << o.state << ": " << w.error().message << "\n";
+    return kExitBadInput;
+  }
+  Status st = Ok{};
+  if (!o.scene.empty()) {
+    auto scene = perception::Scene::load(o.scene);
+    if (!scene) {
+      std::cerr << "atomplan: " << scene.error().to_string() << "\n";
+      return kExitBadInput;
+    }
+    auto img = perception::render_camera(w.value(), scene.value(), {o.noise, o.rotation * 3.14159265358979 / 180, o.seed});
+    if (!img) {
+      std::cerr << "atomplan: " << img.error().message << "\n";
+      return kExitBadInput;
+    }
+    st = perception::write_png(img.value(), o.output);
+  } else {
+    st = pictures::draw_state(w.value(), fs::path(o.state).filename().string(), o.output);
+  }
+  if (!st) {
+    std::cerr << "atomplan: " << st.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::cout << o.output << "\n";
+  return kExitOk;
+}
+
+CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
+  CLI::App* c = app.add_subcommand(
+      "demo", "The paper's assembly end to end: camera, operator, plan, execution with monitoring, pictures");
+  c->add_option("--example", o.example, "Folder with scene.scm, problem.scm (the true world), goal.txt, answers.txt")
+      ->capture_default_str();
+  c->add_option("--domain", o.domain, "Atomese domain")->capture_default_str();
+  c->add_option("--out", o.out, "Folder for camera.png, storyboard.png and report.md")->capture_default_str();
+  c->add_option("--fault-rate", o.fault_rate, "Probability that a grasp fails or a held object drops")
+      ->check(CLI::Range(0.0, 0.9))
+      ->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the faults and the camera noise")->capture_default_str();
+  c->add_flag("--interactive", o.interactive, "Ask the operator's questions on the terminal");
+  c->footer("Exit codes: 0 the goal was reached, 2 bad input, 6 the run ended without reaching the goal.");
+  return c;
+}
+
+int run_demo(const DemoOptions& o) {
+  const fs::path ex(o.example);
+  auto scene = perception::Scene::load((ex / "scene.scm").string());
+  if (!scene) {
+    std::cerr << "atomplan: " << scene.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  auto truth_facts = read_facts((ex / "problem.scm").string());
+  if (!truth_facts) {
+    std::cerr << "atomplan: " << truth_facts.error().to_string() << "\n";
+    return kExitBadInput;
+  }
+  auto truth = world::World::from_facts(truth_facts.value());
+  if (!truth) {
+    std::cerr << "atomplan: problem.scm: " << truth.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::ifstream gin(ex / "goal.txt"), ain(ex / "answers.txt");
+  std::stringstream goal_text, answers_text;
+  goal_text << gin.rdbuf();
+  answers_text << ain.rdbuf();
+  auto parser = language::LinkParser::open();
+  if (!parser) {
+    std::cerr << "atomplan: " << parser.error().message << "\n";
+    return kExitBadInput;
+  }
+  language::Interpreter interpreter(*parser.value());
+  std::vector<Fact> goal;
+  for (const auto& in : interpreter.interpret_text(goal_text.str(), true)) {
+    if (in.kind != language::SentenceKind::kGoal) {
+      std::cerr << "atomplan: goal.txt: I did not understand \"" << in.sentence << "\": " << in.error << "\n";
+      return kExitBadInput;
+    }
+    goal.insert(goal.end(), in.facts.begin(), in.facts.end());
+  }
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  robot::SimulatedManipulator arm(truth.value(), o.fault_rate, o.seed);
+  perception::CameraOptions cam{2.0, 0.15, o.seed};
+  // The first image is kept for the report.
+  auto first = perception::render_camera(arm.truth(), scene.value(), cam);
+  if (!first || !perception::write_png(first.value(), (fs::path(o.out) / "camera.png").string())) {
+    std::cerr << "atomplan: cannot render or write the camera image in " << o.out << "\n";
+    return kExitBadInput;
+  }
+  unsigned shot = 0;
+  auto look = [&]() { return perception::observe(arm.truth(), scene.value(), {cam.noise, cam.max_rotation, o.seed + ++shot}); };
+  std::vector<std::string> answers = language::split_sentences(answers_text.str());
+  robot::ScriptedOperator scripted(answers);
+  TerminalOperator terminal;
+  robot::Operator& op = o.interactive && isatty(STDIN_FILENO) ? static_cast<robot::Operator&>(terminal) : scripted;
+  robot::LoopReport r = robot::run_loop(scene.value(), goal, arm, op, interpreter, look, [&] { return arm.truth(); },
+                                        {o.domain, 10, false});
+  for (const std::string& line : r.log) std::cout << line << "\n";
+  const fs::path board = fs::path(o.out) / "storyboard.png";
+  if (Status s = pictures::draw_storyboard(r.frames, r.frame_titles, board.string()); !s) {
+    std::cerr << "atomplan: " << s.error().message << "\n";
+  }
+  std::ofstream md(fs::path(o.out) / "report.md");
+  md << "# atomplan demo: the paper's assembly\n\n";
+  md << (r.reached ? "The goal was reached" : "The goal was not reached: " + r.why) << " after " << r.executed.size()
+     << " successful steps and " << r.replans << " replans (fault rate " << o.fault_rate << ", seed " << o.seed
+     << ").\n\n## What the camera saw\n\n![camera](camera.png)\n\n## The run\n\n";
+  for (const std::string& line : r.log) md << "- " << line << "\n";
+  md << "\n## Storyboard\n\n![storyboard](storyboard.png)\n";
+  std::cout << (r.reached ? "The goal was reached" : "The goal was not reached: " + r.why) << ". Pictures and report in "
+            << o.out << "/ (camera.png, storyboard.png, report.md).\n";
+  return r.reached ? kExitOk : kExitNotReached;
+}
+
+}  // namespace atomplan::cli

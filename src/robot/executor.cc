@@ -1,0 +1,37 @@
+#include "robot/executor.h"
+
+namespace atomplan::robot {
+
+std::string Step::to_string() const {
+  std::string s = action;
+  for (const std::string& a : args) s += " " + a;
+  return s;
+}
+
+SimulatedManipulator::SimulatedManipulator(world::World truth, double fault_rate, unsigned seed,
+                                           std::string drop_surface)
+    : truth_(std::move(truth)), fault_rate_(fault_rate), rng_(seed), drop_surface_(std::move(drop_surface)) {}
+
+StepResult SimulatedManipulator::execute(const Step& step) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const bool grasp = step.action == "pickup" || step.action == "unstack";
+  const bool fault = fault_rate_ > 0 && u(rng_) < fault_rate_;
+  if (fault && grasp) {
+    ++faults_;
+    return {false, "the grasp of " + step.args[0] + " failed; it did not move"};
+  }
+  world::World before = truth_;
+  if (Status s = truth_.apply(step.action, step.args); !s) {
+    return {false, "cannot " + step.to_string() + ": " + s.error().message};
+  }
+  if (fault && !grasp) {  // dropped on the way: it lands on the drop surface instead
+    ++faults_;
+    truth_ = before;
+    truth_.held.reset();
+    truth_.piles[drop_surface_].push_back({step.args[0]});
+    return {false, step.args[0] + " slipped from the gripper and fell onto " + drop_surface_};
+  }
+  return {true, "done: " + step.to_string()};
+}
+
+}  // namespace atomplan::robot

@@ -1,0 +1,53 @@
+// Acting: an executor runs one plan step on a manipulator and says whether it
+// succeeded. SimulatedManipulator does so on a true world of its own, which
+// may differ from what the robot believes (the operator may have been wrong),
+// with seeded faults: a grasp that fails (nothing moves) and a held object
+// that drops onto the workbench while being carried.
+#pragma once
+
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "world/world.h"
+
+namespace atomplan::robot {
+
+struct Step {
+  std::string action;
+  std::vector<std::string> args;
+  std::string to_string() const;  // "stack SnapRing1 SnapRing2"
+};
+
+struct StepResult {
+  bool ok = false;
+  std::string message;  // what happened, in English
+};
+
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  virtual StepResult execute(const Step& step) = 0;
+  // What the gripper holds (its own sensor).
+  virtual std::optional<std::string> holding() const = 0;
+};
+
+class SimulatedManipulator : public Executor {
+ public:
+  SimulatedManipulator(world::World truth, double fault_rate = 0, unsigned seed = 1,
+                       std::string drop_surface = "workbench");
+  StepResult execute(const Step& step) override;
+  std::optional<std::string> holding() const override { return truth_.held; }
+  const world::World& truth() const { return truth_; }
+  int faults() const { return faults_; }
+
+ private:
+  world::World truth_;
+  double fault_rate_;
+  std::mt19937 rng_;
+  std::string drop_surface_;
+  int faults_ = 0;
+};
+
+}  // namespace atomplan::robot

@@ -1,0 +1,222 @@
+#include "robot/loop.h"
+
+#include <algorithm>
+#include <set>
+#include <tuple>
+
+#include "atomese/reader.h"
+#include "planner/grounded.h"
+#include "planner/search.h"
+#include "planner/symmetry.h"
+#include "planner/task.h"
+#include "query/executor.h"
+
+namespace atomplan::robot {
+namespace {
+
+namespace types = atomspace::types;
+
+bool mentions(const std::string& sentence, const std::string& name) {
+  for (std::size_t at = sentence.find(name); at != std::string::npos; at = sentence.find(name, at + 1)) {
+    const std::size_t end = at + name.size();
+    const bool left = at == 0 || !std::isalnum(static_cast<unsigned char>(sentence[at - 1]));
+    const bool right = end == sentence.size() || !std::isalnum(static_cast<unsigned char>(sentence[end]));
+    if (left && right) return true;
+  }
+  return false;
+}
+
+// What the camera would see of a world: (top, surface, level) per stack.
+std::set<std::tuple<std::string, std::string, int>> visible(const world::World& w) {
+  std::set<std::tuple<std::string, std::string, int>> v;
+  for (const auto& [surface, stacks] : w.piles) {
+    for (const auto& st : stacks) {
+      if (!st.empty()) v.emplace(st.back(), surface, static_cast<int>(st.size()) - 1);
+    }
+  }
+  return v;
+}
+
+std::set<std::tuple<std::string, std::string, int>> visible(const perception::Percept& p) {
+  std::set<std::tuple<std::string, std::string, int>> v;
+  for (const auto& s : p.seen) v.emplace(s.object, s.surface, s.level);
+  return v;
+}
+
+// The belief made to agree with what is seen: every seen top is moved to
+// where it is seen; the gripper says what it holds.
+world::World repair(world::World belief, const perception::Percept& p, const std::optional<std::string>& held) {
+  auto remove = [&](const std::string& x) {
+    if (belief.held == x) belief.held.reset();
+    for (auto& [surface, stacks] : belief.piles) {
+      for (auto& st : stacks) st.erase(std::remove(st.begin(), st.end(), x), st.end());
+      stacks.erase(std::remove_if(stacks.begin(), stacks.end(), [](const auto& st) { return st.empty(); }), stacks.end());
+    }
+  };
+  std::vector<perception::Sighting> seen = p.seen;
+  std::sort(seen.begin(), seen.end(), [](const auto& a, const auto& b) { return a.level < b.level; });
+  for (const auto& s : seen) {
+    auto where = belief.find(s.object);
+    if (where && where->surface == s.surface && static_cast<int>(where->level) == s.level) continue;  // as believed
+    remove(s.object);
+    auto& stacks = belief.piles[s.surface];
+    if (s.level == 0) {
+      stacks.push_back({s.object});
+      continue;
+    }
+    auto it = std::find_if(stacks.begin(), stacks.end(), [&](const auto& st) { return static_cast<int>(st.size()) == s.level; });
+    if (it != stacks.end()) it->push_back(s.object);
+    else stacks.push_back({s.object});  // on something unknown: at least it is here
+  }
+  if (held) remove(*held);
+  belief.held = held;
+  return belief;
+}
+
+bool goal_holds(const world::World& w, const std::vector<Fact>& goal) {
+  std::vector<Fact> facts = w.facts();
+  return std::all_of(goal.begin(), goal.end(),
+                     [&](const Fact& g) { return std::find(facts.begin(), facts.end(), g) != facts.end(); });
+}
+
+}  // namespace
+
+std::string ScriptedOperator::answer(const std::string& question) {
+  used_.resize(sentences_.size(), false);
+  // The object asked about: the question's last capitalised word.
+  std::string name;
+  for (std::size_t i = 0; i < question.size();) {
+    std::size_t j = i;
+    while (j < question.size() && std::isalnum(static_cast<unsigned char>(question[j]))) ++j;
+    if (j > i && std::isupper(static_cast<unsigned char>(question[i])) && i > 0) name = question.substr(i, j - i);
+    i = j + 1;
+  }
+  for (std::size_t i = 0; i < sentences_.size(); ++i) {
+    if (!used_[i] && !name.empty() && mentions(sentences_[i], name)) {
+      used_[i] = true;
+      return sentences_[i];
+    }
+  }
+  return "I do not know.";
+}
+
+Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
+                                     const std::vector<Fact>& goal) {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  atomese::Evaluator eval(*kb, [](atomspace::AtomSpace& s, atomspace::Handle h, bool evaluate) {
+    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
+  });
+  std::vector<atomspace::Handle> top;
+  eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
+  if (Status s = eval.load_file(domain); !s) return s.error();
+  for (const Fact& f : facts) top.push_back(language::fact_atom(*kb, f));
+  top.push_back(language::fact_atom(*kb, Fact{"is-a", {"robot", "robot"}}));
+  std::vector<atomspace::Handle> g;
+  for (const Fact& f : goal) g.push_back(language::fact_atom(*kb, f));
+  top.push_back(kb->add_link(types::kDefineLink, {kb->add_node(types::kDefinedPredicateNode, "goal"),
+                                                  kb->add_link(types::kAndLink, g)}));
+  auto task = planner::make_task(kb, top);
+  if (!task) return task.error();
+  std::vector<std::string> why = planner::diagnose(*task.value());
+  if (!why.empty()) return Error{why.front()};
+  auto grounded = planner::GroundedTask::ground(*task.value());
+  if (!grounded) return grounded.error();
+  planner::ObjectSymmetries sym = planner::ObjectSymmetries::find(*task.value(), *grounded.value());
+  planner::GroundedBreadthFirstSearch search(*task.value(), *grounded.value(), planner::SearchLimits{30}, &sym);
+  planner::SearchStatus st = search.run();
+  if (st != planner::SearchStatus::kSolved) return Error{"no plan: " + planner::to_string(st)};
+  std::vector<Step> steps;
+  for (const planner::Transition& t : search.plan()) {
+    const planner::Action& a = task.value()->actions[static_cast<std::size_t>(t.action)];
+    Step s{a.name, {}};
+    for (atomspace::Handle h : task.value()->step_args(a, t.values)) s.args.emplace_back(task.value()->kb->name(h));
+    steps.push_back(std::move(s));
+  }
+  return steps;
+}
+
+LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Executor& executor,
+                    Operator& op, language::Interpreter& interpreter,
+                    const std::function<Result<perception::Percept>()>& look,
+                    const std::function<world::World()>& truth, const LoopOptions& options) {
+  LoopReport r;
+  auto say = [&](const std::string& who, const std::string& text) { r.log.push_back(who + ": " + text); };
+  r.frames.push_back(truth());
+  r.frame_titles.push_back("the start");
+  auto p = look();
+  if (!p) {
+    r.why = "the camera failed: " + p.error().message;
+    return r;
+  }
+  for (const std::string& line : p->report()) say("camera", line);
+  // Ask about what the camera cannot see.
+  language::Dialogue dialogue(interpreter);
+  std::vector<std::string> names;
+  for (const auto& [id, n] : scene.tags) names.push_back(n);
+  for (const Fact& k : scene.kinds) names.push_back(k.args[0]);
+  dialogue.set_domain_names(names);
+  for (const std::string& m : p->missing) {
+    const std::string q = "Where is " + m + "?";
+    say("robot", q);
+    const std::string a = op.answer(q);
+    say("operator", a);
+    for (const auto& reply : dialogue.tell_text(a)) {
+      if (!reply.changed) say("robot", reply.text);
+    }
+  }
+  perception::Belief belief = perception::complete_belief(*p, scene, dialogue.facts(), executor.holding(), options.insist);
+  for (const std::string& n : belief.notes) say("robot", n);
+  if (!belief.complete()) {
+    r.why = "I still do not know where these are: ";
+    for (std::size_t i = 0; i < belief.unplaced.size(); ++i) r.why += (i ? ", " : "") + belief.unplaced[i];
+    return r;
+  }
+  world::World world = belief.world;
+  while (true) {
+    if (goal_holds(world, goal)) {
+      r.reached = true;
+      say("robot", "The goal is reached.");
+      return r;
+    }
+    auto plan = plan_steps(options.domain, world.facts(), goal);
+    if (!plan) {
+      r.why = "I cannot plan from what I believe: " + plan.error().message;
+      return r;
+    }
+    say("robot", "My plan has " + std::to_string(plan->size()) + " steps.");
+    bool replan = false;
+    for (const Step& step : plan.value()) {
+      StepResult res = executor.execute(step);
+      say("robot", step.to_string() + ": " + res.message);
+      world::World expected = world;
+      const bool applies = static_cast<bool>(expected.apply(step.action, step.args));
+      auto seen = look();
+      if (!seen) {
+        r.why = "the camera failed: " + seen.error().message;
+        return r;
+      }
+      r.frames.push_back(truth());
+      r.frame_titles.push_back(std::to_string(r.frames.size() - 1) + ". " + step.to_string() + (res.ok ? "" : " (failed)"));
+      const bool as_expected = res.ok && applies && visible(expected) == visible(*seen) && expected.held == executor.holding();
+      if (as_expected) {
+        world = expected;
+        r.executed.push_back(step);
+        continue;
+      }
+      say("robot", "What I see is not what I expected; I look again and plan anew.");
+      world = repair(applies ? expected : world, *seen, executor.holding());
+      if (res.ok) r.executed.push_back(step);
+      replan = true;
+      break;
+    }
+    if (replan && ++r.replans > options.max_replans) {
+      r.why = "I gave up after " + std::to_string(options.max_replans) + " replans";
+      return r;
+    }
+    if (!replan) {  // the whole plan ran as expected; the goal test above ends the loop
+      continue;
+    }
+  }
+}
+
+}  // namespace atomplan::robot

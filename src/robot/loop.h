@@ -1,0 +1,69 @@
+// Sense, plan, act: the paper's whole loop. The robot looks (camera and
+// perception), asks the operator about the objects it cannot see, completes
+// its belief, plans, and executes the plan step by step; after each step it
+// looks again and compares what it sees with what the step should have done.
+// When they differ (a failed grasp, a dropped object, a wrong answer), it
+// repairs its belief from what it sees and plans again from there. The run
+// ends with the goal reached or with an account of why not.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "language/dialogue.h"
+#include "perception/perception.h"
+#include "robot/executor.h"
+
+namespace atomplan::robot {
+
+using language::Fact;
+
+// The human operator: answers the robot's questions in English.
+class Operator {
+ public:
+  virtual ~Operator() = default;
+  virtual std::string answer(const std::string& question) = 0;
+};
+
+// Answers from a script of sentences: for a question about X, the first
+// unused sentence that names X ("I do not know." if none).
+class ScriptedOperator : public Operator {
+ public:
+  explicit ScriptedOperator(std::vector<std::string> sentences) : sentences_(std::move(sentences)) {}
+  std::string answer(const std::string& question) override;
+
+ private:
+  std::vector<std::string> sentences_;
+  std::vector<bool> used_;
+};
+
+// The steps of a shortest plan from `facts` to `goal` with the actions of
+// the Atomese `domain` file.
+Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
+                                     const std::vector<Fact>& goal);
+
+struct LoopReport {
+  bool reached = false;
+  std::string why;                        // when not reached
+  std::vector<std::string> log;           // what the robot saw, asked, heard, did
+  std::vector<Step> executed;             // the steps that succeeded
+  std::vector<world::World> frames;       // the true world first and after each step
+  std::vector<std::string> frame_titles;
+  int replans = 0;
+};
+
+struct LoopOptions {
+  std::string domain;      // Atomese actions
+  int max_replans = 10;
+  bool insist = false;     // the operator's word beats the camera's
+};
+
+// `look` renders and perceives the current true world; `truth` reads it for
+// the storyboard (a real robot would have none).
+LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Executor& executor,
+                    Operator& op, language::Interpreter& interpreter,
+                    const std::function<Result<perception::Percept>()>& look,
+                    const std::function<world::World()>& truth, const LoopOptions& options);
+
+}  // namespace atomplan::robot
