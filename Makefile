@@ -30,6 +30,12 @@ demo: build
 	./$(BUILD)/atomplan parse "$$(cat examples/paper-assembly/goal.txt)"
 	./$(BUILD)/atomplan plan domains/manipulation.scm --facts examples/paper-assembly/facts.txt --goal examples/paper-assembly/goal.txt --plan-file $(BUILD)/paper-english.plan
 	./$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-english.plan
+	@echo
+	@echo "== Sense, plan, act: camera, the operator's two sentences, plan, execution with monitoring"
+	./$(BUILD)/atomplan demo --out $(BUILD)/demo
+	@echo
+	@echo "== The same with faults: failed grasps and drops are seen, and the robot replans"
+	./$(BUILD)/atomplan demo --out $(BUILD)/demo-faults --fault-rate 0.3 --seed 3
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow

@@ -17,6 +17,12 @@ target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 add_executable(atomplan_language_tests language_test.cc)
 target_link_libraries(atomplan_language_tests PRIVATE atomplan_language GTest::gtest_main)
 gtest_discover_tests(atomplan_language_tests DISCOVERY_TIMEOUT 60)
+target_compile_definitions(atomplan_language_tests PRIVATE ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(atomplan_robot_tests robot_test.cc)
+target_link_libraries(atomplan_robot_tests PRIVATE atomplan_robot GTest::gtest_main)
+target_compile_definitions(atomplan_robot_tests PRIVATE ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(atomplan_robot_tests DISCOVERY_TIMEOUT 60)
 target_compile_definitions(atomplan_tests PRIVATE
   ATOMPLAN_SHARED_DIR="${ATOMPLAN_SHARED_DIR}"
   ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -173,5 +173,30 @@ if grep -q "Noted: clear" "$tmp/out"; then echo "FAIL shell went on after quit";
 printf 'load %s\nWhere is Gear7?\n' "$tmp/saved.scm" | "$bin" shell "$dom" >"$tmp/out" 2>&1
 contains shell-load "$tmp/out" "Gear7 is on Shaft2."
 
+# Perception, pictures and the whole loop.
+scene="$src/examples/paper-assembly/scene.scm"
+check render-camera 0 "$bin" render "$paper" --camera "$scene" -o "$tmp/camera.png" --noise 4 --rotation 10 --seed 5
+check perceive 0 "$bin" perceive "$tmp/camera.png" --scene "$scene"
+contains perceive "$tmp/out" "I see SnapRing1 in RedBin, on top of 1 object I cannot see."
+contains perceive "$tmp/out" "I do not see BearingSleeve2."
+contains perceive "$tmp/out" '(EvaluationLink (PredicateNode "on") (ListLink (ConceptNode "RecirculatingBallSleeve") (ConceptNode "GreenBin")))'
+check perceive-not-png 2 "$bin" perceive "$scene" --scene "$scene"
+contains perceive-not-png "$tmp/err" "as PNG"
+check render-side 0 "$bin" render "$paper" -o "$tmp/side.png"
+[ -s "$tmp/side.png" ] && passes=$((passes+1)) || { echo "FAIL side view not written"; fails=$((fails+1)); }
+printf '(Evaluation (Predicate "on") (List (Concept "a") (Concept "b")))\n(Evaluation (Predicate "on") (List (Concept "b") (Concept "a")))\n' >"$tmp/cycle.scm"
+check render-not-stacks 2 "$bin" render "$tmp/cycle.scm" -o "$tmp/x.png"
+(cd "$src" && "$bin" demo --out "$tmp/demo" >"$tmp/out" 2>"$tmp/err"); rc=$?
+[ "$rc" -eq 0 ] && passes=$((passes+1)) || { echo "FAIL demo exit $rc"; sed 's/^/  /' "$tmp/err" | head -5; fails=$((fails+1)); }
+contains demo "$tmp/out" "robot: Where is SnapRing2?"
+contains demo "$tmp/out" "operator: SnapRing1 is on SnapRing2."
+contains demo "$tmp/out" "The goal was reached"
+for f in camera.png storyboard.png report.md; do [ -s "$tmp/demo/$f" ] && passes=$((passes+1)) || { echo "FAIL demo did not write $f"; fails=$((fails+1)); }; done
+contains demo-report "$tmp/demo/report.md" "![storyboard](storyboard.png)"
+(cd "$src" && "$bin" demo --out "$tmp/demo-faults" --fault-rate 0.3 --seed 3 >"$tmp/out" 2>"$tmp/err"); rc=$?
+[ "$rc" -eq 0 ] && passes=$((passes+1)) || { echo "FAIL demo with faults exit $rc"; fails=$((fails+1)); }
+contains demo-faults "$tmp/out" "plan anew"
+check demo-bad-rate 2 "$bin" demo --fault-rate 2
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -12,12 +12,28 @@ extern "C" {
 
 namespace atomplan::perception {
 
-std::vector<Detection> detect_tags(const GrayImage& image, const Scene& scene) {
+namespace {
+// The detector, made once: adding the family builds its decoding table,
+// which costs far more than a detection.
+struct Detector {
   apriltag_family_t* fam = tag36h11_create();
   apriltag_detector_t* td = apriltag_detector_create();
-  apriltag_detector_add_family(td, fam);
-  td->quad_decimate = 1.0;
-  td->nthreads = 1;
+  Detector() {
+    apriltag_detector_add_family(td, fam);
+    td->quad_decimate = 2.0;  // 4x fewer pixels for the quad search; corners are refined at full resolution
+    td->refine_edges = true;
+    td->nthreads = 1;
+  }
+  ~Detector() {
+    apriltag_detector_destroy(td);
+    tag36h11_destroy(fam);
+  }
+};
+}  // namespace
+
+std::vector<Detection> detect_tags(const GrayImage& image, const Scene& scene) {
+  static Detector detector;
+  apriltag_detector_t* td = detector.td;
   image_u8_t* im = image_u8_create(static_cast<unsigned>(image.width), static_cast<unsigned>(image.height));
   for (int y = 0; y < image.height; ++y) {
     std::copy_n(image.pixels.data() + static_cast<std::size_t>(y * image.width), image.width, im->buf + y * im->stride);
@@ -46,8 +62,6 @@ std::vector<Detection> detect_tags(const GrayImage& image, const Scene& scene) {
   }
   apriltag_detections_destroy(found);
   image_u8_destroy(im);
-  apriltag_detector_destroy(td);
-  tag36h11_destroy(fam);
   std::sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.x < b.x; });
   return out;
 }
