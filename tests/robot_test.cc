@@ -215,6 +215,17 @@ TEST(Loop, FaultsAreSeenAndRecoveredFrom) {
   EXPECT_GT(recovered, 0);  // some run met a fault, saw it, and replanned
 }
 
+TEST(Loop, AWrongAnswerIsFoundOutByLookingAndTheRunStillEndsInTheGoal) {
+  // The operator swaps the hidden rings and sleeves: lifting the first top
+  // shows the truth, and the robot corrects its belief.
+  robot::LoopReport r = run(0, 1, {"SnapRing1 is on BearingSleeve2.", "BearingSleeve1 is on SnapRing2."});
+  ASSERT_TRUE(r.reached) << r.why;
+  EXPECT_GE(r.replans, 1);
+  bool corrected = false;
+  for (const std::string& l : r.log) corrected = corrected || l.find("not what I expected") != std::string::npos;
+  EXPECT_TRUE(corrected);
+}
+
 TEST(Loop, WhatNobodyKnowsEndsTheRunWithAnAccount) {
   robot::LoopReport r = run(0, 1, {});
   EXPECT_FALSE(r.reached);

@@ -145,6 +145,12 @@ Belief complete_belief(const Percept& p, const Scene& scene, const std::vector<F
   }
   std::set<std::string> placed;
   if (held) placed.insert(*held);
+  struct Gap {
+    std::string surface;
+    std::vector<std::string> known;  // from the seen top down
+    std::size_t height = 0;          // the stack's height, seen
+  };
+  std::vector<Gap> gaps;
   auto is_surface = [&](const std::string& s) {
     return std::find(b.world.surfaces.begin(), b.world.surfaces.end(), s) != b.world.surfaces.end();
   };
@@ -153,9 +159,9 @@ Belief complete_belief(const Percept& p, const Scene& scene, const std::vector<F
     if (auto it = under.find(s.object); it != under.end()) {
       const bool said_surface = is_surface(it->second);
       if ((s.level == 0 && it->second != s.surface) || (s.level > 0 && said_surface)) {
-        b.notes.push_back("You said " + s.object + " is on " + it->second + ", but I see it " +
+        b.notes.push_back(s.object + " was said to be on " + it->second + ", but I see it " +
                           (s.level == 0 ? "on " + s.surface : "stacked in " + s.surface) +
-                          (insist ? "; you insist, so I believe you." : "; I trust the camera."));
+                          (insist ? "; the operator insists, so I believe it." : "; I trust the camera."));
         if (!insist) {
           under.erase(it);
         } else if (s.level == 0 && said_surface) {  // believed where the operator says
@@ -179,15 +185,39 @@ Belief complete_belief(const Percept& p, const Scene& scene, const std::vector<F
       b.notes.push_back(cur + " is under " + stack[stack.size() - 2] + ", so it is in " + s.surface + " and not clear.");
     }
     if (!ok) {
-      b.notes.push_back("I do not know what is under " + cur + " in " + s.surface + ".");
-      b.unplaced.push_back("under " + cur);
+      gaps.push_back(Gap{s.surface, std::move(stack), static_cast<std::size_t>(s.level + 1)});
       continue;
     }
     std::reverse(stack.begin(), stack.end());
     for (const std::string& o : stack) placed.insert(o);
     b.world.piles[s.surface].push_back(std::move(stack));
   }
-  for (const std::string& m : p.missing) {
+  // A stack with one object unknown under it, and one object unaccounted
+  // for: that object must be there.
+  std::vector<std::string> unaccounted;
+  for (const auto& [id, name] : scene.tags) {
+    if (!placed.contains(name)) {
+      bool in_gap = false;
+      for (const Gap& g : gaps) in_gap = in_gap || std::find(g.known.begin(), g.known.end(), name) != g.known.end();
+      if (!in_gap) unaccounted.push_back(name);
+    }
+  }
+  for (Gap& g : gaps) {
+    const std::size_t need = g.height - g.known.size();
+    if (need == 1 && unaccounted.size() == 1 && gaps.size() == 1) {
+      b.notes.push_back(unaccounted[0] + " is the only object I cannot account for, so it must be under " +
+                        g.known.back() + " in " + g.surface + ".");
+      g.known.push_back(unaccounted[0]);
+      unaccounted.clear();
+      std::reverse(g.known.begin(), g.known.end());
+      for (const std::string& o : g.known) placed.insert(o);
+      b.world.piles[g.surface].push_back(g.known);
+      continue;
+    }
+    b.notes.push_back("I do not know what is under " + g.known.back() + " in " + g.surface + ".");
+    b.unplaced.push_back("what is under " + g.known.back());
+  }
+  for (const std::string& m : unaccounted) {
     if (!placed.contains(m)) b.unplaced.push_back(m);
   }
   return b;

@@ -1,5 +1,7 @@
 #include "robot/executor.h"
 
+#include <algorithm>
+
 namespace atomplan::robot {
 
 std::string Step::to_string() const {
@@ -21,7 +23,15 @@ StepResult SimulatedManipulator::execute(const Step& step) {
     return {false, "the grasp of " + step.args[0] + " failed; it did not move"};
   }
   world::World before = truth_;
-  if (Status s = truth_.apply(step.action, step.args); !s) {
+  Step real = step;
+  if (grasp && step.args.size() == 2) {
+    // The gripper lifts the object from whatever it really rests on.
+    if (auto under = truth_.below(step.args[0])) {
+      const bool surface = std::find(truth_.surfaces.begin(), truth_.surfaces.end(), *under) != truth_.surfaces.end();
+      real = Step{surface ? "pickup" : "unstack", {step.args[0], *under}};
+    }
+  }
+  if (Status s = truth_.apply(real.action, real.args); !s) {
     return {false, "cannot " + step.to_string() + ": " + s.error().message};
   }
   if (fault && !grasp) {  // dropped on the way: it lands on the drop surface instead

@@ -43,36 +43,6 @@ std::set<std::tuple<std::string, std::string, int>> visible(const perception::Pe
   return v;
 }
 
-// The belief made to agree with what is seen: every seen top is moved to
-// where it is seen; the gripper says what it holds.
-world::World repair(world::World belief, const perception::Percept& p, const std::optional<std::string>& held) {
-  auto remove = [&](const std::string& x) {
-    if (belief.held == x) belief.held.reset();
-    for (auto& [surface, stacks] : belief.piles) {
-      for (auto& st : stacks) st.erase(std::remove(st.begin(), st.end(), x), st.end());
-      stacks.erase(std::remove_if(stacks.begin(), stacks.end(), [](const auto& st) { return st.empty(); }), stacks.end());
-    }
-  };
-  std::vector<perception::Sighting> seen = p.seen;
-  std::sort(seen.begin(), seen.end(), [](const auto& a, const auto& b) { return a.level < b.level; });
-  for (const auto& s : seen) {
-    auto where = belief.find(s.object);
-    if (where && where->surface == s.surface && static_cast<int>(where->level) == s.level) continue;  // as believed
-    remove(s.object);
-    auto& stacks = belief.piles[s.surface];
-    if (s.level == 0) {
-      stacks.push_back({s.object});
-      continue;
-    }
-    auto it = std::find_if(stacks.begin(), stacks.end(), [&](const auto& st) { return static_cast<int>(st.size()) == s.level; });
-    if (it != stacks.end()) it->push_back(s.object);
-    else stacks.push_back({s.object});  // on something unknown: at least it is here
-  }
-  if (held) remove(*held);
-  belief.held = held;
-  return belief;
-}
-
 bool goal_holds(const world::World& w, const std::vector<Fact>& goal) {
   std::vector<Fact> facts = w.facts();
   return std::all_of(goal.begin(), goal.end(),
@@ -204,8 +174,34 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
         continue;
       }
       say("robot", "What I see is not what I expected; I look again and plan anew.");
-      world = repair(applies ? expected : world, *seen, executor.holding());
       if (res.ok) r.executed.push_back(step);
+      // What I believed is now a hint; the camera and the gripper decide.
+      std::vector<Fact> hints;
+      for (const Fact& f : (applies ? expected : world).facts()) {
+        if (f.predicate == "on") hints.push_back(f);
+      }
+      perception::Belief nb = perception::complete_belief(*seen, scene, hints, executor.holding());
+      for (int round = 0; !nb.complete() && round < 2; ++round) {
+        for (const std::string& n : nb.notes) say("robot", n);
+        for (const std::string& u : nb.unplaced) {
+          const std::string q = u.rfind("what is under ", 0) == 0 ? "What is under " + u.substr(14) + "?" : "Where is " + u + "?";
+          say("robot", q);
+          const std::string a = op.answer(q);
+          say("operator", a);
+          for (const auto& reply : dialogue.tell_text(a)) {
+            for (const Fact& f : reply.interpretation.facts) {
+              if (reply.interpretation.kind == language::SentenceKind::kFact && f.predicate == "on") hints.push_back(f);
+            }
+          }
+        }
+        nb = perception::complete_belief(*seen, scene, hints, executor.holding());
+      }
+      for (const std::string& n : nb.notes) say("robot", n);
+      if (!nb.complete()) {
+        r.why = "after " + step.to_string() + " I no longer know where everything is";
+        return r;
+      }
+      world = nb.world;
       replan = true;
       break;
     }
