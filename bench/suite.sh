@@ -52,7 +52,7 @@ for entry in "${instances[@]}"; do
     fi
     /usr/bin/time -f "%e %M" -o "$tmp/time" "$bin" plan "$dom" "$prob" --alias "$alias" --time-limit "$limit" \
       --json -q --plan-file "$tmp/plan" >"$tmp/out" 2>/dev/null
-    read -r wall rss <"$tmp/time" 2>/dev/null || { wall=0; rss=0; }
+    read -r wall rss < <(tail -n 1 "$tmp/time") 2>/dev/null || { wall=0; rss=0; }  # GNU time may add a line first
     json=$(tail -n 1 "$tmp/out")
     solved=$(echo "$json" | grep -o '"solved":[a-z]*' | cut -d: -f2)
     length=$(echo "$json" | grep -o '"length":[0-9]*' | cut -d: -f2)
