@@ -196,6 +196,28 @@ robot::LoopReport run(double fault_rate, unsigned seed, std::vector<std::string>
                          {src("domains/manipulation.scm"), 12, false});
 }
 
+TEST(Executor, ReportsWhatChangedAndInjectsSeededFaults) {
+  robot::SimulatedManipulator arm(paper_world());
+  robot::StepResult r = arm.execute({"unstack", {"SnapRing1", "SnapRing2"}});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_NE(std::find(r.added.begin(), r.added.end(), Fact{"in-hand", {"SnapRing1"}}), r.added.end());
+  EXPECT_NE(std::find(r.removed.begin(), r.removed.end(), Fact{"on", {"SnapRing1", "SnapRing2"}}), r.removed.end());
+  EXPECT_FALSE(arm.execute({"stack", {"SnapRing2", "SnapRing1"}}).ok);  // it does not hold SnapRing2
+  int failures = 0;
+  robot::SimulatedManipulator faulty(paper_world(), 0.5, 7);
+  for (int i = 0; i < 20; ++i) {
+    robot::StepResult g = faulty.execute({"pickup", {"RecirculatingBallSleeve", "GreenBin"}});
+    if (!g.ok) {
+      ++failures;
+      EXPECT_TRUE(g.added.empty() && g.removed.empty()) << g.message;  // a failed grasp moves nothing
+      continue;
+    }
+    faulty.execute({"place", {"RecirculatingBallSleeve", "GreenBin"}});
+  }
+  EXPECT_GT(failures, 0);
+  EXPECT_GE(faulty.faults(), failures);  // drops on the way count too
+}
+
 TEST(Loop, ThePaperTaskIsAssembledWithTheOperatorsTwoSentences) {
   robot::LoopReport r = run(0, 1, {"SnapRing1 is on SnapRing2.", "BearingSleeve1 is on BearingSleeve2."});
   ASSERT_TRUE(r.reached) << r.why;

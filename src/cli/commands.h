@@ -98,6 +98,7 @@ struct DemoOptions {
   double fault_rate = 0;
   unsigned seed = 1;
   bool interactive = false;
+  bool insist = false;
 };
 CLI::App* add_demo_command(CLI::App& app, DemoOptions& o);
 int run_demo(const DemoOptions& o);

@@ -150,6 +150,7 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
       ->capture_default_str();
   c->add_option("--seed", o.seed, "Seed of the faults and the camera noise")->capture_default_str();
   c->add_flag("--interactive", o.interactive, "Ask the operator's questions on the terminal");
+  c->add_flag("--insist", o.insist, "The operator's word beats the camera's where they disagree");
   c->footer("Exit codes: 0 the goal was reached, 2 bad input, 6 the run ended without reaching the goal.");
   return c;
 }
@@ -206,7 +207,7 @@ int run_demo(const DemoOptions& o) {
   TerminalOperator terminal;
   robot::Operator& op = o.interactive && isatty(STDIN_FILENO) ? static_cast<robot::Operator&>(terminal) : scripted;
   robot::LoopReport r = robot::run_loop(scene.value(), goal, arm, op, interpreter, look, [&] { return arm.truth(); },
-                                        {o.domain, 10, false});
+                                        {o.domain, 10, o.insist});
   for (const std::string& line : r.log) std::cout << line << "\n";
   const fs::path board = fs::path(o.out) / "storyboard.png";
   if (Status s = pictures::draw_storyboard(r.frames, r.frame_titles, board.string()); !s) {

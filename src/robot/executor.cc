@@ -15,6 +15,19 @@ SimulatedManipulator::SimulatedManipulator(world::World truth, double fault_rate
     : truth_(std::move(truth)), fault_rate_(fault_rate), rng_(seed), drop_surface_(std::move(drop_surface)) {}
 
 StepResult SimulatedManipulator::execute(const Step& step) {
+  const std::vector<world::Fact> before_facts = truth_.facts();
+  StepResult r = act(step);
+  const std::vector<world::Fact> after = truth_.facts();
+  for (const auto& f : after) {
+    if (std::find(before_facts.begin(), before_facts.end(), f) == before_facts.end()) r.added.push_back(f);
+  }
+  for (const auto& f : before_facts) {
+    if (std::find(after.begin(), after.end(), f) == after.end()) r.removed.push_back(f);
+  }
+  return r;
+}
+
+StepResult SimulatedManipulator::act(const Step& step) {
   std::uniform_real_distribution<double> u(0, 1);
   const bool grasp = step.action == "pickup" || step.action == "unstack";
   const bool fault = fault_rate_ > 0 && u(rng_) < fault_rate_;

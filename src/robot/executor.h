@@ -22,7 +22,8 @@ struct Step {
 
 struct StepResult {
   bool ok = false;
-  std::string message;  // what happened, in English
+  std::string message;                 // what happened, in English
+  std::vector<world::Fact> added, removed;  // what changed in the world
 };
 
 class Executor {
@@ -43,6 +44,7 @@ class SimulatedManipulator : public Executor {
   int faults() const { return faults_; }
 
  private:
+  StepResult act(const Step& step);
   world::World truth_;
   double fault_rate_;
   std::mt19937 rng_;
