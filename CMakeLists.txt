@@ -113,13 +113,20 @@ find_library(APRILTAG_UTILS apriltag-utils REQUIRED)  # image_u8_*: Debian ships
 target_link_libraries(atomplan_robot PUBLIC atomplan_language PRIVATE PkgConfig::APRILTAG ${APRILTAG_UTILS} PkgConfig::CAIRO)
 
 find_package(nlohmann_json REQUIRED)
-add_executable(atomplan src/cli/main.cc src/cli/plan_command.cc src/cli/export_command.cc
-  src/cli/language_commands.cc src/cli/robot_commands.cc)
-target_link_libraries(atomplan PRIVATE atomplan_robot CLI11::CLI11 nlohmann_json::nlohmann_json
-  PkgConfig::LIBEDIT)
+# The command line, shared by the lean program and the extras module.
+add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc
+  src/cli/extra_options.cc)
+target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The program loads only libc; English, perception and pictures live in
+# atomplan-extras, which it runs for the commands that need them (src/cli/main.cc).
+add_executable(atomplan src/cli/main.cc)
+target_link_libraries(atomplan PRIVATE atomplan_cli)
 if(NOT ATOMPLAN_SANITIZE)
   target_link_options(atomplan PRIVATE -static-libstdc++ -static-libgcc)
 endif()
+add_executable(atomplan-extras src/cli/extras_main.cc src/cli/language_commands.cc src/cli/robot_commands.cc)
+target_link_libraries(atomplan-extras PRIVATE atomplan_cli atomplan_robot PkgConfig::LIBEDIT)
+add_dependencies(atomplan atomplan-extras)
 
 enable_testing()
 add_subdirectory(tests)

@@ -39,7 +39,8 @@ struct PlanOptions {
   std::string goal;
 };
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o);
-int run_plan(const PlanOptions& o);
+struct Extras;
+int run_plan(const PlanOptions& o, const Extras* extras);
 // Plans a loaded task and prints the plan (the second half of run_plan).
 int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms);
 // A task from an Atomese domain and English facts and goal (files, or the
@@ -102,5 +103,18 @@ struct DemoOptions {
 };
 CLI::App* add_demo_command(CLI::App& app, DemoOptions& o);
 int run_demo(const DemoOptions& o);
+
+// What the extras module adds (see main.cc).
+struct Extras {
+  int (*parse)(const ParseOptions&);
+  int (*shell)(const ShellOptions&);
+  int (*perceive)(const PerceiveOptions&);
+  int (*render)(const RenderOptions&);
+  int (*demo)(const DemoOptions&);
+  Result<std::shared_ptr<planner::Task>> (*english_task)(const std::string&, const std::string&, const std::string&,
+                                                         int&);
+};
+// The command line; `extras` is null in the lean program.
+int run_app(int argc, char** argv, const Extras* extras);
 
 }  // namespace atomplan::cli

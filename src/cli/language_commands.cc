@@ -129,17 +129,6 @@ Result<std::shared_ptr<planner::Task>> english_task(const std::string& domain, c
   return task;
 }
 
-CLI::App* add_parse_command(CLI::App& app, ParseOptions& o) {
-  CLI::App* c = app.add_subcommand("parse", "Interpret English sentences (Link Grammar) as facts, goals and questions");
-  c->add_option("text", o.text, "The sentences, or - to read them from stdin")->required();
-  c->add_flag("--json", o.json,
-              "One JSON object a sentence: sentence, kind, facts ([\"on\", \"X\", \"Y\"], ...), atoms, error");
-  c->footer(
-      "Kinds: fact, goal (a command), question, retraction (\"X is not on Y\"), unknown.\n"
-      "Exit codes: 0 every sentence understood, 1 some sentence not understood, 2 bad input.");
-  return c;
-}
-
 int run_parse(const ParseOptions& o) {
   std::string text = o.text;
   if (text == "-") text = read_text("-").value();
@@ -171,18 +160,6 @@ int run_parse(const ParseOptions& o) {
     for (const std::string& a : atoms) std::cout << "  " << a << "\n";
   }
   return code;
-}
-
-CLI::App* add_shell_command(CLI::App& app, ShellOptions& o) {
-  CLI::App* c = app.add_subcommand(
-      "shell", "Talk to the planner in English: tell facts, set goals, ask questions, plan (reads stdin when piped)");
-  c->add_option("domain", o.domain, "Atomese domain whose actions `plan` uses")
-      ->check(CLI::ExistingFile)
-      ->capture_default_str();
-  c->footer(
-      "Lines are English sentences, or commands: plan, show, goal, undo, save FILE, load FILE, help, quit.\n"
-      "Exit codes: 0 at the end of input or after quit, 2 bad input (the domain).");
-  return c;
 }
 
 int run_shell(const ShellOptions& o) {

@@ -1,91 +1,43 @@
-// atomplan: the command-line program. Each subcommand is a thin layer over the
-// library; exit codes are a contract (see README "Exit codes").
-#include <cstdio>
+// atomplan: the program. Planning, Atomese and PDDL run here; the subcommands
+// that need Link Grammar, apriltag and cairo (parse, shell, plan --facts /
+// --goal, perceive, render, demo) are carried out by atomplan-extras, the
+// same command line linked with those libraries, installed beside this
+// program and executed in its place, so that planning starts without loading
+// some thirty shared libraries (as git runs its git-* helpers).
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
-#include <string>
-#include <vector>
+#include <string_view>
 
-#include <CLI/CLI.hpp>
-
-#include "atomese/reader.h"
-#include "atomese/writer.h"
-#include "atomspace/atomspace.h"
 #include "cli/commands.h"
-#include "query/executor.h"
 
-namespace atomplan::cli {
+namespace {
 
-atomese::Evaluator::Executor matcher_executor() {
-  return [](atomspace::AtomSpace& space, atomspace::Handle h, bool evaluate) {
-    return evaluate ? query::evaluate(space, h) : query::execute(space, h);
-  };
-}
-
-int run_files(const std::vector<std::string>& files) {
-  atomspace::AtomSpace space;
-  atomese::Evaluator eval(space, matcher_executor());
-  bool first = true;
-  eval.set_result_sink([&](const atomspace::Value& v) {
-    if (!first) std::cout << "\n";
-    first = false;
-    std::cout << atomese::write_value(space, v, &space) << "\n";
-  });
-  for (const std::string& f : files) {
-    Status s = eval.load_file(f);
-    if (!s) {
-      std::cout.flush();
-      std::cerr << "atomplan: " << s.error().to_string() << "\n";
-      return kExitBadInput;
-    }
+bool needs_extras(int argc, char** argv) {
+  int first = 1;
+  while (first < argc && argv[first][0] == '-') ++first;  // global options come first
+  if (first >= argc) return false;
+  const std::string_view cmd = argv[first];
+  if (cmd == "parse" || cmd == "shell" || cmd == "perceive" || cmd == "render" || cmd == "demo") return true;
+  if (cmd != "plan") return false;
+  for (int i = first + 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--facts" || a == "--goal" || a.rfind("--facts=", 0) == 0 || a.rfind("--goal=", 0) == 0) return true;
   }
-  return kExitOk;
+  return false;
 }
 
-}  // namespace atomplan::cli
+}  // namespace
 
 int main(int argc, char** argv) {
-  using namespace atomplan::cli;
-  CLI::App app{"atomplan: a robot task planner whose world model is an AtomSpace-style knowledge base"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("atomplan 0.1"));
-
-  std::vector<std::string> run_inputs;
-  CLI::App* run = app.add_subcommand(
-      "run", "Load Atomese files into one space, in order, and print the result of every (cog-execute! ...)");
-  run->add_option("files", run_inputs, "Atomese (.scm) files")->required()->check(CLI::ExistingFile);
-
-
-  PlanOptions plan_opts;
-  CLI::App* plan = add_plan_command(app, plan_opts);
-  ValidateOptions val_opts;
-  CLI::App* validate = add_validate_command(app, val_opts);
-  ExportOptions export_opts;
-  CLI::App* export_pddl = add_export_command(app, export_opts);
-  ParseOptions parse_opts;
-  CLI::App* parse = add_parse_command(app, parse_opts);
-  ShellOptions shell_opts;
-  CLI::App* shell = add_shell_command(app, shell_opts);
-  PerceiveOptions perceive_opts;
-  CLI::App* perceive = add_perceive_command(app, perceive_opts);
-  RenderOptions render_opts;
-  CLI::App* render = add_render_command(app, render_opts);
-  DemoOptions demo_opts;
-  CLI::App* demo = add_demo_command(app, demo_opts);
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
-  }
-  if (run->parsed()) return run_files(run_inputs);
-  if (plan->parsed()) return run_plan(plan_opts);
-  if (validate->parsed()) return run_validate(val_opts);
-  if (export_pddl->parsed()) return run_export(export_opts);
-  if (parse->parsed()) return run_parse(parse_opts);
-  if (shell->parsed()) return run_shell(shell_opts);
-  if (perceive->parsed()) return run_perceive(perceive_opts);
-  if (render->parsed()) return run_render(render_opts);
-  if (demo->parsed()) return run_demo(demo_opts);
-  return kExitBadInput;
+  if (!needs_extras(argc, argv)) return atomplan::cli::run_app(argc, argv, nullptr);
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string helper = (self.parent_path() / "atomplan-extras").string();
+  execv(helper.c_str(), argv);
+  std::cerr << "atomplan: cannot run " << helper << ": " << std::strerror(errno) << "\n";
+  return atomplan::cli::kExitBadInput;
 }

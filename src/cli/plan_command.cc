@@ -233,7 +233,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   return kExitOk;
 }
 
-int run_plan(const PlanOptions& o) {
+int run_plan(const PlanOptions& o, const Extras* extras) {
   using Clock = std::chrono::steady_clock;
   const auto t_load = Clock::now();
   Result<std::shared_ptr<planner::Task>> loaded = Error{""};
@@ -246,8 +246,12 @@ int run_plan(const PlanOptions& o) {
       std::cerr << "atomplan: English problems need both --facts and --goal\n";
       return kExitBadInput;
     }
+    if (!extras) {
+      std::cerr << "atomplan: English problems need atomplan-extras (installed beside atomplan)\n";
+      return kExitBadInput;
+    }
     int code = kExitOk;
-    loaded = english_task(o.domain, o.facts, o.goal, code);
+    loaded = extras->english_task(o.domain, o.facts, o.goal, code);
     if (!loaded) return code;
   } else {
     if (o.problem.empty()) {

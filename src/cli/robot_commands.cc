@@ -60,16 +60,6 @@ class TerminalOperator : public robot::Operator {
 
 }  // namespace
 
-CLI::App* add_perceive_command(CLI::App& app, PerceiveOptions& o) {
-  CLI::App* c = app.add_subcommand("perceive", "Detect the AprilTags in a camera image and print the facts perceived");
-  c->add_option("image", o.image, "The camera image (PNG)")->required()->check(CLI::ExistingFile);
-  c->add_option("--scene", o.scene, "Atomese scene file: tags, surface regions, camera, sizes")
-      ->required()
-      ->check(CLI::ExistingFile);
-  c->footer("Exit codes: 0 perceived, 2 bad input (an unreadable image or scene).");
-  return c;
-}
-
 int run_perceive(const PerceiveOptions& o) {
   auto scene = perception::Scene::load(o.scene);
   if (!scene) {
@@ -86,21 +76,6 @@ int run_perceive(const PerceiveOptions& o) {
   atomspace::AtomSpace kb;
   for (const Fact& f : p.facts()) std::cout << atomese::write_compact(kb, language::fact_atom(kb, f)) << "\n";
   return kExitOk;
-}
-
-CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
-  CLI::App* c = app.add_subcommand("render", "Draw a state: a side view, or with --camera the camera's image");
-  c->add_option("state", o.state, "Atomese facts: on, in-hand, is-a (a problem file will do)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  c->add_option("-o,--output", o.output, "The PNG to write")->required();
-  c->add_option("--camera", o.scene, "Render the top-down camera image for this scene file instead")
-      ->check(CLI::ExistingFile);
-  c->add_option("--noise", o.noise, "Camera: pixel noise (standard deviation, grey levels)")->capture_default_str();
-  c->add_option("--rotation", o.rotation, "Camera: markers turned by up to this many degrees")->capture_default_str();
-  c->add_option("--seed", o.seed, "Camera: the seed of noise and rotation")->capture_default_str();
-  c->footer("Exit codes: 0 written, 2 bad input (facts that are not stacks, an unwritable file).");
-  return c;
 }
 
 int run_render(const RenderOptions& o) {
@@ -136,23 +111,6 @@ int run_render(const RenderOptions& o) {
   }
   std::cout << o.output << "\n";
   return kExitOk;
-}
-
-CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
-  CLI::App* c = app.add_subcommand(
-      "demo", "The paper's assembly end to end: camera, operator, plan, execution with monitoring, pictures");
-  c->add_option("--example", o.example, "Folder with scene.scm, problem.scm (the true world), goal.txt, answers.txt")
-      ->capture_default_str();
-  c->add_option("--domain", o.domain, "Atomese domain")->capture_default_str();
-  c->add_option("--out", o.out, "Folder for camera.png, storyboard.png and report.md")->capture_default_str();
-  c->add_option("--fault-rate", o.fault_rate, "Probability that a grasp fails or a held object drops")
-      ->check(CLI::Range(0.0, 0.9))
-      ->capture_default_str();
-  c->add_option("--seed", o.seed, "Seed of the faults and the camera noise")->capture_default_str();
-  c->add_flag("--interactive", o.interactive, "Ask the operator's questions on the terminal");
-  c->add_flag("--insist", o.insist, "The operator's word beats the camera's where they disagree");
-  c->footer("Exit codes: 0 the goal was reached, 2 bad input, 6 the run ended without reaching the goal.");
-  return c;
 }
 
 int run_demo(const DemoOptions& o) {

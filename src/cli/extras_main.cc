@@ -1,0 +1,9 @@
+// atomplan-extras: the whole command line, with the subcommands that need
+// Link Grammar, apriltag and cairo; atomplan runs it for those (main.cc).
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace atomplan::cli;
+  static const Extras extras{run_parse, run_shell, run_perceive, run_render, run_demo, english_task};
+  return run_app(argc, argv, &extras);
+}
