@@ -4,6 +4,8 @@
 // knowledge base.
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include "language/dialogue.h"
 #include "language/english.h"
 #include "language/link_parser.h"
@@ -78,7 +80,14 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"Gear7 is on.", K::kUnknown, {}},
         Case{"Gear7 is on Shaft2 because of gravity.", K::kUnknown, {}},
         Case{"Paint Gear7 red.", K::kUnknown, {}},
-        Case{"Gear7 on Shaft2.", K::kUnknown, {}}));
+        Case{"Gear7 on Shaft2.", K::kUnknown, {}}),
+    [](const ::testing::TestParamInfo<Case>& p) {
+      std::string name = std::to_string(p.index) + "_";
+      for (const char* c = p.param.sentence; *c; ++c) {
+        if (std::isalnum(static_cast<unsigned char>(*c))) name += *c;
+      }
+      return name;
+    });
 
 TEST(Questions, AreParsedIntoTheirShape) {
   Interpreter in(parser());
