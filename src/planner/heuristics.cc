@@ -23,21 +23,62 @@ class Blind : public Heuristic {
   const GroundedTask& t_;
 };
 
-// h_max, h_add and h_FF share one relaxed exploration.
+// The operators' lists as flat arrays (for locality), with the inverse
+// lists from facts to the operators that need or add them.
+struct FlatOperators {
+  std::vector<std::uint32_t> pre_begin, pre, add_begin, add;
+  std::vector<std::uint32_t> by_pre_begin, by_pre, by_add_begin, by_add;
+  std::vector<std::uint32_t> no_pre;
+
+  explicit FlatOperators(const GroundedTask& t) {
+    const auto& ops = t.operators();
+    const std::size_t nf = t.num_facts();
+    auto flatten = [&](auto member, std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& data) {
+      begin.assign(1, 0);
+      for (const Operator& o : ops) {
+        const std::vector<std::uint32_t>& v = o.*member;
+        data.insert(data.end(), v.begin(), v.end());
+        begin.push_back(static_cast<std::uint32_t>(data.size()));
+      }
+    };
+    flatten(&Operator::pre, pre_begin, pre);
+    flatten(&Operator::add, add_begin, add);
+    auto invert = [&](const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& data,
+                      std::vector<std::uint32_t>& inv_begin, std::vector<std::uint32_t>& inv) {
+      inv_begin.assign(nf + 1, 0);
+      for (std::uint32_t f : data) ++inv_begin[f + 1];
+      for (std::size_t f = 0; f < nf; ++f) inv_begin[f + 1] += inv_begin[f];
+      inv.resize(data.size());
+      std::vector<std::uint32_t> at(inv_begin.begin(), inv_begin.end() - 1);
+      for (std::uint32_t o = 0; o < ops.size(); ++o) {
+        for (std::uint32_t i = begin[o]; i < begin[o + 1]; ++i) inv[at[data[i]]++] = o;
+      }
+    };
+    invert(pre_begin, pre, by_pre_begin, by_pre);
+    invert(add_begin, add, by_add_begin, by_add);
+    for (std::uint32_t o = 0; o < ops.size(); ++o) {
+      if (pre_begin[o] == pre_begin[o + 1]) no_pre.push_back(o);
+    }
+  }
+  std::size_t size() const { return pre_begin.size() - 1; }
+};
+
+// h_max, h_add and h_FF share one relaxed exploration: a Dijkstra over facts
+// (unit costs: a list of buckets) that stops once every goal is settled; an
+// operator's cost is taken from its preconditions when the last is reached.
+// h_FF extracts a relaxed plan from the best supporters, back from the goals.
 class Relaxed : public Heuristic {
  public:
   enum class Kind { kMax, kAdd, kFF };
-  Relaxed(const GroundedTask& t, Kind k) : t_(t), kind_(k) {
-    const auto& ops = t.operators();
-    by_pre_.assign(t.num_facts(), {});
-    for (std::uint32_t o = 0; o < ops.size(); ++o) {
-      for (std::uint32_t f : ops[o].pre) by_pre_[f].push_back(o);
-      if (ops[o].pre.empty()) no_pre_.push_back(o);
-    }
+  Relaxed(const GroundedTask& t, Kind k) : t_(t), kind_(k), ops_(t) {
     cost_.resize(t.num_facts());
     supporter_.resize(t.num_facts());
-    unsat_.resize(ops.size());
-    op_cost_.resize(ops.size());
+    seen_.assign(t.num_facts(), 0);
+    marked_.assign(ops_.size(), 0);
+    unsat_init_.resize(ops_.size());
+    for (std::uint32_t o = 0; o < ops_.size(); ++o) unsat_init_[o] = ops_.pre_begin[o + 1] - ops_.pre_begin[o];
+    is_goal_.assign(t.num_facts(), 0);
+    for (std::uint32_t g : t.goal_facts()) goals_ += is_goal_[g] ? 0 : 1, is_goal_[g] = 1;
   }
   bool admissible() const override { return kind_ == Kind::kMax; }
 
@@ -50,34 +91,31 @@ class Relaxed : public Heuristic {
       h = kind_ == Kind::kMax ? std::max(h, cost_[g]) : h + cost_[g];
     }
     if (kind_ != Kind::kFF) return h;
-    // The relaxed plan: best supporters, back from the goals.
-    marked_.assign(t_.operators().size(), 0);
-    seen_.assign(t_.num_facts(), 0);
-    std::vector<std::uint32_t> open(t_.goal_facts().begin(), t_.goal_facts().end());
+    const std::uint32_t stamp = ++stamp_;
+    std::vector<std::uint32_t>& open = open_;
+    open.assign(t_.goal_facts().begin(), t_.goal_facts().end());
     int plan = 0;
     while (!open.empty()) {
       std::uint32_t f = open.back();
       open.pop_back();
-      if (seen_[f] || cost_[f] == 0) continue;
-      seen_[f] = 1;
+      if (seen_[f] == stamp || cost_[f] == 0) continue;
+      seen_[f] = stamp;
       std::uint32_t o = supporter_[f];
-      if (marked_[o]) continue;
-      marked_[o] = 1;
+      if (marked_[o] == stamp) continue;
+      marked_[o] = stamp;
       ++plan;
-      const Operator& op = t_.operators()[o];
-      open.insert(open.end(), op.pre.begin(), op.pre.end());
-      if (t_.applicable(op, s)) preferred_.push_back(o);
+      open.insert(open.end(), ops_.pre.begin() + ops_.pre_begin[o], ops_.pre.begin() + ops_.pre_begin[o + 1]);
+      if (t_.applicable(t_.operators()[o], s)) preferred_.push_back(o);
     }
     return plan;
   }
 
  private:
-  // A Dijkstra over facts with unit-cost operators: costs are small
-  // integers, so the queue is a list of buckets.
   void explore(const std::uint64_t* s) {
-    const auto& ops = t_.operators();
     std::fill(cost_.begin(), cost_.end(), kInfinity);
+    unsat_.assign(unsat_init_.begin(), unsat_init_.end());
     for (auto& b : buckets_) b.clear();
+    std::size_t goals_left = goals_;
     auto reach = [&](std::uint32_t f, int c, std::uint32_t by) {
       if (c >= cost_[f]) return;
       cost_[f] = c;
@@ -90,20 +128,22 @@ class Relaxed : public Heuristic {
         reach(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word))), 0, 0);
       }
     }
-    for (std::uint32_t o = 0; o < ops.size(); ++o) {
-      unsat_[o] = static_cast<std::uint32_t>(ops[o].pre.size());
-      op_cost_[o] = 0;
-    }
     auto fire = [&](std::uint32_t o) {
-      for (std::uint32_t a : ops[o].add) reach(a, op_cost_[o] + 1, o);
+      int c = 0;
+      for (std::uint32_t i = ops_.pre_begin[o]; i < ops_.pre_begin[o + 1]; ++i) {
+        const int p = cost_[ops_.pre[i]];
+        c = kind_ == Kind::kMax ? std::max(c, p) : c + p;
+      }
+      for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) reach(ops_.add[i], c + 1, o);
     };
-    for (std::uint32_t o : no_pre_) fire(o);
-    for (std::size_t c = 0; c < buckets_.size(); ++c) {
+    for (std::uint32_t o : ops_.no_pre) fire(o);
+    for (std::size_t c = 0; c < buckets_.size() && goals_left > 0; ++c) {
       for (std::size_t i = 0; i < buckets_[c].size(); ++i) {  // the bucket may grow while read
         std::uint32_t f = buckets_[c][i];
         if (cost_[f] != static_cast<int>(c)) continue;  // reached more cheaply since
-        for (std::uint32_t o : by_pre_[f]) {
-          op_cost_[o] = kind_ == Kind::kMax ? std::max(op_cost_[o], static_cast<int>(c)) : op_cost_[o] + static_cast<int>(c);
+        if (is_goal_[f] && --goals_left == 0) break;    // every goal settled: the rest cannot matter
+        for (std::uint32_t j = ops_.by_pre_begin[f]; j < ops_.by_pre_begin[f + 1]; ++j) {
+          std::uint32_t o = ops_.by_pre[j];
           if (--unsat_[o] == 0) fire(o);
         }
       }
@@ -112,11 +152,12 @@ class Relaxed : public Heuristic {
 
   const GroundedTask& t_;
   Kind kind_;
-  std::vector<std::vector<std::uint32_t>> by_pre_;
-  std::vector<std::uint32_t> no_pre_;
-  std::vector<int> cost_, op_cost_;
-  std::vector<std::uint32_t> supporter_, unsat_;
-  std::vector<char> marked_, seen_;
+  FlatOperators ops_;
+  std::vector<int> cost_;
+  std::vector<std::uint32_t> supporter_, unsat_, unsat_init_, seen_, marked_, open_;
+  std::vector<char> is_goal_;
+  std::size_t goals_ = 0;  // distinct goal facts
+  std::uint32_t stamp_ = 0;
   std::vector<std::vector<std::uint32_t>> buckets_;
 };
 
@@ -130,42 +171,15 @@ class Relaxed : public Heuristic {
 // generation stamps, so nothing is cleared between rounds.
 class LmCut : public Heuristic {
  public:
-  explicit LmCut(const GroundedTask& t) : t_(t) {
-    const auto& ops = t.operators();
+  explicit LmCut(const GroundedTask& t) : t_(t), ops_(t) {
     const std::size_t nf = t.num_facts();
-    auto flatten = [&](auto member, std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& data) {
-      begin.assign(1, 0);
-      for (const Operator& o : ops) {
-        const std::vector<std::uint32_t>& v = o.*member;
-        data.insert(data.end(), v.begin(), v.end());
-        begin.push_back(static_cast<std::uint32_t>(data.size()));
-      }
-    };
-    flatten(&Operator::pre, pre_begin_, pre_);
-    flatten(&Operator::add, add_begin_, add_);
-    // Fact -> operators, for preconditions and for add effects.
-    auto invert = [&](const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& data,
-                      std::vector<std::uint32_t>& inv_begin, std::vector<std::uint32_t>& inv) {
-      inv_begin.assign(nf + 1, 0);
-      for (std::uint32_t f : data) ++inv_begin[f + 1];
-      for (std::size_t f = 0; f < nf; ++f) inv_begin[f + 1] += inv_begin[f];
-      inv.resize(data.size());
-      std::vector<std::uint32_t> at(inv_begin.begin(), inv_begin.end() - 1);
-      for (std::uint32_t o = 0; o < ops.size(); ++o) {
-        for (std::uint32_t i = begin[o]; i < begin[o + 1]; ++i) inv[at[data[i]]++] = o;
-      }
-    };
-    invert(pre_begin_, pre_, by_pre_begin_, by_pre_);
-    invert(add_begin_, add_, by_add_begin_, by_add_);
-    for (std::uint32_t o = 0; o < ops.size(); ++o) {
-      if (pre_begin_[o] == pre_begin_[o + 1]) no_pre_.push_back(o);
-    }
+    const std::size_t nops = ops_.size();
     value_.resize(nf);
     zone_.assign(nf, 0);
     reached_.assign(nf, 0);
-    cost_.resize(ops.size());
-    unsat_.resize(ops.size());
-    pcf_.resize(ops.size());
+    cost_.resize(nops);
+    unsat_.resize(nops);
+    pcf_.resize(nops);
   }
   bool admissible() const override { return true; }
 
@@ -194,8 +208,8 @@ class LmCut : public Heuristic {
       while (!stack.empty()) {
         std::uint32_t f = stack.back();
         stack.pop_back();
-        for (std::uint32_t i = by_add_begin_[f]; i < by_add_begin_[f + 1]; ++i) {
-          std::uint32_t o = by_add_[i];
+        for (std::uint32_t i = ops_.by_add_begin[f]; i < ops_.by_add_begin[f + 1]; ++i) {
+          std::uint32_t o = ops_.by_add[i];
           if (cost_[o] != 0 || unsat[o] != 0 || pcf[o] == kNone) continue;
           std::uint32_t p = pcf[o];
           if (zone[p] != stamp) zone[p] = stamp, stack.push_back(p);
@@ -214,8 +228,8 @@ class LmCut : public Heuristic {
       }
       auto follow = [&](std::uint32_t o) {
         bool in_cut = false;
-        for (std::uint32_t i = add_begin_[o]; i < add_begin_[o + 1]; ++i) {
-          std::uint32_t e = add_[i];
+        for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) {
+          std::uint32_t e = ops_.add[i];
           if (zone[e] == stamp) {
             in_cut = true;
           } else if (reached[e] != stamp) {
@@ -225,12 +239,12 @@ class LmCut : public Heuristic {
         }
         if (in_cut) cut_.push_back(o);
       };
-      for (std::uint32_t o : no_pre_) follow(o);
+      for (std::uint32_t o : ops_.no_pre) follow(o);
       while (!stack.empty()) {
         std::uint32_t f = stack.back();
         stack.pop_back();
-        for (std::uint32_t i = by_pre_begin_[f]; i < by_pre_begin_[f + 1]; ++i) {
-          std::uint32_t o = by_pre_[i];
+        for (std::uint32_t i = ops_.by_pre_begin[f]; i < ops_.by_pre_begin[f + 1]; ++i) {
+          std::uint32_t o = ops_.by_pre[i];
           if (pcf[o] == f && unsat[o] == 0) follow(o);
         }
       }
@@ -263,22 +277,22 @@ class LmCut : public Heuristic {
       }
     }
     for (std::uint32_t o = 0; o < unsat_.size(); ++o) {
-      unsat_[o] = pre_begin_[o + 1] - pre_begin_[o];
+      unsat_[o] = ops_.pre_begin[o + 1] - ops_.pre_begin[o];
       pcf_[o] = kNone;
     }
     auto fire = [&](std::uint32_t o, int at) {
       const int c = at + cost_[o];
-      for (std::uint32_t i = add_begin_[o]; i < add_begin_[o + 1]; ++i) {
-        if (c < value_[add_[i]]) push(add_[i], c);
+      for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) {
+        if (c < value_[ops_.add[i]]) push(ops_.add[i], c);
       }
     };
-    for (std::uint32_t o : no_pre_) fire(o, 0);
+    for (std::uint32_t o : ops_.no_pre) fire(o, 0);
     for (std::size_t c = 0; c < buckets_.size(); ++c) {
       for (std::size_t i = 0; i < buckets_[c].size(); ++i) {  // the bucket may grow while read
         std::uint32_t f = buckets_[c][i];
         if (value_[f] != static_cast<int>(c)) continue;
-        for (std::uint32_t j = by_pre_begin_[f]; j < by_pre_begin_[f + 1]; ++j) {
-          std::uint32_t o = by_pre_[j];
+        for (std::uint32_t j = ops_.by_pre_begin[f]; j < ops_.by_pre_begin[f + 1]; ++j) {
+          std::uint32_t o = ops_.by_pre[j];
           if (--unsat_[o] == 0) {
             pcf_[o] = f;  // the last precondition reached is a costliest one
             fire(o, static_cast<int>(c));
@@ -296,8 +310,8 @@ class LmCut : public Heuristic {
     for (auto& b : buckets_) b.clear();
     auto lower = [&](std::uint32_t o, int base) {
       const int c = base + cost_[o];
-      for (std::uint32_t i = add_begin_[o]; i < add_begin_[o + 1]; ++i) {
-        if (c < value_[add_[i]]) push(add_[i], c);
+      for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) {
+        if (c < value_[ops_.add[i]]) push(ops_.add[i], c);
       }
     };
     for (std::uint32_t o : cut_) lower(o, pcf_[o] == kNone ? 0 : value_[pcf_[o]]);
@@ -305,13 +319,13 @@ class LmCut : public Heuristic {
       for (std::size_t i = 0; i < buckets_[c].size(); ++i) {
         std::uint32_t f = buckets_[c][i];
         if (value_[f] != static_cast<int>(c)) continue;
-        for (std::uint32_t j = by_pre_begin_[f]; j < by_pre_begin_[f + 1]; ++j) {
-          std::uint32_t o = by_pre_[j];
+        for (std::uint32_t j = ops_.by_pre_begin[f]; j < ops_.by_pre_begin[f + 1]; ++j) {
+          std::uint32_t o = ops_.by_pre[j];
           if (unsat_[o] != 0 || pcf_[o] != f) continue;
           int best = -1;
           std::uint32_t arg = f;
-          for (std::uint32_t k = pre_begin_[o]; k < pre_begin_[o + 1]; ++k) {
-            if (value_[pre_[k]] > best) best = value_[pre_[k]], arg = pre_[k];
+          for (std::uint32_t k = ops_.pre_begin[o]; k < ops_.pre_begin[o + 1]; ++k) {
+            if (value_[ops_.pre[k]] > best) best = value_[ops_.pre[k]], arg = ops_.pre[k];
           }
           pcf_[o] = arg;
           lower(o, best);
@@ -321,9 +335,7 @@ class LmCut : public Heuristic {
   }
 
   const GroundedTask& t_;
-  std::vector<std::uint32_t> pre_begin_, pre_, add_begin_, add_;
-  std::vector<std::uint32_t> by_pre_begin_, by_pre_, by_add_begin_, by_add_;
-  std::vector<std::uint32_t> no_pre_;
+  FlatOperators ops_;
   std::vector<int> value_, cost_;
   std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_;
   std::uint32_t stamp_ = 0;
