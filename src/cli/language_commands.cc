@@ -212,27 +212,12 @@ int run_shell(const ShellOptions& o) {
       out << dialogue.to_atomese();
       std::cout << (out && !arg.empty() ? "Saved to " + arg + ".\n" : "Cannot write '" + arg + "'.\n");
     } else if (word == "load") {
-      atomspace::AtomSpace kb;
-      atomese::Evaluator eval(kb, matcher_executor());
-      std::vector<atomspace::Handle> top;
-      eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
-      if (Status s = eval.load_file(arg); !s) {
-        std::cout << "Cannot load: " << s.error().to_string() << "\n";
+      auto file = language::read_fact_file(arg);
+      if (!file) {
+        std::cout << "Cannot load: " << file.error().to_string() << "\n";
         continue;
       }
-      std::vector<Fact> facts, goal;
-      for (atomspace::Handle h : top) {
-        if (kb.type(h) == types::kDefineLink && kb.name(kb.outgoing(h)[0]) == "goal") {
-          atomspace::Handle body = kb.outgoing(h)[1];
-          std::vector<atomspace::Handle> parts{body};
-          if (kb.type(body) == types::kAndLink) parts.assign(kb.outgoing(body).begin(), kb.outgoing(body).end());
-          for (atomspace::Handle g : parts) {
-            if (auto f = language::atom_fact(kb, g)) goal.push_back(*f);
-          }
-        } else if (auto f = language::atom_fact(kb, h)) {
-          facts.push_back(*f);
-        }
-      }
+      std::vector<Fact> facts = std::move(file->facts), goal = std::move(file->goal);
       dialogue.replace(std::move(facts), std::move(goal));
       std::cout << "Loaded " << dialogue.facts().size() << " facts and a goal of " << dialogue.goal().size()
                 << " facts from " << arg << ".\n";

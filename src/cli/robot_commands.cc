@@ -23,29 +23,11 @@ namespace {
 namespace fs = std::filesystem;
 using language::Fact;
 
-// The facts of an Atomese file (its goal, if any, in `goal`).
-Result<std::vector<Fact>> read_facts(const std::string& path, std::vector<Fact>* goal = nullptr) {
-  atomspace::AtomSpace kb;
-  atomese::Evaluator eval(kb, matcher_executor());
-  std::vector<atomspace::Handle> top;
-  eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
-  if (Status s = eval.load_file(path); !s) return s.error();
-  std::vector<Fact> facts;
-  for (atomspace::Handle h : top) {
-    if (kb.type(h) == atomspace::types::kDefineLink) {
-      if (goal && kb.name(kb.outgoing(h)[0]) == "goal") {
-        atomspace::Handle body = kb.outgoing(h)[1];
-        std::vector<atomspace::Handle> parts{body};
-        if (kb.type(body) == atomspace::types::kAndLink) parts.assign(kb.outgoing(body).begin(), kb.outgoing(body).end());
-        for (atomspace::Handle g : parts) {
-          if (auto f = language::atom_fact(kb, g)) goal->push_back(*f);
-        }
-      }
-      continue;
-    }
-    if (auto f = language::atom_fact(kb, h)) facts.push_back(*f);
-  }
-  return facts;
+// The facts of an Atomese file.
+Result<std::vector<Fact>> read_facts(const std::string& path) {
+  auto file = language::read_fact_file(path);
+  if (!file) return file.error();
+  return file->facts;
 }
 
 class TerminalOperator : public robot::Operator {

@@ -4,7 +4,9 @@
 #include <cctype>
 #include <initializer_list>
 
+#include "atomese/reader.h"
 #include "atomese/writer.h"
+#include "query/executor.h"
 #include "query/matcher.h"
 #include "query/pattern.h"
 
@@ -580,6 +582,31 @@ std::optional<Fact> atom_fact(const atomspace::AtomView& kb, Handle h) {
   }
   if (pred == "hand-free") return Fact{"hand-free", {}};
   return std::nullopt;
+}
+
+Result<FactFile> read_fact_file(const std::string& path) {
+  AtomSpace kb;
+  atomese::Evaluator eval(kb, [](AtomSpace& s, Handle h, bool evaluate) {
+    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
+  });
+  std::vector<Handle> top;
+  eval.set_top_level_sink([&](Handle h) { top.push_back(h); });
+  if (Status st = eval.load_file(path); !st) return st.error();
+  FactFile file;
+  for (Handle h : top) {
+    if (kb.type(h) == types::kDefineLink) {
+      if (kb.name(kb.outgoing(h)[0]) != "goal") continue;
+      Handle body = kb.outgoing(h)[1];
+      std::vector<Handle> parts{body};
+      if (kb.type(body) == types::kAndLink) parts.assign(kb.outgoing(body).begin(), kb.outgoing(body).end());
+      for (Handle g : parts) {
+        if (auto f = atom_fact(kb, g)) file.goal.push_back(*f);
+      }
+    } else if (auto f = atom_fact(kb, h)) {
+      file.facts.push_back(*f);
+    }
+  }
+  return file;
 }
 
 namespace {

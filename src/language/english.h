@@ -91,6 +91,13 @@ atomspace::Handle fact_atom(atomspace::AtomSpace& kb, const Fact& f);
 // The fact an atom states, if it is one of those shapes.
 std::optional<Fact> atom_fact(const atomspace::AtomView& kb, atomspace::Handle h);
 
+// The facts of an Atomese file (every top-level atom of the shapes above)
+// and its goal, (DefineLink (DefinedPredicate "goal") (And ...)).
+struct FactFile {
+  std::vector<Fact> facts, goal;
+};
+Result<FactFile> read_fact_file(const std::string& path);
+
 // Answers a question from the knowledge base with the pattern matcher, in
 // English ("SnapRing1 is on SnapRing2.", "Nothing is on BearingSleeve1.").
 std::string answer(const Question& q, const std::shared_ptr<atomspace::AtomSpace>& kb);

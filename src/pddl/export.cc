@@ -296,14 +296,7 @@ class Exporter {
       if (v.typed) declared_types_.push_back(v.types);
     }
     std::vector<std::string>& pre = text.pre;
-    Handle body = parts->body;
-    std::vector<Handle> clauses;
-    if (kb_.type(body) == types::kAndLink) {
-      auto o = kb_.outgoing(body);
-      clauses.assign(o.begin(), o.end());
-    } else {
-      clauses.push_back(body);
-    }
+    const std::vector<Handle> clauses = conjuncts(parts->body);
     for (Handle c : clauses) {
       if (Status s = condition(c, false, vars, pre); !s) return err(s.error().message);
     }
@@ -353,15 +346,15 @@ class Exporter {
     }
   }
 
+  // The members of an AndLink, or the atom itself.
+  std::vector<Handle> conjuncts(Handle body) const {
+    if (kb_.type(body) != types::kAndLink) return {body};
+    auto o = kb_.outgoing(body);
+    return {o.begin(), o.end()};
+  }
+
   Result<std::string> goal() {
-    Handle body = task_.goal_atom;
-    std::vector<Handle> clauses;
-    if (kb_.type(body) == types::kAndLink) {
-      auto o = kb_.outgoing(body);
-      clauses.assign(o.begin(), o.end());
-    } else {
-      clauses.push_back(body);
-    }
+    const std::vector<Handle> clauses = conjuncts(task_.goal_atom);
     // Variables of positive clauses are existential over the whole goal;
     // those only in an AbsentLink are "no such atom".
     std::vector<Handle> outer;

@@ -162,7 +162,8 @@ PackedStates::PackedStates(std::size_t words, const ObjectSymmetries* symmetries
       canon_(key_words_),
       scratch_(words),
       canon_scratch_(key_words_),
-      index_(0, Hash{this}, Eq{this}) {}
+      index_(0, Hash{this}, Eq{this}),
+      small_(key_words_ <= 2) {}
 
 std::size_t PackedStates::hash_words(const std::uint64_t* w) const {
   std::uint64_t h = 0x243f6a8885a308d3ULL;
@@ -174,7 +175,8 @@ std::size_t PackedStates::hash_words(const std::uint64_t* w) const {
 }
 
 std::size_t PackedStates::bytes() const {
-  return data_.bytes() + canon_.bytes() + hashes_.bytes() + parent_.bytes() + op_.bytes() + index_.capacity() * 5;
+  return data_.bytes() + canon_.bytes() + hashes_.bytes() + parent_.bytes() + op_.bytes() + index_.capacity() * 5 +
+         small_index_.capacity() * (sizeof(std::pair<std::uint64_t, std::uint64_t>) + 5);
 }
 
 std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::uint32_t op) {
@@ -183,10 +185,19 @@ std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::u
     symmetries_->canonicalize(scratch_.data(), canon_scratch_.data());
     k = canon_scratch_.data();
   }
+  if (small_) {
+    auto id = static_cast<std::uint32_t>(parent_.size());
+    auto [it, fresh] = small_index_.try_emplace({k[0], key_words_ > 1 ? k[1] : 0}, id);
+    if (!fresh) return {it->second, false};
+    data_.push_back(scratch_.data());
+    *parent_.push_back() = parent;
+    *op_.push_back() = op;
+    return {id, true};
+  }
   const std::size_t h = hash_words(k);
   auto it = index_.find(k, h);
   if (it != index_.end()) return {*it, false};
-  auto id = static_cast<std::uint32_t>(hashes_.size());
+  auto id = static_cast<std::uint32_t>(parent_.size());
   data_.push_back(scratch_.data());
   if (symmetries_) canon_.push_back(canon_scratch_.data());
   *hashes_.push_back() = h;
@@ -395,11 +406,7 @@ void GroundedHillClimbing::start_phase(const std::uint64_t* root) {
 SearchStatus GroundedHillClimbing::step() {
   if (falling_back_) {
     SearchStatus s = fallback_->advance();
-    const SearchStatistics& f = fallback_->statistics();
-    stats_.expanded = before_fallback_.expanded + f.expanded;
-    stats_.generated = before_fallback_.generated + f.generated;
-    stats_.states = before_fallback_.states + f.states;
-    stats_.best_h = f.best_h;
+    combine_statistics(before_fallback_, fallback_->statistics());
     if (s == SearchStatus::kSolved) plan_ = fallback_->plan();
     return s;
   }
@@ -484,11 +491,7 @@ AnytimeSearch::AnytimeSearch(const Task& task, GroundedTask& grounded, SearchLim
 SearchStatus AnytimeSearch::step() {
   if (!current_) return plan_.empty() ? SearchStatus::kUnsolvable : SearchStatus::kSolved;
   SearchStatus s = current_->advance();
-  const SearchStatistics& c = current_->statistics();
-  stats_.expanded = done_.expanded + c.expanded;
-  stats_.generated = done_.generated + c.generated;
-  stats_.states = done_.states + c.states;
-  stats_.best_h = c.best_h;
+  combine_statistics(done_, current_->statistics());
   if (s == SearchStatus::kInProgress) return s;
   done_.expanded = stats_.expanded;
   done_.generated = stats_.generated;

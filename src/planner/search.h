@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include <absl/container/flat_hash_map.h>
 #include <absl/container/flat_hash_set.h>
 
 #include "planner/grounded.h"
@@ -72,6 +73,13 @@ class SearchAlgorithm {
   // What a limit ends with: by default, no plan; an anytime search keeps
   // the best it has.
   virtual SearchStatus at_limit(SearchStatus limit) { return limit; }
+  // For searches made of others: these statistics are `done` plus `sub`'s.
+  void combine_statistics(const SearchStatistics& done, const SearchStatistics& sub) {
+    stats_.expanded = done.expanded + sub.expanded;
+    stats_.generated = done.generated + sub.generated;
+    stats_.states = done.states + sub.states;
+    stats_.best_h = sub.best_h;
+  }
 
   const Task& task_;
   SearchLimits limits_;
@@ -142,7 +150,7 @@ class PackedStates {
  public:
   PackedStates(std::size_t words, const ObjectSymmetries* symmetries);
   std::size_t words() const { return words_; }
-  std::size_t size() const { return hashes_.size(); }
+  std::size_t size() const { return parent_.size(); }
   const std::uint64_t* bits(std::uint32_t id) const { return data_[id]; }
   std::uint32_t parent(std::uint32_t id) const { return *parent_[id]; }
   std::uint32_t op(std::uint32_t id) const { return *op_[id]; }
@@ -192,6 +200,18 @@ class PackedStates {
   ChunkedVector<std::uint32_t> parent_, op_;
   ChunkedVector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
+  // Keys of up to two words live in the table itself: a lookup then reads
+  // no state, and rehashing none (most tasks of tens of facts).
+  struct SmallKeyHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& k) const {
+      std::uint64_t h = (k.first ^ 0x243f6a8885a308d3ULL) * 0x9e3779b97f4a7c15ULL;
+      h ^= h >> 31;
+      h = (h ^ k.second) * 0x9e3779b97f4a7c15ULL;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  bool small_ = false;
+  absl::flat_hash_map<std::pair<std::uint64_t, std::uint64_t>, std::uint32_t, SmallKeyHash> small_index_;
 };
 
 // Breadth-first graph search on the grounded engine's packed states: the
