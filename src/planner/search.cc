@@ -162,8 +162,7 @@ PackedStates::PackedStates(std::size_t words, const ObjectSymmetries* symmetries
       canon_(key_words_),
       scratch_(words),
       canon_scratch_(key_words_),
-      index_(0, Hash{this}, Eq{this}),
-      small_(key_words_ <= 2) {}
+      index_(0, Hash{this}, Eq{this}) {}
 
 std::size_t PackedStates::hash_words(const std::uint64_t* w) const {
   std::uint64_t h = 0x243f6a8885a308d3ULL;
@@ -175,8 +174,7 @@ std::size_t PackedStates::hash_words(const std::uint64_t* w) const {
 }
 
 std::size_t PackedStates::bytes() const {
-  return data_.bytes() + canon_.bytes() + hashes_.bytes() + parent_.bytes() + op_.bytes() + index_.capacity() * 5 +
-         small_index_.capacity() * (sizeof(std::pair<std::uint64_t, std::uint64_t>) + 5);
+  return data_.bytes() + canon_.bytes() + hashes_.bytes() + parent_.bytes() + op_.bytes() + index_.capacity() * 5;
 }
 
 std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::uint32_t op) {
@@ -184,15 +182,6 @@ std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::u
   if (symmetries_) {
     symmetries_->canonicalize(scratch_.data(), canon_scratch_.data());
     k = canon_scratch_.data();
-  }
-  if (small_) {
-    auto id = static_cast<std::uint32_t>(parent_.size());
-    auto [it, fresh] = small_index_.try_emplace({k[0], key_words_ > 1 ? k[1] : 0}, id);
-    if (!fresh) return {it->second, false};
-    data_.push_back(scratch_.data());
-    *parent_.push_back() = parent;
-    *op_.push_back() = op;
-    return {id, true};
   }
   const std::size_t h = hash_words(k);
   auto it = index_.find(k, h);

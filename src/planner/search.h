@@ -200,18 +200,6 @@ class PackedStates {
   ChunkedVector<std::uint32_t> parent_, op_;
   ChunkedVector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
-  // Keys of up to two words live in the table itself: a lookup then reads
-  // no state, and rehashing none (most tasks of tens of facts).
-  struct SmallKeyHash {
-    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& k) const {
-      std::uint64_t h = (k.first ^ 0x243f6a8885a308d3ULL) * 0x9e3779b97f4a7c15ULL;
-      h ^= h >> 31;
-      h = (h ^ k.second) * 0x9e3779b97f4a7c15ULL;
-      return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-  };
-  bool small_ = false;
-  absl::flat_hash_map<std::pair<std::uint64_t, std::uint64_t>, std::uint32_t, SmallKeyHash> small_index_;
 };
 
 // Breadth-first graph search on the grounded engine's packed states: the
