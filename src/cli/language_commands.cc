@@ -58,14 +58,9 @@ Result<Domain> load_domain(const std::string& path) {
 }
 
 // The domain plus the dialogue's facts (completed) and goal, as a task.
-Result<std::shared_ptr<planner::Task>> dialogue_task(Domain d, const Dialogue& dialogue) {
+Result<std::shared_ptr<planner::Task>> dialogue_task(const std::string& domain, const Dialogue& dialogue) {
   if (dialogue.goal().empty()) return Error{"no goal yet: say what you want, e.g. \"Put SnapRing1 on the workbench.\""};
-  for (const Fact& f : dialogue.completed_facts()) d.top.push_back(language::fact_atom(*d.kb, f));
-  std::vector<atomspace::Handle> goal;
-  for (const Fact& f : dialogue.goal()) goal.push_back(language::fact_atom(*d.kb, f));
-  atomspace::Handle body = d.kb->add_link(types::kAndLink, goal);
-  d.top.push_back(d.kb->add_link(types::kDefineLink, {d.kb->add_node(types::kDefinedPredicateNode, "goal"), body}));
-  return planner::make_task(d.kb, d.top);
+  return language::fact_task(domain, dialogue.completed_facts(), dialogue.goal());
 }
 
 std::unique_ptr<language::LinkParser> open_parser(int& exit_code) {
@@ -115,7 +110,7 @@ Result<std::shared_ptr<planner::Task>> english_task(const std::string& domain, c
     for (const Dialogue::Reply& r : dialogue.tell_text(text, as_goal)) {
       ++n;
       const auto kind = r.interpretation.kind;
-      if (!r.understood || (!r.changed && r.text.rfind("That contradicts", 0) == 0) ||
+      if (!r.understood || r.contradiction ||
           kind == language::SentenceKind::kQuestion) {
         std::string why = kind == language::SentenceKind::kQuestion ? "a question is not a fact or a goal" : r.text;
         std::cerr << "atomplan: " << (as_goal ? "goal" : "facts") << ", sentence " << n << " (\""
@@ -124,7 +119,7 @@ Result<std::shared_ptr<planner::Task>> english_task(const std::string& domain, c
       }
     }
   }
-  auto task = dialogue_task(std::move(d.value()), dialogue);
+  auto task = dialogue_task(domain, dialogue);
   if (!task) std::cerr << "atomplan: " << task.error().to_string() << "\n";
   return task;
 }
@@ -222,8 +217,7 @@ int run_shell(const ShellOptions& o) {
       std::cout << "Loaded " << dialogue.facts().size() << " facts and a goal of " << dialogue.goal().size()
                 << " facts from " << arg << ".\n";
     } else if (word == "plan") {
-      auto fresh = load_domain(o.domain);  // a clean knowledge base for each plan
-      auto task = dialogue_task(std::move(fresh.value()), dialogue);
+      auto task = dialogue_task(o.domain, dialogue);  // a clean knowledge base for each plan
       if (!task) {
         std::cout << "Cannot plan: " << task.error().message << "\n";
         continue;

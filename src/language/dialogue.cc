@@ -145,7 +145,7 @@ Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
         if (holds(next, f)) continue;
         std::string why = conflict(f, next, next_said);
         if (!why.empty()) {
-          r.understood = true;
+          r.contradiction = true;
           r.text = "That contradicts what I know: " + why + ". Nothing changed.";
           return r;
         }

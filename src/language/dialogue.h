@@ -31,7 +31,8 @@ class Dialogue {
     Interpretation interpretation;
     std::string text;       // what to say to the operator
     bool understood = false;
-    bool changed = false;   // the facts or the goal changed
+    bool changed = false;        // the facts or the goal changed
+    bool contradiction = false;  // refused: it contradicts an earlier fact
   };
   // One sentence. `as_goal`: a declarative sentence states a goal.
   Reply tell(const std::string& sentence, bool as_goal = false);

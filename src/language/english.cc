@@ -293,7 +293,6 @@ std::optional<Meaning> declarative(Reader& r, bool as_goal) {
     m.facts.push_back({"in-hand", {*x}});
     return m;
   }
-  if (verb == "want" && subjects->size() == 1 && lower(subjects->front()) == "i") return std::nullopt;
   return std::nullopt;
 }
 
@@ -609,6 +608,23 @@ Result<FactFile> read_fact_file(const std::string& path) {
   return file;
 }
 
+Result<std::shared_ptr<planner::Task>> fact_task(const std::string& domain, const std::vector<Fact>& facts,
+                                                 const std::vector<Fact>& goal) {
+  auto kb = std::make_shared<AtomSpace>();
+  atomese::Evaluator eval(*kb, [](AtomSpace& s, Handle h, bool evaluate) {
+    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
+  });
+  std::vector<Handle> top;
+  eval.set_top_level_sink([&](Handle h) { top.push_back(h); });
+  if (Status st = eval.load_file(domain); !st) return st.error();
+  for (const Fact& f : facts) top.push_back(fact_atom(*kb, f));
+  std::vector<Handle> g;
+  for (const Fact& f : goal) g.push_back(fact_atom(*kb, f));
+  top.push_back(kb->add_link(types::kDefineLink, {kb->add_node(types::kDefinedPredicateNode, "goal"),
+                                                  kb->add_link(types::kAndLink, std::move(g))}));
+  return planner::make_task(std::move(kb), top);
+}
+
 namespace {
 
 // The names that ground `var` in `body` (a pattern over the knowledge base).
@@ -648,8 +664,7 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
     case Question::Type::kWhere: {
       auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
       if (!below.empty()) return q.args[0] + " is on " + list(below) + ".";
-      if (!ask(f, evaluation(s, "in-hand", {x}), x).empty() &&
-          ask(f, evaluation(s, "in-hand", {x}), x) == std::vector<std::string>{q.args[0]}) {
+      if (ask(f, evaluation(s, "in-hand", {concept_node(s, q.args[0])}), x).size() == 1) {
         return "The robot is holding " + q.args[0] + ".";
       }
       return "I do not know where " + q.args[0] + " is.";

@@ -33,6 +33,7 @@
 
 #include "atomspace/atomspace.h"
 #include "language/link_parser.h"
+#include "planner/task.h"
 
 namespace atomplan::language {
 
@@ -97,6 +98,11 @@ struct FactFile {
   std::vector<Fact> facts, goal;
 };
 Result<FactFile> read_fact_file(const std::string& path);
+
+// A planning task: the Atomese `domain` file's actions, `facts` as the
+// initial state and `goal` as (DefineLink (DefinedPredicate "goal") (And ...)).
+Result<std::shared_ptr<planner::Task>> fact_task(const std::string& domain, const std::vector<Fact>& facts,
+                                                 const std::vector<Fact>& goal);
 
 // Answers a question from the knowledge base with the pattern matcher, in
 // English ("SnapRing1 is on SnapRing2.", "Nothing is on BearingSleeve1.").

@@ -4,17 +4,14 @@
 #include <set>
 #include <tuple>
 
-#include "atomese/reader.h"
 #include "planner/grounded.h"
 #include "planner/search.h"
 #include "planner/symmetry.h"
 #include "planner/task.h"
-#include "query/executor.h"
 
 namespace atomplan::robot {
 namespace {
 
-namespace types = atomspace::types;
 
 bool mentions(const std::string& sentence, const std::string& name) {
   for (std::size_t at = sentence.find(name); at != std::string::npos; at = sentence.find(name, at + 1)) {
@@ -72,20 +69,9 @@ std::string ScriptedOperator::answer(const std::string& question) {
 
 Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
                                      const std::vector<Fact>& goal) {
-  auto kb = std::make_shared<atomspace::AtomSpace>();
-  atomese::Evaluator eval(*kb, [](atomspace::AtomSpace& s, atomspace::Handle h, bool evaluate) {
-    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
-  });
-  std::vector<atomspace::Handle> top;
-  eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
-  if (Status s = eval.load_file(domain); !s) return s.error();
-  for (const Fact& f : facts) top.push_back(language::fact_atom(*kb, f));
-  top.push_back(language::fact_atom(*kb, Fact{"is-a", {"robot", "robot"}}));
-  std::vector<atomspace::Handle> g;
-  for (const Fact& f : goal) g.push_back(language::fact_atom(*kb, f));
-  top.push_back(kb->add_link(types::kDefineLink, {kb->add_node(types::kDefinedPredicateNode, "goal"),
-                                                  kb->add_link(types::kAndLink, g)}));
-  auto task = planner::make_task(kb, top);
+  std::vector<Fact> all = facts;
+  all.push_back(Fact{"is-a", {"robot", "robot"}});
+  auto task = language::fact_task(domain, all, goal);
   if (!task) return task.error();
   std::vector<std::string> why = planner::diagnose(*task.value());
   if (!why.empty()) return Error{why.front()};
@@ -205,12 +191,10 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
       replan = true;
       break;
     }
+    // A plan that ran as expected ends at the goal test above.
     if (replan && ++r.replans > options.max_replans) {
       r.why = "I gave up after " + std::to_string(options.max_replans) + " replans";
       return r;
-    }
-    if (!replan) {  // the whole plan ran as expected; the goal test above ends the loop
-      continue;
     }
   }
 }

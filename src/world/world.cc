@@ -54,10 +54,8 @@ std::vector<Fact> World::facts() const {
 Result<World> World::from_facts(const std::vector<Fact>& facts) {
   World w;
   std::map<std::string, std::string> on;  // object -> below
-  std::set<std::string> objects;
   for (const Fact& f : facts) {
     if (f.predicate == "is-a" && f.args[1] == "fixed-object") w.surfaces.push_back(f.args[0]);
-    if (f.predicate == "is-a" && f.args[1] == "object") objects.insert(f.args[0]);
     if (f.predicate == "in-hand") {
       if (w.held) return Error{"two objects in the hand: " + *w.held + " and " + f.args[0]};
       w.held = f.args[0];
@@ -89,7 +87,6 @@ Result<World> World::from_facts(const std::vector<Fact>& facts) {
     w.piles[y].push_back(std::move(stack));
   }
   if (placed != on.size()) return Error{"some objects rest on nothing that stands on a surface (a cycle, or an unknown support)"};
-  (void)objects;
   return w;
 }
 
