@@ -83,6 +83,7 @@ add_library(atomplan_core
   src/planner/landmarks.cc
   src/planner/goal_agenda.cc
   src/planner/validate.cc
+  src/util/memory.cc
 )
 target_include_directories(atomplan_core PUBLIC src)
 target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
@@ -118,12 +119,14 @@ find_package(nlohmann_json REQUIRED)
 add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc
   src/cli/extra_options.cc)
 target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
-# The program loads only libc; English, perception and pictures live in
+# The program is static (no shared library at all); English, perception and pictures live in
 # atomplan-extras, which it runs for the commands that need them (src/cli/main.cc).
 add_executable(atomplan src/cli/main.cc)
 target_link_libraries(atomplan PRIVATE atomplan_cli)
+# A static program: no dynamic loader, no relocations, fewer pages to fault
+# in; a robot's loop starts it for every plan (about 1.5 ms of its 8 here).
 if(NOT ATOMPLAN_SANITIZE)
-  target_link_options(atomplan PRIVATE -static-libstdc++ -static-libgcc)
+  target_link_options(atomplan PRIVATE -static)
 endif()
 add_executable(atomplan-extras src/cli/extras_main.cc src/cli/language_commands.cc src/cli/robot_commands.cc)
 target_link_libraries(atomplan-extras PRIVATE atomplan_cli atomplan_robot PkgConfig::LIBEDIT)

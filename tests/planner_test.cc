@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 #include <set>
 
 #include "atomese/writer.h"
@@ -379,6 +380,26 @@ TEST(Symmetry, CanonicalFormsMergeSymmetricStatesOnly) {
   EXPECT_NE(canon({a}), canon({w}));        // the workbench is not a bin
   EXPECT_EQ(canon({a, on_fact("SnapRing2", "YellowBin")}), canon({b, c}));  // swapped bins
   EXPECT_NE(canon({a, c}), canon({b, c}));  // together vs apart
+}
+
+TEST(Symmetry, ByteTablesGiveTheKeysOfTheBitByBitReference) {
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  ObjectSymmetries fast = ObjectSymmetries::find(*task, *g.value());
+  ObjectSymmetries reference = ObjectSymmetries::find(*task, *g.value(), /*byte_tables=*/false);
+  ASSERT_EQ(fast.key_words(), reference.key_words());
+  std::mt19937_64 rng(7);
+  std::vector<std::uint64_t> bits(g.value()->words()), a(fast.key_words()), b(fast.key_words());
+  const std::size_t n = g.value()->num_facts();
+  for (int round = 0; round < 2000; ++round) {
+    for (auto& w : bits) w = rng() & rng();  // sparse, like real states
+    if (n % 64 != 0) bits.back() &= (std::uint64_t{1} << (n % 64)) - 1;
+    fast.canonicalize(bits.data(), a.data());
+    reference.canonicalize(bits.data(), b.data());
+    ASSERT_EQ(a, b) << "round " << round;
+  }
 }
 
 TEST(Symmetry, SameOptimalLengthWithFewerStates) {

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "cli/commands.h"
+#include "util/memory.h"
 
 namespace {
 
@@ -33,6 +34,7 @@ bool needs_extras(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  atomplan::use_huge_pages_for_the_heap();
   if (!needs_extras(argc, argv)) return atomplan::cli::run_app(argc, argv, nullptr);
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);

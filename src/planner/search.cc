@@ -191,7 +191,11 @@ std::size_t PackedStates::bytes() const {
 std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::uint32_t op) {
   const std::uint64_t* k = scratch_.data();
   if (symmetries_) {
-    symmetries_->canonicalize(scratch_.data(), canon_scratch_.data());
+    if (parent_.size() != 0 && symmetries_->keeps_signatures(op)) {
+      symmetries_->canonicalize_from(scratch_.data(), canon_[parent], canon_scratch_.data());
+    } else {
+      symmetries_->canonicalize(scratch_.data(), canon_scratch_.data());
+    }
     k = canon_scratch_.data();
   }
   const Probe probe{k, hash_words(k)};

@@ -1,6 +1,7 @@
 #include "planner/symmetry.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 
 #include <absl/container/flat_hash_map.h>
@@ -31,7 +32,7 @@ std::string template_of(const AtomSpace& kb, Handle h, Handle x) {
 
 }  // namespace
 
-ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g) {
+ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g, bool byte_tables) {
   ObjectSymmetries sym;
   sym.words_ = g.words();
   const AtomSpace& kb = *task.kb;
@@ -109,8 +110,87 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g)
     }
     sig_bits += c.members.size() * c.templates;
   }
-  sym.key_words_ = sym.words_ + (sig_bits + 63) / 64;
+  sym.sig_words_ = (sig_bits + 63) / 64;
+  sym.key_words_ = sym.words_ + sym.sig_words_;
+  sym.sig_.resize(sym.sig_words_);
+  if (byte_tables) sym.build_byte_tables();
+  if (!sym.classes_.empty()) {
+    sym.keeps_.reserve(g.operators().size());
+    auto in_class = [&](std::uint32_t f) { return ((sym.outside_[f >> 6] >> (f & 63)) & 1U) == 0; };
+    for (const Operator& o : g.operators()) {
+      const bool moves = std::any_of(o.add.begin(), o.add.end(), in_class) ||
+                         std::any_of(o.del.begin(), o.del.end(), in_class);
+      sym.keeps_.push_back(moves ? 0 : 1);
+    }
+  }
   return sym;
+}
+
+namespace {
+
+// `width` (at most 64) bits of `w` from bit `at`.
+std::uint64_t get_field(const std::uint64_t* w, std::size_t at, std::size_t width) {
+  const std::size_t shift = at % 64;
+  std::uint64_t v = w[at / 64] >> shift;
+  if (shift != 0 && shift + width > 64) v |= w[at / 64 + 1] << (64 - shift);
+  return width == 64 ? v : v & ((std::uint64_t{1} << width) - 1);
+}
+
+// ORs `value` (`width` bits) into `w` from bit `at`.
+void or_field(std::uint64_t* w, std::size_t at, std::size_t width, std::uint64_t value) {
+  const std::size_t shift = at % 64;
+  w[at / 64] |= value << shift;
+  if (shift != 0 && shift + width > 64) w[at / 64 + 1] |= value >> (64 - shift);
+}
+
+// Tables beyond this many bytes are not worth their cache misses.
+constexpr std::size_t kMaxTableBytes = std::size_t{1} << 20;
+
+}  // namespace
+
+void ObjectSymmetries::build_byte_tables() {
+  // Which signature bit each state bit of a class fact sets, by state byte.
+  std::map<std::uint32_t, std::vector<std::pair<unsigned, std::size_t>>> by_byte;
+  std::size_t base = 0;
+  for (const Class& c : classes_) {
+    for (std::size_t s = 0; s < c.slot.size(); ++s) {
+      const std::int32_t f = c.slot[s];
+      if (f >= 0) by_byte[static_cast<std::uint32_t>(f) >> 3].emplace_back(f & 7, base + s);
+    }
+    base += c.slot.size();
+  }
+  if (by_byte.size() * 256 * sig_words_ * sizeof(std::uint64_t) > kMaxTableBytes) return;
+  for (const auto& [byte, targets] : by_byte) {
+    ByteTable t;
+    t.byte = byte;
+    t.entries.assign(256 * sig_words_, 0);
+    for (unsigned v = 0; v < 256; ++v) {
+      for (auto [bit, target] : targets) {
+        if ((v >> bit) & 1U) t.entries[v * sig_words_ + target / 64] |= std::uint64_t{1} << (target % 64);
+      }
+    }
+    tables_.push_back(std::move(t));
+  }
+}
+
+void ObjectSymmetries::gather_by_bits(const std::uint64_t* bits, std::uint64_t* sig) const {
+  std::size_t base = 0;
+  for (const Class& c : classes_) {
+    for (std::size_t s = 0; s < c.slot.size(); ++s) {
+      const std::int32_t f = c.slot[s];
+      if (f >= 0 && ((bits[f >> 6] >> (f & 63)) & 1U)) sig[(base + s) / 64] |= std::uint64_t{1} << ((base + s) % 64);
+    }
+    base += c.slot.size();
+  }
+}
+
+void ObjectSymmetries::gather_by_bytes(const std::uint64_t* bits, std::uint64_t* sig) const {
+  for (const ByteTable& t : tables_) {
+    const unsigned v = (bits[t.byte >> 3] >> ((t.byte & 7) * 8)) & 0xffU;
+    if (v == 0) continue;
+    const std::uint64_t* e = t.entries.data() + v * sig_words_;
+    for (std::size_t w = 0; w < sig_words_; ++w) sig[w] |= e[w];
+  }
 }
 
 std::vector<std::vector<Handle>> ObjectSymmetries::classes() const {
@@ -121,34 +201,65 @@ std::vector<std::vector<Handle>> ObjectSymmetries::classes() const {
 
 void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* out) const {
   for (std::size_t w = 0; w < words_; ++w) out[w] = bits[w] & outside_[w];
-  std::fill(out + words_, out + key_words_, 0);
-  std::size_t at = 0;  // the next bit of the signature part
-  auto append = [&](std::uint64_t value, std::size_t width) {
-    std::uint64_t* word = out + words_ + at / 64;
-    const std::size_t shift = at % 64;
-    word[0] |= value << shift;
-    if (shift + width > 64) word[1] |= value >> (64 - shift);
-    at += width;
-  };
-  std::vector<std::uint64_t>& sig = sig_;
+  if (sig_words_ == 1 && !tables_.empty()) {  // the usual case, in registers
+    std::uint64_t gathered = 0;
+    for (const ByteTable& t : tables_) gathered |= t.entries[(bits[t.byte >> 3] >> ((t.byte & 7) * 8)) & 0xffU];
+    std::uint64_t key = 0;
+    std::size_t base = 0;
+    std::uint64_t member[64];  // k * t <= 64 bits
+    for (const Class& c : classes_) {
+      const std::size_t k = c.members.size();
+      const std::size_t t = c.templates;
+      const std::uint64_t mask = t == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << t) - 1;
+      for (std::size_t i = 0; i < k; ++i) {
+        const std::uint64_t s = (gathered >> (base + i * t)) & mask;
+        std::size_t p = i;
+        for (; p > 0 && member[p - 1] < s; --p) member[p] = member[p - 1];
+        member[p] = s;
+      }
+      for (std::size_t i = 0; i < k; ++i) key |= member[i] << (base + i * t);
+      base += k * t;
+    }
+    out[words_] = key;
+    return;
+  }
+  // Every member's signature, member after member, class after class ...
+  std::uint64_t* gathered = sig_.data();
+  std::fill(gathered, gathered + sig_words_, 0);
+  if (tables_.empty()) {
+    gather_by_bits(bits, gathered);
+  } else {
+    gather_by_bytes(bits, gathered);
+  }
+  // ... then, per class, the signatures sorted (largest first).
+  std::uint64_t* key = out + words_;
+  std::fill(key, key + sig_words_, 0);
+  std::vector<std::uint64_t>& member = members_;
+  std::size_t base = 0;
   for (const Class& c : classes_) {
     const std::size_t k = c.members.size();
     const std::size_t t = c.templates;
-    sig.resize(k);
-    // Each member's signature, kept sorted (insertion; classes are small).
-    for (std::size_t i = 0; i < k; ++i) {
-      const std::int32_t* slot = c.slot.data() + i * t;
-      std::uint64_t s = 0;
-      for (std::size_t j = 0; j < t; ++j) {
-        const std::int32_t f = slot[j];
-        if (f >= 0) s |= ((bits[f >> 6] >> (f & 63)) & 1U) << j;
+    member.resize(k);
+    for (std::size_t i = 0; i < k; ++i) member[i] = get_field(gathered, base + i * t, t);
+    if (k <= 16) {
+      for (std::size_t i = 1; i < k; ++i) {
+        const std::uint64_t s = member[i];
+        std::size_t p = i;
+        for (; p > 0 && member[p - 1] < s; --p) member[p] = member[p - 1];
+        member[p] = s;
       }
-      std::size_t p = i;
-      for (; p > 0 && sig[p - 1] < s; --p) sig[p] = sig[p - 1];
-      sig[p] = s;
+    } else {
+      std::sort(member.begin(), member.end(), std::greater<>());
     }
-    for (std::size_t i = 0; i < k; ++i) append(sig[i], t);
+    for (std::size_t i = 0; i < k; ++i) or_field(key, base + i * t, t, member[i]);
+    base += k * t;
   }
+}
+
+void ObjectSymmetries::canonicalize_from(const std::uint64_t* bits, const std::uint64_t* parent_key,
+                                         std::uint64_t* out) const {
+  for (std::size_t w = 0; w < words_; ++w) out[w] = bits[w] & outside_[w];
+  std::copy(parent_key + words_, parent_key + key_words_, out + words_);
 }
 
 }  // namespace atomplan::planner

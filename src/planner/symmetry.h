@@ -24,7 +24,10 @@ namespace atomplan::planner {
 
 class ObjectSymmetries {
  public:
-  static ObjectSymmetries find(const Task& task, const GroundedTask& grounded);
+  // With `byte_tables` (the default), canonicalize() gathers the classes'
+  // facts a state byte at a time through precomputed tables; without, a bit
+  // at a time (the reference the tests compare the tables with).
+  static ObjectSymmetries find(const Task& task, const GroundedTask& grounded, bool byte_tables = true);
 
   bool empty() const { return classes_.empty(); }
   // The classes, as their members (for reports and tests).
@@ -33,6 +36,11 @@ class ObjectSymmetries {
   std::size_t key_words() const { return key_words_; }
   // Writes into `out` (key_words() words) the key of the state `bits`.
   void canonicalize(const std::uint64_t* bits, std::uint64_t* out) const;
+  // Whether operator `op` leaves every class fact as it is: then a
+  // successor's key is its parent's signatures beside its own other facts.
+  bool keeps_signatures(std::uint32_t op) const { return op < keeps_.size() && keeps_[op] != 0; }
+  // The key of `bits`, reached by such an operator from a state whose key is `parent_key`.
+  void canonicalize_from(const std::uint64_t* bits, const std::uint64_t* parent_key, std::uint64_t* out) const;
 
  private:
   struct Class {
@@ -41,11 +49,24 @@ class ObjectSymmetries {
     std::vector<std::int32_t> slot;
     std::size_t templates = 0;
   };
+  // One byte of the state that holds facts of a class: for each of its 256
+  // values, the signature bits (sig_words_ words) those facts set.
+  struct ByteTable {
+    std::uint32_t byte = 0;
+    std::vector<std::uint64_t> entries;
+  };
+  void build_byte_tables();
+  void gather_by_bits(const std::uint64_t* bits, std::uint64_t* sig) const;
+  void gather_by_bytes(const std::uint64_t* bits, std::uint64_t* sig) const;
+
   std::vector<Class> classes_;
   std::size_t words_ = 1;
   std::size_t key_words_ = 1;
+  std::size_t sig_words_ = 0;
+  std::vector<ByteTable> tables_;  // empty: gather bit by bit
+  std::vector<std::uint8_t> keeps_;  // per operator, see keeps_signatures()
   std::vector<std::uint64_t> outside_;      // the facts about no class member
-  mutable std::vector<std::uint64_t> sig_;  // canonicalize() work space
+  mutable std::vector<std::uint64_t> sig_, members_;  // canonicalize() work space
 };
 
 }  // namespace atomplan::planner
