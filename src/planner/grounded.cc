@@ -228,18 +228,28 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   for (const Operator& op : g->ops_) {
     for (std::uint32_t f : op.pre) ++uses[f];
   }
-  g->ops_by_key_.assign(g->facts_.size(), {});
+  std::vector<std::uint32_t> key_of(g->ops_.size(), 0);
+  g->key_begin_.assign(g->facts_.size() + 1, 0);
   for (std::size_t o = 0; o < g->ops_.size(); ++o) {
     const auto& pre = g->ops_[o].pre;
     if (pre.empty()) {
       g->keyless_.push_back(static_cast<std::uint32_t>(o));
       continue;
     }
-    std::uint32_t key = *std::min_element(pre.begin(), pre.end(), [&](std::uint32_t a, std::uint32_t b) {
+    key_of[o] = *std::min_element(pre.begin(), pre.end(), [&](std::uint32_t a, std::uint32_t b) {
       return uses[a] < uses[b];
     });
-    g->ops_by_key_[key].push_back(static_cast<std::uint32_t>(o));
+    ++g->key_begin_[key_of[o] + 1];
   }
+  for (std::size_t f = 0; f < g->facts_.size(); ++f) g->key_begin_[f + 1] += g->key_begin_[f];
+  g->key_ops_.resize(g->key_begin_.back());
+  {
+    std::vector<std::uint32_t> fill(g->key_begin_.begin(), g->key_begin_.end() - 1);
+    for (std::size_t o = 0; o < g->ops_.size(); ++o) {
+      if (!g->ops_[o].pre.empty()) g->key_ops_[fill[key_of[o]]++] = static_cast<std::uint32_t>(o);
+    }
+  }
+  g->build_masks();
 
   // A goal without variables is a set of facts that must (not) hold.
   const query::Pattern& goal = task.goal;
@@ -298,17 +308,38 @@ bool GroundedTask::applicable(const Operator& op, const std::uint64_t* bits) con
 void GroundedTask::applicable_operators(const std::uint64_t* bits, std::vector<std::uint32_t>& out) const {
   out.clear();
   for (std::uint32_t o : keyless_) {
-    if (applicable(ops_[o], bits)) out.push_back(o);
+    if (applicable(o, bits)) out.push_back(o);
   }
   for (std::size_t w = 0; w < words_; ++w) {
     for (std::uint64_t word = bits[w]; word != 0; word &= word - 1) {
-      auto f = static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
-      for (std::uint32_t o : ops_by_key_[f]) {
-        if (applicable(ops_[o], bits)) out.push_back(o);
+      const std::size_t f = w * 64 + static_cast<std::size_t>(__builtin_ctzll(word));
+      for (std::uint32_t i = key_begin_[f], end = key_begin_[f + 1]; i != end; ++i) {
+        if (applicable(key_ops_[i], bits)) out.push_back(key_ops_[i]);
       }
     }
   }
   std::sort(out.begin(), out.end());
+}
+
+void GroundedTask::build_masks() {
+  auto add = [](std::vector<WordMask>& masks, std::size_t from, std::uint32_t f, bool second) {
+    const auto word = static_cast<std::uint32_t>(f / 64);
+    auto it = std::find_if(masks.begin() + static_cast<std::ptrdiff_t>(from), masks.end(),
+                           [&](const WordMask& m) { return m.word == word; });
+    if (it == masks.end()) it = masks.insert(masks.end(), WordMask{0, 0, word});
+    (second ? it->b : it->a) |= std::uint64_t{1} << (f % 64);
+  };
+  pre_begin_.assign(1, 0);
+  eff_begin_.assign(1, 0);
+  for (const Operator& op : ops_) {
+    const std::size_t p = pre_masks_.size(), e = eff_masks_.size();
+    for (std::uint32_t f : op.pre) add(pre_masks_, p, f, false);
+    for (std::uint32_t f : op.neg) add(pre_masks_, p, f, true);
+    for (std::uint32_t f : op.add) add(eff_masks_, e, f, false);
+    for (std::uint32_t f : op.del) add(eff_masks_, e, f, true);
+    pre_begin_.push_back(static_cast<std::uint32_t>(pre_masks_.size()));
+    eff_begin_.push_back(static_cast<std::uint32_t>(eff_masks_.size()));
+  }
 }
 
 void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const {

@@ -57,6 +57,21 @@ class GroundedTask {
   // holds are tested.
   void applicable_operators(const std::uint64_t* bits, std::vector<std::uint32_t>& out) const;
   void apply(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const;
+  // The same for operator number `o`, a word of the state at a time (the
+  // searches' inner loop).
+  bool applicable(std::uint32_t o, const std::uint64_t* bits) const {
+    for (const WordMask* m = pre_masks_.data() + pre_begin_[o], *e = pre_masks_.data() + pre_begin_[o + 1]; m != e; ++m) {
+      const std::uint64_t w = bits[m->word];
+      if ((w & m->a) != m->a || (w & m->b) != 0) return false;
+    }
+    return true;
+  }
+  void apply(std::uint32_t o, const std::uint64_t* bits, std::uint64_t* out) const {
+    for (std::size_t i = 0; i < words_; ++i) out[i] = bits[i];
+    for (const WordMask* m = eff_masks_.data() + eff_begin_[o], *e = eff_masks_.data() + eff_begin_[o + 1]; m != e; ++m) {
+      out[m->word] = (out[m->word] & ~m->b) | m->a;
+    }
+  }
   // The goal test; falls back on the matcher for goals with variables.
   bool is_goal(const std::uint64_t* bits);
   // False when some fact the goal needs can never hold.
@@ -75,7 +90,17 @@ class GroundedTask {
   absl::flat_hash_map<Handle, std::uint32_t> fact_id_;
   std::size_t words_ = 1;
   std::vector<Operator> ops_;
-  std::vector<std::vector<std::uint32_t>> ops_by_key_;  // fact -> operators keyed by it
+  // Fact f keys operators key_ops_[key_begin_[f] .. key_begin_[f + 1]).
+  std::vector<std::uint32_t> key_begin_, key_ops_;
+  // Per operator, by state word: preconditions (a: must hold, b: must not)
+  // and effects (a: added, b: deleted; an added fact wins).
+  struct WordMask {
+    std::uint64_t a = 0, b = 0;
+    std::uint32_t word = 0;
+  };
+  std::vector<WordMask> pre_masks_, eff_masks_;
+  std::vector<std::uint32_t> pre_begin_, eff_begin_;
+  void build_masks();
   std::vector<std::vector<std::uint32_t>> achievers_;   // fact -> operators adding it
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition
   bool goal_is_ground_ = false;

@@ -111,7 +111,7 @@ class Relaxed : public Heuristic {
       marked_[o] = stamp;
       ++plan;
       open.insert(open.end(), ops_.pre.begin() + ops_.pre_begin[o], ops_.pre.begin() + ops_.pre_begin[o + 1]);
-      if (t_.applicable(t_.operators()[o], s)) preferred_.push_back(o);
+      if (t_.applicable(o, s)) preferred_.push_back(o);
     }
     return plan;
   }

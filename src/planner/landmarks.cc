@@ -195,7 +195,7 @@ int LandmarkCount::count(const std::uint64_t* acc, const std::uint64_t* bits) {
       // A next landmark: its achievers that apply now are preferred.
       if (ready(acc, i)) {
         for (std::uint32_t o : task_.achievers(graph_.facts[i])) {
-          if (task_.applicable(task_.operators()[o], bits)) preferred_.push_back(o);
+          if (task_.applicable(o, bits)) preferred_.push_back(o);
         }
       }
       continue;

@@ -25,7 +25,7 @@ std::vector<std::uint32_t> without_loops(const GroundedTask& g, const Bits& init
   std::vector<Bits> states{init};
   for (std::uint32_t o : ops) {
     Bits next(g.words());
-    g.apply(g.operators()[o], states.back().data(), next.data());
+    g.apply(o, states.back().data(), next.data());
     states.push_back(std::move(next));
   }
   absl::flat_hash_map<Bits, std::size_t, BitsHash> last;  // state -> its last position
@@ -78,7 +78,7 @@ std::vector<Transition> shorten_plan(GroundedTask& g, const Task& task, const st
       ops.insert(ops.end(), kept.begin(), kept.end());
       continue;  // try the new ops[i] from the same state
     }
-    g.apply(g.operators()[ops[i]], s.data(), t.data());
+    g.apply(ops[i], s.data(), t.data());
     s.swap(t);
     ++i;
   }

@@ -246,7 +246,7 @@ SearchStatus GroundedBreadthFirstSearch::step() {
   g_.applicable_operators(states_.bits(id), applicable_);
   for (std::uint32_t o : applicable_) {
     ++stats_.generated;
-    g_.apply(g_.operators()[o], states_.bits(id), states_.scratch());
+    g_.apply(o, states_.bits(id), states_.scratch());
     auto [sid, fresh] = states_.insert(id, o);
     if (!fresh) continue;
     ++stats_.states;
@@ -341,7 +341,7 @@ SearchStatus GroundedBestFirstSearch::step() {
   const std::vector<std::uint32_t> ops = applicable_;
   for (std::uint32_t o : ops) {
     ++stats_.generated;
-    gt_.apply(gt_.operators()[o], states_.bits(e.id), states_.scratch());
+    gt_.apply(o, states_.bits(e.id), states_.scratch());
     const std::uint32_t g = e.g + 1;
     if (g >= bound_) continue;
     auto [sid, fresh] = states_.insert(e.id, o);
@@ -484,7 +484,7 @@ SearchStatus GroundedHillClimbing::step() {
   }
   for (std::uint32_t o : ops) {
     ++stats_.generated;
-    gt_.apply(gt_.operators()[o], phase_->bits(id), phase_->scratch());
+    gt_.apply(o, phase_->bits(id), phase_->scratch());
     auto [sid, fresh] = phase_->insert(id, o);
     if (!fresh) continue;
     ++stats_.states;

@@ -160,16 +160,15 @@ void ObjectSymmetries::build_byte_tables() {
     base += c.slot.size();
   }
   if (by_byte.size() * 256 * sig_words_ * sizeof(std::uint64_t) > kMaxTableBytes) return;
+  flat_.assign(by_byte.size() * 256 * sig_words_, 0);
   for (const auto& [byte, targets] : by_byte) {
-    ByteTable t;
-    t.byte = byte;
-    t.entries.assign(256 * sig_words_, 0);
+    std::uint64_t* table = flat_.data() + lookups_.size() * 256 * sig_words_;
+    lookups_.push_back(Lookup{byte >> 3, (byte & 7) * 8});
     for (unsigned v = 0; v < 256; ++v) {
       for (auto [bit, target] : targets) {
-        if ((v >> bit) & 1U) t.entries[v * sig_words_ + target / 64] |= std::uint64_t{1} << (target % 64);
+        if ((v >> bit) & 1U) table[v * sig_words_ + target / 64] |= std::uint64_t{1} << (target % 64);
       }
     }
-    tables_.push_back(std::move(t));
   }
 }
 
@@ -185,11 +184,12 @@ void ObjectSymmetries::gather_by_bits(const std::uint64_t* bits, std::uint64_t* 
 }
 
 void ObjectSymmetries::gather_by_bytes(const std::uint64_t* bits, std::uint64_t* sig) const {
-  for (const ByteTable& t : tables_) {
-    const unsigned v = (bits[t.byte >> 3] >> ((t.byte & 7) * 8)) & 0xffU;
-    if (v == 0) continue;
-    const std::uint64_t* e = t.entries.data() + v * sig_words_;
-    for (std::size_t w = 0; w < sig_words_; ++w) sig[w] |= e[w];
+  const std::size_t n = sig_words_;
+  const std::uint64_t* table = flat_.data();
+  for (const Lookup& l : lookups_) {
+    const std::uint64_t* e = table + ((bits[l.word] >> l.shift) & 0xffU) * n;
+    for (std::size_t w = 0; w < n; ++w) sig[w] |= e[w];
+    table += 256 * n;
   }
 }
 
@@ -200,10 +200,16 @@ std::vector<std::vector<Handle>> ObjectSymmetries::classes() const {
 }
 
 void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* out) const {
-  for (std::size_t w = 0; w < words_; ++w) out[w] = bits[w] & outside_[w];
-  if (sig_words_ == 1 && !tables_.empty()) {  // the usual case, in registers
+  const std::size_t words = words_;  // a local: `out` may alias members of type std::size_t
+  const std::uint64_t* outside = outside_.data();
+  for (std::size_t w = 0; w < words; ++w) out[w] = bits[w] & outside[w];
+  if (sig_words_ == 1 && !lookups_.empty()) {  // the usual case, in registers
     std::uint64_t gathered = 0;
-    for (const ByteTable& t : tables_) gathered |= t.entries[(bits[t.byte >> 3] >> ((t.byte & 7) * 8)) & 0xffU];
+    const std::uint64_t* table = flat_.data();
+    for (const Lookup& l : lookups_) {
+      gathered |= table[(bits[l.word] >> l.shift) & 0xffU];
+      table += 256;
+    }
     std::uint64_t key = 0;
     std::size_t base = 0;
     std::uint64_t member[64];  // k * t <= 64 bits
@@ -220,13 +226,13 @@ void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* ou
       for (std::size_t i = 0; i < k; ++i) key |= member[i] << (base + i * t);
       base += k * t;
     }
-    out[words_] = key;
+    out[words] = key;
     return;
   }
   // Every member's signature, member after member, class after class ...
   std::uint64_t* gathered = sig_.data();
   std::fill(gathered, gathered + sig_words_, 0);
-  if (tables_.empty()) {
+  if (lookups_.empty()) {
     gather_by_bits(bits, gathered);
   } else {
     gather_by_bytes(bits, gathered);

@@ -49,11 +49,12 @@ class ObjectSymmetries {
     std::vector<std::int32_t> slot;
     std::size_t templates = 0;
   };
-  // One byte of the state that holds facts of a class: for each of its 256
-  // values, the signature bits (sig_words_ words) those facts set.
-  struct ByteTable {
-    std::uint32_t byte = 0;
-    std::vector<std::uint64_t> entries;
+  // A byte of the state that holds facts of a class (its word and shift):
+  // entry v of its table (sig_words_ words at flat_[(i * 256 + v) * sig_words_]
+  // for the i-th lookup) has the signature bits that those facts set when the
+  // byte's value is v.
+  struct Lookup {
+    std::uint32_t word = 0, shift = 0;
   };
   void build_byte_tables();
   void gather_by_bits(const std::uint64_t* bits, std::uint64_t* sig) const;
@@ -63,7 +64,8 @@ class ObjectSymmetries {
   std::size_t words_ = 1;
   std::size_t key_words_ = 1;
   std::size_t sig_words_ = 0;
-  std::vector<ByteTable> tables_;  // empty: gather bit by bit
+  std::vector<Lookup> lookups_;  // empty: gather bit by bit
+  std::vector<std::uint64_t> flat_;
   std::vector<std::uint8_t> keeps_;  // per operator, see keeps_signatures()
   std::vector<std::uint64_t> outside_;      // the facts about no class member
   mutable std::vector<std::uint64_t> sig_, members_;  // canonicalize() work space
