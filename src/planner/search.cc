@@ -169,49 +169,137 @@ PackedStates::PackedStates(std::size_t words, const ObjectSymmetries* symmetries
     : words_(words),
       symmetries_(symmetries != nullptr && !symmetries->empty() ? symmetries : nullptr),
       key_words_(symmetries_ ? symmetries_->key_words() : words),
+      sig_words_(key_words_ - words),
+      outside_(symmetries_ ? symmetries_->outside() : nullptr),
       data_(words),
-      canon_(key_words_),
+      sigs_(std::max<std::size_t>(sig_words_, 1)),
+      links_(2),
       scratch_(words),
-      canon_scratch_(key_words_),
-      index_(0, Hash{this}, Eq{this}) {}
+      key_scratch_(key_words_),
+      slots_(std::size_t{1} << 10, 0),
+      log_capacity_(10) {}
 
-std::size_t PackedStates::hash_words(const std::uint64_t* w) const {
+std::uint64_t PackedStates::hash_words(const std::uint64_t* w) const {
   std::uint64_t h = 0x243f6a8885a308d3ULL;
   for (std::size_t i = 0; i < key_words_; ++i) {
     h = (h ^ w[i]) * 0x9e3779b97f4a7c15ULL;
-    h ^= h >> 31;
+    h ^= h >> 29;
   }
-  return static_cast<std::size_t>(h);
+  return h * 0xbf58476d1ce4e5b9ULL;
 }
 
 std::size_t PackedStates::bytes() const {
-  return data_.bytes() + canon_.bytes() + hashes_.bytes() + parent_.bytes() + op_.bytes() + index_.capacity() * 5;
+  return data_.bytes() + (symmetries_ ? sigs_.bytes() : 0) + links_.bytes() + slots_.capacity() * sizeof(std::uint64_t);
+}
+
+bool PackedStates::same_key(std::uint32_t id, const std::uint64_t* key) const {
+  const std::uint64_t* b = data_[id];
+  if (symmetries_ == nullptr) {
+    for (std::size_t i = 0; i < words_; ++i) {
+      if (b[i] != key[i]) return false;
+    }
+    return true;
+  }
+  for (std::size_t i = 0; i < words_; ++i) {
+    if ((b[i] & outside_[i]) != key[i]) return false;
+  }
+  const std::uint64_t* sig = sigs_[id];
+  for (std::size_t i = 0; i < sig_words_; ++i) {
+    if (sig[i] != key[words_ + i]) return false;
+  }
+  return true;
+}
+
+void PackedStates::grow() {
+  const unsigned log = log_capacity_ + 1;
+  std::vector<std::uint64_t> bigger(std::size_t{1} << log, 0);
+  const std::size_t mask = bigger.size() - 1;
+  for (std::uint64_t slot : slots_) {
+    if (slot == 0) continue;
+    std::size_t i = static_cast<std::size_t>(slot >> (64 - log));
+    while (bigger[i] != 0) i = (i + 1) & mask;
+    bigger[i] = slot;
+  }
+  slots_.swap(bigger);
+  log_capacity_ = log;
+}
+
+const std::uint64_t* PackedStates::make_key(const std::uint64_t* bits, std::uint32_t parent, std::uint32_t op,
+                                            std::uint64_t* key_out, std::uint64_t& tag) const {
+  const std::uint64_t* key = bits;
+  if (symmetries_) {
+    if (size_ != 0 && symmetries_->keeps_signatures(op)) {
+      symmetries_->canonicalize_from(bits, sigs_[parent], key_out);
+    } else {
+      symmetries_->canonicalize(bits, key_out);
+    }
+    key = key_out;
+  }
+  tag = hash_words(key) & 0xffffffff00000000ULL;
+  return key;
+}
+
+std::pair<std::uint32_t, bool> PackedStates::place(const std::uint64_t* bits, const std::uint64_t* key,
+                                                   std::uint64_t tag, std::uint32_t parent, std::uint32_t op) {
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t i = static_cast<std::size_t>(tag >> (64 - log_capacity_));
+  for (;; i = (i + 1) & mask) {
+    const std::uint64_t slot = slots_[i];
+    if (slot == 0) break;
+    if ((slot & 0xffffffff00000000ULL) == tag) {
+      const auto id = static_cast<std::uint32_t>(slot) - 1;
+      if (same_key(id, key)) return {id, false};
+    }
+  }
+  // New: stored, and the table grows past 5/8 full.
+  const auto id = static_cast<std::uint32_t>(size_++);
+  data_.push_back(bits);
+  if (symmetries_) sigs_.push_back(key + words_);
+  std::uint32_t* link = links_.push_back();
+  link[0] = parent;
+  link[1] = op;
+  slots_[i] = tag | (std::uint64_t{id} + 1);
+  if (size_ * 8 > slots_.size() * 5) grow();
+  return {id, true};
 }
 
 std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::uint32_t op) {
-  const std::uint64_t* k = scratch_.data();
-  if (symmetries_) {
-    if (parent_.size() != 0 && symmetries_->keeps_signatures(op)) {
-      symmetries_->canonicalize_from(scratch_.data(), canon_[parent], canon_scratch_.data());
-    } else {
-      symmetries_->canonicalize(scratch_.data(), canon_scratch_.data());
-    }
-    k = canon_scratch_.data();
+  std::uint64_t tag = 0;
+  const std::uint64_t* key = make_key(scratch_.data(), parent, op, key_scratch_.data(), tag);
+  return place(scratch_.data(), key, tag, parent, op);
+}
+
+void PackedStates::begin_batch(std::size_t n) {
+  if (batch_tags_.size() < n) {
+    batch_bits_.resize(n * words_);
+    batch_keys_.resize(n * key_words_);
+    batch_tags_.resize(n);
   }
-  const Probe probe{k, hash_words(k)};
-  const auto id = static_cast<std::uint32_t>(parent_.size());
-  bool fresh = false;
-  // One probe: the state is stored only if it is new.
-  auto it = index_.lazy_emplace(probe, [&](const auto& construct) {
-    fresh = true;
-    data_.push_back(scratch_.data());
-    if (symmetries_) canon_.push_back(canon_scratch_.data());
-    *hashes_.push_back() = probe.hash;
-    *parent_.push_back() = parent;
-    *op_.push_back() = op;
-    construct(id);
-  });
-  return {*it, fresh};
+}
+
+void PackedStates::stage(std::size_t k, std::uint32_t parent, std::uint32_t op) {
+  std::uint64_t tag = 0;
+  make_key(batch(k), parent, op, batch_keys_.data() + k * key_words_, tag);
+  batch_tags_[k] = tag;
+  __builtin_prefetch(slots_.data() + (tag >> (64 - log_capacity_)));
+}
+
+void PackedStates::fetch_staged(std::size_t k) const {
+  const std::uint64_t tag = batch_tags_[k];
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = static_cast<std::size_t>(tag >> (64 - log_capacity_));; i = (i + 1) & mask) {
+    const std::uint64_t slot = slots_[i];
+    if (slot == 0) return;
+    if ((slot & 0xffffffff00000000ULL) == tag) {
+      __builtin_prefetch(data_[static_cast<std::uint32_t>(slot) - 1]);
+      return;
+    }
+  }
+}
+
+std::pair<std::uint32_t, bool> PackedStates::insert_staged(std::size_t k, std::uint32_t parent, std::uint32_t op) {
+  const std::uint64_t* key = symmetries_ ? batch_keys_.data() + k * key_words_ : batch(k);
+  return place(batch(k), key, batch_tags_[k], parent, op);
 }
 
 std::vector<Transition> PackedStates::path(std::uint32_t id, const GroundedTask& g) const {
@@ -244,10 +332,23 @@ SearchStatus GroundedBreadthFirstSearch::step() {
   auto id = static_cast<std::uint32_t>(next_++);
   ++stats_.expanded;
   g_.applicable_operators(states_.bits(id), applicable_);
+  // The state this one came from: the successor that undoes the step is a
+  // known duplicate, told by comparing the words, before any hashing.
+  const std::uint64_t* back = id != 0 ? states_.bits(states_.parent(id)) : nullptr;
+  const std::size_t words = states_.words();
+  states_.begin_batch(applicable_.size());
+  std::size_t n = 0;
   for (std::uint32_t o : applicable_) {
     ++stats_.generated;
-    g_.apply(o, states_.bits(id), states_.scratch());
-    auto [sid, fresh] = states_.insert(id, o);
+    std::uint64_t* next = states_.batch(n);
+    g_.apply(o, states_.bits(id), next);
+    if (back != nullptr && std::equal(next, next + words, back)) continue;
+    states_.stage(n, id, o);
+    applicable_[n++] = o;
+  }
+  for (std::size_t k = 0; k < n; ++k) states_.fetch_staged(k);
+  for (std::size_t k = 0; k < n; ++k) {
+    auto [sid, fresh] = states_.insert_staged(k, id, applicable_[k]);
     if (!fresh) continue;
     ++stats_.states;
     if (g_.is_goal(states_.bits(sid))) {

@@ -146,65 +146,69 @@ class BreadthFirstSearch : public SearchAlgorithm {
 // The grounded searches' store of packed states: each state once (by its
 // canonical form when symmetries are given), with the parent and operator
 // that first reached it, in chunked storage that never moves.
+//
+// Duplicates are found through an open-addressing table of its own: a slot
+// is 8 bytes, the upper 32 bits of the state's hash beside its id, probed
+// linearly; a key is read only when those 32 bits agree, and growing rehashes
+// from the slots alone, never touching the states.
 class PackedStates {
  public:
   PackedStates(std::size_t words, const ObjectSymmetries* symmetries);
   std::size_t words() const { return words_; }
-  std::size_t size() const { return parent_.size(); }
+  std::size_t size() const { return size_; }
   const std::uint64_t* bits(std::uint32_t id) const { return data_[id]; }
-  std::uint32_t parent(std::uint32_t id) const { return *parent_[id]; }
-  std::uint32_t op(std::uint32_t id) const { return *op_[id]; }
+  std::uint32_t parent(std::uint32_t id) const { return links_[id][0]; }
+  std::uint32_t op(std::uint32_t id) const { return links_[id][1]; }
   void set_parent(std::uint32_t id, std::uint32_t parent, std::uint32_t op) {
-    *parent_[id] = parent;
-    *op_[id] = op;
+    links_[id][0] = parent;
+    links_[id][1] = op;
   }
   // Where a successor is written before insert().
   std::uint64_t* scratch() { return scratch_.data(); }
   // The id of the state in scratch(), and whether it is new (a new state
   // gets `parent` and `op`).
   std::pair<std::uint32_t, bool> insert(std::uint32_t parent, std::uint32_t op);
+  // The same for a batch (a state's successors): begin_batch(n), write
+  // successor k at batch(k), stage(k, ...) each (its key is hashed and its
+  // slot fetched into the cache, so that the misses overlap), then
+  // insert_staged(k, ...) in order: the same ids as insert() one by one.
+  void begin_batch(std::size_t n);
+  std::uint64_t* batch(std::size_t k) { return batch_bits_.data() + k * words_; }
+  void stage(std::size_t k, std::uint32_t parent, std::uint32_t op);
+  // Optional, between stage() and insert_staged(): fetches the state the
+  // first slot that agrees with successor k names.
+  void fetch_staged(std::size_t k) const;
+  std::pair<std::uint32_t, bool> insert_staged(std::size_t k, std::uint32_t parent, std::uint32_t op);
   // The transitions from state 0 to `id`.
   std::vector<Transition> path(std::uint32_t id, const GroundedTask& g) const;
   std::size_t bytes() const;
 
  private:
-  // A key being looked up: its words and their hash, computed once.
-  struct Probe {
-    const std::uint64_t* words;
-    std::size_t hash;
-  };
-  struct Hash {
-    using is_transparent = void;
-    const PackedStates* s;
-    std::size_t operator()(std::uint32_t id) const { return *s->hashes_[id]; }
-    std::size_t operator()(const Probe& p) const { return p.hash; }
-  };
-  struct Eq {
-    using is_transparent = void;
-    const PackedStates* s;
-    bool operator()(std::uint32_t a, std::uint32_t b) const { return a == b; }
-    bool operator()(std::uint32_t a, const Probe& p) const {
-      const std::uint64_t* k = s->key(a);
-      for (std::size_t i = 0; i < s->key_words_; ++i) {
-        if (k[i] != p.words[i]) return false;
-      }
-      return true;
-    }
-    bool operator()(const Probe& p, std::uint32_t a) const { return (*this)(a, p); }
-  };
-  // The form duplicates are detected on: the state itself, or its canonical form.
-  const std::uint64_t* key(std::uint32_t id) const { return symmetries_ ? canon_[id] : bits(id); }
-  std::size_t hash_words(const std::uint64_t* w) const;
+  // With symmetries a key is the state's facts outside the classes (read
+  // from data_ through the mask) and its signatures (kept in sigs_).
+  bool same_key(std::uint32_t id, const std::uint64_t* key) const;
+  // The key of `bits` (written to `key_out` with symmetries, else `bits`
+  // itself) and the upper 32 bits of its hash.
+  const std::uint64_t* make_key(const std::uint64_t* bits, std::uint32_t parent, std::uint32_t op,
+                                std::uint64_t* key_out, std::uint64_t& tag) const;
+  std::pair<std::uint32_t, bool> place(const std::uint64_t* bits, const std::uint64_t* key, std::uint64_t tag,
+                                       std::uint32_t parent, std::uint32_t op);
+  std::uint64_t hash_words(const std::uint64_t* w) const;
+  void grow();
 
   std::size_t words_;
   const ObjectSymmetries* symmetries_;
   std::size_t key_words_;  // words_, or the symmetries' key length
-  ChunkedVector<std::uint64_t> data_;   // the states as reached, words_ words each
-  ChunkedVector<std::uint64_t> canon_;  // with symmetries: the key of each state
-  std::vector<std::uint64_t> scratch_, canon_scratch_;
-  ChunkedVector<std::uint32_t> parent_, op_;
-  ChunkedVector<std::size_t> hashes_;  // per state, so that rehashing never reads the states
-  absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
+  std::size_t sig_words_;  // key_words_ - words_
+  const std::uint64_t* outside_ = nullptr;  // with symmetries: the mask of the facts outside the classes
+  std::size_t size_ = 0;
+  ChunkedVector<std::uint64_t> data_;  // the states as reached, words_ words each
+  ChunkedVector<std::uint64_t> sigs_;  // with symmetries: each state's signatures
+  ChunkedVector<std::uint32_t> links_;  // parent, operator
+  std::vector<std::uint64_t> scratch_, key_scratch_;
+  std::vector<std::uint64_t> batch_bits_, batch_keys_, batch_tags_;
+  std::vector<std::uint64_t> slots_;  // 0 = empty, else hash32 << 32 | (id + 1)
+  unsigned log_capacity_ = 0;
 };
 
 // Breadth-first graph search on the grounded engine's packed states: the

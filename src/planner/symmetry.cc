@@ -262,10 +262,11 @@ void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* ou
   }
 }
 
-void ObjectSymmetries::canonicalize_from(const std::uint64_t* bits, const std::uint64_t* parent_key,
+void ObjectSymmetries::canonicalize_from(const std::uint64_t* bits, const std::uint64_t* parent_signatures,
                                          std::uint64_t* out) const {
-  for (std::size_t w = 0; w < words_; ++w) out[w] = bits[w] & outside_[w];
-  std::copy(parent_key + words_, parent_key + key_words_, out + words_);
+  const std::size_t words = words_;
+  for (std::size_t w = 0; w < words; ++w) out[w] = bits[w] & outside_[w];
+  std::copy(parent_signatures, parent_signatures + sig_words_, out + words);
 }
 
 }  // namespace atomplan::planner

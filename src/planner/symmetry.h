@@ -39,8 +39,12 @@ class ObjectSymmetries {
   // Whether operator `op` leaves every class fact as it is: then a
   // successor's key is its parent's signatures beside its own other facts.
   bool keeps_signatures(std::uint32_t op) const { return op < keeps_.size() && keeps_[op] != 0; }
-  // The key of `bits`, reached by such an operator from a state whose key is `parent_key`.
-  void canonicalize_from(const std::uint64_t* bits, const std::uint64_t* parent_key, std::uint64_t* out) const;
+  // The key of `bits`, reached by such an operator from a state whose key
+  // ends in `parent_signatures` (key_words() - words() words).
+  void canonicalize_from(const std::uint64_t* bits, const std::uint64_t* parent_signatures, std::uint64_t* out) const;
+  // A key is the state's words masked by outside() (its facts about no class
+  // member), then the classes' signatures.
+  const std::uint64_t* outside() const { return outside_.data(); }
 
  private:
   struct Class {
