@@ -3,6 +3,7 @@
 // over names, no matcher).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <map>
 #include <random>
 #include <set>
@@ -415,6 +416,45 @@ TEST(Symmetry, SameOptimalLengthWithFewerStates) {
   }
   auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
   EXPECT_LT(solve(*task, "grounded+symmetry").stats.states * 5, solve(*task, "grounded").stats.states);
+}
+
+TEST(PackedStates, EachStateOnceWithStableIdsAcrossGrowth) {
+  // Three words a state, 20,000 distinct states (the table grows several
+  // times), each inserted twice, alternately one by one and in batches.
+  PackedStates states(3, nullptr);
+  std::mt19937_64 rng(11);
+  std::vector<std::array<std::uint64_t, 3>> seen;
+  std::set<std::array<std::uint64_t, 3>> distinct;
+  while (distinct.size() < 20000) {
+    std::array<std::uint64_t, 3> s{rng() & 0xff, rng() & 0xffff, rng() & 0x3};  // collisions in parts
+    if (distinct.insert(s).second) seen.push_back(s);
+  }
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    std::copy(seen[i].begin(), seen[i].end(), states.scratch());
+    auto [id, fresh] = states.insert(static_cast<std::uint32_t>(i / 2), static_cast<std::uint32_t>(i));
+    ASSERT_TRUE(fresh) << i;
+    ASSERT_EQ(id, i);
+  }
+  for (std::size_t i = 0; i < seen.size(); i += 4) {
+    const std::size_t n = std::min<std::size_t>(4, seen.size() - i);
+    states.begin_batch(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      std::copy(seen[i + k].begin(), seen[i + k].end(), states.batch(k));
+      states.stage(k, 0, 0);
+    }
+    for (std::size_t k = 0; k < n; ++k) states.fetch_staged(k);
+    for (std::size_t k = 0; k < n; ++k) {
+      auto [id, fresh] = states.insert_staged(k, 0, 0);
+      ASSERT_FALSE(fresh) << i + k;
+      ASSERT_EQ(id, i + k);
+    }
+  }
+  ASSERT_EQ(states.size(), seen.size());
+  for (std::size_t i = 0; i < seen.size(); i += 997) {
+    EXPECT_TRUE(std::equal(seen[i].begin(), seen[i].end(), states.bits(static_cast<std::uint32_t>(i))));
+    EXPECT_EQ(states.parent(static_cast<std::uint32_t>(i)), i / 2);  // a duplicate never overwrites
+    EXPECT_EQ(states.op(static_cast<std::uint32_t>(i)), i);
+  }
 }
 
 TEST(Task, FactsAreSplitIntoStaticAndFluent) {
