@@ -403,6 +403,40 @@ TEST(Symmetry, ByteTablesGiveTheKeysOfTheBitByBitReference) {
   }
 }
 
+TEST(Symmetry, KeysFromTheParentAgreeWithKeysFromScratch) {
+  // A random walk through the paper task: after every step that leaves the
+  // class facts alone, the key built from the parent's signatures is the key.
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  const GroundedTask& gt = *g.value();
+  ObjectSymmetries sym = ObjectSymmetries::find(*task, gt);
+  const std::size_t words = gt.words(), kw = sym.key_words();
+  std::vector<std::uint64_t> state = gt.pack(task->initial), next(words), parent_key(kw), key(kw), stepped(kw);
+  std::mt19937_64 rng(3);
+  std::vector<std::uint32_t> ops;
+  int kept = 0, moved = 0;
+  for (int step = 0; step < 3000; ++step) {
+    gt.applicable_operators(state.data(), ops);
+    ASSERT_FALSE(ops.empty());
+    const std::uint32_t o = ops[rng() % ops.size()];
+    gt.apply(o, state.data(), next.data());
+    sym.canonicalize(state.data(), parent_key.data());
+    sym.canonicalize(next.data(), key.data());
+    if (sym.keeps_signatures(o)) {
+      sym.canonicalize_from(next.data(), parent_key.data() + words, stepped.data());
+      ASSERT_EQ(stepped, key) << "step " << step;
+      ++kept;
+    } else {
+      ++moved;
+    }
+    state = next;
+  }
+  EXPECT_GT(kept, 100);   // stack and unstack
+  EXPECT_GT(moved, 100);  // pick from a bin, place into one
+}
+
 TEST(Symmetry, SameOptimalLengthWithFewerStates) {
   for (const char* p : {"examples/paper-assembly/problem.scm", "tests/data/three-blocks.scm"}) {
     auto task = load({domain(), src(p)});

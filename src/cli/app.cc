@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -46,28 +47,44 @@ int run_app(int argc, char** argv, const Extras* extras) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("atomplan 0.1"));
 
+  // Only the subcommand named on the command line is built (its options, with
+  // their help, cost more than planning a small task); all of them when none
+  // is named, for the overview and for CLI11's own message about a misspelt one.
+  static constexpr std::string_view kCommands[] = {"run",   "plan",     "validate", "export-pddl", "parse",
+                                                   "shell", "perceive", "render",   "demo"};
+  std::string_view named;
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] == '-') continue;  // global options come first
+    for (std::string_view c : kCommands) {
+      if (c == argv[i]) named = c;
+    }
+    break;
+  }
+  auto want = [&](std::string_view c) { return named.empty() || named == c; };
+
   std::vector<std::string> run_inputs;
-  CLI::App* run = app.add_subcommand(
-      "run", "Load Atomese files into one space, in order, and print the result of every (cog-execute! ...)");
-  run->add_option("files", run_inputs, "Atomese (.scm) files")->required()->check(CLI::ExistingFile);
-
-
+  CLI::App* run = nullptr;
+  if (want("run")) {
+    run = app.add_subcommand(
+        "run", "Load Atomese files into one space, in order, and print the result of every (cog-execute! ...)");
+    run->add_option("files", run_inputs, "Atomese (.scm) files")->required()->check(CLI::ExistingFile);
+  }
   PlanOptions plan_opts;
-  CLI::App* plan = add_plan_command(app, plan_opts);
+  CLI::App* plan = want("plan") ? add_plan_command(app, plan_opts) : nullptr;
   ValidateOptions val_opts;
-  CLI::App* validate = add_validate_command(app, val_opts);
+  CLI::App* validate = want("validate") ? add_validate_command(app, val_opts) : nullptr;
   ExportOptions export_opts;
-  CLI::App* export_pddl = add_export_command(app, export_opts);
+  CLI::App* export_pddl = want("export-pddl") ? add_export_command(app, export_opts) : nullptr;
   ParseOptions parse_opts;
-  CLI::App* parse = add_parse_command(app, parse_opts);
+  CLI::App* parse = want("parse") ? add_parse_command(app, parse_opts) : nullptr;
   ShellOptions shell_opts;
-  CLI::App* shell = add_shell_command(app, shell_opts);
+  CLI::App* shell = want("shell") ? add_shell_command(app, shell_opts) : nullptr;
   PerceiveOptions perceive_opts;
-  CLI::App* perceive = add_perceive_command(app, perceive_opts);
+  CLI::App* perceive = want("perceive") ? add_perceive_command(app, perceive_opts) : nullptr;
   RenderOptions render_opts;
-  CLI::App* render = add_render_command(app, render_opts);
+  CLI::App* render = want("render") ? add_render_command(app, render_opts) : nullptr;
   DemoOptions demo_opts;
-  CLI::App* demo = add_demo_command(app, demo_opts);
+  CLI::App* demo = want("demo") ? add_demo_command(app, demo_opts) : nullptr;
 
   try {
     app.parse(argc, argv);
@@ -75,20 +92,21 @@ int run_app(int argc, char** argv, const Extras* extras) {
     int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
-  if (run->parsed()) return run_files(run_inputs);
-  if (plan->parsed()) return run_plan(plan_opts, extras);
-  if (validate->parsed()) return run_validate(val_opts);
-  if (export_pddl->parsed()) return run_export(export_opts);
-  const bool extra = parse->parsed() || shell->parsed() || perceive->parsed() || render->parsed() || demo->parsed();
+  auto parsed = [](const CLI::App* c) { return c != nullptr && c->parsed(); };
+  if (parsed(run)) return run_files(run_inputs);
+  if (parsed(plan)) return run_plan(plan_opts, extras);
+  if (parsed(validate)) return run_validate(val_opts);
+  if (parsed(export_pddl)) return run_export(export_opts);
+  const bool extra = parsed(parse) || parsed(shell) || parsed(perceive) || parsed(render) || parsed(demo);
   if (extra && !extras) {
     std::cerr << "atomplan: this command needs atomplan-extras (installed beside atomplan)\n";
     return kExitBadInput;
   }
-  if (parse->parsed()) return extras->parse(parse_opts);
-  if (shell->parsed()) return extras->shell(shell_opts);
-  if (perceive->parsed()) return extras->perceive(perceive_opts);
-  if (render->parsed()) return extras->render(render_opts);
-  if (demo->parsed()) return extras->demo(demo_opts);
+  if (parsed(parse)) return extras->parse(parse_opts);
+  if (parsed(shell)) return extras->shell(shell_opts);
+  if (parsed(perceive)) return extras->perceive(perceive_opts);
+  if (parsed(render)) return extras->render(render_opts);
+  if (parsed(demo)) return extras->demo(demo_opts);
   return kExitBadInput;
 }
 

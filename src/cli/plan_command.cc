@@ -2,6 +2,7 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -173,14 +174,16 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   const double ground_ms = ms_since(t_ground);
   planner::SearchStatus status = search->run();
   const planner::SearchStatistics& st = search->statistics();
-  if (!o.quiet) {
-    std::cerr << "search " << search_text << " (" << engine;
-    if (grounded) std::cerr << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
-    for (const auto& cls : symmetries.classes()) std::cerr << ", " << cls.size() << " interchangeable objects";
-    std::cerr << "): " << planner::to_string(status) << "; " << (search_name == "paper" ? "iterations (expanded) " : "expanded ")
-              << st.expanded
-              << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000 << " ms, peak "
-              << st.peak_bytes / 1024 << " KB (load " << load_ms << " ms, grounding " << ground_ms << " ms)\n";
+  if (!o.quiet) {  // one write (std::cerr writes every piece at once)
+    std::ostringstream line;
+    line << "search " << search_text << " (" << engine;
+    if (grounded) line << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
+    for (const auto& cls : symmetries.classes()) line << ", " << cls.size() << " interchangeable objects";
+    line << "): " << planner::to_string(status) << "; " << (search_name == "paper" ? "iterations (expanded) " : "expanded ")
+         << st.expanded << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000
+         << " ms, peak " << st.peak_bytes / 1024 << " KB (load " << load_ms << " ms, grounding " << ground_ms
+         << " ms)\n";
+    std::cerr << line.str();
   }
   if (status != planner::SearchStatus::kSolved) {
     std::string reason = status == planner::SearchStatus::kUnsolvable

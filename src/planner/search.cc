@@ -314,6 +314,18 @@ std::vector<Transition> PackedStates::path(std::uint32_t id, const GroundedTask&
 
 // ---------------------------------------------------------------- grounded BFS
 
+namespace {
+
+// std::equal calls memcmp for a state of two or three words.
+bool same_words(const std::uint64_t* a, const std::uint64_t* b, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a[i] != b[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
                                                        const ObjectSymmetries* symmetries)
     : SearchAlgorithm(task, limits), g_(grounded), states_(grounded.words(), symmetries) {}
@@ -342,7 +354,7 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     ++stats_.generated;
     std::uint64_t* next = states_.batch(n);
     g_.apply(o, states_.bits(id), next);
-    if (back != nullptr && std::equal(next, next + words, back)) continue;
+    if (back != nullptr && same_words(next, back, words)) continue;
     states_.stage(n, id, o);
     applicable_[n++] = o;
   }
