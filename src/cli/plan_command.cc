@@ -203,9 +203,9 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                 << " steps (loops and redundant actions removed)\n";
     }
     // Then a brief bounded A* for a shortest plan: half as long again as
-    // everything so far (at least 2 ms, at most 1 s, within the time limit).
+    // everything so far (at least 0.5 ms, at most 1 s, within the time limit).
     const double so_far = (load_ms + ground_ms) / 1000 + st.seconds;
-    const double budget = std::min({std::max(0.002, so_far / 2), 1.0, o.time_limit - st.seconds});
+    const double budget = std::min({std::max(0.0005, so_far / 2), 1.0, o.time_limit - st.seconds});
     if (budget > 0) {
       planner::Polished p = planner::polish_plan(*grounded, task, plan, budget, &symmetries);
       if (!o.quiet) {
