@@ -187,6 +187,10 @@ class LmCut : public Heuristic {
     cost_.resize(nops);
     unsat_.resize(nops);
     pcf_.resize(nops);
+    stack_.resize(nf + 1);
+    cut_.resize(nops + 1);
+    pre_count_.resize(nops);
+    for (std::size_t o = 0; o < nops; ++o) pre_count_[o] = ops_.pre_begin[o + 1] - ops_.pre_begin[o];
   }
   bool admissible() const override { return true; }
 
@@ -194,72 +198,83 @@ class LmCut : public Heuristic {
     std::fill(cost_.begin(), cost_.end(), 1);
     int h = 0;
     explore(s);
+    // Local pointers: the compiler cannot tell that the stack's writes leave
+    // the member arrays alone, and would reload them in every loop.
     const std::uint32_t* pcf = pcf_.data();
     const std::uint32_t* unsat = unsat_.data();
+    const int* cost = cost_.data();
+    const int* value = value_.data();
+    const std::uint32_t* by_add_begin = ops_.by_add_begin.data();
+    const std::uint32_t* by_add = ops_.by_add.data();
+    const std::uint32_t* by_pre_begin = ops_.by_pre_begin.data();
+    const std::uint32_t* by_pre = ops_.by_pre.data();
+    const std::uint32_t* add_begin = ops_.add_begin.data();
+    const std::uint32_t* add = ops_.add.data();
     std::uint32_t* zone = zone_.data();
     std::uint32_t* reached = reached_.data();
+    std::uint32_t* stack = stack_.data();  // each fact is pushed at most once a round
+    const std::size_t words = t_.words();
     for (;;) {
       std::uint32_t top = 0;
       int gmax = -1;
       for (std::uint32_t g : t_.goal_facts()) {
-        if (value_[g] == kInfinity) return kInfinity;
-        if (value_[g] > gmax) gmax = value_[g], top = g;
+        if (value[g] == kInfinity) return kInfinity;
+        if (value[g] > gmax) gmax = value[g], top = g;
       }
       if (gmax <= 0) return h;
       const std::uint32_t stamp = ++stamp_;
       // The goal zone: back from the costliest goal through zero-cost
       // operators' precondition choices.
-      std::vector<std::uint32_t>& stack = stack_;
-      stack.assign(1, top);
+      std::size_t sp = 0;
+      stack[sp++] = top;
       zone[top] = stamp;
-      while (!stack.empty()) {
-        std::uint32_t f = stack.back();
-        stack.pop_back();
-        for (std::uint32_t i = ops_.by_add_begin[f]; i < ops_.by_add_begin[f + 1]; ++i) {
-          std::uint32_t o = ops_.by_add[i];
-          if (cost_[o] != 0 || unsat[o] != 0 || pcf[o] == kNone) continue;
-          std::uint32_t p = pcf[o];
-          if (zone[p] != stamp) zone[p] = stamp, stack.push_back(p);
+      while (sp != 0) {
+        const std::uint32_t f = stack[--sp];
+        for (std::uint32_t i = by_add_begin[f], end = by_add_begin[f + 1]; i < end; ++i) {
+          const std::uint32_t o = by_add[i];
+          if (cost[o] != 0 || unsat[o] != 0 || pcf[o] == kNone) continue;
+          const std::uint32_t p = pcf[o];
+          if (zone[p] != stamp) zone[p] = stamp, stack[sp++] = p;
         }
       }
       // Forward from the state without entering the zone; the operators that
       // would enter it are the cut.
-      cut_.clear();
-      stack.clear();
-      for (std::size_t w = 0; w < t_.words(); ++w) {
+      std::size_t cuts = 0;
+      std::uint32_t* cut = cut_.data();
+      for (std::size_t w = 0; w < words; ++w) {
         for (std::uint64_t word = s[w]; word != 0; word &= word - 1) {
           auto f = static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
           reached[f] = stamp;
-          stack.push_back(f);
+          stack[sp++] = f;
         }
       }
       auto follow = [&](std::uint32_t o) {
         bool in_cut = false;
-        for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) {
-          std::uint32_t e = ops_.add[i];
+        for (std::uint32_t i = add_begin[o], end = add_begin[o + 1]; i < end; ++i) {
+          const std::uint32_t e = add[i];
           if (zone[e] == stamp) {
             in_cut = true;
           } else if (reached[e] != stamp) {
             reached[e] = stamp;
-            stack.push_back(e);
+            stack[sp++] = e;
           }
         }
-        if (in_cut) cut_.push_back(o);
+        if (in_cut) cut[cuts++] = o;
       };
       for (std::uint32_t o : ops_.no_pre) follow(o);
-      while (!stack.empty()) {
-        std::uint32_t f = stack.back();
-        stack.pop_back();
-        for (std::uint32_t i = ops_.by_pre_begin[f]; i < ops_.by_pre_begin[f + 1]; ++i) {
-          std::uint32_t o = ops_.by_pre[i];
+      while (sp != 0) {
+        const std::uint32_t f = stack[--sp];
+        for (std::uint32_t i = by_pre_begin[f], end = by_pre_begin[f + 1]; i < end; ++i) {
+          const std::uint32_t o = by_pre[i];
           if (pcf[o] == f && unsat[o] == 0) follow(o);
         }
       }
-      if (cut_.empty()) return h;  // cannot happen with a finite h_max; be safe
+      if (cuts == 0) return h;  // cannot happen with a finite h_max; be safe
       int m = kInfinity;
-      for (std::uint32_t o : cut_) m = std::min(m, cost_[o]);
+      for (std::size_t i = 0; i < cuts; ++i) m = std::min(m, cost_[cut[i]]);
       h += m;
-      for (std::uint32_t o : cut_) cost_[o] -= m;
+      for (std::size_t i = 0; i < cuts; ++i) cost_[cut[i]] -= m;
+      cut_count_ = cuts;
       update_after_cut();
     }
   }
@@ -283,25 +298,32 @@ class LmCut : public Heuristic {
         push(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word))), 0);
       }
     }
-    for (std::uint32_t o = 0; o < unsat_.size(); ++o) {
-      unsat_[o] = ops_.pre_begin[o + 1] - ops_.pre_begin[o];
-      pcf_[o] = kNone;
-    }
+    std::copy(pre_count_.begin(), pre_count_.end(), unsat_.begin());
+    std::fill(pcf_.begin(), pcf_.end(), kNone);
+    // Local pointers (see compute()).
+    int* value = value_.data();
+    const int* cost = cost_.data();
+    std::uint32_t* unsat = unsat_.data();
+    std::uint32_t* pcf = pcf_.data();
+    const std::uint32_t* by_pre_begin = ops_.by_pre_begin.data();
+    const std::uint32_t* by_pre = ops_.by_pre.data();
+    const std::uint32_t* add_begin = ops_.add_begin.data();
+    const std::uint32_t* add = ops_.add.data();
     auto fire = [&](std::uint32_t o, int at) {
-      const int c = at + cost_[o];
-      for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) {
-        if (c < value_[ops_.add[i]]) push(ops_.add[i], c);
+      const int c = at + cost[o];
+      for (std::uint32_t i = add_begin[o], end = add_begin[o + 1]; i < end; ++i) {
+        if (c < value[add[i]]) push(add[i], c);
       }
     };
     for (std::uint32_t o : ops_.no_pre) fire(o, 0);
     for (std::size_t c = 0; c < buckets_.size(); ++c) {
       for (std::size_t i = 0; i < buckets_[c].size(); ++i) {  // the bucket may grow while read
-        std::uint32_t f = buckets_[c][i];
-        if (value_[f] != static_cast<int>(c)) continue;
-        for (std::uint32_t j = ops_.by_pre_begin[f]; j < ops_.by_pre_begin[f + 1]; ++j) {
-          std::uint32_t o = ops_.by_pre[j];
-          if (--unsat_[o] == 0) {
-            pcf_[o] = f;  // the last precondition reached is a costliest one
+        const std::uint32_t f = buckets_[c][i];
+        if (value[f] != static_cast<int>(c)) continue;
+        for (std::uint32_t j = by_pre_begin[f], end = by_pre_begin[f + 1]; j < end; ++j) {
+          const std::uint32_t o = by_pre[j];
+          if (--unsat[o] == 0) {
+            pcf[o] = f;  // the last precondition reached is a costliest one
             fire(o, static_cast<int>(c));
           }
         }
@@ -315,26 +337,39 @@ class LmCut : public Heuristic {
   // when its chosen precondition fell.
   void update_after_cut() {
     for (auto& b : buckets_) b.clear();
+    int* value = value_.data();
+    const int* cost = cost_.data();
+    const std::uint32_t* unsat = unsat_.data();
+    std::uint32_t* pcf = pcf_.data();
+    const std::uint32_t* by_pre_begin = ops_.by_pre_begin.data();
+    const std::uint32_t* by_pre = ops_.by_pre.data();
+    const std::uint32_t* pre_begin = ops_.pre_begin.data();
+    const std::uint32_t* pre = ops_.pre.data();
+    const std::uint32_t* add_begin = ops_.add_begin.data();
+    const std::uint32_t* add = ops_.add.data();
     auto lower = [&](std::uint32_t o, int base) {
-      const int c = base + cost_[o];
-      for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) {
-        if (c < value_[ops_.add[i]]) push(ops_.add[i], c);
+      const int c = base + cost[o];
+      for (std::uint32_t i = add_begin[o], end = add_begin[o + 1]; i < end; ++i) {
+        if (c < value[add[i]]) push(add[i], c);
       }
     };
-    for (std::uint32_t o : cut_) lower(o, pcf_[o] == kNone ? 0 : value_[pcf_[o]]);
+    for (std::size_t i = 0; i < cut_count_; ++i) {
+      const std::uint32_t o = cut_[i];
+      lower(o, pcf[o] == kNone ? 0 : value[pcf[o]]);
+    }
     for (std::size_t c = 0; c < buckets_.size(); ++c) {
       for (std::size_t i = 0; i < buckets_[c].size(); ++i) {
-        std::uint32_t f = buckets_[c][i];
-        if (value_[f] != static_cast<int>(c)) continue;
-        for (std::uint32_t j = ops_.by_pre_begin[f]; j < ops_.by_pre_begin[f + 1]; ++j) {
-          std::uint32_t o = ops_.by_pre[j];
-          if (unsat_[o] != 0 || pcf_[o] != f) continue;
+        const std::uint32_t f = buckets_[c][i];
+        if (value[f] != static_cast<int>(c)) continue;
+        for (std::uint32_t j = by_pre_begin[f], end = by_pre_begin[f + 1]; j < end; ++j) {
+          const std::uint32_t o = by_pre[j];
+          if (unsat[o] != 0 || pcf[o] != f) continue;
           int best = -1;
           std::uint32_t arg = f;
-          for (std::uint32_t k = ops_.pre_begin[o]; k < ops_.pre_begin[o + 1]; ++k) {
-            if (value_[ops_.pre[k]] > best) best = value_[ops_.pre[k]], arg = ops_.pre[k];
+          for (std::uint32_t k = pre_begin[o], kend = pre_begin[o + 1]; k < kend; ++k) {
+            if (value[pre[k]] > best) best = value[pre[k]], arg = pre[k];
           }
-          pcf_[o] = arg;
+          pcf[o] = arg;
           lower(o, best);
         }
       }
@@ -344,7 +379,8 @@ class LmCut : public Heuristic {
   const GroundedTask& t_;
   FlatOperators ops_;
   std::vector<int> value_, cost_;
-  std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_;
+  std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_, pre_count_;
+  std::size_t cut_count_ = 0;  // cut_'s first cut_count_ entries are the last cut
   std::uint32_t stamp_ = 0;
   std::vector<std::vector<std::uint32_t>> buckets_;
 };
