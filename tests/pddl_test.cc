@@ -2,6 +2,8 @@
 // the same planner; unsupported PDDL is named with file:line:column.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <set>
 
 #include "atomese/writer.h"
@@ -183,6 +185,33 @@ TEST(HeuristicSearch, AStarIsOptimal) {
     EXPECT_LE(hmax.stats.expanded, blind.stats.expanded) << p;
     EXPECT_TRUE(valid(*task, hmax.plan)) << p;
   }
+}
+
+// LM-cut keeps working arrays between calls (costs, marks, the lists of
+// operators by chosen precondition): its value must still depend on the state
+// alone, whatever was computed before.
+TEST(HeuristicSearch, LmCutDependsOnTheStateAlone) {
+  auto task = blocks("probBLOCKS-9-0.pddl");
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  const GroundedTask& gt = *g.value();
+  auto forward = make_heuristic("lmcut", gt), backward = make_heuristic("lmcut", gt);
+  ASSERT_TRUE(forward.ok() && backward.ok());
+  std::vector<std::vector<std::uint64_t>> walk{gt.pack(task->initial)};
+  std::mt19937 rng(5);
+  std::vector<std::uint32_t> ops;
+  std::vector<std::uint64_t> next(gt.words());
+  for (int i = 0; i < 300; ++i) {
+    gt.applicable_operators(walk.back().data(), ops);
+    ASSERT_FALSE(ops.empty());
+    gt.apply(ops[rng() % ops.size()], walk.back().data(), next.data());
+    walk.push_back(next);
+  }
+  std::vector<int> there, back(walk.size());
+  for (const auto& s : walk) there.push_back(forward.value()->compute(s.data()));
+  for (std::size_t i = walk.size(); i-- > 0;) back[i] = backward.value()->compute(walk[i].data());
+  EXPECT_EQ(there, back);
+  EXPECT_GT(*std::max_element(there.begin(), there.end()), 10);  // not trivially zero
 }
 
 // LM-cut is admissible (never above the true distance, checked along optimal

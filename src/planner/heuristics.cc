@@ -191,6 +191,9 @@ class LmCut : public Heuristic {
     cut_.resize(nops + 1);
     pre_count_.resize(nops);
     for (std::size_t o = 0; o < nops; ++o) pre_count_[o] = ops_.pre_begin[o + 1] - ops_.pre_begin[o];
+    chosen_head_.resize(nf);
+    chosen_next_.resize(nops);
+    chosen_prev_.resize(nops);
   }
   bool admissible() const override { return true; }
 
@@ -198,6 +201,13 @@ class LmCut : public Heuristic {
     std::fill(cost_.begin(), cost_.end(), 1);
     int h = 0;
     explore(s);
+    // Each fact's list of the operators that chose it as their precondition:
+    // the forward pass follows those alone, not every operator the fact is a
+    // precondition of.
+    std::fill(chosen_head_.begin(), chosen_head_.end(), kNone);
+    for (std::uint32_t o = 0; o < pcf_.size(); ++o) {
+      if (pcf_[o] != kNone) link_chosen(o, pcf_[o]);
+    }
     // Local pointers: the compiler cannot tell that the stack's writes leave
     // the member arrays alone, and would reload them in every loop.
     const std::uint32_t* pcf = pcf_.data();
@@ -206,8 +216,6 @@ class LmCut : public Heuristic {
     const int* value = value_.data();
     const std::uint32_t* by_add_begin = ops_.by_add_begin.data();
     const std::uint32_t* by_add = ops_.by_add.data();
-    const std::uint32_t* by_pre_begin = ops_.by_pre_begin.data();
-    const std::uint32_t* by_pre = ops_.by_pre.data();
     const std::uint32_t* add_begin = ops_.add_begin.data();
     const std::uint32_t* add = ops_.add.data();
     std::uint32_t* zone = zone_.data();
@@ -262,12 +270,11 @@ class LmCut : public Heuristic {
         if (in_cut) cut[cuts++] = o;
       };
       for (std::uint32_t o : ops_.no_pre) follow(o);
+      const std::uint32_t* chosen_head = chosen_head_.data();
+      const std::uint32_t* chosen_next = chosen_next_.data();
       while (sp != 0) {
         const std::uint32_t f = stack[--sp];
-        for (std::uint32_t i = by_pre_begin[f], end = by_pre_begin[f + 1]; i < end; ++i) {
-          const std::uint32_t o = by_pre[i];
-          if (pcf[o] == f && unsat[o] == 0) follow(o);
-        }
+        for (std::uint32_t o = chosen_head[f]; o != kNone; o = chosen_next[o]) follow(o);
       }
       if (cuts == 0) return h;  // cannot happen with a finite h_max; be safe
       int m = kInfinity;
@@ -286,6 +293,22 @@ class LmCut : public Heuristic {
     value_[f] = c;
     if (static_cast<std::size_t>(c) >= buckets_.size()) buckets_.resize(static_cast<std::size_t>(c) + 1);
     buckets_[static_cast<std::size_t>(c)].push_back(f);
+  }
+
+  // The lists of operators by chosen precondition (intrusive, doubly linked).
+  void link_chosen(std::uint32_t o, std::uint32_t f) {
+    chosen_prev_[o] = kNone;
+    chosen_next_[o] = chosen_head_[f];
+    if (chosen_head_[f] != kNone) chosen_prev_[chosen_head_[f]] = o;
+    chosen_head_[f] = o;
+  }
+  void unlink_chosen(std::uint32_t o, std::uint32_t f) {
+    if (chosen_prev_[o] != kNone) {
+      chosen_next_[chosen_prev_[o]] = chosen_next_[o];
+    } else {
+      chosen_head_[f] = chosen_next_[o];
+    }
+    if (chosen_next_[o] != kNone) chosen_prev_[chosen_next_[o]] = chosen_prev_[o];
   }
 
   // h_max under cost_, with each reached operator's precondition choice
@@ -369,6 +392,10 @@ class LmCut : public Heuristic {
           for (std::uint32_t k = pre_begin[o], kend = pre_begin[o + 1]; k < kend; ++k) {
             if (value[pre[k]] > best) best = value[pre[k]], arg = pre[k];
           }
+          if (arg != f) {
+            unlink_chosen(o, f);
+            link_chosen(o, arg);
+          }
           pcf[o] = arg;
           lower(o, best);
         }
@@ -380,6 +407,7 @@ class LmCut : public Heuristic {
   FlatOperators ops_;
   std::vector<int> value_, cost_;
   std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_, pre_count_;
+  std::vector<std::uint32_t> chosen_head_, chosen_next_, chosen_prev_;  // operators by pcf_
   std::size_t cut_count_ = 0;  // cut_'s first cut_count_ entries are the last cut
   std::uint32_t stamp_ = 0;
   std::vector<std::vector<std::uint32_t>> buckets_;
