@@ -180,7 +180,9 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     if (grounded) line << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
     for (const auto& cls : symmetries.classes()) line << ", " << cls.size() << " interchangeable objects";
     line << "): " << planner::to_string(status) << "; " << (search_name == "paper" ? "iterations (expanded) " : "expanded ")
-         << st.expanded << ", generated " << st.generated << ", states " << st.states << ", " << st.seconds * 1000
+         << st.expanded << ", generated " << st.generated << ", states " << st.states;
+    if (st.evaluated > 0) line << ", evaluated " << st.evaluated;
+    line << ", " << st.seconds * 1000
          << " ms, peak " << st.peak_bytes / 1024 << " KB (load " << load_ms << " ms, grounding " << ground_ms
          << " ms)\n";
     std::cerr << line.str();

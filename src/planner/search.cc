@@ -403,10 +403,12 @@ SearchStatus GroundedBestFirstSearch::step() {
       if (h->path_dependent()) h->on_initial(0, states_.bits(0));
     }
     int h = h0.compute_for(0, states_.bits(0));
+    ++stats_.evaluated;
     if (h == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
     stats_.best_h = h;
     g_of_.push_back(0);
     closed_.push_back(0);
+    if (kind_ == Kind::kAStar) h_of_.push_back(h);
     if (kind_ == Kind::kGreedy && gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
     push(queues_[0], 0, 0, h);
   }
@@ -436,6 +438,7 @@ SearchStatus GroundedBestFirstSearch::step() {
     bool progress = false;
     for (std::size_t i = 0; i < hs_.size(); ++i) {
       int h = hs_[i]->compute_for(e.id, states_.bits(e.id));
+      ++stats_.evaluated;
       if (h == Heuristic::kInfinity) return SearchStatus::kInProgress;  // a dead end, even relaxed
       h_values_[i] = h;
       if (h < best_[i]) {
@@ -461,6 +464,7 @@ SearchStatus GroundedBestFirstSearch::step() {
     if (fresh) {
       g_of_.push_back(g);
       closed_.push_back(0);
+      if (kind_ == Kind::kAStar) h_of_.push_back(-1);
     }
     if (!closed_[sid]) {
       for (auto& h : hs_) {
@@ -468,10 +472,20 @@ SearchStatus GroundedBestFirstSearch::step() {
       }
     }
     if (!fresh) {
-      if (kind_ == Kind::kAStar && !closed_[sid] && g < g_of_[sid]) {  // a shorter path to an open state
+      // A shorter path, to an open state or (LM-cut being admissible but not
+      // consistent) to a closed one, which is reopened as Fast Downward's A*
+      // does: the plans stay optimal.
+      if (kind_ == Kind::kAStar && g < g_of_[sid]) {
         g_of_[sid] = g;
+        closed_[sid] = 0;
         states_.set_parent(sid, e.id, o);
-        push(queues_[0], sid, g, h0.compute_for(sid, states_.bits(sid)));
+        int h = h_of_[sid];  // h depends on the state alone: computed once
+        if (h < 0) {
+          h = h0.compute_for(sid, states_.bits(sid));
+          ++stats_.evaluated;
+          h_of_[sid] = h;
+        }
+        if (h != Heuristic::kInfinity) push(queues_[0], sid, g, h);
       }
       continue;
     }
@@ -489,6 +503,8 @@ SearchStatus GroundedBestFirstSearch::step() {
       continue;
     }
     int h = h0.compute_for(sid, states_.bits(sid));
+    ++stats_.evaluated;
+    h_of_[sid] = h;
     if (h == Heuristic::kInfinity) continue;  // a dead end, even relaxed
     if (h0.admissible() && g + static_cast<std::uint32_t>(h) >= bound_) continue;  // cannot beat the bound
     if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;

@@ -49,6 +49,7 @@ struct SearchStatistics {
   long long expanded = 0;
   long long generated = 0;
   long long states = 0;  // distinct states stored (BFS) / nodes stored (paper)
+  long long evaluated = 0;  // best-first searches: states whose h was computed
   double seconds = 0;
   std::size_t peak_bytes = 0;  // the search's own data structures
 };
@@ -78,6 +79,7 @@ class SearchAlgorithm {
     stats_.expanded = done.expanded + sub.expanded;
     stats_.generated = done.generated + sub.generated;
     stats_.states = done.states + sub.states;
+    stats_.evaluated = done.evaluated + sub.evaluated;
     stats_.best_h = sub.best_h;
   }
 
@@ -233,8 +235,8 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
 };
 
 // Best-first search on packed states with a heuristic: A* (f = g + h, the
-// goal tested at expansion; optimal with an admissible, consistent h such as
-// hmax or blind) or greedy best-first (h alone, the goal tested when a state
+// goal tested at expansion; optimal with an admissible h: a closed state
+// reached by a shorter path is reopened, since LM-cut is not consistent) or greedy best-first (h alone, the goal tested when a state
 // is generated; with preferred operators, which h_FF gives, their successors
 // also go to a second open list that is taken from in turn).
 class GroundedBestFirstSearch : public SearchAlgorithm {
@@ -254,7 +256,7 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
 
  protected:
   SearchStatus step() override;
-  std::size_t memory_bytes() const override { return states_.bytes() + g_of_.capacity() * 8; }
+  std::size_t memory_bytes() const override { return states_.bytes() + g_of_.capacity() * 12; }
 
  private:
   struct Entry {
@@ -277,6 +279,7 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
   std::vector<std::unique_ptr<Heuristic>> hs_;  // hs_[0] is the search's; greedy search may have more
   PackedStates states_;
   std::vector<std::uint32_t> g_of_;
+  std::vector<int> h_of_;  // A*: each state's h (-1: not computed)
   std::vector<char> closed_;
   std::vector<Queue> queues_;        // per heuristic i: 2i all successors, 2i + 1 preferred ones
   std::vector<long long> priority_;  // per queue: taken from when lowest
