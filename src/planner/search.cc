@@ -131,6 +131,32 @@ void BreadthFirstSearch::extract_plan(std::uint32_t goal) {
   std::reverse(plan_.begin(), plan_.end());
 }
 
+namespace {
+
+// The ids [from, to) of one breadth-first layer, in the order in which it is
+// expanded: most goal facts held first, ties in the order reached. Any order
+// within a layer keeps breadth-first search complete and optimal (a goal is
+// tested when generated); this one tends to reach the goal early in the last.
+template <typename Held>
+void order_layer(std::size_t from, std::size_t to, Held held, std::vector<std::uint32_t>& out) {
+  std::vector<std::pair<int, std::uint32_t>> scored;
+  scored.reserve(to - from);
+  for (std::size_t i = from; i < to; ++i) scored.emplace_back(-held(static_cast<std::uint32_t>(i)), i);
+  std::sort(scored.begin(), scored.end());
+  out.clear();
+  for (const auto& [negated, i] : scored) out.push_back(i);
+}
+
+// The goal's facts when it is a set of facts that must hold (and perhaps some
+// that must not): what a layer is ordered by; none for a goal with variables.
+bool ground_goal(const query::Pattern& goal) {
+  bool ground = goal.variables().empty() && goal.clauses().empty();
+  for (const query::Check& ch : goal.checks()) ground = ground && ch.kind == query::Check::Kind::kAbsent;
+  return ground;
+}
+
+}  // namespace
+
 SearchStatus BreadthFirstSearch::step() {
   if (!started_) {
     started_ = true;
@@ -140,8 +166,22 @@ SearchStatus BreadthFirstSearch::step() {
     stats_.states = 1;
     if (gen_.is_goal(task_.initial)) return SearchStatus::kSolved;
   }
-  if (next_ >= registry_.size()) return SearchStatus::kUnsolvable;
-  auto id = static_cast<std::uint32_t>(next_++);
+  if (layer_pos_ == layer_.size()) {  // the next depth (see order_layer)
+    const std::size_t from = next_layer_, to = registry_.size();
+    if (from == to) return SearchStatus::kUnsolvable;
+    next_layer_ = to;
+    const bool ground = ground_goal(task_.goal);
+    const std::vector<Handle>& goal = task_.goal.constant_clauses();
+    order_layer(from, to, [&](std::uint32_t i) {
+      if (!ground) return 0;
+      const State st = registry_.get(i);
+      int held = 0;
+      for (Handle h : goal) held += std::binary_search(st.begin(), st.end(), h) ? 1 : 0;
+      return held;
+    }, layer_);
+    layer_pos_ = 0;
+  }
+  const std::uint32_t id = layer_[layer_pos_++];
   State s = registry_.get(id);
   transitions_.clear();
   successors_.clear();
@@ -340,8 +380,25 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     if (g_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
     if (!g_.goal_reachable()) return SearchStatus::kUnsolvable;
   }
-  if (next_ >= states_.size()) return SearchStatus::kUnsolvable;
-  auto id = static_cast<std::uint32_t>(next_++);
+  if (layer_pos_ == layer_.size()) {  // the next depth (see order_layer)
+    const std::size_t from = next_layer_, to = states_.size();
+    if (from == to) return SearchStatus::kUnsolvable;
+    next_layer_ = to;
+    if (goal_mask_.empty()) {
+      goal_mask_.assign(states_.words(), 0);
+      if (g_.goal_is_ground()) {
+        for (std::uint32_t f : g_.goal_facts()) goal_mask_[f / 64] |= std::uint64_t{1} << (f % 64);
+      }
+    }
+    order_layer(from, to, [&](std::uint32_t i) {
+      const std::uint64_t* b = states_.bits(i);
+      int held = 0;
+      for (std::size_t w = 0; w < goal_mask_.size(); ++w) held += __builtin_popcountll(b[w] & goal_mask_[w]);
+      return held;
+    }, layer_);
+    layer_pos_ = 0;
+  }
+  const std::uint32_t id = layer_[layer_pos_++];
   ++stats_.expanded;
   g_.applicable_operators(states_.bits(id), applicable_);
   // The state this one came from: the successor that undoes the step is a

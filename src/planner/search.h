@@ -139,7 +139,10 @@ class BreadthFirstSearch : public SearchAlgorithm {
   std::vector<std::uint32_t> parent_;
   std::vector<Transition> via_;
   std::size_t via_values_bytes_ = 0;
-  std::size_t next_ = 0;  // the queue is the registry's id order
+  // The layer being expanded (one depth's ids, see order_layer in
+  // search.cc) and where the next one starts.
+  std::vector<std::uint32_t> layer_;
+  std::size_t layer_pos_ = 0, next_layer_ = 0;
   bool started_ = false;
   std::vector<Transition> transitions_;
   std::vector<State> successors_;
@@ -230,7 +233,11 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   GroundedTask& g_;
   PackedStates states_;
   std::vector<std::uint32_t> applicable_;
-  std::size_t next_ = 0;
+  // The layer being expanded (the ids of one depth, most goal facts first)
+  // and where the next one starts.
+  std::vector<std::uint32_t> layer_;
+  std::size_t layer_pos_ = 0, next_layer_ = 0;
+  std::vector<std::uint64_t> goal_mask_;
   bool started_ = false;
 };
 
