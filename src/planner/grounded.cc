@@ -175,6 +175,12 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   g->words_ = std::max<std::size_t>(1, (g->facts_.size() + 63) / 64);
   g->ops_.reserve(total);
   absl::flat_hash_set<Handle> statics(task.static_facts.begin(), task.static_facts.end());
+  absl::flat_hash_map<Handle, bool> shape_is_fluent;  // the few static atoms recur in every operator
+  auto is_fluent = [&](Handle h) {
+    auto [it, fresh] = shape_is_fluent.try_emplace(h, false);
+    if (fresh) it->second = task.is_fluent(h);
+    return it->second;
+  };
 
   for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
     const Action& a = task.actions[ai];
@@ -187,12 +193,15 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
         into.push_back(it->second);
         return true;
       };
+      // A numbered fact is fluent; only an atom that is not one needs the
+      // (costlier) shape test: a fluent never reached makes the operator
+      // impossible, a static one is no precondition.
       for (const query::Clause& c : a.pattern.clauses()) {
         Handle h = task.instantiate(a, values, a.pattern.terms()[static_cast<std::size_t>(c.term)].atom);
-        if (task.is_fluent(h) && !fluent_id(h, op.pre)) possible = false;
+        if (!fluent_id(h, op.pre) && is_fluent(h)) possible = false;
       }
       for (Handle h : a.pattern.constant_clauses()) {
-        if (task.is_fluent(h) && !fluent_id(h, op.pre)) possible = false;
+        if (!fluent_id(h, op.pre) && is_fluent(h)) possible = false;
       }
       for (const query::Check& ch : a.pattern.checks()) {
         if (ch.kind != query::Check::Kind::kAbsent) continue;
@@ -200,11 +209,8 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
         if (task.kb->table().has_variables(h)) {
           return Error{"action \"" + a.name + "\" has an AbsentLink with a variable of its own"};
         }
-        if (task.is_fluent(h)) {
-          fluent_id(h, op.neg);  // a fact that can never hold never blocks
-        } else if (statics.contains(h)) {
-          possible = false;
-        }
+        // A fluent that can never hold never blocks; a static fact that holds does.
+        if (!fluent_id(h, op.neg) && !is_fluent(h) && statics.contains(h)) possible = false;
       }
       if (!possible) continue;
       for (Handle add : a.adds) fluent_id(task.instantiate(a, values, add), op.add);
