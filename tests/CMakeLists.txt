@@ -14,6 +14,10 @@ add_executable(atomplan_tests
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 
+add_executable(atomplan_memory_tests memory_test.cc)
+target_link_libraries(atomplan_memory_tests PRIVATE atomplan_core GTest::gtest_main)
+gtest_discover_tests(atomplan_memory_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(atomplan_language_tests language_test.cc)
 target_link_libraries(atomplan_language_tests PRIVATE atomplan_language GTest::gtest_main)
 gtest_discover_tests(atomplan_language_tests DISCOVERY_TIMEOUT 60)
