@@ -528,6 +528,28 @@ TEST(HeuristicSearch, HillClimbingFollowsTheGoalAgenda) {
   EXPECT_LE(ehc.plan().size(), 200u);  // FF: 172; greedy search without the agenda: ~700 before shortening
 }
 
+// probblocks-44-0: on the way to the 16th agenda entry the climb meets a
+// plateau wider than its breadth-first budget (the goal tower's base sits on
+// blocks the tower needs); best-first over the plateau gets off it, where
+// the fallback from the start did not within a minute.
+TEST(HeuristicSearch, HillClimbingCrossesAWidePlateauBestFirst) {
+  auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-44-0.pddl");
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  auto h = make_heuristic("hff", *g.value());
+  auto fallback = make_heuristic("hff", *g.value());
+  SearchLimits limits;
+  limits.seconds = 30;  // a guard: it takes a fraction of a second
+  GroundedHillClimbing ehc(*task, *g.value(), limits, std::move(h.value()),
+                           std::make_unique<GroundedBestFirstSearch>(*task, *g.value(), limits,
+                                                                     GroundedBestFirstSearch::Kind::kGreedy,
+                                                                     std::move(fallback.value())));
+  ehc.set_agenda(goal_agenda(*g.value()));
+  ASSERT_EQ(ehc.run(), SearchStatus::kSolved);
+  EXPECT_FALSE(ehc.fell_back());
+  EXPECT_TRUE(valid(*task, ehc.plan()));
+}
+
 TEST(SearchRegistry, ParsesEveryRegisteredSearchAndRefusesOthers) {
   for (const SearchInfo& s : search_registry()) {
     auto spec = parse_search(s.takes_heuristic ? s.name + "(hff())" : s.name);

@@ -618,6 +618,10 @@ void GroundedHillClimbing::start_phase(const std::uint64_t* root) {
   std::copy(copy.begin(), copy.end(), phase_->scratch());
   phase_->insert(0, 0);
   helpful_.assign(1, h_->preferred());
+  phase_h_.assign(1, best_h_);
+  plateau_ = {};
+  on_plateau_ = false;
+  plateau_expanded_ = 0;
   next_ = 0;
 }
 
@@ -647,15 +651,31 @@ SearchStatus GroundedHillClimbing::step() {
     stats_.states = 1;
     start_phase(init.data());
   }
-  if (next_ > kPhaseBudget) return fall_back();  // a wide plateau
-  if (next_ >= phase_->size()) {
+  if (next_ > kPhaseBudget && !on_plateau_) {  // a wide plateau: best-first from here
+    on_plateau_ = true;
+    plateau_started_ = stats_.seconds;
+    for (std::size_t i = next_; i < phase_->size(); ++i) plateau_.emplace(phase_h_[i], static_cast<std::uint32_t>(i));
+  }
+  if (on_plateau_ ? plateau_expanded_ > kPlateauBudget || plateau_.empty() ||
+                        stats_.seconds - plateau_started_ > limits_.seconds * 2 / 3
+                  : next_ > kPhaseBudget) {
+    return fall_back();
+  }
+  if (!on_plateau_ && next_ >= phase_->size()) {
     if (all_operators_) return fall_back();  // stuck: no better state reachable from here
     all_operators_ = true;                   // retry the phase with every operator
     std::vector<std::uint64_t> root(phase_->bits(0), phase_->bits(0) + gt_.words());
     h_->compute(root.data());
     start_phase(root.data());
   }
-  auto id = static_cast<std::uint32_t>(next_++);
+  std::uint32_t id = 0;
+  if (on_plateau_) {
+    id = plateau_.top().second;
+    plateau_.pop();
+    ++plateau_expanded_;
+  } else {
+    id = static_cast<std::uint32_t>(next_++);
+  }
   ++stats_.expanded;
   gt_.applicable_operators(phase_->bits(id), applicable_);
   std::vector<std::uint32_t> ops;
@@ -678,7 +698,9 @@ SearchStatus GroundedHillClimbing::step() {
     const bool goal = at_current_goal(bits);
     int h = goal ? 0 : h_->compute(bits);
     helpful_.push_back(h_->preferred());
+    phase_h_.push_back(h);
     if (h == Heuristic::kInfinity) continue;
+    if (on_plateau_) plateau_.emplace(h, sid);
     if (goal || h < best_h_) {  // better: the path joins the plan and a new phase starts here
       std::vector<Transition> path = phase_->path(sid, gt_);
       plan_.insert(plan_.end(), path.begin(), path.end());

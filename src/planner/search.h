@@ -332,6 +332,16 @@ class GroundedHillClimbing : public SearchAlgorithm {
   const ObjectSymmetries* symmetries_;
   std::unique_ptr<PackedStates> phase_;              // this phase's states, from its root
   std::vector<std::vector<std::uint32_t>> helpful_;  // per phase state
+  std::vector<int> phase_h_;                         // per phase state: its h
+  // A plateau wider than the budget: the phase goes on best-first (lowest h,
+  // then first reached) until a better state turns up, for at most two
+  // thirds of the time limit (or kPlateauBudget expansions), before the
+  // fallback.
+  std::priority_queue<std::pair<int, std::uint32_t>, std::vector<std::pair<int, std::uint32_t>>, std::greater<>>
+      plateau_;
+  bool on_plateau_ = false;
+  std::size_t plateau_expanded_ = 0;
+  double plateau_started_ = 0;  // seconds
   std::size_t next_ = 0;
   int best_h_ = 0;
   bool all_operators_ = false;  // the retry of a phase that ran dry
@@ -343,7 +353,8 @@ class GroundedHillClimbing : public SearchAlgorithm {
   std::vector<std::vector<std::uint32_t>> agenda_;
   std::size_t entry_ = 0;              // the agenda's current entry
   std::vector<std::uint32_t> subgoal_;  // the facts of entries 0..entry_
-  static constexpr std::size_t kPhaseBudget = 2000;  // expansions
+  static constexpr std::size_t kPhaseBudget = 2000;     // expansions, breadth-first
+  static constexpr std::size_t kPlateauBudget = 1000000;  // then best-first
 };
 
 // An anytime search, as LAMA: a first plan from `first`, then weighted A*
