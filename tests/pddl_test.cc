@@ -510,17 +510,22 @@ TEST(GoalAgenda, IndependentGoalsShareAnEntryAndEveryGoalIsInOne) {
 
 // With the agenda, hill-climbing solves a 50-block instance (FF: 172 steps)
 // without getting stuck, and the plan replays.
+// FF's hill-climbing with h_FF over the goal agenda, greedy search with h_FF behind it.
+std::unique_ptr<GroundedHillClimbing> hill_climbing(const Task& task, GroundedTask& g, SearchLimits limits) {
+  auto ehc = std::make_unique<GroundedHillClimbing>(
+      task, g, limits, std::move(make_heuristic("hff", g).value()),
+      std::make_unique<GroundedBestFirstSearch>(task, g, limits, GroundedBestFirstSearch::Kind::kGreedy,
+                                                std::move(make_heuristic("hff", g).value())));
+  ehc->set_agenda(goal_agenda(g));
+  return ehc;
+}
+
 TEST(HeuristicSearch, HillClimbingFollowsTheGoalAgenda) {
   auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-50-0.pddl");
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
-  auto h = make_heuristic("hff", *g.value());
-  auto fallback = make_heuristic("hff", *g.value());
-  GroundedHillClimbing ehc(*task, *g.value(), {}, std::move(h.value()),
-                           std::make_unique<GroundedBestFirstSearch>(*task, *g.value(), SearchLimits{},
-                                                                     GroundedBestFirstSearch::Kind::kGreedy,
-                                                                     std::move(fallback.value())));
-  ehc.set_agenda(goal_agenda(*g.value()));
+  auto made = hill_climbing(*task, *g.value(), {});
+  GroundedHillClimbing& ehc = *made;
   EXPECT_GT(ehc.agenda_entries(), 1u);
   ASSERT_EQ(ehc.run(), SearchStatus::kSolved);
   EXPECT_FALSE(ehc.fell_back());
@@ -536,15 +541,10 @@ TEST(HeuristicSearch, HillClimbingCrossesAWidePlateauBestFirst) {
   auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-44-0.pddl");
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
-  auto h = make_heuristic("hff", *g.value());
-  auto fallback = make_heuristic("hff", *g.value());
   SearchLimits limits;
   limits.seconds = 30;  // a guard: it takes a fraction of a second
-  GroundedHillClimbing ehc(*task, *g.value(), limits, std::move(h.value()),
-                           std::make_unique<GroundedBestFirstSearch>(*task, *g.value(), limits,
-                                                                     GroundedBestFirstSearch::Kind::kGreedy,
-                                                                     std::move(fallback.value())));
-  ehc.set_agenda(goal_agenda(*g.value()));
+  auto made = hill_climbing(*task, *g.value(), limits);
+  GroundedHillClimbing& ehc = *made;
   ASSERT_EQ(ehc.run(), SearchStatus::kSolved);
   EXPECT_FALSE(ehc.fell_back());
   EXPECT_TRUE(valid(*task, ehc.plan()));
