@@ -122,10 +122,23 @@ class Relaxed : public Heuristic {
     unsat_.assign(unsat_init_.begin(), unsat_init_.end());
     for (auto& b : buckets_) b.clear();
     std::size_t goals_left = goals_;
+    // Local pointers: the buckets' writes would make the compiler reload
+    // the member arrays in every loop.
+    int* cost = cost_.data();
+    std::uint32_t* supporter = supporter_.data();
+    std::uint32_t* unsat = unsat_.data();
+    const char* is_goal = is_goal_.data();
+    const std::uint32_t* pre_begin = ops_.pre_begin.data();
+    const std::uint32_t* pre = ops_.pre.data();
+    const std::uint32_t* add_begin = ops_.add_begin.data();
+    const std::uint32_t* add = ops_.add.data();
+    const std::uint32_t* by_pre_begin = ops_.by_pre_begin.data();
+    const std::uint32_t* by_pre = ops_.by_pre.data();
+    const bool max = kind_ == Kind::kMax;
     auto reach = [&](std::uint32_t f, int c, std::uint32_t by) {
-      if (c >= cost_[f]) return;
-      cost_[f] = c;
-      supporter_[f] = by;
+      if (c >= cost[f]) return;
+      cost[f] = c;
+      supporter[f] = by;
       if (static_cast<std::size_t>(c) >= buckets_.size()) buckets_.resize(static_cast<std::size_t>(c) + 1);
       buckets_[static_cast<std::size_t>(c)].push_back(f);
     };
@@ -136,21 +149,21 @@ class Relaxed : public Heuristic {
     }
     auto fire = [&](std::uint32_t o) {
       int c = 0;
-      for (std::uint32_t i = ops_.pre_begin[o]; i < ops_.pre_begin[o + 1]; ++i) {
-        const int p = cost_[ops_.pre[i]];
-        c = kind_ == Kind::kMax ? std::max(c, p) : c + p;
+      for (std::uint32_t i = pre_begin[o], end = pre_begin[o + 1]; i < end; ++i) {
+        const int p = cost[pre[i]];
+        c = max ? std::max(c, p) : c + p;
       }
-      for (std::uint32_t i = ops_.add_begin[o]; i < ops_.add_begin[o + 1]; ++i) reach(ops_.add[i], c + 1, o);
+      for (std::uint32_t i = add_begin[o], end = add_begin[o + 1]; i < end; ++i) reach(add[i], c + 1, o);
     };
     for (std::uint32_t o : ops_.no_pre) fire(o);
     for (std::size_t c = 0; c < buckets_.size() && goals_left > 0; ++c) {
       for (std::size_t i = 0; i < buckets_[c].size(); ++i) {  // the bucket may grow while read
-        std::uint32_t f = buckets_[c][i];
-        if (cost_[f] != static_cast<int>(c)) continue;  // reached more cheaply since
-        if (is_goal_[f] && --goals_left == 0) break;    // every goal settled: the rest cannot matter
-        for (std::uint32_t j = ops_.by_pre_begin[f]; j < ops_.by_pre_begin[f + 1]; ++j) {
-          std::uint32_t o = ops_.by_pre[j];
-          if (--unsat_[o] == 0) fire(o);
+        const std::uint32_t f = buckets_[c][i];
+        if (cost[f] != static_cast<int>(c)) continue;  // reached more cheaply since
+        if (is_goal[f] && --goals_left == 0) break;    // every goal settled: the rest cannot matter
+        for (std::uint32_t j = by_pre_begin[f], end = by_pre_begin[f + 1]; j < end; ++j) {
+          const std::uint32_t o = by_pre[j];
+          if (--unsat[o] == 0) fire(o);
         }
       }
     }
