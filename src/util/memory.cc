@@ -29,6 +29,11 @@ bool use_huge_pages_for_the_heap() {
     // header and never freed, so that what comes next starts on one.
     const std::uintptr_t boundary = (at + 64 + 4096 + kHuge - 1) & ~(kHuge - 1);
     void* spacer = std::malloc(boundary - at - 64 - 64);
+    // When the spacer fit in the heap as it was, the heap has not grown yet:
+    // a block of a huge page makes it grow (by the pad), and goes back.
+    if (spacer != nullptr && (reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1)) <= boundary + kHuge) {
+      std::free(std::malloc(kHuge));
+    }
     const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
     if (spacer != nullptr && end > boundary) {
       advised = madvise(reinterpret_cast<void*>(boundary), end - boundary, MADV_HUGEPAGE) == 0;
