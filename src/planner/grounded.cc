@@ -259,9 +259,7 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
 
   // A goal without variables is a set of facts that must (not) hold.
   const query::Pattern& goal = task.goal;
-  bool ground_goal = goal.variables().empty() && goal.clauses().empty();
-  for (const query::Check& ch : goal.checks()) ground_goal = ground_goal && ch.kind == query::Check::Kind::kAbsent;
-  if (ground_goal) {
+  if (goal.is_ground()) {
     g->goal_is_ground_ = true;
     for (Handle h : goal.constant_clauses()) {
       auto it = g->fact_id_.find(h);

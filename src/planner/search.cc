@@ -147,14 +147,6 @@ void order_layer(std::size_t from, std::size_t to, Held held, std::vector<std::u
   for (const auto& [negated, i] : scored) out.push_back(i);
 }
 
-// The goal's facts when it is a set of facts that must hold (and perhaps some
-// that must not): what a layer is ordered by; none for a goal with variables.
-bool ground_goal(const query::Pattern& goal) {
-  bool ground = goal.variables().empty() && goal.clauses().empty();
-  for (const query::Check& ch : goal.checks()) ground = ground && ch.kind == query::Check::Kind::kAbsent;
-  return ground;
-}
-
 }  // namespace
 
 SearchStatus BreadthFirstSearch::step() {
@@ -170,7 +162,8 @@ SearchStatus BreadthFirstSearch::step() {
     const std::size_t from = next_layer_, to = registry_.size();
     if (from == to) return SearchStatus::kUnsolvable;
     next_layer_ = to;
-    const bool ground = ground_goal(task_.goal);
+    // By the goal's facts; a goal with variables orders nothing.
+    const bool ground = task_.goal.is_ground();
     const std::vector<Handle>& goal = task_.goal.constant_clauses();
     order_layer(from, to, [&](std::uint32_t i) {
       if (!ground) return 0;
@@ -654,7 +647,9 @@ SearchStatus GroundedHillClimbing::step() {
   if (next_ > kPhaseBudget && !on_plateau_) {  // a wide plateau: best-first from here
     on_plateau_ = true;
     plateau_started_ = stats_.seconds;
-    for (std::size_t i = next_; i < phase_->size(); ++i) plateau_.emplace(phase_h_[i], static_cast<std::uint32_t>(i));
+    for (std::size_t i = next_; i < phase_->size(); ++i) {
+      if (phase_h_[i] != Heuristic::kInfinity) plateau_.emplace(phase_h_[i], static_cast<std::uint32_t>(i));
+    }
   }
   if (on_plateau_ ? plateau_expanded_ > kPlateauBudget || plateau_.empty() ||
                         stats_.seconds - plateau_started_ > limits_.seconds * 2 / 3

@@ -93,6 +93,15 @@ class Pattern {
   const std::vector<Check>& checks() const { return checks_; }
   // Mandatory clauses with no variables: they must simply be present.
   const std::vector<Handle>& constant_clauses() const { return constants_; }
+  // No variables, and no checks but absences: a set of atoms that must be
+  // present (constant_clauses) and some that must be absent.
+  bool is_ground() const {
+    if (!vars_.empty() || !clauses_.empty()) return false;
+    for (const Check& ch : checks_) {
+      if (ch.kind != Check::Kind::kAbsent) return false;
+    }
+    return true;
+  }
   bool has_always() const { return has_always_; }
   bool has_globs() const { return has_globs_; }
   // True when one grounding may be reached by two search paths (choices,
