@@ -188,6 +188,22 @@ TEST(Goals, VariablesAndAbsence) {
   EXPECT_EQ(r.on("B"), "workbench");
 }
 
+// Breadth-first search expands a layer's states most goal facts first: of
+// the three states one step away, the one where A is already clear (B in the
+// hand) goes first, and its successor is the goal. Both engines expand the
+// start and that state only (in the order reached: four).
+TEST(Goals, BreadthFirstExpandsTheStatesHoldingMoreGoalFactsFirst) {
+  auto task = load({domain(), src("tests/data/layer-order.scm")});
+  ASSERT_TRUE(task);
+  for (const char* engine : {"bfs", "grounded"}) {
+    Outcome o = solve(*task, engine);
+    ASSERT_EQ(o.status, SearchStatus::kSolved) << engine;
+    EXPECT_EQ(o.plan.size(), 2u) << engine;
+    EXPECT_EQ(o.stats.expanded, 2) << engine;
+    EXPECT_EQ(ManipulationReplay(*task).replay(o.plan), "") << engine;
+  }
+}
+
 TEST(Goals, ExhaustedSearchProvesUnsolvable) {
   auto task = load({domain(), src("tests/data/impossible-cycle.scm")});
   ASSERT_TRUE(task);
