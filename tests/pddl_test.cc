@@ -333,10 +333,13 @@ TEST(HeuristicSearch, ShorteningKeepsPlansValidAndRemovesDetours) {
 
 // The bounded A* finds the optimum below a satisficing plan, and proves a
 // shortest plan shortest.
+std::unique_ptr<GroundedHillClimbing> hill_climbing(const Task& task, GroundedTask& g, SearchLimits limits);
+
 TEST(HeuristicSearch, PolishingFindsAShortestPlanOrProvesThereIsNone) {
   auto task = blocks("probBLOCKS-6-0.pddl");
   auto g = GroundedTask::ground(*task);
-  SearchRun greedy = configured(*task, "ehc(hff())");  // 20 steps
+  auto climb = hill_climbing(*task, *g.value(), {});  // FF's agenda: 20 steps
+  SearchRun greedy{climb->run(), climb->plan(), climb->statistics()};
   SearchRun optimum = bfs(*task);
   ASSERT_EQ(greedy.status, SearchStatus::kSolved);
   ASSERT_EQ(optimum.status, SearchStatus::kSolved);
@@ -520,6 +523,98 @@ std::unique_ptr<GroundedHillClimbing> hill_climbing(const Task& task, GroundedTa
   return ehc;
 }
 
+// The same with the landmark agenda (landmarks found from the start state).
+std::unique_ptr<GroundedHillClimbing> landmark_climbing(const Task& task, GroundedTask& g, SearchLimits limits) {
+  auto ehc = std::make_unique<GroundedHillClimbing>(
+      task, g, limits, std::move(make_heuristic("hff", g).value()),
+      std::make_unique<GroundedBestFirstSearch>(task, g, limits, GroundedBestFirstSearch::Kind::kGreedy,
+                                                std::move(make_heuristic("hff", g).value())));
+  const std::vector<std::uint64_t> init = g.pack(task.initial);
+  ehc->set_agenda(landmark_agenda(g, LandmarkGraph::find(g, init.data()), init.data()));
+  return ehc;
+}
+
+// The climb that `make` builds solves the benchmark task without its
+// fallback, and the plan replays.
+void climb_solves_without_falling_back(
+    const std::string& domain, const std::string& problem,
+    std::unique_ptr<GroundedHillClimbing> (*make)(const Task&, GroundedTask&, SearchLimits)) {
+  auto task = benchmark_task(domain, problem);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  SearchLimits limits;
+  limits.seconds = 30;  // a guard: it takes a fraction of a second
+  auto ehc = make(*task, *g.value(), limits);
+  ASSERT_EQ(ehc->run(), SearchStatus::kSolved);
+  EXPECT_FALSE(ehc->fell_back());
+  EXPECT_TRUE(valid(*task, ehc->plan()));
+}
+
+// The goal tower c-a-b is built on b, which sits on c: FF's agenda puts a on
+// b first, and c is then buried. The landmarks of the start state see that
+// c must be clear (b taken off it) before a goes onto b, which ends b's
+// being clear; the climb reaches clear(c) first and plans the shortest way.
+TEST(GoalAgenda, LandmarksFreeTheBlockUnderATowersBase) {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = pddl::translate(*kb, bench("ipc2000-blocks/domain.pddl"),
+                             std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/pddl/tower-on-a-needed-block.pddl");
+  ASSERT_TRUE(top.ok()) << top.error().to_string();
+  auto task = make_task(std::move(kb), top.value());
+  ASSERT_TRUE(task.ok());
+  auto g = GroundedTask::ground(*task.value());
+  ASSERT_TRUE(g.ok());
+  GroundedTask& gt = *g.value();
+  auto name = [&](std::uint32_t f) { return atomese::write_compact(*task.value()->kb, gt.fact(f)); };
+  auto fact = [](const char* p, std::vector<const char*> args) {
+    std::string s = std::string("(EvaluationLink (PredicateNode \"") + p + "\") (ListLink";
+    for (const char* a : args) s += std::string(" (ConceptNode \"") + a + "\")";
+    return s + "))";
+  };
+  // FF's agenda: on(a, b), then on(c, a).
+  std::vector<std::vector<std::uint32_t>> plain = goal_agenda(gt);
+  ASSERT_EQ(plain.size(), 2u);
+  EXPECT_EQ(name(plain[0].at(0)), fact("on", {"a", "b"}));
+  // With landmarks: an entry before on(a, b) has clear(c) among its landmarks.
+  const std::vector<std::uint64_t> init = gt.pack(task.value()->initial);
+  Agenda agenda = landmark_agenda(gt, LandmarkGraph::find(gt, init.data()), init.data());
+  ASSERT_EQ(agenda.goals.size(), agenda.landmarks.size());
+  std::size_t clear_c = agenda.goals.size(), on_ab = agenda.goals.size(), on_ca = agenda.goals.size();
+  std::vector<std::uint32_t> goals;
+  for (std::size_t e = 0; e < agenda.goals.size(); ++e) {
+    for (std::uint32_t f : agenda.goals[e]) {
+      goals.push_back(f);
+      if (name(f) == fact("on", {"a", "b"})) on_ab = e;
+      if (name(f) == fact("on", {"c", "a"})) on_ca = e;
+    }
+    for (std::uint32_t f : agenda.landmarks[e]) {
+      EXPECT_FALSE((init[f / 64] >> (f % 64)) & 1U) << name(f) << " holds at the start";
+      if (name(f) == fact("clear", {"c"})) clear_c = e;
+    }
+  }
+  std::sort(goals.begin(), goals.end());
+  std::vector<std::uint32_t> all = gt.goal_facts();
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(goals, all);  // every goal in one entry
+  ASSERT_LT(on_ca, agenda.goals.size());
+  EXPECT_LT(clear_c, on_ab);
+  EXPECT_LT(on_ab, on_ca);
+  // The climb over it: the shortest plan (6 steps), found without detours.
+  auto ehc = landmark_climbing(*task.value(), gt, {});
+  ASSERT_EQ(ehc->run(), SearchStatus::kSolved);
+  EXPECT_FALSE(ehc->fell_back());
+  EXPECT_TRUE(valid(*task.value(), ehc->plan()));
+  EXPECT_EQ(ehc->plan().size(), 6u);
+}
+
+// bw4-100-s1: the base of a 37-block goal tower sits on two blocks, the
+// lower of which goes on top of that tower. With FF's agenda the climb
+// builds the tower and then sits at h = 39 (FF and lama-first find no plan
+// within a minute either); with landmarks it frees the blocks first.
+TEST(HeuristicSearch, HillClimbingWithLandmarksSolvesAHundredBlocks) {
+  climb_solves_without_falling_back("generated-bw4ops/domain.pddl", "generated-bw4ops/bw4-100-s1.pddl",
+                                    landmark_climbing);
+}
+
 TEST(HeuristicSearch, HillClimbingFollowsTheGoalAgenda) {
   auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-50-0.pddl");
   auto g = GroundedTask::ground(*task);
@@ -538,16 +633,8 @@ TEST(HeuristicSearch, HillClimbingFollowsTheGoalAgenda) {
 // blocks the tower needs); best-first over the plateau gets off it, where
 // the fallback from the start did not within a minute.
 TEST(HeuristicSearch, HillClimbingCrossesAWidePlateauBestFirst) {
-  auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-44-0.pddl");
-  auto g = GroundedTask::ground(*task);
-  ASSERT_TRUE(g.ok());
-  SearchLimits limits;
-  limits.seconds = 30;  // a guard: it takes a fraction of a second
-  auto made = hill_climbing(*task, *g.value(), limits);
-  GroundedHillClimbing& ehc = *made;
-  ASSERT_EQ(ehc.run(), SearchStatus::kSolved);
-  EXPECT_FALSE(ehc.fell_back());
-  EXPECT_TRUE(valid(*task, ehc.plan()));
+  climb_solves_without_falling_back("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-44-0.pddl",
+                                    hill_climbing);
 }
 
 TEST(SearchRegistry, ParsesEveryRegisteredSearchAndRefusesOthers) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "planner/grounded.h"
+#include "planner/landmarks.h"
 
 namespace atomplan::planner {
 
@@ -26,12 +27,28 @@ namespace atomplan::planner {
 std::vector<std::pair<std::uint32_t, std::uint32_t>> goal_orderings(const GroundedTask& task);
 
 // The same orderings, and also those of `others` (facts that every plan makes
-// true at some point: landmarks) before goals, by the first rule.
+// true at some point: landmarks) before goals, by the first rule. Given the
+// landmark graph of a start state, what one of `others` needs takes in its
+// landmark ancestors too, which follow that state: blocks world, where the
+// bottom block z of a goal tower sits on w, and w is to move, needs clear(w),
+// for which z must be taken off w first (clear(z), then holding(z)): clear(w)
+// comes before the goal on(y, z), which ends clear(z).
 std::vector<std::pair<std::uint32_t, std::uint32_t>> reasonable_orderings(const GroundedTask& task,
-                                                                          const std::vector<std::uint32_t>& others);
+                                                                          const std::vector<std::uint32_t>& others,
+                                                                          const LandmarkGraph* landmarks = nullptr);
 
 // The entries, each a sorted list of goal facts; empty for a goal with
 // variables, one entry when nothing is ordered.
 std::vector<std::vector<std::uint32_t>> goal_agenda(const GroundedTask& task);
+
+// A goal agenda with landmarks: entry k's goals, to hold from entry k on,
+// and its landmarks, each to be reached once during entry k (and free to be
+// undone after): those that a reasonable ordering puts before a goal of a
+// later entry. Without such orderings, goal_agenda()'s entries and no
+// landmarks.
+struct Agenda {
+  std::vector<std::vector<std::uint32_t>> goals, landmarks;
+};
+Agenda landmark_agenda(const GroundedTask& task, const LandmarkGraph& landmarks, const std::uint64_t* start);
 
 }  // namespace atomplan::planner

@@ -436,14 +436,12 @@ void GroundedBestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, 
 }
 
 SearchStatus GroundedBestFirstSearch::step() {
+  if (kind_ == Kind::kGreedy) return greedy_step();
   Heuristic& h0 = *hs_[0];
   if (!started_) {
     started_ = true;
-    if (kind_ == Kind::kAStar) hs_.resize(1);
-    queues_.resize(2 * hs_.size());
-    priority_.assign(queues_.size(), 0);
-    best_.assign(hs_.size(), Heuristic::kInfinity);
-    h_values_.resize(hs_.size());
+    hs_.resize(1);
+    queues_.resize(1);
     std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
     std::copy(init.begin(), init.end(), states_.scratch());
     states_.insert(0, 0);
@@ -458,51 +456,20 @@ SearchStatus GroundedBestFirstSearch::step() {
     stats_.best_h = h;
     g_of_.push_back(0);
     closed_.push_back(0);
-    if (kind_ == Kind::kAStar) h_of_.push_back(h);
-    if (kind_ == Kind::kGreedy && gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
+    h_of_.push_back(h);
     push(queues_[0], 0, 0, h);
   }
-  // Alternate between the lists as Fast Downward does: take from the one
-  // with the lowest priority counter; progress boosts the preferred lists.
-  std::size_t qi = queues_.size();
-  for (std::size_t i = 0; i < queues_.size(); ++i) {
-    if (!queues_[i].empty() && (qi == queues_.size() || priority_[i] < priority_[qi])) qi = i;
-  }
-  if (qi == queues_.size()) return SearchStatus::kUnsolvable;
-  ++priority_[qi];
-  Queue& q = queues_[qi];
+  Queue& q = queues_[0];
+  if (q.empty()) return SearchStatus::kUnsolvable;
   Entry e = q.top();
   q.pop();
   if (closed_[e.id] || e.g != g_of_[e.id]) return SearchStatus::kInProgress;  // stale entry
   closed_[e.id] = 1;
-  if (kind_ == Kind::kAStar && gt_.is_goal(states_.bits(e.id))) {
+  if (gt_.is_goal(states_.bits(e.id))) {
     plan_ = states_.path(e.id, gt_);
     return SearchStatus::kSolved;
   }
   ++stats_.expanded;
-  // Greedy search evaluates lazily, as LAMA does: a state's h values (and
-  // preferred operators) are computed when it is expanded, and its
-  // successors wait in the open lists under their parent's values.
-  std::vector<std::uint32_t> preferred;
-  if (kind_ == Kind::kGreedy) {
-    bool progress = false;
-    for (std::size_t i = 0; i < hs_.size(); ++i) {
-      int h = hs_[i]->compute_for(e.id, states_.bits(e.id));
-      ++stats_.evaluated;
-      if (h == Heuristic::kInfinity) return SearchStatus::kInProgress;  // a dead end, even relaxed
-      h_values_[i] = h;
-      if (h < best_[i]) {
-        progress = progress || best_[i] != Heuristic::kInfinity;
-        best_[i] = h;
-      }
-      preferred.insert(preferred.end(), hs_[i]->preferred().begin(), hs_[i]->preferred().end());
-    }
-    if (progress) {
-      for (std::size_t i = 1; i < queues_.size(); i += 2) priority_[i] -= kBoost;  // trust the preferred operators
-    }
-    stats_.best_h = best_[0];
-    std::sort(preferred.begin(), preferred.end());
-  }
   gt_.applicable_operators(states_.bits(e.id), applicable_);
   const std::vector<std::uint32_t> ops = applicable_;
   for (std::uint32_t o : ops) {
@@ -514,18 +481,13 @@ SearchStatus GroundedBestFirstSearch::step() {
     if (fresh) {
       g_of_.push_back(g);
       closed_.push_back(0);
-      if (kind_ == Kind::kAStar) h_of_.push_back(-1);
-    }
-    if (!closed_[sid]) {
-      for (auto& h : hs_) {
-        if (h->path_dependent()) h->on_reach(e.id, sid, fresh, states_.bits(sid));
-      }
+      h_of_.push_back(-1);
     }
     if (!fresh) {
       // A shorter path, to an open state or (LM-cut being admissible but not
       // consistent) to a closed one, which is reopened as Fast Downward's A*
       // does: the plans stay optimal.
-      if (kind_ == Kind::kAStar && g < g_of_[sid]) {
+      if (g < g_of_[sid]) {
         g_of_[sid] = g;
         closed_[sid] = 0;
         states_.set_parent(sid, e.id, o);
@@ -540,18 +502,6 @@ SearchStatus GroundedBestFirstSearch::step() {
       continue;
     }
     ++stats_.states;
-    if (kind_ == Kind::kGreedy) {
-      if (gt_.is_goal(states_.bits(sid))) {
-        plan_ = states_.path(sid, gt_);
-        return SearchStatus::kSolved;
-      }
-      const bool is_preferred = std::binary_search(preferred.begin(), preferred.end(), o);
-      for (std::size_t i = 0; i < hs_.size(); ++i) {
-        push(queues_[2 * i], sid, g, h_values_[i]);
-        if (is_preferred) push(queues_[2 * i + 1], sid, g, h_values_[i]);
-      }
-      continue;
-    }
     int h = h0.compute_for(sid, states_.bits(sid));
     ++stats_.evaluated;
     h_of_[sid] = h;
@@ -559,6 +509,104 @@ SearchStatus GroundedBestFirstSearch::step() {
     if (h0.admissible() && g + static_cast<std::uint32_t>(h) >= bound_) continue;  // cannot beat the bound
     if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
     push(queues_[0], sid, g, h);
+  }
+  return SearchStatus::kInProgress;
+}
+
+// Greedy best-first search evaluates lazily, as LAMA does: a state's h values
+// (and preferred operators) are computed when it is expanded, and its
+// successors wait in the open lists under their parent's values, as (parent,
+// operator) pairs: a successor becomes a state only when it is taken from a
+// list, so that only expanded states are stored (on 100 blocks, a state is
+// 1.3 KB and an expansion has ~20 successors). A goal is still seen when it
+// is generated.
+void GroundedBestFirstSearch::push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h) {
+  q.push(Entry{h, h, g, parent, op});
+}
+
+std::size_t GroundedBestFirstSearch::memory_bytes() const {
+  std::size_t b = states_.bytes() + g_of_.capacity() * 12;
+  for (const Queue& q : queues_) b += q.size() * sizeof(Entry);
+  return b;
+}
+
+SearchStatus GroundedBestFirstSearch::greedy_step() {
+  std::uint32_t id = 0, g = 0;
+  if (!started_) {
+    started_ = true;
+    queues_.resize(2 * hs_.size());
+    priority_.assign(queues_.size(), 0);
+    best_.assign(hs_.size(), Heuristic::kInfinity);
+    h_values_.resize(hs_.size());
+    std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
+    std::copy(init.begin(), init.end(), states_.scratch());
+    states_.insert(0, 0);
+    stats_.states = 1;
+    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
+    if (gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
+    for (auto& h : hs_) {
+      if (h->path_dependent()) h->on_initial(0, states_.bits(0));
+    }
+  } else {
+    // Alternate between the lists as Fast Downward does: take from the one
+    // with the lowest priority counter; progress boosts the preferred lists.
+    std::size_t qi = queues_.size();
+    for (std::size_t i = 0; i < queues_.size(); ++i) {
+      if (!queues_[i].empty() && (qi == queues_.size() || priority_[i] < priority_[qi])) qi = i;
+    }
+    if (qi == queues_.size()) return SearchStatus::kUnsolvable;
+    ++priority_[qi];
+    const Entry e = queues_[qi].top();
+    queues_[qi].pop();
+    gt_.apply(e.op, states_.bits(e.id), states_.scratch());
+    auto [sid, fresh] = states_.insert(e.id, e.op);
+    if (!fresh) return SearchStatus::kInProgress;  // reached before: expanded, or a dead end
+    ++stats_.states;
+    id = sid;
+    g = e.g;
+    for (auto& h : hs_) {
+      if (h->path_dependent()) h->on_reach(e.id, id, true, states_.bits(id));
+    }
+  }
+  const std::uint64_t* bits = states_.bits(id);
+  bool progress = false;
+  preferred_.clear();
+  for (std::size_t i = 0; i < hs_.size(); ++i) {
+    const int h = hs_[i]->compute_for(id, bits);
+    ++stats_.evaluated;
+    if (h == Heuristic::kInfinity) {  // a dead end, even relaxed
+      if (id == 0) return SearchStatus::kUnsolvable;
+      return SearchStatus::kInProgress;
+    }
+    h_values_[i] = h;
+    if (h < best_[i]) {
+      progress = progress || best_[i] != Heuristic::kInfinity;
+      best_[i] = h;
+    }
+    preferred_.insert(preferred_.end(), hs_[i]->preferred().begin(), hs_[i]->preferred().end());
+  }
+  if (progress) {
+    for (std::size_t i = 1; i < queues_.size(); i += 2) priority_[i] -= kBoost;  // trust the preferred operators
+  }
+  stats_.best_h = best_[0];
+  std::sort(preferred_.begin(), preferred_.end());
+  ++stats_.expanded;
+  gt_.applicable_operators(bits, applicable_);
+  if (g + 1 >= bound_) return SearchStatus::kInProgress;
+  for (std::uint32_t o : applicable_) {
+    ++stats_.generated;
+    gt_.apply(o, states_.bits(id), states_.scratch());
+    if (gt_.is_goal(states_.scratch())) {
+      const std::uint32_t sid = states_.insert(id, o).first;
+      ++stats_.states;
+      plan_ = states_.path(sid, gt_);
+      return SearchStatus::kSolved;
+    }
+    const bool is_preferred = std::binary_search(preferred_.begin(), preferred_.end(), o);
+    for (std::size_t i = 0; i < hs_.size(); ++i) {
+      push_successor(queues_[2 * i], id, o, g + 1, h_values_[i]);
+      if (is_preferred) push_successor(queues_[2 * i + 1], id, o, g + 1, h_values_[i]);
+    }
   }
   return SearchStatus::kInProgress;
 }
@@ -582,25 +630,69 @@ std::size_t GroundedHillClimbing::memory_bytes() const {
 }
 
 void GroundedHillClimbing::set_agenda(std::vector<std::vector<std::uint32_t>> agenda) {
+  Agenda a;
+  a.landmarks.resize(agenda.size());
+  a.goals = std::move(agenda);
+  set_agenda(std::move(a));
+}
+
+void GroundedHillClimbing::set_agenda(Agenda agenda) {
   agenda_.clear();
-  if (agenda.size() <= 1 || !h_->set_goal(agenda[0])) return;
-  agenda_ = std::move(agenda);
+  agenda_landmarks_.clear();
+  pending_.clear();
+  if (agenda.goals.size() <= 1) return;
+  std::vector<std::uint32_t> first = agenda.goals[0];
+  first.insert(first.end(), agenda.landmarks[0].begin(), agenda.landmarks[0].end());
+  if (!h_->set_goal(first)) return;
+  agenda_ = std::move(agenda.goals);
+  agenda_landmarks_ = std::move(agenda.landmarks);
   entry_ = 0;
   subgoal_ = agenda_[0];
+  pending_ = agenda_landmarks_[0];
 }
 
 bool GroundedHillClimbing::at_current_goal(const std::uint64_t* bits) {
+  if (!pending_.empty()) return false;
   if (agenda_.empty() || entry_ + 1 == agenda_.size()) return gt_.is_goal(bits);
   return std::all_of(subgoal_.begin(), subgoal_.end(),
                      [&](std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; });
 }
 
+void GroundedHillClimbing::note_reached(std::uint32_t sid) {
+  reached_.resize(gt_.words(), 0);
+  for (std::uint32_t s = sid;; s = phase_->parent(s)) {
+    const std::uint64_t* b = phase_->bits(s);
+    for (std::size_t w = 0; w < reached_.size(); ++w) reached_[w] |= b[w];
+    if (s == 0) break;
+  }
+}
+
+bool GroundedHillClimbing::reaches_pending(const std::uint64_t* bits) const {
+  return std::any_of(pending_.begin(), pending_.end(),
+                     [&](std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; });
+}
+
+void GroundedHillClimbing::aim() {
+  std::vector<std::uint32_t> goal = subgoal_;
+  goal.insert(goal.end(), pending_.begin(), pending_.end());
+  h_->set_goal(goal);
+}
+
 bool GroundedHillClimbing::advance_agenda(const std::uint64_t* bits) {
+  auto holds = [&](std::uint32_t f) { return ((bits[f / 64] >> (f % 64)) & 1U) != 0; };
+  if (reaches_pending(bits)) {  // reached once: no longer aimed at
+    pending_.erase(std::remove_if(pending_.begin(), pending_.end(), holds), pending_.end());
+    aim();
+  }
   while (at_current_goal(bits)) {
     if (agenda_.empty() || entry_ + 1 == agenda_.size()) return true;
     ++entry_;
     subgoal_.insert(subgoal_.end(), agenda_[entry_].begin(), agenda_[entry_].end());
-    h_->set_goal(subgoal_);
+    pending_ = agenda_landmarks_[entry_];  // less those reached on the way here
+    pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                  [&](std::uint32_t f) { return holds(f) || ((reached_[f / 64] >> (f % 64)) & 1U); }),
+                   pending_.end());
+    aim();
   }
   return false;
 }
@@ -637,6 +729,7 @@ SearchStatus GroundedHillClimbing::step() {
     started_ = true;
     std::vector<std::uint64_t> init = gt_.pack(task_.initial);
     if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
+    reached_ = init;
     if (advance_agenda(init.data())) return SearchStatus::kSolved;
     best_h_ = h_->compute(init.data());
     if (best_h_ == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
@@ -690,7 +783,7 @@ SearchStatus GroundedHillClimbing::step() {
     if (!fresh) continue;
     ++stats_.states;
     const std::uint64_t* bits = phase_->bits(sid);
-    const bool goal = at_current_goal(bits);
+    const bool goal = reaches_pending(bits) || at_current_goal(bits);  // the aim, or a step of it
     int h = goal ? 0 : h_->compute(bits);
     helpful_.push_back(h_->preferred());
     phase_h_.push_back(h);
@@ -699,6 +792,7 @@ SearchStatus GroundedHillClimbing::step() {
     if (goal || h < best_h_) {  // better: the path joins the plan and a new phase starts here
       std::vector<Transition> path = phase_->path(sid, gt_);
       plan_.insert(plan_.end(), path.begin(), path.end());
+      note_reached(sid);
       if (goal) {
         if (advance_agenda(bits)) return SearchStatus::kSolved;
         h = h_->compute(bits);  // towards the agenda's next entry

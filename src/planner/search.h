@@ -26,6 +26,7 @@
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/flat_hash_set.h>
 
+#include "planner/goal_agenda.h"
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
 #include "planner/successors.h"
@@ -243,8 +244,11 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
 
 // Best-first search on packed states with a heuristic: A* (f = g + h, the
 // goal tested at expansion; optimal with an admissible h: a closed state
-// reached by a shorter path is reopened, since LM-cut is not consistent) or greedy best-first (h alone, the goal tested when a state
-// is generated; with preferred operators, which h_FF gives, their successors
+// reached by a shorter path is reopened, since LM-cut is not consistent) or
+// greedy best-first (h alone, lazy as LAMA's: successors wait under their
+// parent's h as (parent, operator) pairs and become states when taken, so
+// only expanded states are stored; the goal is tested when a state is
+// generated; with preferred operators, which h_FF gives, their successors
 // also go to a second open list that is taken from in turn).
 class GroundedBestFirstSearch : public SearchAlgorithm {
  public:
@@ -263,20 +267,25 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
 
  protected:
   SearchStatus step() override;
-  std::size_t memory_bytes() const override { return states_.bytes() + g_of_.capacity() * 12; }
+  std::size_t memory_bytes() const override;
 
  private:
+  // A*: a state (id) and its g and h. Greedy search: a successor not yet
+  // made, the operator op applied to the state id, under id's h.
   struct Entry {
     int key, h;
-    std::uint32_t g, id;
+    std::uint32_t g, id, op = 0;
     bool operator>(const Entry& o) const {
       if (key != o.key) return key > o.key;
       if (h != o.h) return h > o.h;
-      return id > o.id;
+      if (id != o.id) return id > o.id;
+      return op > o.op;
     }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   void push(Queue& q, std::uint32_t id, std::uint32_t g, int h);
+  void push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h);
+  SearchStatus greedy_step();
 
   GroundedTask& gt_;
   Kind kind_;
@@ -292,7 +301,7 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
   std::vector<long long> priority_;  // per queue: taken from when lowest
   std::vector<int> best_;            // per heuristic: the best h expanded
   std::vector<int> h_values_;
-  std::vector<std::uint32_t> applicable_;
+  std::vector<std::uint32_t> applicable_, preferred_;
   bool started_ = false;
   static constexpr long long kBoost = 1000;
 };
@@ -313,6 +322,10 @@ class GroundedHillClimbing : public SearchAlgorithm {
   // Climb towards the first entry of a goal agenda (goal_agenda.h), then
   // the first two, and so on; ignored if the heuristic cannot take goals.
   void set_agenda(std::vector<std::vector<std::uint32_t>> agenda);
+  // The same, where an entry also names landmarks: the climb aims at them
+  // with the entry's goals, and a state that reaches one of them is a step
+  // forward (the landmark is then dropped from the aim).
+  void set_agenda(Agenda agenda);
   std::size_t agenda_entries() const { return agenda_.size(); }
 
  protected:
@@ -321,8 +334,15 @@ class GroundedHillClimbing : public SearchAlgorithm {
 
  private:
   void start_phase(const std::uint64_t* root);
-  // Whether `bits` is at the current goal: the agenda's prefix, or the task's goal.
+  // Whether `bits` is at the current goal: the agenda's prefix (its entry's
+  // landmarks all reached), or the task's goal.
   bool at_current_goal(const std::uint64_t* bits);
+  // The facts of the states on a path just added to the plan (and of `bits`).
+  void note_reached(std::uint32_t sid);
+  // Whether `bits` reaches a landmark of the entry not reached yet.
+  bool reaches_pending(const std::uint64_t* bits) const;
+  // The heuristic's goal: the entries' goals and the landmarks still pending.
+  void aim();
   // Moves on through the agenda while `bits` is at its current goal; true
   // when `bits` is at the task's goal.
   bool advance_agenda(const std::uint64_t* bits);
@@ -350,9 +370,11 @@ class GroundedHillClimbing : public SearchAlgorithm {
   std::unique_ptr<SearchAlgorithm> fallback_;
   bool falling_back_ = false;
   SearchStatistics before_fallback_;
-  std::vector<std::vector<std::uint32_t>> agenda_;
+  std::vector<std::vector<std::uint32_t>> agenda_, agenda_landmarks_;
   std::size_t entry_ = 0;              // the agenda's current entry
-  std::vector<std::uint32_t> subgoal_;  // the facts of entries 0..entry_
+  std::vector<std::uint32_t> subgoal_;  // the goals of entries 0..entry_
+  std::vector<std::uint32_t> pending_;  // the entry's landmarks not reached yet
+  std::vector<std::uint64_t> reached_;  // the facts true somewhere on the plan so far
   static constexpr std::size_t kPhaseBudget = 2000;     // expansions, breadth-first
   static constexpr std::size_t kPlateauBudget = 1000000;  // then best-first
 };

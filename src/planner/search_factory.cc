@@ -4,6 +4,7 @@
 
 #include "planner/goal_agenda.h"
 #include "planner/heuristics.h"
+#include "planner/landmarks.h"
 
 namespace atomplan::planner {
 
@@ -16,7 +17,7 @@ const std::vector<SearchInfo>& search_registry() {
        "greedy best-first, lazy evaluation, preferred operators boosted on progress (as LAMA's first search)", true,
        true},
       {"ehc", "ehc(H())",
-       "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), falling back to gbfs(H(), lmcount()) when it gets stuck",
+       "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount()) when it gets stuck",
        true, true},
       {"anytime", "anytime(H())",
        "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1) for shorter plans until the time limit", true,
@@ -116,7 +117,10 @@ Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, con
   if (g->goal_is_ground()) fallback->add_heuristic(std::move(make_heuristic("lmcount", *g).value()));
   auto ehc = std::make_unique<GroundedHillClimbing>(c.task, *g, c.limits, std::move(hs[0]), std::move(fallback),
                                                     c.symmetries);
-  ehc->set_agenda(goal_agenda(*g));
+  if (g->goal_is_ground()) {
+    const std::vector<std::uint64_t> init = g->pack(c.task.initial);
+    ehc->set_agenda(landmark_agenda(*g, LandmarkGraph::find(*g, init.data()), init.data()));
+  }
   if (spec.algorithm == "ehc") return Ptr(std::move(ehc));
   if (spec.algorithm == "anytime") {
     return Ptr(std::make_unique<AnytimeSearch>(
