@@ -139,12 +139,25 @@ namespace {
 // tested when generated); this one tends to reach the goal early in the last.
 template <typename Held>
 void order_layer(std::size_t from, std::size_t to, Held held, std::vector<std::uint32_t>& out) {
-  std::vector<std::pair<int, std::uint32_t>> scored;
-  scored.reserve(to - from);
-  for (std::size_t i = from; i < to; ++i) scored.emplace_back(-held(static_cast<std::uint32_t>(i)), i);
-  std::sort(scored.begin(), scored.end());
-  out.clear();
-  for (const auto& [negated, i] : scored) out.push_back(i);
+  // A counting sort: a layer's held counts are few and small.
+  std::vector<std::uint32_t> count;
+  std::vector<std::uint32_t>& key = out;  // each id's count first, then the ids in order
+  key.resize(to - from);
+  for (std::size_t i = from; i < to; ++i) {
+    const auto h = static_cast<std::uint32_t>(held(static_cast<std::uint32_t>(i)));
+    key[i - from] = h;
+    if (h >= count.size()) count.resize(h + 1, 0);
+    ++count[h];
+  }
+  std::uint32_t start = 0;  // most held first
+  for (std::size_t h = count.size(); h-- > 0;) {
+    const std::uint32_t c = count[h];
+    count[h] = start;
+    start += c;
+  }
+  std::vector<std::uint32_t> ids(to - from);
+  for (std::size_t i = from; i < to; ++i) ids[count[key[i - from]]++] = static_cast<std::uint32_t>(i);
+  out.swap(ids);
 }
 
 }  // namespace

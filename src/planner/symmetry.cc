@@ -128,6 +128,50 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
 
 namespace {
 
+// A class of K members in one word: the members' t-bit signatures (from bit
+// `base` of `gathered`), sorted largest first by a branchless network (odd-even
+// transposition, unrolled), put back at the same place.
+template <std::size_t K>
+std::uint64_t sorted_class(std::uint64_t gathered, std::size_t base, std::size_t t, std::uint64_t mask) {
+  std::uint64_t m[K];
+  for (std::size_t i = 0; i < K; ++i) m[i] = (gathered >> (base + i * t)) & mask;
+  for (std::size_t pass = 0; pass < K; ++pass) {
+    for (std::size_t i = pass & 1; i + 1 < K; i += 2) {
+      const std::uint64_t a = m[i], b = m[i + 1];
+      m[i] = a > b ? a : b;
+      m[i + 1] = a > b ? b : a;
+    }
+  }
+  std::uint64_t key = 0;
+  for (std::size_t i = 0; i < K; ++i) key |= m[i] << (base + i * t);
+  return key;
+}
+
+// The same for any number of members (k * t <= 64): insertion sort.
+std::uint64_t sorted_class(std::uint64_t gathered, std::size_t k, std::size_t base, std::size_t t,
+                           std::uint64_t mask) {
+  switch (k) {
+    case 2: return sorted_class<2>(gathered, base, t, mask);
+    case 3: return sorted_class<3>(gathered, base, t, mask);
+    case 4: return sorted_class<4>(gathered, base, t, mask);
+    case 5: return sorted_class<5>(gathered, base, t, mask);
+    case 6: return sorted_class<6>(gathered, base, t, mask);
+    case 7: return sorted_class<7>(gathered, base, t, mask);
+    case 8: return sorted_class<8>(gathered, base, t, mask);
+    default: break;
+  }
+  std::uint64_t member[64];
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::uint64_t s = (gathered >> (base + i * t)) & mask;
+    std::size_t p = i;
+    for (; p > 0 && member[p - 1] < s; --p) member[p] = member[p - 1];
+    member[p] = s;
+  }
+  std::uint64_t key = 0;
+  for (std::size_t i = 0; i < k; ++i) key |= member[i] << (base + i * t);
+  return key;
+}
+
 // `width` (at most 64) bits of `w` from bit `at`.
 std::uint64_t get_field(const std::uint64_t* w, std::size_t at, std::size_t width) {
   const std::size_t shift = at % 64;
@@ -212,18 +256,11 @@ void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* ou
     }
     std::uint64_t key = 0;
     std::size_t base = 0;
-    std::uint64_t member[64];  // k * t <= 64 bits
-    for (const Class& c : classes_) {
+    for (const Class& c : classes_) {  // k * t <= 64 bits
       const std::size_t k = c.members.size();
       const std::size_t t = c.templates;
       const std::uint64_t mask = t == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << t) - 1;
-      for (std::size_t i = 0; i < k; ++i) {
-        const std::uint64_t s = (gathered >> (base + i * t)) & mask;
-        std::size_t p = i;
-        for (; p > 0 && member[p - 1] < s; --p) member[p] = member[p - 1];
-        member[p] = s;
-      }
-      for (std::size_t i = 0; i < k; ++i) key |= member[i] << (base + i * t);
+      key |= sorted_class(gathered, k, base, t, mask);
       base += k * t;
     }
     out[words] = key;
