@@ -26,6 +26,9 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 if(ATOMPLAN_WERROR)
   add_compile_options(-Werror)
 endif()
+# A section per function, so that the linker can lay the program's hot code
+# out together (below).
+add_compile_options(-ffunction-sections)
 if(ATOMPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -127,6 +130,17 @@ target_link_libraries(atomplan PRIVATE atomplan_cli)
 # in; a robot's loop starts it for every plan (about 1.5 ms of its 8 here).
 if(NOT ATOMPLAN_SANITIZE)
   target_link_options(atomplan PRIVATE -static)
+  # The functions a planning run executes (src/cli/hot-symbols.txt, made by
+  # scripts/hot-symbols.sh), laid out together by lld: a run touches ~0.8 MB
+  # of the 2.8 MB of code instead of pages all over it, and every 64 KB of
+  # code first touched is a page fault of ~15 us on a virtual machine.
+  find_program(ATOMPLAN_LLD ld.lld)
+  if(ATOMPLAN_LLD)
+    target_link_options(atomplan PRIVATE -fuse-ld=lld
+      -Wl,--symbol-ordering-file=${CMAKE_CURRENT_SOURCE_DIR}/src/cli/hot-symbols.txt
+      -Wl,--no-warn-symbol-ordering)
+    set_property(TARGET atomplan APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/hot-symbols.txt)
+  endif()
 endif()
 add_executable(atomplan-extras src/cli/extras_main.cc src/cli/language_commands.cc src/cli/robot_commands.cc)
 target_link_libraries(atomplan-extras PRIVATE atomplan_cli atomplan_robot PkgConfig::LIBEDIT)

@@ -32,6 +32,13 @@ target_compile_definitions(atomplan_tests PRIVATE
   ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atomplan_tests DISCOVERY_TIMEOUT 60)
 
+# Only where the program is laid out by the list (lld, not a sanitizer build).
+if(ATOMPLAN_LLD AND NOT ATOMPLAN_SANITIZE)
+  add_test(NAME hot_symbols_name_the_program
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hot_symbols_test.sh $<TARGET_FILE:atomplan>
+            ${PROJECT_SOURCE_DIR}/src/cli/hot-symbols.txt)
+  set_tests_properties(hot_symbols_name_the_program PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})
 

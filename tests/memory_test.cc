@@ -1,6 +1,7 @@
 // The program's heap on transparent huge pages (util/memory.h). A process of
 // its own: the call changes how this process's malloc grows.
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 
 #include <cctype>
 #include <cstring>
@@ -59,6 +60,33 @@ TEST(Memory, TheHeapGrowsOnHugePagesWhereTheSystemAllowsIt) {
   // And the memory is what was written.
   for (int i = 0; i < 8192; i += 511) EXPECT_EQ(blocks[i][1023], static_cast<char>(i & 0xff));
 #endif
+}
+
+// The resident set size agrees with /proc/self/status's VmRSS (read apart,
+// within what the reads themselves touch) and grows by what is touched.
+TEST(Memory, ResidentBytesFollowWhatIsTouched) {
+  auto status_rss = []() {
+    std::ifstream f("/proc/self/status");
+    std::string line;
+    while (std::getline(f, line)) {
+      if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6)) * 1024;
+    }
+    return -1L;
+  };
+  const std::size_t before = resident_bytes();
+  ASSERT_GT(before, 0u);
+  EXPECT_NEAR(static_cast<double>(before), static_cast<double>(status_rss()), 512.0 * 1024);
+  // Fresh pages of their own (the heap may hold freed memory that is resident).
+  constexpr std::size_t kTouched = 32u << 20;
+  void* map = mmap(nullptr, kTouched, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(map, MAP_FAILED);
+  auto* block = static_cast<char*>(map);
+  std::memset(block, 1, kTouched);
+  const std::size_t after = resident_bytes();
+  EXPECT_GE(after, before + kTouched - (1u << 20));
+  EXPECT_LE(after, before + kTouched + (4u << 20));
+  EXPECT_EQ(block[kTouched - 1], 1);
+  munmap(map, kTouched);
 }
 
 }  // namespace

@@ -1,21 +1,29 @@
 // Process memory, read from /proc (Linux).
 #pragma once
 
-#include <cstddef>
-#include <cstdio>
-
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cstddef>
 
 namespace atomplan {
 
-// Resident set size now, in bytes (0 if unknown).
+// Resident set size now, in bytes (0 if unknown). Read with read(2) and
+// parsed by hand: fscanf would bring 35 KB of code into the planner's pages.
 inline std::size_t resident_bytes() {
-  std::FILE* f = std::fopen("/proc/self/statm", "r");
-  if (f == nullptr) return 0;
-  unsigned long pages = 0, resident = 0;
-  int n = std::fscanf(f, "%lu %lu", &pages, &resident);
-  std::fclose(f);
-  return n == 2 ? resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
+  const int fd = open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  char buf[128];
+  const ssize_t n = read(fd, buf, sizeof buf - 1);
+  close(fd);
+  if (n <= 0) return 0;
+  buf[n] = 0;
+  const char* p = buf;
+  while (*p != 0 && *p != ' ') ++p;  // the first field is the program's size
+  while (*p == ' ') ++p;
+  std::size_t pages = 0;
+  for (; *p >= '0' && *p <= '9'; ++p) pages = pages * 10 + static_cast<std::size_t>(*p - '0');
+  return pages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
 }
 
 // Asks that the heap be backed by transparent huge pages (where the system
