@@ -24,7 +24,7 @@ void load_corpus(Kb& kb, const std::string& file) {
 // Pair 1-4 (GetLinkUTest).
 TEST(OpenCogPairs, GetLink) {
   Kb kb;
-  load_corpus(kb, "tq__get-link.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__get-link.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! is-human)"), kb.atom(R"((SetLink (ConceptNode "Ben") (ConceptNode "Linas")))"));
   EXPECT_EQ(kb.atom("(cog-execute! is-something)"),
             kb.atom(R"((SetLink (ListLink (Concept "Ben") (Concept "human")) (ListLink (Concept "Linas") (Concept "human"))
@@ -36,7 +36,7 @@ TEST(OpenCogPairs, GetLink) {
 // Pair 5 (AbsentUTest).
 TEST(OpenCogPairs, AbsentPets) {
   Kb kb;
-  load_corpus(kb, "tq__absent-pets.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__absent-pets.scm"));
   Handle r = kb.atom("(cog-execute! pet-keepers)");
   EXPECT_EQ(r, kb.eval.lookup_atom("expected-result")) << atomese::write_atom(kb.space, r);
   EXPECT_EQ(kb.arity(r), 3u);
@@ -45,7 +45,7 @@ TEST(OpenCogPairs, AbsentPets) {
 // Pair 6 (PresentUTest::test_literal).
 TEST(OpenCogPairs, PresentMatchesGreaterThanLiterally) {
   Kb kb;
-  load_corpus(kb, "tq__present.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__present.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! get5)"), kb.eval.lookup_atom("ans5"));
   EXPECT_EQ(kb.atom("(cog-execute! get5)"), kb.atom("(SetLink (ListLink (NumberNode 3) (NumberNode 2)))"));
 }
@@ -53,7 +53,7 @@ TEST(OpenCogPairs, PresentMatchesGreaterThanLiterally) {
 // Pair 7 (AlwaysUTest).
 TEST(OpenCogPairs, Always) {
   Kb kb;
-  load_corpus(kb, "tq__always.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__always.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! baskets-with-red-balls-only)"), kb.atom(R"((SetLink (Concept "reds basket")))"));
   EXPECT_EQ(kb.atom("(cog-execute! baskets-with-same-color)"),
             kb.atom(R"((SetLink (Concept "reds basket") (Concept "yellows basket")))"));
@@ -62,14 +62,14 @@ TEST(OpenCogPairs, Always) {
 // Pair 8 (ChoiceLinkUTest::test_basic).
 TEST(OpenCogPairs, Choice) {
   Kb kb;
-  load_corpus(kb, "tq__choice-link.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__choice-link.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! (basic))"), kb.atom(R"((SetLink (ConceptNode "Tom") (ConceptNode "Joe")))"));
 }
 
 // Pair 9 (UnorderedUTest).
 TEST(OpenCogPairs, UnorderedOdometer) {
   Kb kb;
-  load_corpus(kb, "tq__unordered-odometer.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__unordered-odometer.scm"));
   EXPECT_EQ(kb.arity(kb.atom("(cog-execute! odo-dim-one)")), 6u);
   EXPECT_EQ(kb.arity(kb.atom("(cog-execute! odo-dim-two)")), 36u);
 }
@@ -77,7 +77,7 @@ TEST(OpenCogPairs, UnorderedOdometer) {
 // Pair 10 (DisconnectedUTest).
 TEST(OpenCogPairs, DiscoDancers) {
   Kb kb;
-  load_corpus(kb, "tq__disco-dancers.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__disco-dancers.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! (get-dancers))"),
             kb.atom(R"((SetLink (ListLink (Concept "alice") (Concept "bob")) (ListLink (Concept "bob") (Concept "alice"))))"));
 }
@@ -85,7 +85,7 @@ TEST(OpenCogPairs, DiscoDancers) {
 // Pair 11 (GreaterThanUTest::test_builtin_greater).
 TEST(OpenCogPairs, GreaterThan) {
   Kb kb;
-  load_corpus(kb, "tq__greater_than.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__greater_than.scm"));
   EXPECT_EQ(kb.arity(kb.atom("(cog-execute! (builtin-than-gates))")), 0u);
   EXPECT_EQ(kb.arity(kb.atom("(cog-execute! (builtin-than-obama))")), 1u);
   EXPECT_EQ(kb.arity(kb.atom("(cog-execute! (builtin-than-george))")), 2u);
@@ -96,7 +96,7 @@ TEST(OpenCogPairs, GreaterThan) {
 // Pair 12 (QueryUTest): a QueryLink gives a LinkValue, not a SetLink.
 TEST(OpenCogPairs, QueryLinkReturnsALinkValue) {
   Kb kb;
-  load_corpus(kb, "tq__query.scm");
+  ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__query.scm"));
   Value v = kb.value("(cog-execute! query)");
   ASSERT_EQ(v.kind, Value::Kind::kLinkValue);
   ASSERT_EQ(v.items.size(), 3u);
