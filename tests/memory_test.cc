@@ -84,7 +84,7 @@ TEST(Memory, ResidentBytesFollowWhatIsTouched) {
   std::memset(block, 1, kTouched);
   const std::size_t after = resident_bytes();
   EXPECT_GE(after, before + kTouched - (1u << 20));
-  EXPECT_LE(after, before + kTouched + (4u << 20));
+  EXPECT_LE(after, before + kTouched + kTouched / 4);  // (a sanitizer's shadow of it: an eighth)
   EXPECT_EQ(block[kTouched - 1], 1);
   munmap(map, kTouched);
 }
