@@ -214,6 +214,57 @@ TEST(HeuristicSearch, LmCutDependsOnTheStateAlone) {
   EXPECT_GT(*std::max_element(there.begin(), there.end()), 10);  // not trivially zero
 }
 
+// Incremental LM-cut (compute_child: the parent's landmarks that the
+// applied operator is not in, then cuts for the rest) is admissible: along
+// random walks of probBLOCKS-7-0, every state's h is at most its true
+// distance (A* with h_max from that state); it differs from LM-cut from
+// scratch on some states (it is the parent's landmarks that are reused),
+// and forget() lets a state's landmarks go.
+TEST(HeuristicSearch, IncrementalLmCutIsAdmissibleAlongRandomWalks) {
+  auto task = blocks("probBLOCKS-7-0.pddl");
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  GroundedTask& gt = *g.value();
+  auto incremental = make_heuristic("lmcut", gt), scratch = make_heuristic("lmcut", gt);
+  ASSERT_TRUE(incremental.ok() && scratch.ok());
+  Heuristic& inc = *incremental.value();
+  std::mt19937 rng(11);
+  std::vector<std::uint32_t> ops;
+  int differ = 0, checked = 0;
+  std::uint32_t id = 0;
+  for (int walk = 0; walk < 6; ++walk) {
+    std::vector<std::uint64_t> s = gt.pack(task->initial), next(gt.words());
+    std::uint32_t parent = id++;
+    int h = inc.compute_for(parent, s.data());
+    for (int step = 0; step < 12; ++step) {
+      gt.applicable_operators(s.data(), ops);
+      ASSERT_FALSE(ops.empty());
+      const std::uint32_t o = ops[rng() % ops.size()];
+      gt.apply(o, s.data(), next.data());
+      const std::uint32_t child = id++;
+      h = inc.compute_child(parent, o, child, next.data());
+      inc.forget(parent);
+      const int fresh = scratch.value()->compute(next.data());
+      differ += h != fresh ? 1 : 0;
+      if (step % 3 == 2) {  // the true distance, by A* with h_max from this state
+        GroundedBestFirstSearch exact(*task, gt, {}, GroundedBestFirstSearch::Kind::kAStar,
+                                      std::move(make_heuristic("hmax", gt).value()));
+        exact.set_start(next);
+        ASSERT_EQ(exact.run(), SearchStatus::kSolved);
+        EXPECT_LE(h, static_cast<int>(exact.plan().size())) << "walk " << walk << " step " << step;
+        ++checked;
+      }
+      s = next;
+      parent = child;
+    }
+    const std::size_t kept = inc.bytes();
+    inc.forget(parent);
+    EXPECT_LT(inc.bytes(), kept);  // the last state's landmarks let go
+  }
+  EXPECT_EQ(checked, 24);
+  EXPECT_GT(differ, 0);  // the landmarks reused are the parent's, not the state's own cuts
+}
+
 // LM-cut is admissible (never above the true distance, checked along optimal
 // plans), dominates h_max, and A* with it stays optimal with fewer expansions.
 TEST(HeuristicSearch, LmCutIsAdmissibleAndStrongerThanHmax) {

@@ -212,7 +212,72 @@ class LmCut : public Heuristic {
 
   int compute(const std::uint64_t* s) override {
     std::fill(cost_.begin(), cost_.end(), 1);
+    return cut_rounds(s, 0, nullptr);
+  }
+
+  // A search's state: its landmarks are kept for its children.
+  int compute_for(std::uint32_t id, const std::uint64_t* s) override {
+    std::fill(cost_.begin(), cost_.end(), 1);
+    return cut_rounds(s, 0, &keep(id));
+  }
+
+  // Incremental LM-cut (Pommerening & Helmert, ICAPS 2013): every landmark
+  // of the parent that does not hold `op` is a landmark of the child (a plan
+  // from the child, after op, is one from the parent), so the child starts
+  // with those and their costs taken off their operators, and cuts only
+  // what is left: a cost partitioning, admissible, and far fewer rounds.
+  int compute_child(std::uint32_t parent, std::uint32_t op, std::uint32_t child, const std::uint64_t* s) override {
+    if (parent >= kept_.size() || !kept_[parent].valid) return compute_for(child, s);
+    std::fill(cost_.begin(), cost_.end(), 1);
+    Kept& out = keep(child);
+    const std::vector<std::uint32_t>& in = kept_[parent].data;  // (cost, size, operators...)*
     int h = 0;
+    for (std::size_t i = 0; i < in.size();) {
+      const auto m = static_cast<int>(in[i]);
+      const std::uint32_t n = in[i + 1];
+      const std::uint32_t* ops = in.data() + i + 2;
+      if (std::find(ops, ops + n, op) == ops + n) {
+        h += m;
+        for (std::uint32_t k = 0; k < n; ++k) cost_[ops[k]] -= m;
+        out.data.insert(out.data.end(), in.begin() + static_cast<std::ptrdiff_t>(i),
+                        in.begin() + static_cast<std::ptrdiff_t>(i + 2 + n));
+      }
+      i += 2 + n;
+    }
+    return cut_rounds(s, h, &out);
+  }
+
+  void forget(std::uint32_t id) override {
+    if (id < kept_.size() && kept_[id].valid) {
+      kept_bytes_ -= kept_[id].data.capacity() * sizeof(std::uint32_t);
+      kept_[id] = Kept{};
+    }
+  }
+  std::size_t bytes() const override { return kept_bytes_ + kept_.capacity() * sizeof(Kept); }
+
+ private:
+  struct Kept {
+    std::vector<std::uint32_t> data;  // the landmarks: (cost, size, operators...)*
+    bool valid = false;
+  };
+  Kept& keep(std::uint32_t id) {
+    if (id >= kept_.size()) kept_.resize(static_cast<std::size_t>(id) + 1);
+    Kept& k = kept_[id];
+    kept_bytes_ -= k.data.capacity() * sizeof(std::uint32_t);
+    k.data.clear();
+    k.valid = true;
+    return k;
+  }
+
+  // LM-cut's rounds from the costs in cost_ and h found so far; each cut is
+  // appended to `record` (when given), which counts in kept_bytes_.
+  int cut_rounds(const std::uint64_t* s, int h, Kept* record) {
+    const int result = cut_rounds_impl(s, h, record);
+    if (record != nullptr) kept_bytes_ += record->data.capacity() * sizeof(std::uint32_t);
+    return result;
+  }
+
+  int cut_rounds_impl(const std::uint64_t* s, int h, Kept* record) {
     explore(s);
     // Each fact's list of the operators that chose it as their precondition:
     // the forward pass follows those alone, not every operator the fact is a
@@ -293,13 +358,17 @@ class LmCut : public Heuristic {
       int m = kInfinity;
       for (std::size_t i = 0; i < cuts; ++i) m = std::min(m, cost_[cut[i]]);
       h += m;
+      if (record != nullptr) {
+        record->data.push_back(static_cast<std::uint32_t>(m));
+        record->data.push_back(static_cast<std::uint32_t>(cuts));
+        record->data.insert(record->data.end(), cut, cut + cuts);
+      }
       for (std::size_t i = 0; i < cuts; ++i) cost_[cut[i]] -= m;
       cut_count_ = cuts;
       update_after_cut();
     }
   }
 
- private:
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
   void push(std::uint32_t f, int c) {
@@ -422,6 +491,8 @@ class LmCut : public Heuristic {
   std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_, pre_count_;
   std::vector<std::uint32_t> chosen_head_, chosen_next_, chosen_prev_;  // operators by pcf_
   std::size_t cut_count_ = 0;  // cut_'s first cut_count_ entries are the last cut
+  std::vector<Kept> kept_;     // per search state: its landmarks, until forgotten
+  std::size_t kept_bytes_ = 0;
   std::uint32_t stamp_ = 0;
   std::vector<std::vector<std::uint32_t>> buckets_;
 };

@@ -39,6 +39,16 @@ class Heuristic {
   virtual void on_reach(std::uint32_t /*parent*/, std::uint32_t /*child*/, bool /*fresh*/,
                         const std::uint64_t* /*child_bits*/) {}
   virtual int compute_for(std::uint32_t /*id*/, const std::uint64_t* bits) { return compute(bits); }
+  // h of state `child`, reached from state `parent` (evaluated before, with
+  // compute_for or compute_child) by operator `op`: a heuristic that keeps
+  // something of each state (LM-cut: its landmarks) may start from the
+  // parent's. forget(id): the search will ask for no more children of id.
+  virtual int compute_child(std::uint32_t /*parent*/, std::uint32_t /*op*/, std::uint32_t child,
+                            const std::uint64_t* bits) {
+    return compute_for(child, bits);
+  }
+  virtual void forget(std::uint32_t /*id*/) {}
+  virtual std::size_t bytes() const { return 0; }  // what it keeps per state
 
  protected:
   std::vector<std::uint32_t> preferred_;

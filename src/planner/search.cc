@@ -515,7 +515,7 @@ SearchStatus GroundedBestFirstSearch::step() {
       continue;
     }
     ++stats_.states;
-    int h = h0.compute_for(sid, states_.bits(sid));
+    int h = h0.compute_child(e.id, o, sid, states_.bits(sid));
     ++stats_.evaluated;
     h_of_[sid] = h;
     if (h == Heuristic::kInfinity) continue;  // a dead end, even relaxed
@@ -523,6 +523,7 @@ SearchStatus GroundedBestFirstSearch::step() {
     if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
     push(queues_[0], sid, g, h);
   }
+  h0.forget(e.id);  // its children have their h
   return SearchStatus::kInProgress;
 }
 
@@ -539,6 +540,7 @@ void GroundedBestFirstSearch::push_successor(Queue& q, std::uint32_t parent, std
 
 std::size_t GroundedBestFirstSearch::memory_bytes() const {
   std::size_t b = states_.bytes() + g_of_.capacity() * 12;
+  for (const auto& h : hs_) b += h->bytes();
   for (const Queue& q : queues_) b += q.size() * sizeof(Entry);
   return b;
 }
