@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <absl/container/flat_hash_map.h>
+
 #include "planner/landmarks.h"
 
 namespace atomplan::planner {
@@ -207,6 +209,7 @@ class LmCut : public Heuristic {
     chosen_head_.resize(nf);
     chosen_next_.resize(nops);
     chosen_prev_.resize(nops);
+    can_keep_ = nops <= std::numeric_limits<std::uint16_t>::max();
   }
   bool admissible() const override { return true; }
 
@@ -218,7 +221,11 @@ class LmCut : public Heuristic {
   // A search's state: its landmarks are kept for its children.
   int compute_for(std::uint32_t id, const std::uint64_t* s) override {
     std::fill(cost_.begin(), cost_.end(), 1);
-    return cut_rounds(s, 0, &keep(id));
+    if (!can_keep_) return cut_rounds(s, 0, nullptr);
+    Landmarks& out = kept_[id];
+    kept_bytes_ -= out.capacity() * sizeof(std::uint16_t);
+    out.clear();
+    return cut_rounds(s, 0, &out);
   }
 
   // Incremental LM-cut (Pommerening & Helmert, ICAPS 2013): every landmark
@@ -227,20 +234,22 @@ class LmCut : public Heuristic {
   // with those and their costs taken off their operators, and cuts only
   // what is left: a cost partitioning, admissible, and far fewer rounds.
   int compute_child(std::uint32_t parent, std::uint32_t op, std::uint32_t child, const std::uint64_t* s) override {
-    if (parent >= kept_.size() || !kept_[parent].valid) return compute_for(child, s);
+    if (!can_keep_ || !kept_.contains(parent)) return compute_for(child, s);
+    Landmarks& out = kept_[child];  // inserted before the parent is looked up: no rehash after
+    kept_bytes_ -= out.capacity() * sizeof(std::uint16_t);
+    out.clear();
+    const Landmarks& in = kept_.find(parent)->second;
     std::fill(cost_.begin(), cost_.end(), 1);
-    Kept& out = keep(child);
-    const std::vector<std::uint32_t>& in = kept_[parent].data;  // (cost, size, operators...)*
     int h = 0;
     for (std::size_t i = 0; i < in.size();) {
-      const auto m = static_cast<int>(in[i]);
-      const std::uint32_t n = in[i + 1];
-      const std::uint32_t* ops = in.data() + i + 2;
+      const int m = in[i];
+      const std::size_t n = in[i + 1];
+      const std::uint16_t* ops = in.data() + i + 2;
       if (std::find(ops, ops + n, op) == ops + n) {
         h += m;
-        for (std::uint32_t k = 0; k < n; ++k) cost_[ops[k]] -= m;
-        out.data.insert(out.data.end(), in.begin() + static_cast<std::ptrdiff_t>(i),
-                        in.begin() + static_cast<std::ptrdiff_t>(i + 2 + n));
+        for (std::size_t k = 0; k < n; ++k) cost_[ops[k]] -= m;
+        out.insert(out.end(), in.begin() + static_cast<std::ptrdiff_t>(i),
+                   in.begin() + static_cast<std::ptrdiff_t>(i + 2 + n));
       }
       i += 2 + n;
     }
@@ -248,36 +257,30 @@ class LmCut : public Heuristic {
   }
 
   void forget(std::uint32_t id) override {
-    if (id < kept_.size() && kept_[id].valid) {
-      kept_bytes_ -= kept_[id].data.capacity() * sizeof(std::uint32_t);
-      kept_[id] = Kept{};
-    }
+    auto it = kept_.find(id);
+    if (it == kept_.end()) return;
+    kept_bytes_ -= it->second.capacity() * sizeof(std::uint16_t);
+    kept_.erase(it);
   }
-  std::size_t bytes() const override { return kept_bytes_ + kept_.capacity() * sizeof(Kept); }
+  std::size_t bytes() const override {
+    return kept_bytes_ + kept_.capacity() * (sizeof(std::pair<std::uint32_t, Landmarks>) + 1);
+  }
 
  private:
-  struct Kept {
-    std::vector<std::uint32_t> data;  // the landmarks: (cost, size, operators...)*
-    bool valid = false;
-  };
-  Kept& keep(std::uint32_t id) {
-    if (id >= kept_.size()) kept_.resize(static_cast<std::size_t>(id) + 1);
-    Kept& k = kept_[id];
-    kept_bytes_ -= k.data.capacity() * sizeof(std::uint32_t);
-    k.data.clear();
-    k.valid = true;
-    return k;
-  }
+  // A state's landmarks: (cost, size, operators...)*, in 16 bits (so only
+  // for tasks of up to 65,535 operators; costs are 1 at most, the unit costs
+  // cut down).
+  using Landmarks = std::vector<std::uint16_t>;
 
   // LM-cut's rounds from the costs in cost_ and h found so far; each cut is
   // appended to `record` (when given), which counts in kept_bytes_.
-  int cut_rounds(const std::uint64_t* s, int h, Kept* record) {
+  int cut_rounds(const std::uint64_t* s, int h, Landmarks* record) {
     const int result = cut_rounds_impl(s, h, record);
-    if (record != nullptr) kept_bytes_ += record->data.capacity() * sizeof(std::uint32_t);
+    if (record != nullptr) kept_bytes_ += record->capacity() * sizeof(std::uint16_t);
     return result;
   }
 
-  int cut_rounds_impl(const std::uint64_t* s, int h, Kept* record) {
+  int cut_rounds_impl(const std::uint64_t* s, int h, Landmarks* record) {
     explore(s);
     // Each fact's list of the operators that chose it as their precondition:
     // the forward pass follows those alone, not every operator the fact is a
@@ -359,9 +362,9 @@ class LmCut : public Heuristic {
       for (std::size_t i = 0; i < cuts; ++i) m = std::min(m, cost_[cut[i]]);
       h += m;
       if (record != nullptr) {
-        record->data.push_back(static_cast<std::uint32_t>(m));
-        record->data.push_back(static_cast<std::uint32_t>(cuts));
-        record->data.insert(record->data.end(), cut, cut + cuts);
+        record->push_back(static_cast<std::uint16_t>(m));
+        record->push_back(static_cast<std::uint16_t>(cuts));
+        for (std::size_t i = 0; i < cuts; ++i) record->push_back(static_cast<std::uint16_t>(cut[i]));
       }
       for (std::size_t i = 0; i < cuts; ++i) cost_[cut[i]] -= m;
       cut_count_ = cuts;
@@ -491,7 +494,8 @@ class LmCut : public Heuristic {
   std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_, pre_count_;
   std::vector<std::uint32_t> chosen_head_, chosen_next_, chosen_prev_;  // operators by pcf_
   std::size_t cut_count_ = 0;  // cut_'s first cut_count_ entries are the last cut
-  std::vector<Kept> kept_;     // per search state: its landmarks, until forgotten
+  bool can_keep_ = false;  // whether operators fit in 16 bits
+  absl::flat_hash_map<std::uint32_t, Landmarks> kept_;  // per search state: its landmarks, until forgotten
   std::size_t kept_bytes_ = 0;
   std::uint32_t stamp_ = 0;
   std::vector<std::vector<std::uint32_t>> buckets_;
