@@ -518,8 +518,10 @@ SearchStatus GroundedBestFirstSearch::step() {
     int h = h0.compute_child(e.id, o, sid, states_.bits(sid));
     ++stats_.evaluated;
     h_of_[sid] = h;
-    if (h == Heuristic::kInfinity) continue;  // a dead end, even relaxed
-    if (h0.admissible() && g + static_cast<std::uint32_t>(h) >= bound_) continue;  // cannot beat the bound
+    if (h == Heuristic::kInfinity || (h0.admissible() && g + static_cast<std::uint32_t>(h) >= bound_)) {
+      h0.forget(sid);  // a dead end, even relaxed, or it cannot beat the bound: never expanded
+      continue;
+    }
     if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
     push(queues_[0], sid, g, h);
   }
@@ -588,6 +590,7 @@ SearchStatus GroundedBestFirstSearch::greedy_step() {
   preferred_.clear();
   for (std::size_t i = 0; i < hs_.size(); ++i) {
     const int h = hs_[i]->compute_for(id, bits);
+    hs_[i]->forget(id);  // nothing of it is asked for again (lazy search evaluates each state once)
     ++stats_.evaluated;
     if (h == Heuristic::kInfinity) {  // a dead end, even relaxed
       if (id == 0) return SearchStatus::kUnsolvable;
