@@ -143,7 +143,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> reasonable_orderings(const 
 
 namespace {
 
-// Per distinct goal (sorted), its entry in the goal agenda; the entries.
+// Per distinct goal (sorted), its entry in the goal agenda; and how many entries there are.
 std::pair<std::vector<int>, int> goal_layers(const GroundedTask& task, const Facts& goals) {
   const std::size_t n = goals.size();
   // before[i]: the goals that come after goal i.
