@@ -507,7 +507,9 @@ const std::vector<HeuristicInfo>& heuristic_registry() {
   static const std::vector<HeuristicInfo> r = {
       {"blind", "0 at the goal, 1 elsewhere", true},
       {"hmax", "the costliest goal fact under the delete relaxation (admissible)", true},
-      {"lmcut", "LM-cut: a sum of disjunctive action landmarks from h_max cuts (admissible, much stronger than hmax)",
+      {"lmcut",
+       "LM-cut: a sum of disjunctive action landmarks from h_max cuts (admissible, much stronger than hmax); in A*, "
+       "a state starts from its parent's landmarks",
        true},
       {"hadd", "the sum of the goal facts' relaxed costs", false},
       {"hff", "the length of a relaxed plan (FF's heuristic), with preferred operators", false},
