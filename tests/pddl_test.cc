@@ -322,6 +322,19 @@ TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
   EXPECT_TRUE(valid(*task, add.plan));
 }
 
+// Greedy search is lazy, as LAMA's: successors wait in the open lists as
+// (parent, operator) and become states only when taken, so it stores the
+// states it expanded (and the goal), not every one it generated.
+TEST(HeuristicSearch, GreedySearchStoresOnlyTheStatesItExpands) {
+  auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-30-1.pddl");
+  SearchRun ff = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
+  ASSERT_EQ(ff.status, SearchStatus::kSolved);
+  EXPECT_TRUE(valid(*task, ff.plan));
+  EXPECT_EQ(ff.stats.states, ff.stats.expanded + 1);  // + the goal, seen when generated
+  EXPECT_GT(ff.stats.generated, 3 * ff.stats.states);
+  EXPECT_EQ(ff.stats.evaluated, ff.stats.expanded);  // each state evaluated once, when expanded
+}
+
 SearchRun configured(const Task& task, const std::string& text, SearchLimits limits = {}) {
   auto g = GroundedTask::ground(task);
   EXPECT_TRUE(g.ok());
