@@ -607,7 +607,7 @@ void climb_solves_without_falling_back(
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
   SearchLimits limits;
-  limits.seconds = 30;  // a guard: it takes a fraction of a second
+  limits.seconds = 120;  // a guard: it takes a fraction of a second (~15 s under AddressSanitizer)
   auto ehc = make(*task, *g.value(), limits);
   ASSERT_EQ(ehc->run(), SearchStatus::kSolved);
   EXPECT_FALSE(ehc->fell_back());
