@@ -143,12 +143,16 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> reasonable_orderings(const 
 
 namespace {
 
-// Per distinct goal (sorted), its entry in the goal agenda; and how many entries there are.
-std::pair<std::vector<int>, int> goal_layers(const GroundedTask& task, const Facts& goals) {
+using Orderings = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// Per distinct goal (sorted), its entry in the goal agenda by the orderings
+// between goals (others are skipped); and how many entries there are.
+std::pair<std::vector<int>, int> goal_layers(const Facts& goals, const Orderings& orderings) {
   const std::size_t n = goals.size();
   // before[i]: the goals that come after goal i.
   std::vector<std::vector<std::size_t>> before(n);
-  for (auto [b, a] : goal_orderings(task)) {
+  for (auto [b, a] : orderings) {
+    if (!std::binary_search(goals.begin(), goals.end(), b)) continue;  // a landmark before a goal
     auto i = static_cast<std::size_t>(std::lower_bound(goals.begin(), goals.end(), b) - goals.begin());
     auto j = static_cast<std::size_t>(std::lower_bound(goals.begin(), goals.end(), a) - goals.begin());
     before[i].push_back(j);
@@ -181,7 +185,7 @@ std::vector<std::vector<std::uint32_t>> goal_agenda(const GroundedTask& task) {
   if (!task.goal_is_ground()) return {};
   const Facts goals = distinct_goals(task);
   if (goals.size() <= 1) return {goals};
-  auto [layer, layers] = goal_layers(task, goals);
+  auto [layer, layers] = goal_layers(goals, goal_orderings(task));
   std::vector<std::vector<std::uint32_t>> agenda(static_cast<std::size_t>(layers));
   for (std::size_t v = 0; v < goals.size(); ++v) agenda[static_cast<std::size_t>(layer[v])].push_back(goals[v]);
   return agenda;
@@ -192,20 +196,21 @@ Agenda landmark_agenda(const GroundedTask& task, const LandmarkGraph& landmarks,
   if (!task.goal_is_ground()) return out;
   const Facts goals = distinct_goals(task);
   if (goals.empty()) return out;
-  auto [layer, layers] = goal_layers(task, goals);
   // The landmarks false at the start that are not goals; each goes into the
   // entry just before the first of the goals it is ordered before.
   Facts others;
   for (std::uint32_t f : landmarks.facts) {
-    if (!((start[f / 64] >> (f % 64)) & 1U) && !std::binary_search(goals.begin(), goals.end(), f)) others.push_back(f);
+    if (!GroundedTask::holds(start, f) && !std::binary_search(goals.begin(), goals.end(), f)) others.push_back(f);
   }
   std::sort(others.begin(), others.end());
+  const Orderings orderings = reasonable_orderings(task, others, &landmarks);  // between goals too
+  auto [layer, layers] = goal_layers(goals, orderings);
   auto other = [&](std::uint32_t f) {
     auto i = std::lower_bound(others.begin(), others.end(), f);
     return i != others.end() && *i == f ? static_cast<std::size_t>(i - others.begin()) : others.size();
   };
   std::vector<std::vector<std::uint32_t>> before(others.size());  // per landmark: the goals it comes before
-  for (auto [b, a] : reasonable_orderings(task, others, &landmarks)) {
+  for (auto [b, a] : orderings) {
     const std::size_t i = other(b);
     if (i != others.size()) before[i].push_back(a);  // (not one between goals)
   }

@@ -294,17 +294,17 @@ std::vector<std::uint64_t> GroundedTask::pack(const State& s) const {
 State GroundedTask::unpack(const std::uint64_t* bits) const {
   State s;
   for (std::uint32_t f = 0; f < facts_.size(); ++f) {
-    if (test(bits, f)) s.push_back(facts_[f]);
+    if (holds(bits, f)) s.push_back(facts_[f]);
   }
   return s;  // facts_ is in handle order, so s is sorted
 }
 
 bool GroundedTask::applicable(const Operator& op, const std::uint64_t* bits) const {
   for (std::uint32_t f : op.pre) {
-    if (!test(bits, f)) return false;
+    if (!holds(bits, f)) return false;
   }
   for (std::uint32_t f : op.neg) {
-    if (test(bits, f)) return false;
+    if (holds(bits, f)) return false;
   }
   return true;
 }
@@ -355,10 +355,10 @@ void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uin
 bool GroundedTask::is_goal(const std::uint64_t* bits) {
   if (goal_is_ground_) {
     for (std::uint32_t f : goal_pos_) {
-      if (!test(bits, f)) return false;
+      if (!holds(bits, f)) return false;
     }
     for (std::uint32_t f : goal_neg_) {
-      if (test(bits, f)) return false;
+      if (holds(bits, f)) return false;
     }
     return true;
   }

@@ -79,10 +79,11 @@ class GroundedTask {
   // A goal without variables: facts that must hold (goal_facts) and must not.
   bool goal_is_ground() const { return goal_is_ground_; }
   const std::vector<std::uint32_t>& goal_facts() const { return goal_pos_; }
+  // Whether fact f holds in the packed state `bits`.
+  static bool holds(const std::uint64_t* bits, std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; }
 
  private:
   explicit GroundedTask(const Task& task) : task_(task), lifted_(task) {}
-  static bool test(const std::uint64_t* bits, std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; }
 
   const Task& task_;
   LiftedSuccessorGenerator lifted_;  // for goals that are patterns with variables

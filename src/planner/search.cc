@@ -609,8 +609,8 @@ SearchStatus GroundedBestFirstSearch::greedy_step() {
   stats_.best_h = best_[0];
   std::sort(preferred_.begin(), preferred_.end());
   ++stats_.expanded;
+  if (g + 1 >= bound_) return SearchStatus::kInProgress;  // no successor can beat the bound
   gt_.applicable_operators(bits, applicable_);
-  if (g + 1 >= bound_) return SearchStatus::kInProgress;
   for (std::uint32_t o : applicable_) {
     ++stats_.generated;
     gt_.apply(o, states_.bits(id), states_.scratch());
@@ -673,7 +673,7 @@ bool GroundedHillClimbing::at_current_goal(const std::uint64_t* bits) {
   if (!pending_.empty()) return false;
   if (agenda_.empty() || entry_ + 1 == agenda_.size()) return gt_.is_goal(bits);
   return std::all_of(subgoal_.begin(), subgoal_.end(),
-                     [&](std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; });
+                     [&](std::uint32_t f) { return GroundedTask::holds(bits, f); });
 }
 
 void GroundedHillClimbing::note_reached(std::uint32_t sid) {
@@ -686,8 +686,7 @@ void GroundedHillClimbing::note_reached(std::uint32_t sid) {
 }
 
 bool GroundedHillClimbing::reaches_pending(const std::uint64_t* bits) const {
-  return std::any_of(pending_.begin(), pending_.end(),
-                     [&](std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; });
+  return std::any_of(pending_.begin(), pending_.end(), [&](std::uint32_t f) { return GroundedTask::holds(bits, f); });
 }
 
 void GroundedHillClimbing::aim() {
@@ -697,7 +696,7 @@ void GroundedHillClimbing::aim() {
 }
 
 bool GroundedHillClimbing::advance_agenda(const std::uint64_t* bits) {
-  auto holds = [&](std::uint32_t f) { return ((bits[f / 64] >> (f % 64)) & 1U) != 0; };
+  auto holds = [&](std::uint32_t f) { return GroundedTask::holds(bits, f); };
   if (reaches_pending(bits)) {  // reached once: no longer aimed at
     pending_.erase(std::remove_if(pending_.begin(), pending_.end(), holds), pending_.end());
     aim();
@@ -708,7 +707,7 @@ bool GroundedHillClimbing::advance_agenda(const std::uint64_t* bits) {
     subgoal_.insert(subgoal_.end(), agenda_[entry_].begin(), agenda_[entry_].end());
     pending_ = agenda_landmarks_[entry_];  // less those reached on the way here
     pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
-                                  [&](std::uint32_t f) { return holds(f) || ((reached_[f / 64] >> (f % 64)) & 1U); }),
+                                  [&](std::uint32_t f) { return holds(f) || GroundedTask::holds(reached_.data(), f); }),
                    pending_.end());
     aim();
   }
