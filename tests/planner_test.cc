@@ -445,12 +445,45 @@ TEST(Symmetry, KeysFromTheParentAgreeWithKeysFromScratch) {
       ASSERT_EQ(stepped, key) << "step " << step;
       ++kept;
     } else {
+      ASSERT_TRUE(sym.steps_one(o)) << "step " << step;  // one bin's facts change
+      sym.canonicalize_step(next.data(), sym.gather(state.data()), parent_key.data() + words, o, stepped.data());
+      ASSERT_EQ(stepped, key) << "step " << step;
       ++moved;
     }
     state = next;
   }
   EXPECT_GT(kept, 100);   // stack and unstack
   EXPECT_GT(moved, 100);  // pick from a bin, place into one
+}
+
+TEST(Symmetry, OneSignatureReplacedGivesTheKeyFromScratch) {
+  // Every operator of the paper task from many random states (not only
+  // reachable ones): where it changes one bin's facts, the key from the
+  // parent's with that bin's signature replaced is the key from scratch.
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  const GroundedTask& gt = *g.value();
+  ObjectSymmetries sym = ObjectSymmetries::find(*task, gt);
+  const std::size_t words = gt.words(), kw = sym.key_words(), n = gt.num_facts();
+  std::vector<std::uint64_t> state(words), next(words), parent_key(kw), key(kw), stepped(kw);
+  std::mt19937_64 rng(11);
+  int checked = 0;
+  for (int round = 0; round < 300; ++round) {
+    for (auto& w : state) w = rng() & rng() & rng();
+    if (n % 64 != 0) state.back() &= (std::uint64_t{1} << (n % 64)) - 1;
+    sym.canonicalize(state.data(), parent_key.data());
+    for (std::uint32_t o = 0; o < gt.operators().size(); ++o) {
+      if (!sym.steps_one(o)) continue;
+      gt.apply(o, state.data(), next.data());
+      sym.canonicalize(next.data(), key.data());
+      sym.canonicalize_step(next.data(), sym.gather(state.data()), parent_key.data() + words, o, stepped.data());
+      ASSERT_EQ(stepped, key) << "round " << round << ", operator " << o;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10000);
 }
 
 TEST(Symmetry, SameOptimalLengthWithFewerStates) {

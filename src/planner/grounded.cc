@@ -325,6 +325,34 @@ void GroundedTask::applicable_operators(const std::uint64_t* bits, std::vector<s
   std::sort(out.begin(), out.end());
 }
 
+template <std::size_t W>
+void GroundedTask::applicable_operators_fixed(const std::uint64_t* bits, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  for (std::uint32_t o : keyless_) {
+    if (applicable_fixed<W>(o, bits)) out.push_back(o);
+  }
+  for (std::size_t w = 0; w < W; ++w) {
+    for (std::uint64_t word = bits[w] & keys_[w]; word != 0; word &= word - 1) {
+      const std::size_t f = w * 64 + static_cast<std::size_t>(__builtin_ctzll(word));
+      for (std::uint32_t i = key_begin_[f], end = key_begin_[f + 1]; i != end; ++i) {
+        if (applicable_fixed<W>(key_ops_[i], bits)) out.push_back(key_ops_[i]);
+      }
+    }
+  }
+  // In operator order: an insertion sort, as they are few.
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    const std::uint32_t o = out[i];
+    std::size_t j = i;
+    for (; j > 0 && out[j - 1] > o; --j) out[j] = out[j - 1];
+    out[j] = o;
+  }
+}
+
+template void GroundedTask::applicable_operators_fixed<1>(const std::uint64_t*, std::vector<std::uint32_t>&) const;
+template void GroundedTask::applicable_operators_fixed<2>(const std::uint64_t*, std::vector<std::uint32_t>&) const;
+template void GroundedTask::applicable_operators_fixed<3>(const std::uint64_t*, std::vector<std::uint32_t>&) const;
+template void GroundedTask::applicable_operators_fixed<4>(const std::uint64_t*, std::vector<std::uint32_t>&) const;
+
 void GroundedTask::build_masks() {
   auto add = [](std::vector<WordMask>& masks, std::size_t from, std::uint32_t f, bool second) {
     const auto word = static_cast<std::uint32_t>(f / 64);
@@ -343,6 +371,21 @@ void GroundedTask::build_masks() {
     for (std::uint32_t f : op.del) add(eff_masks_, e, f, true);
     pre_begin_.push_back(static_cast<std::uint32_t>(pre_masks_.size()));
     eff_begin_.push_back(static_cast<std::uint32_t>(eff_masks_.size()));
+  }
+  keys_.assign(words_, 0);
+  for (std::size_t f = 0; f + 1 < key_begin_.size(); ++f) {
+    if (key_begin_[f + 1] != key_begin_[f]) keys_[f / 64] |= std::uint64_t{1} << (f % 64);
+  }
+  if (words_ > kDenseWords) return;
+  const std::size_t w = words_;
+  dense_.assign(ops_.size() * 4 * w, 0);
+  for (std::size_t o = 0; o < ops_.size(); ++o) {
+    std::uint64_t* m = dense_.data() + o * 4 * w;
+    auto set = [&](std::size_t row, std::uint32_t f) { m[row * w + f / 64] |= std::uint64_t{1} << (f % 64); };
+    for (std::uint32_t f : ops_[o].pre) set(0, f);
+    for (std::uint32_t f : ops_[o].neg) set(1, f);
+    for (std::uint32_t f : ops_[o].add) set(2, f);
+    for (std::uint32_t f : ops_[o].del) set(3, f);
   }
 }
 

@@ -72,6 +72,23 @@ class GroundedTask {
       out[m->word] = (out[m->word] & ~m->b) | m->a;
     }
   }
+  // The same for states of W words (W = words(), at most kDenseWords), known
+  // when compiled: each operator's masks are W words each, the loops unroll.
+  static constexpr std::size_t kDenseWords = 4;
+  template <std::size_t W>
+  bool applicable_fixed(std::uint32_t o, const std::uint64_t* bits) const {
+    const std::uint64_t* m = dense_.data() + o * 4 * W;  // must hold, must not, added, deleted
+    std::uint64_t fails = 0;
+    for (std::size_t i = 0; i < W; ++i) fails |= ((bits[i] & m[i]) ^ m[i]) | (bits[i] & m[W + i]);
+    return fails == 0;
+  }
+  template <std::size_t W>
+  void apply_fixed(std::uint32_t o, const std::uint64_t* bits, std::uint64_t* out) const {
+    const std::uint64_t* m = dense_.data() + o * 4 * W + 2 * W;
+    for (std::size_t i = 0; i < W; ++i) out[i] = (bits[i] & ~m[W + i]) | m[i];
+  }
+  template <std::size_t W>
+  void applicable_operators_fixed(const std::uint64_t* bits, std::vector<std::uint32_t>& out) const;
   // The goal test; falls back on the matcher for goals with variables.
   bool is_goal(const std::uint64_t* bits);
   // False when some fact the goal needs can never hold.
@@ -101,6 +118,10 @@ class GroundedTask {
   };
   std::vector<WordMask> pre_masks_, eff_masks_;
   std::vector<std::uint32_t> pre_begin_, eff_begin_;
+  // With at most kDenseWords words: per operator 4 rows of words() words.
+  std::vector<std::uint64_t> dense_;
+  // The facts that key some operator (words() words).
+  std::vector<std::uint64_t> keys_;
   void build_masks();
   std::vector<std::vector<std::uint32_t>> achievers_;   // fact -> operators adding it
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition

@@ -225,9 +225,11 @@ PackedStates::PackedStates(std::size_t words, const ObjectSymmetries* symmetries
       slots_(std::size_t{1} << 10, 0),
       log_capacity_(10) {}
 
+template <std::size_t W, std::size_t S>
 std::uint64_t PackedStates::hash_words(const std::uint64_t* w) const {
+  const std::size_t n = W != 0 ? W + S : key_words_;
   std::uint64_t h = 0x243f6a8885a308d3ULL;
-  for (std::size_t i = 0; i < key_words_; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     h = (h ^ w[i]) * 0x9e3779b97f4a7c15ULL;
     h ^= h >> 29;
   }
@@ -238,22 +240,22 @@ std::size_t PackedStates::bytes() const {
   return data_.bytes() + (symmetries_ ? sigs_.bytes() : 0) + links_.bytes() + slots_.capacity() * sizeof(std::uint64_t);
 }
 
+template <std::size_t W, std::size_t S>
 bool PackedStates::same_key(std::uint32_t id, const std::uint64_t* key) const {
+  const std::size_t words = W != 0 ? W : words_;
   const std::uint64_t* b = data_[id];
-  if (symmetries_ == nullptr) {
-    for (std::size_t i = 0; i < words_; ++i) {
+  if (W != 0 ? S == 0 : symmetries_ == nullptr) {
+    for (std::size_t i = 0; i < words; ++i) {
       if (b[i] != key[i]) return false;
     }
     return true;
   }
-  for (std::size_t i = 0; i < words_; ++i) {
-    if ((b[i] & outside_[i]) != key[i]) return false;
-  }
+  std::uint64_t differ = 0;  // a few words: compared at once, without a branch each
+  for (std::size_t i = 0; i < words; ++i) differ |= (b[i] & outside_[i]) ^ key[i];
   const std::uint64_t* sig = sigs_[id];
-  for (std::size_t i = 0; i < sig_words_; ++i) {
-    if (sig[i] != key[words_ + i]) return false;
-  }
-  return true;
+  const std::size_t sig_words = W != 0 ? S : sig_words_;
+  for (std::size_t i = 0; i < sig_words; ++i) differ |= sig[i] ^ key[words + i];
+  return differ == 0;
 }
 
 void PackedStates::grow() {
@@ -270,21 +272,29 @@ void PackedStates::grow() {
   log_capacity_ = log;
 }
 
+template <std::size_t W, std::size_t S>
 const std::uint64_t* PackedStates::make_key(const std::uint64_t* bits, std::uint32_t parent, std::uint32_t op,
                                             std::uint64_t* key_out, std::uint64_t& tag) const {
   const std::uint64_t* key = bits;
-  if (symmetries_) {
+  if (W != 0 ? S != 0 : symmetries_ != nullptr) {
     if (size_ != 0 && symmetries_->keeps_signatures(op)) {
-      symmetries_->canonicalize_from(bits, sigs_[parent], key_out);
+      symmetries_->canonicalize_from<W>(bits, sigs_[parent], key_out);
+    } else if (size_ != 0 && symmetries_->steps_one(op)) {
+      if (gathered_of_ != parent) {  // once per expanded state
+        gathered_ = symmetries_->gather(data_[parent]);
+        gathered_of_ = parent;
+      }
+      symmetries_->canonicalize_step<W>(bits, gathered_, sigs_[parent], op, key_out);
     } else {
       symmetries_->canonicalize(bits, key_out);
     }
     key = key_out;
   }
-  tag = hash_words(key) & 0xffffffff00000000ULL;
+  tag = hash_words<W, S>(key) & 0xffffffff00000000ULL;
   return key;
 }
 
+template <std::size_t W, std::size_t S>
 std::pair<std::uint32_t, bool> PackedStates::place(const std::uint64_t* bits, const std::uint64_t* key,
                                                    std::uint64_t tag, std::uint32_t parent, std::uint32_t op) {
   const std::size_t mask = slots_.size() - 1;
@@ -294,13 +304,19 @@ std::pair<std::uint32_t, bool> PackedStates::place(const std::uint64_t* bits, co
     if (slot == 0) break;
     if ((slot & 0xffffffff00000000ULL) == tag) {
       const auto id = static_cast<std::uint32_t>(slot) - 1;
-      if (same_key(id, key)) return {id, false};
+      if (same_key<W, S>(id, key)) return {id, false};
     }
   }
   // New: stored, and the table grows past 5/8 full.
   const auto id = static_cast<std::uint32_t>(size_++);
-  data_.push_back(bits);
-  if (symmetries_) sigs_.push_back(key + words_);
+  const std::size_t words = W != 0 ? W : words_;
+  std::uint64_t* stored = data_.push_back();
+  for (std::size_t w = 0; w < words; ++w) stored[w] = bits[w];
+  if (W != 0 ? S != 0 : symmetries_ != nullptr) {
+    const std::size_t sig_words = W != 0 ? S : sig_words_;
+    std::uint64_t* sig = sigs_.push_back();
+    for (std::size_t w = 0; w < sig_words; ++w) sig[w] = key[words + w];
+  }
   std::uint32_t* link = links_.push_back();
   link[0] = parent;
   link[1] = op;
@@ -311,8 +327,8 @@ std::pair<std::uint32_t, bool> PackedStates::place(const std::uint64_t* bits, co
 
 std::pair<std::uint32_t, bool> PackedStates::insert(std::uint32_t parent, std::uint32_t op) {
   std::uint64_t tag = 0;
-  const std::uint64_t* key = make_key(scratch_.data(), parent, op, key_scratch_.data(), tag);
-  return place(scratch_.data(), key, tag, parent, op);
+  const std::uint64_t* key = make_key<0, 0>(scratch_.data(), parent, op, key_scratch_.data(), tag);
+  return place<0, 0>(scratch_.data(), key, tag, parent, op);
 }
 
 void PackedStates::begin_batch(std::size_t n) {
@@ -323,9 +339,11 @@ void PackedStates::begin_batch(std::size_t n) {
   }
 }
 
-void PackedStates::stage(std::size_t k, std::uint32_t parent, std::uint32_t op) {
+template <std::size_t W, std::size_t S>
+void PackedStates::stage_fixed(std::size_t k, std::uint32_t parent, std::uint32_t op) {
   std::uint64_t tag = 0;
-  make_key(batch(k), parent, op, batch_keys_.data() + k * key_words_, tag);
+  const std::size_t kw = W != 0 ? W + S : key_words_;
+  make_key<W, S>(batch_bits_.data() + k * (W != 0 ? W : words_), parent, op, batch_keys_.data() + k * kw, tag);
   batch_tags_[k] = tag;
   __builtin_prefetch(slots_.data() + (tag >> (64 - log_capacity_)));
 }
@@ -343,9 +361,20 @@ void PackedStates::fetch_staged(std::size_t k) const {
   }
 }
 
+template <std::size_t W, std::size_t S>
+std::pair<std::uint32_t, bool> PackedStates::insert_staged_fixed(std::size_t k, std::uint32_t parent,
+                                                                 std::uint32_t op) {
+  const bool keyed = W != 0 ? S != 0 : symmetries_ != nullptr;
+  const std::size_t kw = W != 0 ? W + S : key_words_;
+  const std::uint64_t* bits = batch_bits_.data() + k * (W != 0 ? W : words_);
+  const std::uint64_t* key = keyed ? batch_keys_.data() + k * kw : bits;
+  return place<W, S>(bits, key, batch_tags_[k], parent, op);
+}
+
+void PackedStates::stage(std::size_t k, std::uint32_t parent, std::uint32_t op) { stage_fixed<0, 0>(k, parent, op); }
+
 std::pair<std::uint32_t, bool> PackedStates::insert_staged(std::size_t k, std::uint32_t parent, std::uint32_t op) {
-  const std::uint64_t* key = symmetries_ ? batch_keys_.data() + k * key_words_ : batch(k);
-  return place(batch(k), key, batch_tags_[k], parent, op);
+  return insert_staged_fixed<0, 0>(k, parent, op);
 }
 
 std::vector<Transition> PackedStates::path(std::uint32_t id, const GroundedTask& g) const {
@@ -385,7 +414,22 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     stats_.states = 1;
     if (g_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
     if (!g_.goal_reachable()) return SearchStatus::kUnsolvable;
+    // The inner loop compiled for the state's size, where it is small.
+    const std::size_t w = states_.words(), s = states_.signature_words();
+    using Step = SearchStatus (GroundedBreadthFirstSearch::*)();
+    static constexpr Step kFixed[4][2] = {
+        {&GroundedBreadthFirstSearch::expand<1, 0>, &GroundedBreadthFirstSearch::expand<1, 1>},
+        {&GroundedBreadthFirstSearch::expand<2, 0>, &GroundedBreadthFirstSearch::expand<2, 1>},
+        {&GroundedBreadthFirstSearch::expand<3, 0>, &GroundedBreadthFirstSearch::expand<3, 1>},
+        {&GroundedBreadthFirstSearch::expand<4, 0>, &GroundedBreadthFirstSearch::expand<4, 1>}};
+    static_assert(GroundedTask::kDenseWords == 4);
+    expand_ = w >= 1 && w <= 4 && s <= 1 ? kFixed[w - 1][s] : &GroundedBreadthFirstSearch::expand<0, 0>;
   }
+  return (this->*expand_)();
+}
+
+template <std::size_t W, std::size_t S>
+SearchStatus GroundedBreadthFirstSearch::expand() {
   if (layer_pos_ == layer_.size()) {  // the next depth (see order_layer)
     const std::size_t from = next_layer_, to = states_.size();
     if (from == to) return SearchStatus::kUnsolvable;
@@ -406,24 +450,33 @@ SearchStatus GroundedBreadthFirstSearch::step() {
   }
   const std::uint32_t id = layer_[layer_pos_++];
   ++stats_.expanded;
-  g_.applicable_operators(states_.bits(id), applicable_);
+  const std::uint64_t* bits = states_.bits(id);
+  if constexpr (W != 0) {
+    g_.applicable_operators_fixed<W>(bits, applicable_);
+  } else {
+    g_.applicable_operators(bits, applicable_);
+  }
   // The state this one came from: the successor that undoes the step is a
   // known duplicate, told by comparing the words, before any hashing.
   const std::uint64_t* back = id != 0 ? states_.bits(states_.parent(id)) : nullptr;
-  const std::size_t words = states_.words();
+  const std::size_t words = W != 0 ? W : states_.words();
   states_.begin_batch(applicable_.size());
+  stats_.generated += applicable_.size();
   std::size_t n = 0;
   for (std::uint32_t o : applicable_) {
-    ++stats_.generated;
     std::uint64_t* next = states_.batch(n);
-    g_.apply(o, states_.bits(id), next);
+    if constexpr (W != 0) {
+      g_.apply_fixed<W>(o, bits, next);
+    } else {
+      g_.apply(o, bits, next);
+    }
     if (back != nullptr && same_words(next, back, words)) continue;
-    states_.stage(n, id, o);
+    states_.stage_fixed<W, S>(n, id, o);
     applicable_[n++] = o;
   }
   for (std::size_t k = 0; k < n; ++k) states_.fetch_staged(k);
   for (std::size_t k = 0; k < n; ++k) {
-    auto [sid, fresh] = states_.insert_staged(k, id, applicable_[k]);
+    auto [sid, fresh] = states_.insert_staged_fixed<W, S>(k, id, applicable_[k]);
     if (!fresh) continue;
     ++stats_.states;
     if (g_.is_goal(states_.bits(sid))) {

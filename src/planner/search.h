@@ -185,6 +185,15 @@ class PackedStates {
   // first slot that agrees with successor k names.
   void fetch_staged(std::size_t k) const;
   std::pair<std::uint32_t, bool> insert_staged(std::size_t k, std::uint32_t parent, std::uint32_t op);
+  // The same for states of W words (W = words()) and keys of S more words
+  // (S = 0 without symmetries, else key_words() - words()), known when
+  // compiled: the loops over words unroll. W = 0: any size.
+  template <std::size_t W, std::size_t S>
+  void stage_fixed(std::size_t k, std::uint32_t parent, std::uint32_t op);
+  template <std::size_t W, std::size_t S>
+  std::pair<std::uint32_t, bool> insert_staged_fixed(std::size_t k, std::uint32_t parent, std::uint32_t op);
+  // The signature words of the keys (0 without symmetries).
+  std::size_t signature_words() const { return symmetries_ ? sig_words_ : 0; }
   // The transitions from state 0 to `id`.
   std::vector<Transition> path(std::uint32_t id, const GroundedTask& g) const;
   std::size_t bytes() const;
@@ -192,13 +201,18 @@ class PackedStates {
  private:
   // With symmetries a key is the state's facts outside the classes (read
   // from data_ through the mask) and its signatures (kept in sigs_).
+  // (All with W and S as in stage_fixed().)
+  template <std::size_t W, std::size_t S>
   bool same_key(std::uint32_t id, const std::uint64_t* key) const;
   // The key of `bits` (written to `key_out` with symmetries, else `bits`
   // itself) and the upper 32 bits of its hash.
+  template <std::size_t W, std::size_t S>
   const std::uint64_t* make_key(const std::uint64_t* bits, std::uint32_t parent, std::uint32_t op,
                                 std::uint64_t* key_out, std::uint64_t& tag) const;
+  template <std::size_t W, std::size_t S>
   std::pair<std::uint32_t, bool> place(const std::uint64_t* bits, const std::uint64_t* key, std::uint64_t tag,
                                        std::uint32_t parent, std::uint32_t op);
+  template <std::size_t W, std::size_t S>
   std::uint64_t hash_words(const std::uint64_t* w) const;
   void grow();
 
@@ -214,6 +228,9 @@ class PackedStates {
   std::vector<std::uint64_t> scratch_, key_scratch_;
   std::vector<std::uint64_t> batch_bits_, batch_keys_, batch_tags_;
   std::vector<std::uint64_t> slots_;  // 0 = empty, else hash32 << 32 | (id + 1)
+  // The unsorted signatures of the state last expanded (see make_key).
+  mutable std::uint32_t gathered_of_ = ~std::uint32_t{0};
+  mutable std::uint64_t gathered_ = 0;
   unsigned log_capacity_ = 0;
 };
 
@@ -231,6 +248,12 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   std::size_t memory_bytes() const override { return states_.bytes(); }
 
  private:
+  // One expansion, for states of W words and keys of S more (see
+  // PackedStates::stage_fixed); step() picks the instance once.
+  template <std::size_t W, std::size_t S>
+  SearchStatus expand();
+  SearchStatus (GroundedBreadthFirstSearch::*expand_)() = nullptr;
+
   GroundedTask& g_;
   PackedStates states_;
   std::vector<std::uint32_t> applicable_;

@@ -122,8 +122,50 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
                          std::any_of(o.del.begin(), o.del.end(), in_class);
       sym.keeps_.push_back(moves ? 0 : 1);
     }
+    sym.build_steps(g);
   }
   return sym;
+}
+
+void ObjectSymmetries::build_steps(const GroundedTask& g) {
+  if (sig_words_ != 1 || lookups_.empty()) return;  // the one-word fast path only
+  // Where each class fact sits: class, member, template.
+  struct Place {
+    std::size_t cls, member, templ;
+  };
+  absl::flat_hash_map<std::uint32_t, Place> place;
+  for (std::size_t ci = 0; ci < classes_.size(); ++ci) {
+    const Class& c = classes_[ci];
+    for (std::size_t s = 0; s < c.slot.size(); ++s) {
+      if (c.slot[s] >= 0) place[static_cast<std::uint32_t>(c.slot[s])] = Place{ci, s / c.templates, s % c.templates};
+    }
+  }
+  steps_.assign(g.operators().size(), Step{});
+  for (std::size_t o = 0; o < g.operators().size(); ++o) {
+    const Operator& op = g.operators()[o];
+    Step st;
+    std::size_t cls = 0, member = 0;
+    bool one = true, any = false;
+    auto note = [&](std::uint32_t f, bool adds) {
+      auto it = place.find(f);
+      if (it == place.end()) return;
+      if (any && (it->second.cls != cls || it->second.member != member)) one = false;
+      any = true;
+      cls = it->second.cls;
+      member = it->second.member;
+      (adds ? st.set : st.clear) |= std::uint64_t{1} << it->second.templ;
+    };
+    for (std::uint32_t f : op.add) note(f, true);
+    for (std::uint32_t f : op.del) note(f, false);
+    if (!any || !one) continue;
+    std::size_t base = 0;
+    for (std::size_t ci = 0; ci < cls; ++ci) base += classes_[ci].members.size() * classes_[ci].templates;
+    st.k = static_cast<std::uint8_t>(classes_[cls].members.size());
+    st.t = static_cast<std::uint8_t>(classes_[cls].templates);
+    st.base = static_cast<std::uint8_t>(base);
+    st.member = static_cast<std::uint8_t>(member);
+    steps_[o] = st;
+  }
 }
 
 namespace {
@@ -297,13 +339,6 @@ void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* ou
     for (std::size_t i = 0; i < k; ++i) or_field(key, base + i * t, t, member[i]);
     base += k * t;
   }
-}
-
-void ObjectSymmetries::canonicalize_from(const std::uint64_t* bits, const std::uint64_t* parent_signatures,
-                                         std::uint64_t* out) const {
-  const std::size_t words = words_;
-  for (std::size_t w = 0; w < words; ++w) out[w] = bits[w] & outside_[w];
-  std::copy(parent_signatures, parent_signatures + sig_words_, out + words);
 }
 
 }  // namespace atomplan::planner

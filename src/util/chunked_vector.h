@@ -24,9 +24,7 @@ class ChunkedVector {
 
   // Appends a record (uninitialised for trivial T) and returns it.
   T* push_back() {
-    if ((size_ >> kChunkShift) == chunks_.size()) {
-      chunks_.push_back(std::make_unique_for_overwrite<T[]>((std::size_t{1} << kChunkShift) * stride_));
-    }
+    if ((size_ >> kChunkShift) == chunks_.size()) [[unlikely]] add_chunk();
     return (*this)[size_++];
   }
   void push_back(const T* record) {
@@ -37,6 +35,10 @@ class ChunkedVector {
 
  private:
   static constexpr std::size_t kMask = (std::size_t{1} << kChunkShift) - 1;
+  // Out of line: the common push_back stays small enough to inline.
+  [[gnu::noinline]] void add_chunk() {
+    chunks_.push_back(std::make_unique_for_overwrite<T[]>((std::size_t{1} << kChunkShift) * stride_));
+  }
   std::size_t stride_;
   std::size_t size_ = 0;
   std::vector<std::unique_ptr<T[]>> chunks_;
