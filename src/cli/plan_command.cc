@@ -53,9 +53,12 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   c->add_option("--max-expansions", o.max_expansions, "Expansions before the search gives up (-1: no limit)")
       ->capture_default_str();
   c->add_flag("-q,--quiet", o.quiet, "No statistics or progress on stderr");
-  c->footer(planner::search_help() +
-            "\nExit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
-            "4 a limit was reached without a plan.");
+  // Written only when help is asked for (the registries' listing is long).
+  c->footer([] {
+    return planner::search_help() +
+           "\nExit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
+           "4 a limit was reached without a plan.";
+  });
   return c;
 }
 

@@ -391,6 +391,15 @@ std::vector<Transition> PackedStates::path(std::uint32_t id, const GroundedTask&
 
 namespace {
 
+// The bits set in `w`, without the library call that __builtin_popcountll
+// is when the compiler may not assume the POPCNT instruction.
+int bit_count(std::uint64_t w) {
+  w = w - ((w >> 1) & 0x5555555555555555ULL);
+  w = (w & 0x3333333333333333ULL) + ((w >> 2) & 0x3333333333333333ULL);
+  w = (w + (w >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
+  return static_cast<int>((w * 0x0101010101010101ULL) >> 56);
+}
+
 // std::equal calls memcmp for a state of two or three words.
 bool same_words(const std::uint64_t* a, const std::uint64_t* b, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -443,7 +452,7 @@ SearchStatus GroundedBreadthFirstSearch::expand() {
     order_layer(from, to, [&](std::uint32_t i) {
       const std::uint64_t* b = states_.bits(i);
       int held = 0;
-      for (std::size_t w = 0; w < goal_mask_.size(); ++w) held += __builtin_popcountll(b[w] & goal_mask_[w]);
+      for (std::size_t w = 0; w < goal_mask_.size(); ++w) held += bit_count(b[w] & goal_mask_[w]);
       return held;
     }, layer_);
     layer_pos_ = 0;
@@ -474,7 +483,9 @@ SearchStatus GroundedBreadthFirstSearch::expand() {
     states_.stage_fixed<W, S>(n, id, o);
     applicable_[n++] = o;
   }
-  for (std::size_t k = 0; k < n; ++k) states_.fetch_staged(k);
+  if (states_.large()) {  // a table beyond the caches: its misses overlap
+    for (std::size_t k = 0; k < n; ++k) states_.fetch_staged(k);
+  }
   for (std::size_t k = 0; k < n; ++k) {
     auto [sid, fresh] = states_.insert_staged_fixed<W, S>(k, id, applicable_[k]);
     if (!fresh) continue;

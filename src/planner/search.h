@@ -184,6 +184,9 @@ class PackedStates {
   // Optional, between stage() and insert_staged(): fetches the state the
   // first slot that agrees with successor k names.
   void fetch_staged(std::size_t k) const;
+  // Whether the table has outgrown the caches (256 K slots, 2 MB), so that
+  // fetch_staged() pays.
+  bool large() const { return log_capacity_ > 18; }
   std::pair<std::uint32_t, bool> insert_staged(std::size_t k, std::uint32_t parent, std::uint32_t op);
   // The same for states of W words (W = words()) and keys of S more words
   // (S = 0 without symmetries, else key_words() - words()), known when
