@@ -52,6 +52,13 @@ contains plan-paper-task "$tmp/out" '(unstack (ConceptNode "SnapRing1") (Concept
 contains plan-paper-task "$tmp/err" "expanded"
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan length"; fails=$((fails+1)); }
 cmp -s "$tmp/out" "$tmp/plan.txt" && passes=$((passes+1)) || { echo "FAIL plan-file differs"; fails=$((fails+1)); }
+contains plan-paper-task "$tmp/err" "perimeter 2"
+# The plain breadth-first search (no perimeter): the same 10 steps, the 4,039 expansions of the bench tables.
+check plan-no-perimeter 0 "$bin" plan "$dom" "$paper" --perimeter 0
+[ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan-no-perimeter length"; fails=$((fails+1)); }
+contains plan-no-perimeter "$tmp/err" "expanded 4039,"
+check plan-bad-perimeter 2 "$bin" plan "$dom" "$paper" --perimeter 99
+contains plan-bad-perimeter "$tmp/err" "--perimeter"
 check validate-own-plan 0 "$bin" validate "$dom" "$paper" "$tmp/plan.txt"
 contains validate-own-plan "$tmp/out" "reaches the goal in 10 steps"
 head -n 3 "$tmp/plan.txt" >"$tmp/short.txt"

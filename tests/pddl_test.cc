@@ -36,15 +36,17 @@ Result<std::shared_ptr<planner::Task>> load(const std::string& d, const std::str
 
 // Plans with grounded BFS and checks the plan by replaying it through the
 // matcher from the FF-format text, as `atomplan validate` does.
-std::size_t plan_length(const std::string& d, const std::string& p) {
+std::size_t plan_length(const std::string& d, const std::string& p, unsigned perimeter = 0,
+                        long long* expanded = nullptr) {
   auto task = load(d, p);
   EXPECT_TRUE(task.ok()) << (task.ok() ? "" : task.error().to_string());
   if (!task.ok()) return 0;
   auto g = planner::GroundedTask::ground(*task.value());
   EXPECT_TRUE(g.ok());
   planner::ObjectSymmetries sym = planner::ObjectSymmetries::find(*task.value(), *g.value());
-  planner::GroundedBreadthFirstSearch search(*task.value(), *g.value(), {}, &sym);
+  planner::GroundedBreadthFirstSearch search(*task.value(), *g.value(), {}, &sym, perimeter);
   EXPECT_EQ(search.run(), SearchStatus::kSolved);
+  if (expanded != nullptr) *expanded = search.statistics().expanded;
   std::string text;
   for (const planner::Transition& t : search.plan()) {
     const planner::Action& a = task.value()->actions[static_cast<std::size_t>(t.action)];
@@ -64,6 +66,27 @@ TEST(Pddl, IpcBlocksWorldOptimalLengths) {
   EXPECT_EQ(plan_length(domain, shared("ipc2000-blocks/track1/probBLOCKS-4-0.pddl")), 6u);
   EXPECT_EQ(plan_length(domain, shared("ipc2000-blocks/track1/probBLOCKS-5-0.pddl")), 12u);
   EXPECT_EQ(plan_length(domain, shared("ipc2000-blocks/track1/probBLOCKS-6-0.pddl")), 12u);
+}
+
+TEST(Pddl, PerimeterSearchKeepsTheOptimalLengths) {
+  // IPC blocks (partial goals), the paper task, and negative preconditions:
+  // each perimeter depth gives the plain search's length with fewer expansions.
+  const std::string blocks = shared("ipc2000-blocks/domain.pddl");
+  const std::vector<std::pair<std::string, std::string>> tasks = {
+      {blocks, shared("ipc2000-blocks/track1/probBLOCKS-4-0.pddl")},
+      {blocks, shared("ipc2000-blocks/track1/probBLOCKS-5-1.pddl")},
+      {blocks, shared("ipc2000-blocks/track1/probBLOCKS-6-2.pddl")},
+      {shared("paper-assembly/domain.pddl"), shared("paper-assembly/problem.pddl")},
+      {data("rooms-domain.pddl"), data("rooms-problem.pddl")}};
+  for (const auto& [d, p] : tasks) {
+    long long plain_expanded = 0;
+    const std::size_t plain = plan_length(d, p, 0, &plain_expanded);
+    for (unsigned depth : {1u, 2u, 3u}) {
+      long long expanded = 0;
+      EXPECT_EQ(plan_length(d, p, depth, &expanded), plain) << p << ", depth " << depth;
+      EXPECT_LT(expanded, plain_expanded) << p << ", depth " << depth;
+    }
+  }
 }
 
 TEST(Pddl, ThePaperTaskInPddlHasTheSameOptimum) {

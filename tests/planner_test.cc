@@ -9,6 +9,8 @@
 #include <set>
 
 #include "atomese/writer.h"
+#include "planner/heuristics.h"
+#include "planner/perimeter.h"
 #include "planner/search.h"
 #include "planner/successors.h"
 #include "planner/symmetry.h"
@@ -484,6 +486,125 @@ TEST(Symmetry, OneSignatureReplacedGivesTheKeyFromScratch) {
     }
   }
   EXPECT_GT(checked, 10000);
+}
+
+TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
+  // States along random walks of the three-blocks and paper tasks: the
+  // perimeter's distance is the length of a shortest plan from the state (by
+  // A* with the blind heuristic from it) when that is at most its depth, and
+  // -1 otherwise; the operators it gives reach the goal in that many steps.
+  for (const char* problem : {"tests/data/three-blocks.scm", "examples/paper-assembly/problem.scm"}) {
+    auto task = load({domain(), src(problem)});
+    ASSERT_TRUE(task);
+    auto g = GroundedTask::ground(*task);
+    ASSERT_TRUE(g.ok());
+    GroundedTask& gt = *g.value();
+    for (unsigned depth : {1u, 2u, 3u}) {
+      GoalPerimeter perimeter = GoalPerimeter::build(gt, depth);
+      ASSERT_EQ(perimeter.depth(), depth) << problem;
+      std::vector<std::uint64_t> state = gt.pack(task->initial), next(gt.words());
+      std::mt19937_64 rng(depth);
+      std::vector<std::uint32_t> ops;
+      int within = 0, beyond = 0;
+      for (int step = 0; step < 40; ++step) {
+        auto blind = make_heuristic("blind", gt);
+        ASSERT_TRUE(blind.ok());
+        GroundedBestFirstSearch astar(*task, gt, {}, GroundedBestFirstSearch::Kind::kAStar, std::move(blind.value()));
+        astar.set_start(state);
+        ASSERT_EQ(astar.run(), SearchStatus::kSolved) << problem;
+        const int truth = static_cast<int>(astar.plan().size());
+        std::uint32_t member = 0;
+        const int d = perimeter.distance(state.data(), member);
+        if (truth <= static_cast<int>(depth)) {
+          ASSERT_EQ(d, truth) << problem << ", depth " << depth << ", step " << step;
+          std::vector<std::uint64_t> s = state;
+          const std::vector<std::uint32_t> to_goal = perimeter.path_to_goal(member);
+          ASSERT_EQ(static_cast<int>(to_goal.size()), d);
+          for (std::uint32_t o : to_goal) {
+            ASSERT_TRUE(gt.applicable(o, s.data()));
+            gt.apply(o, s.data(), next.data());
+            s = next;
+          }
+          EXPECT_TRUE(gt.is_goal(s.data()));
+          ++within;
+        } else {
+          ASSERT_EQ(d, -1) << problem << ", depth " << depth << ", step " << step;
+          ++beyond;
+        }
+        // Walk on, mostly along a shortest plan, so that near states come up.
+        gt.applicable_operators(state.data(), ops);
+        ASSERT_FALSE(ops.empty());
+        std::uint32_t o = ops[rng() % ops.size()];
+        if (step % 4 != 0 && !astar.plan().empty()) {
+          const Transition& first = astar.plan().front();
+          for (std::uint32_t c : ops) {
+            if (gt.operators()[c].action == first.action && gt.operators()[c].values == first.values) o = c;
+          }
+        }
+        gt.apply(o, state.data(), next.data());
+        state = next;
+      }
+      EXPECT_GT(within, 0) << problem << ", depth " << depth;
+      EXPECT_GT(beyond, 0) << problem << ", depth " << depth;
+    }
+  }
+}
+
+TEST(Perimeter, BreadthFirstSearchFindsShortestPlansWithFewerExpansions) {
+  // The same lengths as plain breadth-first search, valid plans, fewer
+  // expansions; a cap on the partial states makes the perimeter shallower.
+  for (const char* problem : {"examples/paper-assembly/problem.scm", "tests/data/three-blocks.scm",
+                              "tests/data/layer-order.scm"}) {
+    auto task = load({domain(), src(problem)});
+    ASSERT_TRUE(task);
+    auto g = GroundedTask::ground(*task);
+    ASSERT_TRUE(g.ok());
+    ObjectSymmetries sym = ObjectSymmetries::find(*task, *g.value());
+    GroundedBreadthFirstSearch plain(*task, *g.value(), {}, &sym, 0);
+    ASSERT_EQ(plain.run(), SearchStatus::kSolved) << problem;
+    for (unsigned depth : {1u, 2u, 3u}) {
+      GroundedBreadthFirstSearch bfs(*task, *g.value(), {}, &sym, depth);
+      ASSERT_EQ(bfs.run(), SearchStatus::kSolved) << problem;
+      EXPECT_EQ(bfs.plan().size(), plain.plan().size()) << problem << ", depth " << depth;
+      EXPECT_EQ(bfs.statistics().perimeter, static_cast<int>(std::min<std::size_t>(depth, plain.plan().size())))
+          << problem;
+      if (plain.plan().size() > depth) {
+        EXPECT_LT(bfs.statistics().expanded, plain.statistics().expanded) << problem << ", depth " << depth;
+      }
+      std::vector<PlanStep> steps;
+      for (const Transition& t : bfs.plan()) {
+        const Action& a = task->actions[static_cast<std::size_t>(t.action)];
+        steps.push_back(PlanStep{a.name, task->step_args(a, t.values), 0});
+      }
+      EXPECT_TRUE(validate_plan(*task, steps).valid) << problem << ", depth " << depth;
+    }
+  }
+  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  GoalPerimeter small = GoalPerimeter::build(*g.value(), 3, /*max_members=*/200);
+  EXPECT_EQ(small.depth(), 2u);  // the third level has some 2,400 partial states
+  EXPECT_LE(small.size(), 201u);
+}
+
+TEST(Perimeter, GoalsWithVariablesAndUnsolvableTasks) {
+  // No perimeter for a goal with variables (the goal test alone); an
+  // unsolvable task is still proven so.
+  auto task = load({domain(), src("tests/data/variable-goal.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  EXPECT_TRUE(GoalPerimeter::build(*g.value(), 2).empty());
+  GroundedBreadthFirstSearch bfs(*task, *g.value(), {}, nullptr, 2);
+  EXPECT_EQ(bfs.run(), SearchStatus::kSolved);
+  EXPECT_EQ(bfs.statistics().perimeter, 0);
+  auto cycle = load({domain(), src("tests/data/impossible-cycle.scm")});
+  ASSERT_TRUE(cycle);
+  auto gc = GroundedTask::ground(*cycle);
+  ASSERT_TRUE(gc.ok());
+  GroundedBreadthFirstSearch none(*cycle, *gc.value(), {}, nullptr, 2);
+  EXPECT_EQ(none.run(), SearchStatus::kUnsolvable);
 }
 
 TEST(Symmetry, SameOptimalLengthWithFewerStates) {

@@ -29,6 +29,7 @@ struct PlanOptions {
   std::string alias;
   std::string engine = "auto";
   bool no_symmetry = false;
+  unsigned perimeter = 2;  // planner::GroundedBreadthFirstSearch::kDefaultPerimeter
   bool json = false;
   std::string plan_file;
   double time_limit = 60;

@@ -46,6 +46,12 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
       ->capture_default_str();
   c->add_flag("--no-symmetry", o.no_symmetry,
               "Grounded bfs: do not merge states that differ only by interchangeable objects (e.g. empty bins)");
+  c->add_option("--perimeter", o.perimeter,
+                "Grounded bfs: test new states against the partial states this many steps from the goal, found by "
+                "regressing it (perimeter search; the same shortest plans, the last layers never expanded; 0: the "
+                "goal alone, as a plain breadth-first search)")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
   c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
   c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
   c->add_option("--time-limit", o.time_limit, "Seconds before the search gives up")->capture_default_str();
@@ -155,7 +161,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   }
   planner::ObjectSymmetries symmetries;
   if (grounded && !o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
-  auto made = planner::make_search(spec.value(), {task, grounded.get(), gen, &symmetries, limits});
+  auto made = planner::make_search(spec.value(), {task, grounded.get(), gen, &symmetries, limits, o.perimeter});
   if (!made) {
     std::cerr << "atomplan: " << made.error().message << "\n";
     return kExitBadInput;
@@ -182,6 +188,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     line << "search " << search_text << " (" << engine;
     if (grounded) line << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
     for (const auto& cls : symmetries.classes()) line << ", " << cls.size() << " interchangeable objects";
+    if (st.perimeter > 0) line << ", perimeter " << st.perimeter << " (" << st.perimeter_states << " partial states)";
     line << "): " << planner::to_string(status) << "; " << (search_name == "paper" ? "iterations (expanded) " : "expanded ")
          << st.expanded << ", generated " << st.generated << ", states " << st.states;
     if (st.evaluated > 0) line << ", evaluated " << st.evaluated;

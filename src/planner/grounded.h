@@ -96,6 +96,7 @@ class GroundedTask {
   // A goal without variables: facts that must hold (goal_facts) and must not.
   bool goal_is_ground() const { return goal_is_ground_; }
   const std::vector<std::uint32_t>& goal_facts() const { return goal_pos_; }
+  const std::vector<std::uint32_t>& goal_negative_facts() const { return goal_neg_; }
   // Whether fact f holds in the packed state `bits`.
   static bool holds(const std::uint64_t* bits, std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; }
 

@@ -411,8 +411,22 @@ bool same_words(const std::uint64_t* a, const std::uint64_t* b, std::size_t n) {
 }  // namespace
 
 GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                                                       const ObjectSymmetries* symmetries)
-    : SearchAlgorithm(task, limits), g_(grounded), states_(grounded.words(), symmetries) {}
+                                                       const ObjectSymmetries* symmetries, unsigned perimeter)
+    : SearchAlgorithm(task, limits), g_(grounded), states_(grounded.words(), symmetries), perimeter_depth_(perimeter) {}
+
+bool GroundedBreadthFirstSearch::reached_goal(std::uint32_t id) {
+  std::vector<std::uint32_t> rest;
+  if (perimeter_.empty()) {
+    if (!g_.is_goal(states_.bits(id))) return false;
+  } else {
+    std::uint32_t member = 0;
+    if (perimeter_.distance(states_.bits(id), member) < 0) return false;
+    rest = perimeter_.path_to_goal(member);
+  }
+  plan_ = states_.path(id, g_);
+  for (std::uint32_t o : rest) plan_.push_back(Transition{g_.operators()[o].action, g_.operators()[o].values});
+  return true;
+}
 
 SearchStatus GroundedBreadthFirstSearch::step() {
   if (!started_) {
@@ -421,8 +435,13 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     std::copy(init.begin(), init.end(), states_.scratch());
     states_.insert(0, 0);
     stats_.states = 1;
-    if (g_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
-    if (!g_.goal_reachable()) return SearchStatus::kUnsolvable;
+    if (!g_.goal_reachable()) return g_.is_goal(states_.bits(0)) ? SearchStatus::kSolved : SearchStatus::kUnsolvable;
+    if (perimeter_depth_ > 0 && g_.goal_is_ground()) {
+      perimeter_ = GoalPerimeter::build(g_, perimeter_depth_);
+      stats_.perimeter = static_cast<int>(perimeter_.depth());
+      stats_.perimeter_states = perimeter_.size();
+    }
+    if (reached_goal(0)) return SearchStatus::kSolved;
     // The inner loop compiled for the state's size, where it is small.
     const std::size_t w = states_.words(), s = states_.signature_words();
     using Step = SearchStatus (GroundedBreadthFirstSearch::*)();
@@ -490,10 +509,7 @@ SearchStatus GroundedBreadthFirstSearch::expand() {
     auto [sid, fresh] = states_.insert_staged_fixed<W, S>(k, id, applicable_[k]);
     if (!fresh) continue;
     ++stats_.states;
-    if (g_.is_goal(states_.bits(sid))) {
-      plan_ = states_.path(sid, g_);
-      return SearchStatus::kSolved;
-    }
+    if (reached_goal(sid)) return SearchStatus::kSolved;
   }
   return SearchStatus::kInProgress;
 }

@@ -28,6 +28,7 @@
 
 #include "planner/goal_agenda.h"
 #include "planner/grounded.h"
+#include "planner/perimeter.h"
 #include "planner/heuristics.h"
 #include "planner/successors.h"
 #include "planner/symmetry.h"
@@ -53,6 +54,8 @@ struct SearchStatistics {
   long long evaluated = 0;  // best-first searches: states whose h was computed
   double seconds = 0;
   std::size_t peak_bytes = 0;  // the search's own data structures
+  int perimeter = 0;                 // grounded BFS: the goal perimeter's depth ...
+  std::size_t perimeter_states = 0;  // ... and its partial states
 };
 
 class SearchAlgorithm {
@@ -243,8 +246,12 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
  public:
   // With `symmetries`, duplicates are detected on canonical forms (fewer
   // states, the same plan length); the states stored are those reached.
+  // With `perimeter` > 0 (and a goal without variables), each new state is
+  // tested against the goal's perimeter of that depth (see perimeter.h): the
+  // same plan length, found before the last `perimeter` layers.
+  static constexpr unsigned kDefaultPerimeter = 2;
   GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                             const ObjectSymmetries* symmetries = nullptr);
+                             const ObjectSymmetries* symmetries = nullptr, unsigned perimeter = 0);
 
  protected:
   SearchStatus step() override;
@@ -257,8 +264,13 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   SearchStatus expand();
   SearchStatus (GroundedBreadthFirstSearch::*expand_)() = nullptr;
 
+  // A new state `id` that is the goal or in its perimeter: the plan through it.
+  bool reached_goal(std::uint32_t id);
+
   GroundedTask& g_;
   PackedStates states_;
+  unsigned perimeter_depth_;
+  GoalPerimeter perimeter_;
   std::vector<std::uint32_t> applicable_;
   // The layer being expanded (the ids of one depth, most goal facts first)
   // and where the next one starts.

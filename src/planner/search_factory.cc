@@ -89,7 +89,9 @@ Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, con
   using Ptr = std::unique_ptr<SearchAlgorithm>;
   if (spec.algorithm == "paper") return Ptr(std::make_unique<PaperSearch>(c.task, c.lifted, c.limits));
   if (spec.algorithm == "bfs") {
-    if (c.grounded) return Ptr(std::make_unique<GroundedBreadthFirstSearch>(c.task, *c.grounded, c.limits, c.symmetries));
+    if (c.grounded) {
+      return Ptr(std::make_unique<GroundedBreadthFirstSearch>(c.task, *c.grounded, c.limits, c.symmetries, c.perimeter));
+    }
     return Ptr(std::make_unique<BreadthFirstSearch>(c.task, c.lifted, c.limits));
   }
   if (!c.grounded) return Error{spec.algorithm + " runs on the grounded engine only"};

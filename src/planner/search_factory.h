@@ -53,6 +53,8 @@ struct SearchContext {
   LiftedSuccessorGenerator& lifted;
   const ObjectSymmetries* symmetries;  // may be null
   SearchLimits limits;
+  // bfs on the grounded engine: the depth of the goal perimeter (0: none).
+  unsigned perimeter = GroundedBreadthFirstSearch::kDefaultPerimeter;
 };
 Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& context);
 

@@ -78,7 +78,8 @@ Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vecto
   auto grounded = planner::GroundedTask::ground(*task.value());
   if (!grounded) return grounded.error();
   planner::ObjectSymmetries sym = planner::ObjectSymmetries::find(*task.value(), *grounded.value());
-  planner::GroundedBreadthFirstSearch search(*task.value(), *grounded.value(), planner::SearchLimits{30}, &sym);
+  planner::GroundedBreadthFirstSearch search(*task.value(), *grounded.value(), planner::SearchLimits{30}, &sym,
+                                             planner::GroundedBreadthFirstSearch::kDefaultPerimeter);
   planner::SearchStatus st = search.run();
   if (st != planner::SearchStatus::kSolved) return Error{"no plan: " + planner::to_string(st)};
   std::vector<Step> steps;
