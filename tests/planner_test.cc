@@ -489,12 +489,18 @@ TEST(Symmetry, OneSignatureReplacedGivesTheKeyFromScratch) {
 }
 
 TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
-  // States along random walks of the three-blocks and paper tasks: the
-  // perimeter's distance is the length of a shortest plan from the state (by
-  // A* with the blind heuristic from it) when that is at most its depth, and
-  // -1 otherwise; the operators it gives reach the goal in that many steps.
-  for (const char* problem : {"tests/data/three-blocks.scm", "examples/paper-assembly/problem.scm"}) {
-    auto task = load({domain(), src(problem)});
+  // States along random walks of the three-blocks and paper tasks, and of a
+  // task whose actions and goal forbid facts (the partial states hold facts
+  // that must not hold): the perimeter's distance is the length of a
+  // shortest plan from the state (by A* with the blind heuristic from it)
+  // when that is at most its depth, and -1 otherwise; the operators it gives
+  // reach the goal in that many steps.
+  const std::vector<std::pair<std::string, const char*>> tasks = {
+      {domain(), "tests/data/three-blocks.scm"},
+      {domain(), "examples/paper-assembly/problem.scm"},
+      {src("tests/data/lights-domain.scm"), "tests/data/lights-dark-kitchen.scm"}};
+  for (const auto& [domain_file, problem] : tasks) {
+    auto task = load({domain_file, src(problem)});
     ASSERT_TRUE(task);
     auto g = GroundedTask::ground(*task);
     ASSERT_TRUE(g.ok());
@@ -505,16 +511,23 @@ TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
       std::vector<std::uint64_t> state = gt.pack(task->initial), next(gt.words());
       std::mt19937_64 rng(depth);
       std::vector<std::uint32_t> ops;
-      int within = 0, beyond = 0;
+      int within = 0, beyond = 0, dead = 0;
       for (int step = 0; step < 40; ++step) {
         auto blind = make_heuristic("blind", gt);
         ASSERT_TRUE(blind.ok());
         GroundedBestFirstSearch astar(*task, gt, {}, GroundedBestFirstSearch::Kind::kAStar, std::move(blind.value()));
         astar.set_start(state);
-        ASSERT_EQ(astar.run(), SearchStatus::kSolved) << problem;
-        const int truth = static_cast<int>(astar.plan().size());
+        const SearchStatus status = astar.run();
         std::uint32_t member = 0;
         const int d = perimeter.distance(state.data(), member);
+        if (status == SearchStatus::kUnsolvable) {  // the kitchen lit: walk again from the start
+          ASSERT_EQ(d, -1) << problem << ", depth " << depth << ", step " << step;
+          ++dead;
+          state = gt.pack(task->initial);
+          continue;
+        }
+        ASSERT_EQ(status, SearchStatus::kSolved) << problem;
+        const int truth = static_cast<int>(astar.plan().size());
         if (truth <= static_cast<int>(depth)) {
           ASSERT_EQ(d, truth) << problem << ", depth " << depth << ", step " << step;
           std::vector<std::uint64_t> s = state;
@@ -546,6 +559,9 @@ TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
       }
       EXPECT_GT(within, 0) << problem << ", depth " << depth;
       EXPECT_GT(beyond, 0) << problem << ", depth " << depth;
+      if (std::string(problem).find("lights") != std::string::npos) {
+        EXPECT_GT(dead, 0) << depth;
+      }
     }
   }
 }

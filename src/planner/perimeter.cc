@@ -94,57 +94,97 @@ GoalPerimeter GoalPerimeter::build(const GroundedTask& g, unsigned depth, std::s
     from = to;
   }
 
-  // The index: each member under the fact it needs that fewest members need.
-  std::vector<std::uint32_t> uses(g.num_facts(), 0), key(p.dist_.size(), 0);
-  auto each_pos = [&](std::size_t m, auto&& fn) {
-    for (std::size_t i = 0; i < w; ++i) {
-      for (std::uint64_t word = p.masks_[m * 2 * w + i]; word != 0; word &= word - 1) {
-        fn(static_cast<std::uint32_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(word))));
+  std::vector<std::uint32_t> all(p.dist_.size());
+  for (std::uint32_t m = 0; m < all.size(); ++m) all[m] = m;
+  std::vector<std::uint8_t> decided(g.num_facts(), 0);
+  p.count_.assign(g.num_facts(), 0);
+  p.root_ = p.build_node(all.data(), all.data() + all.size(), decided);
+  p.count_ = {};
+  p.named_ = {};
+  p.partition_ = {};
+  return p;
+}
+
+std::uint32_t GoalPerimeter::build_node(std::uint32_t* begin, std::uint32_t* end, std::vector<std::uint8_t>& decided) {
+  if (begin == end) return kNone;
+  // The fact that most of the members name (as needed or as forbidden) and
+  // no test above decides; none, or a single member left: a leaf.
+  std::uint32_t split = kLeaf;
+  if (end - begin > 1) {
+    named_.clear();
+    for (const std::uint32_t* m = begin; m != end; ++m) {
+      const std::uint64_t* pos = masks_.data() + std::size_t{*m} * 2 * words_;
+      for (std::size_t i = 0; i < 2 * words_; ++i) {
+        for (std::uint64_t word = pos[i]; word != 0; word &= word - 1) {
+          const auto f = static_cast<std::uint32_t>((i % words_) * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
+          if (decided[f]) continue;
+          if (count_[f]++ == 0) named_.push_back(f);
+        }
       }
     }
-  };
-  for (std::size_t m = 0; m < p.dist_.size(); ++m) each_pos(m, [&](std::uint32_t f) { ++uses[f]; });
-  p.fact_begin_.assign(g.num_facts() + 1, 0);
-  for (std::size_t m = 0; m < p.dist_.size(); ++m) {
-    std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
-    each_pos(m, [&](std::uint32_t f) {
-      if (best == std::numeric_limits<std::uint32_t>::max() || uses[f] < uses[best]) best = f;
-    });
-    key[m] = best;
-    if (best == std::numeric_limits<std::uint32_t>::max()) {
-      p.unkeyed_.push_back(static_cast<std::uint32_t>(m));
-    } else {
-      ++p.fact_begin_[best + 1];
+    for (std::uint32_t f : named_) {
+      if (split == kLeaf || count_[f] > count_[split] || (count_[f] == count_[split] && f < split)) split = f;
     }
+    for (std::uint32_t f : named_) count_[f] = 0;
   }
-  for (std::size_t f = 0; f < g.num_facts(); ++f) p.fact_begin_[f + 1] += p.fact_begin_[f];
-  p.by_fact_.resize(p.fact_begin_.back());
-  std::vector<std::uint32_t> fill(p.fact_begin_.begin(), p.fact_begin_.end() - 1);
-  for (std::size_t m = 0; m < p.dist_.size(); ++m) {
-    if (key[m] != std::numeric_limits<std::uint32_t>::max()) p.by_fact_[fill[key[m]]++] = static_cast<std::uint32_t>(m);
+  const auto id = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.push_back(Node{split, kNone, kNone, kNone, 0, 0});
+  if (split == kLeaf) {  // members are in the order of their distance
+    nodes_[id].first = static_cast<std::uint32_t>(leaf_members_.size());
+    leaf_members_.insert(leaf_members_.end(), begin, end);
+    nodes_[id].last = static_cast<std::uint32_t>(leaf_members_.size());
+    return id;
   }
-  p.keys_.assign(w, 0);
-  for (std::size_t f = 0; f < g.num_facts(); ++f) {
-    if (p.fact_begin_[f + 1] != p.fact_begin_[f]) p.keys_[f / 64] |= std::uint64_t{1} << (f % 64);
+  // Stable three-way partition: those that need the fact, forbid it, ignore it.
+  const std::size_t word = split / 64;
+  const std::uint64_t bit = std::uint64_t{1} << (split % 64);
+  auto side = [&](std::uint32_t m) {
+    const std::uint64_t* pos = masks_.data() + std::size_t{m} * 2 * words_;
+    return (pos[word] & bit) ? 0 : (pos[words_ + word] & bit) ? 1 : 2;
+  };
+  partition_.assign(begin, end);
+  std::uint32_t* out = begin;
+  std::uint32_t* cut[3];
+  for (int k = 0; k < 3; ++k) {
+    for (std::uint32_t m : partition_) {
+      if (side(m) == k) *out++ = m;
+    }
+    cut[k] = out;
   }
-  return p;
+  decided[split] = 1;
+  const std::uint32_t y = build_node(begin, cut[0], decided);
+  const std::uint32_t n = build_node(cut[0], cut[1], decided);
+  const std::uint32_t e = build_node(cut[1], cut[2], decided);
+  decided[split] = 0;
+  nodes_[id].yes = y;
+  nodes_[id].no = n;
+  nodes_[id].either = e;
+  return id;
+}
+
+void GoalPerimeter::lookup(std::uint32_t node, const std::uint64_t* bits, int& best, std::uint32_t& member) const {
+  while (node != kNone) {
+    const Node& n = nodes_[node];
+    if (n.fact == kLeaf) {
+      for (std::uint32_t i = n.first; i != n.last; ++i) {
+        const std::uint32_t m = leaf_members_[i];
+        if (best >= 0 && dist_[m] >= best) break;  // the rest are no nearer
+        if (satisfies(bits, m)) {
+          best = dist_[m];
+          member = m;
+          break;
+        }
+      }
+      return;
+    }
+    if (n.either != kNone) lookup(n.either, bits, best, member);
+    node = GroundedTask::holds(bits, n.fact) ? n.yes : n.no;
+  }
 }
 
 int GoalPerimeter::distance(const std::uint64_t* bits, std::uint32_t& member) const {
   int best = -1;
-  auto test = [&](std::uint32_t m) {
-    if ((best < 0 || dist_[m] < best) && satisfies(bits, m)) {
-      best = dist_[m];
-      member = m;
-    }
-  };
-  for (std::uint32_t m : unkeyed_) test(m);
-  for (std::size_t w = 0; w < keys_.size(); ++w) {
-    for (std::uint64_t word = bits[w] & keys_[w]; word != 0; word &= word - 1) {
-      const std::size_t f = w * 64 + static_cast<std::size_t>(__builtin_ctzll(word));
-      for (std::uint32_t i = fact_begin_[f], e = fact_begin_[f + 1]; i != e; ++i) test(by_fact_[i]);
-    }
-  }
+  lookup(root_, bits, best, member);
   return best;
 }
 

@@ -59,10 +59,27 @@ class GoalPerimeter {
   std::vector<std::uint64_t> masks_;
   std::vector<std::uint8_t> dist_;
   std::vector<std::uint32_t> op_, next_;
-  // Members by a fact that must hold in them (the rarest): fact f keys
-  // by_fact_[fact_begin_[f] .. fact_begin_[f + 1]); `unkeyed_` have none.
-  std::vector<std::uint32_t> fact_begin_, by_fact_, unkeyed_;
-  std::vector<std::uint64_t> keys_;  // the facts that key some member
+  // A match tree over the members (as Fast Downward's successor generator is
+  // over operators): an inner node tests one fact; its members that need the
+  // fact go under `yes`, those that forbid it under `no`, the rest under
+  // `either`. A leaf lists members (`first`..`last` of leaf_members_), by
+  // distance, to test whole. A lookup visits `either` and the branch the
+  // state takes, so it tests only the members that agree with the state on
+  // every fact decided on the way.
+  struct Node {
+    std::uint32_t fact;  // kLeaf for a leaf
+    std::uint32_t yes, no, either;  // children (kNone: no members there)
+    std::uint32_t first, last;
+  };
+  static constexpr std::uint32_t kLeaf = 0xffffffffU, kNone = 0xffffffffU;
+  std::uint32_t build_node(std::uint32_t* begin, std::uint32_t* end, std::vector<std::uint8_t>& decided);
+  void lookup(std::uint32_t node, const std::uint64_t* bits, int& best, std::uint32_t& member) const;
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> leaf_members_;
+  std::uint32_t root_ = kNone;
+  // build_node's scratch: how many members name each fact (zero between
+  // calls), the facts named, the members being partitioned.
+  std::vector<std::uint32_t> count_, named_, partition_;
 };
 
 }  // namespace atomplan::planner
