@@ -79,6 +79,7 @@ add_library(atomplan_core
   src/planner/successors.cc
   src/planner/grounded.cc
   src/planner/symmetry.cc
+  src/planner/mutexes.cc
   src/planner/perimeter.cc
   src/planner/heuristics.cc
   src/planner/search.cc

@@ -64,7 +64,7 @@ void bfs(benchmark::State& state, const std::string& domain, const std::string& 
   if (symmetry) sym = planner::ObjectSymmetries::find(*t, *g.value());
   long long expanded = 0;
   for (auto _ : state) {
-    planner::GroundedBreadthFirstSearch search(*t, *g.value(), {}, &sym, static_cast<unsigned>(state.range(0)));
+    planner::GroundedBreadthFirstSearch search(*t, *g.value(), {}, &sym, static_cast<int>(state.range(0)));
     if (search.run() != planner::SearchStatus::kSolved) return state.SkipWithError("not solved");
     expanded = search.statistics().expanded;
   }
@@ -72,17 +72,17 @@ void bfs(benchmark::State& state, const std::string& domain, const std::string& 
 }
 
 void BM_BfsPaperTask(benchmark::State& state) { bfs(state, kPaperDomain, kPaperProblem, true); }
-// The argument: the goal perimeter's depth (0: plain breadth-first search; 2:
-// the planner's default).
-BENCHMARK(BM_BfsPaperTask)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+// The argument: the goal perimeter's depth (0: plain breadth-first search; -1:
+// grown as needed, the planner's default).
+BENCHMARK(BM_BfsPaperTask)->Arg(0)->Arg(-1)->Unit(benchmark::kMillisecond);
 
 void BM_BfsPaperTaskNoSymmetry(benchmark::State& state) { bfs(state, kPaperDomain, kPaperProblem, false); }
-BENCHMARK(BM_BfsPaperTaskNoSymmetry)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BfsPaperTaskNoSymmetry)->Arg(0)->Arg(-1)->Unit(benchmark::kMillisecond);
 
 void BM_BfsBlocks8_0(benchmark::State& state) {
   bfs(state, kBlocks + "domain.pddl", kBlocks + "track1/probBLOCKS-8-0.pddl", true);
 }
-BENCHMARK(BM_BfsBlocks8_0)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BfsBlocks8_0)->Arg(0)->Arg(-1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -52,7 +52,17 @@ contains plan-paper-task "$tmp/out" '(unstack (ConceptNode "SnapRing1") (Concept
 contains plan-paper-task "$tmp/err" "expanded"
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan length"; fails=$((fails+1)); }
 cmp -s "$tmp/out" "$tmp/plan.txt" && passes=$((passes+1)) || { echo "FAIL plan-file differs"; fails=$((fails+1)); }
-contains plan-paper-task "$tmp/err" "perimeter 2"
+# The default perimeter grows as needed: fewer expansions than plain breadth-first search's 4,039.
+contains plan-paper-task "$tmp/err" "perimeter "
+expanded=$(sed -n 's/.*expanded \([0-9]*\),.*/\1/p' "$tmp/err" | head -1)
+[ -n "$expanded" ] && [ "$expanded" -lt 4039 ] && passes=$((passes+1)) || { echo "FAIL plan-paper-task expanded '$expanded'"; fails=$((fails+1)); }
+# A perimeter of a fixed depth: the goal regressed twice, 9 partial states once mutex pairs are left out.
+check plan-perimeter-2 0 "$bin" plan "$dom" "$paper" --perimeter 2
+[ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan-perimeter-2 length"; fails=$((fails+1)); }
+contains plan-perimeter-2 "$tmp/err" "perimeter 2 (9 partial states)"
+contains plan-perimeter-2 "$tmp/err" "expanded 1407,"
+check plan-perimeter-auto 0 "$bin" plan "$dom" "$paper" --perimeter auto -q
+check plan-perimeter-word 2 "$bin" plan "$dom" "$paper" --perimeter deep
 # The plain breadth-first search (no perimeter): the same 10 steps, the 4,039 expansions of the bench tables.
 check plan-no-perimeter 0 "$bin" plan "$dom" "$paper" --perimeter 0
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan-no-perimeter length"; fails=$((fails+1)); }

@@ -36,7 +36,7 @@ Result<std::shared_ptr<planner::Task>> load(const std::string& d, const std::str
 
 // Plans with grounded BFS and checks the plan by replaying it through the
 // matcher from the FF-format text, as `atomplan validate` does.
-std::size_t plan_length(const std::string& d, const std::string& p, unsigned perimeter = 0,
+std::size_t plan_length(const std::string& d, const std::string& p, int perimeter = 0,
                         long long* expanded = nullptr) {
   auto task = load(d, p);
   EXPECT_TRUE(task.ok()) << (task.ok() ? "" : task.error().to_string());
@@ -70,21 +70,28 @@ TEST(Pddl, IpcBlocksWorldOptimalLengths) {
 
 TEST(Pddl, PerimeterSearchKeepsTheOptimalLengths) {
   // IPC blocks (partial goals), the paper task, and negative preconditions:
-  // each perimeter depth gives the plain search's length with fewer expansions.
+  // each perimeter depth, and the perimeter grown as needed (-1), gives the
+  // plain search's length with fewer expansions.
   const std::string blocks = shared("ipc2000-blocks/domain.pddl");
   const std::vector<std::pair<std::string, std::string>> tasks = {
       {blocks, shared("ipc2000-blocks/track1/probBLOCKS-4-0.pddl")},
       {blocks, shared("ipc2000-blocks/track1/probBLOCKS-5-1.pddl")},
       {blocks, shared("ipc2000-blocks/track1/probBLOCKS-6-2.pddl")},
+      {blocks, shared("ipc2000-blocks/track1/probBLOCKS-7-0.pddl")},
+      {blocks, shared("ipc2000-blocks/track1/probBLOCKS-7-1.pddl")},
       {shared("paper-assembly/domain.pddl"), shared("paper-assembly/problem.pddl")},
       {data("rooms-domain.pddl"), data("rooms-problem.pddl")}};
   for (const auto& [d, p] : tasks) {
     long long plain_expanded = 0;
     const std::size_t plain = plan_length(d, p, 0, &plain_expanded);
-    for (unsigned depth : {1u, 2u, 3u}) {
+    for (int depth : {1, 2, 3, 6, 12, planner::GroundedBreadthFirstSearch::kAutoPerimeter}) {
       long long expanded = 0;
       EXPECT_EQ(plan_length(d, p, depth, &expanded), plain) << p << ", depth " << depth;
-      EXPECT_LT(expanded, plain_expanded) << p << ", depth " << depth;
+      if (depth > 0) {
+        EXPECT_LT(expanded, plain_expanded) << p << ", depth " << depth;
+      } else {  // grown only where a layer is 16 times its deepest level: not in the smallest tasks
+        EXPECT_LE(expanded, plain_expanded) << p;
+      }
     }
   }
 }

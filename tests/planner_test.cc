@@ -488,6 +488,64 @@ TEST(Symmetry, OneSignatureReplacedGivesTheKeyFromScratch) {
   EXPECT_GT(checked, 10000);
 }
 
+TEST(Mutexes, NoReachableStateHoldsAMutexPairAndTheHandsAreFound) {
+  // Every state reachable in the three-blocks task (enumerated): no pair of
+  // its facts is mutex. And the pairs that only the physics rules out are:
+  // an object in the hand while the hand is free, two objects in the hand,
+  // an object on two things.
+  auto task = load({domain(), src("tests/data/three-blocks.scm")});
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  const GroundedTask& gt = *g.value();
+  const std::vector<std::uint64_t> init = gt.pack(task->initial);
+  const FactMutexes mutexes = FactMutexes::compute(gt, init.data());
+  ASSERT_TRUE(mutexes.computed());
+  std::set<std::vector<std::uint64_t>> seen{init};
+  std::vector<std::vector<std::uint64_t>> open{init};
+  std::vector<std::uint64_t> next(gt.words());
+  std::set<std::pair<std::uint32_t, std::uint32_t>> together;
+  while (!open.empty()) {
+    std::vector<std::uint64_t> s = open.back();
+    open.pop_back();
+    EXPECT_TRUE(mutexes.consistent(s.data()));
+    for (std::uint32_t f = 0; f < gt.num_facts(); ++f) {
+      for (std::uint32_t h = f + 1; h < gt.num_facts(); ++h) {
+        if (GroundedTask::holds(s.data(), f) && GroundedTask::holds(s.data(), h)) together.insert({f, h});
+      }
+    }
+    for (std::uint32_t o = 0; o < gt.operators().size(); ++o) {
+      if (!gt.applicable(o, s.data())) continue;
+      gt.apply(o, s.data(), next.data());
+      if (seen.insert(next).second) open.push_back(next);
+    }
+  }
+  EXPECT_GT(seen.size(), 20u);
+  for (const auto& [f, h] : together) EXPECT_FALSE(mutexes.mutex(f, h)) << f << ", " << h;
+  auto id = [&](const std::string& text) {
+    for (std::uint32_t f = 0; f < gt.num_facts(); ++f) {
+      if (atomese::write_compact(*task->kb, gt.fact(f)) == text) return static_cast<int>(f);
+    }
+    return -1;
+  };
+  const int held_a = id("(EvaluationLink (PredicateNode \"in-hand\") (ConceptNode \"A\"))");
+  const int held_b = id("(EvaluationLink (PredicateNode \"in-hand\") (ConceptNode \"B\"))");
+  const int free = id("(EvaluationLink (PredicateNode \"hand-free\") (ConceptNode \"robot\"))");
+  const int a_on_b = id("(EvaluationLink (PredicateNode \"on\") (ListLink (ConceptNode \"A\") (ConceptNode \"B\")))");
+  const int a_on_c = id("(EvaluationLink (PredicateNode \"on\") (ListLink (ConceptNode \"A\") (ConceptNode \"C\")))");
+  ASSERT_TRUE(held_a >= 0 && held_b >= 0 && free >= 0 && a_on_b >= 0 && a_on_c >= 0);
+  auto u = [](int f) { return static_cast<std::uint32_t>(f); };
+  EXPECT_TRUE(mutexes.mutex(u(held_a), u(free)));
+  EXPECT_TRUE(mutexes.mutex(u(free), u(held_a)));
+  EXPECT_TRUE(mutexes.mutex(u(held_a), u(held_b)));
+  EXPECT_TRUE(mutexes.mutex(u(a_on_b), u(a_on_c)));
+  EXPECT_GT(mutexes.count(), 10u);
+  // Too large a task for the budget: none computed, every set consistent.
+  const FactMutexes none = FactMutexes::compute(gt, init.data(), /*max_work=*/10);
+  EXPECT_FALSE(none.computed());
+  EXPECT_TRUE(none.consistent(init.data()));
+}
+
 TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
   // States along random walks of the three-blocks and paper tasks, and of a
   // task whose actions and goal forbid facts (the partial states hold facts
@@ -505,13 +563,19 @@ TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
     auto g = GroundedTask::ground(*task);
     ASSERT_TRUE(g.ok());
     GroundedTask& gt = *g.value();
-    for (unsigned depth : {1u, 2u, 3u}) {
-      GoalPerimeter perimeter = GoalPerimeter::build(gt, depth);
+    const std::vector<std::uint64_t> init = gt.pack(task->initial);
+    for (unsigned depth : {1u, 2u, 3u, 4u, 5u}) {
+     for (bool pruned : {false, true}) {
+      // With the mutexes, fewer partial states, and the same distances from
+      // the states a walk reaches.
+      GoalPerimeter perimeter = GoalPerimeter::build(gt, depth, 4096,
+                                                     pruned ? FactMutexes::compute(gt, init.data()) : FactMutexes{});
+      if (!pruned && depth > 3) continue;  // thousands of partial states
       ASSERT_EQ(perimeter.depth(), depth) << problem;
       std::vector<std::uint64_t> state = gt.pack(task->initial), next(gt.words());
       std::mt19937_64 rng(depth);
       std::vector<std::uint32_t> ops;
-      int within = 0, beyond = 0, dead = 0;
+      int within = 0, beyond = 0, dead = 0, start_distance = 0;
       for (int step = 0; step < 40; ++step) {
         auto blind = make_heuristic("blind", gt);
         ASSERT_TRUE(blind.ok());
@@ -528,6 +592,7 @@ TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
         }
         ASSERT_EQ(status, SearchStatus::kSolved) << problem;
         const int truth = static_cast<int>(astar.plan().size());
+        if (step == 0) start_distance = truth;
         if (truth <= static_cast<int>(depth)) {
           ASSERT_EQ(d, truth) << problem << ", depth " << depth << ", step " << step;
           std::vector<std::uint64_t> s = state;
@@ -558,10 +623,13 @@ TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
         state = next;
       }
       EXPECT_GT(within, 0) << problem << ", depth " << depth;
-      EXPECT_GT(beyond, 0) << problem << ", depth " << depth;
+      if (start_distance > static_cast<int>(depth)) {
+        EXPECT_GT(beyond, 0) << problem << ", depth " << depth;
+      }
       if (std::string(problem).find("lights") != std::string::npos) {
         EXPECT_GT(dead, 0) << depth;
       }
+     }
     }
   }
 }
@@ -578,13 +646,19 @@ TEST(Perimeter, BreadthFirstSearchFindsShortestPlansWithFewerExpansions) {
     ObjectSymmetries sym = ObjectSymmetries::find(*task, *g.value());
     GroundedBreadthFirstSearch plain(*task, *g.value(), {}, &sym, 0);
     ASSERT_EQ(plain.run(), SearchStatus::kSolved) << problem;
-    for (unsigned depth : {1u, 2u, 3u}) {
+    for (int depth : {1, 2, 3, 8, GroundedBreadthFirstSearch::kAutoPerimeter}) {
       GroundedBreadthFirstSearch bfs(*task, *g.value(), {}, &sym, depth);
       ASSERT_EQ(bfs.run(), SearchStatus::kSolved) << problem;
       EXPECT_EQ(bfs.plan().size(), plain.plan().size()) << problem << ", depth " << depth;
-      EXPECT_EQ(bfs.statistics().perimeter, static_cast<int>(std::min<std::size_t>(depth, plain.plan().size())))
+      if (depth == GroundedBreadthFirstSearch::kAutoPerimeter) {
+        EXPECT_LE(bfs.statistics().expanded, plain.statistics().expanded) << problem;
+        continue;
+      }
+      // Grown at the start until the start state meets it, at most `depth`.
+      EXPECT_EQ(bfs.statistics().perimeter,
+                static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(depth), plain.plan().size())))
           << problem;
-      if (plain.plan().size() > depth) {
+      if (plain.plan().size() > static_cast<std::size_t>(depth)) {
         EXPECT_LT(bfs.statistics().expanded, plain.statistics().expanded) << problem << ", depth " << depth;
       }
       std::vector<PlanStep> steps;
@@ -602,6 +676,14 @@ TEST(Perimeter, BreadthFirstSearchFindsShortestPlansWithFewerExpansions) {
   GoalPerimeter small = GoalPerimeter::build(*g.value(), 3, /*max_members=*/200);
   EXPECT_EQ(small.depth(), 2u);  // the third level has some 2,400 partial states
   EXPECT_LE(small.size(), 201u);
+  EXPECT_FALSE(small.can_deepen());
+  // Without the partial states that ask for mutex facts (two objects in the
+  // hand, one on two things, ...), the same levels are far smaller.
+  const std::vector<std::uint64_t> init = g.value()->pack(task->initial);
+  GoalPerimeter pruned = GoalPerimeter::build(*g.value(), 3, 200, FactMutexes::compute(*g.value(), init.data()));
+  EXPECT_EQ(pruned.depth(), 3u);
+  EXPECT_LT(pruned.size(), 50u);
+  EXPECT_TRUE(pruned.can_deepen());
 }
 
 TEST(Perimeter, GoalsWithVariablesAndUnsolvableTasks) {
@@ -619,8 +701,10 @@ TEST(Perimeter, GoalsWithVariablesAndUnsolvableTasks) {
   ASSERT_TRUE(cycle);
   auto gc = GroundedTask::ground(*cycle);
   ASSERT_TRUE(gc.ok());
-  GroundedBreadthFirstSearch none(*cycle, *gc.value(), {}, nullptr, 2);
-  EXPECT_EQ(none.run(), SearchStatus::kUnsolvable);
+  for (int depth : {2, 8, GroundedBreadthFirstSearch::kAutoPerimeter}) {
+    GroundedBreadthFirstSearch none(*cycle, *gc.value(), {}, nullptr, depth);
+    EXPECT_EQ(none.run(), SearchStatus::kUnsolvable) << depth;
+  }
 }
 
 TEST(Symmetry, SameOptimalLengthWithFewerStates) {

@@ -29,7 +29,7 @@ struct PlanOptions {
   std::string alias;
   std::string engine = "auto";
   bool no_symmetry = false;
-  unsigned perimeter = 2;  // planner::GroundedBreadthFirstSearch::kDefaultPerimeter
+  std::string perimeter = "auto";  // or a depth, 0-64
   bool json = false;
   std::string plan_file;
   double time_limit = 60;

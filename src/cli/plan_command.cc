@@ -47,10 +47,11 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   c->add_flag("--no-symmetry", o.no_symmetry,
               "Grounded bfs: do not merge states that differ only by interchangeable objects (e.g. empty bins)");
   c->add_option("--perimeter", o.perimeter,
-                "Grounded bfs: test new states against the partial states this many steps from the goal, found by "
-                "regressing it (perimeter search; the same shortest plans, the last layers never expanded; 0: the "
-                "goal alone, as a plain breadth-first search)")
-      ->check(CLI::Range(0, 8))
+                "Grounded bfs: test new states against partial states found by regressing the goal (perimeter "
+                "search; the same shortest plans): auto grows it a level whenever its deepest level is smaller "
+                "than the layer of states about to be expanded (bidirectional search); K: K levels from the start; "
+                "0: the goal alone, a plain breadth-first search")
+      ->check(CLI::IsMember({"auto"}) | CLI::Range(0, 64))
       ->capture_default_str();
   c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
   c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
@@ -161,7 +162,9 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   }
   planner::ObjectSymmetries symmetries;
   if (grounded && !o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
-  auto made = planner::make_search(spec.value(), {task, grounded.get(), gen, &symmetries, limits, o.perimeter});
+  const int perimeter = o.perimeter == "auto" ? planner::GroundedBreadthFirstSearch::kAutoPerimeter
+                                              : std::stoi(o.perimeter);  // checked: 0-64
+  auto made = planner::make_search(spec.value(), {task, grounded.get(), gen, &symmetries, limits, perimeter});
   if (!made) {
     std::cerr << "atomplan: " << made.error().message << "\n";
     return kExitBadInput;

@@ -7,102 +7,119 @@
 
 namespace atomplan::planner {
 
-GoalPerimeter GoalPerimeter::build(const GroundedTask& g, unsigned depth, std::size_t max_members) {
+GoalPerimeter GoalPerimeter::start(const GroundedTask& g, FactMutexes mutexes) {
   GoalPerimeter p;
   const std::size_t w = g.words();
   p.words_ = w;
   if (!g.goal_is_ground()) return p;
+  p.g_ = &g;
+  p.mutexes_ = std::move(mutexes);
   const std::vector<Operator>& ops = g.operators();
-  std::vector<std::vector<std::uint32_t>> deleters(g.num_facts());
+  p.deleters_.assign(g.num_facts(), {});
   for (std::uint32_t o = 0; o < ops.size(); ++o) {
-    for (std::uint32_t f : ops[o].del) deleters[f].push_back(o);
+    for (std::uint32_t f : ops[o].del) p.deleters_[f].push_back(o);
   }
   auto bit = [](std::vector<std::uint64_t>& m, std::size_t at, std::uint32_t f) {
     m[at + f / 64] |= std::uint64_t{1} << (f % 64);
   };
-  // An operator's facts as masks: preconditions, negative ones, adds, deletes.
-  std::vector<std::uint64_t> om(ops.size() * 4 * w, 0);
+  p.op_masks_.assign(ops.size() * 4 * w, 0);
   for (std::size_t o = 0; o < ops.size(); ++o) {
-    for (std::uint32_t f : ops[o].pre) bit(om, o * 4 * w, f);
-    for (std::uint32_t f : ops[o].neg) bit(om, o * 4 * w + w, f);
-    for (std::uint32_t f : ops[o].add) bit(om, o * 4 * w + 2 * w, f);
-    for (std::uint32_t f : ops[o].del) bit(om, o * 4 * w + 3 * w, f);
+    for (std::uint32_t f : ops[o].pre) bit(p.op_masks_, o * 4 * w, f);
+    for (std::uint32_t f : ops[o].neg) bit(p.op_masks_, o * 4 * w + w, f);
+    for (std::uint32_t f : ops[o].add) bit(p.op_masks_, o * 4 * w + 2 * w, f);
+    for (std::uint32_t f : ops[o].del) bit(p.op_masks_, o * 4 * w + 3 * w, f);
   }
-
-  absl::flat_hash_set<std::vector<std::uint64_t>> known;
   std::vector<std::uint64_t> goal(2 * w, 0);
   for (std::uint32_t f : g.goal_facts()) bit(goal, 0, f);
   for (std::uint32_t f : g.goal_negative_facts()) bit(goal, w, f);
+  p.level_begin_.push_back(0);
   p.masks_ = goal;
   p.dist_.push_back(0);
   p.op_.push_back(0);
   p.next_.push_back(0);
-  known.insert(goal);
+  p.known_.insert(goal);
+  p.count_.assign(g.num_facts(), 0);
+  std::vector<std::uint8_t> decided(g.num_facts(), 0);
+  std::uint32_t only = 0;
+  p.roots_.push_back(p.build_node(&only, &only + 1, decided));
+  return p;
+}
 
+GoalPerimeter GoalPerimeter::build(const GroundedTask& g, unsigned depth, std::size_t max_members,
+                                   FactMutexes mutexes) {
+  GoalPerimeter p = start(g, std::move(mutexes));
+  for (unsigned j = 0; j < depth && p.deepen(max_members); ++j) {
+  }
+  return p;
+}
+
+bool GoalPerimeter::add(const std::vector<std::uint64_t>& next, std::uint32_t from, std::uint32_t o) {
+  if (mutexes_.computed() && !mutexes_.consistent(next.data())) return false;
+  if (!known_.insert(next).second) return false;
+  masks_.insert(masks_.end(), next.begin(), next.end());
+  dist_.push_back(static_cast<std::uint8_t>(depth_ + 1));
+  op_.push_back(o);
+  next_.push_back(from);
+  return true;
+}
+
+bool GoalPerimeter::deepen(std::size_t max_members) {
+  if (!can_deepen() || depth_ == 255) return false;
+  const std::size_t w = words_;
+  const std::vector<Operator>& ops = g_->operators();
+  const std::size_t from = level_begin_.back(), to = dist_.size();
   std::vector<std::uint32_t> seen(ops.size(), std::numeric_limits<std::uint32_t>::max());
   std::vector<std::uint64_t> next(2 * w);
-  std::size_t from = 0;
-  for (unsigned j = 1; j <= depth; ++j) {
-    const std::size_t to = p.dist_.size();
-    bool full = false;
-    for (std::size_t m = from; m < to && !full; ++m) {
-      auto consider = [&](std::uint32_t o) {
-        if (seen[o] == m) return;
-        seen[o] = static_cast<std::uint32_t>(m);
-        const std::uint64_t* pos = p.masks_.data() + m * 2 * w;
-        const std::uint64_t* neg = pos + w;
-        const std::uint64_t* pre = om.data() + std::size_t{o} * 4 * w;
-        const std::uint64_t *opneg = pre + w, *add = pre + 2 * w, *del = pre + 3 * w;
-        std::uint64_t bad = 0;
-        for (std::size_t i = 0; i < w; ++i) {
-          next[i] = (pos[i] & ~add[i]) | pre[i];
-          next[w + i] = (neg[i] & ~del[i]) | opneg[i];
-          // It undoes a fact that must hold, makes one that must not, or the
-          // result asks a fact both to hold and not to.
-          bad |= (del[i] & pos[i]) | (add[i] & neg[i]) | (next[i] & next[w + i]);
-        }
-        if (bad != 0 || !known.insert(next).second) return;
-        if (p.dist_.size() - to >= max_members) {
-          full = true;
-          return;
-        }
-        p.masks_.insert(p.masks_.end(), next.begin(), next.end());
-        p.dist_.push_back(static_cast<std::uint8_t>(j));
-        p.op_.push_back(o);
-        p.next_.push_back(static_cast<std::uint32_t>(m));
-      };
+  bool full = false;
+  for (std::size_t m = from; m < to && !full; ++m) {
+    auto consider = [&](std::uint32_t o) {
+      if (full || seen[o] == m) return;
+      seen[o] = static_cast<std::uint32_t>(m);
+      const std::uint64_t* pos = masks_.data() + m * 2 * w;
+      const std::uint64_t* neg = pos + w;
+      const std::uint64_t* pre = op_masks_.data() + std::size_t{o} * 4 * w;
+      const std::uint64_t *opneg = pre + w, *adds = pre + 2 * w, *dels = pre + 3 * w;
+      std::uint64_t bad = 0;
       for (std::size_t i = 0; i < w; ++i) {
-        for (std::uint64_t word = p.masks_[m * 2 * w + i]; word != 0; word &= word - 1) {
-          const auto f = static_cast<std::uint32_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
-          for (std::uint32_t o : g.achievers(f)) consider(o);
-        }
-        for (std::uint64_t word = p.masks_[m * 2 * w + w + i]; word != 0; word &= word - 1) {
-          const auto f = static_cast<std::uint32_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
-          for (std::uint32_t o : deleters[f]) consider(o);
-        }
+        next[i] = (pos[i] & ~adds[i]) | pre[i];
+        next[w + i] = (neg[i] & ~dels[i]) | opneg[i];
+        // It undoes a fact that must hold, makes one that must not, or the
+        // result asks a fact both to hold and not to.
+        bad |= (dels[i] & pos[i]) | (adds[i] & neg[i]) | (next[i] & next[w + i]);
+      }
+      if (bad != 0) return;
+      if (add(next, static_cast<std::uint32_t>(m), o) && dist_.size() - to > max_members) full = true;
+    };
+    for (std::size_t i = 0; i < w; ++i) {
+      for (std::uint64_t word = masks_[m * 2 * w + i]; word != 0; word &= word - 1) {
+        const auto f = static_cast<std::uint32_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
+        for (std::uint32_t o : g_->achievers(f)) consider(o);
+      }
+      for (std::uint64_t word = masks_[m * 2 * w + w + i]; word != 0; word &= word - 1) {
+        const auto f = static_cast<std::uint32_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
+        for (std::uint32_t o : deleters_[f]) consider(o);
       }
     }
-    if (full) {  // this level would be too large: keep the whole ones before it
-      p.masks_.resize(to * 2 * w);
-      p.dist_.resize(to);
-      p.op_.resize(to);
-      p.next_.resize(to);
-      break;
-    }
-    p.depth_ = j;
-    if (p.dist_.size() == to) break;  // nothing regresses further
-    from = to;
   }
-
-  std::vector<std::uint32_t> all(p.dist_.size());
-  for (std::uint32_t m = 0; m < all.size(); ++m) all[m] = m;
-  std::vector<std::uint8_t> decided(g.num_facts(), 0);
-  p.count_.assign(g.num_facts(), 0);
-  p.root_ = p.build_node(all.data(), all.data() + all.size(), decided);
-  p.count_ = {};
-  p.named_ = {};
-  p.partition_ = {};
-  return p;
+  if (full || dist_.size() == to) {  // too large, or nothing new: keep the levels so far
+    for (std::size_t m = to; m < dist_.size(); ++m) {
+      known_.erase(std::vector<std::uint64_t>(masks_.begin() + static_cast<std::ptrdiff_t>(m * 2 * w),
+                                              masks_.begin() + static_cast<std::ptrdiff_t>((m + 1) * 2 * w)));
+    }
+    masks_.resize(to * 2 * w);
+    dist_.resize(to);
+    op_.resize(to);
+    next_.resize(to);
+    stopped_ = true;
+    return false;
+  }
+  ++depth_;
+  level_begin_.push_back(static_cast<std::uint32_t>(to));
+  std::vector<std::uint32_t> level(dist_.size() - to);
+  for (std::size_t i = 0; i < level.size(); ++i) level[i] = static_cast<std::uint32_t>(to + i);
+  std::vector<std::uint8_t> decided(g_->num_facts(), 0);
+  roots_.push_back(build_node(level.data(), level.data() + level.size(), decided));
+  return true;
 }
 
 std::uint32_t GoalPerimeter::build_node(std::uint32_t* begin, std::uint32_t* end, std::vector<std::uint8_t>& decided) {
@@ -184,7 +201,7 @@ void GoalPerimeter::lookup(std::uint32_t node, const std::uint64_t* bits, int& b
 
 int GoalPerimeter::distance(const std::uint64_t* bits, std::uint32_t& member) const {
   int best = -1;
-  lookup(root_, bits, best, member);
+  for (std::size_t j = 0; j < roots_.size() && best < 0; ++j) lookup(roots_[j], bits, best, member);
   return best;
 }
 

@@ -411,21 +411,46 @@ bool same_words(const std::uint64_t* a, const std::uint64_t* b, std::size_t n) {
 }  // namespace
 
 GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                                                       const ObjectSymmetries* symmetries, unsigned perimeter)
+                                                       const ObjectSymmetries* symmetries, int perimeter)
     : SearchAlgorithm(task, limits), g_(grounded), states_(grounded.words(), symmetries), perimeter_depth_(perimeter) {}
 
+void GroundedBreadthFirstSearch::plan_through(std::uint32_t id, std::uint32_t member) {
+  plan_ = states_.path(id, g_);
+  for (std::uint32_t o : perimeter_.path_to_goal(member)) {
+    plan_.push_back(Transition{g_.operators()[o].action, g_.operators()[o].values});
+  }
+}
+
 bool GroundedBreadthFirstSearch::reached_goal(std::uint32_t id) {
-  std::vector<std::uint32_t> rest;
   if (perimeter_.empty()) {
     if (!g_.is_goal(states_.bits(id))) return false;
-  } else {
-    std::uint32_t member = 0;
-    if (perimeter_.distance(states_.bits(id), member) < 0) return false;
-    rest = perimeter_.path_to_goal(member);
+    plan_ = states_.path(id, g_);
+    return true;
   }
-  plan_ = states_.path(id, g_);
-  for (std::uint32_t o : rest) plan_.push_back(Transition{g_.operators()[o].action, g_.operators()[o].values});
+  std::uint32_t member = 0;
+  if (!perimeter_.meets_deepest(states_.bits(id), member)) return false;
+  plan_through(id, member);
   return true;
+}
+
+bool GroundedBreadthFirstSearch::grow_perimeter(std::size_t from, std::size_t to) {
+  const bool automatic = perimeter_depth_ == kAutoPerimeter;
+  while (perimeter_.can_deepen()) {
+    if (automatic ? perimeter_.deepest_size() * kAutoRatio > to - from : perimeter_.depth() >= static_cast<unsigned>(perimeter_depth_)) {
+      break;
+    }
+    if (!perimeter_.deepen(automatic ? kMaxAutoLevel : kMaxFixedLevel)) break;
+    stats_.perimeter = static_cast<int>(perimeter_.depth());
+    stats_.perimeter_states = perimeter_.size();
+    for (std::size_t id = from; id < to; ++id) {
+      std::uint32_t member = 0;
+      if (perimeter_.meets_deepest(states_.bits(static_cast<std::uint32_t>(id)), member)) {
+        plan_through(static_cast<std::uint32_t>(id), member);
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 SearchStatus GroundedBreadthFirstSearch::step() {
@@ -436,10 +461,8 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     states_.insert(0, 0);
     stats_.states = 1;
     if (!g_.goal_reachable()) return g_.is_goal(states_.bits(0)) ? SearchStatus::kSolved : SearchStatus::kUnsolvable;
-    if (perimeter_depth_ > 0 && g_.goal_is_ground()) {
-      perimeter_ = GoalPerimeter::build(g_, perimeter_depth_);
-      stats_.perimeter = static_cast<int>(perimeter_.depth());
-      stats_.perimeter_states = perimeter_.size();
+    if (g_.goal_is_ground()) {
+      perimeter_ = GoalPerimeter::start(g_, perimeter_depth_ != 0 ? FactMutexes::compute(g_, init.data()) : FactMutexes{});
     }
     if (reached_goal(0)) return SearchStatus::kSolved;
     // The inner loop compiled for the state's size, where it is small.
@@ -462,6 +485,7 @@ SearchStatus GroundedBreadthFirstSearch::expand() {
     const std::size_t from = next_layer_, to = states_.size();
     if (from == to) return SearchStatus::kUnsolvable;
     next_layer_ = to;
+    if (perimeter_depth_ != 0 && grow_perimeter(from, to)) return SearchStatus::kSolved;
     if (goal_mask_.empty()) {
       goal_mask_.assign(states_.words(), 0);
       if (g_.goal_is_ground()) {

@@ -53,8 +53,9 @@ struct SearchContext {
   LiftedSuccessorGenerator& lifted;
   const ObjectSymmetries* symmetries;  // may be null
   SearchLimits limits;
-  // bfs on the grounded engine: the depth of the goal perimeter (0: none).
-  unsigned perimeter = GroundedBreadthFirstSearch::kDefaultPerimeter;
+  // bfs on the grounded engine: the depth of the goal perimeter (0: none;
+  // GroundedBreadthFirstSearch::kAutoPerimeter: grown as needed).
+  int perimeter = GroundedBreadthFirstSearch::kDefaultPerimeter;
 };
 Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& context);
 

@@ -1,0 +1,48 @@
+// Pairs of facts that no reachable state holds together, by the h^2
+// reachability fixpoint from the initial state (Haslum & Geffner, "Admissible
+// heuristics for optimal planning", AIPS 2000; the mutexes of Fast Downward's
+// h^2 preprocessor). A pair is reachable when the start holds both, or when an
+// operator whose preconditions are pairwise reachable adds one and adds the
+// other or leaves it (it is reachable with every precondition, and not
+// deleted). The rest are mutexes: sound (never both true in a state the
+// operators reach from the start), not complete. Negative preconditions are
+// taken as met, which only keeps more pairs reachable.
+//
+// Used to drop partial states that no reachable state satisfies (the goal
+// perimeter's regression, for one: a hand that holds two objects).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/grounded.h"
+
+namespace atomplan::planner {
+
+class FactMutexes {
+ public:
+  // None known (every pair reachable).
+  FactMutexes() = default;
+  // The fixpoint from the packed state `initial`; none when it would take
+  // more than `max_work` (operators times facts per round: large tasks).
+  static FactMutexes compute(const GroundedTask& g, const std::uint64_t* initial,
+                             std::size_t max_work = 4'000'000);
+
+  bool computed() const { return !rows_.empty(); }
+  // False when two facts of the packed set `facts` are mutex (or one is
+  // unreachable); true when none are known to be.
+  bool consistent(const std::uint64_t* facts) const;
+  bool mutex(std::uint32_t f, std::uint32_t g) const {
+    return computed() && !((rows_[std::size_t{f} * words_ + g / 64] >> (g % 64)) & 1U);
+  }
+  // The number of unordered pairs of distinct reachable facts that are mutex.
+  std::size_t count() const;
+
+ private:
+  std::size_t words_ = 0, facts_ = 0;
+  // Per fact f: the facts reachable together with f (f itself when f is
+  // reachable at all).
+  std::vector<std::uint64_t> rows_;
+};
+
+}  // namespace atomplan::planner
