@@ -259,7 +259,7 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   // is at most 1/kAutoRatio of the layer (regressing a partial state costs
   // about as much as expanding 10-20 states: blocks 6-0 to 11-0 and the
   // paper task were fastest with 8-16).
-  static constexpr std::size_t kMaxFixedLevel = 4096, kMaxAutoLevel = std::size_t{1} << 16, kAutoRatio = 16;
+  static constexpr std::size_t kMaxFixedLevel = 4096, kMaxAutoLevel = std::size_t{1} << 19, kAutoRatio = 16;
   GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
                              const ObjectSymmetries* symmetries = nullptr, int perimeter = 0);
 
