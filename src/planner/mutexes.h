@@ -25,8 +25,7 @@ class FactMutexes {
   FactMutexes() = default;
   // The fixpoint from the packed state `initial`; none when it would take
   // more than `max_work` (operators times facts per round: large tasks).
-  static FactMutexes compute(const GroundedTask& g, const std::uint64_t* initial,
-                             std::size_t max_work = 4'000'000);
+  static FactMutexes compute(const GroundedTask& g, const std::uint64_t* initial, std::size_t max_work = 4'000'000);
 
   bool computed() const { return !rows_.empty(); }
   // False when two facts of the packed set `facts` are mutex (or one is

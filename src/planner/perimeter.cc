@@ -133,7 +133,8 @@ std::uint32_t GoalPerimeter::build_node(std::uint32_t* begin, std::uint32_t* end
       const std::uint64_t* pos = masks_.data() + std::size_t{*m} * 2 * words_;
       for (std::size_t i = 0; i < 2 * words_; ++i) {
         for (std::uint64_t word = pos[i]; word != 0; word &= word - 1) {
-          const auto f = static_cast<std::uint32_t>((i % words_) * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
+          const auto f =
+              static_cast<std::uint32_t>((i % words_) * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
           if (decided[f]) continue;
           if (count_[f]++ == 0) named_.push_back(f);
         }

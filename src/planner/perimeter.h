@@ -113,7 +113,7 @@ class GoalPerimeter {
   // it tests only the members that agree with the state on every fact
   // decided on the way.
   struct Node {
-    std::uint32_t fact;  // kLeaf for a leaf
+    std::uint32_t fact;             // kLeaf for a leaf
     std::uint32_t yes, no, either;  // children (kNone: no members there)
     std::uint32_t first, last;
   };

@@ -436,9 +436,9 @@ bool GroundedBreadthFirstSearch::reached_goal(std::uint32_t id) {
 bool GroundedBreadthFirstSearch::grow_perimeter(std::size_t from, std::size_t to) {
   const bool automatic = perimeter_depth_ == kAutoPerimeter;
   while (perimeter_.can_deepen()) {
-    if (automatic ? perimeter_.deepest_size() * kAutoRatio > to - from : perimeter_.depth() >= static_cast<unsigned>(perimeter_depth_)) {
-      break;
-    }
+    const bool deep_enough = automatic ? perimeter_.deepest_size() * kAutoRatio > to - from
+                                       : perimeter_.depth() >= static_cast<unsigned>(perimeter_depth_);
+    if (deep_enough) break;
     if (!perimeter_.deepen(automatic ? kMaxAutoLevel : kMaxFixedLevel)) break;
     stats_.perimeter = static_cast<int>(perimeter_.depth());
     stats_.perimeter_states = perimeter_.size();
@@ -462,7 +462,8 @@ SearchStatus GroundedBreadthFirstSearch::step() {
     stats_.states = 1;
     if (!g_.goal_reachable()) return g_.is_goal(states_.bits(0)) ? SearchStatus::kSolved : SearchStatus::kUnsolvable;
     if (g_.goal_is_ground()) {
-      perimeter_ = GoalPerimeter::start(g_, perimeter_depth_ != 0 ? FactMutexes::compute(g_, init.data()) : FactMutexes{});
+      FactMutexes mutexes = perimeter_depth_ != 0 ? FactMutexes::compute(g_, init.data()) : FactMutexes{};
+      perimeter_ = GoalPerimeter::start(g_, std::move(mutexes));
     }
     if (reached_goal(0)) return SearchStatus::kSolved;
     // The inner loop compiled for the state's size, where it is small.
