@@ -421,15 +421,29 @@ TEST(Symmetry, ByteTablesGiveTheKeysOfTheBitByBitReference) {
   }
 }
 
+// The paper task, ground, with its interchangeable objects (the bins).
+struct SymmetricPaperTask {
+  SymmetricPaperTask() : task(load({domain(), src("examples/paper-assembly/problem.scm")})) {
+    if (!task) return;
+    auto g = GroundedTask::ground(*task);
+    if (!g.ok()) return;
+    grounded = std::move(g.value());
+    symmetries = ObjectSymmetries::find(*task, *grounded);
+  }
+  bool ok() const { return task && grounded; }
+  std::shared_ptr<Task> task;
+  std::unique_ptr<GroundedTask> grounded;
+  ObjectSymmetries symmetries;
+};
+
 TEST(Symmetry, KeysFromTheParentAgreeWithKeysFromScratch) {
   // A random walk through the paper task: after every step that leaves the
   // class facts alone, the key built from the parent's signatures is the key.
-  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
-  ASSERT_TRUE(task);
-  auto g = GroundedTask::ground(*task);
-  ASSERT_TRUE(g.ok());
-  const GroundedTask& gt = *g.value();
-  ObjectSymmetries sym = ObjectSymmetries::find(*task, gt);
+  const SymmetricPaperTask paper;
+  ASSERT_TRUE(paper.ok());
+  const std::shared_ptr<Task>& task = paper.task;
+  const GroundedTask& gt = *paper.grounded;
+  const ObjectSymmetries& sym = paper.symmetries;
   const std::size_t words = gt.words(), kw = sym.key_words();
   std::vector<std::uint64_t> state = gt.pack(task->initial), next(words), parent_key(kw), key(kw), stepped(kw);
   std::mt19937_64 rng(3);
@@ -462,12 +476,10 @@ TEST(Symmetry, OneSignatureReplacedGivesTheKeyFromScratch) {
   // Every operator of the paper task from many random states (not only
   // reachable ones): where it changes one bin's facts, the key from the
   // parent's with that bin's signature replaced is the key from scratch.
-  auto task = load({domain(), src("examples/paper-assembly/problem.scm")});
-  ASSERT_TRUE(task);
-  auto g = GroundedTask::ground(*task);
-  ASSERT_TRUE(g.ok());
-  const GroundedTask& gt = *g.value();
-  ObjectSymmetries sym = ObjectSymmetries::find(*task, gt);
+  const SymmetricPaperTask paper;
+  ASSERT_TRUE(paper.ok());
+  const GroundedTask& gt = *paper.grounded;
+  const ObjectSymmetries& sym = paper.symmetries;
   const std::size_t words = gt.words(), kw = sym.key_words(), n = gt.num_facts();
   std::vector<std::uint64_t> state(words), next(words), parent_key(kw), key(kw), stepped(kw);
   std::mt19937_64 rng(11);

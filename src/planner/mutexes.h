@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "planner/grounded.h"
+#include "util/bits.h"
 
 namespace atomplan::planner {
 
@@ -32,7 +33,7 @@ class FactMutexes {
   // unreachable); true when none are known to be.
   bool consistent(const std::uint64_t* facts) const;
   bool mutex(std::uint32_t f, std::uint32_t g) const {
-    return computed() && !((rows_[std::size_t{f} * words_ + g / 64] >> (g % 64)) & 1U);
+    return computed() && !test_bit(rows_.data() + std::size_t{f} * words_, g);
   }
   // The number of unordered pairs of distinct reachable facts that are mutex.
   std::size_t count() const;

@@ -5,6 +5,8 @@
 
 #include <absl/container/flat_hash_set.h>
 
+#include "util/bits.h"
+
 namespace atomplan::planner {
 
 GoalPerimeter GoalPerimeter::start(const GroundedTask& g, FactMutexes mutexes) {
@@ -19,19 +21,9 @@ GoalPerimeter GoalPerimeter::start(const GroundedTask& g, FactMutexes mutexes) {
   for (std::uint32_t o = 0; o < ops.size(); ++o) {
     for (std::uint32_t f : ops[o].del) p.deleters_[f].push_back(o);
   }
-  auto bit = [](std::vector<std::uint64_t>& m, std::size_t at, std::uint32_t f) {
-    m[at + f / 64] |= std::uint64_t{1} << (f % 64);
-  };
-  p.op_masks_.assign(ops.size() * 4 * w, 0);
-  for (std::size_t o = 0; o < ops.size(); ++o) {
-    for (std::uint32_t f : ops[o].pre) bit(p.op_masks_, o * 4 * w, f);
-    for (std::uint32_t f : ops[o].neg) bit(p.op_masks_, o * 4 * w + w, f);
-    for (std::uint32_t f : ops[o].add) bit(p.op_masks_, o * 4 * w + 2 * w, f);
-    for (std::uint32_t f : ops[o].del) bit(p.op_masks_, o * 4 * w + 3 * w, f);
-  }
   std::vector<std::uint64_t> goal(2 * w, 0);
-  for (std::uint32_t f : g.goal_facts()) bit(goal, 0, f);
-  for (std::uint32_t f : g.goal_negative_facts()) bit(goal, w, f);
+  for (std::uint32_t f : g.goal_facts()) set_bit(goal.data(), f);
+  for (std::uint32_t f : g.goal_negative_facts()) set_bit(goal.data() + w, f);
   p.level_begin_.push_back(0);
   p.masks_ = goal;
   p.dist_.push_back(0);
@@ -48,8 +40,7 @@ GoalPerimeter GoalPerimeter::start(const GroundedTask& g, FactMutexes mutexes) {
 GoalPerimeter GoalPerimeter::build(const GroundedTask& g, unsigned depth, std::size_t max_members,
                                    FactMutexes mutexes) {
   GoalPerimeter p = start(g, std::move(mutexes));
-  for (unsigned j = 0; j < depth && p.deepen(max_members); ++j) {
-  }
+  while (p.depth() < depth && p.deepen(max_members)) continue;
   return p;
 }
 
@@ -69,7 +60,7 @@ bool GoalPerimeter::deepen(std::size_t max_members) {
   const std::vector<Operator>& ops = g_->operators();
   const std::size_t from = level_begin_.back(), to = dist_.size();
   std::vector<std::uint32_t> seen(ops.size(), std::numeric_limits<std::uint32_t>::max());
-  std::vector<std::uint64_t> next(2 * w);
+  std::vector<std::uint64_t> next(2 * w), member(2 * w);
   bool full = false;
   for (std::size_t m = from; m < to && !full; ++m) {
     auto consider = [&](std::uint32_t o) {
@@ -77,29 +68,33 @@ bool GoalPerimeter::deepen(std::size_t max_members) {
       seen[o] = static_cast<std::uint32_t>(m);
       const std::uint64_t* pos = masks_.data() + m * 2 * w;
       const std::uint64_t* neg = pos + w;
-      const std::uint64_t* pre = op_masks_.data() + std::size_t{o} * 4 * w;
-      const std::uint64_t *opneg = pre + w, *adds = pre + 2 * w, *dels = pre + 3 * w;
-      std::uint64_t bad = 0;
-      for (std::size_t i = 0; i < w; ++i) {
-        next[i] = (pos[i] & ~adds[i]) | pre[i];
-        next[w + i] = (neg[i] & ~dels[i]) | opneg[i];
-        // It undoes a fact that must hold, makes one that must not, or the
-        // result asks a fact both to hold and not to.
-        bad |= (dels[i] & pos[i]) | (adds[i] & neg[i]) | (next[i] & next[w + i]);
+      const Operator& op = ops[o];
+      // Not when it undoes a fact that must hold or makes one that must not.
+      for (std::uint32_t f : op.del) {
+        if (test_bit(pos, f)) return;
       }
-      if (bad != 0) return;
+      for (std::uint32_t f : op.add) {
+        if (test_bit(neg, f)) return;
+      }
+      std::copy(pos, pos + 2 * w, next.begin());
+      for (std::uint32_t f : op.add) clear_bit(next.data(), f);
+      for (std::uint32_t f : op.del) clear_bit(next.data() + w, f);
+      for (std::uint32_t f : op.pre) set_bit(next.data(), f);
+      for (std::uint32_t f : op.neg) set_bit(next.data() + w, f);
+      std::uint64_t both = 0;  // a fact asked both to hold and not to
+      for (std::size_t i = 0; i < w; ++i) both |= next[i] & next[w + i];
+      if (both != 0) return;
       if (add(next, static_cast<std::uint32_t>(m), o) && dist_.size() - to > max_members) full = true;
     };
-    for (std::size_t i = 0; i < w; ++i) {
-      for (std::uint64_t word = masks_[m * 2 * w + i]; word != 0; word &= word - 1) {
-        const auto f = static_cast<std::uint32_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
-        for (std::uint32_t o : g_->achievers(f)) consider(o);
-      }
-      for (std::uint64_t word = masks_[m * 2 * w + w + i]; word != 0; word &= word - 1) {
-        const auto f = static_cast<std::uint32_t>(i * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
-        for (std::uint32_t o : deleters_[f]) consider(o);
-      }
-    }
+    // A copy: add() may move masks_.
+    member.assign(masks_.begin() + static_cast<std::ptrdiff_t>(m * 2 * w),
+                  masks_.begin() + static_cast<std::ptrdiff_t>((m + 1) * 2 * w));
+    for_each_bit(member.data(), w, [&](std::uint32_t f) {
+      for (std::uint32_t o : g_->achievers(f)) consider(o);
+    });
+    for_each_bit(member.data() + w, w, [&](std::uint32_t f) {
+      for (std::uint32_t o : deleters_[f]) consider(o);
+    });
   }
   if (full || dist_.size() == to) {  // too large, or nothing new: keep the levels so far
     for (std::size_t m = to; m < dist_.size(); ++m) {
@@ -129,16 +124,13 @@ std::uint32_t GoalPerimeter::build_node(std::uint32_t* begin, std::uint32_t* end
   std::uint32_t split = kLeaf;
   if (end - begin > 1) {
     named_.clear();
+    auto name = [&](std::uint32_t f) {
+      if (!decided[f] && count_[f]++ == 0) named_.push_back(f);
+    };
     for (const std::uint32_t* m = begin; m != end; ++m) {
       const std::uint64_t* pos = masks_.data() + std::size_t{*m} * 2 * words_;
-      for (std::size_t i = 0; i < 2 * words_; ++i) {
-        for (std::uint64_t word = pos[i]; word != 0; word &= word - 1) {
-          const auto f =
-              static_cast<std::uint32_t>((i % words_) * 64 + static_cast<std::size_t>(__builtin_ctzll(word)));
-          if (decided[f]) continue;
-          if (count_[f]++ == 0) named_.push_back(f);
-        }
-      }
+      for_each_bit(pos, words_, name);        // needed
+      for_each_bit(pos + words_, words_, name);  // forbidden
     }
     for (std::uint32_t f : named_) {
       if (split == kLeaf || count_[f] > count_[split] || (count_[f] == count_[split] && f < split)) split = f;
@@ -154,11 +146,9 @@ std::uint32_t GoalPerimeter::build_node(std::uint32_t* begin, std::uint32_t* end
     return id;
   }
   // Stable three-way partition: those that need the fact, forbid it, ignore it.
-  const std::size_t word = split / 64;
-  const std::uint64_t bit = std::uint64_t{1} << (split % 64);
   auto side = [&](std::uint32_t m) {
     const std::uint64_t* pos = masks_.data() + std::size_t{m} * 2 * words_;
-    return (pos[word] & bit) ? 0 : (pos[words_ + word] & bit) ? 1 : 2;
+    return test_bit(pos, split) ? 0 : test_bit(pos + words_, split) ? 1 : 2;
   };
   partition_.assign(begin, end);
   std::uint32_t* out = begin;

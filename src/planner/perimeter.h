@@ -58,7 +58,7 @@ class GoalPerimeter {
   bool empty() const { return dist_.empty(); }
   // About the memory it holds.
   std::size_t bytes() const {
-    return (masks_.capacity() + op_masks_.capacity()) * 8 + known_.size() * (2 * words_ * 8 + 40) +
+    return masks_.capacity() * 8 + known_.size() * (2 * words_ * 8 + 40) +
            nodes_.capacity() * sizeof(Node) + (op_.capacity() + next_.capacity() + leaf_members_.capacity()) * 4;
   }
   // The partial states of the deepest level.
@@ -101,9 +101,7 @@ class GoalPerimeter {
   std::vector<std::uint8_t> dist_;
   std::vector<std::uint32_t> op_, next_, level_begin_;
   absl::flat_hash_set<std::vector<std::uint64_t>> known_;
-  // Per operator: preconditions, negative ones, adds, deletes (4 * words_);
-  // per fact, the operators that delete it.
-  std::vector<std::uint64_t> op_masks_;
+  // Per fact, the operators that delete it.
   std::vector<std::vector<std::uint32_t>> deleters_;
   // A match tree per level (as Fast Downward's successor generator is over
   // operators): an inner node tests one fact; its members that need the
