@@ -11,6 +11,7 @@ add_executable(atomplan_tests
   planner_test.cc
   pddl_test.cc
   export_test.cc
+  differential_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 

@@ -98,7 +98,7 @@ TEST(OpenCogPairs, QueryLinkReturnsALinkValue) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__query.scm"));
   Value v = kb.value("(cog-execute! query)");
-  ASSERT_EQ(v.kind, Value::Kind::kLinkValue);
+  ASSERT_EQ(v.kind, Value::Kind::kQueueValue);
   ASSERT_EQ(v.items.size(), 3u);
   for (const char* thing : {"thing", "story", "joke"}) {
     Handle expected = kb.atom(std::string(R"((ListLink (Anchor "*-query results-*") (Implication (Concept ")") + thing +

@@ -75,14 +75,21 @@ std::string write_compact(const AtomView& view, Handle h) {
 }
 
 std::string write_value(const AtomView& view, const Value& v, const AtomSpace* tvs) {
+  auto link_value = [&](const std::vector<Handle>& items, int indent) {
+    std::string out = std::string(static_cast<std::size_t>(indent), ' ') + "(LinkValue";
+    for (Handle h : items) out += "\n" + write_atom(view, h, tvs, indent + 2);
+    return out + ")";
+  };
   switch (v.kind) {
-    case Value::Kind::kNone: return "";
+    case Value::Kind::kNone: return "#f";
     case Value::Kind::kAtom: return write_atom(view, v.atom, tvs);
     case Value::Kind::kTruthValue:
       return "(stv " + format_number(v.tv.strength) + " " + format_number(v.tv.confidence) + ")";
-    case Value::Kind::kLinkValue: {
-      std::string out = "(LinkValue";
+    case Value::Kind::kLinkValue: return link_value(v.items, 0);
+    case Value::Kind::kQueueValue: {
+      std::string out = "(QueueValue";
       for (Handle h : v.items) out += "\n" + write_atom(view, h, tvs, 2);
+      for (const std::vector<Handle>& row : v.rows) out += "\n" + link_value(row, 2);
       return out + ")";
     }
   }

@@ -1,6 +1,8 @@
 // Value: what executing an atom can give back, as in OpenCog: an atom, a
-// LinkValue (a list of atoms that is not itself an atom, e.g. the results of a
-// QueryLink), a truth value, or nothing.
+// LinkValue (a list of atoms that is not itself an atom), a QueueValue (what
+// OpenCog's QueryLink and MeetLink give: one member per result, each an atom
+// or, for a MeetLink of several variables, a LinkValue of the grounding), a
+// truth value, or nothing (printed #f, as Guile shows a null handle).
 #pragma once
 
 #include <vector>
@@ -11,16 +13,22 @@
 namespace atomplan::atomspace {
 
 struct Value {
-  enum class Kind { kNone, kAtom, kLinkValue, kTruthValue };
+  enum class Kind { kNone, kAtom, kLinkValue, kQueueValue, kTruthValue };
   Kind kind = Kind::kNone;
   Handle atom;
-  std::vector<Handle> items;
+  std::vector<Handle> items;  // kLinkValue: its atoms; kQueueValue: members that are atoms
+  // kQueueValue: members that are LinkValues (used instead of items when any is).
+  std::vector<std::vector<Handle>> rows;
   TruthValue tv;
 
   static Value none() { return {}; }
-  static Value of(Handle h) { return h ? Value{Kind::kAtom, h, {}, {}} : Value{}; }
-  static Value link_value(std::vector<Handle> items) { return {Kind::kLinkValue, {}, std::move(items), {}}; }
-  static Value truth(TruthValue tv) { return {Kind::kTruthValue, {}, {}, tv}; }
+  static Value of(Handle h) { return h ? Value{Kind::kAtom, h, {}, {}, {}} : Value{}; }
+  static Value link_value(std::vector<Handle> items) { return {Kind::kLinkValue, {}, std::move(items), {}, {}}; }
+  static Value queue(std::vector<Handle> items) { return {Kind::kQueueValue, {}, std::move(items), {}, {}}; }
+  static Value queue_of_rows(std::vector<std::vector<Handle>> rows) {
+    return {Kind::kQueueValue, {}, {}, std::move(rows), {}};
+  }
+  static Value truth(TruthValue tv) { return {Kind::kTruthValue, {}, {}, {}, tv}; }
   bool is_atom() const { return kind == Kind::kAtom; }
 };
 

@@ -59,13 +59,11 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
   if (t == types::kUnquoteLink) quoted = false;
   HandleBuffer out;
   for (Handle o : space.outgoing(term)) {
-    std::size_t before = out.size();
     Handle r = substitute(space, p, g, o, quoted, &out);
-    if (r) {
-      out.push_back(r);
-    } else if (out.size() == before && space.type(o) != types::kGlobNode) {
-      return Handle();  // a nested DeleteLink deleted: nothing to build
-    }
+    if (r) out.push_back(r);
+    // A DeleteLink inside the rewrite did its deletion and leaves no member
+    // behind: OpenCog builds the link without it ((List (Delete X)) gives
+    // (List)).
   }
   return space.add_link(t, out);
 }
@@ -220,6 +218,7 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   if (!parts) return parts.error();
   Result<Pattern> pat = Pattern::compile(space, parts->vardecl, parts->body);
   if (!pat) return pat.error();
+  pat->use_opencog_space_semantics();
   // The groundings: as Grounding objects where globs or AlwaysLinks need them,
   // else kept flat (one value per variable per grounding, no allocation per
   // grounding). Nothing is added to the space during the search.
@@ -245,6 +244,21 @@ Result<Value> execute(AtomSpace& space, Handle h) {
     return cur;
   };
 
+  if (t == types::kMeetLink && n != 1) {
+    // OpenCog's MeetLink of several variables (or none): a LinkValue per grounding.
+    std::vector<std::vector<Handle>> rows;
+    absl::flat_hash_set<std::vector<Handle>> seen_rows;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Grounding& g = grounding(i);
+      std::vector<Handle> row;
+      for (std::size_t k = 0; k < n; ++k) {
+        row.push_back(pat->variables()[k].glob ? space.add_link(types::kListLink, g.globs[k])
+                                               : (g.values[k] ? g.values[k] : pat->variables()[k].atom));
+      }
+      if (seen_rows.insert(row).second) rows.push_back(std::move(row));
+    }
+    return Value::queue_of_rows(std::move(rows));
+  }
   std::vector<Handle> results;
   results.reserve(count);
   if (t == types::kGetLink || t == types::kMeetLink) {
@@ -265,7 +279,7 @@ Result<Value> execute(AtomSpace& space, Handle h) {
     absl::flat_hash_set<Handle> seen;
     std::erase_if(results, [&](Handle r) { return !seen.insert(r).second; });
   }
-  if (t == types::kQueryLink || t == types::kMeetLink) return Value::link_value(std::move(results));
+  if (t == types::kQueryLink || t == types::kMeetLink) return Value::queue(std::move(results));
   return Value::of(space.add_link(types::kSetLink, std::move(results)));
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <deque>
 #include <limits>
 
 #include <absl/container/flat_hash_set.h>
@@ -68,7 +69,11 @@ class Search {
   }
   bool type_ok(int var, Handle a) const {
     const Variable& vr = p_.variables()[static_cast<std::size_t>(var)];
-    if (a == vr.atom) return false;  // never ground a variable by itself
+    // Never ground a variable by one of the pattern's own variables (OpenCog's
+    // rule that keeps a query from matching its own body).
+    if (tab_->type(a) == types::kVariableNode || tab_->type(a) == types::kGlobNode) {
+      if (p_.variable_index(a) >= 0) return false;
+    }
     if (!vr.typed) return true;
     Type t = tab_->type(a);
     return std::find(vr.types.begin(), vr.types.end(), t) != vr.types.end();
@@ -466,7 +471,9 @@ class Search {
     return false;
   }
 
-  bool evaluate(int ti) {
+  // `connective`: the term is a member of an OrLink, NotLink or AndLink
+  // being evaluated (where OpenCog reads plain atoms by truth value).
+  bool evaluate(int ti, bool connective = false) {
     const Term& t = terms_[static_cast<std::size_t>(ti)];
     if (t.kind == Term::Kind::kConst) return evaluate_atom(t.atom);
     if (t.kind == Term::Kind::kChoice) {
@@ -482,11 +489,11 @@ class Search {
       case types::kAbsentLink:
         return std::none_of(t.children.begin(), t.children.end(), [&](int c) { return exists(c); });
       case types::kNotLink:
-        return !std::all_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c); });
+        return !std::all_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c, true); });
       case types::kOrLink:
-        return std::any_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c); });
+        return std::any_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c, true); });
       case types::kAndLink:
-        return std::all_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c); });
+        return std::all_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c, true); });
       case types::kEqualLink:
       case types::kIdenticalLink: {
         if (t.children.empty()) return true;
@@ -499,8 +506,18 @@ class Search {
         double a = 0, b = 0;
         return number_of(*v_, substitute(t.children[0]), a) && number_of(*v_, substitute(t.children[1]), b) && a > b;
       }
-      default: return exists(ti);
+      default:
+        if (connective && p_.truth_value_evaluation() && all_bound(t.vars)) return true_by_truth_value(substitute(ti));
+        return exists(ti);
     }
+  }
+
+  // OpenCog's crisp evaluation of a plain atom: its truth value's strength,
+  // the default (stv 1 0) for an atom the space does not hold.
+  bool true_by_truth_value(Handle h) const {
+    const auto* space = dynamic_cast<const atomspace::AtomSpace*>(v_);
+    if (!h || !space || !v_->contains(h)) return true;
+    return space->tv(h).strength >= 0.5;
   }
 
   bool evaluate_atom(Handle h) const {
@@ -536,7 +553,9 @@ class Search {
   std::vector<int> check_done_at_;
   int depth_ = 0;
   int clause_level_ = 0;
-  std::vector<std::vector<Handle>> cand_bufs_;  // one candidate list per clause level
+  // One candidate list per clause level; a deque, so that a deeper level's
+  // growth never moves the list an outer level is iterating over.
+  std::deque<std::vector<Handle>> cand_bufs_;
   std::vector<int> trail_;                       // variables bound by unify(), to undo
   mutable std::vector<Handle> scratch_cur_, scratch_next_;  // candidates() work space
   Grounding grounding_;

@@ -260,6 +260,17 @@ Pattern Pattern::without_negative_checks() const {
   return p;
 }
 
+void Pattern::use_opencog_space_semantics() {
+  tv_evaluation_ = true;
+  std::erase_if(checks_, [&](const Check& ch) {
+    if (ch.kind != Check::Kind::kAbsent) return false;
+    const Term& t = terms_[static_cast<std::size_t>(ch.term)];
+    if (t.kind == Term::Kind::kConst) return true;
+    return std::any_of(clauses_.begin(), clauses_.end(),
+                       [&](const Clause& cl) { return terms_[static_cast<std::size_t>(cl.term)].atom == t.atom; });
+  });
+}
+
 std::vector<Anchor> Pattern::anchors_of(int root) const {
   std::vector<Anchor> result;
   std::vector<std::pair<int, int>> path;

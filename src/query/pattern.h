@@ -111,6 +111,18 @@ class Pattern {
   // delete relaxation used to ground actions over a reachability fixpoint.
   Pattern without_negative_checks() const;
 
+  // OpenCog's reading of a query executed in a space that holds the query
+  // itself (what cog-execute! does), which the planner (whose states do not
+  // hold its queries) does not take:
+  //   - an AbsentLink of a constant is satisfied (OpenCog drops constant
+  //     clauses: the query's own atoms are in the space), and one of the same
+  //     atom as a mandatory clause is dropped (one term, and mandatory);
+  //   - a plain atom under an evaluable connective (OrLink, NotLink) is
+  //     evaluated by its truth value, and an atom not in the space has the
+  //     default one, (stv 1 0), which is true.
+  void use_opencog_space_semantics();
+  bool truth_value_evaluation() const { return tv_evaluation_; }
+
   // Anchors for searching any term of this pattern (computed on demand).
   std::vector<Anchor> anchors_of(int term) const;
   // Variables grounded by no mandatory clause: they range over the space.
@@ -127,6 +139,7 @@ class Pattern {
   bool has_always_ = false;
   bool has_globs_ = false;
   bool needs_dedup_ = false;
+  bool tv_evaluation_ = false;
 };
 
 }  // namespace atomplan::query

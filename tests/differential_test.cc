@@ -1,0 +1,140 @@
+// The knowledge base against the real OpenCog AtomSpace: every scenario of
+// ../shared/opencog-differential (read from there, never copied) is run and
+// each (cog-execute! ...) result compared with what OpenCog 2023 printed.
+//
+// The comparison is the one the corpus README gives: type names in short form
+// (ConceptNode == Concept), members of unordered links and of a QueueValue as
+// multisets, truth values ignored; everything else, the value types and the
+// order of the variables in each result ListLink included, must be the same.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "atomese/sexp.h"
+#include "atomese/writer.h"
+#include "test_util.h"
+
+namespace atomplan {
+namespace {
+
+namespace fs = std::filesystem;
+using atomese::Sexp;
+
+fs::path corpus_dir() { return fs::path(ATOMPLAN_SHARED_DIR) / "opencog-differential"; }
+
+// Where atomplan deliberately answers otherwise than OpenCog 2023 (README,
+// "Differences from OpenCog"): case name -> why.
+const std::map<std::string, std::string>& documented_differences() {
+  static const std::map<std::string, std::string> kDifferences = {};
+  return kDifferences;
+}
+
+std::string short_type(std::string name) {
+  if (name == "QueueValue" || name == "LinkValue") return name;
+  for (std::string_view suffix : {"Node", "Link"}) {
+    if (name.size() > suffix.size() && name.ends_with(suffix)) return name.substr(0, name.size() - suffix.size());
+  }
+  return name;
+}
+
+bool unordered(const std::string& head) {
+  static const char* const kUnordered[] = {"Set",       "And",    "Or",          "Not",    "Present",   "Absent",
+                                           "Equal",     "Identical", "VariableSet", "Choice", "QueueValue"};
+  return std::any_of(std::begin(kUnordered), std::end(kUnordered), [&](const char* u) { return head == u; });
+}
+
+// A canonical string for one printed value.
+std::string canonical(const Sexp& s) {
+  switch (s.kind) {
+    case Sexp::Kind::kSymbol: return s.text;
+    case Sexp::Kind::kString: return atomese::quote_string(s.text);
+    case Sexp::Kind::kNumber: return s.text;
+    case Sexp::Kind::kQuote: return "'" + (s.children.empty() ? std::string() : canonical(s.children[0]));
+    case Sexp::Kind::kList: break;
+  }
+  if (s.children.empty()) return "()";
+  std::string head = s.children[0].kind == Sexp::Kind::kSymbol ? short_type(s.children[0].text) : canonical(s.children[0]);
+  std::vector<std::string> members;
+  for (std::size_t i = 1; i < s.children.size(); ++i) {
+    const Sexp& c = s.children[i];
+    if (c.kind == Sexp::Kind::kList && (c.head() == "stv" || c.head() == "ctv" || c.head() == "SimpleTruthValue")) {
+      continue;  // truth values are not compared
+    }
+    // A NumberNode's name, printed "1" by OpenCog: compare the number.
+    if (head == "Number" && c.kind == Sexp::Kind::kString) {
+      members.push_back(atomese::format_number(std::stod(c.text)));
+      continue;
+    }
+    members.push_back(canonical(c));
+  }
+  if (unordered(head)) std::sort(members.begin(), members.end());
+  std::string out = "(" + head;
+  for (const std::string& m : members) out += " " + m;
+  return out + ")";
+}
+
+// The blocks of a printed answer, each canonical; "#f" stays itself.
+std::vector<std::string> canonical_blocks(const std::string& text, const std::string& name) {
+  std::vector<std::string> out;
+  Result<std::vector<Sexp>> forms = atomese::parse_sexps(text, name);
+  EXPECT_TRUE(forms.ok()) << forms.error().to_string();
+  if (!forms.ok()) return out;
+  for (const Sexp& f : forms.value()) out.push_back(canonical(f));
+  return out;
+}
+
+std::vector<std::string> case_names() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(corpus_dir(), ec)) {
+    if (e.path().extension() == ".scm") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  if (names.empty()) names.push_back("corpus-absent");  // one test that says so
+  return names;
+}
+
+class OpenCogDifferential : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OpenCogDifferential, AnswersAsOpenCog) {
+  const std::string name = GetParam();
+  const fs::path scm = corpus_dir() / (name + ".scm");
+  if (!fs::exists(scm)) GTEST_SKIP() << "the corpus is absent: " << corpus_dir() << " (../shared beside the project)";
+  Result<std::string> expected_text = atomese::read_file((corpus_dir() / (name + ".expected")).string());
+  ASSERT_TRUE(expected_text.ok()) << expected_text.error().to_string();
+
+  testing::Kb kb;
+  std::string printed;
+  kb.eval.set_result_sink([&](const atomspace::Value& v) {
+    printed += atomese::write_value(kb.space, v) + "\n\n";
+  });
+  Status s = kb.eval.load_file(scm.string());
+  ASSERT_TRUE(s.ok()) << s.error().to_string();
+
+  std::vector<std::string> want = canonical_blocks(expected_text.value(), name + ".expected");
+  std::vector<std::string> got = canonical_blocks(printed, name + " (atomplan)");
+  auto documented = documented_differences().find(name);
+  if (documented != documented_differences().end()) {
+    EXPECT_NE(got, want) << name << " is listed as a documented difference (" << documented->second
+                         << ") but now answers as OpenCog: take it off the list";
+    return;
+  }
+  ASSERT_EQ(got.size(), want.size()) << "results printed:\n" << printed;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(got[i], want[i]) << "result " << i + 1 << " of " << name << "; atomplan printed:\n" << printed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, OpenCogDifferential, ::testing::ValuesIn(case_names()),
+                         [](const ::testing::TestParamInfo<std::string>& p) {
+                           std::string n = p.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace atomplan
