@@ -19,6 +19,7 @@ inline constexpr int kExitLimit = 4;              // a time/memory/expansion lim
 inline constexpr int kExitInvalidPlan = 5;        // validate: the plan does not reach the goal
 inline constexpr int kExitNotUnderstood = 1;      // parse: some sentence was not understood
 inline constexpr int kExitNotReached = 6;         // demo: the run ended without reaching the goal
+inline constexpr int kExitInternal = 70;          // internal error (EX_SOFTWARE): e.g. a plan that does not replay
 
 atomese::Evaluator::Executor matcher_executor();
 

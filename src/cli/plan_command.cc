@@ -64,7 +64,7 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   c->footer([] {
     return planner::search_help() +
            "\nExit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
-           "4 a limit was reached without a plan.";
+           "4 a limit was reached without a plan, 70 internal error (a plan found did not replay).";
   });
   return c;
 }
@@ -233,6 +233,13 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       }
       plan = std::move(p.plan);
     }
+  }
+  // Right or refused: the plan is replayed through the matcher on the task as
+  // it was read before anything of it is printed or written.
+  if (planner::ValidationReport replay = planner::validate_transitions(task, plan); !replay.valid) {
+    std::cerr << "atomplan: internal error: the plan " << search_text << " found does not replay on the task ("
+              << replay.message << "); it is not printed\n";
+    return kExitInternal;
   }
   std::string text;
   nlohmann::json steps = nlohmann::json::array();

@@ -396,6 +396,7 @@ void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uin
 }
 
 bool GroundedTask::is_goal(const std::uint64_t* bits) {
+  if (!goal_reachable_) return false;  // a goal fact no state can hold was dropped from goal_pos_
   if (goal_is_ground_) {
     for (std::uint32_t f : goal_pos_) {
       if (!holds(bits, f)) return false;

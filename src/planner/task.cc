@@ -198,6 +198,9 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
   Result<query::Pattern> goal = query::Pattern::compile(kb, Handle(), task->goal_atom);
   if (!goal) return Error{"goal: " + goal.error().message};
   task->goal = std::move(goal.value());
+  // A goal such as (= o1 o2) is decided once: false makes the task
+  // unsolvable (diagnose() says why), true leaves a goal of facts.
+  task->static_goal_false = task->goal.fold_static_checks(kb);
 
   for (const Action& a : task->actions) {
     task->fluent_templates.insert(task->fluent_templates.end(), a.adds.begin(), a.adds.end());
@@ -293,6 +296,9 @@ std::vector<std::string> diagnose(const Task& task) {
     }
   }
 
+  for (Handle c : task.static_goal_false) {
+    why.push_back("the goal's " + show(c) + " is false, and no action can change it");
+  }
   // Goal facts: known objects, and reachable predicates.
   absl::flat_hash_set<Handle> known;
   auto collect = [&](auto&& self, Handle h) -> void {

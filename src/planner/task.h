@@ -47,6 +47,7 @@ struct Task {
   std::vector<Action> actions;
   Handle goal_atom;              // the goal pattern's body
   query::Pattern goal;
+  std::vector<Handle> static_goal_false;  // goal checks no state can make true, e.g. (Equal o1 o2)
   std::vector<Handle> static_facts;
   State initial;
   // Fact-shape templates: an atom is a fluent iff it matches one of these

@@ -115,4 +115,14 @@ ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& pl
   return {true, "the plan reaches the goal in " + std::to_string(plan.size()) + " steps"};
 }
 
+ValidationReport validate_transitions(const Task& task, const std::vector<Transition>& plan) {
+  std::vector<PlanStep> steps;
+  steps.reserve(plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const Action& a = task.actions[static_cast<std::size_t>(plan[i].action)];
+    steps.push_back(PlanStep{a.name, task.step_args(a, plan[i].values), static_cast<int>(i + 1)});
+  }
+  return validate_plan(task, steps);
+}
+
 }  // namespace atomplan::planner

@@ -29,4 +29,9 @@ Result<std::vector<PlanStep>> parse_plan(Task& task, const std::string& text, co
 
 ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan);
 
+// The same for a plan a search found: every plan is replayed so before it is
+// printed or executed, whichever engine and search found it (a failed replay
+// is an internal error, never a success).
+ValidationReport validate_transitions(const Task& task, const std::vector<Transition>& plan);
+
 }  // namespace atomplan::planner

@@ -53,8 +53,10 @@ class Search {
         val_[i] = prebound[i];
       }
     }
-    if (!run_ready_checks()) return true;
-    bool r = solve();
+    // The checks decidable before any clause (constants, prebound variables)
+    // are marked at depth 0 and unmarked whatever their outcome, so that the
+    // next run of this reused search decides them again.
+    bool r = run_ready_checks() ? solve() : true;
     unmark_checks();
     return r;
   }

@@ -1,5 +1,7 @@
 #include "query/pattern.h"
 
+#include <cstdlib>
+
 #include <algorithm>
 
 #include "atomese/writer.h"
@@ -258,6 +260,50 @@ Pattern Pattern::without_negative_checks() const {
   std::erase_if(p.checks_, [](const Check& c) { return c.kind != Check::Kind::kEvaluate; });
   p.has_always_ = false;
   return p;
+}
+
+namespace {
+// The truth of a closed evaluable atom that no state can change; false in
+// `is_static` when it depends on what the space holds.
+bool static_truth(const AtomView& v, Handle h, bool& is_static) {
+  auto out = v.outgoing(h);
+  switch (v.type(h)) {
+    case types::kTrueLink: return true;
+    case types::kFalseLink: return false;
+    case types::kEqualLink:
+    case types::kIdenticalLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return o == out[0]; });
+    case types::kGreaterThanLink: {
+      if (out.size() != 2 || v.type(out[0]) != types::kNumberNode || v.type(out[1]) != types::kNumberNode) break;
+      char* end = nullptr;
+      std::string a(v.name(out[0])), b(v.name(out[1]));
+      double x = std::strtod(a.c_str(), &end), y = std::strtod(b.c_str(), &end);
+      return x > y;
+    }
+    case types::kNotLink:
+      return !std::all_of(out.begin(), out.end(), [&](Handle o) { return static_truth(v, o, is_static); });
+    case types::kAndLink:
+      return std::all_of(out.begin(), out.end(), [&](Handle o) { return static_truth(v, o, is_static); });
+    case types::kOrLink:
+      return std::any_of(out.begin(), out.end(), [&](Handle o) { return static_truth(v, o, is_static); });
+    default: break;
+  }
+  is_static = false;
+  return false;
+}
+}  // namespace
+
+std::vector<Handle> Pattern::fold_static_checks(const AtomView& view) {
+  std::vector<Handle> false_checks;
+  std::erase_if(checks_, [&](const Check& ch) {
+    const Term& t = terms_[static_cast<std::size_t>(ch.term)];
+    if (ch.kind != Check::Kind::kEvaluate || t.kind != Term::Kind::kConst) return false;
+    bool is_static = true;
+    bool holds = static_truth(view, t.atom, is_static);
+    if (!is_static) return false;
+    if (!holds) false_checks.push_back(t.atom);
+    return true;
+  });
+  return false_checks;
 }
 
 void Pattern::use_opencog_space_semantics() {

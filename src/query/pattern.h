@@ -123,6 +123,12 @@ class Pattern {
   void use_opencog_space_semantics();
   bool truth_value_evaluation() const { return tv_evaluation_; }
 
+  // Evaluable checks without variables that no state can change (EqualLink,
+  // IdenticalLink, GreaterThanLink of constants, and NotLink, AndLink, OrLink
+  // of those) are decided now and taken out of the pattern; returns the ones
+  // that are false (the pattern then has no grounding in any state).
+  std::vector<Handle> fold_static_checks(const AtomView& view);
+
   // Anchors for searching any term of this pattern (computed on demand).
   std::vector<Anchor> anchors_of(int term) const;
   // Variables grounded by no mandatory clause: they range over the space.
