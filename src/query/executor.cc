@@ -43,7 +43,7 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
         if (g.values[vi]) return g.values[vi];
       }
     }
-    return term;
+    return space.add(term);  // instantiated atoms are in the space, even ones a frame hides
   }
   if (t == types::kDeleteLink && !quoted) {
     // A rewrite's DeleteLink removes its grounded atoms (even one that was
@@ -54,7 +54,7 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
     }
     return Handle();
   }
-  if (!space.table().has_variables(term)) return term;
+  if (!space.table().has_variables(term)) return space.add(term);
   if (t == types::kQuoteLink) quoted = true;
   if (t == types::kUnquoteLink) quoted = false;
   HandleBuffer out;
