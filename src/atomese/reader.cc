@@ -130,7 +130,7 @@ struct Evaluator::Impl {
         std::size_t q = p;
         while (q < t.size() && !delim(t[q])) ++q;
         auto res = std::from_chars(t.data() + p, t.data() + q, d);
-        if (res.ec != std::errc() || res.ptr != t.data() + q || d < 0 || d > 1) return Handle();
+        if (res.ec != std::errc() || res.ptr != t.data() + q || !(d >= 0 && d <= 1)) return Handle();  // NaN too
         p = q;
       }
       ws(p);
@@ -198,7 +198,24 @@ struct Evaluator::Impl {
 
   [[noreturn]] static void fail(const Sexp& at, std::string msg) { throw EvalError{std::move(msg), at.line, at.column}; }
 
+  // Evaluation nests as deep as the forms (and as a recursive function
+  // calls itself); bounded so that no input overflows the stack, with room
+  // for AddressSanitizer's larger frames.
+  static constexpr int kMaxEvalDepth = 1000;
+  int eval_depth_ = 0;
   SVal eval(const Sexp& s, const EnvPtr& env) {
+    if (eval_depth_ >= kMaxEvalDepth) {
+      fail(s, "evaluation nested deeper than " + std::to_string(kMaxEvalDepth) +
+                  " levels (a deeply nested form, or a function that calls itself without end)");
+    }
+    ++eval_depth_;
+    struct Leave {
+      int& depth;
+      ~Leave() { --depth; }
+    } leave{eval_depth_};
+    return eval_nested(s, env);
+  }
+  SVal eval_nested(const Sexp& s, const EnvPtr& env) {
     switch (s.kind) {
       case Sexp::Kind::kString: return s.text;
       case Sexp::Kind::kNumber: {
@@ -228,7 +245,10 @@ struct Evaluator::Impl {
     if (h == "define" || h == "define-public") return eval_define(s, env);
     if (h == "use-modules") return Unspecified{};
     if (h == "let" || h == "let*") return eval_let(s, env, h == "let*");
-    if (h == "lambda") return make_closure(s, s.children[1], 2, env, "lambda");
+    if (h == "lambda") {
+      if (s.children.size() < 3) fail(s, "lambda needs a parameter list and a body: (lambda (x) ...)");
+      return make_closure(s, s.children[1], 2, env, "lambda");
+    }
     if (h == "begin") return eval_body(s, 1, env);
     if (h == "set!") {
       if (s.children.size() != 3 || s.children[1].kind != Sexp::Kind::kSymbol) fail(s, "set! needs a name and a value");
@@ -329,7 +349,7 @@ struct Evaluator::Impl {
   SVal eval_stv(const Sexp& s, const EnvPtr& env) {
     if (s.children.size() != 3) fail(s, "stv takes a strength and a confidence");
     TruthValue tv{number_arg(s.children[1], env), number_arg(s.children[2], env)};
-    if (tv.strength < 0 || tv.strength > 1 || tv.confidence < 0 || tv.confidence > 1) {
+    if (!(tv.strength >= 0 && tv.strength <= 1 && tv.confidence >= 0 && tv.confidence <= 1)) {  // NaN too
       fail(s, "stv values must lie between 0 and 1");
     }
     return tv;

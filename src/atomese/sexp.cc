@@ -15,7 +15,9 @@ char SexpReader::get() {
   return c;
 }
 
-Error SexpReader::skip_space_impl() {
+Error SexpReader::skip_space_impl(int depth) {
+  long pending_datums = 0;
+  int pending_line = 0, pending_col = 0;
   while (pos_ < s_.size()) {
     char c = s_[pos_];
     if (std::isspace(static_cast<unsigned char>(c))) {
@@ -26,37 +28,45 @@ Error SexpReader::skip_space_impl() {
       int l = line_, k = col_;
       get();
       get();
-      int depth = 1;
-      while (depth > 0) {
+      int nesting = 1;
+      while (nesting > 0) {
         if (pos_ + 1 >= s_.size()) return error_at("unterminated block comment '#|'", l, k);
         if (s_[pos_] == '|' && s_[pos_ + 1] == '#') {
           get();
           get();
-          --depth;
+          --nesting;
         } else if (s_[pos_] == '#' && s_[pos_ + 1] == '|') {
           get();
           get();
-          ++depth;
+          ++nesting;
         } else {
           get();
         }
       }
     } else if (c == '#' && pos_ + 1 < s_.size() && s_[pos_ + 1] == ';') {
+      // A datum comment: counted, and its datum skipped when reached, so
+      // that "#; #; a b" comments out both without recursion.
+      if (pending_datums == 0) {
+        pending_line = line_;
+        pending_col = col_;
+      }
       get();
       get();
+      ++pending_datums;
+    } else if (pending_datums > 0 && c != ')' && c != ']') {
       Sexp ignored;
-      if (auto e = skip_space_impl(); !e.message.empty()) return e;
-      if (pos_ >= s_.size()) return error("'#;' comments out nothing");
-      if (auto e = parse(ignored, 0); !e.message.empty()) return e;
+      if (auto e = parse(ignored, depth + 1); !e.message.empty()) return e;
+      --pending_datums;
     } else {
       break;
     }
   }
+  if (pending_datums > 0) return error_at("'#;' comments out nothing", pending_line, pending_col);
   return {};
 }
 
 Error SexpReader::parse(Sexp& out, int depth) {
-  if (depth > kMaxDepth) return error("expressions nested deeper than 2000 levels");
+  if (depth > kMaxDepth) return error("expressions nested deeper than " + std::to_string(kMaxDepth) + " levels");
   out.line = line_;
   out.column = col_;
   char c = s_[pos_];
@@ -66,7 +76,7 @@ Error SexpReader::parse(Sexp& out, int depth) {
     get();
     out.kind = Sexp::Kind::kList;
     for (;;) {
-      if (auto e = skip_space_impl(); !e.message.empty()) return e;
+      if (auto e = skip_space_impl(depth); !e.message.empty()) return e;
       if (pos_ >= s_.size()) return error_at(std::string("'") + c + "' is never closed", l, k);
       if (s_[pos_] == ')' || s_[pos_] == ']') {
         if (s_[pos_] != close) return error(std::string("'") + s_[pos_] + "' closes '" + c + "'");
@@ -82,7 +92,7 @@ Error SexpReader::parse(Sexp& out, int depth) {
   if (c == '\'' || c == '`') {
     get();
     out.kind = Sexp::Kind::kQuote;
-    if (auto e = skip_space_impl(); !e.message.empty()) return e;
+    if (auto e = skip_space_impl(depth); !e.message.empty()) return e;
     if (pos_ >= s_.size()) return error("quote with nothing after it");
     Sexp datum;
     if (auto e = parse(datum, depth + 1); !e.message.empty()) return e;

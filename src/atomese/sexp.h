@@ -49,11 +49,11 @@ class SexpReader {
   Result<Sexp> next();
 
  private:
-  static constexpr int kMaxDepth = 2000;
+  static constexpr int kMaxDepth = 1000;
   Error error(std::string msg) const { return Error{std::move(msg), file_, line_, col_}; }
   Error error_at(std::string msg, int line, int col) const { return Error{std::move(msg), file_, line, col}; }
   char get();
-  Error skip_space_impl();
+  Error skip_space_impl(int depth = 0);
   Error parse(Sexp& out, int depth);
   Error parse_string(Sexp& out);
   static bool looks_numeric(const std::string& t);

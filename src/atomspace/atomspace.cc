@@ -1,5 +1,7 @@
 #include "atomspace/atomspace.h"
 
+#include <absl/container/flat_hash_set.h>
+
 #include <algorithm>
 
 #include <absl/container/inlined_vector.h>
@@ -157,6 +159,10 @@ Handle AtomSpace::add_link(Type type, std::span<const Handle> given) {
       throw AtomSpaceError("DefineLink: " + type_name(table_->type(outgoing[0])) + " \"" +
                            std::string(table_->name(outgoing[0])) + "\" is already defined");
     }
+    if (refers_to(outgoing[1], outgoing[0])) {
+      throw AtomSpaceError("definition cycle: " + type_name(table_->type(outgoing[0])) + " \"" +
+                           std::string(table_->name(outgoing[0])) + "\" is defined through itself");
+    }
   }
   insert_member(h);
   if (type == types::kStateLink) apply_unique_link_rules(type, h);
@@ -223,6 +229,24 @@ std::vector<Handle> AtomSpace::atoms() const {
     if (contains(Handle(i))) r.emplace_back(i);
   }
   return r;
+}
+
+bool AtomSpace::refers_to(Handle body, Handle name) const {
+  // Iterative, over the body and the definitions of the names it holds.
+  std::vector<Handle> stack{body};
+  absl::flat_hash_set<Handle> seen;
+  while (!stack.empty()) {
+    Handle h = stack.back();
+    stack.pop_back();
+    if (h == name) return true;
+    if (!seen.insert(h).second) continue;
+    if (table_->is_node(h)) {
+      if (Handle def = definition(h)) stack.push_back(def);
+    } else {
+      for (Handle o : table_->outgoing(h)) stack.push_back(o);
+    }
+  }
+  return false;
 }
 
 Handle AtomSpace::definition(Handle name) const {

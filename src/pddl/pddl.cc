@@ -244,6 +244,9 @@ class Translator {
   void action(const Sexp& a) {
     if (a.children.size() < 2) fail(a, "(:action name ...)");
     const std::string& name = symbol(a.children[1], "an action name");
+    if (auto [it, fresh] = action_lines_.try_emplace(name, a.line); !fresh) {
+      fail(a.children[1], "action " + name + " is already defined (line " + std::to_string(it->second) + ")");
+    }
     const Sexp* params = nullptr;
     const Sexp* pre = nullptr;
     const Sexp* eff = nullptr;
@@ -297,6 +300,7 @@ class Translator {
   std::set<std::pair<std::string, std::string>> typed_;
   std::vector<const Sexp*> actions_;
   std::vector<Handle> top_;
+  std::map<std::string, int> action_lines_;  // action name -> the line of its (:action ...)
 };
 
 Result<Sexp> read_one(const std::string& path, std::string& text) {
