@@ -46,3 +46,5 @@ add_test(NAME cli_end_to_end
 add_test(NAME paper_search_on_the_paper_task
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_search_full.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_search_on_the_paper_task PROPERTIES LABELS slow TIMEOUT 900)
+add_test(NAME regressions_right_or_refused
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regressions_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})

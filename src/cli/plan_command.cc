@@ -202,8 +202,11 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   }
   if (status != planner::SearchStatus::kSolved) {
     std::string reason = status == planner::SearchStatus::kUnsolvable
-                             ? "the search space is exhausted: " + std::to_string(st.states) +
-                                   " reachable states, none satisfies the goal"
+                             ? (grounded && !grounded->goal_reachable()
+                                    ? std::string("a goal fact can never hold: no action sequence from the initial "
+                                                  "state makes it true, even with deletes ignored")
+                                    : "the search space is exhausted: " + std::to_string(st.states) +
+                                          " reachable states, none satisfies the goal")
                              : planner::to_string(status) + " reached after " + std::to_string(st.expanded) +
                                    " expansions";
     report_no_plan(planner::to_string(status), {reason}, st);

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Right or refused: the defects of ../shared/regressions (each must stay fixed)
+# and the tasks whose answer is known without search, run through every search,
+# engine and alias. usage: regressions_test.sh ATOMPLAN SOURCE_DIR SHARED_DIR
+set -u
+bin=$1; src=$2; shared=$3
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fails=0; passes=0; skipped=0
+check() {  # check NAME EXPECTED_EXIT CMD... ; stdout in $tmp/out, stderr in $tmp/err
+  local name=$1 want=$2; shift 2
+  timeout 120 "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL $name: exit $got, wanted $want"; sed 's/^/  stderr: /' "$tmp/err" | head -5; fails=$((fails+1)); return 1
+  fi
+  passes=$((passes+1)); return 0
+}
+contains() {  # contains NAME FILE TEXT
+  if ! grep -qF -- "$3" "$2"; then echo "FAIL $1: '$3' not in output"; sed 's/^/  /' "$2" | head -10; fails=$((fails+1)); else passes=$((passes+1)); fi
+}
+
+# ---- Tasks whose answer is known, through every search, engine and alias.
+edge="$src/tests/data/edge"
+searches=("--search bfs" "--search bfs --engine lifted" "--search bfs --perimeter 0" "--search paper"
+          "--search astar(blind())" "--search astar(hmax())" "--search astar(lmcut())" "--search gbfs(hff())"
+          "--search ehc(hff())" "--search anytime(hff())" "--alias fast" "--alias optimal" "--alias anytime")
+for s in "${searches[@]}"; do
+  # shellcheck disable=SC2086
+  check "goal-true $s" 0 "$bin" plan -q $s "$edge/domain.pddl" "$edge/goal-true.pddl" &&
+    { [ ! -s "$tmp/out" ] && passes=$((passes+1)) || { echo "FAIL goal-true $s: a non-empty plan"; fails=$((fails+1)); }; }
+  check "goal-static-true $s" 0 "$bin" plan -q $s "$edge/domain.pddl" "$edge/goal-static-true.pddl" &&
+    contains "goal-static-true $s" "$tmp/out" "(make-q o1)"
+  check "goal-unreachable $s" 3 "$bin" plan -q $s "$edge/domain.pddl" "$edge/goal-unreachable.pddl"
+  check "goal-contradictory $s" 3 "$bin" plan -q $s "$edge/domain.pddl" "$edge/goal-contradictory.pddl"
+  check "goal-static-false $s" 3 "$bin" plan -q $s "$edge/domain.pddl" "$edge/goal-static-false.pddl" &&
+    contains "goal-static-false $s" "$tmp/err" "is false, and no action can change it"
+  check "goal-unknown-object $s" 2 "$bin" plan -q $s "$edge/domain.pddl" "$edge/goal-unknown-object.pddl" &&
+    contains "goal-unknown-object $s" "$tmp/err" "goal-unknown-object.pddl:2:"
+  check "goal-unknown-atomese $s" 3 "$bin" plan -q $s "$src/domains/manipulation.scm" "$src/tests/data/unknown-goal.scm" &&
+    contains "goal-unknown-atomese $s" "$tmp/err" "which no fact or action mentions"
+done
+
+# ---- The defects of ../shared/regressions/inputs (README there).
+reg="$shared/regressions/inputs"
+if [ ! -d "$reg" ]; then
+  echo "skipped: $reg is absent (../shared beside the project)"; skipped=1
+else
+  cd "$reg" || exit 1
+  dom="$src/domains/manipulation.scm"
+  # D1: a goal no state can reach is unsolvable, not an empty plan.
+  for s in "${searches[@]}"; do
+    # shellcheck disable=SC2086
+    check "D1 $s" 3 "$bin" plan -q $s "$dom" unreachable-goal.scm
+    # shellcheck disable=SC2086
+    check "D1-pddl $s" 3 "$bin" plan -q $s unreachable-goal-domain.pddl unreachable-goal-problem.pddl
+    # shellcheck disable=SC2086
+    check "D2 $s" 3 "$bin" plan -q $s false-equal-goal-domain.pddl false-equal-goal-problem.pddl
+  done
+  # D3: the paper's search on a PDDL task.
+  check D3 0 "$bin" plan -q --search paper "$shared/benchmarks/ipc2000-blocks/domain.pddl" \
+    "$shared/benchmarks/ipc2000-blocks/track1/probBLOCKS-4-0.pddl" --plan-file "$tmp/d3.plan"
+  [ "$(wc -l <"$tmp/d3.plan")" -eq 6 ] && passes=$((passes+1)) || { echo "FAIL D3: not 6 steps"; fails=$((fails+1)); }
+  check D3-valid 0 "$bin" validate "$shared/benchmarks/ipc2000-blocks/domain.pddl" \
+    "$shared/benchmarks/ipc2000-blocks/track1/probBLOCKS-4-0.pddl" "$tmp/d3.plan"
+  # D4: definition cycles.
+  check D4-cycle 2 "$bin" run atomese-define-cycle.scm && contains D4-cycle "$tmp/err" "atomese-define-cycle.scm:2:1: definition cycle"
+  check D4-self 2 "$bin" run atomese-define-self-predicate.scm && contains D4-self "$tmp/err" "define-self-predicate.scm:1:1: definition cycle"
+  check D4-goal 2 "$bin" plan "$dom" goal-defined-cycle.scm && contains D4-goal "$tmp/err" "goal-defined-cycle.scm:4:1: definition cycle"
+  # D5: deep inputs end at a bounded depth.
+  check D5-comments 2 "$bin" run atomese-datum-comment-deep.scm && contains D5-comments "$tmp/err" "datum-comment-deep.scm:1:1:"
+  check D5-body 2 "$bin" run atomese-recursion-deep-body.scm && contains D5-body "$tmp/err" "nested deeper than 1000 levels"
+  printf '(define (f x) (f x))\n(f 1)\n' >"$tmp/loop.scm"
+  check D5-recursion 2 "$bin" run "$tmp/loop.scm" && contains D5-recursion "$tmp/err" "nested deeper than"
+  # D6: (lambda).
+  check D6 2 "$bin" run atomese-lambda-empty.scm && contains D6 "$tmp/err" "atomese-lambda-empty.scm:1:1:"
+  # D16: NaN truth values.
+  check D16 2 "$bin" run atomese-stv-nan.scm && contains D16 "$tmp/err" "atomese-stv-nan.scm:1:"
+  check D16-general 2 "$bin" run atomese-stv-nan-general.scm
+  printf '(ConceptNode "a" (stv 0.5 +nan.0))\n' >"$tmp/nan.scm"
+  check D16-scheme-nan 2 "$bin" run "$tmp/nan.scm"
+  # D17: a duplicate PDDL action names file:line:column.
+  check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
+    contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"
+fi
+
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]
