@@ -77,6 +77,16 @@ else
   check D16-general 2 "$bin" run atomese-stv-nan-general.scm
   printf '(ConceptNode "a" (stv 0.5 +nan.0))\n' >"$tmp/nan.scm"
   check D16-scheme-nan 2 "$bin" run "$tmp/nan.scm"
+  # D7: a 32,768-character word is refused before Link Grammar sees it.
+  check D7 1 "$bin" parse "$(cat english-long-word.txt)" && contains D7 "$tmp/out" "I did not understand it: the sentence is longer than 2000 bytes"
+  check D7-word 1 "$bin" parse "Put $(printf "B%.0s" $(seq 1 200)) on the table." && contains D7-word "$tmp/out" "a word is longer than 100 bytes"
+  # D8: names in UTF-8 stay whole; invalid UTF-8 is refused, and --json stays valid.
+  check D8 0 "$bin" parse "Müller is on the workbench." && contains D8 "$tmp/out" '(ConceptNode "Müller") (ConceptNode "workbench")'
+  check D8-json 0 "$bin" parse --json - <english-utf8-name.txt && contains D8-json "$tmp/out" '"Café"'
+  printf 'A is on \xff.\n' >"$tmp/bad-utf8.txt"
+  check D8-invalid 1 "$bin" parse --json - <"$tmp/bad-utf8.txt" && contains D8-invalid "$tmp/out" "not valid UTF-8"
+  # D9: twelve "and"s: each part parsed once, within seconds.
+  check D9 1 "$bin" parse "$(cat english-and-blowup.txt)" && contains D9 "$tmp/out" "I did not understand"
   # D17: a duplicate PDDL action names file:line:column.
   check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"

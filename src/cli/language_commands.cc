@@ -145,7 +145,7 @@ int run_parse(const ParseOptions& o) {
                        {"facts", facts},
                        {"atoms", atoms},
                        {"error", in.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.error)}};
-      std::cout << j.dump() << "\n";
+      std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
       continue;
     }
     std::cout << language::to_string(in.kind) << ": " << in.sentence << "\n";

@@ -1,5 +1,7 @@
 #include "language/english.h"
 
+#include <map>
+
 #include <algorithm>
 #include <cctype>
 #include <initializer_list>
@@ -507,7 +509,67 @@ std::optional<Interpretation> Interpreter::explain(const Linkage& l, bool as_goa
   return std::nullopt;
 }
 
+namespace {
+bool valid_utf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > s.size() || (n == 2 && c < 0xC2)) return false;
+    for (std::size_t k = 1; k < n; ++k) {
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+    }
+    i += n;
+  }
+  return true;
+}
+
+// What is refused before Link Grammar sees it (its tokenizer has fixed-size
+// buffers), with the reason; empty when the sentence may be parsed.
+std::string refusal(std::string_view s) {
+  if (!valid_utf8(s)) return "the sentence is not valid UTF-8 text";
+  if (s.size() > Interpreter::kMaxSentenceBytes) {
+    return "the sentence is longer than " + std::to_string(Interpreter::kMaxSentenceBytes) + " bytes";
+  }
+  std::size_t word = 0;
+  for (char c : s) {
+    word = std::isspace(static_cast<unsigned char>(c)) ? 0 : word + 1;
+    if (word > Interpreter::kMaxWordBytes) {
+      return "a word is longer than " + std::to_string(Interpreter::kMaxWordBytes) + " bytes";
+    }
+  }
+  std::size_t ands = 0;
+  for (std::size_t at = s.find(" and "); at != std::string_view::npos; at = s.find(" and ", at + 1)) ++ands;
+  if (ands > Interpreter::kMaxConjunctions) {
+    return "the sentence joins more than " + std::to_string(Interpreter::kMaxConjunctions) +
+           " clauses or names with \"and\"; say it in shorter sentences";
+  }
+  return {};
+}
+}  // namespace
+
 Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
+  Interpretation result;
+  if (std::string why = refusal(sentence); !why.empty()) {
+    result.sentence = valid_utf8(sentence) ? std::string(sentence) : std::string("(not UTF-8)");
+    result.error = why;
+    return result;
+  }
+  std::map<std::string, Interpretation> memo;
+  return interpret_clauses(sentence, as_goal, memo);
+}
+
+// Each part of the sentence between two "and"s is parsed once (memo), so
+// splitting stays polynomial in the number of "and"s.
+Interpretation Interpreter::interpret_clauses(std::string_view sentence, bool as_goal,
+                                              std::map<std::string, Interpretation>& memo) {
+  if (auto it = memo.find(std::string(sentence)); it != memo.end()) return it->second;
+  Interpretation result = interpret_once(sentence, as_goal, memo);
+  memo.emplace(std::string(sentence), result);
+  return result;
+}
+
+Interpretation Interpreter::interpret_once(std::string_view sentence, bool as_goal,
+                                           std::map<std::string, Interpretation>& memo) {
   Interpretation result;
   result.sentence = std::string(sentence);
   std::vector<Linkage> linkages = parser_.parse(sentence);
@@ -526,7 +588,7 @@ Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
     const char end = s.empty() ? '.' : s.back();
     if (a.empty() || b.empty()) continue;
     if (!std::ispunct(static_cast<unsigned char>(a.back()))) a += (end == '?' ? '?' : '.');
-    Interpretation x = interpret(a, as_goal), y = interpret(b, as_goal);
+    Interpretation x = interpret_clauses(a, as_goal, memo), y = interpret_clauses(b, as_goal, memo);
     if (x.kind != SentenceKind::kUnknown && x.kind == y.kind && x.kind != SentenceKind::kQuestion) {
       x.sentence = result.sentence;
       x.facts.insert(x.facts.end(), y.facts.begin(), y.facts.end());

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <optional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,9 +74,16 @@ class Interpreter {
   void set_known_names(std::vector<std::string> names);
   // `as_goal`: declarative sentences state the goal, not facts.
   Interpretation interpret(std::string_view sentence, bool as_goal = false);
+  // Limits on what is handed to Link Grammar (longer input is refused with
+  // the reason): bytes in a sentence and in a word, and "and"s in a sentence.
+  static constexpr std::size_t kMaxSentenceBytes = 2000;
+  static constexpr std::size_t kMaxWordBytes = 100;
+  static constexpr std::size_t kMaxConjunctions = 12;
   std::vector<Interpretation> interpret_text(std::string_view text, bool as_goal = false);
 
  private:
+  Interpretation interpret_clauses(std::string_view sentence, bool as_goal, std::map<std::string, Interpretation>& memo);
+  Interpretation interpret_once(std::string_view sentence, bool as_goal, std::map<std::string, Interpretation>& memo);
   std::optional<Interpretation> explain(const Linkage& l, bool as_goal, std::string& why) const;
   std::string resolve(const std::string& name) const;
 

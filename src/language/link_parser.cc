@@ -80,6 +80,20 @@ Result<std::unique_ptr<LinkParser>> LinkParser::open() {
 
 LinkParser::~LinkParser() = default;
 
+namespace {
+// The byte offset of code point `chars` in UTF-8 text (-1 if out of range).
+long byte_offset(const std::string& s, long chars) {
+  if (chars < 0) return -1;
+  long seen = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if ((static_cast<unsigned char>(s[i]) & 0xC0) == 0x80) continue;  // a continuation byte
+    if (seen == chars) return static_cast<long>(i);
+    ++seen;
+  }
+  return seen == chars ? static_cast<long>(s.size()) : -1;
+}
+}  // namespace
+
 std::vector<Linkage> LinkParser::parse(std::string_view text, int max) {
   std::vector<Linkage> out;
   std::string s(text);
@@ -99,8 +113,9 @@ std::vector<Linkage> LinkParser::parse(std::string_view text, int max) {
       Word word;
       word.entry = linkage_get_word(lk, w);
       word.wall = word.entry == "LEFT-WALL" || word.entry == "RIGHT-WALL";
-      const auto a = static_cast<long>(linkage_get_word_char_start(lk, static_cast<WordIdx>(w)));
-      const auto b = static_cast<long>(linkage_get_word_char_end(lk, static_cast<WordIdx>(w)));
+      // Link Grammar gives offsets in characters (code points), not bytes.
+      const auto a = byte_offset(s, static_cast<long>(linkage_get_word_char_start(lk, static_cast<WordIdx>(w))));
+      const auto b = byte_offset(s, static_cast<long>(linkage_get_word_char_end(lk, static_cast<WordIdx>(w))));
       if (!word.wall && a >= 0 && b >= a && static_cast<std::size_t>(b) <= s.size()) {
         word.text = s.substr(static_cast<std::size_t>(a), static_cast<std::size_t>(b - a));
       }
