@@ -87,6 +87,12 @@ else
   check D8-invalid 1 "$bin" parse --json - <"$tmp/bad-utf8.txt" && contains D8-invalid "$tmp/out" "not valid UTF-8"
   # D9: twelve "and"s: each part parsed once, within seconds.
   check D9 1 "$bin" parse "$(cat english-and-blowup.txt)" && contains D9 "$tmp/out" "I did not understand"
+  # D10: images too small for the detector, or too large to decode, are refused from their header.
+  scene="$src/examples/paper-assembly/scene.scm"
+  check D10-1x1 2 "$bin" perceive perceive-1x1.png --scene "$scene" && contains D10-1x1 "$tmp/err" "image too small (1x1"
+  printf '\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x4e\x20\x00\x00\x4e\x20\x08\x00\x00\x00' >"$tmp/big.png"
+  check D10-big 2 "$bin" perceive "$tmp/big.png" --scene "$scene" && contains D10-big "$tmp/err" "image too large (20000x20000"
+  check D10-camera 0 "$bin" perceive camera.png --scene "$scene" && contains D10-camera "$tmp/out" "I see"
   # D17: a duplicate PDDL action names file:line:column.
   check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"

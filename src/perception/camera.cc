@@ -1,5 +1,8 @@
 #include "perception/camera.h"
 
+#include <algorithm>
+#include <fstream>
+
 #include <cairo.h>
 
 #include <algorithm>
@@ -124,7 +127,36 @@ Status write_png(const GrayImage& image, const std::string& path) {
   return Ok{};
 }
 
+namespace {
+// The size a PNG file declares (its IHDR chunk), read before decoding, so
+// that an image too small for the detector or too large to decode in bounded
+// time and memory is refused at once.
+Status check_png_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[24] = {};
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return Error{"cannot read " + path + " as PNG: too short"};
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!std::equal(std::begin(kSignature), std::end(kSignature), h) || std::string(h + 12, h + 16) != "IHDR") {
+    return Error{"cannot read " + path + " as PNG: not a PNG file"};
+  }
+  auto be32 = [&](int at) {
+    return (std::uint32_t{h[at]} << 24) | (std::uint32_t{h[at + 1]} << 16) | (std::uint32_t{h[at + 2]} << 8) | h[at + 3];
+  };
+  const std::uint32_t w = be32(16), ht = be32(20);
+  if (w < kMinImageSide || ht < kMinImageSide) {
+    return Error{path + ": image too small (" + std::to_string(w) + "x" + std::to_string(ht) + "; at least " +
+                 std::to_string(kMinImageSide) + " pixels a side)"};
+  }
+  if (w > kMaxImageSide || ht > kMaxImageSide) {
+    return Error{path + ": image too large (" + std::to_string(w) + "x" + std::to_string(ht) + "; at most " +
+                 std::to_string(kMaxImageSide) + " pixels a side)"};
+  }
+  return Ok{};
+}
+}  // namespace
+
 Result<GrayImage> read_png(const std::string& path) {
+  if (Status s = check_png_size(path); !s) return s.error();
   cairo_surface_t* surf = cairo_image_surface_create_from_png(path.c_str());
   if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS) {
     std::string why = cairo_status_to_string(cairo_surface_status(surf));

@@ -30,6 +30,10 @@ struct CameraOptions {
 // Renders `world`; an error if an object has no tag or a surface no region.
 Result<GrayImage> render_camera(const world::World& world, const Scene& scene, const CameraOptions& options = {});
 Status write_png(const GrayImage& image, const std::string& path);
+// Images the detector takes: apriltag needs some pixels to work on, and a
+// camera frame larger than this is refused rather than decoded.
+inline constexpr std::uint32_t kMinImageSide = 16;
+inline constexpr std::uint32_t kMaxImageSide = 8192;
 Result<GrayImage> read_png(const std::string& path);
 
 }  // namespace atomplan::perception
