@@ -93,6 +93,13 @@ else
   printf '\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x4e\x20\x00\x00\x4e\x20\x08\x00\x00\x00' >"$tmp/big.png"
   check D10-big 2 "$bin" perceive "$tmp/big.png" --scene "$scene" && contains D10-big "$tmp/err" "image too large (20000x20000"
   check D10-camera 0 "$bin" perceive camera.png --scene "$scene" && contains D10-camera "$tmp/out" "I see"
+  # D11, D12: scene fields are checked and named.
+  check D12 2 "$bin" perceive camera.png --scene perceive-scene-cube-size-0.scm && contains D12 "$tmp/err" "cube-size needs a positive number"
+  for f in render-scene-size--1x480.scm render-scene-size-40000x40000.scm render-scene-size-50000x50000.scm; do
+    check "D11 $f" 2 "$bin" render render-state.scm -o "$tmp/x.png" --camera "$f" && contains "D11 $f" "$tmp/err" "image-size needs"
+  done
+  check D11-tag 2 "$bin" render render-state.scm -o "$tmp/x.png" --camera render-scene-tag-100000.scm &&
+    contains D11-tag "$tmp/err" "tag needs a tag id from 0 to 586"
   # D17: a duplicate PDDL action names file:line:column.
   check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"

@@ -27,6 +27,9 @@ struct Region {
   bool contains(double x, double y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
 };
 
+// The largest id of the tag36h11 family (587 codes).
+inline constexpr int kMaxTagId = 586;
+
 struct Scene {
   std::map<int, std::string> tags;  // tag id -> object
   std::vector<Region> regions;
