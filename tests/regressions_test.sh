@@ -100,6 +100,46 @@ else
   done
   check D11-tag 2 "$bin" render render-state.scm -o "$tmp/x.png" --camera render-scene-tag-100000.scm &&
     contains D11-tag "$tmp/err" "tag needs a tag id from 0 to 586"
+  # D14: limits hold in every phase (with ample slack: these test that a limit ends the call, not speed),
+  # and values that are not limits are refused.
+  blocks="$shared/benchmarks/ipc2000-blocks"
+  within() {  # within NAME SECONDS EXPECTED_EXIT CMD...: the call ends by itself well within SECONDS
+    local name=$1 secs=$2 want=$3; shift 3
+    local t0 t1; t0=$(date +%s%N)
+    check "$name" "$want" "$@" || return 1
+    t1=$(date +%s%N)
+    if [ $(((t1 - t0) / 1000000)) -gt $((secs * 1000)) ]; then
+      echo "FAIL $name: took $(((t1 - t0) / 1000000)) ms, over ${secs} s"; fails=$((fails+1)); return 1
+    fi
+    passes=$((passes+1))
+  }
+  within D14-perimeter 8 4 "$bin" plan -q "$blocks/domain.pddl" "$blocks/track2/probblocks-50-0.pddl" --search bfs --time-limit 1
+  within D14-grounding 8 4 "$bin" plan -q grounding-blowup-domain.pddl grounding-blowup-problem.pddl --time-limit 1 --memory-limit 100 &&
+    contains D14-grounding "$tmp/err" "ended the grounding"
+  awk 'BEGIN { printf "(define (problem big) (:domain t) (:objects"; for (i = 0; i < 20000; i++) printf " o%d", i;
+               printf ") (:init"; for (i = 0; i < 20000; i++) printf " (p o%d)", i; print ") (:goal (q o1)))" }' >"$tmp/many.pddl"
+  # 20,000 interchangeable objects: symmetry detection and a state of 20,000 successors within the limit.
+  within D14-many-objects 8 4 "$bin" plan -q many-objects-domain.pddl "$tmp/many.pddl" --time-limit 1 --search bfs
+  for bad in nan 1e30 -1 inf 0; do
+    check "D14-time-limit $bad" 2 "$bin" plan -q "$blocks/domain.pddl" "$blocks/track1/probBLOCKS-4-0.pddl" --time-limit "$bad"
+  done
+  for bad in nan 1e30 -1 0; do
+    check "D14-memory-limit $bad" 2 "$bin" plan -q "$blocks/domain.pddl" "$blocks/track1/probBLOCKS-4-0.pddl" --memory-limit "$bad"
+  done
+  check D14-fault-rate 2 "$bin" demo --out "$tmp/demo" --fault-rate nan
+  # D15: SIGINT and SIGTERM stop the search; the best plan is printed and written, exit 4.
+  for sig in INT TERM; do
+    "$bin" plan "$blocks/domain.pddl" "$blocks/track2/probblocks-50-0.pddl" --alias anytime --time-limit 60 \
+      --plan-file "$tmp/d15.plan" >"$tmp/d15.out" 2>"$tmp/d15.err" &
+    pid=$!
+    for _ in $(seq 1 100); do grep -q "a plan of" "$tmp/d15.err" && break; sleep 0.1; done
+    kill -s "$sig" "$pid"; wait "$pid"; rc=$?
+    if [ "$rc" -eq 4 ] && [ -s "$tmp/d15.plan" ] && cmp -s "$tmp/d15.out" "$tmp/d15.plan"; then passes=$((passes+1)); else
+      echo "FAIL D15 SIG$sig: exit $rc, plan file $(wc -l <"$tmp/d15.plan" 2>/dev/null) lines"; fails=$((fails+1)); fi
+    check "D15 SIG$sig valid" 0 "$bin" validate "$blocks/domain.pddl" "$blocks/track2/probblocks-50-0.pddl" "$tmp/d15.plan"
+    contains "D15 SIG$sig" "$tmp/d15.err" "interrupted: the best plan found so far"
+    rm -f "$tmp/d15.plan"
+  done
   # D17: a duplicate PDDL action names file:line:column.
   check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"

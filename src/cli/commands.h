@@ -1,6 +1,8 @@
 // The subcommands of the atomplan program, and the exit-code contract.
 #pragma once
 
+#include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,21 @@
 #include "planner/task.h"
 
 namespace atomplan::cli {
+
+// A number option's check: finite (NaN and infinities refused, which
+// CLI::Range lets through) and within [lo, hi].
+inline CLI::Validator finite_range(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double d = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end != '\0' || !std::isfinite(d) || d < lo || d > hi) {
+          return "'" + s + "' is not a number from " + CLI::detail::to_string(lo) + " to " + CLI::detail::to_string(hi);
+        }
+        return {};
+      },
+      "FLOAT in [" + CLI::detail::to_string(lo) + " - " + CLI::detail::to_string(hi) + "]");
+}
 
 // Exit codes (README "Exit codes").
 inline constexpr int kExitOk = 0;                 // success / plan found / plan valid

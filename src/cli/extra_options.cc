@@ -61,7 +61,7 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
   c->add_option("--domain", o.domain, "Atomese domain")->capture_default_str();
   c->add_option("--out", o.out, "Folder for camera.png, storyboard.png and report.md")->capture_default_str();
   c->add_option("--fault-rate", o.fault_rate, "Probability that a grasp fails or a held object drops")
-      ->check(CLI::Range(0.0, 0.9))
+      ->check(finite_range(0.0, 0.9))
       ->capture_default_str();
   c->add_option("--seed", o.seed, "Seed of the faults and the camera noise")->capture_default_str();
   c->add_flag("--interactive", o.interactive, "Ask the operator's questions on the terminal");

@@ -1,6 +1,8 @@
 // `atomplan plan` and `atomplan validate`.
 #include <chrono>
+#include <csignal>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <sstream>
 
@@ -55,9 +57,15 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
       ->capture_default_str();
   c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
   c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
-  c->add_option("--time-limit", o.time_limit, "Seconds before the search gives up")->capture_default_str();
-  c->add_option("--memory-limit", o.memory_limit_mb, "Megabytes of memory the search may use")->capture_default_str();
+  c->add_option("--time-limit", o.time_limit,
+                "Seconds the whole call may take (loading aside): grounding, symmetries, search, shortening")
+      ->check(finite_range(0.001, 1e6))
+      ->capture_default_str();
+  c->add_option("--memory-limit", o.memory_limit_mb, "Megabytes of memory grounding and search may use")
+      ->check(finite_range(1, 1e7))
+      ->capture_default_str();
   c->add_option("--max-expansions", o.max_expansions, "Expansions before the search gives up (-1: no limit)")
+      ->check(CLI::Range(-1LL, std::numeric_limits<long long>::max()))
       ->capture_default_str();
   c->add_flag("-q,--quiet", o.quiet, "No statistics or progress on stderr");
   // Written only when help is asked for (the registries' listing is long).
@@ -70,6 +78,29 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
 }
 
 namespace {
+
+// SIGINT and SIGTERM request a stop of the planning call under way: the
+// search ends within milliseconds, and the best plan it has is printed.
+StopFlag* g_signal_stop = nullptr;
+extern "C" void on_stop_signal(int) {
+  if (g_signal_stop != nullptr) g_signal_stop->request(StopReason::kSignal);
+}
+struct SignalStop {
+  explicit SignalStop(StopFlag& flag) {
+    g_signal_stop = &flag;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+  }
+  ~SignalStop() {
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+    g_signal_stop = nullptr;
+  }
+  struct sigaction old_int {}, old_term {};
+};
 
 int exit_code(planner::SearchStatus s) {
   switch (s) {
@@ -137,8 +168,15 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     return contradiction ? kExitBadInput : kExitUnsolvable;
   }
 
-  planner::SearchLimits limits{o.time_limit, static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024),
-                               o.max_expansions};
+  // One stop flag for the whole call: the deadline (every phase counts),
+  // SIGINT/SIGTERM, the grounding's memory.
+  const auto t_start = Clock::now();
+  StopFlag stop;
+  SignalStop signals(stop);
+  Deadline deadline(stop, o.time_limit);
+  const auto memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
+  planner::SearchLimits limits{o.time_limit, memory_bytes, o.max_expansions, &stop};
+  auto remaining = [&] { return o.time_limit - std::chrono::duration<double>(Clock::now() - t_start).count(); };
   const auto t_ground = Clock::now();
   planner::LiftedSuccessorGenerator gen(task);
   std::unique_ptr<planner::GroundedTask> grounded;
@@ -149,10 +187,15 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     return kExitBadInput;
   }
   if (search_name != "paper" && o.engine != "lifted") {
-    auto g = planner::GroundedTask::ground(task);
+    auto g = planner::GroundedTask::ground(task, planner::GroundedTask::kDefaultMaxOperators, &stop, memory_bytes);
     if (g) {
       grounded = std::move(g.value());
       engine = "grounded";
+    } else if (g.error().limit) {
+      const StopReason reason = stop.reason();
+      report_no_plan(reason == StopReason::kSignal ? "interrupted" : reason == StopReason::kTime ? "time limit" : "memory limit",
+                     {g.error().message}, {});
+      return kExitLimit;
     } else if (o.engine == "grounded" || heuristic_search) {
       std::cerr << "atomplan: the grounded engine cannot run this domain: " << g.error().message << "\n";
       return kExitBadInput;
@@ -161,7 +204,10 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     }
   }
   planner::ObjectSymmetries symmetries;
-  if (grounded && !o.no_symmetry) symmetries = planner::ObjectSymmetries::find(task, *grounded);
+  if (grounded && !o.no_symmetry) {
+    symmetries = planner::ObjectSymmetries::find(task, *grounded, true, &stop);
+    if (stop.requested() && !o.quiet) std::cerr << "atomplan: symmetry detection stopped: none used\n";
+  }
   const int perimeter = o.perimeter == "auto" ? planner::GroundedBreadthFirstSearch::kAutoPerimeter
                                               : std::stoi(o.perimeter);  // checked: 0-64
   auto made = planner::make_search(spec.value(), {task, grounded.get(), gen, &symmetries, limits, perimeter});
@@ -185,6 +231,9 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   }
   const double ground_ms = ms_since(t_ground);
   planner::SearchStatus status = search->run();
+  // A signal ends the call with exit 4 whatever the search had: its best
+  // plan, if any, is still replayed, printed and written.
+  const bool interrupted = stop.reason() == StopReason::kSignal;
   const planner::SearchStatistics& st = search->statistics();
   if (!o.quiet) {  // one write (std::cerr writes every piece at once)
     std::ostringstream line;
@@ -207,14 +256,16 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                                                   "state makes it true, even with deletes ignored")
                                     : "the search space is exhausted: " + std::to_string(st.states) +
                                           " reachable states, none satisfies the goal")
-                             : planner::to_string(status) + " reached after " + std::to_string(st.expanded) +
-                                   " expansions";
+                             : status == planner::SearchStatus::kInterrupted
+                                   ? "interrupted by a signal after " + std::to_string(st.expanded) + " expansions"
+                                   : planner::to_string(status) + " reached after " + std::to_string(st.expanded) +
+                                         " expansions";
     report_no_plan(planner::to_string(status), {reason}, st);
     return exit_code(status);
   }
   // A satisficing search's plan loses its loops and redundant actions.
   std::vector<planner::Transition> plan = search->plan();
-  if (grounded && (search_name == "gbfs" || search_name == "ehc")) {
+  if (grounded && (search_name == "gbfs" || search_name == "ehc") && !stop.requested()) {
     plan = planner::shorten_plan(*grounded, task, plan);
     if (!o.quiet && plan.size() < search->plan().size()) {
       std::cerr << "plan shortened from " << search->plan().size() << " to " << plan.size()
@@ -223,7 +274,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     // Then a brief bounded A* for a shortest plan: half as long again as
     // everything so far (at least 0.5 ms, at most 1 s, within the time limit).
     const double so_far = (load_ms + ground_ms) / 1000 + st.seconds;
-    const double budget = std::min({std::max(0.0005, so_far / 2), 1.0, o.time_limit - st.seconds});
+    const double budget = std::min({std::max(0.0005, so_far / 2), 1.0, remaining()});
     if (budget > 0) {
       planner::Polished p = planner::polish_plan(*grounded, task, plan, budget, &symmetries);
       if (!o.quiet) {
@@ -273,6 +324,10 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       std::cerr << "atomplan: cannot write " << o.plan_file << "\n";
       return kExitBadInput;
     }
+  }
+  if (interrupted) {
+    std::cerr << "atomplan: interrupted: the best plan found so far (" << plan.size() << " steps) is printed\n";
+    return kExitLimit;
   }
   return kExitOk;
 }

@@ -79,7 +79,8 @@ bool bind_from_fact(const Task& task, const query::Pattern& p, Handle templ, Han
 
 }  // namespace
 
-Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std::size_t max_operators) {
+Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std::size_t max_operators,
+                                                          StopFlag* stop, std::size_t memory_bytes) {
   for (const Action& a : task.actions) {
     if (Status s = supported(a); !s) return s.error();
   }
@@ -97,7 +98,25 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   absl::flat_hash_set<Handle> reached(task.initial.begin(), task.initial.end());
   std::vector<Handle> delta, next;
   std::size_t found = 0;  // groundings met (with repeats), against runaway grounding
+  std::size_t total = 0;  // the operators' groundings, kept
+  // Every 1024 groundings: a stop request, and the memory held.
+  std::size_t polls = 0;
+  auto held = [&]() { return task.kb->table().bytes_used() + reached.size() * 48 + total * 64; };
+  auto out_of_budget = [&]() {
+    if ((++polls & 1023) != 0) return false;
+    if (held() > memory_bytes && stop != nullptr) {
+      stop->request(StopReason::kMemory);
+    }
+    return stop_requested(stop) || held() > memory_bytes;
+  };
   auto limit_error = [&](const Action& a, const std::string& count = "more") {
+    if (stop_requested(stop) || (polls > 0 && held() > memory_bytes)) {
+      const bool memory = stop == nullptr || stop->reason() == StopReason::kMemory;
+      Error e{std::string(memory ? "the memory limit" : stop->reason() == StopReason::kTime ? "the time limit" : "a stop request") +
+              " ended the grounding (action \"" + a.name + "\", " + std::to_string(found + total) + " groundings so far)"};
+      e.limit = true;
+      return e;
+    }
     return Error{"the actions ground into more than " + std::to_string(max_operators) + " operators (action \"" +
                  a.name + "\" alone has " + count + ")"};
   };
@@ -108,7 +127,7 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
         Handle h = task.instantiate(a, gr.values, add);
         if (reached.insert(h).second) next.push_back(h);
       }
-      return ++found <= 4 * max_operators;
+      return ++found <= 4 * max_operators && !out_of_budget();
     };
     return matchers[ai].run(view, prebound, sink);
   };
@@ -154,11 +173,10 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   // order of the groundings is the matcher's).
   show({});
   std::vector<std::vector<std::vector<Handle>>> groundings(task.actions.size());
-  std::size_t total = 0;
   for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
     query::GroundingSink sink = [&](const query::Grounding& gr) {
       groundings[ai].push_back(gr.values);
-      return ++total <= max_operators;
+      return ++total <= max_operators && !out_of_budget();
     };
     if (!matchers[ai].run(view, {}, sink)) {
       return limit_error(task.actions[ai], std::to_string(groundings[ai].size()) + "+");
@@ -185,6 +203,7 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
     const Action& a = task.actions[ai];
     for (const auto& values : groundings[ai]) {
+      if (out_of_budget()) return limit_error(a);
       Operator op{static_cast<int>(ai), values, {}, {}, {}, {}};
       bool possible = true;
       auto fluent_id = [&](Handle h, std::vector<std::uint32_t>& into) {

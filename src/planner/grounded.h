@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include "planner/successors.h"
 #include "planner/task.h"
 #include "util/result.h"
+#include "util/stop.h"
 
 namespace atomplan::planner {
 
@@ -38,8 +40,13 @@ class GroundedTask {
   // Fails (rather than running out of memory) when the actions would ground
   // into more than `max_operators` operators; the planner then stays lifted.
   static constexpr std::size_t kDefaultMaxOperators = 2'000'000;
+  // `stop` ends the grounding early (an Error with `limit` set); so does
+  // holding more than `memory_bytes` (the atoms made and the facts reached),
+  // which is then requested as a stop for the memory.
   static Result<std::unique_ptr<GroundedTask>> ground(const Task& task,
-                                                      std::size_t max_operators = kDefaultMaxOperators);
+                                                      std::size_t max_operators = kDefaultMaxOperators,
+                                                      StopFlag* stop = nullptr,
+                                                      std::size_t memory_bytes = std::numeric_limits<std::size_t>::max());
 
   std::size_t num_facts() const { return facts_.size(); }
   std::size_t words() const { return words_; }

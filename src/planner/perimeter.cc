@@ -54,7 +54,7 @@ bool GoalPerimeter::add(const std::vector<std::uint64_t>& next, std::uint32_t fr
   return true;
 }
 
-bool GoalPerimeter::deepen(std::size_t max_members) {
+bool GoalPerimeter::deepen(std::size_t max_members, const StopFlag* stop) {
   if (!can_deepen() || depth_ == 255) return false;
   const std::size_t w = words_;
   const std::vector<Operator>& ops = g_->operators();
@@ -63,6 +63,10 @@ bool GoalPerimeter::deepen(std::size_t max_members) {
   std::vector<std::uint64_t> next(2 * w), member(2 * w);
   bool full = false;
   for (std::size_t m = from; m < to && !full; ++m) {
+    if (stop_requested(stop)) {
+      full = true;  // rolled back below, as a level too large
+      break;
+    }
     auto consider = [&](std::uint32_t o) {
       if (full || seen[o] == m) return;
       seen[o] = static_cast<std::uint32_t>(m);

@@ -31,6 +31,7 @@
 
 #include "planner/grounded.h"
 #include "planner/mutexes.h"
+#include "util/stop.h"
 
 namespace atomplan::planner {
 
@@ -50,7 +51,8 @@ class GoalPerimeter {
   // changes, when the new level would be empty (every partial state is
   // known: the regression is exhausted) or hold more than `max_members`;
   // after that it stays false.
-  bool deepen(std::size_t max_members = 4096);
+  // A stop request (`stop`) ends it the same way.
+  bool deepen(std::size_t max_members = 4096, const StopFlag* stop = nullptr);
   bool can_deepen() const { return !empty() && !stopped_; }
 
   unsigned depth() const { return depth_; }

@@ -21,6 +21,7 @@ std::string to_string(SearchStatus s) {
     case SearchStatus::kTimeLimit: return "time limit";
     case SearchStatus::kMemoryLimit: return "memory limit";
     case SearchStatus::kExpansionLimit: return "expansion limit";
+    case SearchStatus::kInterrupted: return "interrupted";
   }
   return "?";
 }
@@ -37,6 +38,14 @@ SearchStatus SearchAlgorithm::run() {
   long long stride = 1, next_check = 0, checks = 0;
   auto last_check = start;
   for (long long n = 0; status == SearchStatus::kInProgress; ++n) {
+    if (stop_requested(limits_.stop)) {
+      const StopReason why = limits_.stop->reason();
+      stats_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      status = at_limit(why == StopReason::kTime     ? SearchStatus::kTimeLimit
+                        : why == StopReason::kMemory ? SearchStatus::kMemoryLimit
+                                                     : SearchStatus::kInterrupted);
+      break;
+    }
     if (limits_.max_expansions >= 0 && stats_.expanded >= limits_.max_expansions) {
       status = at_limit(SearchStatus::kExpansionLimit);
       break;
@@ -439,10 +448,11 @@ bool GroundedBreadthFirstSearch::grow_perimeter(std::size_t from, std::size_t to
     const bool deep_enough = automatic ? perimeter_.deepest_size() * kAutoRatio > to - from
                                        : perimeter_.depth() >= static_cast<unsigned>(perimeter_depth_);
     if (deep_enough) break;
-    if (!perimeter_.deepen(automatic ? kMaxAutoLevel : kMaxFixedLevel)) break;
+    if (!perimeter_.deepen(automatic ? kMaxAutoLevel : kMaxFixedLevel, limits_.stop)) break;
     stats_.perimeter = static_cast<int>(perimeter_.depth());
     stats_.perimeter_states = perimeter_.size();
     for (std::size_t id = from; id < to; ++id) {
+      if ((id & 4095) == 0 && stop_requested(limits_.stop)) return false;
       std::uint32_t member = 0;
       if (perimeter_.meets_deepest(states_.bits(static_cast<std::uint32_t>(id)), member)) {
         plan_through(static_cast<std::uint32_t>(id), member);
@@ -487,6 +497,8 @@ SearchStatus GroundedBreadthFirstSearch::expand() {
     if (from == to) return SearchStatus::kUnsolvable;
     next_layer_ = to;
     if (perimeter_depth_ != 0 && grow_perimeter(from, to)) return SearchStatus::kSolved;
+    // A stop during the growth may leave a level unfinished: nothing more is tested against it.
+    if (stop_requested(limits_.stop)) return SearchStatus::kInProgress;
     if (goal_mask_.empty()) {
       goal_mask_.assign(states_.words(), 0);
       if (g_.goal_is_ground()) {
@@ -516,7 +528,11 @@ SearchStatus GroundedBreadthFirstSearch::expand() {
   states_.begin_batch(applicable_.size());
   stats_.generated += applicable_.size();
   std::size_t n = 0;
-  for (std::uint32_t o : applicable_) {
+  for (std::size_t k = 0; k < applicable_.size(); ++k) {
+    // A state with very many successors (thousands of objects) is a long
+    // step: a stop is honoured inside it.
+    if ((k & 1023) == 1023 && stop_requested(limits_.stop)) return SearchStatus::kInProgress;
+    const std::uint32_t o = applicable_[k];
     std::uint64_t* next = states_.batch(n);
     if constexpr (W != 0) {
       g_.apply_fixed<W>(o, bits, next);

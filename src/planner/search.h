@@ -34,16 +34,20 @@
 #include "planner/symmetry.h"
 #include "planner/task.h"
 #include "util/chunked_vector.h"
+#include "util/stop.h"
 
 namespace atomplan::planner {
 
-enum class SearchStatus { kInProgress, kSolved, kUnsolvable, kTimeLimit, kMemoryLimit, kExpansionLimit };
+enum class SearchStatus { kInProgress, kSolved, kUnsolvable, kTimeLimit, kMemoryLimit, kExpansionLimit, kInterrupted };
 std::string to_string(SearchStatus s);
 
 struct SearchLimits {
   double seconds = 60;
   std::size_t memory_bytes = std::size_t{4} << 30;
   long long max_expansions = -1;  // negative: none
+  // Polled every step and inside long steps: a time limit over every phase
+  // (a Deadline), a signal, or the caller ends the search (see util/stop.h).
+  const StopFlag* stop = nullptr;
 };
 
 struct SearchStatistics {

@@ -32,7 +32,8 @@ std::string template_of(const AtomSpace& kb, Handle h, Handle x) {
 
 }  // namespace
 
-ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g, bool byte_tables) {
+ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g, bool byte_tables,
+                                        const StopFlag* stop) {
   ObjectSymmetries sym;
   sym.words_ = g.words();
   const AtomSpace& kb = *task.kb;
@@ -59,19 +60,28 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
     for (Handle n : here) candidates.insert(n);
     if (here.size() > 1) entangled.insert(here.begin(), here.end());
   }
-  // Group by static signature.
+  // Group by static signature: each static fact adds its template to the
+  // signature of every candidate it holds (one pass over the facts).
+  if (stop_requested(stop)) return ObjectSymmetries{};
+  absl::flat_hash_map<Handle, std::vector<std::string>> static_sig;
+  {
+    absl::flat_hash_set<Handle> ns;
+    for (std::size_t i = 0; i < task.static_facts.size(); ++i) {
+      if ((i & 1023) == 0 && stop_requested(stop)) return ObjectSymmetries{};
+      Handle f = task.static_facts[i];
+      ns.clear();
+      nodes_of(kb, f, ns);
+      for (Handle n : ns) {
+        if (candidates.contains(n) && !entangled.contains(n)) static_sig[n].push_back(template_of(kb, f, n));
+      }
+    }
+  }
   std::map<std::vector<std::string>, std::vector<Handle>> by_signature;
   std::vector<Handle> sorted(candidates.begin(), candidates.end());
   std::sort(sorted.begin(), sorted.end());
   for (Handle c : sorted) {
     if (entangled.contains(c)) continue;
-    std::vector<std::string> sig;
-    absl::flat_hash_set<Handle> ns;
-    for (Handle f : task.static_facts) {
-      ns.clear();
-      nodes_of(kb, f, ns);
-      if (ns.contains(c)) sig.push_back(template_of(kb, f, c));
-    }
+    std::vector<std::string> sig = std::move(static_sig[c]);
     std::sort(sig.begin(), sig.end());
     sig.push_back("type " + std::to_string(kb.type(c)));
     by_signature[sig].push_back(c);
@@ -82,12 +92,20 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
     cl.members = members;
     std::map<std::string, std::size_t> templ;
     std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> per_member(members.size());
+    absl::flat_hash_map<Handle, std::size_t> member_index;
+    for (std::size_t i = 0; i < members.size(); ++i) member_index[members[i]] = i;
     absl::flat_hash_set<Handle> ns;
+    std::vector<std::size_t> here;
     for (std::uint32_t f = 0; f < g.num_facts(); ++f) {
+      if ((f & 1023) == 0 && stop_requested(stop)) return ObjectSymmetries{};
       ns.clear();
       nodes_of(kb, g.fact(f), ns);
-      for (std::size_t i = 0; i < members.size(); ++i) {
-        if (!ns.contains(members[i])) continue;
+      here.clear();
+      for (Handle n : ns) {
+        if (auto it = member_index.find(n); it != member_index.end()) here.push_back(it->second);
+      }
+      std::sort(here.begin(), here.end());  // in member order, as before
+      for (std::size_t i : here) {
         auto [it, fresh] = templ.try_emplace(template_of(kb, g.fact(f), members[i]), templ.size());
         per_member[i].emplace_back(it->second, f);
       }

@@ -19,6 +19,7 @@
 
 #include "planner/grounded.h"
 #include "planner/task.h"
+#include "util/stop.h"
 
 namespace atomplan::planner {
 
@@ -27,7 +28,9 @@ class ObjectSymmetries {
   // With `byte_tables` (the default), canonicalize() gathers the classes'
   // facts a state byte at a time through precomputed tables; without, a bit
   // at a time (the reference the tests compare the tables with).
-  static ObjectSymmetries find(const Task& task, const GroundedTask& grounded, bool byte_tables = true);
+  // `stop` ends the detection early with no symmetries (always sound).
+  static ObjectSymmetries find(const Task& task, const GroundedTask& grounded, bool byte_tables = true,
+                               const StopFlag* stop = nullptr);
 
   bool empty() const { return classes_.empty(); }
   // The classes, as their members (for reports and tests).

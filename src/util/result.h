@@ -13,6 +13,8 @@ struct Error {
   std::string file;  // empty when the input was not a file
   int line = 0;      // 1-based; 0 when unknown
   int column = 0;
+  // A limit (time, memory, a stop request) ended the work: not bad input.
+  bool limit = false;
 
   // "file:line:column: message", leaving out what is unknown.
   std::string to_string() const {
