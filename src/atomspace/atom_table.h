@@ -49,6 +49,8 @@ class AtomTable {
     const Record& r = records_[h.id];
     return r.is_node ? std::string_view(arena_).substr(r.begin, r.count) : std::string_view{};
   }
+  // Valid until the next atom is interned (the storage may move then): copy
+  // the members before interning while walking them.
   std::span<const Handle> outgoing(Handle h) const {
     const Record& r = records_[h.id];
     return r.is_node ? std::span<const Handle>{} : std::span<const Handle>(out_.data() + r.begin, r.count);

@@ -94,8 +94,11 @@ Handle Task::instantiate(const Action& a, const std::vector<Handle>& values, Han
     return templ;
   }
   if (!v.table().has_variables(templ)) return templ;
+  // A copy of the members: interning a nested result may move the table's
+  // outgoing storage (AtomTable::outgoing).
+  const absl::InlinedVector<Handle, 8> members(v.outgoing(templ).begin(), v.outgoing(templ).end());
   absl::InlinedVector<Handle, 8> out;
-  for (Handle o : v.outgoing(templ)) out.push_back(instantiate(a, values, o));
+  for (Handle o : members) out.push_back(instantiate(a, values, o));
   v.canonicalize(v.type(templ), out);
   return kb->shared_table().intern_link(v.type(templ), out);
 }

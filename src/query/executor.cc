@@ -48,7 +48,9 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
   if (t == types::kDeleteLink && !quoted) {
     // A rewrite's DeleteLink removes its grounded atoms (even one that was
     // closed from the start, as a PDDL translation writes them).
-    for (Handle o : space.outgoing(term)) {
+    // A copy: substituting adds links, which may move the table's outgoing storage.
+    const HandleBuffer targets(space.outgoing(term).begin(), space.outgoing(term).end());
+    for (Handle o : targets) {
       Handle target = substitute(space, p, g, o, quoted, nullptr);
       if (target) space.remove(target, true);
     }
@@ -58,7 +60,8 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
   if (t == types::kQuoteLink) quoted = true;
   if (t == types::kUnquoteLink) quoted = false;
   HandleBuffer out;
-  for (Handle o : space.outgoing(term)) {
+  const HandleBuffer members(space.outgoing(term).begin(), space.outgoing(term).end());  // as above
+  for (Handle o : members) {
     Handle r = substitute(space, p, g, o, quoted, &out);
     if (r) out.push_back(r);
     // A DeleteLink inside the rewrite did its deletion and leaves no member
