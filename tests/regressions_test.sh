@@ -140,6 +140,16 @@ else
     contains "D15 SIG$sig" "$tmp/d15.err" "interrupted: the best plan found so far"
     rm -f "$tmp/d15.plan"
   done
+  # D13: the shell's load gets the checks sentences get; a goal it cannot hold is refused, not dropped.
+  check D13 0 "$bin" shell "$dom" <shell-load-contradiction.in &&
+    contains D13 "$tmp/out" "Cannot load shell-load-contradiction.scm: it contradicts itself" &&
+    contains D13 "$tmp/out" "The robot is holding nothing."
+  printf '(Evaluation (Predicate "clear") (Concept "A"))\n(DefineLink (DefinedPredicate "goal") (And (Evaluation (Predicate "on") (List (Variable "$x") (Concept "Bin")))))\n' >"$tmp/vargoal.scm"
+  printf 'load %s\ngoal\n' "$tmp/vargoal.scm" >"$tmp/vargoal.in"
+  check D13-goal 0 "$bin" shell "$dom" <"$tmp/vargoal.in" && contains D13-goal "$tmp/out" "which is not an operator's fact" &&
+    contains D13-goal "$tmp/out" "No goal yet."
+  printf 'load shell-load-define-cycle.scm\n' >"$tmp/cycle.in"
+  check D13-cycle 0 "$bin" shell "$dom" <"$tmp/cycle.in" && contains D13-cycle "$tmp/out" "definition cycle"
   # D17: a duplicate PDDL action names file:line:column.
   check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"

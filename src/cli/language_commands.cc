@@ -213,7 +213,10 @@ int run_shell(const ShellOptions& o) {
         continue;
       }
       std::vector<Fact> facts = std::move(file->facts), goal = std::move(file->goal);
-      dialogue.replace(std::move(facts), std::move(goal));
+      if (std::string why = dialogue.replace(std::move(facts), std::move(goal)); !why.empty()) {
+        std::cout << "Cannot load " << arg << ": it contradicts itself: " << why << ". Nothing changed.\n";
+        continue;
+      }
       std::cout << "Loaded " << dialogue.facts().size() << " facts and a goal of " << dialogue.goal().size()
                 << " facts from " << arg << ".\n";
     } else if (word == "plan") {

@@ -215,13 +215,23 @@ std::string Dialogue::to_atomese() const {
   return s;
 }
 
-void Dialogue::replace(std::vector<Fact> facts, std::vector<Fact> goal) {
+std::string Dialogue::replace(std::vector<Fact> facts, std::vector<Fact> goal) {
+  std::vector<Fact> checked;
+  std::vector<std::string> checked_said;
+  for (const Fact& f : facts) {
+    if (holds(checked, f)) continue;
+    if (std::string why = conflict(f, checked, checked_said); !why.empty()) return why;
+    checked.push_back(f);
+    checked_said.push_back("loaded from a file");
+  }
+  facts = std::move(checked);
   remember();
   facts_ = std::move(facts);
   goal_ = std::move(goal);
   said_.assign(facts_.size(), "loaded from a file");
   goal_said_.assign(goal_.size(), "loaded from a file");
   refresh_names();
+  return {};
 }
 
 }  // namespace atomplan::language

@@ -51,7 +51,9 @@ class Dialogue {
   std::string conflict(const Fact& f, const std::vector<Fact>& facts, const std::vector<std::string>& said) const;
   // Facts and goal in Atomese, and back (save / load).
   std::string to_atomese() const;
-  void replace(std::vector<Fact> facts, std::vector<Fact> goal);
+  // The facts and goal of a file, checked as sentences are: the first
+  // contradiction is returned (the reason) and nothing changes.
+  std::string replace(std::vector<Fact> facts, std::vector<Fact> goal);
   // Names the interpreter should match (besides the facts' own).
   void set_domain_names(std::vector<std::string> names);
 

@@ -661,7 +661,11 @@ Result<FactFile> read_fact_file(const std::string& path) {
       std::vector<Handle> parts{body};
       if (kb.type(body) == types::kAndLink) parts.assign(kb.outgoing(body).begin(), kb.outgoing(body).end());
       for (Handle g : parts) {
-        if (auto f = atom_fact(kb, g)) file.goal.push_back(*f);
+        auto f = atom_fact(kb, g);
+        // Refused, not dropped: a goal the operator's facts cannot say (a
+        // variable, an AbsentLink, another predicate) would change its meaning.
+        if (!f) return Error{"the goal holds " + atomese::write_compact(kb, g) + ", which is not an operator's fact", path};
+        file.goal.push_back(*f);
       }
     } else if (auto f = atom_fact(kb, h)) {
       file.facts.push_back(*f);
