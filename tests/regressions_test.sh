@@ -150,6 +150,15 @@ else
     contains D13-goal "$tmp/out" "No goal yet."
   printf 'load shell-load-define-cycle.scm\n' >"$tmp/cycle.in"
   check D13-cycle 0 "$bin" shell "$dom" <"$tmp/cycle.in" && contains D13-cycle "$tmp/out" "definition cycle"
+  # Lists of any length, and names in any case; no name the operator did not write.
+  check list-5 0 "$bin" parse "Base, Gear, Cap, Spacer and Nut are objects." &&
+    { contains list-5 "$tmp/out" '(InheritanceLink (ConceptNode "Base") (ConceptNode "object"))';
+      contains list-5 "$tmp/out" '(InheritanceLink (ConceptNode "Nut") (ConceptNode "object"))';
+      ! grep -q "base-gear" "$tmp/out" && passes=$((passes+1)) || { echo "FAIL list-5: a merged name"; fails=$((fails+1)); }; }
+  check list-oxford 0 "$bin" parse "A, B, and C are clear." && contains list-oxford "$tmp/out" '(PredicateNode "clear") (ConceptNode "C")'
+  check lower-case 0 "$bin" parse "shaft is on base." &&
+    contains lower-case "$tmp/out" '(ListLink (ConceptNode "shaft") (ConceptNode "base"))'
+  check lower-case-command 0 "$bin" parse "put shaft on base."
   # D17: a duplicate PDDL action names file:line:column.
   check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"

@@ -111,6 +111,19 @@ class Reader {
     }
     std::sort(compound.begin(), compound.end());
     std::sort(modifiers.begin(), modifiers.end());
+    // The words of one name stand together: a modifier or compound part with
+    // anything else between it and the head (a comma of a list: "Base, Gear")
+    // is another reading, so this linkage is not taken.
+    {
+      std::vector<int> parts(compound.begin(), compound.end());
+      parts.insert(parts.end(), modifiers.begin(), modifiers.end());
+      std::sort(parts.begin(), parts.end());
+      int at = w;
+      for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+        if (*it != at - 1) return std::nullopt;
+        at = *it;
+      }
+    }
     std::string name;
     for (int c : compound) name += word(c).text;
     if (!modifiers.empty()) {
@@ -510,6 +523,71 @@ std::optional<Interpretation> Interpreter::explain(const Linkage& l, bool as_goa
 }
 
 namespace {
+// "A, B, C and D are ...": the pairs "A and B are ...", "C and D are ..." (an
+// odd last name goes with the one before it); empty when the sentence does
+// not start with a list of three or more one-word names.
+std::vector<std::string> list_as_pairs(std::string_view sentence) {
+  std::vector<std::string> tokens;
+  std::string cur;
+  for (char c : sentence) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      if (!cur.empty()) tokens.push_back(std::move(cur)), cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) tokens.push_back(cur);
+  std::vector<std::string> names;
+  std::size_t i = 0;
+  while (i < tokens.size() && tokens[i].size() > 1 && tokens[i].back() == ',') {
+    names.push_back(tokens[i].substr(0, tokens[i].size() - 1));
+    ++i;
+  }
+  if (names.empty() || i >= tokens.size()) return {};
+  if (tokens[i] != "and") names.push_back(tokens[i++]);
+  if (i + 2 >= tokens.size() || tokens[i] != "and") return {};
+  names.push_back(tokens[i + 1]);
+  if (names.size() < 3) return {};
+  for (const std::string& n : names) {
+    if (n.empty() || !std::isalnum(static_cast<unsigned char>(n[0]))) return {};
+  }
+  std::string rest;
+  for (std::size_t k = i + 2; k < tokens.size(); ++k) rest += " " + tokens[k];
+  std::vector<std::string> pairs;
+  for (std::size_t k = 0; k + 1 < names.size(); k += 2) pairs.push_back(names[k] + " and " + names[k + 1] + rest);
+  if (names.size() % 2 == 1) pairs.push_back(names[names.size() - 2] + " and " + names.back() + rest);
+  return pairs;
+}
+
+// The sentence with each word that starts with a lower-case ASCII letter and
+// is none of the words the rules read (verbs, prepositions, articles,
+// pronouns, the robot's own nouns) capitalized; of the same length.
+std::string capitalize_names(std::string_view sentence) {
+  static const char* const kGrammar[] = {
+      "a", "an", "the", "is", "are", "be", "am", "on", "in", "onto", "into", "of", "top", "under", "below", "beneath",
+      "and", "or", "not", "no", "put", "place", "stack", "move", "pick", "up", "take", "from", "to", "i", "want",
+      "where", "what", "which", "who", "holding", "hold", "holds", "robot", "gripper", "hand", "empty", "clear",
+      "free", "nothing", "something", "object", "objects", "fixed", "fixed-object", "fixed-objects", "kind", "that",
+      "this", "it", "there", "please", "now", "then", "first", "also", "nothing", "anything", "everything", "all",
+      "each", "every", "some", "any", "lift", "grab", "get", "set", "drop", "release", "unstack", "do", "does",
+      "can", "should", "must", "you", "me", "my", "your", "thing", "things", "left", "right", "over", "with"};
+  std::string out(sentence);
+  std::size_t i = 0;
+  while (i < out.size()) {
+    while (i < out.size() && !std::isalnum(static_cast<unsigned char>(out[i]))) ++i;
+    std::size_t j = i;
+    while (j < out.size() && (std::isalnum(static_cast<unsigned char>(out[j])) || out[j] == '-')) ++j;
+    if (j > i && std::islower(static_cast<unsigned char>(out[i]))) {
+      std::string w = out.substr(i, j - i);
+      if (std::none_of(std::begin(kGrammar), std::end(kGrammar), [&](const char* g) { return w == g; })) {
+        out[i] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[i])));
+      }
+    }
+    i = j;
+  }
+  return out;
+}
+
 bool valid_utf8(std::string_view s) {
   for (std::size_t i = 0; i < s.size();) {
     const auto c = static_cast<unsigned char>(s[i]);
@@ -578,6 +656,42 @@ Interpretation Interpreter::interpret_once(std::string_view sentence, bool as_go
     if (auto in = explain(l, as_goal, why)) {
       in->sentence = result.sentence;
       return *in;
+    }
+  }
+  // Names written in lower case ("shaft is on base."): Link Grammar wants an
+  // article before a common noun, so the words that are not the grammar's
+  // own are tried capitalized, as names; the names keep the operator's
+  // spelling (the words' text is taken from the sentence as written).
+  if (std::string named = capitalize_names(sentence); named != sentence) {
+    for (const Linkage& l : parser_.parse(named, 20, sentence)) {
+      if (auto in = explain(l, as_goal, why)) {
+        in->sentence = result.sentence;
+        return *in;
+      }
+    }
+  }
+  // A list of names as the subject ("A, B, C, D and E are objects"), which
+  // Link Grammar parses only up to a few names: read as pairs that share the
+  // rest of the sentence ("A and B are objects", "C and D ...", "D and E ..."),
+  // so a list of any length says what each of its names does.
+  if (auto pairs = list_as_pairs(sentence); !pairs.empty()) {
+    Interpretation all;
+    bool ok = true;
+    for (const std::string& p : pairs) {
+      Interpretation x = interpret_clauses(p, as_goal, memo);
+      if (x.kind == SentenceKind::kUnknown || x.kind == SentenceKind::kQuestion ||
+          (all.kind != SentenceKind::kUnknown && x.kind != all.kind)) {
+        ok = false;
+        break;
+      }
+      all.kind = x.kind;
+      for (const Fact& f : x.facts) {
+        if (std::find(all.facts.begin(), all.facts.end(), f) == all.facts.end()) all.facts.push_back(f);
+      }
+    }
+    if (ok) {
+      all.sentence = result.sentence;
+      return all;
     }
   }
   // Two clauses joined by "and": each on its own.

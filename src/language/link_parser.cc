@@ -94,9 +94,10 @@ long byte_offset(const std::string& s, long chars) {
 }
 }  // namespace
 
-std::vector<Linkage> LinkParser::parse(std::string_view text, int max) {
+std::vector<Linkage> LinkParser::parse(std::string_view text, int max, std::string_view display) {
   std::vector<Linkage> out;
   std::string s(text);
+  const std::string shown(display.size() == text.size() ? display : text);
   Sentence sent = sentence_create(s.c_str(), impl_->dict);
   if (!sent) return out;
   if (sentence_split(sent, impl_->opts) < 0) {
@@ -117,7 +118,7 @@ std::vector<Linkage> LinkParser::parse(std::string_view text, int max) {
       const auto a = byte_offset(s, static_cast<long>(linkage_get_word_char_start(lk, static_cast<WordIdx>(w))));
       const auto b = byte_offset(s, static_cast<long>(linkage_get_word_char_end(lk, static_cast<WordIdx>(w))));
       if (!word.wall && a >= 0 && b >= a && static_cast<std::size_t>(b) <= s.size()) {
-        word.text = s.substr(static_cast<std::size_t>(a), static_cast<std::size_t>(b - a));
+        word.text = shown.substr(static_cast<std::size_t>(a), static_cast<std::size_t>(b - a));
       }
       std::string e = word.entry;
       word.capitalized = e.find("CAPITALIZED") != std::string::npos;

@@ -51,7 +51,10 @@ class LinkParser {
 
   // Up to `max` complete linkages (no skipped words), best first; empty when
   // the sentence does not parse.
-  std::vector<Linkage> parse(std::string_view sentence, int max = 20);
+  // `display`, when given, is the text the words' `text` is taken from: the
+  // sentence as written when `sentence` is a respelling of it of the same
+  // length (e.g. with names capitalized).
+  std::vector<Linkage> parse(std::string_view sentence, int max = 20, std::string_view display = {});
 
  private:
   LinkParser() = default;
