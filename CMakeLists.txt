@@ -12,6 +12,14 @@ endif()
 option(ATOMPLAN_WERROR "Treat warnings as errors" OFF)
 option(ATOMPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ATOMPLAN_BENCH "Build the benchmarks" ON)
+option(ATOMPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies the sanitizers)" OFF)
+if(ATOMPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ATOMPLAN_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(ATOMPLAN_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -20,9 +28,11 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # Aggregates such as Error{message} rely on default member initializers.
-  -Wno-missing-field-initializers
+  -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # g++ 12 reports false -Wrestrict positives on std::string concatenation (GCC bug 105329).
-  -Wno-restrict)
+  add_compile_options(-Wno-restrict)
+endif()
 if(ATOMPLAN_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -149,6 +159,9 @@ add_executable(atomplan-extras src/cli/extras_main.cc src/cli/language_commands.
 target_link_libraries(atomplan-extras PRIVATE atomplan_cli atomplan_robot PkgConfig::LIBEDIT)
 add_dependencies(atomplan atomplan-extras)
 
+if(ATOMPLAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 enable_testing()
 add_subdirectory(tests)
 if(ATOMPLAN_BENCH)

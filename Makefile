@@ -2,10 +2,12 @@
 # what it needs (scripts/install-deps.sh, idempotent), configures and builds.
 BUILD ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 30
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build demo test test-slow test-sanitize bench bench-suite clean
+.PHONY: all deps build demo test test-slow test-sanitize fuzz bench bench-suite clean
 
 all: build
 
@@ -53,6 +55,16 @@ test-sanitize: deps $(ASAN_BUILD)/build.ninja
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -LE slow
 
+# The libFuzzer targets of fuzz/ (clang, AddressSanitizer and UBSan), each run
+# FUZZ_SECONDS from seed corpora of the project's own files; CI runs it.
+$(FUZZ_BUILD)/build.ninja: | deps
+	cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DATOMPLAN_FUZZ=ON -DATOMPLAN_BENCH=OFF
+
+fuzz: deps $(FUZZ_BUILD)/build.ninja
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
+	./fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 bench: build
 	./$(BUILD)/bench/atomspace_bench ../shared/benchmarks/atomspace
 	./$(BUILD)/bench/search_bench
@@ -65,4 +77,4 @@ bench-suite: build
 	./bench/suite.sh $(BUILD)/atomplan 60
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liblink-grammar-dev link-grammar-dictionaries-en libedit-dev
   libapriltag-dev libcairo2-dev
+  clang libclang-rt-14-dev   # the fuzz targets (libFuzzer), make fuzz
 )
 
 missing=()

@@ -50,7 +50,7 @@ const std::map<std::string, std::string>& known_differences() {
       {"case-0476", kOrder},  {"case-0508", kOrder},  {"case-0520", kOrder},  {"case-0012", kChoice},
       {"case-0280", kChoice}, {"case-0489", kChoice}, {"case-0372", kChoice}, {"case-0352", kChoice},
       {"case-0029", kSelf},   {"case-0134", kSelf},   {"case-0179", kSelf},   {"case-0196", kSelf},
-      {"case-0322", kSelf},   {"case-0337", kSelf},   {"case-0471", kSelf},
+      {"case-0322", kSelf},
       {"4-free-variable-order", kOrder}, {"6-alpha-equivalent", kAlpha}, {"extra-always-disconnected", kAlways},
   };
   return kDifferences;

@@ -303,10 +303,8 @@ class Translator {
   std::map<std::string, int> action_lines_;  // action name -> the line of its (:action ...)
 };
 
-Result<Sexp> read_one(const std::string& path, std::string& text) {
-  Result<std::string> t = atomese::read_file(path);
-  if (!t) return t.error();
-  text = t.value();
+// `text` holds the file's contents; it is lowered in place (PDDL ignores case).
+Result<Sexp> parse_one(const std::string& path, std::string& text) {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
   Result<std::vector<Sexp>> forms = atomese::parse_sexps(text, path);
   if (!forms) return forms.error();
@@ -322,10 +320,18 @@ bool is_pddl_file(const std::string& path) {
 }
 
 Result<std::vector<Handle>> translate(AtomSpace& kb, const std::string& domain_file, const std::string& problem_file) {
-  std::string dtext, ptext;
-  Result<Sexp> d = read_one(domain_file, dtext);
+  Result<std::string> d = atomese::read_file(domain_file);
   if (!d) return d.error();
-  Result<Sexp> p = read_one(problem_file, ptext);
+  Result<std::string> p = atomese::read_file(problem_file);
+  if (!p) return p.error();
+  return translate_text(kb, d.value(), p.value(), domain_file, problem_file);
+}
+
+Result<std::vector<Handle>> translate_text(AtomSpace& kb, std::string dtext, std::string ptext,
+                                           const std::string& domain_file, const std::string& problem_file) {
+  Result<Sexp> d = parse_one(domain_file, dtext);
+  if (!d) return d.error();
+  Result<Sexp> p = parse_one(problem_file, ptext);
   if (!p) return p.error();
   Translator tr(kb);
   const std::string* at = &domain_file;

@@ -27,6 +27,11 @@ Result<std::vector<atomspace::Handle>> translate(atomspace::AtomSpace& kb, const
                                                  const std::string& problem_file);
 
 // True when `path` names a PDDL file (by its extension).
+// The same from the files' texts; the names are for messages.
+Result<std::vector<atomspace::Handle>> translate_text(atomspace::AtomSpace& kb, std::string domain_text,
+                                                      std::string problem_text, const std::string& domain_name,
+                                                      const std::string& problem_name);
+
 bool is_pddl_file(const std::string& path);
 
 }  // namespace atomplan::pddl

@@ -1,13 +1,11 @@
 #include "perception/scene.h"
 
 #include <cmath>
-
-#include "atomese/writer.h"
-#include "perception/camera.h"
-
 #include <cstdlib>
 
 #include "atomese/reader.h"
+#include "atomese/writer.h"
+#include "perception/camera.h"
 #include "query/executor.h"
 
 namespace atomplan::perception {
@@ -16,13 +14,19 @@ namespace types = atomspace::types;
 }
 
 Result<Scene> Scene::load(const std::string& path) {
+  Result<std::string> text = atomese::read_file(path);
+  if (!text) return text.error();
+  return parse(text.value(), path);
+}
+
+Result<Scene> Scene::parse(std::string_view text, const std::string& path) {
   atomspace::AtomSpace kb;
   atomese::Evaluator eval(kb, [](atomspace::AtomSpace& s, atomspace::Handle h, bool evaluate) {
     return evaluate ? query::evaluate(s, h) : query::execute(s, h);
   });
   std::vector<atomspace::Handle> top;
   eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
-  if (Status st = eval.load_file(path); !st) return st.error();
+  if (Status st = eval.load_string(text, path); !st) return st.error();
   Scene s;
   s.regions.clear();
   auto number = [&](atomspace::Handle h, double& out) {

@@ -14,6 +14,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "language/english.h"
@@ -39,6 +40,8 @@ struct Scene {
   std::vector<language::Fact> kinds;  // is-a facts
 
   static Result<Scene> load(const std::string& path);
+  // The same from the file's text; `path` names it in messages.
+  static Result<Scene> parse(std::string_view text, const std::string& path);
   int tag_of(const std::string& object) const;  // -1 if none
   const Region* region_of(const std::string& surface) const;
 };

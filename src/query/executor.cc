@@ -79,12 +79,22 @@ Handle grounding_atom(AtomSpace& space, const Pattern& p, const Grounding& g) {
       items.push_back(space.add_link(types::kListLink, g.globs[i]));
     } else {
       // A variable that only occurs in an AbsentLink has no grounding; like
-      // OpenCog's instantiation, leave the variable itself in its place.
+      // OpenCog's instantiation, leave the variable itself in its place
       items.push_back(g.values[i] ? g.values[i] : p.variables()[i].atom);
     }
   }
   if (items.size() == 1) return items[0];
   return space.add_link(types::kListLink, items);
+}
+
+// OpenCog's GetLink finds nothing for a pattern whose only clauses with
+// variables are absent ones (its mandatory clauses, if any, are constants):
+// no clause grounds the variables, and a satisfying set holds groundings
+// only (a BindLink instantiates its rewrite with the variables as they are).
+bool only_absent_variables(const Pattern& p) {
+  if (!p.clauses().empty() || p.variables().empty()) return false;
+  return std::any_of(p.checks().begin(), p.checks().end(),
+                     [](const Check& c) { return c.kind == Check::Kind::kAbsent && !c.vars.empty(); });
 }
 
 // Drops the groundings of groups in which an AlwaysLink failed; a group is
@@ -230,14 +240,16 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   const std::size_t n = pat->variables().size();
   std::size_t count = 0;
   if (pat->has_always() || pat->has_globs() || n == 0) {
-    gs = apply_always(space, pat.value(), find_groundings(space, pat.value()), parts->rewrites);
+    std::vector<Grounding> found;
+    if (t != types::kGetLink || !only_absent_variables(pat.value())) found = find_groundings(space, pat.value());
+    gs = apply_always(space, pat.value(), std::move(found), parts->rewrites);
     count = gs.size();
   } else {
     GroundingSink sink = [&](const Grounding& g) {
       flat.insert(flat.end(), g.values.begin(), g.values.end());
       return true;
     };
-    match(space, pat.value(), {}, sink);
+    if (t != types::kGetLink || !only_absent_variables(pat.value())) match(space, pat.value(), {}, sink);
     count = flat.size() / n;
   }
   Grounding cur;

@@ -379,7 +379,9 @@ class Search {
   }
 
   bool check(const Check& ch) {
-    if (ch.kind == Check::Kind::kAbsent) return !exists(ch.term);
+    if (ch.kind == Check::Kind::kAbsent) {
+      return !exists(ch.term);
+    }
     return evaluate(ch.term);
   }
 

@@ -1,0 +1,113 @@
+// Differential fuzz target: the planner against the validator and an
+// exhaustive search. The bytes choose a small STRIPS task (a few objects,
+// unary and binary predicates, two to four actions with preconditions,
+// negative preconditions and effects, an initial state and a goal); it is
+// written as PDDL, translated, and planned with grounded breadth-first
+// search. A plan must replay through the matcher on the task as read; an
+// "unsolvable" must agree with the lifted engine's exhaustive search; and the
+// two shortest plans must have one length.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "atomspace/atomspace.h"
+#include "pddl/pddl.h"
+#include "planner/grounded.h"
+#include "planner/search.h"
+#include "planner/search_factory.h"
+#include "planner/successors.h"
+#include "planner/task.h"
+#include "planner/validate.h"
+
+namespace {
+
+class Bytes {
+ public:
+  Bytes(const std::uint8_t* d, std::size_t n) : d_(d), n_(n) {}
+  unsigned next(unsigned bound) { return bound == 0 ? 0 : (i_ < n_ ? d_[i_++] : 0) % bound; }
+
+ private:
+  const std::uint8_t* d_;
+  std::size_t n_, i_ = 0;
+};
+
+std::string atom(Bytes& b, int objects_or_vars, bool vars, unsigned binary_from) {
+  const unsigned pred = b.next(4);  // p0, p1 unary; q0, q1 binary
+  auto arg = [&] { return (vars ? "?v" : "o") + std::to_string(b.next(static_cast<unsigned>(objects_or_vars))); };
+  if (pred < binary_from) return "(p" + std::to_string(pred) + " " + arg() + ")";
+  return "(q" + std::to_string(pred - binary_from) + " " + arg() + " " + arg() + ")";
+}
+
+std::string task_text(Bytes& b, std::string& problem) {
+  const int objects = 1 + static_cast<int>(b.next(3));
+  std::string d = "(define (domain f) (:requirements :strips :negative-preconditions)\n"
+                  " (:predicates (p0 ?a) (p1 ?a) (q0 ?a ?b) (q1 ?a ?b))\n";
+  const unsigned actions = 1 + b.next(3);
+  for (unsigned a = 0; a < actions; ++a) {
+    const int params = 1 + static_cast<int>(b.next(2));
+    d += " (:action a" + std::to_string(a) + " :parameters (";
+    for (int v = 0; v < params; ++v) d += " ?v" + std::to_string(v);
+    d += ")\n  :precondition (and";
+    for (unsigned k = 0, n = 1 + b.next(3); k < n; ++k) {
+      std::string at = atom(b, params, true, 2);
+      d += b.next(4) == 0 ? " (not " + at + ")" : " " + at;
+    }
+    d += ")\n  :effect (and";
+    for (unsigned k = 0, n = 1 + b.next(3); k < n; ++k) {
+      std::string at = atom(b, params, true, 2);
+      d += b.next(3) == 0 ? " (not " + at + ")" : " " + at;
+    }
+    d += "))\n";
+  }
+  d += ")\n";
+  problem = "(define (problem f1) (:domain f) (:objects";
+  for (int o = 0; o < objects; ++o) problem += " o" + std::to_string(o);
+  problem += ")\n (:init";
+  for (unsigned k = 0, n = b.next(5); k < n; ++k) problem += " " + atom(b, objects, false, 2);
+  problem += ")\n (:goal (and";
+  for (unsigned k = 0, n = 1 + b.next(3); k < n; ++k) {
+    std::string at = atom(b, objects, false, 2);
+    problem += b.next(5) == 0 ? " (not " + at + ")" : " " + at;
+  }
+  problem += ")))\n";
+  return d;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace atomplan;
+  using namespace atomplan::planner;
+  Bytes b(data, size);
+  std::string problem;
+  std::string domain = task_text(b, problem);
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = pddl::translate_text(*kb, domain, problem, "fuzz-domain.pddl", "fuzz-problem.pddl");
+  if (!top) __builtin_trap();  // the generator writes valid PDDL
+  auto made = make_task(kb, top.value());
+  if (!made) return 0;
+  const Task& task = *made.value();
+  if (!diagnose(task).empty()) return 0;  // refused before search (and said why)
+
+  auto g = GroundedTask::ground(task);
+  if (!g) return 0;
+  LiftedSuccessorGenerator lifted(task);
+  SearchLimits limits{10, std::size_t{256} << 20, 200000, nullptr};
+  auto spec = parse_search("bfs");
+  auto grounded_bfs = make_search(spec.value(), {task, g.value().get(), lifted, nullptr, limits, 0});
+  auto lifted_bfs = make_search(spec.value(), {task, nullptr, lifted, nullptr, limits, 0});
+  if (!grounded_bfs || !lifted_bfs) __builtin_trap();
+  const SearchStatus a = grounded_bfs.value()->run(), b2 = lifted_bfs.value()->run();
+  if (a == SearchStatus::kSolved && !validate_transitions(task, grounded_bfs.value()->plan()).valid) __builtin_trap();
+  if (b2 == SearchStatus::kSolved && !validate_transitions(task, lifted_bfs.value()->plan()).valid) __builtin_trap();
+  const bool decided = (a == SearchStatus::kSolved || a == SearchStatus::kUnsolvable) &&
+                       (b2 == SearchStatus::kSolved || b2 == SearchStatus::kUnsolvable);
+  if (decided && a != b2) __builtin_trap();  // one says unsolvable, the other has a plan
+  if (decided && a == SearchStatus::kSolved &&
+      grounded_bfs.value()->plan().size() != lifted_bfs.value()->plan().size()) {
+    __builtin_trap();  // both are shortest plans
+  }
+  return 0;
+}
