@@ -39,6 +39,16 @@ for s in "${searches[@]}"; do
     contains "goal-unknown-atomese $s" "$tmp/err" "which no fact or action mentions"
 done
 
+# ---- What the fuzz targets found (fuzz/, bench/README.md "Fuzzing"), each kept in tests/data/fuzz.
+fz="$src/tests/data/fuzz"
+check fuzz-pddl-bracket 2 "$bin" plan -q "$fz/pddl-stray-bracket-domain.pddl" "$fz/pddl-stray-bracket-problem.pddl" &&
+  contains fuzz-pddl-bracket "$tmp/err" "pddl-stray-bracket-domain.pddl:2:11: unexpected ']' with no matching opening bracket"
+check fuzz-plan-bracket 2 "$bin" validate "$src/domains/manipulation.scm" "$src/examples/paper-assembly/problem.scm" \
+  "$fz/plan-stray-bracket.plan" && contains fuzz-plan-bracket "$tmp/err" "plan-stray-bracket.plan:2:38:"
+check fuzz-english-nul 1 "$bin" parse - <"$fz/english-nul-bytes.txt" && contains fuzz-english-nul "$tmp/out" "control character"
+printf ']\n' >"$tmp/bracket.scm"
+check fuzz-atomese-bracket 2 "$bin" run "$tmp/bracket.scm" && contains fuzz-atomese-bracket "$tmp/err" "bracket.scm:1:1: unexpected ']'"
+
 # ---- The defects of ../shared/regressions/inputs (README there).
 reg="$shared/regressions/inputs"
 if [ ! -d "$reg" ]; then

@@ -109,6 +109,9 @@ Error SexpReader::parse(Sexp& out, int depth) {
     }
     get();
   }
+  // Nothing read: a closing bracket with nothing open (the callers stop at
+  // the closing bracket of a list), never an empty symbol.
+  if (pos_ == start) return error(std::string("unexpected '") + s_[pos_] + "' with no matching opening bracket");
   out.text = std::string(s_.substr(start, pos_ - start));
   out.kind = looks_numeric(out.text) ? Sexp::Kind::kNumber : Sexp::Kind::kSymbol;
   return {};
@@ -183,7 +186,7 @@ void SexpReader::skip_to(std::size_t offset) {
 
 Result<Sexp> SexpReader::next() {
   if (at_end()) return error("expected a form, found the end of the text");
-  if (s_[pos_] == ')') return error("unexpected ')' with no matching '('");
+  if (s_[pos_] == ')' || s_[pos_] == ']') return error(std::string("unexpected '") + s_[pos_] + "' with no matching opening bracket");
   Sexp form;
   if (Error e = parse(form, 0); !e.message.empty()) return e;
   return form;

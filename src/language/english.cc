@@ -605,6 +605,12 @@ bool valid_utf8(std::string_view s) {
 // buffers), with the reason; empty when the sentence may be parsed.
 std::string refusal(std::string_view s) {
   if (!valid_utf8(s)) return "the sentence is not valid UTF-8 text";
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\t' && c != '\n' && c != '\r') || u == 0x7f) {
+      return "the sentence holds a control character (byte " + std::to_string(u) + ")";
+    }
+  }
   if (s.size() > Interpreter::kMaxSentenceBytes) {
     return "the sentence is longer than " + std::to_string(Interpreter::kMaxSentenceBytes) + " bytes";
   }

@@ -1,5 +1,8 @@
 #include "language/link_parser.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include <cctype>
 #include <clocale>
 
@@ -96,6 +99,11 @@ long byte_offset(const std::string& s, long chars) {
 
 std::vector<Linkage> LinkParser::parse(std::string_view text, int max, std::string_view display) {
   std::vector<Linkage> out;
+  // Link Grammar reads a C string, and fails on some that hold no word.
+  if (text.find('\0') != std::string_view::npos ||
+      std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); })) {
+    return out;
+  }
   std::string s(text);
   const std::string shown(display.size() == text.size() ? display : text);
   Sentence sent = sentence_create(s.c_str(), impl_->dict);

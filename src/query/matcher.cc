@@ -277,7 +277,7 @@ class Search {
     std::vector<Handle>& next = scratch_next_;
     cur.assign(1, start);
     for (std::size_t i = a.path.size(); i-- > 0;) {
-      const auto [lt, pos] = a.path[i];
+      const int lt = a.path[i].first, pos = a.path[i].second;  // not a structured binding: clang 14 cannot capture one
       const Term& lk = terms_[static_cast<std::size_t>(lt)];
       next.clear();
       for (Handle x : cur) {

@@ -1,0 +1,2 @@
+; A one-action¤ºomain for ;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;;
+the tasks ]w
