@@ -46,6 +46,8 @@ check fuzz-pddl-bracket 2 "$bin" plan -q "$fz/pddl-stray-bracket-domain.pddl" "$
 check fuzz-plan-bracket 2 "$bin" validate "$src/domains/manipulation.scm" "$src/examples/paper-assembly/problem.scm" \
   "$fz/plan-stray-bracket.plan" && contains fuzz-plan-bracket "$tmp/err" "plan-stray-bracket.plan:2:38:"
 check fuzz-english-nul 1 "$bin" parse - <"$fz/english-nul-bytes.txt" && contains fuzz-english-nul "$tmp/out" "control character"
+"$bin" parse - <"$fz/english-and-in-name.txt" >"$tmp/out" 2>&1
+if grep -q "andSnapRing\|andBearing\|andRecirc" "$tmp/out"; then echo "FAIL fuzz-english-and: a name made of 'and'"; fails=$((fails+1)); else passes=$((passes+1)); fi
 printf ']\n' >"$tmp/bracket.scm"
 check fuzz-atomese-bracket 2 "$bin" run "$tmp/bracket.scm" && contains fuzz-atomese-bracket "$tmp/err" "bracket.scm:1:1: unexpected ']'"
 

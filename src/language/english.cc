@@ -121,6 +121,13 @@ class Reader {
       int at = w;
       for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
         if (*it != at - 1) return std::nullopt;
+        // A conjunction or a punctuation mark is never part of a name
+        // ("SnapRing1 and SnapRing2 is ..." is no name "SnapRing1andSnapRing2").
+        const std::string& b = word(*it).base;
+        if (one_of(b, {"and", "or", "nor", "but", ",", ";"}) || b.empty() ||
+            !std::isalnum(static_cast<unsigned char>(word(*it).text.empty() ? ' ' : word(*it).text[0]))) {
+          return std::nullopt;
+        }
         at = *it;
       }
     }
