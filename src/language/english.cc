@@ -131,14 +131,23 @@ class Reader {
         at = *it;
       }
     }
+    // The parts in the order written: a proper-noun compound part joins as
+    // written ("Blue Bin" -> BlueBin), a modifier lower case with '-'
+    // ("fixed object" -> fixed-object); a compound part after a modifier would
+    // put words out of their order, so that reading is not taken.
     std::string name;
-    for (int c : compound) name += word(c).text;
-    if (!modifiers.empty()) {
-      for (int m : modifiers) name += lower(word(m).text) + "-";
-      name += lower(wd.text);
-    } else {
-      name += wd.text;
+    bool modified = false;
+    for (int x = w - static_cast<int>(compound.size() + modifiers.size()); x < w; ++x) {
+      if (std::find(modifiers.begin(), modifiers.end(), x) != modifiers.end()) {
+        name += lower(word(x).text) + "-";
+        modified = true;
+      } else if (modified) {
+        return std::nullopt;
+      } else {
+        name += word(x).text;
+      }
     }
+    name += modified ? lower(wd.text) : wd.text;
     return std::vector<std::string>{name};
   }
 
