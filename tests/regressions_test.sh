@@ -134,6 +134,13 @@ else
                printf ") (:init"; for (i = 0; i < 20000; i++) printf " (p o%d)", i; print ") (:goal (q o1)))" }' >"$tmp/many.pddl"
   # 20,000 interchangeable objects: symmetry detection and a state of 20,000 successors within the limit.
   within D14-many-objects 8 4 "$bin" plan -q many-objects-domain.pddl "$tmp/many.pddl" --time-limit 1 --search bfs
+  # The lifted engine's state store grows in chunks: what it holds stays within 10 % of the memory limit.
+  check D14-lifted-memory 4 "$bin" plan "$blocks/domain.pddl" "$blocks/track2/probblocks-50-0.pddl" --search bfs \
+    --engine lifted --memory-limit 100 &&
+    { peak=$(sed -n 's/.*peak \([0-9]*\) KB.*/\1/p' "$tmp/err" | head -1)
+      slack=110; [ -n "${ASAN_OPTIONS:-}" ] && slack=150  # a sanitizer's shadow memory is in the resident set
+      [ -n "$peak" ] && [ "$peak" -le $((slack * 1024)) ] && passes=$((passes+1)) ||
+        { echo "FAIL D14-lifted-memory: peak '$peak' KB over 110 MB"; fails=$((fails+1)); }; }
   for bad in nan 1e30 -1 inf 0; do
     check "D14-time-limit $bad" 2 "$bin" plan -q "$blocks/domain.pddl" "$blocks/track1/probBLOCKS-4-0.pddl" --time-limit "$bad"
   done

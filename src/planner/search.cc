@@ -97,7 +97,7 @@ std::size_t hash_span(std::span<const Handle> s) {
 }
 }  // namespace
 
-StateRegistry::StateRegistry() : begin_{0}, index_(0, Hash{this}, Eq{this}) {}
+StateRegistry::StateRegistry() : index_(0, Hash{this}, Eq{this}) {}
 
 std::size_t StateRegistry::Hash::operator()(std::uint32_t id) const { return hash_span(r->slice(id)); }
 std::size_t StateRegistry::Hash::operator()(std::span<const Handle> s) const { return hash_span(s); }
@@ -111,8 +111,16 @@ std::pair<std::uint32_t, bool> StateRegistry::insert(const State& s) {
   auto it = index_.find(key);
   if (it != index_.end()) return {*it, false};
   auto id = static_cast<std::uint32_t>(size());
-  data_.insert(data_.end(), s.begin(), s.end());
-  begin_.push_back(static_cast<std::uint32_t>(data_.size()));
+  if (chunks_.empty() || used_ + s.size() > chunk_sizes_.back()) {
+    const std::size_t n = std::max(kChunk, s.size());
+    chunks_.push_back(std::make_unique_for_overwrite<Handle[]>(n));
+    chunk_sizes_.push_back(n);
+    used_ = 0;
+  }
+  std::copy(s.begin(), s.end(), chunks_.back().get() + used_);
+  where_.push_back(Where{static_cast<std::uint32_t>(chunks_.size() - 1), static_cast<std::uint32_t>(used_),
+                         static_cast<std::uint32_t>(s.size())});
+  used_ += s.size();
   index_.insert(id);
   return {id, true};
 }
@@ -123,7 +131,9 @@ State StateRegistry::get(std::uint32_t id) const {
 }
 
 std::size_t StateRegistry::bytes() const {
-  return data_.capacity() * sizeof(Handle) + begin_.capacity() * 4 + index_.capacity() * 5;
+  std::size_t chunks = 0;
+  for (std::size_t n : chunk_sizes_) chunks += n * sizeof(Handle);
+  return chunks + where_.capacity() * sizeof(Where) + index_.capacity() * 5;
 }
 
 // ---------------------------------------------------------------- BFS
@@ -132,7 +142,7 @@ BreadthFirstSearch::BreadthFirstSearch(const Task& task, SuccessorGenerator& gen
     : SearchAlgorithm(task, limits), gen_(gen) {}
 
 std::size_t BreadthFirstSearch::memory_bytes() const {
-  return registry_.bytes() + parent_.capacity() * 4 + via_.capacity() * sizeof(Transition) + via_values_bytes_;
+  return registry_.bytes() + parent_.capacity() * 4 + via_.size() * sizeof(Transition) + via_values_bytes_;
 }
 
 void BreadthFirstSearch::extract_plan(std::uint32_t goal) {

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -100,14 +101,17 @@ class SearchAlgorithm {
   std::function<void(const SearchStatistics&)> progress_;
 };
 
-// Stores states once, by content; ids are dense from 0.
+// Stores states once, by content; ids are dense from 0. The states' facts
+// live in chunks that never move, so the store grows smoothly (no doubling
+// that would hold the old copy and the new one at once, past a memory limit
+// checked between steps).
 class StateRegistry {
  public:
   StateRegistry();
   // The id of `s`, and whether it was new.
   std::pair<std::uint32_t, bool> insert(const State& s);
   State get(std::uint32_t id) const;
-  std::size_t size() const { return begin_.size() - 1; }
+  std::size_t size() const { return where_.size(); }
   std::size_t bytes() const;
 
  private:
@@ -124,11 +128,18 @@ class StateRegistry {
     bool operator()(std::uint32_t a, std::span<const Handle> s) const;
     bool operator()(std::span<const Handle> s, std::uint32_t a) const { return (*this)(a, s); }
   };
+  static constexpr std::size_t kChunk = std::size_t{1} << 18;  // handles (1 MB)
+  struct Where {
+    std::uint32_t chunk, offset, length;
+  };
   std::span<const Handle> slice(std::uint32_t id) const {
-    return {data_.data() + begin_[id], data_.data() + begin_[id + 1]};
+    const Where& w = where_[id];
+    return {chunks_[w.chunk].get() + w.offset, w.length};
   }
-  std::vector<Handle> data_;
-  std::vector<std::uint32_t> begin_;
+  std::vector<std::unique_ptr<Handle[]>> chunks_;
+  std::vector<std::size_t> chunk_sizes_;
+  std::size_t used_ = 0;  // handles used in the last chunk
+  std::vector<Where> where_;
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
 };
 
@@ -145,7 +156,7 @@ class BreadthFirstSearch : public SearchAlgorithm {
   SuccessorGenerator& gen_;
   StateRegistry registry_;
   std::vector<std::uint32_t> parent_;
-  std::vector<Transition> via_;
+  std::deque<Transition> via_;  // grows in blocks, never copied whole (see StateRegistry)
   std::size_t via_values_bytes_ = 0;
   // The layer being expanded (one depth's ids, see order_layer in
   // search.cc) and where the next one starts.
