@@ -48,7 +48,7 @@ const std::map<std::string, std::string>& known_differences() {
       {"case-0367", kOrder},  {"case-0382", kOrder},  {"case-0395", kOrder},  {"case-0397", kOrder},
       {"case-0410", kOrder},  {"case-0411", kOrder},  {"case-0451", kOrder},  {"case-0467", kOrder},
       {"case-0476", kOrder},  {"case-0508", kOrder},  {"case-0520", kOrder},  {"case-0012", kChoice},
-      {"case-0280", kChoice}, {"case-0489", kChoice}, {"case-0372", kChoice}, {"case-0352", kChoice},
+      {"case-0489", kChoice}, {"case-0372", kChoice}, {"case-0352", kChoice},
       {"case-0029", kSelf},   {"case-0134", kSelf},   {"case-0179", kSelf},   {"case-0196", kSelf},
       {"case-0322", kSelf},
       {"4-free-variable-order", kOrder}, {"6-alpha-equivalent", kAlpha}, {"extra-always-disconnected", kAlways},

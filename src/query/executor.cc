@@ -262,7 +262,6 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   if (t == types::kMeetLink && n != 1) {
     // OpenCog's MeetLink of several variables (or none): a LinkValue per grounding.
     std::vector<std::vector<Handle>> rows;
-    absl::flat_hash_set<std::vector<Handle>> seen_rows;
     for (std::size_t i = 0; i < count; ++i) {
       const Grounding& g = grounding(i);
       std::vector<Handle> row;
@@ -270,7 +269,7 @@ Result<Value> execute(AtomSpace& space, Handle h) {
         row.push_back(pat->variables()[k].glob ? space.add_link(types::kListLink, g.globs[k])
                                                : (g.values[k] ? g.values[k] : pat->variables()[k].atom));
       }
-      if (seen_rows.insert(row).second) rows.push_back(std::move(row));
+      rows.push_back(std::move(row));  // a member per grounding OpenCog reports (see below)
     }
     return Value::queue_of_rows(std::move(rows));
   }
@@ -288,8 +287,10 @@ Result<Value> execute(AtomSpace& space, Handle h) {
     }
   }
   // Results are sets: each distinct atom once, in the order first found.
-  // Distinct groundings of a GetLink are distinct atoms already.
-  bool distinct = (t == types::kGetLink || t == types::kMeetLink) && !pat->needs_dedup();
+  // Distinct groundings of a GetLink are distinct atoms already. A MeetLink's
+  // QueueValue holds a member per grounding OpenCog reports, one per
+  // ChoiceLink branch that finds it (a QueryLink's results are a set).
+  bool distinct = (t == types::kGetLink && !pat->needs_dedup()) || t == types::kMeetLink;
   if (!distinct) {
     absl::flat_hash_set<Handle> seen;
     std::erase_if(results, [&](Handle r) { return !seen.insert(r).second; });

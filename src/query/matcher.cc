@@ -336,6 +336,7 @@ class Search {
     std::vector<Handle>& cands = cand_bufs_[static_cast<std::size_t>(clause_level_)];
     ++clause_level_;
     for (std::size_t a = 0; a < cl.alternatives.size() && keep_going; ++a) {
+      choice_path_.push_back(static_cast<int>(a));
       if (ground_clause) {
         cands.clear();
         if (Handle h = visible_substitute(cl.alternatives[a])) cands.push_back(h);
@@ -346,6 +347,7 @@ class Search {
         keep_going = match(cl.alternatives[a], cand, [&]() { return after_binding([&]() { return solve(); }); });
         if (!keep_going) break;
       }
+      choice_path_.pop_back();
     }
     --clause_level_;
     --depth_;
@@ -422,6 +424,10 @@ class Search {
       for (const auto& seq : glob_) {
         key.insert(key.end(), seq.begin(), seq.end());
         key.push_back(Handle());
+      }
+      // OpenCog reports a grounding once per ChoiceLink branch that finds it.
+      if (p_.truth_value_evaluation()) {
+        for (int a : choice_path_) key.push_back(Handle(static_cast<std::uint32_t>(a)));
       }
       if (!seen_.insert(std::move(key)).second) return true;
     }
@@ -565,6 +571,7 @@ class Search {
   Grounding grounding_;
   const GroundingSink* sink_ = nullptr;
   absl::flat_hash_set<std::vector<Handle>> seen_;
+  std::vector<int> choice_path_;  // the alternative taken at each clause level
 };
 
 Matcher::Matcher(const Pattern& pattern) : search_(std::make_unique<Search>(pattern)) {}
