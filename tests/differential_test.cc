@@ -37,7 +37,7 @@ const std::map<std::string, std::string>& known_differences() {
   // names (FreeVariables' VarScraper); atomplan keeps the order of first
   // occurrence.
   static const char kOrder[] = "free-variable order (OpenCog's canonical, hash-based order)";
-  static const char kChoice[] = "a ChoiceLink or AlwaysLink grounding reported once where OpenCog reports it per branch";
+  static const char kChoice[] = "how OpenCog applies an AlwaysLink across ChoiceLink branches";
   static const char kSelf[] = "groundings by VariableNodes held in other queries' bodies";
   static const char kAlpha[] = "alpha-equivalent queries are two atoms (OpenCog keeps the first)";
   static const char kAlways[] = "an AlwaysLink in a pattern of disconnected parts (OpenCog ignores it)";
