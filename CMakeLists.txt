@@ -44,7 +44,6 @@ if(ATOMPLAN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Threads REQUIRED)
 find_package(absl REQUIRED)
 # Debian ships abseil as ~30 small shared libraries; resolving them costs a
 # couple of milliseconds at every start, which matters for a planner that a
@@ -102,7 +101,7 @@ add_library(atomplan_core
   src/util/memory.cc
 )
 target_include_directories(atomplan_core PUBLIC src)
-target_link_libraries(atomplan_core PUBLIC Threads::Threads absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
+target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
 
 # English: Link Grammar (LGPL), linked dynamically.
 find_package(PkgConfig REQUIRED)

@@ -173,7 +173,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   const auto t_start = Clock::now();
   StopFlag stop;
   SignalStop signals(stop);
-  Deadline deadline(stop, o.time_limit);
+  stop.set_deadline(o.time_limit);
   const auto memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
   planner::SearchLimits limits{o.time_limit, memory_bytes, o.max_expansions, &stop};
   auto remaining = [&] { return o.time_limit - std::chrono::duration<double>(Clock::now() - t_start).count(); };

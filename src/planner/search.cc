@@ -38,7 +38,9 @@ SearchStatus SearchAlgorithm::run() {
   long long stride = 1, next_check = 0, checks = 0;
   auto last_check = start;
   for (long long n = 0; status == SearchStatus::kInProgress; ++n) {
-    if (stop_requested(limits_.stop)) {
+    // Every step: the flag alone (a signal, the grounding's memory); the
+    // deadline with the clock checks below.
+    if (limits_.stop != nullptr && (limits_.stop->flagged() || (n == next_check && limits_.stop->requested()))) {
       const StopReason why = limits_.stop->reason();
       stats_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
       status = at_limit(why == StopReason::kTime     ? SearchStatus::kTimeLimit
