@@ -313,6 +313,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                      {"seconds", st.seconds},
                      {"search", search_text},
                      {"engine", engine}};
+    if (interrupted) j["interrupted"] = true;  // the best plan so far, not necessarily the search's last word
     std::cout << j.dump() << "\n";
   } else {
     std::cout << text;
