@@ -50,6 +50,8 @@ check fuzz-english-nul 1 "$bin" parse - <"$fz/english-nul-bytes.txt" && contains
 if grep -q "andSnapRing\|andBearing\|andRecirc" "$tmp/out"; then echo "FAIL fuzz-english-and: a name made of 'and'"; fails=$((fails+1)); else passes=$((passes+1)); fi
 "$bin" parse - <"$fz/english-name-out-of-order.txt" >"$tmp/out" 2>&1
 if grep -qi "Sesnapring1" "$tmp/out"; then echo "FAIL fuzz-english-order: a name out of the written order"; fails=$((fails+1)); else passes=$((passes+1)); fi
+"$bin" parse - <"$fz/english-list-in-rest.txt" >"$tmp/out" 2>&1
+if grep -q "Geaacerar\|Nutar" "$tmp/out"; then echo "FAIL fuzz-english-list-rest: a name made across a list"; fails=$((fails+1)); else passes=$((passes+1)); fi
 printf ']\n' >"$tmp/bracket.scm"
 check fuzz-atomese-bracket 2 "$bin" run "$tmp/bracket.scm" && contains fuzz-atomese-bracket "$tmp/err" "bracket.scm:1:1: unexpected ']'"
 

@@ -564,6 +564,10 @@ std::vector<std::string> list_as_pairs(std::string_view sentence) {
   if (i + 2 >= tokens.size() || tokens[i] != "and") return {};
   names.push_back(tokens[i + 1]);
   if (names.size() < 3) return {};
+  if (i + 2 >= tokens.size()) return {};
+  for (std::size_t k = i + 2; k < tokens.size(); ++k) {
+    if (tokens[k].find(',') != std::string::npos || tokens[k] == "and") return {};  // the rest holds a list itself
+  }
   for (const std::string& n : names) {
     if (n.empty() || !std::isalnum(static_cast<unsigned char>(n[0]))) return {};
   }
@@ -655,7 +659,27 @@ Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
     return result;
   }
   std::map<std::string, Interpretation> memo;
-  return interpret_clauses(sentence, as_goal, memo);
+  Interpretation in = interpret_clauses(sentence, as_goal, memo);
+  // Never a fact about a name the operator did not write: every name is in
+  // the sentence (ignoring case, spaces and the '-' that joins a modifier).
+  auto squeeze = [](std::string_view s) {
+    std::string out;
+    for (char c : s) {
+      if (c != ' ' && c != '-') out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return out;
+  };
+  const std::string written = squeeze(sentence);
+  for (const Fact& f : in.facts) {
+    for (const std::string& name : f.args) {
+      if (name == "robot" || written.find(squeeze(name)) != std::string::npos) continue;
+      Interpretation refused;
+      refused.sentence = std::string(sentence);
+      refused.error = "a reading of it names \"" + name + "\", which it does not say";
+      return refused;
+    }
+  }
+  return in;
 }
 
 // Each part of the sentence between two "and"s is parsed once (memo), so
