@@ -186,7 +186,6 @@ void SexpReader::skip_to(std::size_t offset) {
 
 Result<Sexp> SexpReader::next() {
   if (at_end()) return error("expected a form, found the end of the text");
-  if (s_[pos_] == ')' || s_[pos_] == ']') return error(std::string("unexpected '") + s_[pos_] + "' with no matching opening bracket");
   Sexp form;
   if (Error e = parse(form, 0); !e.message.empty()) return e;
   return form;

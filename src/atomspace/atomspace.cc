@@ -1,9 +1,8 @@
 #include "atomspace/atomspace.h"
 
-#include <absl/container/flat_hash_set.h>
-
 #include <algorithm>
 
+#include <absl/container/flat_hash_set.h>
 #include <absl/container/inlined_vector.h>
 
 namespace atomplan::atomspace {

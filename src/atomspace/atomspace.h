@@ -141,10 +141,10 @@ class AtomSpace : public AtomView {
 
   // The definition of a DefinedSchemaNode / DefinedPredicateNode (or any
   // node named by a DefineLink); undefined if none.
+  Handle definition(Handle name) const;
   // True when `body`, or a definition of a name it holds, holds `name`
   // (a DefineLink of `name` to `body` would be a cycle).
   bool refers_to(Handle body, Handle name) const;
-  Handle definition(Handle name) const;
 
  protected:
   bool contains_slow(Handle h) const override;

@@ -111,40 +111,30 @@ class Reader {
     }
     std::sort(compound.begin(), compound.end());
     std::sort(modifiers.begin(), modifiers.end());
-    // The words of one name stand together: a modifier or compound part with
-    // anything else between it and the head (a comma of a list: "Base, Gear")
-    // is another reading, so this linkage is not taken.
-    {
-      std::vector<int> parts(compound.begin(), compound.end());
-      parts.insert(parts.end(), modifiers.begin(), modifiers.end());
-      std::sort(parts.begin(), parts.end());
-      int at = w;
-      for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
-        if (*it != at - 1) return std::nullopt;
-        // A conjunction or a punctuation mark is never part of a name
-        // ("SnapRing1 and SnapRing2 is ..." is no name "SnapRing1andSnapRing2").
-        const std::string& b = word(*it).base;
-        if (one_of(b, {"and", "or", "nor", "but", ",", ";"}) || b.empty() ||
-            !std::isalnum(static_cast<unsigned char>(word(*it).text.empty() ? ' ' : word(*it).text[0]))) {
-          return std::nullopt;
-        }
-        at = *it;
-      }
-    }
-    // The parts in the order written: a proper-noun compound part joins as
+    // The name's words, in the order written, stand together just before its
+    // head: anything else between them (a comma of a list: "Base, Gear") is
+    // another reading, and so is a conjunction or a punctuation mark
+    // ("SnapRing1 and SnapRing2 is ..." names no "SnapRing1andSnapRing2") or a
+    // proper-noun part after a modifier. A proper-noun compound part joins as
     // written ("Blue Bin" -> BlueBin), a modifier lower case with '-'
-    // ("fixed object" -> fixed-object); a compound part after a modifier would
-    // put words out of their order, so that reading is not taken.
+    // ("fixed object" -> fixed-object).
     std::string name;
     bool modified = false;
     for (int x = w - static_cast<int>(compound.size() + modifiers.size()); x < w; ++x) {
-      if (std::find(modifiers.begin(), modifiers.end(), x) != modifiers.end()) {
-        name += lower(word(x).text) + "-";
+      const bool modifier = std::binary_search(modifiers.begin(), modifiers.end(), x);
+      if (!modifier && !std::binary_search(compound.begin(), compound.end(), x)) return std::nullopt;
+      const Word& part = word(x);
+      if (one_of(part.base, {"and", "or", "nor", "but", ",", ";"}) || part.text.empty() ||
+          !std::isalnum(static_cast<unsigned char>(part.text[0]))) {
+        return std::nullopt;
+      }
+      if (modifier) {
+        name += lower(part.text) + "-";
         modified = true;
       } else if (modified) {
         return std::nullopt;
       } else {
-        name += word(x).text;
+        name += part.text;
       }
     }
     name += modified ? lower(wd.text) : wd.text;
@@ -564,7 +554,6 @@ std::vector<std::string> list_as_pairs(std::string_view sentence) {
   if (i + 2 >= tokens.size() || tokens[i] != "and") return {};
   names.push_back(tokens[i + 1]);
   if (names.size() < 3) return {};
-  if (i + 2 >= tokens.size()) return {};
   for (std::size_t k = i + 2; k < tokens.size(); ++k) {
     if (tokens[k].find(',') != std::string::npos || tokens[k] == "and") return {};  // the rest holds a list itself
   }
@@ -588,7 +577,7 @@ std::string capitalize_names(std::string_view sentence) {
       "and", "or", "not", "no", "put", "place", "stack", "move", "pick", "up", "take", "from", "to", "i", "want",
       "where", "what", "which", "who", "holding", "hold", "holds", "robot", "gripper", "hand", "empty", "clear",
       "free", "nothing", "something", "object", "objects", "fixed", "fixed-object", "fixed-objects", "kind", "that",
-      "this", "it", "there", "please", "now", "then", "first", "also", "nothing", "anything", "everything", "all",
+      "this", "it", "there", "please", "now", "then", "first", "also", "anything", "everything", "all",
       "each", "every", "some", "any", "lift", "grab", "get", "set", "drop", "release", "unstack", "do", "does",
       "can", "should", "must", "you", "me", "my", "your", "thing", "things", "left", "right", "over", "with"};
   std::string out(sentence);

@@ -99,21 +99,27 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   std::vector<Handle> delta, next;
   std::size_t found = 0;  // groundings met (with repeats), against runaway grounding
   std::size_t total = 0;  // the operators' groundings, kept
-  // Every 1024 groundings: a stop request, and the memory held.
+  // Every 1024 groundings: a stop request, and the memory held; `ended`
+  // says which ended the grounding.
   std::size_t polls = 0;
-  auto held = [&]() { return task.kb->table().bytes_used() + reached.size() * 48 + total * 64; };
+  StopReason ended = StopReason::kNone;
   auto out_of_budget = [&]() {
     if ((++polls & 1023) != 0) return false;
-    if (held() > memory_bytes && stop != nullptr) {
-      stop->request(StopReason::kMemory);
+    if (task.kb->table().bytes_used() + reached.size() * 48 + total * 64 > memory_bytes) {
+      ended = StopReason::kMemory;
+      if (stop != nullptr) stop->request(StopReason::kMemory);
+    } else if (stop_requested(stop)) {
+      ended = stop->reason();
     }
-    return stop_requested(stop) || held() > memory_bytes;
+    return ended != StopReason::kNone;
   };
   auto limit_error = [&](const Action& a, const std::string& count = "more") {
-    if (stop_requested(stop) || (polls > 0 && held() > memory_bytes)) {
-      const bool memory = stop == nullptr || stop->reason() == StopReason::kMemory;
-      Error e{std::string(memory ? "the memory limit" : stop->reason() == StopReason::kTime ? "the time limit" : "a stop request") +
-              " ended the grounding (action \"" + a.name + "\", " + std::to_string(found + total) + " groundings so far)"};
+    if (ended != StopReason::kNone) {
+      const char* what = ended == StopReason::kMemory ? "the memory limit"
+                         : ended == StopReason::kTime ? "the time limit"
+                                                      : "a stop request";
+      Error e{std::string(what) + " ended the grounding (action \"" + a.name + "\", " + std::to_string(found + total) +
+              " groundings so far)"};
       e.limit = true;
       return e;
     }

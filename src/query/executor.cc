@@ -71,18 +71,24 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
   return space.add_link(t, out);
 }
 
-// The atom that stands for a grounding in a GetLink's result.
-Handle grounding_atom(AtomSpace& space, const Pattern& p, const Grounding& g) {
+// A grounding's values in the order of the variables: a glob's sequence as
+// a ListLink; a variable that only occurs in an AbsentLink has no grounding,
+// and, like OpenCog's instantiation, stands for itself.
+HandleBuffer grounding_items(AtomSpace& space, const Pattern& p, const Grounding& g) {
   HandleBuffer items;
   for (std::size_t i = 0; i < p.variables().size(); ++i) {
     if (p.variables()[i].glob) {
       items.push_back(space.add_link(types::kListLink, g.globs[i]));
     } else {
-      // A variable that only occurs in an AbsentLink has no grounding; like
-      // OpenCog's instantiation, leave the variable itself in its place
       items.push_back(g.values[i] ? g.values[i] : p.variables()[i].atom);
     }
   }
+  return items;
+}
+
+// The atom that stands for a grounding in a GetLink's result.
+Handle grounding_atom(AtomSpace& space, const Pattern& p, const Grounding& g) {
+  HandleBuffer items = grounding_items(space, p, g);
   if (items.size() == 1) return items[0];
   return space.add_link(types::kListLink, items);
 }
@@ -239,9 +245,10 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   std::vector<Handle> flat;
   const std::size_t n = pat->variables().size();
   std::size_t count = 0;
+  const bool finds_nothing = t == types::kGetLink && only_absent_variables(pat.value());
   if (pat->has_always() || pat->has_globs() || n == 0) {
     std::vector<Grounding> found;
-    if (t != types::kGetLink || !only_absent_variables(pat.value())) found = find_groundings(space, pat.value());
+    if (!finds_nothing) found = find_groundings(space, pat.value());
     gs = apply_always(space, pat.value(), std::move(found), parts->rewrites);
     count = gs.size();
   } else {
@@ -249,7 +256,7 @@ Result<Value> execute(AtomSpace& space, Handle h) {
       flat.insert(flat.end(), g.values.begin(), g.values.end());
       return true;
     };
-    if (t != types::kGetLink || !only_absent_variables(pat.value())) match(space, pat.value(), {}, sink);
+    if (!finds_nothing) match(space, pat.value(), {}, sink);
     count = flat.size() / n;
   }
   Grounding cur;
@@ -263,13 +270,8 @@ Result<Value> execute(AtomSpace& space, Handle h) {
     // OpenCog's MeetLink of several variables (or none): a LinkValue per grounding.
     std::vector<std::vector<Handle>> rows;
     for (std::size_t i = 0; i < count; ++i) {
-      const Grounding& g = grounding(i);
-      std::vector<Handle> row;
-      for (std::size_t k = 0; k < n; ++k) {
-        row.push_back(pat->variables()[k].glob ? space.add_link(types::kListLink, g.globs[k])
-                                               : (g.values[k] ? g.values[k] : pat->variables()[k].atom));
-      }
-      rows.push_back(std::move(row));  // a member per grounding OpenCog reports (see below)
+      HandleBuffer items = grounding_items(space, pat.value(), grounding(i));
+      rows.emplace_back(items.begin(), items.end());  // a member per grounding OpenCog reports (see below)
     }
     return Value::queue_of_rows(std::move(rows));
   }

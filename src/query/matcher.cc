@@ -73,11 +73,9 @@ class Search {
     const Variable& vr = p_.variables()[static_cast<std::size_t>(var)];
     // Never ground a variable by one of the pattern's own variables (OpenCog's
     // rule that keeps a query from matching its own body).
-    if (tab_->type(a) == types::kVariableNode || tab_->type(a) == types::kGlobNode) {
-      if (p_.variable_index(a) >= 0) return false;
-    }
+    const Type t = tab_->type(a);
+    if ((t == types::kVariableNode || t == types::kGlobNode) && p_.variable_index(a) >= 0) return false;
     if (!vr.typed) return true;
-    Type t = tab_->type(a);
     return std::find(vr.types.begin(), vr.types.end(), t) != vr.types.end();
   }
 
@@ -335,8 +333,9 @@ class Search {
     if (cand_bufs_.size() <= static_cast<std::size_t>(clause_level_)) cand_bufs_.resize(clause_level_ + 1);
     std::vector<Handle>& cands = cand_bufs_[static_cast<std::size_t>(clause_level_)];
     ++clause_level_;
+    const bool choice = cl.alternatives.size() > 1;  // the branch taken is part of a reported grounding
     for (std::size_t a = 0; a < cl.alternatives.size() && keep_going; ++a) {
-      choice_path_.push_back(static_cast<int>(a));
+      if (choice) choice_path_.push_back(static_cast<int>(a));
       if (ground_clause) {
         cands.clear();
         if (Handle h = visible_substitute(cl.alternatives[a])) cands.push_back(h);
@@ -347,7 +346,7 @@ class Search {
         keep_going = match(cl.alternatives[a], cand, [&]() { return after_binding([&]() { return solve(); }); });
         if (!keep_going) break;
       }
-      choice_path_.pop_back();
+      if (choice) choice_path_.pop_back();
     }
     --clause_level_;
     --depth_;
@@ -381,9 +380,7 @@ class Search {
   }
 
   bool check(const Check& ch) {
-    if (ch.kind == Check::Kind::kAbsent) {
-      return !exists(ch.term);
-    }
+    if (ch.kind == Check::Kind::kAbsent) return !exists(ch.term);
     return evaluate(ch.term);
   }
 
@@ -571,7 +568,7 @@ class Search {
   Grounding grounding_;
   const GroundingSink* sink_ = nullptr;
   absl::flat_hash_set<std::vector<Handle>> seen_;
-  std::vector<int> choice_path_;  // the alternative taken at each clause level
+  std::vector<int> choice_path_;  // the alternative taken at each ChoiceLink clause level
 };
 
 Matcher::Matcher(const Pattern& pattern) : search_(std::make_unique<Search>(pattern)) {}

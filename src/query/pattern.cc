@@ -1,8 +1,7 @@
 #include "query/pattern.h"
 
-#include <cstdlib>
-
 #include <algorithm>
+#include <cstdlib>
 
 #include "atomese/writer.h"
 
@@ -274,10 +273,8 @@ bool static_truth(const AtomView& v, Handle h, bool& is_static) {
     case types::kIdenticalLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return o == out[0]; });
     case types::kGreaterThanLink: {
       if (out.size() != 2 || v.type(out[0]) != types::kNumberNode || v.type(out[1]) != types::kNumberNode) break;
-      char* end = nullptr;
-      std::string a(v.name(out[0])), b(v.name(out[1]));
-      double x = std::strtod(a.c_str(), &end), y = std::strtod(b.c_str(), &end);
-      return x > y;
+      const std::string a(v.name(out[0])), b(v.name(out[1]));
+      return std::strtod(a.c_str(), nullptr) > std::strtod(b.c_str(), nullptr);
     }
     case types::kNotLink:
       return !std::all_of(out.begin(), out.end(), [&](Handle o) { return static_truth(v, o, is_static); });

@@ -1,13 +1,13 @@
-// StopFlag: a request to stop, polled by every long loop of a planning call
-// (grounding, symmetry detection, the perimeter's growth, the searches,
-// shortening and polishing), so that a time limit, a signal or a caller ends
-// the call within milliseconds whatever phase it is in.
+// StopFlag: a request to stop, polled by the long loops of a planning call
+// (grounding, symmetry detection, the perimeter's growth, the searches), so
+// that a time limit, a signal or a caller ends the call within milliseconds
+// whatever phase it is in (shortening and polishing are skipped once it is
+// set, and get only the time that remains).
 //
 // Cost model: requested() is one relaxed atomic load, and, when a deadline is
 // set, one read of the steady clock (a few tens of nanoseconds: poll it every
-// few hundred iterations of an inner loop, as the callers do).
-// requested_now_or_flagged() skips the clock, for a loop that reads the clock
-// itself. request() is lock-free and async-signal-safe (a SIGINT handler may
+// few hundred iterations of an inner loop, as the callers do). flagged()
+// skips the clock, for a loop that reads the clock itself. request() is lock-free and async-signal-safe (a SIGINT handler may
 // call it). The first reason given is kept. No thread is involved: the
 // deadline is noticed by the polls.
 #pragma once
@@ -23,7 +23,8 @@ class StopFlag {
  public:
   using Clock = std::chrono::steady_clock;
 
-  void request(StopReason why) noexcept {
+  // const: noticing a passed deadline from a const poll records it.
+  void request(StopReason why) const noexcept {
     int none = 0;
     v_.compare_exchange_strong(none, static_cast<int>(why));
   }
@@ -35,20 +36,16 @@ class StopFlag {
   bool requested() const noexcept {
     if (v_.load(std::memory_order_relaxed) != 0) return true;
     if (has_deadline_ && Clock::now() > deadline_) {
-      const_cast<StopFlag*>(this)->request(StopReason::kTime);
+      request(StopReason::kTime);
       return true;
     }
     return false;
   }
   bool flagged() const noexcept { return v_.load(std::memory_order_relaxed) != 0; }
   StopReason reason() const noexcept { return static_cast<StopReason>(v_.load(std::memory_order_relaxed)); }
-  void reset() noexcept {
-    v_.store(0);
-    has_deadline_ = false;
-  }
 
  private:
-  std::atomic<int> v_{0};
+  mutable std::atomic<int> v_{0};
   bool has_deadline_ = false;
   Clock::time_point deadline_{};
   static_assert(std::atomic<int>::is_always_lock_free);
