@@ -80,6 +80,7 @@ add_library(atomplan_core
   src/atomese/reader.cc
   src/atomese/writer.cc
   src/query/pattern.cc
+  src/query/opencog_order.cc
   src/query/matcher.cc
   src/query/executor.cc
   src/pddl/pddl.cc

@@ -32,26 +32,14 @@ fs::path corpus_dir() { return fs::path(ATOMPLAN_SHARED_DIR) / "opencog-differen
 // with their class named, and a listed case that comes to answer as OpenCog
 // fails until it is taken off the list.
 const std::map<std::string, std::string>& known_differences() {
-  // OpenCog orders the variables of an undeclared (or VariableSet) pattern
-  // canonically: by OpenCog's type numbers, then by its content hash of
-  // names (FreeVariables' VarScraper); atomplan keeps the order of first
-  // occurrence.
-  static const char kOrder[] = "free-variable order (OpenCog's canonical, hash-based order)";
   static const char kChoice[] = "how OpenCog applies an AlwaysLink across ChoiceLink branches";
   static const char kSelf[] = "groundings by VariableNodes held in other queries' bodies";
   static const char kAlpha[] = "alpha-equivalent queries are two atoms (OpenCog keeps the first)";
   static const char kAlways[] = "an AlwaysLink in a pattern of disconnected parts (OpenCog ignores it)";
   static const std::map<std::string, std::string> kDifferences = {
-      {"case-0004", kOrder},  {"case-0077", kOrder},  {"case-0117", kOrder},  {"case-0152", kOrder},
-      {"case-0215", kOrder},  {"case-0219", kOrder},  {"case-0225", kOrder},  {"case-0227", kOrder},
-      {"case-0231", kOrder},  {"case-0306", kOrder},  {"case-0324", kOrder},  {"case-0353", kOrder},
-      {"case-0367", kOrder},  {"case-0382", kOrder},  {"case-0395", kOrder},  {"case-0397", kOrder},
-      {"case-0410", kOrder},  {"case-0411", kOrder},  {"case-0451", kOrder},  {"case-0467", kOrder},
-      {"case-0476", kOrder},  {"case-0508", kOrder},  {"case-0520", kOrder},  {"case-0012", kChoice},
-      {"case-0489", kChoice}, {"case-0372", kChoice}, {"case-0352", kChoice},
+      {"case-0012", kChoice}, {"case-0489", kChoice}, {"case-0372", kChoice}, {"case-0352", kChoice},
       {"case-0029", kSelf},   {"case-0134", kSelf},   {"case-0179", kSelf},   {"case-0196", kSelf},
-      {"case-0322", kSelf},
-      {"4-free-variable-order", kOrder}, {"6-alpha-equivalent", kAlpha}, {"extra-always-disconnected", kAlways},
+      {"case-0322", kSelf},   {"6-alpha-equivalent", kAlpha}, {"extra-always-disconnected", kAlways},
   };
   return kDifferences;
 }

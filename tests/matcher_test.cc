@@ -57,6 +57,32 @@ TEST(Matcher, DeleteLinkInRewriteRemovesTheGroundedAtom) {
   EXPECT_TRUE(kb.space.find_node(types::kConceptNode, "A").valid());
 }
 
+// OpenCog's canonical order of undeclared variables (query/opencog_order.h):
+// the order of the values in each result.
+TEST(Matcher, UndeclaredVariablesComeInOpenCogsOrder) {
+  Kb kb;
+  kb.load(kBlocks);
+  // By type: an EvaluationLink sorts before an InheritanceLink under the
+  // AndLink, so $y (met first there) comes first, whatever the written order.
+  Handle by_type = kb.atom(R"((cog-execute! (Get (And (Inheritance (Variable "$x") (Concept "object"))
+      (Evaluation (Predicate "on") (List (Variable "$y") (Variable "$x")))))))");
+  EXPECT_EQ(by_type, kb.atom(R"((Set (List (Concept "A") (Concept "B"))))"))
+      << atomese::write_atom(kb.space, by_type);
+  // Links of one type by their members, constant nodes in the order they were
+  // made: "on" was made before "clear", so the "on" clause (and $b) comes first.
+  Handle by_constant = kb.atom(R"((cog-execute! (Get (And (Evaluation (Predicate "clear") (List (Variable "$a")))
+      (Evaluation (Predicate "on") (List (Variable "$b") (Concept "table")))))))");
+  EXPECT_EQ(by_constant, kb.atom(R"((Set (List (Concept "B") (Concept "A")) (List (Concept "B") (Concept "C"))
+                                       (List (Concept "C") (Concept "A")) (List (Concept "C") (Concept "C"))))"))
+      << atomese::write_atom(kb.space, by_constant);
+  // A declared VariableList keeps its written order.
+  Handle declared = kb.atom(R"((cog-execute! (Get (VariableList (Variable "$x") (Variable "$y"))
+      (And (Inheritance (Variable "$x") (Concept "object"))
+           (Evaluation (Predicate "on") (List (Variable "$y") (Variable "$x")))))))");
+  EXPECT_EQ(declared, kb.atom(R"((Set (List (Concept "B") (Concept "A"))))"))
+      << atomese::write_atom(kb.space, declared);
+}
+
 TEST(Matcher, AbsentRejectsGroundingsWhoseAtomExists) {
   Kb kb;
   kb.load(kBlocks);

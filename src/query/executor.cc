@@ -152,7 +152,7 @@ Result<Value> execute_put(AtomSpace& space, Handle put) {
       body = lo[0];
     }
   }
-  Result<Pattern> pat = Pattern::variables_only(space, decl, body);
+  Result<Pattern> pat = Pattern::variables_only(space, decl, body, std::span<const Handle>(&values, 1));
   if (!pat) return pat.error();
   const std::size_t n = pat->variables().size();
   std::vector<Handle> arg_sets;
@@ -235,9 +235,8 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   }
   Result<QueryParts> parts = split_query(space, h);
   if (!parts) return parts.error();
-  Result<Pattern> pat = Pattern::compile(space, parts->vardecl, parts->body);
+  Result<Pattern> pat = Pattern::compile_as_opencog(space, parts->vardecl, parts->body, parts->rewrites);
   if (!pat) return pat.error();
-  pat->use_opencog_space_semantics();
   // The groundings: as Grounding objects where globs or AlwaysLinks need them,
   // else kept flat (one value per variable per grounding, no allocation per
   // grounding). Nothing is added to the space during the search.

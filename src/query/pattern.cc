@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "atomese/writer.h"
+#include "query/opencog_order.h"
 
 namespace atomplan::query {
 
@@ -63,6 +64,18 @@ class PatternCompiler {
       return Ok{};
     }
     return err("unsupported type restriction (use TypeNode or TypeChoice)", spec);
+  }
+
+  std::vector<Handle> variable_atoms() const {
+    std::vector<Handle> atoms;
+    for (const Variable& var : p_.vars_) atoms.push_back(var.atom);
+    return atoms;
+  }
+  // Puts the variables in the order of `atoms` (the same variables).
+  void reorder(const std::vector<Handle>& atoms) {
+    std::vector<Variable> vars;
+    for (Handle a : atoms) vars.push_back(std::move(p_.vars_[static_cast<std::size_t>(p_.variable_index(a))]));
+    p_.vars_ = std::move(vars);
   }
 
   void add_var(Handle atom, bool typed, std::vector<Type> allowed) {
@@ -337,26 +350,51 @@ std::vector<Anchor> Pattern::anchors_of(int root) const {
 
 namespace {
 // The variables: the declaration's, or else the free ones of body and scope.
-Status declare_variables(PatternCompiler& c, Handle vardecl, Handle body, const std::vector<Handle>& scope) {
-  if (vardecl) return c.declare(vardecl);
-  c.find_free(body, false);
-  for (Handle h : scope) c.find_free(h, false);
+// In OpenCog's order (`opencog_terms`, the terms it orders them by, not
+// empty) when there is no declaration or a VariableSet.
+Status declare_variables(const AtomView& view, PatternCompiler& c, Handle vardecl, Handle body,
+                         const std::vector<Handle>& scope, std::span<const Handle> opencog_terms) {
+  if (vardecl) {
+    if (Status s = c.declare(vardecl); !s) return s;
+    if (view.type(vardecl) != types::kVariableSet) return Ok{};
+  } else {
+    c.find_free(body, false);
+    for (Handle h : scope) c.find_free(h, false);
+  }
+  if (!opencog_terms.empty()) c.reorder(opencog_variable_order(view, opencog_terms, c.variable_atoms()));
   return Ok{};
 }
 }  // namespace
 
-Result<Pattern> Pattern::variables_only(const AtomView& view, Handle vardecl, Handle body) {
+Result<Pattern> Pattern::variables_only(const AtomView& view, Handle vardecl, Handle body,
+                                        std::span<const Handle> also_scoped) {
   Pattern p;
   PatternCompiler c(view, p);
-  if (Status s = declare_variables(c, vardecl, body, {}); !s) return s.error();
+  std::vector<Handle> terms{body};
+  if (vardecl) terms.insert(terms.end(), also_scoped.begin(), also_scoped.end());  // a VariableSet's order counts them
+  if (Status s = declare_variables(view, c, vardecl, body, {}, terms); !s) return s.error();
+  return p;
+}
+
+Result<Pattern> Pattern::compile_as_opencog(const AtomView& view, Handle vardecl, Handle body,
+                                            std::span<const Handle> rewrites) {
+  std::vector<Handle> terms{body};
+  if (vardecl) terms.insert(terms.end(), rewrites.begin(), rewrites.end());  // a VariableSet's order counts them
+  Result<Pattern> p = compile(view, vardecl, body, {}, false, terms);
+  if (p) p->use_opencog_space_semantics();
   return p;
 }
 
 Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope,
                                  bool allow_unused) {
+  return compile(view, vardecl, body, scope, allow_unused, {});
+}
+
+Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope,
+                                 bool allow_unused, std::span<const Handle> opencog_terms) {
   Pattern p;
   PatternCompiler c(view, p);
-  if (Status s = declare_variables(c, vardecl, body, scope); !s) return s.error();
+  if (Status s = declare_variables(view, c, vardecl, body, scope, opencog_terms); !s) return s.error();
   if (Status s = c.body(body); !s) return s.error();
   for (const Variable& var : p.vars_) p.has_globs_ = p.has_globs_ || var.glob;
   p.needs_dedup_ = p.has_globs_;

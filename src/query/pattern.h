@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -83,8 +84,16 @@ class Pattern {
   // test one clause of a larger query on its own).
   static Result<Pattern> compile(const AtomView& view, Handle vardecl, Handle body,
                                  const std::vector<Handle>& scope = {}, bool allow_unused = false);
-  // Only the variables (for PutLink and LambdaLink): no clauses are built.
-  static Result<Pattern> variables_only(const AtomView& view, Handle vardecl, Handle body);
+  // A query as cog-execute! runs it: undeclared variables (or a VariableSet's)
+  // in OpenCog's canonical order (query/opencog_order.h), which is the order
+  // of the values in each result, and OpenCog's space semantics (below).
+  static Result<Pattern> compile_as_opencog(const AtomView& view, Handle vardecl, Handle body,
+                                            std::span<const Handle> rewrites);
+  // Only the variables (for PutLink and LambdaLink), in OpenCog's order when
+  // undeclared: no clauses are built. `also_scoped`: the terms after the body
+  // (a PutLink's values), which OpenCog's order of a VariableSet counts.
+  static Result<Pattern> variables_only(const AtomView& view, Handle vardecl, Handle body,
+                                        std::span<const Handle> also_scoped = {});
 
   const std::vector<Variable>& variables() const { return vars_; }
   int variable_index(Handle var) const;
@@ -136,6 +145,8 @@ class Pattern {
 
  private:
   friend class PatternCompiler;
+  static Result<Pattern> compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope,
+                                 bool allow_unused, std::span<const Handle> opencog_terms);
   std::vector<Variable> vars_;
   std::vector<Term> terms_;
   std::vector<Clause> clauses_;

@@ -1,0 +1,182 @@
+#include "query/opencog_order.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+
+#include <absl/container/flat_hash_map.h>
+
+#include "atomspace/types.h"
+
+namespace atomplan::query {
+namespace {
+
+namespace types = atomspace::types;
+using atomspace::Type;
+
+struct OcType {
+  int rank;  // place in OpenCog's atom_types.script: types compare by it
+  bool unordered;
+};
+
+// The types queries hold, in the order OpenCog 2023 numbers them, with
+// OpenCog's ordered/unordered (ChoiceLink is ordered, AlwaysLink unordered).
+const absl::flat_hash_map<std::string_view, OcType>& oc_types() {
+  static const absl::flat_hash_map<std::string_view, OcType> table = [] {
+    struct Row {
+      std::string_view name;
+      bool unordered;
+    };
+    static constexpr Row kOrder[] = {
+        {"ConceptNode", false},    {"NumberNode", false},      {"OrderedLink", false},     {"UnorderedLink", true},
+        {"PredicateNode", false},  {"ListLink", false},        {"SetLink", true},          {"MemberLink", false},
+        {"SubsetLink", false},     {"ContextLink", false},     {"TrueLink", false},        {"FalseLink", false},
+        {"AndLink", true},         {"OrLink", true},           {"NotLink", true},          {"SequentialAndLink", false},
+        {"SequentialOrLink", false}, {"ChoiceLink", false},    {"PresentLink", true},      {"AbsentLink", true},
+        {"AlwaysLink", true},      {"VariableNode", false},    {"VariableList", false},    {"VariableSet", true},
+        {"GlobNode", false},       {"QuoteLink", false},       {"UnquoteLink", false},     {"LocalQuoteLink", false},
+        {"DeleteLink", false},     {"UniqueLink", false},      {"StateLink", false},       {"DefineLink", false},
+        {"LambdaLink", false},     {"PutLink", false},         {"MeetLink", false},        {"GetLink", false},
+        {"QueryLink", false},      {"BindLink", false},        {"DualLink", false},        {"EvaluationLink", false},
+        {"TypeNode", false},       {"TypeChoice", false},      {"SignatureLink", false},   {"TypedVariableLink", false},
+        {"AnchorNode", false},     {"GreaterThanLink", false}, {"IdenticalLink", true},    {"EqualLink", true},
+        {"SatisfactionLink", false}, {"ExecutionOutputLink", false}, {"SchemaNode", false},
+        {"GroundedPredicateNode", false}, {"DefinedPredicateNode", false}, {"GroundedSchemaNode", false},
+        {"DefinedSchemaNode", false}, {"ImplicationLink", false}, {"InheritanceLink", false},
+        {"AssociativeLink", false}, {"EquivalenceLink", true},  {"ExecutionLink", false},
+    };
+    absl::flat_hash_map<std::string_view, OcType> t;
+    for (std::size_t i = 0; i < std::size(kOrder); ++i) t[kOrder[i].name] = OcType{static_cast<int>(i), kOrder[i].unordered};
+    return t;
+  }();
+  return table;
+}
+
+OcType oc_type(const AtomView& v, Handle h) {
+  const auto& reg = atomspace::TypeRegistry::instance();
+  const auto& t = oc_types();
+  auto it = t.find(reg.name(v.type(h)));
+  if (it != t.end()) return it->second;
+  // A type no generated query holds: after the listed ones, in atomplan's order.
+  return OcType{1000 + v.type(h), reg.is_unordered(v.type(h))};
+}
+
+using Path = std::vector<std::pair<int, int>>;  // (type number, index) from the variable up
+using Paths = std::multiset<Path>;
+
+class Scraper {
+ public:
+  Scraper(const AtomView& v, std::span<const Handle> vars) : v_(v), wanted_(vars.begin(), vars.end()) {}
+
+  void collect_paths(std::span<const Handle> terms) {
+    const OcType ordered = oc_types().at("OrderedLink");
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      Path p{{ordered.rank, static_cast<int>(i)}};
+      paths_below(terms[i], p);
+    }
+  }
+
+  void order(Handle h, std::vector<Handle>& out) const {
+    if (is_variable(h)) {
+      if (wanted_.count(h) && std::find(out.begin(), out.end(), h) == out.end()) out.push_back(h);
+      return;
+    }
+    if (v_.is_node(h)) return;
+    if (v_.type(h) == types::kQuoteLink) return;  // quoted variables are not free
+    for (Handle o : members(h)) order(o, out);
+  }
+
+ private:
+  bool is_variable(Handle h) const {
+    Type t = v_.type(h);
+    return t == types::kVariableNode || t == types::kGlobNode;
+  }
+
+  // Paths are built from the variable up: the innermost link first.
+  void paths_below(Handle h, const Path& above) {
+    if (is_variable(h)) {
+      paths_[h].insert(above);
+      return;
+    }
+    if (v_.is_node(h)) return;
+    OcType t = oc_type(v_, h);
+    auto out = v_.outgoing(h);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      Path p;
+      p.reserve(above.size() + 1);
+      p.emplace_back(t.rank, t.unordered ? 0 : static_cast<int>(i));
+      p.insert(p.end(), above.begin(), above.end());
+      paths_below(out[i], p);
+    }
+  }
+
+  std::vector<Handle> members(Handle h) const {
+    auto out = v_.outgoing(h);
+    std::vector<Handle> m(out.begin(), out.end());
+    if (oc_type(v_, h).unordered) sort(m);
+    return m;
+  }
+
+  void sort(std::vector<Handle>& m) const {
+    std::sort(m.begin(), m.end(), [&](Handle a, Handle b) { return less(a, b); });
+  }
+
+  const Paths& paths(Handle var) const {
+    static const Paths kNone;
+    auto it = paths_.find(var);
+    return it == paths_.end() ? kNone : it->second;
+  }
+
+  bool less(Handle a, Handle b) const {
+    int ta = oc_type(v_, a).rank, tb = oc_type(v_, b).rank;
+    if (ta != tb) return ta < tb;
+    if (!v_.is_node(a)) {
+      auto oa = v_.outgoing(a), ob = v_.outgoing(b);
+      if (oa.size() != ob.size()) return oa.size() < ob.size();
+      std::vector<Handle> ma = members(a), mb = members(b);
+      for (std::size_t i = 0; i < ma.size(); ++i) {
+        if (!equivalent(ma[i], mb[i])) return less(ma[i], mb[i]);
+      }
+      return false;
+    }
+    // Constant nodes: OpenCog compares the atoms' addresses, which follow
+    // the order they were made in, as handles do.
+    if (!is_variable(a)) return a < b;
+    return paths(a) < paths(b);
+  }
+
+  bool equivalent(Handle a, Handle b) const {
+    if (oc_type(v_, a).rank != oc_type(v_, b).rank) return false;
+    if (is_variable(a)) return paths(a) == paths(b);
+    if (v_.is_node(a)) return a == b;
+    auto oa = v_.outgoing(a), ob = v_.outgoing(b);
+    if (oa.size() != ob.size()) return false;
+    std::vector<Handle> ma = members(a), mb = members(b);
+    for (std::size_t i = 0; i < ma.size(); ++i) {
+      if (!equivalent(ma[i], mb[i])) return false;
+    }
+    return true;
+  }
+
+  const AtomView& v_;
+  std::set<Handle> wanted_;
+  std::map<Handle, Paths> paths_;
+};
+
+}  // namespace
+
+std::vector<Handle> opencog_variable_order(const AtomView& view, std::span<const Handle> terms,
+                                           std::span<const Handle> vars) {
+  Scraper s(view, vars);
+  s.collect_paths(terms);
+  std::vector<Handle> out;
+  for (Handle t : terms) s.order(t, out);
+  for (Handle v : vars) {
+    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace atomplan::query
