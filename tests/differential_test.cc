@@ -33,13 +33,13 @@ fs::path corpus_dir() { return fs::path(ATOMPLAN_SHARED_DIR) / "opencog-differen
 // fails until it is taken off the list.
 const std::map<std::string, std::string>& known_differences() {
   static const char kChoice[] = "how OpenCog applies an AlwaysLink across ChoiceLink branches";
-  static const char kSelf[] = "groundings by VariableNodes held in other queries' bodies";
+  static const char kAbsentSelf[] =
+      "an AbsentLink whose own variable occurs nowhere else, in an unordered link (OpenCog gives no grounding)";
   static const char kAlpha[] = "alpha-equivalent queries are two atoms (OpenCog keeps the first)";
   static const char kAlways[] = "an AlwaysLink in a pattern of disconnected parts (OpenCog ignores it)";
   static const std::map<std::string, std::string> kDifferences = {
       {"case-0012", kChoice}, {"case-0489", kChoice}, {"case-0372", kChoice}, {"case-0352", kChoice},
-      {"case-0029", kSelf},   {"case-0134", kSelf},   {"case-0179", kSelf},   {"case-0196", kSelf},
-      {"case-0322", kSelf},   {"6-alpha-equivalent", kAlpha}, {"extra-always-disconnected", kAlways},
+      {"case-0134", kAbsentSelf}, {"6-alpha-equivalent", kAlpha}, {"extra-always-disconnected", kAlways},
   };
   return kDifferences;
 }

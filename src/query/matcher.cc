@@ -71,10 +71,14 @@ class Search {
   }
   bool type_ok(int var, Handle a) const {
     const Variable& vr = p_.variables()[static_cast<std::size_t>(var)];
-    // Never ground a variable by one of the pattern's own variables (OpenCog's
-    // rule that keeps a query from matching its own body).
+    // Never ground a variable by a variable of its own part of the pattern
+    // (OpenCog's rule that keeps a query from matching its own body; it
+    // grounds each connected part on its own, with that part's variables).
     const Type t = tab_->type(a);
-    if ((t == types::kVariableNode || t == types::kGlobNode) && p_.variable_index(a) >= 0) return false;
+    if (t == types::kVariableNode || t == types::kGlobNode) {
+      const int own = p_.variable_index(a);
+      if (own >= 0 && p_.same_part(var, own)) return false;
+    }
     if (!vr.typed) return true;
     return std::find(vr.types.begin(), vr.types.end(), t) != vr.types.end();
   }

@@ -366,6 +366,23 @@ Status declare_variables(const AtomView& view, PatternCompiler& c, Handle vardec
 }
 }  // namespace
 
+void Pattern::find_parts() {
+  part_.resize(vars_.size());
+  for (std::size_t v = 0; v < vars_.size(); ++v) part_[v] = static_cast<int>(v);
+  auto root = [&](int v) {
+    while (part_[static_cast<std::size_t>(v)] != v) v = part_[static_cast<std::size_t>(v)];
+    return v;
+  };
+  auto join = [&](const std::vector<int>& vars) {
+    for (std::size_t i = 1; i < vars.size(); ++i) part_[static_cast<std::size_t>(root(vars[i]))] = root(vars[0]);
+  };
+  for (const Clause& cl : clauses_) join(cl.vars);
+  for (const Check& ch : checks_) {
+    if (ch.kind != Check::Kind::kEvaluate) join(ch.vars);
+  }
+  for (std::size_t v = 0; v < vars_.size(); ++v) part_[v] = root(static_cast<int>(v));
+}
+
 Result<Pattern> Pattern::variables_only(const AtomView& view, Handle vardecl, Handle body,
                                         std::span<const Handle> also_scoped) {
   Pattern p;
@@ -414,6 +431,7 @@ Result<Pattern> Pattern::compile(const AtomView& view, Handle vardecl, Handle bo
       if (ch.kind == Check::Kind::kEvaluate) in_eval[static_cast<std::size_t>(v)] = true;
     }
   }
+  p.find_parts();
   for (std::size_t v = 0; v < p.vars_.size(); ++v) {
     if (!anywhere[v] && vardecl && !allow_unused) {
       return Error{"variable " + atomese::write_compact(view, p.vars_[v].atom) + " is declared but used in no clause"};

@@ -142,9 +142,17 @@ class Pattern {
   std::vector<Anchor> anchors_of(int term) const;
   // Variables grounded by no mandatory clause: they range over the space.
   const std::vector<int>& implicit_variables() const { return implicit_; }
+  // Do variables `a` and `b` belong to one connected part of the pattern
+  // (clauses and absent/always checks that share variables; evaluated
+  // checks do not connect)? OpenCog grounds each part on its own, and never
+  // grounds a variable by a VariableNode of its own part.
+  bool same_part(int a, int b) const {
+    return part_[static_cast<std::size_t>(a)] == part_[static_cast<std::size_t>(b)];
+  }
 
  private:
   friend class PatternCompiler;
+  void find_parts();
   static Result<Pattern> compile(const AtomView& view, Handle vardecl, Handle body, const std::vector<Handle>& scope,
                                  bool allow_unused, std::span<const Handle> opencog_terms);
   std::vector<Variable> vars_;
@@ -153,6 +161,7 @@ class Pattern {
   std::vector<Check> checks_;
   std::vector<Handle> constants_;
   std::vector<int> implicit_;
+  std::vector<int> part_;  // per variable: its connected part
   bool has_always_ = false;
   bool has_globs_ = false;
   bool needs_dedup_ = false;
