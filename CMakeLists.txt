@@ -81,6 +81,7 @@ add_library(atomplan_core
   src/atomese/writer.cc
   src/query/pattern.cc
   src/query/opencog_order.cc
+  src/query/alpha.cc
   src/query/matcher.cc
   src/query/executor.cc
   src/pddl/pddl.cc

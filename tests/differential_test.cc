@@ -39,12 +39,11 @@ const std::map<std::string, std::string>& known_differences() {
       "permutations)";
   static const char kAbsentSelf[] =
       "an AbsentLink whose own variable occurs nowhere else, in an unordered link (OpenCog gives no grounding)";
-  static const char kAlpha[] = "alpha-equivalent queries are two atoms (OpenCog keeps the first)";
   static const char kAlways[] = "an AlwaysLink in a pattern of disconnected parts (OpenCog ignores it)";
   static const std::map<std::string, std::string> kDifferences = {
       {"case-0012", kDeleteDuring}, {"case-0489", kDeleteDuring}, {"case-0352", kDeleteDuring},
       {"case-0372", kAlwaysGroup},
-      {"case-0134", kAbsentSelf}, {"6-alpha-equivalent", kAlpha}, {"extra-always-disconnected", kAlways},
+      {"case-0134", kAbsentSelf}, {"extra-always-disconnected", kAlways},
   };
   return kDifferences;
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "query/alpha.h"
 #include "query/matcher.h"
 #include "test_util.h"
 
@@ -81,6 +82,31 @@ TEST(Matcher, UndeclaredVariablesComeInOpenCogsOrder) {
            (Evaluation (Predicate "on") (List (Variable "$y") (Variable "$x")))))))");
   EXPECT_EQ(declared, kb.atom(R"((Set (List (Concept "B") (Concept "A"))))"))
       << atomese::write_atom(kb.space, declared);
+}
+
+TEST(Matcher, AlphaEquivalentQueriesAreOneAtom) {
+  Kb kb;
+  kb.load(kBlocks);
+  Handle first = kb.atom(R"((Get (VariableList (Variable "$x") (Variable "$y"))
+      (Evaluation (Predicate "on") (List (Variable "$x") (Variable "$y")))))");
+  Handle renamed = kb.atom(R"((Get (VariableList (Variable "$a") (Variable "$b"))
+      (Evaluation (Predicate "on") (List (Variable "$a") (Variable "$b")))))");
+  EXPECT_EQ(renamed, first);
+  // The variables in the other order, or of another type, make another query.
+  Handle swapped = kb.atom(R"((Get (VariableList (Variable "$b") (Variable "$a"))
+      (Evaluation (Predicate "on") (List (Variable "$a") (Variable "$b")))))");
+  Handle typed = kb.atom(R"((Get (VariableList (TypedVariable (Variable "$a") (Type "ConceptNode")) (Variable "$b"))
+      (Evaluation (Predicate "on") (List (Variable "$a") (Variable "$b")))))");
+  EXPECT_NE(swapped, first);
+  EXPECT_NE(typed, first);
+  EXPECT_NE(typed, swapped);
+  // Undeclared variables: equivalent up to renaming, whatever the names' order.
+  Handle undeclared = kb.atom(R"((Get (And (Inheritance (Variable "$p") (Concept "object"))
+      (Evaluation (Predicate "clear") (List (Variable "$q"))))))");
+  Handle undeclared_renamed = kb.atom(R"((Get (And (Evaluation (Predicate "clear") (List (Variable "$m")))
+      (Inheritance (Variable "$n") (Concept "object")))))");
+  EXPECT_EQ(undeclared_renamed, undeclared);
+  EXPECT_FALSE(query::alpha_key(kb.space, kb.atom(R"((Concept "A"))")).has_value());
 }
 
 TEST(Matcher, AbsentRejectsGroundingsWhoseAtomExists) {

@@ -8,6 +8,7 @@
 #include "atomese/reader.h"
 #include "atomese/writer.h"
 #include "atomspace/atomspace.h"
+#include "query/alpha.h"
 #include "query/executor.h"
 
 namespace atomplan::testing {
@@ -18,7 +19,9 @@ inline atomese::Evaluator::Executor executor() {
   };
 }
 
+// A space read as `atomplan run` reads it (alpha-equivalent queries are one atom).
 struct Kb {
+  Kb() { eval.set_canonicalizer(query::alpha_representatives()); }
   atomspace::AtomSpace space;
   atomese::Evaluator eval{space, executor()};
 

@@ -84,6 +84,7 @@ std::string describe(const SVal& v) {
 struct Evaluator::Impl {
   AtomSpace& space;
   Executor executor;
+  Canonicalizer canonicalizer;
   EnvPtr global = std::make_shared<Env>();
   std::vector<std::unique_ptr<Sexp>> programs;  // kept alive for closures
   int call_depth = 0;
@@ -191,6 +192,7 @@ struct Evaluator::Impl {
     }
     if (*type == types::kDefineLink || *type == types::kDeleteLink) return Handle();  // may fail or vanish
     Handle h = space.add_link(*type, std::move(out));
+    if (canonicalizer) h = canonicalizer(space, h);
     if (my_tv) space.set_tv(h, *my_tv);
     end = p + 1;
     return h;
@@ -418,6 +420,7 @@ struct Evaluator::Impl {
           out.push_back(atom_arg(s.children[i], v));
         }
         h = space.add_link(type, std::move(out));
+        if (h && canonicalizer) h = canonicalizer(space, h);
       }
     } catch (const atomspace::AtomSpaceError& e) {
       fail(s, e.what());
@@ -489,6 +492,8 @@ Result<Value> Evaluator::eval_form(const Sexp& form, const std::string& name) {
     return Error{e.message, name, e.line, e.column};
   }
 }
+
+void Evaluator::set_canonicalizer(Canonicalizer c) { impl_->canonicalizer = std::move(c); }
 
 Handle Evaluator::lookup_atom(const std::string& name) const {
   auto it = impl_->global->vars.find(name);

@@ -39,6 +39,12 @@ class Evaluator {
   // DefineLinks, ...), but not with atoms made inside defines or executions.
   void set_top_level_sink(std::function<void(atomspace::Handle)> sink) { top_sink_ = std::move(sink); }
 
+  // Called with every link the reader builds; returns the atom to use in its
+  // place. OpenCog keeps one atom for alpha-equivalent scope links, so the
+  // OpenCog-compatible readers pass query::alpha_representatives().
+  using Canonicalizer = std::function<atomspace::Handle(atomspace::AtomSpace&, atomspace::Handle)>;
+  void set_canonicalizer(Canonicalizer c);
+
   Status load_file(const std::string& path);
   // Evaluates every form of `text`; `name` is used in error messages.
   Status load_string(std::string_view text, const std::string& name = "");

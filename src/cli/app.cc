@@ -12,6 +12,7 @@
 #include "atomese/writer.h"
 #include "atomspace/atomspace.h"
 #include "cli/commands.h"
+#include "query/alpha.h"
 #include "query/executor.h"
 
 namespace atomplan::cli {
@@ -25,6 +26,7 @@ atomese::Evaluator::Executor matcher_executor() {
 int run_files(const std::vector<std::string>& files) {
   atomspace::AtomSpace space;
   atomese::Evaluator eval(space, matcher_executor());
+  eval.set_canonicalizer(query::alpha_representatives());
   bool first = true;
   eval.set_result_sink([&](const atomspace::Value& v) {
     if (!first) std::cout << "\n";
