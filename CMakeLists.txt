@@ -100,6 +100,7 @@ add_library(atomplan_core
   src/planner/landmarks.cc
   src/planner/goal_agenda.cc
   src/planner/validate.cc
+  src/planner/planner.cc
   src/util/memory.cc
 )
 target_include_directories(atomplan_core PUBLIC src)

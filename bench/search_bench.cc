@@ -1,5 +1,6 @@
-// In-process planner benchmark (Google Benchmark): loading, grounding and
-// breadth-first search on the paper task and IPC-2000 blocks instances, so
+// In-process planner benchmark (Google Benchmark): loading, grounding,
+// breadth-first search and the whole planning call (planner::plan) on the
+// paper task and IPC-2000 blocks instances, so
 // that their costs can be seen apart from process start-up. Asserts nothing
 // about time; it checks only that each search solves its task.
 //
@@ -11,6 +12,7 @@
 
 #include "pddl/pddl.h"
 #include "planner/grounded.h"
+#include "planner/planner.h"
 #include "planner/search.h"
 #include "planner/symmetry.h"
 #include "planner/task.h"
@@ -78,6 +80,28 @@ BENCHMARK(BM_BfsPaperTask)->Arg(0)->Arg(-1)->Unit(benchmark::kMillisecond);
 
 void BM_BfsPaperTaskNoSymmetry(benchmark::State& state) { bfs(state, kPaperDomain, kPaperProblem, false); }
 BENCHMARK(BM_BfsPaperTaskNoSymmetry)->Arg(0)->Arg(-1)->Unit(benchmark::kMillisecond);
+
+// The whole planning call a robot makes (planner::plan: checks, grounding,
+// symmetries, search, replay), repeated in one process on one loaded task.
+// Aim (issue 15): at most 0.3 ms a call on the paper's task.
+void plan_call(benchmark::State& state, const std::string& domain, const std::string& problem,
+               const std::string& alias) {
+  auto t = load(domain, problem);
+  if (!t) return state.SkipWithError("cannot load the task");
+  planner::PlanRequest request;
+  request.alias = alias;
+  std::size_t length = 0;
+  for (auto _ : state) {
+    planner::PlanResult r = planner::plan(*t, request);
+    if (!r.solved()) return state.SkipWithError("not solved");
+    length = r.plan.size();
+  }
+  state.counters["length"] = static_cast<double>(length);
+}
+void BM_PlanCallPaperTask(benchmark::State& state) { plan_call(state, kPaperDomain, kPaperProblem, ""); }
+BENCHMARK(BM_PlanCallPaperTask)->Unit(benchmark::kMicrosecond);
+void BM_PlanCallPaperTaskFast(benchmark::State& state) { plan_call(state, kPaperDomain, kPaperProblem, "fast"); }
+BENCHMARK(BM_PlanCallPaperTaskFast)->Unit(benchmark::kMicrosecond);
 
 void BM_BfsBlocks8_0(benchmark::State& state) {
   bfs(state, kBlocks + "domain.pddl", kBlocks + "track1/probBLOCKS-8-0.pddl", true);

@@ -9,6 +9,7 @@ add_executable(atomplan_tests
   matcher_test.cc
   corpus_test.cc
   planner_test.cc
+  planner_api_test.cc
   pddl_test.cc
   export_test.cc
   differential_test.cc

@@ -116,6 +116,12 @@ check plan-fast 0 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --plan-file
 check validate-fast 0 "$bin" validate "$dom" "$paper" "$tmp/fast.plan"
 check plan-bad-heuristic 2 "$bin" plan "$dom" "$paper" --search "astar(hgoodluck())"
 contains plan-bad-heuristic "$tmp/err" "unknown heuristic 'hgoodluck'"
+# The registry's properties: A* with a heuristic that is not admissible would
+# not give the shortest plans it promises; lmcount is gbfs's only.
+check plan-astar-inadmissible 2 "$bin" plan "$dom" "$paper" --search "astar(hff())"
+contains plan-astar-inadmissible "$tmp/err" "only with an admissible heuristic, and hff() is not one"
+check plan-ehc-path-dependent 2 "$bin" plan "$dom" "$paper" --search "ehc(lmcount())"
+contains plan-ehc-path-dependent "$tmp/err" "depends on the path"
 check plan-bad-search-shape 2 "$bin" plan "$dom" "$paper" --search "astar(hmax("
 contains plan-bad-search-shape "$tmp/err" "unknown search"
 check plan-heuristic-lifted 2 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --engine lifted

@@ -225,29 +225,35 @@ TEST(Goals, LimitsEndTheSearch) {
   EXPECT_EQ(t.status, SearchStatus::kTimeLimit);
 }
 
+// Whether `why` holds a reason of `kind` whose message contains `text`.
+bool has_reason(const std::vector<Reason>& why, Reason::Kind kind, const std::string& text) {
+  return std::any_of(why.begin(), why.end(),
+                     [&](const Reason& r) { return r.kind == kind && r.message.find(text) != std::string::npos; });
+}
+std::string describe(const std::vector<Reason>& why) {
+  std::string s;
+  for (const Reason& r : why) s += "[" + std::to_string(static_cast<int>(r.kind)) + "] " + r.message + "\n";
+  return s;
+}
+
 TEST(Diagnosis, ContradictoryFacts) {
   auto task = load({domain(), src("tests/data/contradictions.scm")});
   ASSERT_TRUE(task);
-  std::vector<std::string> why = diagnose(*task);
-  auto has = [&](const std::string& s) {
-    for (const auto& w : why) {
-      if (w.find(s) != std::string::npos) return true;
-    }
-    return false;
-  };
-  EXPECT_TRUE(has(R"((ConceptNode "A") is on both)")) << ::testing::PrintToString(why);
-  EXPECT_TRUE(has(R"((ConceptNode "B") is on itself)")) << ::testing::PrintToString(why);
-  EXPECT_TRUE(has("a cycle of on")) << ::testing::PrintToString(why);
-  EXPECT_TRUE(has("in-hand holds for both")) << ::testing::PrintToString(why);
+  std::vector<Reason> why = diagnose(*task);
+  using K = Reason::Kind;
+  EXPECT_TRUE(has_reason(why, K::kContradictoryFacts, R"((ConceptNode "A") is on both)")) << describe(why);
+  EXPECT_TRUE(has_reason(why, K::kContradictoryFacts, R"((ConceptNode "B") is on itself)")) << describe(why);
+  EXPECT_TRUE(has_reason(why, K::kContradictoryFacts, "a cycle of on")) << describe(why);
+  EXPECT_TRUE(has_reason(why, K::kContradictoryFacts, "in-hand holds for both")) << describe(why);
 }
 
 TEST(Diagnosis, GoalNamesUnknownObjectsAndUnreachablePredicates) {
   auto task = load({domain(), src("tests/data/unknown-goal.scm")});
   ASSERT_TRUE(task);
-  std::vector<std::string> why = diagnose(*task);
-  std::string all = ::testing::PrintToString(why);
-  EXPECT_NE(all.find(R"(names (ConceptNode \"Ghost\"))"), std::string::npos) << all;
-  EXPECT_NE(all.find("painted"), std::string::npos) << all;
+  std::vector<Reason> why = diagnose(*task);
+  EXPECT_TRUE(has_reason(why, Reason::Kind::kUnknownObject, R"(names (ConceptNode "Ghost"))")) << describe(why);
+  EXPECT_TRUE(has_reason(why, Reason::Kind::kGoalNeverAdded, "painted")) << describe(why);
+  EXPECT_FALSE(std::any_of(why.begin(), why.end(), is_contradiction)) << describe(why);
 }
 
 TEST(Domains, ANewDomainIsJustAtomese) {

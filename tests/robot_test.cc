@@ -192,8 +192,10 @@ robot::LoopReport run(double fault_rate, unsigned seed, std::vector<std::string>
   language::Interpreter interpreter(parser());
   unsigned shot = 0;
   auto look = [&]() { return perception::observe(arm.truth(), scene, {2, 0.2, seed * 100 + ++shot}); };
-  return robot::run_loop(scene, goal, arm, op, interpreter, look, [&] { return arm.truth(); },
-                         {src("domains/manipulation.scm"), 12, false});
+  robot::LoopOptions options;
+  options.domain = src("domains/manipulation.scm");
+  options.max_replans = 12;
+  return robot::run_loop(scene, goal, arm, op, interpreter, look, [&] { return arm.truth(); }, options);
 }
 
 TEST(Executor, ReportsWhatChangedAndInjectsSeededFaults) {

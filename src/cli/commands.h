@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "atomese/reader.h"
+#include "planner/planner.h"
 #include "planner/task.h"
 
 namespace atomplan::cli {
@@ -37,6 +38,22 @@ inline constexpr int kExitInvalidPlan = 5;        // validate: the plan does not
 inline constexpr int kExitNotUnderstood = 1;      // parse: some sentence was not understood
 inline constexpr int kExitNotReached = 6;         // demo: the run ended without reaching the goal
 inline constexpr int kExitInternal = 70;          // internal error (EX_SOFTWARE): e.g. a plan that does not replay
+
+// The exit code of a planning call, from its status alone.
+inline int exit_code(planner::PlanStatus s) {
+  switch (s) {
+    case planner::PlanStatus::kSolved: return kExitOk;
+    case planner::PlanStatus::kUnsolvable: return kExitUnsolvable;
+    case planner::PlanStatus::kBadInput:
+    case planner::PlanStatus::kBadRequest: return kExitBadInput;
+    case planner::PlanStatus::kInternalError: return kExitInternal;
+    case planner::PlanStatus::kTimeLimit:
+    case planner::PlanStatus::kMemoryLimit:
+    case planner::PlanStatus::kExpansionLimit:
+    case planner::PlanStatus::kInterrupted: return kExitLimit;
+  }
+  return kExitInternal;
+}
 
 atomese::Evaluator::Executor matcher_executor();
 

@@ -12,12 +12,8 @@
 #include "atomese/writer.h"
 #include "cli/commands.h"
 #include "pddl/pddl.h"
-#include "planner/heuristics.h"
-#include "planner/search.h"
-#include "planner/plan_shortening.h"
+#include "planner/planner.h"
 #include "planner/search_factory.h"
-#include "planner/successors.h"
-#include "planner/symmetry.h"
 #include "planner/task.h"
 #include "planner/validate.h"
 
@@ -102,14 +98,6 @@ struct SignalStop {
   struct sigaction old_int {}, old_term {};
 };
 
-int exit_code(planner::SearchStatus s) {
-  switch (s) {
-    case planner::SearchStatus::kSolved: return kExitOk;
-    case planner::SearchStatus::kUnsolvable: return kExitUnsolvable;
-    default: return kExitLimit;
-  }
-}
-
 }  // namespace
 
 // Atomese or PDDL, by the files' extension.
@@ -131,188 +119,93 @@ std::string step_line(const planner::Task& task, const planner::Transition& t, b
 }
 
 int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms) {
-  // The search: a registered configuration, or an alias for one.
-  std::string search_text = o.search;
-  if (!o.alias.empty()) {
-    auto expanded = planner::expand_alias(o.alias);
-    if (!expanded) {
-      std::cerr << "atomplan: " << expanded.error().message << "\n";
-      return kExitBadInput;
-    }
-    search_text = expanded.value();
-  }
-  auto spec = planner::parse_search(search_text);
-  if (!spec) {
-    std::cerr << "atomplan: " << spec.error().message << "\n";
-    return kExitBadInput;
-  }
-  const std::string& search_name = spec->algorithm;
-  using Clock = std::chrono::steady_clock;
-  auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
-  std::vector<std::string> why = planner::diagnose(task);
-  bool contradiction = false;
-  for (const std::string& w : why) contradiction = contradiction || w.rfind("contradictory", 0) == 0;
-  auto report_no_plan = [&](const std::string& status, const std::vector<std::string>& reasons,
-                            const planner::SearchStatistics& st) {
-    if (o.json) {
-      nlohmann::json j{{"solved", false},   {"status", status},         {"reasons", reasons},
-                       {"plan", nlohmann::json::array()}, {"expanded", st.expanded}, {"generated", st.generated},
-                       {"seconds", st.seconds}};
-      std::cout << j.dump() << "\n";
-    }
-    std::cerr << "atomplan: no plan: " << status << "\n";
-    for (const std::string& r : reasons) std::cerr << "  " << r << "\n";
-  };
-  if (!why.empty()) {
-    report_no_plan(contradiction ? "bad input" : "unsolvable", why, {});
-    return contradiction ? kExitBadInput : kExitUnsolvable;
-  }
-
-  // One stop flag for the whole call: the deadline (every phase counts),
-  // SIGINT/SIGTERM, the grounding's memory.
-  const auto t_start = Clock::now();
-  StopFlag stop;
-  SignalStop signals(stop);
-  stop.set_deadline(o.time_limit);
-  const auto memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
-  planner::SearchLimits limits{o.time_limit, memory_bytes, o.max_expansions, &stop};
-  auto remaining = [&] { return o.time_limit - std::chrono::duration<double>(Clock::now() - t_start).count(); };
-  const auto t_ground = Clock::now();
-  planner::LiftedSuccessorGenerator gen(task);
-  std::unique_ptr<planner::GroundedTask> grounded;
-  std::string engine = "lifted";
-  const bool heuristic_search = !spec->heuristics.empty();
-  if (heuristic_search && o.engine == "lifted") {
-    std::cerr << "atomplan: " << search_name << " runs on the grounded engine only\n";
-    return kExitBadInput;
-  }
-  if (search_name != "paper" && o.engine != "lifted") {
-    auto g = planner::GroundedTask::ground(task, planner::GroundedTask::kDefaultMaxOperators, &stop, memory_bytes);
-    if (g) {
-      grounded = std::move(g.value());
-      engine = "grounded";
-    } else if (g.error().limit) {
-      const StopReason reason = stop.reason();
-      report_no_plan(reason == StopReason::kSignal ? "interrupted" : reason == StopReason::kTime ? "time limit" : "memory limit",
-                     {g.error().message}, {});
-      return kExitLimit;
-    } else if (o.engine == "grounded" || heuristic_search) {
-      std::cerr << "atomplan: the grounded engine cannot run this domain: " << g.error().message << "\n";
-      return kExitBadInput;
-    } else if (!o.quiet) {
-      std::cerr << "atomplan: using the lifted engine: " << g.error().message << "\n";
-    }
-  }
-  planner::ObjectSymmetries symmetries;
-  if (grounded && !o.no_symmetry) {
-    symmetries = planner::ObjectSymmetries::find(task, *grounded, true, &stop);
-    if (stop.requested() && !o.quiet) std::cerr << "atomplan: symmetry detection stopped: none used\n";
-  }
-  const int perimeter = o.perimeter == "auto" ? planner::GroundedBreadthFirstSearch::kAutoPerimeter
-                                              : std::stoi(o.perimeter);  // checked: 0-64
-  auto made = planner::make_search(spec.value(), {task, grounded.get(), gen, &symmetries, limits, perimeter});
-  if (!made) {
-    std::cerr << "atomplan: " << made.error().message << "\n";
-    return kExitBadInput;
-  }
-  std::unique_ptr<planner::SearchAlgorithm> search = std::move(made.value());
-  if (auto* anytime = dynamic_cast<planner::AnytimeSearch*>(search.get()); anytime && !o.quiet) {
-    anytime->set_on_plan([](const std::vector<planner::Transition>& plan, const planner::SearchStatistics& s) {
-      std::cerr << "[" << s.seconds << " s] a plan of " << plan.size() << " steps (expanded " << s.expanded << ")\n";
-    });
-  }
+  planner::PlanRequest request;
+  request.search = o.search;
+  request.alias = o.alias;
+  request.engine = o.engine == "lifted" ? planner::Engine::kLifted
+                   : o.engine == "grounded" ? planner::Engine::kGrounded
+                                            : planner::Engine::kAuto;
+  request.symmetry = !o.no_symmetry;
+  request.perimeter = o.perimeter == "auto" ? planner::GroundedBreadthFirstSearch::kAutoPerimeter
+                                            : std::stoi(o.perimeter);  // checked: 0-64
+  request.seconds = o.time_limit;
+  request.memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
+  request.max_expansions = o.max_expansions;
+  // SIGINT and SIGTERM cancel the call: the best plan so far is printed.
+  StopFlag cancel;
+  SignalStop signals(cancel);
+  request.cancel = &cancel;
   if (!o.quiet) {
-    search->set_progress([](const planner::SearchStatistics& s) {
+    request.on_note = [](const std::string& text) { std::cerr << text << "\n"; };
+    request.on_plan = [](const std::vector<planner::Transition>& plan, const planner::SearchStatistics& s) {
+      std::cerr << "[" << s.seconds << " s] a plan of " << plan.size() << " steps (expanded " << s.expanded << ")\n";
+    };
+    request.on_progress = [](const planner::SearchStatistics& s) {
       std::cerr << "[" << s.seconds << " s] expanded " << s.expanded << ", generated " << s.generated << ", states "
                 << s.states;
       if (s.best_h >= 0) std::cerr << ", best h " << s.best_h;
       std::cerr << ", memory " << s.peak_bytes / (1024 * 1024) << " MB\n";
-    });
+    };
   }
-  const double ground_ms = ms_since(t_ground);
-  planner::SearchStatus status = search->run();
-  // A signal ends the call with exit 4 whatever the search had: its best
-  // plan, if any, is still replayed, printed and written.
-  const bool interrupted = stop.reason() == StopReason::kSignal;
-  const planner::SearchStatistics& st = search->statistics();
-  if (!o.quiet) {  // one write (std::cerr writes every piece at once)
+  const planner::PlanResult r = planner::plan(task, request);
+  const planner::SearchStatistics& st = r.statistics;
+  const bool searched = st.expanded > 0 || st.generated > 0 || r.solved();
+  if (!o.quiet && searched) {  // one write (std::cerr writes every piece at once)
     std::ostringstream line;
-    line << "search " << search_text << " (" << engine;
-    if (grounded) line << ", " << grounded->operators().size() << " operators, " << grounded->num_facts() << " facts";
-    for (const auto& cls : symmetries.classes()) line << ", " << cls.size() << " interchangeable objects";
+    line << "search " << r.search << " (" << planner::to_string(r.engine);
+    if (r.engine == planner::Engine::kGrounded) line << ", " << r.operators << " operators, " << r.facts << " facts";
+    for (std::size_t n : r.interchangeable) line << ", " << n << " interchangeable objects";
     if (st.perimeter > 0) line << ", perimeter " << st.perimeter << " (" << st.perimeter_states << " partial states)";
-    line << "): " << planner::to_string(status) << "; " << (search_name == "paper" ? "iterations (expanded) " : "expanded ")
-         << st.expanded << ", generated " << st.generated << ", states " << st.states;
+    line << "): " << planner::to_string(r.status) << "; "
+         << (r.search == "paper" ? "iterations (expanded) " : "expanded ") << st.expanded << ", generated "
+         << st.generated << ", states " << st.states;
     if (st.evaluated > 0) line << ", evaluated " << st.evaluated;
-    line << ", " << st.seconds * 1000
-         << " ms, peak " << st.peak_bytes / 1024 << " KB (load " << load_ms << " ms, grounding " << ground_ms
-         << " ms)\n";
+    line << ", " << st.seconds * 1000 << " ms, peak " << st.peak_bytes / 1024 << " KB (load " << load_ms
+         << " ms, grounding " << r.grounding_seconds * 1000 << " ms)\n";
     std::cerr << line.str();
   }
-  if (status != planner::SearchStatus::kSolved) {
-    std::string reason = status == planner::SearchStatus::kUnsolvable
-                             ? (grounded && !grounded->goal_reachable()
-                                    ? std::string("a goal fact can never hold: no action sequence from the initial "
-                                                  "state makes it true, even with deletes ignored")
-                                    : "the search space is exhausted: " + std::to_string(st.states) +
-                                          " reachable states, none satisfies the goal")
-                             : status == planner::SearchStatus::kInterrupted
-                                   ? "interrupted by a signal after " + std::to_string(st.expanded) + " expansions"
-                                   : planner::to_string(status) + " reached after " + std::to_string(st.expanded) +
-                                         " expansions";
-    report_no_plan(planner::to_string(status), {reason}, st);
-    return exit_code(status);
+  if (r.status == planner::PlanStatus::kBadRequest) {
+    for (const planner::Reason& why : r.reasons) std::cerr << "atomplan: " << why.message << "\n";
+    return kExitBadInput;
   }
-  // A satisficing search's plan loses its loops and redundant actions.
-  std::vector<planner::Transition> plan = search->plan();
-  if (grounded && (search_name == "gbfs" || search_name == "ehc") && !stop.requested()) {
-    plan = planner::shorten_plan(*grounded, task, plan);
-    if (!o.quiet && plan.size() < search->plan().size()) {
-      std::cerr << "plan shortened from " << search->plan().size() << " to " << plan.size()
-                << " steps (loops and redundant actions removed)\n";
+  if (r.status == planner::PlanStatus::kInternalError) {
+    for (const planner::Reason& why : r.reasons) {
+      std::cerr << "atomplan: internal error: " << why.message << "; it is not printed\n";
     }
-    // Then a brief bounded A* for a shortest plan: half as long again as
-    // everything so far (at least 0.5 ms, at most 1 s, within the time limit).
-    const double so_far = (load_ms + ground_ms) / 1000 + st.seconds;
-    const double budget = std::min({std::max(0.0005, so_far / 2), 1.0, remaining()});
-    if (budget > 0) {
-      planner::Polished p = planner::polish_plan(*grounded, task, plan, budget, &symmetries);
-      if (!o.quiet) {
-        if (p.plan.size() < plan.size()) {
-          std::cerr << "a shortest plan: " << p.plan.size() << " steps (bounded A* with LM-cut, " << p.expanded
-                    << " expansions)\n";
-        } else if (p.optimal) {
-          std::cerr << "the plan is a shortest one (bounded A* with LM-cut found none shorter)\n";
-        }
-      }
-      plan = std::move(p.plan);
-    }
-  }
-  // Right or refused: the plan is replayed through the matcher on the task as
-  // it was read before anything of it is printed or written.
-  if (planner::ValidationReport replay = planner::validate_transitions(task, plan); !replay.valid) {
-    std::cerr << "atomplan: internal error: the plan " << search_text << " found does not replay on the task ("
-              << replay.message << "); it is not printed\n";
     return kExitInternal;
+  }
+  if (r.plan.empty() && !r.solved()) {
+    std::vector<std::string> reasons;
+    for (const planner::Reason& why : r.reasons) reasons.push_back(why.message);
+    if (o.json) {
+      nlohmann::json j{{"solved", false},   {"status", planner::to_string(r.status)}, {"reasons", reasons},
+                       {"plan", nlohmann::json::array()}, {"expanded", st.expanded}, {"generated", st.generated},
+                       {"seconds", st.seconds}};
+      std::cout << j.dump() << "\n";
+    }
+    std::cerr << "atomplan: no plan: " << planner::to_string(r.status) << "\n";
+    for (const std::string& why : reasons) std::cerr << "  " << why << "\n";
+    return exit_code(r.status);
   }
   std::string text;
   nlohmann::json steps = nlohmann::json::array();
-  for (const planner::Transition& t : plan) {
+  for (const planner::Transition& t : r.plan) {
     const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
     text += step_line(task, t, pddl_style) + "\n";
     nlohmann::json args = nlohmann::json::array();
     for (atomspace::Handle h : task.step_args(a, t.values)) args.push_back(std::string(task.kb->name(h)));
     steps.push_back({{"action", a.name}, {"args", args}});
   }
+  const bool interrupted = r.status == planner::PlanStatus::kInterrupted;
   if (o.json) {
     nlohmann::json j{{"solved", true},
                      {"plan", steps},
-                     {"length", plan.size()},
+                     {"length", r.plan.size()},
                      {"expanded", st.expanded},
                      {"generated", st.generated},
                      {"seconds", st.seconds},
-                     {"search", search_text},
-                     {"engine", engine}};
+                     {"search", r.search},
+                     {"engine", planner::to_string(r.engine)}};
     if (interrupted) j["interrupted"] = true;  // the best plan so far, not necessarily the search's last word
     std::cout << j.dump() << "\n";
   } else {
@@ -327,10 +220,9 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     }
   }
   if (interrupted) {
-    std::cerr << "atomplan: interrupted: the best plan found so far (" << plan.size() << " steps) is printed\n";
-    return kExitLimit;
+    std::cerr << "atomplan: interrupted: the best plan found so far (" << r.plan.size() << " steps) is printed\n";
   }
-  return kExitOk;
+  return exit_code(r.status);
 }
 
 int run_plan(const PlanOptions& o, const Extras* extras) {

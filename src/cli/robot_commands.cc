@@ -146,8 +146,11 @@ int run_demo(const DemoOptions& o) {
   robot::ScriptedOperator scripted(answers);
   TerminalOperator terminal;
   robot::Operator& op = o.interactive && isatty(STDIN_FILENO) ? static_cast<robot::Operator&>(terminal) : scripted;
-  robot::LoopReport r = robot::run_loop(scene.value(), goal, arm, op, interpreter, look, [&] { return arm.truth(); },
-                                        {o.domain, 10, o.insist});
+  robot::LoopOptions loop;
+  loop.domain = o.domain;
+  loop.insist = o.insist;
+  robot::LoopReport r =
+      robot::run_loop(scene.value(), goal, arm, op, interpreter, look, [&] { return arm.truth(); }, loop);
   for (const std::string& line : r.log) std::cout << line << "\n";
   const fs::path board = fs::path(o.out) / "storyboard.png";
   if (Status s = pictures::draw_storyboard(r.frames, r.frame_titles, board.string()); !s) {

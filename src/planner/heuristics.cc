@@ -504,31 +504,40 @@ class LmCut : public Heuristic {
 }  // namespace
 
 const std::vector<HeuristicInfo>& heuristic_registry() {
+  using Ptr = std::unique_ptr<Heuristic>;
   static const std::vector<HeuristicInfo> r = {
-      {"blind", "0 at the goal, 1 elsewhere", true},
-      {"hmax", "the costliest goal fact under the delete relaxation (admissible)", true},
+      {"blind", "0 at the goal, 1 elsewhere", true, false, false,
+       [](const GroundedTask& t) { return Ptr(std::make_unique<Blind>(t)); }},
+      {"hmax", "the costliest goal fact under the delete relaxation (admissible)", true, false, true,
+       [](const GroundedTask& t) { return Ptr(std::make_unique<Relaxed>(t, Relaxed::Kind::kMax)); }},
       {"lmcut",
        "LM-cut: a sum of disjunctive action landmarks from h_max cuts (admissible, much stronger than hmax); in A*, "
        "a state starts from its parent's landmarks",
-       true},
-      {"hadd", "the sum of the goal facts' relaxed costs", false},
-      {"hff", "the length of a relaxed plan (FF's heuristic), with preferred operators", false},
-      {"lmcount", "landmarks still to reach (LAMA's), with preferred operators; path-dependent: gbfs only", false},
+       true, false, true, [](const GroundedTask& t) { return Ptr(std::make_unique<LmCut>(t)); }},
+      {"hadd", "the sum of the goal facts' relaxed costs", false, false, true,
+       [](const GroundedTask& t) { return Ptr(std::make_unique<Relaxed>(t, Relaxed::Kind::kAdd)); }},
+      {"hff", "the length of a relaxed plan (FF's heuristic), with preferred operators", false, false, true,
+       [](const GroundedTask& t) { return Ptr(std::make_unique<Relaxed>(t, Relaxed::Kind::kFF)); }},
+      {"lmcount", "landmarks still to reach (LAMA's), with preferred operators; path-dependent: gbfs only", false,
+       true, true, [](const GroundedTask& t) { return Ptr(std::make_unique<LandmarkCount>(t)); }},
   };
   return r;
 }
 
+const HeuristicInfo* find_heuristic(const std::string& name) {
+  for (const HeuristicInfo& h : heuristic_registry()) {
+    if (h.name == name) return &h;
+  }
+  return nullptr;
+}
+
 Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GroundedTask& task) {
-  if (!task.goal_is_ground() && name != "blind") {
+  const HeuristicInfo* info = find_heuristic(name);
+  if (info == nullptr) return Error{"unknown heuristic '" + name + "'"};
+  if (info->needs_ground_goal && !task.goal_is_ground()) {
     return Error{"heuristic " + name + " needs a goal without variables"};
   }
-  if (name == "blind") return std::unique_ptr<Heuristic>(std::make_unique<Blind>(task));
-  if (name == "hmax") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kMax));
-  if (name == "lmcount") return std::unique_ptr<Heuristic>(std::make_unique<LandmarkCount>(task));
-  if (name == "lmcut") return std::unique_ptr<Heuristic>(std::make_unique<LmCut>(task));
-  if (name == "hadd") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kAdd));
-  if (name == "hff") return std::unique_ptr<Heuristic>(std::make_unique<Relaxed>(task, Relaxed::Kind::kFF));
-  return Error{"unknown heuristic '" + name + "'"};
+  return info->make(task);
 }
 
 }  // namespace atomplan::planner

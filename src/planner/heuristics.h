@@ -9,6 +9,9 @@
 // h_add and h_FF are not. All need a goal without variables.
 #pragma once
 
+#include <functional>
+#include <memory>
+
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -54,15 +57,21 @@ class Heuristic {
   std::vector<std::uint32_t> preferred_;
 };
 
+// The registry of heuristics: --help, the checks of a search (search_factory.h)
+// and construction all come from it.
 struct HeuristicInfo {
   std::string name;         // as written in --search, e.g. "hmax"
   std::string description;  // for --help
   bool admissible;
+  bool path_dependent;      // its value depends on the path to a state (gbfs only)
+  bool needs_ground_goal;   // a goal without variables
+  std::function<std::unique_ptr<Heuristic>(const GroundedTask&)> make;
 };
 const std::vector<HeuristicInfo>& heuristic_registry();
+const HeuristicInfo* find_heuristic(const std::string& name);
 
-// Makes the named heuristic ("blind", "hmax", "hadd", "hff"); an error for
-// an unknown name or a goal it cannot handle.
+// Makes the named heuristic; an error for an unknown name or a goal it
+// cannot handle.
 Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GroundedTask& task);
 
 }  // namespace atomplan::planner

@@ -88,7 +88,7 @@ std::vector<Transition> shorten_plan(GroundedTask& g, const Task& task, const st
 }
 
 Polished polish_plan(GroundedTask& grounded, const Task& task, const std::vector<Transition>& plan, double seconds,
-                     const ObjectSymmetries* symmetries, long long max_expansions) {
+                     const ObjectSymmetries* symmetries, long long max_expansions, const StopFlag* stop) {
   Polished out{plan, false, 0};
   if (plan.empty() || !grounded.goal_is_ground()) return out;
   auto h = make_heuristic("lmcut", grounded);
@@ -105,6 +105,7 @@ Polished polish_plan(GroundedTask& grounded, const Task& task, const std::vector
   SearchLimits limits;
   limits.seconds = seconds;
   limits.max_expansions = max_expansions;
+  limits.stop = stop;
   GroundedBestFirstSearch astar(task, grounded, limits, GroundedBestFirstSearch::Kind::kAStar, std::move(h.value()),
                                 symmetries);
   astar.set_bound(static_cast<std::uint32_t>(plan.size()));

@@ -23,7 +23,7 @@ namespace atomplan::planner {
 std::vector<Transition> shorten_plan(GroundedTask& grounded, const Task& task, const std::vector<Transition>& plan);
 
 // A brief search for a shortest plan: A* with LM-cut, bounded by the length
-// of `plan`, for at most `seconds` (or `max_expansions`). Cheap on small
+// of `plan`, for at most `seconds` (or `max_expansions`, or until `stop`). Cheap on small
 // tasks, where a satisficing plan is most often a few steps too long.
 struct Polished {
   std::vector<Transition> plan;  // a shortest plan, or `plan` itself
@@ -31,6 +31,7 @@ struct Polished {
   long long expanded = 0;
 };
 Polished polish_plan(GroundedTask& grounded, const Task& task, const std::vector<Transition>& plan, double seconds,
-                     const ObjectSymmetries* symmetries = nullptr, long long max_expansions = -1);
+                     const ObjectSymmetries* symmetries = nullptr, long long max_expansions = -1,
+                     const StopFlag* stop = nullptr);
 
 }  // namespace atomplan::planner

@@ -6,7 +6,6 @@
 
 #include "query/executor.h"
 #include "query/matcher.h"
-#include "util/memory.h"
 
 namespace atomplan::planner {
 
@@ -29,27 +28,35 @@ std::string to_string(SearchStatus s) {
 SearchStatus SearchAlgorithm::run() {
   const auto start = Clock::now();
   auto last_progress = start;
-  const std::size_t base_rss = resident_bytes();
+  const std::size_t table_at_start = task_.kb->table().bytes_used();
+  auto held = [&] {
+    const std::size_t table = task_.kb->table().bytes_used();
+    return memory_bytes() + (table > table_at_start ? table - table_at_start : 0);
+  };
   SearchStatus status = SearchStatus::kInProgress;
   // The clock is read every `stride` steps, the stride adapted so that
   // checks come about every millisecond whatever a step costs (a blind
   // search's step takes a microsecond, an A* step with LM-cut on a large
   // task milliseconds): a limit is overshot by a few milliseconds at most.
-  long long stride = 1, next_check = 0, checks = 0;
+  long long stride = 1, next_check = 0;
   auto last_check = start;
+  auto limit = [&](SearchStatus why) {
+    ended_at_limit_ = true;
+    return at_limit(why);
+  };
   for (long long n = 0; status == SearchStatus::kInProgress; ++n) {
-    // Every step: the flag alone (a signal, the grounding's memory); the
-    // deadline with the clock checks below.
+    // Every step: the flag alone (a signal, the caller, the grounding's
+    // memory); the deadline with the clock checks below.
     if (limits_.stop != nullptr && (limits_.stop->flagged() || (n == next_check && limits_.stop->requested()))) {
       const StopReason why = limits_.stop->reason();
       stats_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      status = at_limit(why == StopReason::kTime     ? SearchStatus::kTimeLimit
-                        : why == StopReason::kMemory ? SearchStatus::kMemoryLimit
-                                                     : SearchStatus::kInterrupted);
+      status = limit(why == StopReason::kTime     ? SearchStatus::kTimeLimit
+                     : why == StopReason::kMemory ? SearchStatus::kMemoryLimit
+                                                  : SearchStatus::kInterrupted);
       break;
     }
     if (limits_.max_expansions >= 0 && stats_.expanded >= limits_.max_expansions) {
-      status = at_limit(SearchStatus::kExpansionLimit);
+      status = limit(SearchStatus::kExpansionLimit);
       break;
     }
     if (n == next_check) {
@@ -61,18 +68,14 @@ SearchStatus SearchAlgorithm::run() {
       last_check = now;
       stats_.seconds = std::chrono::duration<double>(now - start).count();
       if (stats_.seconds > limits_.seconds) {
-        status = at_limit(SearchStatus::kTimeLimit);
+        status = limit(SearchStatus::kTimeLimit);
         break;
       }
-      if ((checks++ & 63) == 0) {  // memory: reading /proc costs more than a clock
-        std::size_t own = memory_bytes() + task_.kb->table().bytes_used();
-        std::size_t rss = resident_bytes();
-        std::size_t used = std::max(own, rss > base_rss ? rss - base_rss : 0);
-        stats_.peak_bytes = std::max(stats_.peak_bytes, used);
-        if (used > limits_.memory_bytes) {
-          status = at_limit(SearchStatus::kMemoryLimit);
-          break;
-        }
+      const std::size_t used = held();
+      stats_.peak_bytes = std::max(stats_.peak_bytes, used);
+      if (used > limits_.memory_bytes) {
+        status = limit(SearchStatus::kMemoryLimit);
+        break;
       }
       if (progress_ && now - last_progress > std::chrono::seconds(1)) {
         progress_(stats_);
@@ -82,7 +85,7 @@ SearchStatus SearchAlgorithm::run() {
     status = step();
   }
   stats_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  stats_.peak_bytes = std::max(stats_.peak_bytes, memory_bytes() + task_.kb->table().bytes_used());
+  stats_.peak_bytes = std::max(stats_.peak_bytes, held());
   return status;
 }
 

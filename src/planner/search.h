@@ -44,6 +44,9 @@ std::string to_string(SearchStatus s);
 
 struct SearchLimits {
   double seconds = 60;
+  // What the search holds: its own structures and the atoms it adds to the
+  // task's table (not the process's resident set: other threads' memory is
+  // not the search's).
   std::size_t memory_bytes = std::size_t{4} << 30;
   long long max_expansions = -1;  // negative: none
   // Polled every step and inside long steps: a time limit over every phase
@@ -76,6 +79,9 @@ class SearchAlgorithm {
   const SearchStatistics& statistics() const { return stats_; }
   // Called about once a second during run().
   void set_progress(std::function<void(const SearchStatistics&)> f) { progress_ = std::move(f); }
+  // Whether run() ended at a limit or a stop (an anytime search then reports
+  // its best plan as solved).
+  bool ended_at_limit() const { return ended_at_limit_; }
 
  protected:
   virtual SearchStatus step() = 0;
@@ -99,6 +105,7 @@ class SearchAlgorithm {
 
  private:
   std::function<void(const SearchStatistics&)> progress_;
+  bool ended_at_limit_ = false;
 };
 
 // Stores states once, by content; ids are dense from 0. The states' facts

@@ -10,18 +10,21 @@ namespace atomplan::planner {
 
 const std::vector<SearchInfo>& search_registry() {
   static const std::vector<SearchInfo> r = {
-      {"bfs", "bfs", "breadth-first graph search: complete, optimal in plan length (the default)", false, false},
-      {"paper", "paper", "the tree search of Thiella et al. 2021, section 3, as written (lifted engine)", false, false},
-      {"astar", "astar(H())", "A*: optimal with an admissible H (blind, hmax, lmcut)", true, true},
+      {"bfs", "bfs", "breadth-first graph search: complete, optimal in plan length (the default)", false, false, true,
+       false, false},
+      {"paper", "paper", "the tree search of Thiella et al. 2021, section 3, as written (lifted engine)", false, false,
+       true, false, false},
+      {"astar", "astar(H())", "A*: shortest plans, with an admissible H (blind, hmax, lmcut)", true, true, true, true,
+       false},
       {"gbfs", "gbfs(H())",
        "greedy best-first, lazy evaluation, preferred operators boosted on progress (as LAMA's first search)", true,
-       true},
+       true, false, false, false},
       {"ehc", "ehc(H())",
        "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount()) when it gets stuck",
-       true, true},
+       true, true, false, false, false},
       {"anytime", "anytime(H())",
        "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1) for shorter plans until the time limit", true,
-       true},
+       true, false, false, true},
   };
   return r;
 }
@@ -33,6 +36,34 @@ const std::vector<AliasInfo>& search_aliases() {
       {"anytime", "anytime(hff())", "a plan quickly, then shorter ones until --time-limit"},
   };
   return r;
+}
+
+const SearchInfo& search_info(const std::string& name) {
+  for (const SearchInfo& s : search_registry()) {
+    if (s.name == name) return s;
+  }
+  return search_registry().front();  // not reached: parse_search() checks names
+}
+
+Status check_search(const SearchSpec& spec) {
+  const SearchInfo& info = search_info(spec.algorithm);
+  for (const std::string& name : spec.heuristics) {
+    const HeuristicInfo* h = find_heuristic(name);
+    if (h == nullptr) {
+      std::string names;
+      for (const HeuristicInfo& i : heuristic_registry()) names += (names.empty() ? "" : ", ") + i.name + "()";
+      return Error{"unknown heuristic '" + name + "': use one of " + names};
+    }
+    if (info.needs_admissible && !h->admissible) {
+      return Error{spec.algorithm + " finds shortest plans only with an admissible heuristic, and " + name +
+                   "() is not one: use " + spec.algorithm + "(lmcut()) or " + spec.algorithm +
+                   "(hmax()), or gbfs(" + name + "()) for a plan that need not be shortest"};
+    }
+    if (h->path_dependent && spec.algorithm != "gbfs") {
+      return Error{name + "() depends on the path to a state: use it with gbfs"};
+    }
+  }
+  return Ok{};
 }
 
 Result<std::string> expand_alias(std::string_view alias) {
@@ -87,6 +118,7 @@ Result<SearchSpec> parse_search(std::string_view text) {
 
 Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& c) {
   using Ptr = std::unique_ptr<SearchAlgorithm>;
+  if (Status checked = check_search(spec); !checked) return checked.error();
   if (spec.algorithm == "paper") return Ptr(std::make_unique<PaperSearch>(c.task, c.lifted, c.limits));
   if (spec.algorithm == "bfs") {
     if (c.grounded) {
@@ -100,9 +132,6 @@ Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, con
   for (const std::string& name : spec.heuristics) {
     auto h = make_heuristic(name, *g);
     if (!h) return h.error();
-    if (h.value()->path_dependent() && spec.algorithm != "gbfs") {
-      return Error{name + "() depends on the path to a state: use it with gbfs"};
-    }
     hs.push_back(std::move(h.value()));
   }
   const std::string& first = spec.heuristics[0];

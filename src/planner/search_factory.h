@@ -27,8 +27,13 @@ struct SearchInfo {
   std::string description;  // for --help
   bool takes_heuristic;
   bool grounded_only;
+  bool optimal;             // its plans are shortest (astar: with an admissible heuristic)
+  bool needs_admissible;    // refuses a heuristic that is not admissible (astar)
+  bool anytime;             // improves its own plan until the time limit
 };
 const std::vector<SearchInfo>& search_registry();
+// The entry of a registered search (parse_search() checked the name).
+const SearchInfo& search_info(const std::string& name);
 
 struct AliasInfo {
   std::string name;     // "fast"
@@ -44,6 +49,10 @@ struct SearchSpec {
 // Reads "astar(lmcut())", "gbfs(hff(), lmcount())" and the like; the error
 // says what is expected.
 Result<SearchSpec> parse_search(std::string_view text);
+// The registry's checks of a parsed search: each heuristic exists, and has
+// the properties the search needs (astar: admissible; only gbfs takes a
+// path-dependent one). The error says what to write instead.
+Status check_search(const SearchSpec& spec);
 // What an alias stands for; an error for an unknown alias.
 Result<std::string> expand_alias(std::string_view alias);
 

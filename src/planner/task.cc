@@ -237,8 +237,9 @@ bool is_declaration(const AtomSpace& kb, Handle fact) {
   return std::find(std::begin(kinds), std::end(kinds), kb.name(p)) != std::end(kinds);
 }
 
-std::vector<std::string> diagnose(const Task& task) {
-  std::vector<std::string> why;
+std::vector<Reason> diagnose(const Task& task) {
+  std::vector<Reason> why;
+  using K = Reason::Kind;
   const AtomSpace& kb = *task.kb;
   auto show = [&](Handle h) { return atomese::write_compact(kb, h); };
   std::vector<Handle> facts = task.initial;
@@ -252,8 +253,9 @@ std::vector<std::string> diagnose(const Task& task) {
       if (!binary_fact(kb, f, pred, a, b)) continue;
       auto [it, inserted] = first_of.try_emplace(a, b);
       if (!inserted && it->second != b) {
-        why.push_back("contradictory facts: " + show(a) + " is " + std::string(kb.name(pred)) + " both " +
-                      show(it->second) + " and " + show(b));
+        why.push_back({K::kContradictoryFacts, "contradictory facts: " + show(a) + " is " +
+                                                   std::string(kb.name(pred)) + " both " + show(it->second) +
+                                                   " and " + show(b)});
       }
     }
   }
@@ -261,7 +263,8 @@ std::vector<std::string> diagnose(const Task& task) {
     for (Handle f : facts) {
       Handle a, b;
       if (binary_fact(kb, f, pred, a, b) && a == b) {
-        why.push_back("contradictory fact: " + show(a) + " is " + std::string(kb.name(pred)) + " itself");
+        why.push_back({K::kContradictoryFacts,
+                       "contradictory fact: " + show(a) + " is " + std::string(kb.name(pred)) + " itself"});
       }
     }
   }
@@ -280,7 +283,8 @@ std::vector<std::string> diagnose(const Task& task) {
         x = it->second;
         if (x == start) {
           if (reported.insert(start).second) {
-            why.push_back("contradictory facts: a cycle of " + std::string(kb.name(pred)) + " through " + show(start));
+            why.push_back({K::kContradictoryFacts,
+                           "contradictory facts: a cycle of " + std::string(kb.name(pred)) + " through " + show(start)});
           }
           break;
         }
@@ -294,13 +298,13 @@ std::vector<std::string> diagnose(const Task& task) {
       if (kb.type(f) == types::kEvaluationLink && out.size() == 2 && out[0] == pred) holders.push_back(out[1]);
     }
     if (holders.size() > 1) {
-      why.push_back("contradictory facts: " + std::string(kb.name(pred)) + " holds for both " + show(holders[0]) +
-                    " and " + show(holders[1]));
+      why.push_back({K::kContradictoryFacts, "contradictory facts: " + std::string(kb.name(pred)) +
+                                                 " holds for both " + show(holders[0]) + " and " + show(holders[1])});
     }
   }
 
   for (Handle c : task.static_goal_false) {
-    why.push_back("the goal's " + show(c) + " is false, and no action can change it");
+    why.push_back({K::kStaticGoalFalse, "the goal's " + show(c) + " is false, and no action can change it"});
   }
   // Goal facts: known objects, and reachable predicates.
   absl::flat_hash_set<Handle> known;
@@ -319,7 +323,7 @@ std::vector<std::string> diagnose(const Task& task) {
       stack.pop_back();
       if (kb.is_node(h)) {
         if (!known.contains(h) && kb.type(h) != types::kVariableNode) {
-          why.push_back("the goal names " + show(h) + ", which no fact or action mentions");
+          why.push_back({K::kUnknownObject, "the goal names " + show(h) + ", which no fact or action mentions"});
         }
       } else {
         for (Handle o : kb.outgoing(h)) stack.push_back(o);
@@ -330,7 +334,7 @@ std::vector<std::string> diagnose(const Task& task) {
       return std::any_of(a.adds.begin(), a.adds.end(), [&](Handle t) { return has_shape(kb, t, g) || has_shape(kb, g, t); });
     });
     if (!initially && !added) {
-      why.push_back("no action makes " + show(g) + " true and the initial state lacks it");
+      why.push_back({K::kGoalNeverAdded, "no action makes " + show(g) + " true and the initial state lacks it"});
     }
   }
   return why;

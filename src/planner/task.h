@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "atomspace/atomspace.h"
+#include "planner/reason.h"
 #include "query/pattern.h"
 #include "util/result.h"
 
@@ -78,6 +79,6 @@ bool is_declaration(const AtomSpace& kb, Handle fact);
 // Explains why the task cannot be solved without searching, if it can tell:
 // contradictory facts, goal atoms naming unknown objects, goal facts that no
 // action adds and the initial state lacks. Empty when nothing is found.
-std::vector<std::string> diagnose(const Task& task);
+std::vector<Reason> diagnose(const Task& task);
 
 }  // namespace atomplan::planner

@@ -4,9 +4,6 @@
 #include <set>
 #include <tuple>
 
-#include "planner/grounded.h"
-#include "planner/search.h"
-#include "planner/symmetry.h"
 #include "planner/task.h"
 
 namespace atomplan::robot {
@@ -68,22 +65,19 @@ std::string ScriptedOperator::answer(const std::string& question) {
 }
 
 Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
-                                     const std::vector<Fact>& goal) {
+                                     const std::vector<Fact>& goal, const planner::PlanRequest& request) {
   std::vector<Fact> all = facts;
   all.push_back(Fact{"is-a", {"robot", "robot"}});
   auto task = language::fact_task(domain, all, goal);
   if (!task) return task.error();
-  std::vector<std::string> why = planner::diagnose(*task.value());
-  if (!why.empty()) return Error{why.front()};
-  auto grounded = planner::GroundedTask::ground(*task.value());
-  if (!grounded) return grounded.error();
-  planner::ObjectSymmetries sym = planner::ObjectSymmetries::find(*task.value(), *grounded.value());
-  planner::GroundedBreadthFirstSearch search(*task.value(), *grounded.value(), planner::SearchLimits{30}, &sym,
-                                             planner::GroundedBreadthFirstSearch::kDefaultPerimeter);
-  planner::SearchStatus st = search.run();
-  if (st != planner::SearchStatus::kSolved) return Error{"no plan: " + planner::to_string(st)};
+  const planner::PlanResult r = planner::plan(*task.value(), request);
+  if (!r.solved()) {
+    std::string why = "no plan: " + planner::to_string(r.status);
+    for (const planner::Reason& reason : r.reasons) why += "; " + reason.message;
+    return Error{why};
+  }
   std::vector<Step> steps;
-  for (const planner::Transition& t : search.plan()) {
+  for (const planner::Transition& t : r.plan) {
     const planner::Action& a = task.value()->actions[static_cast<std::size_t>(t.action)];
     Step s{a.name, {}};
     for (atomspace::Handle h : task.value()->step_args(a, t.values)) s.args.emplace_back(task.value()->kb->name(h));
@@ -135,7 +129,7 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
       say("robot", "The goal is reached.");
       return r;
     }
-    auto plan = plan_steps(options.domain, world.facts(), goal);
+    auto plan = plan_steps(options.domain, world.facts(), goal, options.planning);
     if (!plan) {
       r.why = "I cannot plan from what I believe: " + plan.error().message;
       return r;

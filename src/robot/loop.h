@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "language/dialogue.h"
+#include "planner/planner.h"
 #include "perception/perception.h"
 #include "robot/executor.h"
 
@@ -38,10 +39,11 @@ class ScriptedOperator : public Operator {
   std::vector<bool> used_;
 };
 
-// The steps of a shortest plan from `facts` to `goal` with the actions of
-// the Atomese `domain` file.
+// The steps of a plan from `facts` to `goal` with the actions of the Atomese
+// `domain` file, planned as `request` says (by default a shortest plan by
+// breadth-first search, within 30 s); the error gives every reason.
 Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
-                                     const std::vector<Fact>& goal);
+                                     const std::vector<Fact>& goal, const planner::PlanRequest& request);
 
 struct LoopReport {
   bool reached = false;
@@ -55,6 +57,11 @@ struct LoopReport {
 
 struct LoopOptions {
   std::string domain;      // Atomese actions
+  planner::PlanRequest planning = [] {
+    planner::PlanRequest r;
+    r.seconds = 30;
+    return r;
+  }();
   int max_replans = 10;
   bool insist = false;     // the operator's word beats the camera's
 };

@@ -33,19 +33,35 @@ class StopFlag {
     deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     has_deadline_ = true;
   }
+  // Also stop when `other` stops, for its reason: a call's own flag (its
+  // deadline, its memory) follows the caller's cancel flag. `other` must
+  // outlive this flag's polls.
+  void follow(const StopFlag* other) { other_ = other; }
   bool requested() const noexcept {
-    if (v_.load(std::memory_order_relaxed) != 0) return true;
+    if (flagged()) return true;
     if (has_deadline_ && Clock::now() > deadline_) {
       request(StopReason::kTime);
       return true;
     }
+    if (other_ != nullptr && other_->requested()) {
+      request(other_->reason());
+      return true;
+    }
     return false;
   }
-  bool flagged() const noexcept { return v_.load(std::memory_order_relaxed) != 0; }
+  bool flagged() const noexcept {
+    if (v_.load(std::memory_order_relaxed) != 0) return true;
+    if (other_ != nullptr && other_->flagged()) {
+      request(other_->reason());
+      return true;
+    }
+    return false;
+  }
   StopReason reason() const noexcept { return static_cast<StopReason>(v_.load(std::memory_order_relaxed)); }
 
  private:
   mutable std::atomic<int> v_{0};
+  const StopFlag* other_ = nullptr;
   bool has_deadline_ = false;
   Clock::time_point deadline_{};
   static_assert(std::atomic<int>::is_always_lock_free);
