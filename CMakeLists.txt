@@ -101,6 +101,7 @@ add_library(atomplan_core
   src/planner/goal_agenda.cc
   src/planner/validate.cc
   src/planner/planner.cc
+  src/facts/fact.cc
   src/util/memory.cc
 )
 target_include_directories(atomplan_core PUBLIC src)

@@ -12,9 +12,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace atomplan;
   atomspace::AtomSpace space;
-  atomese::Evaluator eval(space, [](atomspace::AtomSpace& s, atomspace::Handle h, bool evaluate) {
-    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
-  });
+  atomese::Evaluator eval(space, query::cog_execute());
   Status st = eval.load_string(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.scm");
   if (!st.ok() && st.error().message.empty()) __builtin_trap();  // every error says what
   return 0;

@@ -13,11 +13,7 @@
 
 namespace atomplan::testing {
 
-inline atomese::Evaluator::Executor executor() {
-  return [](atomspace::AtomSpace& s, atomspace::Handle h, bool evaluate) {
-    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
-  };
-}
+inline query::CogExecute executor() { return query::cog_execute(); }
 
 // A space read as `atomplan run` reads it (alpha-equivalent queries are one atom).
 struct Kb {

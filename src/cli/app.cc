@@ -17,15 +17,9 @@
 
 namespace atomplan::cli {
 
-atomese::Evaluator::Executor matcher_executor() {
-  return [](atomspace::AtomSpace& space, atomspace::Handle h, bool evaluate) {
-    return evaluate ? query::evaluate(space, h) : query::execute(space, h);
-  };
-}
-
 int run_files(const std::vector<std::string>& files) {
   atomspace::AtomSpace space;
-  atomese::Evaluator eval(space, matcher_executor());
+  atomese::Evaluator eval(space, query::cog_execute());
   eval.set_canonicalizer(query::alpha_representatives());
   bool first = true;
   eval.set_result_sink([&](const atomspace::Value& v) {

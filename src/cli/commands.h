@@ -55,7 +55,6 @@ inline int exit_code(planner::PlanStatus s) {
   return kExitInternal;
 }
 
-atomese::Evaluator::Executor matcher_executor();
 
 struct PlanOptions {
   std::string domain;

@@ -12,6 +12,7 @@
 
 #include "atomese/reader.h"
 #include "atomese/writer.h"
+#include "query/executor.h"
 #include "cli/commands.h"
 #include "language/dialogue.h"
 #include "language/english.h"
@@ -51,7 +52,7 @@ struct Domain {
 
 Result<Domain> load_domain(const std::string& path) {
   Domain d;
-  atomese::Evaluator eval(*d.kb, matcher_executor());
+  atomese::Evaluator eval(*d.kb, query::cog_execute());
   eval.set_top_level_sink([&](atomspace::Handle h) { d.top.push_back(h); });
   if (Status s = eval.load_file(path); !s) return s.error();
   return d;

@@ -33,19 +33,19 @@
 #include <vector>
 
 #include "atomspace/atomspace.h"
+#include "facts/fact.h"
 #include "language/link_parser.h"
 #include "planner/task.h"
 
 namespace atomplan::language {
 
-// A fact in the operator's vocabulary: predicate on, is-a, in-hand, clear or
-// hand-free, with its arguments (names).
-struct Fact {
-  std::string predicate;
-  std::vector<std::string> args;
-  bool operator==(const Fact&) const = default;
-  std::string to_string() const;  // "on(SnapRing1, SnapRing2)"
-};
+// The operator's facts (facts/fact.h).
+using facts::Fact;
+using facts::FactFile;
+using facts::atom_fact;
+using facts::fact_atom;
+using facts::fact_task;
+using facts::read_fact_file;
 
 enum class SentenceKind { kFact, kGoal, kQuestion, kRetraction, kUnknown };
 std::string to_string(SentenceKind k);
@@ -90,27 +90,6 @@ class Interpreter {
   LinkParser& parser_;
   std::vector<std::string> known_;
 };
-
-// The atom of a fact in domains/manipulation.scm's vocabulary:
-// (Evaluation (Predicate "on") (List (Concept X) (Concept Y))),
-// (Inheritance (Concept X) (Concept K)), (Evaluation (Predicate "in-hand")
-// (Concept X)), (Evaluation (Predicate "clear") (Concept X)),
-// (Evaluation (Predicate "hand-free") (Concept "robot")).
-atomspace::Handle fact_atom(atomspace::AtomSpace& kb, const Fact& f);
-// The fact an atom states, if it is one of those shapes.
-std::optional<Fact> atom_fact(const atomspace::AtomView& kb, atomspace::Handle h);
-
-// The facts of an Atomese file (every top-level atom of the shapes above)
-// and its goal, (DefineLink (DefinedPredicate "goal") (And ...)).
-struct FactFile {
-  std::vector<Fact> facts, goal;
-};
-Result<FactFile> read_fact_file(const std::string& path);
-
-// A planning task: the Atomese `domain` file's actions, `facts` as the
-// initial state and `goal` as (DefineLink (DefinedPredicate "goal") (And ...)).
-Result<std::shared_ptr<planner::Task>> fact_task(const std::string& domain, const std::vector<Fact>& facts,
-                                                 const std::vector<Fact>& goal);
 
 // Answers a question from the knowledge base with the pattern matcher, in
 // English ("SnapRing1 is on SnapRing2.", "Nothing is on BearingSleeve1.").

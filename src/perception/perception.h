@@ -20,14 +20,14 @@
 #include <string>
 #include <vector>
 
-#include "language/english.h"
+#include "facts/fact.h"
 #include "perception/camera.h"
 #include "perception/scene.h"
 #include "world/world.h"
 
 namespace atomplan::perception {
 
-using language::Fact;
+using facts::Fact;
 
 struct Detection {
   int id = -1;

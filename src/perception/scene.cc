@@ -21,9 +21,7 @@ Result<Scene> Scene::load(const std::string& path) {
 
 Result<Scene> Scene::parse(std::string_view text, const std::string& path) {
   atomspace::AtomSpace kb;
-  atomese::Evaluator eval(kb, [](atomspace::AtomSpace& s, atomspace::Handle h, bool evaluate) {
-    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
-  });
+  atomese::Evaluator eval(kb, query::cog_execute());
   std::vector<atomspace::Handle> top;
   eval.set_top_level_sink([&](atomspace::Handle h) { top.push_back(h); });
   if (Status st = eval.load_string(text, path); !st) return st.error();
@@ -35,7 +33,7 @@ Result<Scene> Scene::parse(std::string_view text, const std::string& path) {
     return true;
   };
   for (atomspace::Handle h : top) {
-    if (auto f = language::atom_fact(kb, h); f && f->predicate == "is-a") {
+    if (auto f = facts::atom_fact(kb, h); f && f->predicate == "is-a") {
       s.kinds.push_back(*f);
       continue;
     }

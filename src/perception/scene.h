@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "language/english.h"
+#include "facts/fact.h"
 #include "util/result.h"
 
 namespace atomplan::perception {
@@ -37,7 +37,7 @@ struct Scene {
   double fx = 900, fy = 900, cx = 640, cy = 240, camera_height = 1.0;
   int width = 1280, height = 480;
   double tag_size = 0.03, cube_size = 0.05;
-  std::vector<language::Fact> kinds;  // is-a facts
+  std::vector<facts::Fact> kinds;  // is-a facts
 
   static Result<Scene> load(const std::string& path);
   // The same from the file's text; `path` names it in messages.

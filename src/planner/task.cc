@@ -124,9 +124,7 @@ const Action* Task::find_action(const std::string& name) const {
 
 Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths) {
   auto kb = std::make_shared<AtomSpace>();
-  atomese::Evaluator eval(*kb, [](AtomSpace& s, Handle h, bool evaluate) {
-    return evaluate ? query::evaluate(s, h) : query::execute(s, h);
-  });
+  atomese::Evaluator eval(*kb, query::cog_execute());
   std::vector<Handle> top;
   eval.set_top_level_sink([&](Handle h) { top.push_back(h); });
   for (const std::string& p : paths) {

@@ -300,6 +300,10 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   return Value::of(space.add_link(types::kSetLink, std::move(results)));
 }
 
+CogExecute cog_execute() {
+  return [](AtomSpace& space, Handle h, bool evaluate_it) { return evaluate_it ? evaluate(space, h) : execute(space, h); };
+}
+
 Result<Value> evaluate(AtomSpace& space, Handle h) {
   Type t = space.type(h);
   if (t == types::kSatisfactionLink || t == types::kGetLink) {

@@ -14,6 +14,7 @@
 //   anything else -> itself.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "atomspace/atomspace.h"
@@ -29,6 +30,11 @@ using atomspace::Value;
 
 Result<Value> execute(AtomSpace& space, Handle h);
 Result<Value> evaluate(AtomSpace& space, Handle h);
+
+// (cog-execute! X) and (cog-evaluate! X) for the Atomese reader:
+//   atomese::Evaluator eval(space, query::cog_execute());
+using CogExecute = std::function<Result<Value>(AtomSpace&, Handle, bool evaluate)>;
+CogExecute cog_execute();
 
 // The parts of a Get/Bind/Query/Meet/Satisfaction link.
 struct QueryParts {

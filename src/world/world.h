@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "language/english.h"
+#include "facts/fact.h"
 #include "util/result.h"
 
 namespace atomplan::world {
 
-using language::Fact;
+using facts::Fact;
 
 struct World {
   std::vector<std::string> surfaces;                       // fixed objects, in display order

@@ -1,0 +1,113 @@
+#include "facts/fact.h"
+
+#include "atomese/reader.h"
+#include "atomese/writer.h"
+#include "atomspace/types.h"
+#include "query/executor.h"
+
+namespace atomplan::facts {
+namespace {
+
+namespace types = atomspace::types;
+using atomspace::AtomSpace;
+using atomspace::Handle;
+
+Handle concept_node(AtomSpace& kb, const std::string& n) { return kb.add_node(types::kConceptNode, n); }
+
+Handle evaluation(AtomSpace& kb, const std::string& pred, std::vector<Handle> args) {
+  Handle p = kb.add_node(types::kPredicateNode, pred);
+  Handle arg = args.size() == 1 ? args[0] : kb.add_link(types::kListLink, std::move(args));
+  return kb.add_link(types::kEvaluationLink, {p, arg});
+}
+
+}  // namespace
+
+std::string Fact::to_string() const {
+  std::string s = predicate + "(";
+  for (std::size_t i = 0; i < args.size(); ++i) s += (i ? ", " : "") + args[i];
+  return s + ")";
+}
+
+
+Handle fact_atom(AtomSpace& kb, const Fact& f) {
+  if (f.predicate == "on" && f.args.size() == 2) return evaluation(kb, "on", {concept_node(kb, f.args[0]), concept_node(kb, f.args[1])});
+  if (f.predicate == "is-a" && f.args.size() == 2) {
+    return kb.add_link(types::kInheritanceLink, {concept_node(kb, f.args[0]), concept_node(kb, f.args[1])});
+  }
+  if ((f.predicate == "in-hand" || f.predicate == "clear") && f.args.size() == 1) {
+    return evaluation(kb, f.predicate, {concept_node(kb, f.args[0])});
+  }
+  if (f.predicate == "hand-free") return evaluation(kb, "hand-free", {concept_node(kb, "robot")});
+  return Handle();
+}
+
+std::optional<Fact> atom_fact(const atomspace::AtomView& kb, Handle h) {
+  if (!kb.contains(h) || kb.is_node(h)) return std::nullopt;
+  auto out = kb.outgoing(h);
+  auto concept_name = [&](Handle x) -> std::optional<std::string> {
+    if (kb.type(x) != types::kConceptNode) return std::nullopt;
+    return std::string(kb.name(x));
+  };
+  if (kb.type(h) == types::kInheritanceLink && out.size() == 2) {
+    auto a = concept_name(out[0]), b = concept_name(out[1]);
+    if (a && b) return Fact{"is-a", {*a, *b}};
+    return std::nullopt;
+  }
+  if (kb.type(h) != types::kEvaluationLink || out.size() != 2 || kb.type(out[0]) != types::kPredicateNode) {
+    return std::nullopt;
+  }
+  const std::string pred(kb.name(out[0]));
+  if (pred == "on" && kb.type(out[1]) == types::kListLink && kb.outgoing(out[1]).size() == 2) {
+    auto a = concept_name(kb.outgoing(out[1])[0]), b = concept_name(kb.outgoing(out[1])[1]);
+    if (a && b) return Fact{"on", {*a, *b}};
+  }
+  if (pred == "in-hand" || pred == "clear") {
+    if (auto a = concept_name(out[1])) return Fact{pred, {*a}};
+  }
+  if (pred == "hand-free") return Fact{"hand-free", {}};
+  return std::nullopt;
+}
+
+Result<FactFile> read_fact_file(const std::string& path) {
+  AtomSpace kb;
+  atomese::Evaluator eval(kb, query::cog_execute());
+  std::vector<Handle> top;
+  eval.set_top_level_sink([&](Handle h) { top.push_back(h); });
+  if (Status st = eval.load_file(path); !st) return st.error();
+  FactFile file;
+  for (Handle h : top) {
+    if (kb.type(h) == types::kDefineLink) {
+      if (kb.name(kb.outgoing(h)[0]) != "goal") continue;
+      Handle body = kb.outgoing(h)[1];
+      std::vector<Handle> parts{body};
+      if (kb.type(body) == types::kAndLink) parts.assign(kb.outgoing(body).begin(), kb.outgoing(body).end());
+      for (Handle g : parts) {
+        auto f = atom_fact(kb, g);
+        // Refused, not dropped: a goal the operator's facts cannot say (a
+        // variable, an AbsentLink, another predicate) would change its meaning.
+        if (!f) return Error{"the goal holds " + atomese::write_compact(kb, g) + ", which is not an operator's fact", path};
+        file.goal.push_back(*f);
+      }
+    } else if (auto f = atom_fact(kb, h)) {
+      file.facts.push_back(*f);
+    }
+  }
+  return file;
+}
+
+Result<std::shared_ptr<planner::Task>> fact_task(const std::string& domain, const std::vector<Fact>& facts,
+                                                 const std::vector<Fact>& goal) {
+  auto kb = std::make_shared<AtomSpace>();
+  atomese::Evaluator eval(*kb, query::cog_execute());
+  std::vector<Handle> top;
+  eval.set_top_level_sink([&](Handle h) { top.push_back(h); });
+  if (Status st = eval.load_file(domain); !st) return st.error();
+  for (const Fact& f : facts) top.push_back(fact_atom(*kb, f));
+  std::vector<Handle> g;
+  for (const Fact& f : goal) g.push_back(fact_atom(*kb, f));
+  top.push_back(kb->add_link(types::kDefineLink, {kb->add_node(types::kDefinedPredicateNode, "goal"),
+                                                  kb->add_link(types::kAndLink, std::move(g))}));
+  return planner::make_task(std::move(kb), top);
+}
+
+}  // namespace atomplan::facts

@@ -1,0 +1,49 @@
+// Facts in the operator's vocabulary (domains/manipulation.scm): on, is-a,
+// in-hand, clear and hand-free, by name; their atoms; the facts and goal of
+// an Atomese file; and a planning task made of facts. Shared by the English
+// interface, perception, the simulated world and pictures, none of which
+// needs the others for it.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atomspace/atomspace.h"
+#include "planner/task.h"
+#include "util/result.h"
+
+namespace atomplan::facts {
+
+// A fact: predicate on, is-a, in-hand, clear or hand-free, with its
+// arguments (names).
+struct Fact {
+  std::string predicate;
+  std::vector<std::string> args;
+  bool operator==(const Fact&) const = default;
+  std::string to_string() const;  // "on(SnapRing1, SnapRing2)"
+};
+
+// The atom of a fact:
+// (Evaluation (Predicate "on") (List (Concept X) (Concept Y))),
+// (Inheritance (Concept X) (Concept K)), (Evaluation (Predicate "in-hand")
+// (Concept X)), (Evaluation (Predicate "clear") (Concept X)),
+// (Evaluation (Predicate "hand-free") (Concept "robot")).
+atomspace::Handle fact_atom(atomspace::AtomSpace& kb, const Fact& f);
+// The fact an atom states, if it is one of those shapes.
+std::optional<Fact> atom_fact(const atomspace::AtomView& kb, atomspace::Handle h);
+
+// The facts of an Atomese file (every top-level atom of the shapes above)
+// and its goal, (DefineLink (DefinedPredicate "goal") (And ...)).
+struct FactFile {
+  std::vector<Fact> facts, goal;
+};
+Result<FactFile> read_fact_file(const std::string& path);
+
+// A planning task: the Atomese `domain` file's actions, `facts` as the
+// initial state and `goal` as (DefineLink (DefinedPredicate "goal") (And ...)).
+Result<std::shared_ptr<planner::Task>> fact_task(const std::string& domain, const std::vector<Fact>& facts,
+                                                 const std::vector<Fact>& goal);
+
+}  // namespace atomplan::facts
