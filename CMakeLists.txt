@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(atomplan VERSION 0.1 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,43 +37,17 @@ endif()
 if(ATOMPLAN_WERROR)
   add_compile_options(-Werror)
 endif()
-# A section per function, so that the linker can lay the program's hot code
-# out together (below).
-add_compile_options(-ffunction-sections)
 if(ATOMPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(absl REQUIRED)
-# Debian ships abseil as ~30 small shared libraries; resolving them costs a
-# couple of milliseconds at every start, which matters for a planner that a
-# robot calls in its loop. Link the static archives instead (same package).
-option(ATOMPLAN_STATIC_ABSL "Link abseil's static archives" ON)
-if(ATOMPLAN_STATIC_ABSL)
-  get_property(_absl_targets DIRECTORY PROPERTY IMPORTED_TARGETS)
-  foreach(_t IN LISTS _absl_targets)
-    if(NOT _t MATCHES "^absl::")
-      continue()
-    endif()
-    get_target_property(_type ${_t} TYPE)
-    if(NOT _type STREQUAL "SHARED_LIBRARY")
-      continue()
-    endif()
-    foreach(_cfg NONE NOCONFIG RELEASE)
-      get_target_property(_loc ${_t} IMPORTED_LOCATION_${_cfg})
-      if(_loc)
-        string(REGEX REPLACE "\\.so(\\.[0-9.]+)?$" ".a" _static "${_loc}")
-        if(EXISTS "${_static}")
-          set_target_properties(${_t} PROPERTIES IMPORTED_LOCATION_${_cfg} "${_static}")
-        endif()
-      endif()
-    endforeach()
-  endforeach()
-endif()
 find_package(CLI11 REQUIRED)
 
-add_library(atomplan_core
+# The core library, libatomplan.so: what a program embeds (planner/planner.h),
+# and what the program and its component modules share.
+add_library(atomplan_core SHARED
   src/atomspace/types.cc
   src/atomspace/atom_table.cc
   src/atomspace/atomspace.cc
@@ -102,65 +77,126 @@ add_library(atomplan_core
   src/planner/validate.cc
   src/planner/planner.cc
   src/facts/fact.cc
-  src/util/memory.cc
 )
-target_include_directories(atomplan_core PUBLIC src)
+target_include_directories(atomplan_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+set_target_properties(atomplan_core PROPERTIES OUTPUT_NAME atomplan VERSION ${PROJECT_VERSION} SOVERSION 0)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # Calls inside the library bind inside it (clang's default): a shared
+  # library costs the planner nothing.
+  target_compile_options(atomplan_core PRIVATE -fno-semantic-interposition)
+endif()
+# The libraries below go into the component modules.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
 
-# English: Link Grammar (LGPL), linked dynamically.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
-pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
-add_library(atomplan_language
-  src/language/link_parser.cc
-  src/language/english.cc
-  src/language/dialogue.cc
-)
-target_link_libraries(atomplan_language PUBLIC atomplan_core PRIVATE PkgConfig::LINKGRAMMAR)
+# The core: knowledge base, Atomese, matcher, PDDL, planner. It needs only a
+# compiler, CMake, abseil (and the tests GoogleTest).
 
-# Perception and acting: apriltag (BSD) and cairo.
-pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(atomplan_robot
-  src/world/world.cc
-  src/perception/scene.cc
-  src/perception/camera.cc
-  src/perception/perception.cc
-  src/robot/executor.cc
-  src/robot/loop.cc
-  src/pictures/pictures.cc
-)
-find_library(APRILTAG_UTILS apriltag-utils REQUIRED)  # image_u8_*: Debian ships them apart
-target_link_libraries(atomplan_robot PUBLIC atomplan_language PRIVATE PkgConfig::APRILTAG ${APRILTAG_UTILS} PkgConfig::CAIRO)
-
-find_package(nlohmann_json REQUIRED)
-# The command line, shared by the lean program and the extras module.
-add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc
-  src/cli/extra_options.cc)
-target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
-# The program is static (no shared library at all); English, perception and pictures live in
-# atomplan-extras, which it runs for the commands that need them (src/cli/main.cc).
-add_executable(atomplan src/cli/main.cc)
-target_link_libraries(atomplan PRIVATE atomplan_cli)
-# A static program: no dynamic loader, no relocations, fewer pages to fault
-# in; a robot's loop starts it for every plan (about 1.5 ms of its 8 here).
-if(NOT ATOMPLAN_SANITIZE)
-  target_link_options(atomplan PRIVATE -static)
-  # The functions a planning run executes (src/cli/hot-symbols.txt, made by
-  # scripts/hot-symbols.sh), laid out together by lld: a run touches ~0.8 MB
-  # of the 2.8 MB of code instead of pages all over it, and every 64 KB of
-  # code first touched is a page fault of ~15 us on a virtual machine.
-  find_program(ATOMPLAN_LLD ld.lld)
-  if(ATOMPLAN_LLD)
-    target_link_options(atomplan PRIVATE -fuse-ld=lld
-      -Wl,--symbol-ordering-file=${CMAKE_CURRENT_SOURCE_DIR}/src/cli/hot-symbols.txt
-      -Wl,--no-warn-symbol-ordering)
-    set_property(TARGET atomplan APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/hot-symbols.txt)
-  endif()
+# Optional components, on by default.
+option(ATOMPLAN_WITH_LANGUAGE "The English interface (Link Grammar): parse, shell, plan --facts/--goal" ON)
+option(ATOMPLAN_WITH_PERCEPTION "Perception and acting (apriltag, cairo): perceive, render, demo; needs the language component" ON)
+if(ATOMPLAN_WITH_PERCEPTION AND NOT ATOMPLAN_WITH_LANGUAGE)
+  message(FATAL_ERROR "ATOMPLAN_WITH_PERCEPTION needs ATOMPLAN_WITH_LANGUAGE (the robot's loop talks to the operator)")
 endif()
-add_executable(atomplan-extras src/cli/extras_main.cc src/cli/language_commands.cc src/cli/robot_commands.cc)
-target_link_libraries(atomplan-extras PRIVATE atomplan_cli atomplan_robot PkgConfig::LIBEDIT)
-add_dependencies(atomplan atomplan-extras)
+find_package(PkgConfig)
+if(ATOMPLAN_WITH_LANGUAGE)
+  # English: Link Grammar (LGPL), linked dynamically; libedit for the shell.
+  pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
+  pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+  add_library(atomplan_language
+    src/language/link_parser.cc
+    src/language/english.cc
+    src/language/dialogue.cc
+  )
+  target_link_libraries(atomplan_language PUBLIC atomplan_core PRIVATE PkgConfig::LINKGRAMMAR)
+endif()
+if(ATOMPLAN_WITH_PERCEPTION)
+  # Perception and acting: apriltag (BSD) and cairo.
+  pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  add_library(atomplan_robot
+    src/world/world.cc
+    src/perception/scene.cc
+    src/perception/camera.cc
+    src/perception/perception.cc
+    src/robot/executor.cc
+    src/robot/loop.cc
+    src/pictures/pictures.cc
+  )
+  find_library(APRILTAG_UTILS apriltag-utils REQUIRED)  # image_u8_*: Debian ships them apart
+  target_link_libraries(atomplan_robot PUBLIC atomplan_language PRIVATE PkgConfig::APRILTAG ${APRILTAG_UTILS}
+                        PkgConfig::CAIRO)
+endif()
+
+# The program: one `atomplan`, ordinarily (dynamically) linked. The
+# subcommands of the optional components (English; perception and acting)
+# live in modules beside it, atomplan-language.so and atomplan-perception.so,
+# loaded only by the commands that need them: planning does not load Link
+# Grammar, cairo and their thirty libraries.
+find_package(nlohmann_json REQUIRED)
+add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc
+  src/cli/component_options.cc src/cli/paths.cc)
+target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(atomplan_cli PRIVATE ATOMPLAN_VERSION="${PROJECT_VERSION}"
+  ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(atomplan src/cli/main.cc)
+target_link_libraries(atomplan PRIVATE atomplan_cli ${CMAKE_DL_LIBS})
+set(ATOMPLAN_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/atomplan)
+target_compile_definitions(atomplan PRIVATE ATOMPLAN_MODULE_DIR="${ATOMPLAN_MODULE_DIR}")
+set(ATOMPLAN_MODULES)
+if(ATOMPLAN_WITH_LANGUAGE)
+  add_library(atomplan-language MODULE src/cli/language_commands.cc src/cli/language_module.cc)
+  target_link_libraries(atomplan-language PRIVATE atomplan_cli atomplan_language PkgConfig::LIBEDIT)
+  list(APPEND ATOMPLAN_MODULES atomplan-language)
+endif()
+if(ATOMPLAN_WITH_PERCEPTION)
+  add_library(atomplan-perception MODULE src/cli/robot_commands.cc src/cli/perception_module.cc)
+  target_link_libraries(atomplan-perception PRIVATE atomplan_cli atomplan_robot)
+  list(APPEND ATOMPLAN_MODULES atomplan-perception)
+endif()
+foreach(m IN LISTS ATOMPLAN_MODULES)
+  # Beside the program in the build tree; PREFIX/lib/atomplan installed.
+  set_target_properties(${m} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+    INSTALL_RPATH "$ORIGIN/..")
+  add_dependencies(atomplan ${m})
+endforeach()
+set_target_properties(atomplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Installation: the program, the core library with its public headers, a
+# CMake package (find_package(atomplan)), the domains and examples under
+# share/atomplan, and the man page.
+include(CMakePackageConfigHelpers)
+set(ATOMPLAN_PUBLIC_HEADERS
+  atomspace/atom_table.h atomspace/atomspace.h atomspace/handle.h atomspace/truth_value.h atomspace/types.h
+  atomspace/value.h
+  atomese/reader.h atomese/sexp.h atomese/writer.h
+  query/alpha.h query/executor.h query/matcher.h query/pattern.h
+  pddl/pddl.h pddl/export.h
+  planner/planner.h planner/reason.h planner/search_types.h planner/task.h planner/validate.h
+  planner/successors.h planner/state_view.h
+  facts/fact.h
+  util/result.h util/stop.h)
+foreach(h IN LISTS ATOMPLAN_PUBLIC_HEADERS)
+  get_filename_component(dir ${h} DIRECTORY)
+  install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/atomplan/${dir})
+endforeach()
+target_include_directories(atomplan_core INTERFACE
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/atomplan>)
+install(TARGETS atomplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(ATOMPLAN_MODULES)
+  install(TARGETS ${ATOMPLAN_MODULES} LIBRARY DESTINATION ${ATOMPLAN_MODULE_DIR})
+endif()
+install(TARGETS atomplan_core EXPORT atomplanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT atomplanTargets NAMESPACE atomplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/atomplan)
+configure_package_config_file(cmake/atomplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/atomplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/atomplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/atomplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/atomplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/atomplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/atomplan)
+install(DIRECTORY domains examples DESTINATION ${CMAKE_INSTALL_DATADIR}/atomplan)
+install(FILES docs/atomplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 if(ATOMPLAN_FUZZ)
   add_subdirectory(fuzz)

@@ -3,24 +3,28 @@
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 FUZZ_BUILD ?= build-fuzz
+CLANG_BUILD ?= build-clang
+CORE_BUILD ?= build-core
 FUZZ_SECONDS ?= 30
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build demo test test-slow test-sanitize fuzz bench bench-suite clean
+.PHONY: all deps build demo test test-slow test-sanitize test-clang test-core fuzz bench bench-suite install clean
 
 all: build
 
 deps:
 	@./scripts/install-deps.sh
 
-$(BUILD)/build.ninja: | deps
+$(BUILD)/build.ninja:
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
-build: deps $(BUILD)/build.ninja
+# Builds only: the dependencies are installed by `make deps` (or by demo and test).
+build: $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+demo: deps
+	$(MAKE) build
 	@echo "== The knowledge base: facts and queries (examples/facts-and-queries.scm)"
 	./$(BUILD)/atomplan run examples/facts-and-queries.scm
 	@echo
@@ -39,8 +43,30 @@ demo: build
 	@echo "== The same with faults: failed grasps and drops are seen, and the robot replans"
 	./$(BUILD)/atomplan demo --out $(BUILD)/demo-faults --fault-rate 0.3 --seed 3
 
-test: build
+test: deps
+	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+# The same tests built with Clang (Debian's clang), warnings as errors; CI runs them.
+test-clang: deps
+	cmake -S . -B $(CLANG_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
+	  -DATOMPLAN_BENCH=OFF -DATOMPLAN_WERROR=ON
+	cmake --build $(CLANG_BUILD) -j $(JOBS)
+	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+# The core alone (no Link Grammar, apriltag or cairo): it builds and its tests
+# pass with a compiler, CMake and the small libraries; CI runs it.
+test-core: deps
+	cmake -S . -B $(CORE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DATOMPLAN_WITH_LANGUAGE=OFF \
+	  -DATOMPLAN_WITH_PERCEPTION=OFF -DATOMPLAN_BENCH=OFF
+	cmake --build $(CORE_BUILD) -j $(JOBS)
+	ctest --test-dir $(CORE_BUILD) --output-on-failure -j $(JOBS) -LE slow
+
+# Installs the program, the library and headers, the CMake package, the
+# domains and examples, and the man page under PREFIX.
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The paper's tree search on the paper's task (about 75 s); CI runs it.
 test-slow: build
@@ -77,4 +103,4 @@ bench-suite: build
 	./bench/suite.sh $(BUILD)/atomplan 60
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) $(CLANG_BUILD) $(CORE_BUILD)

@@ -16,31 +16,25 @@ add_executable(atomplan_tests
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 
-add_executable(atomplan_memory_tests memory_test.cc)
-target_link_libraries(atomplan_memory_tests PRIVATE atomplan_core GTest::gtest_main)
-gtest_discover_tests(atomplan_memory_tests DISCOVERY_TIMEOUT 60)
 
+if(ATOMPLAN_WITH_LANGUAGE)
 add_executable(atomplan_language_tests language_test.cc)
 target_link_libraries(atomplan_language_tests PRIVATE atomplan_language GTest::gtest_main)
 gtest_discover_tests(atomplan_language_tests DISCOVERY_TIMEOUT 60)
 target_compile_definitions(atomplan_language_tests PRIVATE ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
+if(ATOMPLAN_WITH_PERCEPTION)
 add_executable(atomplan_robot_tests robot_test.cc)
 target_link_libraries(atomplan_robot_tests PRIVATE atomplan_robot GTest::gtest_main)
 target_compile_definitions(atomplan_robot_tests PRIVATE ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atomplan_robot_tests DISCOVERY_TIMEOUT 60)
+endif()
 target_compile_definitions(atomplan_tests PRIVATE
   ATOMPLAN_SHARED_DIR="${ATOMPLAN_SHARED_DIR}"
   ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atomplan_tests DISCOVERY_TIMEOUT 60)
 
-# Only where the program is laid out by the list (lld, not a sanitizer build).
-if(ATOMPLAN_LLD AND NOT ATOMPLAN_SANITIZE)
-  add_test(NAME hot_symbols_name_the_program
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hot_symbols_test.sh $<TARGET_FILE:atomplan>
-            ${PROJECT_SOURCE_DIR}/src/cli/hot-symbols.txt)
-  set_tests_properties(hot_symbols_name_the_program PROPERTIES SKIP_RETURN_CODE 77)
-endif()
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})
 
@@ -49,3 +43,6 @@ add_test(NAME paper_search_on_the_paper_task
 set_tests_properties(paper_search_on_the_paper_task PROPERTIES LABELS slow TIMEOUT 900)
 add_test(NAME regressions_right_or_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regressions_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)

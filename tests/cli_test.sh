@@ -41,7 +41,11 @@ check two-files 0 "$bin" run "$tmp/a.scm" "$tmp/b.scm"
 printf '(SetLink\n  (ConceptNode "Ben"))\n\n(SetLink)\n' >"$tmp/want"
 if diff -u "$tmp/want" "$tmp/out"; then passes=$((passes+1)); else echo "FAIL two-files output"; fails=$((fails+1)); fi
 
-check corpus-getlink 0 "$bin" run "$shared/opencog-corpus/ex-atomspace__bindlink.scm"
+if [ -e "$shared/opencog-corpus/ex-atomspace__bindlink.scm" ]; then
+  check corpus-getlink 0 "$bin" run "$shared/opencog-corpus/ex-atomspace__bindlink.scm"
+else
+  echo "skipped: corpus-getlink ($shared/opencog-corpus is absent: ../shared beside the project)"
+fi
 
 # Planning.
 dom="$src/domains/manipulation.scm"
@@ -102,7 +106,7 @@ contains plan-grounded-choice "$tmp/err" "ChoiceLink"
 check plan-auto-choice 0 "$bin" plan "$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm"
 contains plan-auto-choice "$tmp/err" "using the lifted engine"
 # PDDL in, FF's plan format out.
-bw="$shared/benchmarks/ipc2000-blocks"
+bw="$src/tests/data/benchmarks/ipc2000-blocks"
 check plan-pddl 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl" --plan-file "$tmp/bw.plan"
 contains plan-pddl "$tmp/out" "(pick-up b)"
 [ "$(wc -l <"$tmp/bw.plan")" -eq 6 ] && passes=$((passes+1)) || { echo "FAIL pddl plan length"; fails=$((fails+1)); }

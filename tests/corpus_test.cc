@@ -16,13 +16,27 @@ using testing::Kb;
 
 std::string corpus(const std::string& file) { return std::string(ATOMPLAN_SHARED_DIR) + "/opencog-corpus/" + file; }
 
+// The corpus is read from ../shared (never copied here): without it, each
+// test is skipped and says so.
+class Corpus : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(corpus(""), ec)) {
+      GTEST_SKIP() << "the OpenCog corpus is absent: " << corpus("") << " (../shared beside the project)";
+    }
+  }
+};
+class OpenCogPairs : public Corpus {};
+class OpenCogCorpus : public Corpus {};
+
 void load_corpus(Kb& kb, const std::string& file) {
   Status s = kb.eval.load_file(corpus(file));
   ASSERT_TRUE(s.ok()) << s.error().to_string();
 }
 
 // Pair 1-4 (GetLinkUTest).
-TEST(OpenCogPairs, GetLink) {
+TEST_F(OpenCogPairs, GetLink) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__get-link.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! is-human)"), kb.atom(R"((SetLink (ConceptNode "Ben") (ConceptNode "Linas")))"));
@@ -34,7 +48,7 @@ TEST(OpenCogPairs, GetLink) {
 }
 
 // Pair 5 (AbsentUTest).
-TEST(OpenCogPairs, AbsentPets) {
+TEST_F(OpenCogPairs, AbsentPets) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__absent-pets.scm"));
   Handle r = kb.atom("(cog-execute! pet-keepers)");
@@ -43,7 +57,7 @@ TEST(OpenCogPairs, AbsentPets) {
 }
 
 // Pair 6 (PresentUTest::test_literal).
-TEST(OpenCogPairs, PresentMatchesGreaterThanLiterally) {
+TEST_F(OpenCogPairs, PresentMatchesGreaterThanLiterally) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__present.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! get5)"), kb.eval.lookup_atom("ans5"));
@@ -51,7 +65,7 @@ TEST(OpenCogPairs, PresentMatchesGreaterThanLiterally) {
 }
 
 // Pair 7 (AlwaysUTest).
-TEST(OpenCogPairs, Always) {
+TEST_F(OpenCogPairs, Always) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__always.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! baskets-with-red-balls-only)"), kb.atom(R"((SetLink (Concept "reds basket")))"));
@@ -60,14 +74,14 @@ TEST(OpenCogPairs, Always) {
 }
 
 // Pair 8 (ChoiceLinkUTest::test_basic).
-TEST(OpenCogPairs, Choice) {
+TEST_F(OpenCogPairs, Choice) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__choice-link.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! (basic))"), kb.atom(R"((SetLink (ConceptNode "Tom") (ConceptNode "Joe")))"));
 }
 
 // Pair 9 (UnorderedUTest).
-TEST(OpenCogPairs, UnorderedOdometer) {
+TEST_F(OpenCogPairs, UnorderedOdometer) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__unordered-odometer.scm"));
   EXPECT_EQ(kb.arity(kb.atom("(cog-execute! odo-dim-one)")), 6u);
@@ -75,7 +89,7 @@ TEST(OpenCogPairs, UnorderedOdometer) {
 }
 
 // Pair 10 (DisconnectedUTest).
-TEST(OpenCogPairs, DiscoDancers) {
+TEST_F(OpenCogPairs, DiscoDancers) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__disco-dancers.scm"));
   EXPECT_EQ(kb.atom("(cog-execute! (get-dancers))"),
@@ -83,7 +97,7 @@ TEST(OpenCogPairs, DiscoDancers) {
 }
 
 // Pair 11 (GreaterThanUTest::test_builtin_greater).
-TEST(OpenCogPairs, GreaterThan) {
+TEST_F(OpenCogPairs, GreaterThan) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__greater_than.scm"));
   EXPECT_EQ(kb.arity(kb.atom("(cog-execute! (builtin-than-gates))")), 0u);
@@ -94,7 +108,7 @@ TEST(OpenCogPairs, GreaterThan) {
 }
 
 // Pair 12 (QueryUTest): a QueryLink gives a LinkValue, not a SetLink.
-TEST(OpenCogPairs, QueryLinkReturnsALinkValue) {
+TEST_F(OpenCogPairs, QueryLinkReturnsALinkValue) {
   Kb kb;
   ASSERT_NO_FATAL_FAILURE(load_corpus(kb, "tq__query.scm"));
   Value v = kb.value("(cog-execute! query)");
@@ -109,7 +123,7 @@ TEST(OpenCogPairs, QueryLinkReturnsALinkValue) {
 
 // Every corpus file either loads, or stops at a form atomplan does not
 // support with a located "unsupported" message; none crashes.
-TEST(OpenCogCorpus, FilesLoadOrNameTheUnsupportedForm) {
+TEST_F(OpenCogCorpus, FilesLoadOrNameTheUnsupportedForm) {
   // Files whose forms are all atoms and supported Scheme.
   const std::set<std::string> must_load = {
       "ex-atomspace__knowledge.scm", "ex-atomspace__bindlink.scm", "ex-atomspace__get-put.scm",
@@ -137,7 +151,7 @@ TEST(OpenCogCorpus, FilesLoadOrNameTheUnsupportedForm) {
 
 // Files that OpenCog itself rejects, or that need code atomplan does not
 // embed, fail with a located message that says why.
-TEST(OpenCogCorpus, RejectedFilesSayWhy) {
+TEST_F(OpenCogCorpus, RejectedFilesSayWhy) {
   struct Case {
     const char* file;
     const char* why;

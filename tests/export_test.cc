@@ -17,7 +17,8 @@ namespace atomplan::pddl {
 namespace {
 
 std::string src(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/" + p; }
-std::string shared(const std::string& p) { return std::string(ATOMPLAN_SHARED_DIR) + "/benchmarks/" + p; }
+// The benchmark files the tests use, carried in tests/data/benchmarks (free IPC data and the paper task).
+std::string shared(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/benchmarks/" + p; }
 
 std::shared_ptr<planner::Task> atomese_task(const std::string& d, const std::string& p) {
   auto t = planner::load_task({src(d), src(p)});

@@ -24,7 +24,8 @@ namespace {
 
 using planner::SearchStatus;
 
-std::string shared(const std::string& p) { return std::string(ATOMPLAN_SHARED_DIR) + "/benchmarks/" + p; }
+// The benchmark files the tests use, carried in tests/data/benchmarks (free IPC data and the paper task).
+std::string shared(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/benchmarks/" + p; }
 std::string data(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/pddl/" + p; }
 
 Result<std::shared_ptr<planner::Task>> load(const std::string& d, const std::string& p) {
@@ -153,7 +154,7 @@ TEST(Pddl, RecognisesFilesByExtension) {
 namespace atomplan::planner {
 namespace {
 
-std::string bench(const std::string& p) { return std::string(ATOMPLAN_SHARED_DIR) + "/benchmarks/" + p; }
+std::string bench(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/tests/data/benchmarks/" + p; }
 
 struct SearchRun {
   SearchStatus status;
@@ -189,12 +190,15 @@ bool valid(const Task& task, const std::vector<Transition>& plan) {
   return r.valid;
 }
 
-// A benchmark task: domain and problem paths under ../shared/benchmarks.
+// A benchmark task: domain and problem paths under tests/data/benchmarks.
 std::shared_ptr<Task> benchmark_task(const std::string& domain, const std::string& problem) {
   auto kb = std::make_shared<atomspace::AtomSpace>();
   auto top = pddl::translate(*kb, bench(domain), bench(problem));
-  EXPECT_TRUE(top.ok()) << problem;
-  return make_task(std::move(kb), top.value()).value();
+  EXPECT_TRUE(top.ok()) << problem << ": " << (top.ok() ? "" : top.error().to_string());
+  if (!top) return nullptr;
+  auto task = make_task(std::move(kb), top.value());
+  EXPECT_TRUE(task.ok()) << problem;
+  return task.ok() ? task.value() : nullptr;
 }
 
 std::shared_ptr<Task> blocks(const std::string& problem) {
@@ -206,6 +210,7 @@ std::shared_ptr<Task> blocks(const std::string& problem) {
 TEST(HeuristicSearch, AStarIsOptimal) {
   for (const char* p : {"probBLOCKS-4-0.pddl", "probBLOCKS-5-1.pddl", "probBLOCKS-6-2.pddl"}) {
     auto task = blocks(p);
+    ASSERT_TRUE(task);
     SearchRun base = bfs(*task);
     SearchRun hmax = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "hmax");
     SearchRun blind = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "blind");
@@ -222,6 +227,7 @@ TEST(HeuristicSearch, AStarIsOptimal) {
 // alone, whatever was computed before.
 TEST(HeuristicSearch, LmCutDependsOnTheStateAlone) {
   auto task = blocks("probBLOCKS-9-0.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
   const GroundedTask& gt = *g.value();
@@ -252,6 +258,7 @@ TEST(HeuristicSearch, LmCutDependsOnTheStateAlone) {
 // and forget() lets a state's landmarks go.
 TEST(HeuristicSearch, IncrementalLmCutIsAdmissibleAlongRandomWalks) {
   auto task = blocks("probBLOCKS-7-0.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
   GroundedTask& gt = *g.value();
@@ -300,6 +307,7 @@ TEST(HeuristicSearch, IncrementalLmCutIsAdmissibleAlongRandomWalks) {
 TEST(HeuristicSearch, LmCutIsAdmissibleAndStrongerThanHmax) {
   for (const char* p : {"probBLOCKS-4-0.pddl", "probBLOCKS-5-1.pddl", "probBLOCKS-6-2.pddl", "probBLOCKS-7-0.pddl"}) {
     auto task = blocks(p);
+    ASSERT_TRUE(task);
     auto g = GroundedTask::ground(*task);
     ASSERT_TRUE(g.ok());
     SearchRun base = bfs(*task);
@@ -343,6 +351,7 @@ TEST(HeuristicSearch, LmCutIsAdmissibleAndStrongerThanHmax) {
 
 TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
   auto task = blocks("probBLOCKS-10-0.pddl");
+  ASSERT_TRUE(task);
   SearchRun ff = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
   ASSERT_EQ(ff.status, SearchStatus::kSolved);
   EXPECT_TRUE(valid(*task, ff.plan));
@@ -357,6 +366,7 @@ TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
 // states it expanded (and the goal), not every one it generated.
 TEST(HeuristicSearch, GreedySearchStoresOnlyTheStatesItExpands) {
   auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-30-1.pddl");
+  ASSERT_TRUE(task);
   SearchRun ff = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
   ASSERT_EQ(ff.status, SearchStatus::kSolved);
   EXPECT_TRUE(valid(*task, ff.plan));
@@ -382,6 +392,7 @@ TEST(HeuristicSearch, HillClimbingSolvesWhatFfDoesNot) {
   // hill-climbing falls back to greedy search where it gets stuck.
   for (const char* p : {"probBLOCKS-10-0.pddl", "probBLOCKS-15-0.pddl"}) {
     auto task = blocks(p);
+    ASSERT_TRUE(task);
     SearchRun r = configured(*task, "ehc(hff())");
     ASSERT_EQ(r.status, SearchStatus::kSolved) << p;
     EXPECT_TRUE(valid(*task, r.plan)) << p;
@@ -390,6 +401,7 @@ TEST(HeuristicSearch, HillClimbingSolvesWhatFfDoesNot) {
 
 TEST(HeuristicSearch, ShorteningKeepsPlansValidAndRemovesDetours) {
   auto task = blocks("probBLOCKS-12-0.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   SearchRun r = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
   ASSERT_EQ(r.status, SearchStatus::kSolved);
@@ -399,6 +411,7 @@ TEST(HeuristicSearch, ShorteningKeepsPlansValidAndRemovesDetours) {
   EXPECT_TRUE(valid(*task, shorter));
   // A detour (an action and its inverse) put in front of an optimal plan is removed.
   auto small = blocks("probBLOCKS-4-0.pddl");
+  ASSERT_TRUE(small);
   auto gs = GroundedTask::ground(*small);
   SearchRun base = bfs(*small);
   ASSERT_EQ(base.status, SearchStatus::kSolved);
@@ -431,6 +444,7 @@ std::unique_ptr<GroundedHillClimbing> hill_climbing(const Task& task, GroundedTa
 
 TEST(HeuristicSearch, PolishingFindsAShortestPlanOrProvesThereIsNone) {
   auto task = blocks("probBLOCKS-6-0.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   auto climb = hill_climbing(*task, *g.value(), {});  // FF's agenda: 20 steps
   SearchRun greedy{climb->run(), climb->plan(), climb->statistics()};
@@ -453,6 +467,7 @@ TEST(HeuristicSearch, PolishingFindsAShortestPlanOrProvesThereIsNone) {
 
 TEST(HeuristicSearch, AnytimeKeepsTheBestPlanAtTheLimit) {
   auto task = blocks("probBLOCKS-7-0.pddl");
+  ASSERT_TRUE(task);
   SearchRun r = configured(*task, "anytime(hff())", SearchLimits{20, std::size_t{1} << 30, -1});
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   EXPECT_TRUE(valid(*task, r.plan));
@@ -468,6 +483,7 @@ TEST(HeuristicSearch, AnytimeKeepsTheBestPlanAtTheLimit) {
 // landmark share (holding the block, the target clear, the hand empty).
 TEST(Landmarks, BackChainingFindsSharedPreconditions) {
   auto task = blocks("probBLOCKS-4-0.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   std::vector<std::uint64_t> init = g.value()->pack(task->initial);
   LandmarkGraph lg = LandmarkGraph::find(*g.value(), init.data());
@@ -491,6 +507,7 @@ TEST(Landmarks, BackChainingFindsSharedPreconditions) {
 
 TEST(Landmarks, CountFallsToZeroAlongAPlanAndGuidesGreedySearch) {
   auto task = blocks("probBLOCKS-6-0.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   SearchRun base = bfs(*task);
   ASSERT_EQ(base.status, SearchStatus::kSolved);
@@ -528,6 +545,7 @@ TEST(Landmarks, CountFallsToZeroAlongAPlanAndGuidesGreedySearch) {
 // goal tower) is progress.
 TEST(Landmarks, AGoalReachedBeforeTheGoalsUnderItIsNotAccepted) {
   auto task = blocks("probBLOCKS-4-0.pddl");  // all on the table; goal: d on c, c on b, b on a
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   const GroundedTask& gt = *g.value();
   auto op = [&](const std::string& action, const std::vector<std::string>& args) -> const Operator& {
@@ -567,6 +585,7 @@ TEST(Landmarks, AGoalReachedBeforeTheGoalsUnderItIsNotAccepted) {
 // moving that block needs.
 TEST(GoalAgenda, OrdersATowerBottomUp) {
   auto task = blocks("probBLOCKS-4-0.pddl");  // goal: d on c, c on b, b on a
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   std::vector<std::vector<std::uint32_t>> agenda = goal_agenda(*g.value());
   ASSERT_EQ(agenda.size(), 3u);
@@ -585,6 +604,7 @@ TEST(GoalAgenda, OrdersATowerBottomUp) {
 TEST(GoalAgenda, IndependentGoalsShareAnEntryAndEveryGoalIsInOne) {
   // bw4-20-s1's goal has several towers: their bottom goals come first, together.
   auto task = benchmark_task("generated-bw4ops/domain.pddl", "generated-bw4ops/bw4-20-s1.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   std::vector<std::vector<std::uint32_t>> agenda = goal_agenda(*g.value());
   std::vector<std::uint32_t> all;
@@ -634,6 +654,7 @@ void climb_solves_without_falling_back(
     const std::string& domain, const std::string& problem,
     std::unique_ptr<GroundedHillClimbing> (*make)(const Task&, GroundedTask&, SearchLimits)) {
   auto task = benchmark_task(domain, problem);
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
   SearchLimits limits;
@@ -711,6 +732,7 @@ TEST(HeuristicSearch, HillClimbingWithLandmarksSolvesAHundredBlocks) {
 
 TEST(HeuristicSearch, HillClimbingFollowsTheGoalAgenda) {
   auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-50-0.pddl");
+  ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
   auto made = hill_climbing(*task, *g.value(), {});

@@ -27,7 +27,8 @@ std::shared_ptr<Task> paper() { return load({src("domains/manipulation.scm"), sr
 // for breadth-first search within the tests' time.
 std::shared_ptr<Task> big_blocks() {
   auto kb = std::make_shared<atomspace::AtomSpace>();
-  auto top = pddl::translate(*kb, src("tests/data/pddl/blocks-domain.pddl"), src("tests/data/pddl/blocks-14-0.pddl"));
+  auto top = pddl::translate(*kb, src("tests/data/benchmarks/ipc2000-blocks/domain.pddl"),
+                            src("tests/data/benchmarks/ipc2000-blocks/track1/probBLOCKS-14-0.pddl"));
   EXPECT_TRUE(top.ok()) << (top.ok() ? "" : top.error().to_string());
   if (!top) return nullptr;
   auto t = make_task(std::move(kb), top.value());
@@ -57,7 +58,9 @@ TEST(PlanCall, SolvesThePaperTaskWithEverySearchAndEngine) {
     PlanResult r = plan(*task, request);
     ASSERT_EQ(r.status, PlanStatus::kSolved) << c.search << c.alias;
     EXPECT_TRUE(validate_transitions(*task, r.plan).valid);
-    if (c.length != 0) EXPECT_EQ(r.plan.size(), c.length) << c.search << c.alias;
+    if (c.length != 0) {
+      EXPECT_EQ(r.plan.size(), c.length) << c.search << c.alias;
+    }
     EXPECT_EQ(r.engine, c.engine == Engine::kLifted ? Engine::kLifted : Engine::kGrounded);
     EXPECT_FALSE(r.search.empty());
   }
@@ -147,7 +150,8 @@ TEST(PlanCall, CancelledFromAnotherThread) {
 
 TEST(PlanCall, AnAnytimeSearchCancelledKeepsItsBestPlan) {
   auto kb = std::make_shared<atomspace::AtomSpace>();
-  auto top = pddl::translate(*kb, src("tests/data/pddl/blocks-domain.pddl"), src("tests/data/pddl/blocks-14-0.pddl"));
+  auto top = pddl::translate(*kb, src("tests/data/benchmarks/ipc2000-blocks/domain.pddl"),
+                            src("tests/data/benchmarks/ipc2000-blocks/track1/probBLOCKS-14-0.pddl"));
   ASSERT_TRUE(top.ok());
   auto task = make_task(std::move(kb), top.value());
   ASSERT_TRUE(task.ok());

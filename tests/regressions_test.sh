@@ -72,11 +72,11 @@ else
     check "D2 $s" 3 "$bin" plan -q $s false-equal-goal-domain.pddl false-equal-goal-problem.pddl
   done
   # D3: the paper's search on a PDDL task.
-  check D3 0 "$bin" plan -q --search paper "$shared/benchmarks/ipc2000-blocks/domain.pddl" \
-    "$shared/benchmarks/ipc2000-blocks/track1/probBLOCKS-4-0.pddl" --plan-file "$tmp/d3.plan"
+  check D3 0 "$bin" plan -q --search paper "$src/tests/data/benchmarks/ipc2000-blocks/domain.pddl" \
+    "$src/tests/data/benchmarks/ipc2000-blocks/track1/probBLOCKS-4-0.pddl" --plan-file "$tmp/d3.plan"
   [ "$(wc -l <"$tmp/d3.plan")" -eq 6 ] && passes=$((passes+1)) || { echo "FAIL D3: not 6 steps"; fails=$((fails+1)); }
-  check D3-valid 0 "$bin" validate "$shared/benchmarks/ipc2000-blocks/domain.pddl" \
-    "$shared/benchmarks/ipc2000-blocks/track1/probBLOCKS-4-0.pddl" "$tmp/d3.plan"
+  check D3-valid 0 "$bin" validate "$src/tests/data/benchmarks/ipc2000-blocks/domain.pddl" \
+    "$src/tests/data/benchmarks/ipc2000-blocks/track1/probBLOCKS-4-0.pddl" "$tmp/d3.plan"
   # D4: definition cycles.
   check D4-cycle 2 "$bin" run atomese-define-cycle.scm && contains D4-cycle "$tmp/err" "atomese-define-cycle.scm:2:1: definition cycle"
   check D4-self 2 "$bin" run atomese-define-self-predicate.scm && contains D4-self "$tmp/err" "define-self-predicate.scm:1:1: definition cycle"
@@ -118,7 +118,7 @@ else
     contains D11-tag "$tmp/err" "tag needs a tag id from 0 to 586"
   # D14: limits hold in every phase (with ample slack: these test that a limit ends the call, not speed),
   # and values that are not limits are refused.
-  blocks="$shared/benchmarks/ipc2000-blocks"
+  blocks="$src/tests/data/benchmarks/ipc2000-blocks"
   within() {  # within NAME SECONDS EXPECTED_EXIT CMD...: the call ends by itself well within SECONDS
     local name=$1 secs=$2 want=$3; shift 3
     local t0 t1; t0=$(date +%s%N)

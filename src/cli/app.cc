@@ -38,10 +38,10 @@ int run_files(const std::vector<std::string>& files) {
   return kExitOk;
 }
 
-int run_app(int argc, char** argv, const Extras* extras) {
+int run_app(int argc, char** argv, const Components& components) {
   CLI::App app{"atomplan: a robot task planner whose world model is an AtomSpace-style knowledge base"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("atomplan 0.1"));
+  app.set_version_flag("--version", std::string("atomplan ") + ATOMPLAN_VERSION);
 
   // Only the subcommand named on the command line is built (its options, with
   // their help, cost more than planning a small task); all of them when none
@@ -90,19 +90,23 @@ int run_app(int argc, char** argv, const Extras* extras) {
   }
   auto parsed = [](const CLI::App* c) { return c != nullptr && c->parsed(); };
   if (parsed(run)) return run_files(run_inputs);
-  if (parsed(plan)) return run_plan(plan_opts, extras);
+  if (parsed(plan)) return run_plan(plan_opts, components);
   if (parsed(validate)) return run_validate(val_opts);
   if (parsed(export_pddl)) return run_export(export_opts);
-  const bool extra = parsed(parse) || parsed(shell) || parsed(perceive) || parsed(render) || parsed(demo);
-  if (extra && !extras) {
-    std::cerr << "atomplan: this command needs atomplan-extras (installed beside atomplan)\n";
+  auto missing = [&](const char* command, const char* component, const char* option) {
+    std::cerr << "atomplan: " << command << " needs the " << component << " component, which is not available";
+    if (!components.missing_why.empty()) std::cerr << ": " << components.missing_why;
+    std::cerr << " (built with " << option << "=ON?)\n";
     return kExitBadInput;
+  };
+  const Components& c = components;
+  if (parsed(parse)) return c.parse ? c.parse(parse_opts) : missing("parse", "English", "ATOMPLAN_WITH_LANGUAGE");
+  if (parsed(shell)) return c.shell ? c.shell(shell_opts) : missing("shell", "English", "ATOMPLAN_WITH_LANGUAGE");
+  if (parsed(perceive)) {
+    return c.perceive ? c.perceive(perceive_opts) : missing("perceive", "perception", "ATOMPLAN_WITH_PERCEPTION");
   }
-  if (parsed(parse)) return extras->parse(parse_opts);
-  if (parsed(shell)) return extras->shell(shell_opts);
-  if (parsed(perceive)) return extras->perceive(perceive_opts);
-  if (parsed(render)) return extras->render(render_opts);
-  if (parsed(demo)) return extras->demo(demo_opts);
+  if (parsed(render)) return c.render ? c.render(render_opts) : missing("render", "perception", "ATOMPLAN_WITH_PERCEPTION");
+  if (parsed(demo)) return c.demo ? c.demo(demo_opts) : missing("demo", "perception", "ATOMPLAN_WITH_PERCEPTION");
   return kExitBadInput;
 }
 

@@ -74,8 +74,8 @@ struct PlanOptions {
   std::string goal;
 };
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o);
-struct Extras;
-int run_plan(const PlanOptions& o, const Extras* extras);
+struct Components;
+int run_plan(const PlanOptions& o, const Components& components);
 // Plans a loaded task and prints the plan (the second half of run_plan).
 int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms);
 // A task from an Atomese domain and English facts and goal (files, or the
@@ -139,17 +139,28 @@ struct DemoOptions {
 CLI::App* add_demo_command(CLI::App& app, DemoOptions& o);
 int run_demo(const DemoOptions& o);
 
-// What the extras module adds (see main.cc).
-struct Extras {
-  int (*parse)(const ParseOptions&);
-  int (*shell)(const ShellOptions&);
-  int (*perceive)(const PerceiveOptions&);
-  int (*render)(const RenderOptions&);
-  int (*demo)(const DemoOptions&);
+// The subcommands of the optional components (CMake's ATOMPLAN_WITH_LANGUAGE
+// and ATOMPLAN_WITH_PERCEPTION), from their modules (main.cc): null where
+// the build leaves one out or its module cannot be loaded.
+struct Components {
+  // English (Link Grammar)
+  int (*parse)(const ParseOptions&) = nullptr;
+  int (*shell)(const ShellOptions&) = nullptr;
   Result<std::shared_ptr<planner::Task>> (*english_task)(const std::string&, const std::string&, const std::string&,
-                                                         int&);
+                                                         int&) = nullptr;
+  // Perception and acting (apriltag, cairo)
+  int (*perceive)(const PerceiveOptions&) = nullptr;
+  int (*render)(const RenderOptions&) = nullptr;
+  int (*demo)(const DemoOptions&) = nullptr;
+  std::string missing_why;  // why a module was not loaded, if one was wanted
 };
-// The command line; `extras` is null in the lean program.
-int run_app(int argc, char** argv, const Extras* extras);
+// The command line.
+int run_app(int argc, char** argv, const Components& components);
+
+// A file the program ships (a domain, an example), named as in the source
+// tree ("domains/manipulation.scm"): that path if it exists from the current
+// directory, else the installed copy (PREFIX/share/atomplan/...), else the
+// build's source tree; `path` itself when none has it (the error names it).
+std::string data_file(const std::string& path);
 
 }  // namespace atomplan::cli

@@ -158,7 +158,9 @@ int run_parse(const ParseOptions& o) {
   return code;
 }
 
-int run_shell(const ShellOptions& o) {
+int run_shell(const ShellOptions& options) {
+  ShellOptions o = options;
+  o.domain = data_file(o.domain);
   auto d = load_domain(o.domain);
   if (!d) {
     std::cerr << "atomplan: " << d.error().to_string() << "\n";

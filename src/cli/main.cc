@@ -1,45 +1,69 @@
-// atomplan: the program. Planning, Atomese and PDDL run here; the subcommands
-// that need Link Grammar, apriltag and cairo (parse, shell, plan --facts /
-// --goal, perceive, render, demo) are carried out by atomplan-extras, the
-// same command line linked with those libraries, installed beside this
-// program and executed in its place, so that planning starts without loading
-// some thirty shared libraries (as git runs its git-* helpers).
-#include <unistd.h>
+// atomplan: the program. Planning, Atomese and PDDL are here; the
+// subcommands of the optional components (English: parse, shell, plan
+// --facts/--goal; perception and acting: perceive, render, demo) are in
+// modules beside it, loaded by the commands that need them.
+#include <dlfcn.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <iostream>
+#include <string>
 #include <string_view>
+#include <system_error>
 
 #include "cli/commands.h"
-#include "util/memory.h"
 
 namespace {
 
-bool needs_extras(int argc, char** argv) {
+namespace fs = std::filesystem;
+using atomplan::cli::Components;
+
+// The command named on the command line, and whether it plans in English.
+std::string_view command_of(int argc, char** argv, bool& english) {
   int first = 1;
   while (first < argc && argv[first][0] == '-') ++first;  // global options come first
-  if (first >= argc) return false;
+  if (first >= argc) return {};
   const std::string_view cmd = argv[first];
-  if (cmd == "parse" || cmd == "shell" || cmd == "perceive" || cmd == "render" || cmd == "demo") return true;
-  if (cmd != "plan") return false;
-  for (int i = first + 1; i < argc; ++i) {
+  for (int i = first + 1; cmd == "plan" && i < argc; ++i) {
     const std::string_view a = argv[i];
-    if (a == "--facts" || a == "--goal" || a.rfind("--facts=", 0) == 0 || a.rfind("--goal=", 0) == 0) return true;
+    if (a == "--facts" || a == "--goal" || a.starts_with("--facts=") || a.starts_with("--goal=")) english = true;
   }
-  return false;
+  return cmd;
+}
+
+// Loads a component's module from beside the program (the build tree) or
+// from PREFIX/lib/atomplan; records why not in `why`.
+void load(const char* module, const char* entry, Components& c, std::string& why) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path places[] = {self.parent_path() / module, self.parent_path().parent_path() / ATOMPLAN_MODULE_DIR / module};
+  for (const fs::path& p : places) {
+    if (!fs::exists(p, ec)) continue;
+    void* lib = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (lib == nullptr) {
+      why = dlerror();
+      return;
+    }
+    auto add = reinterpret_cast<void (*)(Components*)>(dlsym(lib, entry));
+    if (add == nullptr) {
+      why = std::string(p) + " has no " + entry;
+      return;
+    }
+    add(&c);
+    return;
+  }
+  why = std::string(module) + " is not installed beside the program";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  atomplan::use_huge_pages_for_the_heap();
-  if (!needs_extras(argc, argv)) return atomplan::cli::run_app(argc, argv, nullptr);
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::string helper = (self.parent_path() / "atomplan-extras").string();
-  execv(helper.c_str(), argv);
-  std::cerr << "atomplan: cannot run " << helper << ": " << std::strerror(errno) << "\n";
-  return atomplan::cli::kExitBadInput;
+  bool english = false;
+  const std::string_view cmd = command_of(argc, argv, english);
+  Components components;
+  if (english || cmd == "parse" || cmd == "shell") {
+    load("atomplan-language.so", "atomplan_add_language", components, components.missing_why);
+  }
+  if (cmd == "perceive" || cmd == "render" || cmd == "demo") {
+    load("atomplan-perception.so", "atomplan_add_perception", components, components.missing_why);
+  }
+  return atomplan::cli::run_app(argc, argv, components);
 }

@@ -225,7 +225,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   return exit_code(r.status);
 }
 
-int run_plan(const PlanOptions& o, const Extras* extras) {
+int run_plan(const PlanOptions& o, const Components& components) {
   using Clock = std::chrono::steady_clock;
   const auto t_load = Clock::now();
   Result<std::shared_ptr<planner::Task>> loaded = Error{""};
@@ -238,12 +238,14 @@ int run_plan(const PlanOptions& o, const Extras* extras) {
       std::cerr << "atomplan: English problems need both --facts and --goal\n";
       return kExitBadInput;
     }
-    if (!extras) {
-      std::cerr << "atomplan: English problems need atomplan-extras (installed beside atomplan)\n";
+    if (components.english_task == nullptr) {
+      std::cerr << "atomplan: English problems need the English component, which is not available";
+      if (!components.missing_why.empty()) std::cerr << ": " << components.missing_why;
+      std::cerr << " (built with ATOMPLAN_WITH_LANGUAGE=ON?)\n";
       return kExitBadInput;
     }
     int code = kExitOk;
-    loaded = extras->english_task(o.domain, o.facts, o.goal, code);
+    loaded = components.english_task(o.domain, o.facts, o.goal, code);
     if (!loaded) return code;
   } else {
     if (o.problem.empty()) {

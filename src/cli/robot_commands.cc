@@ -95,7 +95,10 @@ int run_render(const RenderOptions& o) {
   return kExitOk;
 }
 
-int run_demo(const DemoOptions& o) {
+int run_demo(const DemoOptions& options) {
+  DemoOptions o = options;
+  o.example = data_file(o.example);
+  o.domain = data_file(o.domain);
   const fs::path ex(o.example);
   auto scene = perception::Scene::load((ex / "scene.scm").string());
   if (!scene) {

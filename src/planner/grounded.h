@@ -108,9 +108,8 @@ class GroundedTask {
   static bool holds(const std::uint64_t* bits, std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; }
 
  private:
-  explicit GroundedTask(const Task& task) : task_(task), lifted_(task) {}
+  explicit GroundedTask(const Task& task) : lifted_(task) {}
 
-  const Task& task_;
   LiftedSuccessorGenerator lifted_;  // for goals that are patterns with variables
   std::vector<Handle> facts_;
   absl::flat_hash_map<Handle, std::uint32_t> fact_id_;

@@ -33,8 +33,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/search.h"
-#include "planner/successors.h"
+#include "planner/reason.h"
+#include "planner/search_types.h"
 #include "planner/task.h"
 #include "util/stop.h"
 
@@ -50,7 +50,7 @@ struct PlanRequest {
   std::string alias;
   Engine engine = Engine::kAuto;
   bool symmetry = true;  // grounded engine: merge states that differ by interchangeable objects
-  int perimeter = GroundedBreadthFirstSearch::kDefaultPerimeter;  // grounded bfs (search.h)
+  int perimeter = kAutoPerimeter;  // grounded bfs: the goal perimeter's depth (0: none; search.h)
   bool improve = true;   // shorten and polish a satisficing search's plan, in the time left
 
   // Limits of this call. `seconds` counts every phase; `memory_bytes` what the

@@ -2,7 +2,8 @@
 //
 // SearchAlgorithm owns the limits (time, memory, expansions) and the
 // statistics once for all; an algorithm implements step(), one expansion,
-// returning a status. Two algorithms:
+// returning a status. The algorithms (the registry, search_factory.h, builds
+// them by name):
 //   - BreadthFirstSearch: graph search with duplicate detection over
 //     canonical states (sorted fluent lists); complete, and optimal in the
 //     number of actions. The goal test is done when a state is generated.
@@ -28,6 +29,7 @@
 #include <absl/container/flat_hash_set.h>
 
 #include "planner/goal_agenda.h"
+#include "planner/search_types.h"
 #include "planner/grounded.h"
 #include "planner/perimeter.h"
 #include "planner/heuristics.h"
@@ -38,33 +40,6 @@
 #include "util/stop.h"
 
 namespace atomplan::planner {
-
-enum class SearchStatus { kInProgress, kSolved, kUnsolvable, kTimeLimit, kMemoryLimit, kExpansionLimit, kInterrupted };
-std::string to_string(SearchStatus s);
-
-struct SearchLimits {
-  double seconds = 60;
-  // What the search holds: its own structures and the atoms it adds to the
-  // task's table (not the process's resident set: other threads' memory is
-  // not the search's).
-  std::size_t memory_bytes = std::size_t{4} << 30;
-  long long max_expansions = -1;  // negative: none
-  // Polled every step and inside long steps: a time limit over every phase
-  // (its deadline), a signal, or the caller ends the search (see util/stop.h).
-  const StopFlag* stop = nullptr;
-};
-
-struct SearchStatistics {
-  int best_h = -1;  // heuristic searches: the best h seen so far
-  long long expanded = 0;
-  long long generated = 0;
-  long long states = 0;  // distinct states stored (BFS) / nodes stored (paper)
-  long long evaluated = 0;  // best-first searches: states whose h was computed
-  double seconds = 0;
-  std::size_t peak_bytes = 0;  // the search's own data structures
-  int perimeter = 0;                 // grounded BFS: the goal perimeter's depth ...
-  std::size_t perimeter_states = 0;  // ... and its partial states
-};
 
 class SearchAlgorithm {
  public:
@@ -274,7 +249,7 @@ class GroundedBreadthFirstSearch : public SearchAlgorithm {
   // breadth-first search), or, with kAutoPerimeter, grown a level whenever
   // its deepest level is smaller than the layer of states about to be
   // expanded (bidirectional breadth-first search). The same plan length.
-  static constexpr int kAutoPerimeter = -1;
+  static constexpr int kAutoPerimeter = planner::kAutoPerimeter;
   static constexpr int kDefaultPerimeter = kAutoPerimeter;
   // The most partial states a level may hold, grown at the start or as
   // needed. Grown as needed, the perimeter deepens while its deepest level

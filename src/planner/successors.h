@@ -13,13 +13,6 @@
 
 namespace atomplan::planner {
 
-// One applicable grounded action: the action and a value per variable.
-struct Transition {
-  int action = -1;
-  std::vector<Handle> values;
-  bool operator==(const Transition&) const = default;
-};
-
 class SuccessorGenerator {
  public:
   virtual ~SuccessorGenerator() = default;

@@ -43,6 +43,14 @@ struct Action {
   std::vector<int> successors;   // actions that may follow (paper search); empty: any
 };
 
+// A plan step: an action of the task (an index into Task::actions) and the
+// values of its pattern's variables.
+struct Transition {
+  int action = -1;
+  std::vector<Handle> values;
+  bool operator==(const Transition&) const = default;
+};
+
 struct Task {
   std::shared_ptr<AtomSpace> kb;
   std::vector<Action> actions;

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# `cmake --install` into a fresh prefix, then, from a directory outside the
+# source tree: a program built against the installed copy with
+# find_package(atomplan) plans the installed example; the installed atomplan
+# runs its defaults (demo, shell) and --version; the man page is there.
+#   install_test.sh BUILD_DIR SOURCE_DIR
+set -uo pipefail
+build=$1 src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0 passes=0
+ok() { passes=$((passes+1)); }
+bad() { echo "FAIL $1"; fails=$((fails+1)); }
+prefix="$work/prefix"
+cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 && ok || { bad install; cat "$work/install.log"; }
+for f in bin/atomplan share/atomplan/domains/manipulation.scm share/atomplan/examples/paper-assembly/problem.scm \
+         include/atomplan/planner/planner.h share/man/man1/atomplan.1; do
+  [ -e "$prefix/$f" ] && ok || bad "installed $f"
+done
+ls "$prefix"/lib*/cmake/atomplan/atomplanConfig.cmake >/dev/null 2>&1 && ok || bad "the CMake package"
+# A consumer, configured and built against the installed copy only.
+cmake -S "$src/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+  >"$work/consumer.log" 2>&1 && cmake --build "$work/consumer" >>"$work/consumer.log" 2>&1 && ok ||
+  { bad "consumer build"; cat "$work/consumer.log"; }
+cd "$work"
+share="$prefix/share/atomplan"
+if "$work/consumer/consumer" "$share/domains/manipulation.scm" "$share/examples/paper-assembly/problem.scm" \
+    >"$work/out" 2>"$work/err"; then
+  [ "$(wc -l <"$work/out")" -eq 10 ] && ok || { bad "consumer plan length"; cat "$work/out"; }
+else
+  bad "consumer run"; cat "$work/err"
+fi
+"$prefix/bin/atomplan" --version >"$work/out" 2>&1 && grep -q "^atomplan [0-9]" "$work/out" && ok || bad "--version"
+"$prefix/bin/atomplan" plan "$share/domains/manipulation.scm" "$share/examples/paper-assembly/problem.scm" -q \
+  >"$work/out" 2>&1 && ok || { bad "installed plan"; cat "$work/out"; }
+# The defaults find the installed domain and example from any directory.
+if [ -e "$prefix/lib/atomplan/atomplan-perception.so" ] || ls "$prefix"/lib*/atomplan/atomplan-perception.so >/dev/null 2>&1; then
+  "$prefix/bin/atomplan" demo --out "$work/demo" >"$work/out" 2>&1 && ok || { bad "installed demo"; tail -5 "$work/out"; }
+  [ -s "$work/demo/storyboard.png" ] && ok || bad "demo storyboard"
+fi
+if ls "$prefix"/lib*/atomplan/atomplan-language.so >/dev/null 2>&1; then
+  printf 'SnapRing1 is on the workbench.\nshow\n' | "$prefix/bin/atomplan" shell >"$work/out" 2>&1 && ok ||
+    { bad "installed shell"; tail -5 "$work/out"; }
+  grep -q "SnapRing1" "$work/out" && ok || { bad "shell answer"; cat "$work/out"; }
+fi
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]
