@@ -55,10 +55,11 @@ test-clang: deps
 	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS) -LE slow
 
 # The core alone (no Link Grammar, apriltag or cairo): it builds and its tests
-# pass with a compiler, CMake and the small libraries; CI runs it.
+# pass with a compiler, CMake and the small libraries, and, as in a clone
+# without ../shared, what only ../shared has is skipped; CI runs it.
 test-core: deps
 	cmake -S . -B $(CORE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DATOMPLAN_WITH_LANGUAGE=OFF \
-	  -DATOMPLAN_WITH_PERCEPTION=OFF -DATOMPLAN_BENCH=OFF
+	  -DATOMPLAN_WITH_PERCEPTION=OFF -DATOMPLAN_BENCH=OFF -DATOMPLAN_SHARED_DIR=$(CURDIR)/tests/no-shared
 	cmake --build $(CORE_BUILD) -j $(JOBS)
 	ctest --test-dir $(CORE_BUILD) --output-on-failure -j $(JOBS) -LE slow
 

@@ -130,6 +130,12 @@ else
     passes=$((passes+1))
   }
   within D14-perimeter 8 4 "$bin" plan -q "$blocks/domain.pddl" "$blocks/track2/probblocks-50-0.pddl" --search bfs --time-limit 1
+  # The landmarks of ehc's goal agenda count against the limit too (issue 15: satellite p36 with
+  # --alias fast --time-limit 30 ran past 35 s); the IPC file is in ../shared only.
+  sat="$shared/benchmarks/ipc/satellite"
+  if [ -e "$sat/p36-HC-pfile16.pddl" ]; then
+    within D18-landmarks 6 4 "$bin" plan -q "$sat/domain.pddl" "$sat/p36-HC-pfile16.pddl" --alias fast --time-limit 2
+  fi
   within D14-grounding 8 4 "$bin" plan -q grounding-blowup-domain.pddl grounding-blowup-problem.pddl --time-limit 1 --memory-limit 100 &&
     contains D14-grounding "$tmp/err" "ended the grounding"
   awk 'BEGIN { printf "(define (problem big) (:domain t) (:objects"; for (i = 0; i < 20000; i++) printf " o%d", i;

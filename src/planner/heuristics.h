@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "planner/grounded.h"
+#include "util/stop.h"
 
 namespace atomplan::planner {
 
@@ -51,6 +52,8 @@ class Heuristic {
     return compute_for(child, bits);
   }
   virtual void forget(std::uint32_t /*id*/) {}
+  // A heuristic with a long set-up (lmcount's landmarks) polls this flag in it.
+  virtual void set_stop(const StopFlag* /*stop*/) {}
   virtual std::size_t bytes() const { return 0; }  // what it keeps per state
 
  protected:

@@ -43,7 +43,7 @@ std::vector<char> reachable_without(const GroundedTask& t, const std::vector<std
 
 }  // namespace
 
-LandmarkGraph LandmarkGraph::find(const GroundedTask& t, const std::uint64_t* init) {
+LandmarkGraph LandmarkGraph::find(const GroundedTask& t, const std::uint64_t* init, const StopFlag* stop) {
   const auto& ops = t.operators();
   std::vector<std::vector<std::uint32_t>> by_pre(t.num_facts());
   for (std::uint32_t o = 0; o < ops.size(); ++o) {
@@ -64,7 +64,7 @@ LandmarkGraph LandmarkGraph::find(const GroundedTask& t, const std::uint64_t* in
     return it->second;
   };
   for (std::uint32_t f : t.goal_facts()) add(f, true);
-  while (!open.empty()) {
+  while (!open.empty() && !stop_requested(stop)) {
     const std::uint32_t lm = open.front();
     open.pop_front();
     const std::uint32_t fact = g.facts[lm];
@@ -98,7 +98,7 @@ LandmarkCount::LandmarkCount(const GroundedTask& task) : task_(task) {}
 void LandmarkCount::prepare(const std::uint64_t* init) {
   if (prepared_) return;
   prepared_ = true;
-  graph_ = LandmarkGraph::find(task_, init);
+  graph_ = LandmarkGraph::find(task_, init, stop_);
   words_ = std::max<std::size_t>(1, (graph_.facts.size() + 63) / 64);
   absl::flat_hash_map<std::uint32_t, std::uint32_t> index;
   for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) index[graph_.facts[i]] = i;

@@ -31,8 +31,10 @@ struct LandmarkGraph {
   std::vector<std::vector<std::uint32_t>> parents;  // landmarks ordered before i
   std::vector<char> is_goal;
 
-  // Landmarks of reaching the goal from `init`.
-  static LandmarkGraph find(const GroundedTask& task, const std::uint64_t* init);
+  // Landmarks of reaching the goal from `init`. A landmark costs a relaxed
+  // reachability over every operator; a `stop` ends the search for more (the
+  // landmarks found so far are landmarks still; some orderings may be missing).
+  static LandmarkGraph find(const GroundedTask& task, const std::uint64_t* init, const StopFlag* stop = nullptr);
 };
 
 class LandmarkCount : public Heuristic {
@@ -44,6 +46,7 @@ class LandmarkCount : public Heuristic {
   void on_initial(std::uint32_t id, const std::uint64_t* bits) override;
   void on_reach(std::uint32_t parent, std::uint32_t child, bool fresh, const std::uint64_t* child_bits) override;
   int compute_for(std::uint32_t id, const std::uint64_t* bits) override;
+  void set_stop(const StopFlag* stop) override { stop_ = stop; }
   std::size_t size() const { return graph_.facts.size(); }
 
  private:
@@ -54,6 +57,7 @@ class LandmarkCount : public Heuristic {
   bool holds(const std::uint64_t* bits, std::uint32_t fact) const { return (bits[fact / 64] >> (fact % 64)) & 1U; }
 
   const GroundedTask& task_;
+  const StopFlag* stop_ = nullptr;
   bool prepared_ = false;
   LandmarkGraph graph_;
   std::vector<std::vector<std::uint32_t>> children_;  // landmarks ordered after i

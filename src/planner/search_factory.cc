@@ -132,6 +132,7 @@ Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, con
   for (const std::string& name : spec.heuristics) {
     auto h = make_heuristic(name, *g);
     if (!h) return h.error();
+    h.value()->set_stop(c.limits.stop);
     hs.push_back(std::move(h.value()));
   }
   const std::string& first = spec.heuristics[0];
@@ -145,12 +146,16 @@ Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, con
   // The hill-climbing falls back on gbfs with h and landmarks, as LAMA.
   auto fallback = std::make_unique<GroundedBestFirstSearch>(c.task, *g, c.limits, Kind::kGreedy,
                                                             std::move(make_heuristic(first, *g).value()), c.symmetries);
-  if (g->goal_is_ground()) fallback->add_heuristic(std::move(make_heuristic("lmcount", *g).value()));
+  if (g->goal_is_ground()) {
+    auto lmcount = std::move(make_heuristic("lmcount", *g).value());
+    lmcount->set_stop(c.limits.stop);
+    fallback->add_heuristic(std::move(lmcount));
+  }
   auto ehc = std::make_unique<GroundedHillClimbing>(c.task, *g, c.limits, std::move(hs[0]), std::move(fallback),
                                                     c.symmetries);
   if (g->goal_is_ground()) {
     const std::vector<std::uint64_t> init = g->pack(c.task.initial);
-    ehc->set_agenda(landmark_agenda(*g, LandmarkGraph::find(*g, init.data()), init.data()));
+    ehc->set_agenda(landmark_agenda(*g, LandmarkGraph::find(*g, init.data(), c.limits.stop), init.data()));
   }
   if (spec.algorithm == "ehc") return Ptr(std::move(ehc));
   if (spec.algorithm == "anytime") {
