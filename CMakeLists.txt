@@ -69,7 +69,15 @@ add_library(atomplan_core SHARED
   src/planner/mutexes.cc
   src/planner/perimeter.cc
   src/planner/heuristics.cc
-  src/planner/search.cc
+  src/planner/search/search_algorithm.cc
+  src/planner/search/state_registry.cc
+  src/planner/search/breadth_first.cc
+  src/planner/search/paper.cc
+  src/planner/search/packed_states.cc
+  src/planner/search/grounded_bfs.cc
+  src/planner/search/best_first.cc
+  src/planner/search/hill_climbing.cc
+  src/planner/search/anytime.cc
   src/planner/search_factory.cc
   src/planner/plan_shortening.cc
   src/planner/landmarks.cc

@@ -1,0 +1,45 @@
+#include "planner/search/anytime.h"
+
+#include <algorithm>
+
+#include "planner/plan_shortening.h"
+#include "planner/search/best_first.h"
+
+namespace atomplan::planner {
+
+AnytimeSearch::AnytimeSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                             std::unique_ptr<SearchAlgorithm> first, HeuristicMaker make_h,
+                             const ObjectSymmetries* symmetries, std::vector<int> weights)
+    : SearchAlgorithm(task, limits),
+      gt_(grounded),
+      current_(std::move(first)),
+      make_h_(std::move(make_h)),
+      symmetries_(symmetries),
+      weights_(std::move(weights)) {}
+
+SearchStatus AnytimeSearch::step() {
+  if (!current_) return plan_.empty() ? SearchStatus::kUnsolvable : SearchStatus::kSolved;
+  SearchStatus s = current_->advance();
+  combine_statistics(done_, current_->statistics());
+  if (s == SearchStatus::kInProgress) return s;
+  done_.expanded = stats_.expanded;
+  done_.generated = stats_.generated;
+  done_.states = stats_.states;
+  if (s == SearchStatus::kSolved && (plan_.empty() || current_->plan().size() < plan_.size())) {
+    plan_ = shorten_plan(gt_, task_, current_->plan());  // a tighter bound for the next search
+    ++improvements_;
+    if (on_plan_) on_plan_(plan_, stats_);
+  } else if (plan_.empty()) {
+    return s;  // no first plan: as the first search says
+  }
+  current_.reset();
+  if (next_weight_ >= weights_.size() || plan_.size() <= 1) return SearchStatus::kSolved;
+  auto next = std::make_unique<GroundedBestFirstSearch>(task_, gt_, limits_, GroundedBestFirstSearch::Kind::kAStar,
+                                                        make_h_(), symmetries_);
+  next->set_weight(weights_[next_weight_++]);
+  next->set_bound(static_cast<std::uint32_t>(plan_.size()));
+  current_ = std::move(next);
+  return SearchStatus::kInProgress;
+}
+
+}  // namespace atomplan::planner

@@ -1,0 +1,46 @@
+// AnytimeSearch: a first plan, then weighted A* for shorter ones (LAMA).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "planner/grounded.h"
+#include "planner/heuristics.h"
+#include "planner/search/search_algorithm.h"
+#include "planner/symmetry.h"
+
+namespace atomplan::planner {
+
+// An anytime search, as LAMA: a first plan from `first`, then weighted A*
+// searches (weights 5, 3, 2, 1 by default) that look only for shorter plans,
+// until the last one ends or a limit is reached; the best plan is kept and
+// reported through on_plan as it improves.
+class AnytimeSearch : public SearchAlgorithm {
+ public:
+  using HeuristicMaker = std::function<std::unique_ptr<Heuristic>()>;
+  AnytimeSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<SearchAlgorithm> first,
+                HeuristicMaker make_h, const ObjectSymmetries* symmetries, std::vector<int> weights = {5, 3, 2, 1});
+  void set_on_plan(std::function<void(const std::vector<Transition>&, const SearchStatistics&)> f) {
+    on_plan_ = std::move(f);
+  }
+  int improvements() const { return improvements_; }
+
+ protected:
+  SearchStatus step() override;
+  std::size_t memory_bytes() const override { return current_ ? current_->memory() : 0; }
+  SearchStatus at_limit(SearchStatus limit) override { return plan_.empty() ? limit : SearchStatus::kSolved; }
+
+ private:
+  GroundedTask& gt_;
+  std::unique_ptr<SearchAlgorithm> current_;
+  HeuristicMaker make_h_;
+  const ObjectSymmetries* symmetries_;
+  std::vector<int> weights_;
+  std::size_t next_weight_ = 0;
+  SearchStatistics done_;  // of the searches that ended
+  int improvements_ = 0;
+  std::function<void(const std::vector<Transition>&, const SearchStatistics&)> on_plan_;
+};
+
+}  // namespace atomplan::planner

@@ -1,0 +1,200 @@
+#include "planner/search/best_first.h"
+
+#include <algorithm>
+
+namespace atomplan::planner {
+
+GroundedBestFirstSearch::GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
+                                                 Kind kind, std::unique_ptr<Heuristic> h,
+                                                 const ObjectSymmetries* symmetries)
+    : SearchAlgorithm(task, limits), gt_(grounded), kind_(kind), states_(grounded.words(), symmetries) {
+  hs_.push_back(std::move(h));
+}
+
+void GroundedBestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, int h) {
+  int key = kind_ == Kind::kAStar ? static_cast<int>(g) + weight_ * h : h;
+  q.push(Entry{key, h, g, id});
+}
+
+SearchStatus GroundedBestFirstSearch::step() {
+  if (kind_ == Kind::kGreedy) return greedy_step();
+  Heuristic& h0 = *hs_[0];
+  if (!started_) {
+    started_ = true;
+    hs_.resize(1);
+    queues_.resize(1);
+    std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
+    std::copy(init.begin(), init.end(), states_.scratch());
+    states_.insert(0, 0);
+    stats_.states = 1;
+    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
+    for (auto& h : hs_) {
+      if (h->path_dependent()) h->on_initial(0, states_.bits(0));
+    }
+    int h = h0.compute_for(0, states_.bits(0));
+    ++stats_.evaluated;
+    if (h == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
+    stats_.best_h = h;
+    g_of_.push_back(0);
+    closed_.push_back(0);
+    h_of_.push_back(h);
+    push(queues_[0], 0, 0, h);
+  }
+  Queue& q = queues_[0];
+  if (q.empty()) return SearchStatus::kUnsolvable;
+  Entry e = q.top();
+  q.pop();
+  if (closed_[e.id] || e.g != g_of_[e.id]) return SearchStatus::kInProgress;  // stale entry
+  closed_[e.id] = 1;
+  if (gt_.is_goal(states_.bits(e.id))) {
+    plan_ = states_.path(e.id, gt_);
+    return SearchStatus::kSolved;
+  }
+  ++stats_.expanded;
+  gt_.applicable_operators(states_.bits(e.id), applicable_);
+  const std::vector<std::uint32_t> ops = applicable_;
+  for (std::uint32_t o : ops) {
+    ++stats_.generated;
+    gt_.apply(o, states_.bits(e.id), states_.scratch());
+    const std::uint32_t g = e.g + 1;
+    if (g >= bound_) continue;
+    auto [sid, fresh] = states_.insert(e.id, o);
+    if (fresh) {
+      g_of_.push_back(g);
+      closed_.push_back(0);
+      h_of_.push_back(-1);
+    }
+    if (!fresh) {
+      // A shorter path, to an open state or (LM-cut being admissible but not
+      // consistent) to a closed one, which is reopened as Fast Downward's A*
+      // does: the plans stay optimal.
+      if (g < g_of_[sid]) {
+        g_of_[sid] = g;
+        closed_[sid] = 0;
+        states_.set_parent(sid, e.id, o);
+        int h = h_of_[sid];  // h depends on the state alone: computed once
+        if (h < 0) {
+          h = h0.compute_for(sid, states_.bits(sid));
+          ++stats_.evaluated;
+          h_of_[sid] = h;
+        }
+        if (h != Heuristic::kInfinity) push(queues_[0], sid, g, h);
+      }
+      continue;
+    }
+    ++stats_.states;
+    int h = h0.compute_child(e.id, o, sid, states_.bits(sid));
+    ++stats_.evaluated;
+    h_of_[sid] = h;
+    if (h == Heuristic::kInfinity || (h0.admissible() && g + static_cast<std::uint32_t>(h) >= bound_)) {
+      h0.forget(sid);  // a dead end, even relaxed, or it cannot beat the bound: never expanded
+      continue;
+    }
+    if (stats_.best_h < 0 || h < stats_.best_h) stats_.best_h = h;
+    push(queues_[0], sid, g, h);
+  }
+  h0.forget(e.id);  // its children have their h
+  return SearchStatus::kInProgress;
+}
+
+// Greedy best-first search evaluates lazily, as LAMA does: a state's h values
+// (and preferred operators) are computed when it is expanded, and its
+// successors wait in the open lists under their parent's values, as (parent,
+// operator) pairs: a successor becomes a state only when it is taken from a
+// list, so that only expanded states are stored (on 100 blocks, a state is
+// 1.3 KB and an expansion has ~20 successors). A goal is still seen when it
+// is generated.
+void GroundedBestFirstSearch::push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h) {
+  q.push(Entry{h, h, g, parent, op});
+}
+
+std::size_t GroundedBestFirstSearch::memory_bytes() const {
+  std::size_t b = states_.bytes() + g_of_.capacity() * 12;
+  for (const auto& h : hs_) b += h->bytes();
+  for (const Queue& q : queues_) b += q.size() * sizeof(Entry);
+  return b;
+}
+
+SearchStatus GroundedBestFirstSearch::greedy_step() {
+  std::uint32_t id = 0, g = 0;
+  if (!started_) {
+    started_ = true;
+    queues_.resize(2 * hs_.size());
+    priority_.assign(queues_.size(), 0);
+    best_.assign(hs_.size(), Heuristic::kInfinity);
+    h_values_.resize(hs_.size());
+    std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
+    std::copy(init.begin(), init.end(), states_.scratch());
+    states_.insert(0, 0);
+    stats_.states = 1;
+    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
+    if (gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
+    for (auto& h : hs_) {
+      if (h->path_dependent()) h->on_initial(0, states_.bits(0));
+    }
+  } else {
+    // Alternate between the lists as Fast Downward does: take from the one
+    // with the lowest priority counter; progress boosts the preferred lists.
+    std::size_t qi = queues_.size();
+    for (std::size_t i = 0; i < queues_.size(); ++i) {
+      if (!queues_[i].empty() && (qi == queues_.size() || priority_[i] < priority_[qi])) qi = i;
+    }
+    if (qi == queues_.size()) return SearchStatus::kUnsolvable;
+    ++priority_[qi];
+    const Entry e = queues_[qi].top();
+    queues_[qi].pop();
+    gt_.apply(e.op, states_.bits(e.id), states_.scratch());
+    auto [sid, fresh] = states_.insert(e.id, e.op);
+    if (!fresh) return SearchStatus::kInProgress;  // reached before: expanded, or a dead end
+    ++stats_.states;
+    id = sid;
+    g = e.g;
+    for (auto& h : hs_) {
+      if (h->path_dependent()) h->on_reach(e.id, id, true, states_.bits(id));
+    }
+  }
+  const std::uint64_t* bits = states_.bits(id);
+  bool progress = false;
+  preferred_.clear();
+  for (std::size_t i = 0; i < hs_.size(); ++i) {
+    const int h = hs_[i]->compute_for(id, bits);
+    hs_[i]->forget(id);  // nothing of it is asked for again (lazy search evaluates each state once)
+    ++stats_.evaluated;
+    if (h == Heuristic::kInfinity) {  // a dead end, even relaxed
+      if (id == 0) return SearchStatus::kUnsolvable;
+      return SearchStatus::kInProgress;
+    }
+    h_values_[i] = h;
+    if (h < best_[i]) {
+      progress = progress || best_[i] != Heuristic::kInfinity;
+      best_[i] = h;
+    }
+    preferred_.insert(preferred_.end(), hs_[i]->preferred().begin(), hs_[i]->preferred().end());
+  }
+  if (progress) {
+    for (std::size_t i = 1; i < queues_.size(); i += 2) priority_[i] -= kBoost;  // trust the preferred operators
+  }
+  stats_.best_h = best_[0];
+  std::sort(preferred_.begin(), preferred_.end());
+  ++stats_.expanded;
+  if (g + 1 >= bound_) return SearchStatus::kInProgress;  // no successor can beat the bound
+  gt_.applicable_operators(bits, applicable_);
+  for (std::uint32_t o : applicable_) {
+    ++stats_.generated;
+    gt_.apply(o, states_.bits(id), states_.scratch());
+    if (gt_.is_goal(states_.scratch())) {
+      const std::uint32_t sid = states_.insert(id, o).first;
+      ++stats_.states;
+      plan_ = states_.path(sid, gt_);
+      return SearchStatus::kSolved;
+    }
+    const bool is_preferred = std::binary_search(preferred_.begin(), preferred_.end(), o);
+    for (std::size_t i = 0; i < hs_.size(); ++i) {
+      push_successor(queues_[2 * i], id, o, g + 1, h_values_[i]);
+      if (is_preferred) push_successor(queues_[2 * i + 1], id, o, g + 1, h_values_[i]);
+    }
+  }
+  return SearchStatus::kInProgress;
+}
+
+}  // namespace atomplan::planner

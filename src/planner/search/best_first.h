@@ -1,0 +1,82 @@
+// GroundedBestFirstSearch: A*, weighted A* and greedy best-first search.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <vector>
+
+#include "planner/grounded.h"
+#include "planner/heuristics.h"
+#include "planner/search/packed_states.h"
+#include "planner/search/search_algorithm.h"
+#include "planner/symmetry.h"
+
+namespace atomplan::planner {
+
+// Best-first search on packed states with a heuristic: A* (f = g + h, the
+// goal tested at expansion; optimal with an admissible h: a closed state
+// reached by a shorter path is reopened, since LM-cut is not consistent) or
+// greedy best-first (h alone, lazy as LAMA's: successors wait under their
+// parent's h as (parent, operator) pairs and become states when taken, so
+// only expanded states are stored; the goal is tested when a state is
+// generated; with preferred operators, which h_FF gives, their successors
+// also go to a second open list that is taken from in turn).
+class GroundedBestFirstSearch : public SearchAlgorithm {
+ public:
+  enum class Kind { kAStar, kGreedy };
+  GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, Kind kind,
+                          std::unique_ptr<Heuristic> h, const ObjectSymmetries* symmetries = nullptr);
+  // A*: f = g + weight * h (weighted A* for weight > 1).
+  void set_weight(int weight) { weight_ = weight; }
+  // Only plans shorter than `bound` steps: longer paths are pruned.
+  void set_bound(std::uint32_t bound) { bound_ = bound; }
+  // Search from this packed state instead of the initial one.
+  void set_start(std::vector<std::uint64_t> start) { start_ = std::move(start); }
+  // Greedy search: one more heuristic, with open lists of its own that the
+  // search alternates with (as LAMA alternates h_FF and landmarks).
+  void add_heuristic(std::unique_ptr<Heuristic> h) { hs_.push_back(std::move(h)); }
+
+ protected:
+  SearchStatus step() override;
+  std::size_t memory_bytes() const override;
+
+ private:
+  // A*: a state (id) and its g and h. Greedy search: a successor not yet
+  // made, the operator op applied to the state id, under id's h.
+  struct Entry {
+    int key, h;
+    std::uint32_t g, id, op = 0;
+    bool operator>(const Entry& o) const {
+      if (key != o.key) return key > o.key;
+      if (h != o.h) return h > o.h;
+      if (id != o.id) return id > o.id;
+      return op > o.op;
+    }
+  };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+  void push(Queue& q, std::uint32_t id, std::uint32_t g, int h);
+  void push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h);
+  SearchStatus greedy_step();
+
+  GroundedTask& gt_;
+  Kind kind_;
+  int weight_ = 1;
+  std::uint32_t bound_ = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint64_t> start_;
+  std::vector<std::unique_ptr<Heuristic>> hs_;  // hs_[0] is the search's; greedy search may have more
+  PackedStates states_;
+  std::vector<std::uint32_t> g_of_;
+  std::vector<int> h_of_;  // A*: each state's h (-1: not computed)
+  std::vector<char> closed_;
+  std::vector<Queue> queues_;        // per heuristic i: 2i all successors, 2i + 1 preferred ones
+  std::vector<long long> priority_;  // per queue: taken from when lowest
+  std::vector<int> best_;            // per heuristic: the best h expanded
+  std::vector<int> h_values_;
+  std::vector<std::uint32_t> applicable_, preferred_;
+  bool started_ = false;
+  static constexpr long long kBoost = 1000;
+};
+
+}  // namespace atomplan::planner

@@ -1,0 +1,92 @@
+// GroundedHillClimbing: FF's enforced hill-climbing over a goal agenda.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "planner/goal_agenda.h"
+#include "planner/grounded.h"
+#include "planner/heuristics.h"
+#include "planner/search/packed_states.h"
+#include "planner/search/search_algorithm.h"
+#include "planner/symmetry.h"
+
+namespace atomplan::planner {
+
+// Enforced hill-climbing (Hoffmann & Nebel's FF): from the current state, a
+// breadth-first search over the heuristic's preferred ("helpful") operators
+// until a state with a lower h appears, which becomes the current state;
+// its path joins the plan. A phase that runs dry retries with every
+// operator. When that fails too, or a phase exceeds its budget of
+// expansions (a wide plateau), the given complete search (a greedy
+// best-first search) takes over from the initial state: complete, fast where
+// h_FF guides well, and with short plans.
+class GroundedHillClimbing : public SearchAlgorithm {
+ public:
+  GroundedHillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<Heuristic> h,
+                       std::unique_ptr<SearchAlgorithm> fallback, const ObjectSymmetries* symmetries = nullptr);
+  bool fell_back() const { return falling_back_; }
+  // Climb towards the first entry of a goal agenda (goal_agenda.h), then
+  // the first two, and so on; ignored if the heuristic cannot take goals.
+  void set_agenda(std::vector<std::vector<std::uint32_t>> agenda);
+  // The same, where an entry also names landmarks: the climb aims at them
+  // with the entry's goals, and a state that reaches one of them is a step
+  // forward (the landmark is then dropped from the aim).
+  void set_agenda(Agenda agenda);
+  std::size_t agenda_entries() const { return agenda_.size(); }
+
+ protected:
+  SearchStatus step() override;
+  std::size_t memory_bytes() const override;
+
+ private:
+  void start_phase(const std::uint64_t* root);
+  // Whether `bits` is at the current goal: the agenda's prefix (its entry's
+  // landmarks all reached), or the task's goal.
+  bool at_current_goal(const std::uint64_t* bits);
+  // The facts of the states on a path just added to the plan (and of `bits`).
+  void note_reached(std::uint32_t sid);
+  // Whether `bits` reaches a landmark of the entry not reached yet.
+  bool reaches_pending(const std::uint64_t* bits) const;
+  // The heuristic's goal: the entries' goals and the landmarks still pending.
+  void aim();
+  // Moves on through the agenda while `bits` is at its current goal; true
+  // when `bits` is at the task's goal.
+  bool advance_agenda(const std::uint64_t* bits);
+
+  GroundedTask& gt_;
+  std::unique_ptr<Heuristic> h_;
+  const ObjectSymmetries* symmetries_;
+  std::unique_ptr<PackedStates> phase_;              // this phase's states, from its root
+  std::vector<std::vector<std::uint32_t>> helpful_;  // per phase state
+  std::vector<int> phase_h_;                         // per phase state: its h
+  // A plateau wider than the budget: the phase goes on best-first (lowest h,
+  // then first reached) until a better state turns up, for at most two
+  // thirds of the time limit (or kPlateauBudget expansions), before the
+  // fallback.
+  std::priority_queue<std::pair<int, std::uint32_t>, std::vector<std::pair<int, std::uint32_t>>, std::greater<>>
+      plateau_;
+  bool on_plateau_ = false;
+  std::size_t plateau_expanded_ = 0;
+  double plateau_started_ = 0;  // seconds
+  std::size_t next_ = 0;
+  int best_h_ = 0;
+  bool all_operators_ = false;  // the retry of a phase that ran dry
+  bool started_ = false;
+  std::vector<std::uint32_t> applicable_;
+  std::unique_ptr<SearchAlgorithm> fallback_;
+  bool falling_back_ = false;
+  SearchStatistics before_fallback_;
+  std::vector<std::vector<std::uint32_t>> agenda_, agenda_landmarks_;
+  std::size_t entry_ = 0;              // the agenda's current entry
+  std::vector<std::uint32_t> subgoal_;  // the goals of entries 0..entry_
+  std::vector<std::uint32_t> pending_;  // the entry's landmarks not reached yet
+  std::vector<std::uint64_t> reached_;  // the facts true somewhere on the plan so far
+  static constexpr std::size_t kPhaseBudget = 2000;     // expansions, breadth-first
+  static constexpr std::size_t kPlateauBudget = 1000000;  // then best-first
+};
+
+}  // namespace atomplan::planner

@@ -1,0 +1,56 @@
+// SearchAlgorithm: the base of every search. It owns the limits (time, memory,
+// expansions, the stop flag) and the statistics once for all; an algorithm
+// implements step(), one expansion, returning a status.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "planner/search_types.h"
+#include "planner/task.h"
+
+namespace atomplan::planner {
+
+class SearchAlgorithm {
+ public:
+  SearchAlgorithm(const Task& task, SearchLimits limits) : task_(task), limits_(limits) {}
+  virtual ~SearchAlgorithm() = default;
+
+  SearchStatus run();
+  // One step without the limits (for searches made of other searches).
+  SearchStatus advance() { return step(); }
+  std::size_t memory() const { return memory_bytes(); }
+  const std::vector<Transition>& plan() const { return plan_; }
+  const SearchStatistics& statistics() const { return stats_; }
+  // Called about once a second during run().
+  void set_progress(std::function<void(const SearchStatistics&)> f) { progress_ = std::move(f); }
+  // Whether run() ended at a limit or a stop (an anytime search then reports
+  // its best plan as solved).
+  bool ended_at_limit() const { return ended_at_limit_; }
+
+ protected:
+  virtual SearchStatus step() = 0;
+  virtual std::size_t memory_bytes() const = 0;
+  // What a limit ends with: by default, no plan; an anytime search keeps
+  // the best it has.
+  virtual SearchStatus at_limit(SearchStatus limit) { return limit; }
+  // For searches made of others: these statistics are `done` plus `sub`'s.
+  void combine_statistics(const SearchStatistics& done, const SearchStatistics& sub) {
+    stats_.expanded = done.expanded + sub.expanded;
+    stats_.generated = done.generated + sub.generated;
+    stats_.states = done.states + sub.states;
+    stats_.evaluated = done.evaluated + sub.evaluated;
+    stats_.best_h = sub.best_h;
+  }
+
+  const Task& task_;
+  SearchLimits limits_;
+  SearchStatistics stats_;
+  std::vector<Transition> plan_;
+
+ private:
+  std::function<void(const SearchStatistics&)> progress_;
+  bool ended_at_limit_ = false;
+};
+
+}  // namespace atomplan::planner
