@@ -148,7 +148,28 @@ check plan-exported 0 "$bin" plan "$tmp/pddl/domain.pddl" "$tmp/pddl/problem.pdd
 check export-choice 2 "$bin" export-pddl "$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm" "$tmp/choice"
 contains export-choice "$tmp/err" "ChoiceLink"
 
+# The optional components (ATOMPLAN_WITH_LANGUAGE, ATOMPLAN_WITH_PERCEPTION): a build without one says so.
+have() {  # have COMMAND...: the command runs, or says its component is not available (exit 2)
+  "$bin" "$@" >"$tmp/probe" 2>&1
+  if grep -q "component, which is not available" "$tmp/probe"; then return 1; fi
+  return 0
+}
+have_language=1; have parse "x" || have_language=0
+have_perception=1; have render /dev/null -o /dev/null || have_perception=0
+if [ "$have_language" = 0 ]; then
+  check parse-missing 2 "$bin" parse "SnapRing1 is on SnapRing2."
+  contains parse-missing "$tmp/err" "needs the English component"
+  check plan-english-missing 2 "$bin" plan "$dom" --facts "$src/examples/paper-assembly/facts.txt" --goal "x"
+  echo "skipped: the English tests (this build has no English component)"
+fi
+if [ "$have_perception" = 0 ]; then
+  check demo-missing 2 "$bin" demo
+  contains demo-missing "$tmp/err" "needs the perception component"
+  echo "skipped: the perception tests (this build has no perception component)"
+fi
+
 # English.
+if [ "$have_language" = 1 ]; then
 check parse-help 0 "$bin" parse --help && contains parse-help "$tmp/out" "--json"
 check parse-fact 0 "$bin" parse "SnapRing1 is on SnapRing2."
 contains parse-fact "$tmp/out" '(EvaluationLink (PredicateNode "on") (ListLink (ConceptNode "SnapRing1") (ConceptNode "SnapRing2")))'
@@ -199,8 +220,10 @@ contains shell-script "$tmp/saved.scm" '(ConceptNode "Gear7")'
 if grep -q "Noted: clear" "$tmp/out"; then echo "FAIL shell went on after quit"; fails=$((fails+1)); else passes=$((passes+1)); fi
 printf 'load %s\nWhere is Gear7?\n' "$tmp/saved.scm" | "$bin" shell "$dom" >"$tmp/out" 2>&1
 contains shell-load "$tmp/out" "Gear7 is on Shaft2."
+fi
 
 # Perception, pictures and the whole loop.
+if [ "$have_perception" = 1 ]; then
 scene="$src/examples/paper-assembly/scene.scm"
 check render-camera 0 "$bin" render "$paper" --camera "$scene" -o "$tmp/camera.png" --noise 4 --rotation 10 --seed 5
 check perceive 0 "$bin" perceive "$tmp/camera.png" --scene "$scene"
@@ -224,6 +247,7 @@ contains demo-report "$tmp/demo/report.md" "![storyboard](storyboard.png)"
 [ "$rc" -eq 0 ] && passes=$((passes+1)) || { echo "FAIL demo with faults exit $rc"; fails=$((fails+1)); }
 contains demo-faults "$tmp/out" "plan anew"
 check demo-bad-rate 2 "$bin" demo --fault-rate 2
+fi
 
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

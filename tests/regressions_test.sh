@@ -45,6 +45,10 @@ check fuzz-pddl-bracket 2 "$bin" plan -q "$fz/pddl-stray-bracket-domain.pddl" "$
   contains fuzz-pddl-bracket "$tmp/err" "pddl-stray-bracket-domain.pddl:2:11: unexpected ']' with no matching opening bracket"
 check fuzz-plan-bracket 2 "$bin" validate "$src/domains/manipulation.scm" "$src/examples/paper-assembly/problem.scm" \
   "$fz/plan-stray-bracket.plan" && contains fuzz-plan-bracket "$tmp/err" "plan-stray-bracket.plan:2:38:"
+# (The English finds need the English component; a build without it says so.)
+"$bin" parse "x" >"$tmp/probe" 2>&1
+if grep -q "component, which is not available" "$tmp/probe"; then have_components=0; else have_components=1; fi
+if [ "$have_components" = 1 ]; then
 check fuzz-english-nul 1 "$bin" parse - <"$fz/english-nul-bytes.txt" && contains fuzz-english-nul "$tmp/out" "control character"
 "$bin" parse - <"$fz/english-and-in-name.txt" >"$tmp/out" 2>&1
 if grep -q "andSnapRing\|andBearing\|andRecirc" "$tmp/out"; then echo "FAIL fuzz-english-and: a name made of 'and'"; fails=$((fails+1)); else passes=$((passes+1)); fi
@@ -52,11 +56,13 @@ if grep -q "andSnapRing\|andBearing\|andRecirc" "$tmp/out"; then echo "FAIL fuzz
 if grep -qi "Sesnapring1" "$tmp/out"; then echo "FAIL fuzz-english-order: a name out of the written order"; fails=$((fails+1)); else passes=$((passes+1)); fi
 "$bin" parse - <"$fz/english-list-in-rest.txt" >"$tmp/out" 2>&1
 if grep -q "Geaacerar\|Nutar" "$tmp/out"; then echo "FAIL fuzz-english-list-rest: a name made across a list"; fails=$((fails+1)); else passes=$((passes+1)); fi
+fi
 printf ']\n' >"$tmp/bracket.scm"
 check fuzz-atomese-bracket 2 "$bin" run "$tmp/bracket.scm" && contains fuzz-atomese-bracket "$tmp/err" "bracket.scm:1:1: unexpected ']'"
 
 # ---- The defects of ../shared/regressions/inputs (README there).
 reg="$shared/regressions/inputs"
+[ "$have_components" = 0 ] && { echo "skipped: $reg (it needs every component; this build lacks one)"; reg=/nonexistent; }
 if [ ! -d "$reg" ]; then
   echo "skipped: $reg is absent (../shared beside the project)"; skipped=1
 else
