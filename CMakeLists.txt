@@ -69,6 +69,9 @@ add_library(atomplan_core SHARED
   src/planner/mutexes.cc
   src/planner/perimeter.cc
   src/planner/heuristics.cc
+  src/planner/heuristics/blind.cc
+  src/planner/heuristics/relaxed.cc
+  src/planner/heuristics/lmcut.cc
   src/planner/search/search_algorithm.cc
   src/planner/search/state_registry.cc
   src/planner/search/breadth_first.cc

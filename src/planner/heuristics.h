@@ -7,12 +7,15 @@
 // relaxed plan from h_add's best supporters and reports its operators that
 // apply in the state as preferred. h_max is admissible (and consistent);
 // h_add and h_FF are not. All need a goal without variables.
+//
+// This header holds the interface and the registry (one entry a heuristic:
+// name, documentation, properties, factory); the heuristics are one a file
+// in planner/heuristics/ (blind, relaxed: h_max/h_add/h_FF, lmcut) and
+// landmarks.h (lmcount).
 #pragma once
 
-#include <functional>
-#include <memory>
-
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>

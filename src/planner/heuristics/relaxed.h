@@ -1,0 +1,14 @@
+// h_max, h_add and h_FF: the delete relaxation (h_max admissible; h_FF with preferred operators).
+#pragma once
+
+#include <memory>
+
+#include "planner/heuristics.h"
+
+namespace atomplan::planner {
+
+enum class RelaxedKind { kMax, kAdd, kFF };
+// kMax: the costliest goal fact; kAdd: the sum of their costs; kFF: a relaxed plan's length.
+std::unique_ptr<Heuristic> make_relaxed(const GroundedTask& task, RelaxedKind kind);
+
+}  // namespace atomplan::planner
