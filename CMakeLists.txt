@@ -130,7 +130,7 @@ if(ATOMPLAN_WITH_PERCEPTION)
     src/perception/scene.cc
     src/perception/camera.cc
     src/perception/perception.cc
-    src/robot/executor.cc
+    src/robot/manipulator.cc
     src/robot/loop.cc
     src/pictures/pictures.cc
   )

@@ -40,11 +40,7 @@ long peak_kb() {
   return u.ru_maxrss;
 }
 
-atomese::Evaluator::Executor exec() {
-  return [](atomspace::AtomSpace& s, atomspace::Handle h, bool ev) {
-    return ev ? query::evaluate(s, h) : query::execute(s, h);
-  };
-}
+atomese::Evaluator::CogExecute exec() { return query::cog_execute(); }
 
 }  // namespace
 

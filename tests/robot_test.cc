@@ -12,7 +12,7 @@
 #include "language/english.h"
 #include "language/link_parser.h"
 #include "perception/perception.h"
-#include "robot/executor.h"
+#include "robot/manipulator.h"
 #include "robot/loop.h"
 #include "world/world.h"
 
@@ -188,7 +188,7 @@ robot::LoopReport run(double fault_rate, unsigned seed, std::vector<std::string>
             {"on", {"SnapRing2", "BearingSleeve2"}}};
   }
   robot::SimulatedManipulator arm(paper_world(), fault_rate, seed);
-  robot::ScriptedOperator op(std::move(answers));
+  robot::ScriptedHuman op(std::move(answers));
   language::Interpreter interpreter(parser());
   unsigned shot = 0;
   auto look = [&]() { return perception::observe(arm.truth(), scene, {2, 0.2, seed * 100 + ++shot}); };
@@ -198,9 +198,9 @@ robot::LoopReport run(double fault_rate, unsigned seed, std::vector<std::string>
   return robot::run_loop(scene, goal, arm, op, interpreter, look, [&] { return arm.truth(); }, options);
 }
 
-TEST(Executor, ReportsWhatChangedAndInjectsSeededFaults) {
+TEST(Manipulator, ReportsWhatChangedAndInjectsSeededFaults) {
   robot::SimulatedManipulator arm(paper_world());
-  robot::StepResult r = arm.execute({"unstack", {"SnapRing1", "SnapRing2"}});
+  robot::CommandResult r = arm.execute({"unstack", {"SnapRing1", "SnapRing2"}});
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_NE(std::find(r.added.begin(), r.added.end(), Fact{"in-hand", {"SnapRing1"}}), r.added.end());
   EXPECT_NE(std::find(r.removed.begin(), r.removed.end(), Fact{"on", {"SnapRing1", "SnapRing2"}}), r.removed.end());
@@ -208,7 +208,7 @@ TEST(Executor, ReportsWhatChangedAndInjectsSeededFaults) {
   int failures = 0;
   robot::SimulatedManipulator faulty(paper_world(), 0.5, 7);
   for (int i = 0; i < 20; ++i) {
-    robot::StepResult g = faulty.execute({"pickup", {"RecirculatingBallSleeve", "GreenBin"}});
+    robot::CommandResult g = faulty.execute({"pickup", {"RecirculatingBallSleeve", "GreenBin"}});
     if (!g.ok) {
       ++failures;
       EXPECT_TRUE(g.added.empty() && g.removed.empty()) << g.message;  // a failed grasp moves nothing

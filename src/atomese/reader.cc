@@ -83,7 +83,7 @@ std::string describe(const SVal& v) {
 
 struct Evaluator::Impl {
   AtomSpace& space;
-  Executor executor;
+  CogExecute executor;
   Canonicalizer canonicalizer;
   EnvPtr global = std::make_shared<Env>();
   std::vector<std::unique_ptr<Sexp>> programs;  // kept alive for closures
@@ -91,7 +91,7 @@ struct Evaluator::Impl {
 
   std::vector<std::weak_ptr<Env>> envs;  // every environment made, to break closure cycles at the end
 
-  Impl(AtomSpace& s, Executor e) : space(s), executor(std::move(e)) {}
+  Impl(AtomSpace& s, CogExecute e) : space(s), executor(std::move(e)) {}
   ~Impl() {
     // A closure holds its environment, which may hold the closure: clear them all.
     global->vars.clear();
@@ -431,7 +431,7 @@ struct Evaluator::Impl {
   }
 };
 
-Evaluator::Evaluator(AtomSpace& space, Executor executor)
+Evaluator::Evaluator(AtomSpace& space, CogExecute executor)
     : impl_(std::make_unique<Impl>(space, std::move(executor))) {}
 Evaluator::~Evaluator() = default;
 

@@ -3,7 +3,7 @@
 // It understands the part of Scheme that Atomese files use to build atoms:
 // atom constructors by long or short type name, (stv s c), define (of values
 // and of functions), let/let*, lambda, begin, set!, use-modules (ignored), and
-// cog-execute! / cog-evaluate!, which it hands to an Executor so that this
+// cog-execute! / cog-evaluate!, which it hands to an CogExecute so that this
 // module does not depend on the pattern matcher. Any other Scheme form is an
 // "unsupported" error; every error names file:line:column.
 #pragma once
@@ -24,12 +24,12 @@ namespace atomplan::atomese {
 class Evaluator {
  public:
   // Executes (or, when `evaluate` is set, evaluates to a truth value) an atom.
-  using Executor =
+  using CogExecute =
       std::function<Result<atomspace::Value>(atomspace::AtomSpace&, atomspace::Handle, bool evaluate)>;
   // Called with the result of every top-level (cog-execute! ...) form.
   using ResultSink = std::function<void(const atomspace::Value&)>;
 
-  Evaluator(atomspace::AtomSpace& space, Executor executor);
+  Evaluator(atomspace::AtomSpace& space, CogExecute executor);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;

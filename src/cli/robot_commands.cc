@@ -13,7 +13,7 @@
 #include "language/link_parser.h"
 #include "perception/perception.h"
 #include "pictures/pictures.h"
-#include "robot/executor.h"
+#include "robot/manipulator.h"
 #include "robot/loop.h"
 #include "world/world.h"
 
@@ -30,7 +30,7 @@ Result<std::vector<Fact>> read_facts(const std::string& path) {
   return file->facts;
 }
 
-class TerminalOperator : public robot::Operator {
+class TerminalHuman : public robot::Human {
  public:
   std::string answer(const std::string& question) override {
     std::cout << "robot: " << question << "\n> " << std::flush;
@@ -146,9 +146,9 @@ int run_demo(const DemoOptions& options) {
   unsigned shot = 0;
   auto look = [&]() { return perception::observe(arm.truth(), scene.value(), {cam.noise, cam.max_rotation, o.seed + ++shot}); };
   std::vector<std::string> answers = language::split_sentences(answers_text.str());
-  robot::ScriptedOperator scripted(answers);
-  TerminalOperator terminal;
-  robot::Operator& op = o.interactive && isatty(STDIN_FILENO) ? static_cast<robot::Operator&>(terminal) : scripted;
+  robot::ScriptedHuman scripted(answers);
+  TerminalHuman terminal;
+  robot::Human& op = o.interactive && isatty(STDIN_FILENO) ? static_cast<robot::Human&>(terminal) : scripted;
   robot::LoopOptions loop;
   loop.domain = o.domain;
   loop.insist = o.insist;

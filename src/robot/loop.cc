@@ -45,7 +45,7 @@ bool goal_holds(const world::World& w, const std::vector<Fact>& goal) {
 
 }  // namespace
 
-std::string ScriptedOperator::answer(const std::string& question) {
+std::string ScriptedHuman::answer(const std::string& question) {
   used_.resize(sentences_.size(), false);
   // The object asked about: the question's last capitalised word.
   std::string name;
@@ -64,7 +64,7 @@ std::string ScriptedOperator::answer(const std::string& question) {
   return "I do not know.";
 }
 
-Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
+Result<std::vector<Command>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
                                      const std::vector<Fact>& goal, const planner::PlanRequest& request) {
   std::vector<Fact> all = facts;
   all.push_back(Fact{"is-a", {"robot", "robot"}});
@@ -76,18 +76,18 @@ Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vecto
     for (const planner::Reason& reason : r.reasons) why += "; " + reason.message;
     return Error{why};
   }
-  std::vector<Step> steps;
+  std::vector<Command> steps;
   for (const planner::Transition& t : r.plan) {
     const planner::Action& a = task.value()->actions[static_cast<std::size_t>(t.action)];
-    Step s{a.name, {}};
+    Command s{a.name, {}};
     for (atomspace::Handle h : task.value()->step_args(a, t.values)) s.args.emplace_back(task.value()->kb->name(h));
     steps.push_back(std::move(s));
   }
   return steps;
 }
 
-LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Executor& executor,
-                    Operator& op, language::Interpreter& interpreter,
+LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Manipulator& executor,
+                    Human& op, language::Interpreter& interpreter,
                     const std::function<Result<perception::Percept>()>& look,
                     const std::function<world::World()>& truth, const LoopOptions& options) {
   LoopReport r;
@@ -136,8 +136,8 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
     }
     say("robot", "My plan has " + std::to_string(plan->size()) + " steps.");
     bool replan = false;
-    for (const Step& step : plan.value()) {
-      StepResult res = executor.execute(step);
+    for (const Command& step : plan.value()) {
+      CommandResult res = executor.execute(step);
       say("robot", step.to_string() + ": " + res.message);
       world::World expected = world;
       const bool applies = static_cast<bool>(expected.apply(step.action, step.args));

@@ -14,24 +14,25 @@
 #include "language/dialogue.h"
 #include "planner/planner.h"
 #include "perception/perception.h"
-#include "robot/executor.h"
+#include "robot/manipulator.h"
 
 namespace atomplan::robot {
 
 using language::Fact;
 
-// The human operator: answers the robot's questions in English.
-class Operator {
+// The human operator ("Human", so that "operator" names only the planner's
+// grounded actions): answers the robot's questions in English.
+class Human {
  public:
-  virtual ~Operator() = default;
+  virtual ~Human() = default;
   virtual std::string answer(const std::string& question) = 0;
 };
 
 // Answers from a script of sentences: for a question about X, the first
 // unused sentence that names X ("I do not know." if none).
-class ScriptedOperator : public Operator {
+class ScriptedHuman : public Human {
  public:
-  explicit ScriptedOperator(std::vector<std::string> sentences) : sentences_(std::move(sentences)) {}
+  explicit ScriptedHuman(std::vector<std::string> sentences) : sentences_(std::move(sentences)) {}
   std::string answer(const std::string& question) override;
 
  private:
@@ -42,14 +43,14 @@ class ScriptedOperator : public Operator {
 // The steps of a plan from `facts` to `goal` with the actions of the Atomese
 // `domain` file, planned as `request` says (by default a shortest plan by
 // breadth-first search, within 30 s); the error gives every reason.
-Result<std::vector<Step>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
+Result<std::vector<Command>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
                                      const std::vector<Fact>& goal, const planner::PlanRequest& request);
 
 struct LoopReport {
   bool reached = false;
   std::string why;                        // when not reached
   std::vector<std::string> log;           // what the robot saw, asked, heard, did
-  std::vector<Step> executed;             // the steps that succeeded
+  std::vector<Command> executed;             // the steps that succeeded
   std::vector<world::World> frames;       // the true world first and after each step
   std::vector<std::string> frame_titles;
   int replans = 0;
@@ -68,8 +69,8 @@ struct LoopOptions {
 
 // `look` renders and perceives the current true world; `truth` reads it for
 // the storyboard (a real robot would have none).
-LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Executor& executor,
-                    Operator& op, language::Interpreter& interpreter,
+LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Manipulator& executor,
+                    Human& op, language::Interpreter& interpreter,
                     const std::function<Result<perception::Percept>()>& look,
                     const std::function<world::World()>& truth, const LoopOptions& options);
 

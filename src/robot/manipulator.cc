@@ -1,10 +1,10 @@
-#include "robot/executor.h"
+#include "robot/manipulator.h"
 
 #include <algorithm>
 
 namespace atomplan::robot {
 
-std::string Step::to_string() const {
+std::string Command::to_string() const {
   std::string s = action;
   for (const std::string& a : args) s += " " + a;
   return s;
@@ -14,9 +14,9 @@ SimulatedManipulator::SimulatedManipulator(world::World truth, double fault_rate
                                            std::string drop_surface)
     : truth_(std::move(truth)), fault_rate_(fault_rate), rng_(seed), drop_surface_(std::move(drop_surface)) {}
 
-StepResult SimulatedManipulator::execute(const Step& step) {
+CommandResult SimulatedManipulator::execute(const Command& step) {
   const std::vector<world::Fact> before_facts = truth_.facts();
-  StepResult r = act(step);
+  CommandResult r = act(step);
   const std::vector<world::Fact> after = truth_.facts();
   for (const auto& f : after) {
     if (std::find(before_facts.begin(), before_facts.end(), f) == before_facts.end()) r.added.push_back(f);
@@ -27,7 +27,7 @@ StepResult SimulatedManipulator::execute(const Step& step) {
   return r;
 }
 
-StepResult SimulatedManipulator::act(const Step& step) {
+CommandResult SimulatedManipulator::act(const Command& step) {
   std::uniform_real_distribution<double> u(0, 1);
   const bool grasp = step.action == "pickup" || step.action == "unstack";
   const bool fault = fault_rate_ > 0 && u(rng_) < fault_rate_;
@@ -36,12 +36,12 @@ StepResult SimulatedManipulator::act(const Step& step) {
     return {false, "the grasp of " + step.args[0] + " failed; it did not move"};
   }
   world::World before = truth_;
-  Step real = step;
+  Command real = step;
   if (grasp && step.args.size() == 2) {
     // The gripper lifts the object from whatever it really rests on.
     if (auto under = truth_.below(step.args[0])) {
       const bool surface = std::find(truth_.surfaces.begin(), truth_.surfaces.end(), *under) != truth_.surfaces.end();
-      real = Step{surface ? "pickup" : "unstack", {step.args[0], *under}};
+      real = Command{surface ? "pickup" : "unstack", {step.args[0], *under}};
     }
   }
   if (Status s = truth_.apply(real.action, real.args); !s) {

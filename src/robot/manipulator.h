@@ -1,5 +1,6 @@
-// Acting: an executor runs one plan step on a manipulator and says whether it
-// succeeded. SimulatedManipulator does so on a true world of its own, which
+// Acting: a Manipulator (the arm) carries out one Command (a plan step by
+// names: an action and its objects) and says whether it succeeded; a real arm
+// implements it as well. SimulatedManipulator does so on a true world of its own, which
 // may differ from what the robot believes (the operator may have been wrong),
 // with seeded faults: a grasp that fails (nothing moves) and a held object
 // that drops onto the workbench while being carried.
@@ -14,37 +15,38 @@
 
 namespace atomplan::robot {
 
-struct Step {
+// A plan step as the arm is told it: an action and the names of its objects.
+struct Command {
   std::string action;
   std::vector<std::string> args;
   std::string to_string() const;  // "stack SnapRing1 SnapRing2"
 };
 
-struct StepResult {
+struct CommandResult {
   bool ok = false;
   std::string message;                 // what happened, in English
   std::vector<world::Fact> added, removed;  // what changed in the world
 };
 
-class Executor {
+class Manipulator {
  public:
-  virtual ~Executor() = default;
-  virtual StepResult execute(const Step& step) = 0;
+  virtual ~Manipulator() = default;
+  virtual CommandResult execute(const Command& step) = 0;
   // What the gripper holds (its own sensor).
   virtual std::optional<std::string> holding() const = 0;
 };
 
-class SimulatedManipulator : public Executor {
+class SimulatedManipulator : public Manipulator {
  public:
   SimulatedManipulator(world::World truth, double fault_rate = 0, unsigned seed = 1,
                        std::string drop_surface = "workbench");
-  StepResult execute(const Step& step) override;
+  CommandResult execute(const Command& step) override;
   std::optional<std::string> holding() const override { return truth_.held; }
   const world::World& truth() const { return truth_; }
   int faults() const { return faults_; }
 
  private:
-  StepResult act(const Step& step);
+  CommandResult act(const Command& step);
   world::World truth_;
   double fault_rate_;
   std::mt19937 rng_;
