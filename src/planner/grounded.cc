@@ -1,5 +1,8 @@
 #include "planner/grounded.h"
 
+#include <functional>
+#include <optional>
+
 #include <algorithm>
 
 #include <absl/container/flat_hash_set.h>
@@ -79,142 +82,202 @@ bool bind_from_fact(const Task& task, const query::Pattern& p, Handle templ, Han
 
 }  // namespace
 
-Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std::size_t max_operators,
-                                                          StopFlag* stop, std::size_t memory_bytes) {
-  for (const Action& a : task.actions) {
-    if (Status s = supported(a); !s) return s.error();
+namespace {
+
+// The grounding's first two phases: the facts the delete-relaxed fixpoint
+// reaches from the initial state, then every action's groundings over them;
+// with the budget (the operator count, the memory held, the stop flag) that
+// all three phases share.
+class Grounder {
+ public:
+  Grounder(const Task& task, std::size_t max_operators, StopFlag* stop, std::size_t memory_bytes)
+      : task_(task), max_operators_(max_operators), stop_(stop), memory_bytes_(memory_bytes), view_(task),
+        reached_(task.initial.begin(), task.initial.end()) {
+    for (const Action& a : task.actions) relaxed_.push_back(a.pattern.without_negative_checks());
+    for (const query::Pattern& p : relaxed_) matchers_.emplace_back(p);
   }
-  std::unique_ptr<GroundedTask> g(new GroundedTask(task));
 
   // The delete-relaxed fixpoint, semi-naive: after a first full match of
   // every action, only groundings that use a newly reached fact are looked
   // for, by matching "with parameters" from each new fact (a tower of n
   // blocks takes n rounds, each of which would otherwise match everything).
-  std::vector<query::Pattern> relaxed;
-  for (const Action& a : task.actions) relaxed.push_back(a.pattern.without_negative_checks());
-  std::vector<query::Matcher> matchers;
-  for (const query::Pattern& p : relaxed) matchers.emplace_back(p);
-  StateView view(task);
-  absl::flat_hash_set<Handle> reached(task.initial.begin(), task.initial.end());
-  std::vector<Handle> delta, next;
-  std::size_t found = 0;  // groundings met (with repeats), against runaway grounding
-  std::size_t total = 0;  // the operators' groundings, kept
-  // Every 1024 groundings: a stop request, and the memory held; `ended`
-  // says which ended the grounding.
-  std::size_t polls = 0;
-  StopReason ended = StopReason::kNone;
-  auto out_of_budget = [&]() {
-    if ((++polls & 1023) != 0) return false;
-    if (task.kb->table().bytes_used() + reached.size() * 48 + total * 64 > memory_bytes) {
-      ended = StopReason::kMemory;
-      if (stop != nullptr) stop->request(StopReason::kMemory);
-    } else if (stop_requested(stop)) {
-      ended = stop->reason();
+  Status reach() {
+    show({});
+    for (std::size_t ai = 0; ai < task_.actions.size(); ++ai) {
+      if (!run(ai, {})) return limit_error(task_.actions[ai]);
     }
-    return ended != StopReason::kNone;
-  };
-  auto limit_error = [&](const Action& a, const std::string& count = "more") {
-    if (ended != StopReason::kNone) {
-      const char* what = ended == StopReason::kMemory ? "the memory limit"
-                         : ended == StopReason::kTime ? "the time limit"
-                                                      : "a stop request";
-      Error e{std::string(what) + " ended the grounding (action \"" + a.name + "\", " + std::to_string(found + total) +
-              " groundings so far)"};
-      e.limit = true;
-      return e;
-    }
-    return Error{"the actions ground into more than " + std::to_string(max_operators) + " operators (action \"" +
-                 a.name + "\" alone has " + count + ")"};
-  };
-  auto run = [&](std::size_t ai, std::span<const Handle> prebound) {
-    const Action& a = task.actions[ai];
-    query::GroundingSink sink = [&](const query::Grounding& gr) {
-      for (Handle add : a.adds) {
-        Handle h = task.instantiate(a, gr.values, add);
-        if (reached.insert(h).second) next.push_back(h);
-      }
-      return ++found <= 4 * max_operators && !out_of_budget();
-    };
-    return matchers[ai].run(view, prebound, sink);
-  };
-  auto show = [&](const std::vector<Handle>& facts) {
-    for (Handle h : facts) view.add_structure(h);
-    State current(reached.begin(), reached.end());
-    std::sort(current.begin(), current.end());
-    view.load(current);
-  };
-  show({});
-  for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
-    if (!run(ai, {})) return limit_error(task.actions[ai]);
-  }
-  std::vector<Handle> prebound;
-  while (!next.empty()) {
-    delta.swap(next);
-    next.clear();
-    show(delta);
-    for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
-      const Action& a = task.actions[ai];
-      const query::Pattern& p = relaxed[ai];
-      bool whole = false;  // a new fact that is a constant clause: match the action afresh
-      for (Handle f : delta) {
-        whole = whole || std::find(p.constant_clauses().begin(), p.constant_clauses().end(), f) !=
-                             p.constant_clauses().end();
-      }
-      if (whole) {
-        if (!run(ai, {})) return limit_error(a);
-        continue;
-      }
-      for (const query::Clause& c : p.clauses()) {
-        Handle templ = p.terms()[static_cast<std::size_t>(c.term)].atom;
-        for (Handle f : delta) {
-          prebound.assign(p.variables().size(), Handle());
-          if (!bind_from_fact(task, p, templ, f, prebound)) continue;
-          if (!run(ai, prebound)) return limit_error(a);
+    std::vector<Handle> prebound;
+    while (!next_.empty()) {
+      delta_.swap(next_);
+      next_.clear();
+      show(delta_);
+      for (std::size_t ai = 0; ai < task_.actions.size(); ++ai) {
+        const Action& a = task_.actions[ai];
+        const query::Pattern& p = relaxed_[ai];
+        bool whole = false;  // a new fact that is a constant clause: match the action afresh
+        for (Handle f : delta_) {
+          whole = whole || std::find(p.constant_clauses().begin(), p.constant_clauses().end(), f) !=
+                               p.constant_clauses().end();
+        }
+        if (whole) {
+          if (!run(ai, {})) return limit_error(a);
+          continue;
+        }
+        for (const query::Clause& c : p.clauses()) {
+          Handle templ = p.terms()[static_cast<std::size_t>(c.term)].atom;
+          for (Handle f : delta_) {
+            prebound.assign(p.variables().size(), Handle());
+            if (!bind_from_fact(task_, p, templ, f, prebound)) continue;
+            if (!run(ai, prebound)) return limit_error(a);
+          }
         }
       }
     }
+    return Ok{};
   }
 
-  // The operators: one full match per action on the reached facts (the
-  // order of the groundings is the matcher's).
-  show({});
-  std::vector<std::vector<std::vector<Handle>>> groundings(task.actions.size());
-  for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
-    query::GroundingSink sink = [&](const query::Grounding& gr) {
-      groundings[ai].push_back(gr.values);
-      return ++total <= max_operators && !out_of_budget();
-    };
-    if (!matchers[ai].run(view, {}, sink)) {
-      return limit_error(task.actions[ai], std::to_string(groundings[ai].size()) + "+");
+  // The operators' groundings: one full match per action on the reached
+  // facts (the order of the groundings is the matcher's).
+  Status collect() {
+    show({});
+    groundings_.assign(task_.actions.size(), {});
+    for (std::size_t ai = 0; ai < task_.actions.size(); ++ai) {
+      query::GroundingSink sink = [&](const query::Grounding& gr) {
+        groundings_[ai].push_back(gr.values);
+        return ++total_ <= max_operators_ && !out_of_budget();
+      };
+      if (!matchers_[ai].run(view_, {}, sink)) {
+        return limit_error(task_.actions[ai], std::to_string(groundings_[ai].size()) + "+");
+      }
     }
+    return Ok{};
   }
 
-  // Facts, numbered in handle order.
-  g->facts_.assign(reached.begin(), reached.end());
-  std::sort(g->facts_.begin(), g->facts_.end());
-  for (std::size_t i = 0; i < g->facts_.size(); ++i) {
-    g->fact_id_[g->facts_[i]] = static_cast<std::uint32_t>(i);
-    g->lifted_.add_structure(g->facts_[i]);
+  const absl::flat_hash_set<Handle>& reached() const { return reached_; }
+  const std::vector<std::vector<std::vector<Handle>>>& groundings() const { return groundings_; }
+  std::size_t total() const { return total_; }
+
+  // Every 1024 calls: a stop request, and the memory held; ended_ says
+  // which ended the grounding.
+  bool out_of_budget() {
+    if ((++polls_ & 1023) != 0) return false;
+    if (task_.kb->table().bytes_used() + reached_.size() * 48 + total_ * 64 > memory_bytes_) {
+      ended_ = StopReason::kMemory;
+      if (stop_ != nullptr) stop_->request(StopReason::kMemory);
+    } else if (stop_requested(stop_)) {
+      ended_ = stop_->reason();
+    }
+    return ended_ != StopReason::kNone;
   }
-  g->words_ = std::max<std::size_t>(1, (g->facts_.size() + 63) / 64);
-  g->ops_.reserve(total);
-  absl::flat_hash_set<Handle> statics(task.static_facts.begin(), task.static_facts.end());
+  Error limit_error(const Action& a, const std::string& count = "more") const {
+    if (ended_ != StopReason::kNone) {
+      const char* what = ended_ == StopReason::kMemory ? "the memory limit"
+                         : ended_ == StopReason::kTime ? "the time limit"
+                                                       : "a stop request";
+      Error e{std::string(what) + " ended the grounding (action \"" + a.name + "\", " +
+              std::to_string(found_ + total_) + " groundings so far)"};
+      e.limit = true;
+      return e;
+    }
+    return Error{"the actions ground into more than " + std::to_string(max_operators_) + " operators (action \"" +
+                 a.name + "\" alone has " + count + ")"};
+  }
+
+ private:
+  bool run(std::size_t ai, std::span<const Handle> prebound) {
+    const Action& a = task_.actions[ai];
+    query::GroundingSink sink = [&](const query::Grounding& gr) {
+      for (Handle add : a.adds) {
+        Handle h = task_.instantiate(a, gr.values, add);
+        if (reached_.insert(h).second) next_.push_back(h);
+      }
+      return ++found_ <= 4 * max_operators_ && !out_of_budget();
+    };
+    return matchers_[ai].run(view_, prebound, sink);
+  }
+  void show(const std::vector<Handle>& facts) {
+    for (Handle h : facts) view_.add_structure(h);
+    State current(reached_.begin(), reached_.end());
+    std::sort(current.begin(), current.end());
+    view_.load(current);
+  }
+
+  const Task& task_;
+  std::size_t max_operators_;
+  StopFlag* stop_;
+  std::size_t memory_bytes_;
+  std::vector<query::Pattern> relaxed_;
+  std::vector<query::Matcher> matchers_;
+  StateView view_;
+  absl::flat_hash_set<Handle> reached_;
+  std::vector<Handle> delta_, next_;
+  std::vector<std::vector<std::vector<Handle>>> groundings_;
+  std::size_t found_ = 0;  // groundings met in the fixpoint (with repeats), against runaway grounding
+  std::size_t total_ = 0;  // the operators' groundings, kept
+  std::size_t polls_ = 0;
+  StopReason ended_ = StopReason::kNone;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std::size_t max_operators,
+                                                          StopFlag* stop, std::size_t memory_bytes) {
+  for (const Action& a : task.actions) {
+    if (Status s = supported(a); !s) return s.error();
+  }
+  Grounder grounder(task, max_operators, stop, memory_bytes);
+  if (Status s = grounder.reach(); !s) return s.error();
+  if (Status s = grounder.collect(); !s) return s.error();
+  std::unique_ptr<GroundedTask> g(new GroundedTask(task));
+  g->number_facts(grounder.reached());
+  const absl::flat_hash_set<Handle> statics(task.static_facts.begin(), task.static_facts.end());
+  if (Status s = g->make_operators(task, grounder.groundings(), grounder.total(), statics,
+                                   [&](const Action& a) -> std::optional<Error> {
+                                     if (grounder.out_of_budget()) return grounder.limit_error(a);
+                                     return std::nullopt;
+                                   });
+      !s) {
+    return s.error();
+  }
+  g->build_index();
+  g->build_masks();
+  g->set_goal(task.goal, statics);
+  return g;
+}
+
+// Facts, numbered in handle order.
+void GroundedTask::number_facts(const absl::flat_hash_set<Handle>& reached) {
+  facts_.assign(reached.begin(), reached.end());
+  std::sort(facts_.begin(), facts_.end());
+  for (std::size_t i = 0; i < facts_.size(); ++i) {
+    fact_id_[facts_[i]] = static_cast<std::uint32_t>(i);
+    lifted_.add_structure(facts_[i]);
+  }
+  words_ = std::max<std::size_t>(1, (facts_.size() + 63) / 64);
+}
+
+// An operator per grounding, over the numbered facts: a grounding whose
+// fluent precondition was never reached, or whose absent static fact holds,
+// is no operator.
+Status GroundedTask::make_operators(const Task& task, const std::vector<std::vector<std::vector<Handle>>>& groundings,
+                                    std::size_t total, const absl::flat_hash_set<Handle>& statics,
+                                    const std::function<std::optional<Error>(const Action&)>& budget) {
+  ops_.reserve(total);
   absl::flat_hash_map<Handle, bool> shape_is_fluent;  // the few static atoms recur in every operator
   auto is_fluent = [&](Handle h) {
     auto [it, fresh] = shape_is_fluent.try_emplace(h, false);
     if (fresh) it->second = task.is_fluent(h);
     return it->second;
   };
-
   for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
     const Action& a = task.actions[ai];
     for (const auto& values : groundings[ai]) {
-      if (out_of_budget()) return limit_error(a);
+      if (auto e = budget(a)) return *e;
       Operator op{static_cast<int>(ai), values, {}, {}, {}, {}};
       bool possible = true;
       auto fluent_id = [&](Handle h, std::vector<std::uint32_t>& into) {
-        auto it = g->fact_id_.find(h);
-        if (it == g->fact_id_.end()) return false;
+        auto it = fact_id_.find(h);
+        if (it == fact_id_.end()) return false;
         into.push_back(it->second);
         return true;
       };
@@ -245,66 +308,70 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
         std::sort(v->begin(), v->end());
         v->erase(std::unique(v->begin(), v->end()), v->end());
       }
-      g->ops_.push_back(std::move(op));
+      ops_.push_back(std::move(op));
     }
   }
+  return Ok{};
+}
 
-  g->achievers_.assign(g->facts_.size(), {});
-  for (std::uint32_t o = 0; o < g->ops_.size(); ++o) {
-    for (std::uint32_t f : g->ops_[o].add) g->achievers_[f].push_back(o);
+// The achievers of each fact, and the applicability index: each operator
+// under its precondition fact that fewest operators need.
+void GroundedTask::build_index() {
+  achievers_.assign(facts_.size(), {});
+  for (std::uint32_t o = 0; o < ops_.size(); ++o) {
+    for (std::uint32_t f : ops_[o].add) achievers_[f].push_back(o);
   }
 
   // The applicability index.
-  std::vector<std::uint32_t> uses(g->facts_.size(), 0);
-  for (const Operator& op : g->ops_) {
+  std::vector<std::uint32_t> uses(facts_.size(), 0);
+  for (const Operator& op : ops_) {
     for (std::uint32_t f : op.pre) ++uses[f];
   }
-  std::vector<std::uint32_t> key_of(g->ops_.size(), 0);
-  g->key_begin_.assign(g->facts_.size() + 1, 0);
-  for (std::size_t o = 0; o < g->ops_.size(); ++o) {
-    const auto& pre = g->ops_[o].pre;
+  std::vector<std::uint32_t> key_of(ops_.size(), 0);
+  key_begin_.assign(facts_.size() + 1, 0);
+  for (std::size_t o = 0; o < ops_.size(); ++o) {
+    const auto& pre = ops_[o].pre;
     if (pre.empty()) {
-      g->keyless_.push_back(static_cast<std::uint32_t>(o));
+      keyless_.push_back(static_cast<std::uint32_t>(o));
       continue;
     }
     key_of[o] = *std::min_element(pre.begin(), pre.end(), [&](std::uint32_t a, std::uint32_t b) {
       return uses[a] < uses[b];
     });
-    ++g->key_begin_[key_of[o] + 1];
+    ++key_begin_[key_of[o] + 1];
   }
-  for (std::size_t f = 0; f < g->facts_.size(); ++f) g->key_begin_[f + 1] += g->key_begin_[f];
-  g->key_ops_.resize(g->key_begin_.back());
+  for (std::size_t f = 0; f < facts_.size(); ++f) key_begin_[f + 1] += key_begin_[f];
+  key_ops_.resize(key_begin_.back());
   {
-    std::vector<std::uint32_t> fill(g->key_begin_.begin(), g->key_begin_.end() - 1);
-    for (std::size_t o = 0; o < g->ops_.size(); ++o) {
-      if (!g->ops_[o].pre.empty()) g->key_ops_[fill[key_of[o]]++] = static_cast<std::uint32_t>(o);
+    std::vector<std::uint32_t> fill(key_begin_.begin(), key_begin_.end() - 1);
+    for (std::size_t o = 0; o < ops_.size(); ++o) {
+      if (!ops_[o].pre.empty()) key_ops_[fill[key_of[o]]++] = static_cast<std::uint32_t>(o);
     }
   }
-  g->build_masks();
+}
 
+void GroundedTask::set_goal(const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics) {
   // A goal without variables is a set of facts that must (not) hold.
-  const query::Pattern& goal = task.goal;
   if (goal.is_ground()) {
-    g->goal_is_ground_ = true;
+    goal_is_ground_ = true;
     for (Handle h : goal.constant_clauses()) {
-      auto it = g->fact_id_.find(h);
-      if (it != g->fact_id_.end()) {
-        g->goal_pos_.push_back(it->second);
+      auto it = fact_id_.find(h);
+      if (it != fact_id_.end()) {
+        goal_pos_.push_back(it->second);
       } else if (!statics.contains(h)) {
-        g->goal_reachable_ = false;
+        goal_reachable_ = false;
       }
     }
     for (const query::Check& ch : goal.checks()) {
       Handle h = goal.terms()[static_cast<std::size_t>(ch.term)].atom;
-      auto it = g->fact_id_.find(h);
-      if (it != g->fact_id_.end()) {
-        g->goal_neg_.push_back(it->second);
+      auto it = fact_id_.find(h);
+      if (it != fact_id_.end()) {
+        goal_neg_.push_back(it->second);
       } else if (statics.contains(h)) {
-        g->goal_reachable_ = false;
+        goal_reachable_ = false;
       }
     }
   }
-  return g;
 }
 
 std::vector<std::uint64_t> GroundedTask::pack(const State& s) const {

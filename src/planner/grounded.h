@@ -15,6 +15,12 @@
 // lifted engine for them.
 #pragma once
 
+#include <absl/container/flat_hash_set.h>
+
+#include <optional>
+
+#include <functional>
+
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -130,6 +136,13 @@ class GroundedTask {
   // The facts that key some operator (words() words).
   std::vector<std::uint64_t> keys_;
   void build_masks();
+  // The phases of ground() after the grounder's (grounded.cc).
+  void number_facts(const absl::flat_hash_set<Handle>& reached);
+  Status make_operators(const Task& task, const std::vector<std::vector<std::vector<Handle>>>& groundings,
+                        std::size_t total, const absl::flat_hash_set<Handle>& statics,
+                        const std::function<std::optional<Error>(const Action&)>& budget);
+  void build_index();
+  void set_goal(const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics);
   std::vector<std::vector<std::uint32_t>> achievers_;   // fact -> operators adding it
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition
   bool goal_is_ground_ = false;
