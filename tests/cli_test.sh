@@ -53,24 +53,30 @@ paper="$src/examples/paper-assembly/problem.scm"
 check plan-help 0 "$bin" plan --help && contains plan-help "$tmp/out" "--search"
 check plan-paper-task 0 "$bin" plan "$dom" "$paper" --plan-file "$tmp/plan.txt"
 contains plan-paper-task "$tmp/out" '(unstack (ConceptNode "SnapRing1") (ConceptNode "SnapRing2"))'
-contains plan-paper-task "$tmp/err" "expanded"
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan length"; fails=$((fails+1)); }
 cmp -s "$tmp/out" "$tmp/plan.txt" && passes=$((passes+1)) || { echo "FAIL plan-file differs"; fails=$((fails+1)); }
+# The statistics, read from --json (the human line on stderr is for people).
+json_number() { grep -o "\"$1\":[0-9]*" "$tmp/out" | head -1 | cut -d: -f2; }
 # The default perimeter grows as needed: fewer expansions than plain breadth-first search's 4,039.
-contains plan-paper-task "$tmp/err" "perimeter "
-expanded=$(sed -n 's/.*expanded \([0-9]*\),.*/\1/p' "$tmp/err" | head -1)
+check plan-paper-json 0 "$bin" plan "$dom" "$paper" --json -q
+expanded=$(json_number expanded)
 [ -n "$expanded" ] && [ "$expanded" -lt 4039 ] && passes=$((passes+1)) || { echo "FAIL plan-paper-task expanded '$expanded'"; fails=$((fails+1)); }
+[ "$(json_number perimeter)" -gt 0 ] 2>/dev/null && passes=$((passes+1)) || { echo "FAIL plan-paper-json perimeter"; fails=$((fails+1)); }
+contains plan-paper-json "$tmp/out" '"engine":"grounded"'
+contains plan-paper-json "$tmp/out" '"length":10'
 # A perimeter of a fixed depth: the goal regressed twice, 9 partial states once mutex pairs are left out.
 check plan-perimeter-2 0 "$bin" plan "$dom" "$paper" --perimeter 2
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan-perimeter-2 length"; fails=$((fails+1)); }
-contains plan-perimeter-2 "$tmp/err" "perimeter 2 (9 partial states)"
-contains plan-perimeter-2 "$tmp/err" "expanded 1407,"
+check plan-perimeter-2-json 0 "$bin" plan "$dom" "$paper" --perimeter 2 --json -q
+[ "$(json_number perimeter)" = 2 ] && [ "$(json_number perimeter_states)" = 9 ] && [ "$(json_number expanded)" = 1407 ] &&
+  passes=$((passes+1)) || { echo "FAIL plan-perimeter-2: $(cat "$tmp/out")"; fails=$((fails+1)); }
 check plan-perimeter-auto 0 "$bin" plan "$dom" "$paper" --perimeter auto -q
 check plan-perimeter-word 2 "$bin" plan "$dom" "$paper" --perimeter deep
 # The plain breadth-first search (no perimeter): the same 10 steps, the 4,039 expansions of the bench tables.
 check plan-no-perimeter 0 "$bin" plan "$dom" "$paper" --perimeter 0
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan-no-perimeter length"; fails=$((fails+1)); }
-contains plan-no-perimeter "$tmp/err" "expanded 4039,"
+check plan-no-perimeter-json 0 "$bin" plan "$dom" "$paper" --perimeter 0 --json -q
+[ "$(json_number expanded)" = 4039 ] && passes=$((passes+1)) || { echo "FAIL plan-no-perimeter expanded"; fails=$((fails+1)); }
 check plan-bad-perimeter 2 "$bin" plan "$dom" "$paper" --perimeter 99
 contains plan-bad-perimeter "$tmp/err" "--perimeter"
 check validate-own-plan 0 "$bin" validate "$dom" "$paper" "$tmp/plan.txt"

@@ -203,9 +203,19 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                      {"length", r.plan.size()},
                      {"expanded", st.expanded},
                      {"generated", st.generated},
+                     {"states", st.states},
+                     {"evaluated", st.evaluated},
                      {"seconds", st.seconds},
+                     {"grounding_seconds", r.grounding_seconds},
+                     {"peak_bytes", st.peak_bytes},
                      {"search", r.search},
-                     {"engine", planner::to_string(r.engine)}};
+                     {"engine", planner::to_string(r.engine)},
+                     {"operators", r.operators},
+                     {"facts", r.facts},
+                     {"interchangeable", r.interchangeable},
+                     {"perimeter", st.perimeter},
+                     {"perimeter_states", st.perimeter_states},
+                     {"found_length", r.found_length}};
     if (interrupted) j["interrupted"] = true;  // the best plan so far, not necessarily the search's last word
     std::cout << j.dump() << "\n";
   } else {
