@@ -8,23 +8,106 @@
 
 namespace atomplan::planner {
 
+namespace {
+
+using Ptr = std::unique_ptr<SearchAlgorithm>;
+using Made = Result<Ptr>;
+using Heuristics = std::vector<std::unique_ptr<Heuristic>>;
+
+// The heuristics a grounded search names, made for its task and its stop flag.
+Result<Heuristics> heuristics_of(const SearchSpec& spec, const SearchContext& c) {
+  Heuristics hs;
+  for (const std::string& name : spec.heuristics) {
+    auto h = make_heuristic(name, *c.grounded);
+    if (!h) return h.error();
+    h.value()->set_stop(c.limits.stop);
+    hs.push_back(std::move(h.value()));
+  }
+  return hs;
+}
+
+Made make_paper(const SearchSpec&, const SearchContext& c) {
+  return Ptr(std::make_unique<PaperSearch>(c.task, c.lifted, c.limits));
+}
+
+Made make_bfs(const SearchSpec&, const SearchContext& c) {
+  if (c.grounded) {
+    return Ptr(std::make_unique<GroundedBreadthFirstSearch>(c.task, *c.grounded, c.limits, c.symmetries, c.perimeter));
+  }
+  return Ptr(std::make_unique<BreadthFirstSearch>(c.task, c.lifted, c.limits));
+}
+
+Made make_best_first(const SearchSpec& spec, const SearchContext& c, GroundedBestFirstSearch::Kind kind) {
+  auto hs = heuristics_of(spec, c);
+  if (!hs) return hs.error();
+  auto search = std::make_unique<GroundedBestFirstSearch>(c.task, *c.grounded, c.limits, kind, std::move(hs.value()[0]),
+                                                          c.symmetries);
+  for (std::size_t i = 1; i < hs.value().size(); ++i) search->add_heuristic(std::move(hs.value()[i]));
+  return Ptr(std::move(search));
+}
+
+// FF's hill-climbing over the goal agenda, falling back on gbfs with h and
+// landmarks, as LAMA.
+Result<std::unique_ptr<GroundedHillClimbing>> make_climbing(const SearchSpec& spec, const SearchContext& c) {
+  GroundedTask* g = c.grounded;
+  auto hs = heuristics_of(spec, c);
+  if (!hs) return hs.error();
+  auto again = heuristics_of(spec, c);  // the fallback's own copy
+  if (!again) return again.error();
+  using Kind = GroundedBestFirstSearch::Kind;
+  auto fallback = std::make_unique<GroundedBestFirstSearch>(c.task, *g, c.limits, Kind::kGreedy,
+                                                            std::move(again.value()[0]), c.symmetries);
+  if (g->goal_is_ground()) {
+    auto lmcount = std::move(make_heuristic("lmcount", *g).value());
+    lmcount->set_stop(c.limits.stop);
+    fallback->add_heuristic(std::move(lmcount));
+  }
+  auto ehc = std::make_unique<GroundedHillClimbing>(c.task, *g, c.limits, std::move(hs.value()[0]),
+                                                    std::move(fallback), c.symmetries);
+  if (g->goal_is_ground()) {
+    const std::vector<std::uint64_t> init = g->pack(c.task.initial);
+    ehc->set_agenda(landmark_agenda(*g, LandmarkGraph::find(*g, init.data(), c.limits.stop), init.data()));
+  }
+  return ehc;
+}
+
+Made make_ehc(const SearchSpec& spec, const SearchContext& c) {
+  auto ehc = make_climbing(spec, c);
+  if (!ehc) return ehc.error();
+  return Ptr(std::move(ehc.value()));
+}
+
+Made make_anytime(const SearchSpec& spec, const SearchContext& c) {
+  auto ehc = make_climbing(spec, c);
+  if (!ehc) return ehc.error();
+  GroundedTask* g = c.grounded;
+  const std::string first = spec.heuristics[0];
+  return Ptr(std::make_unique<AnytimeSearch>(c.task, *g, c.limits, std::move(ehc.value()),
+                                             [g, first]() { return std::move(make_heuristic(first, *g).value()); },
+                                             c.symmetries));
+}
+
+}  // namespace
+
 const std::vector<SearchInfo>& search_registry() {
+  using Kind = GroundedBestFirstSearch::Kind;
   static const std::vector<SearchInfo> r = {
       {"bfs", "bfs", "breadth-first graph search: complete, optimal in plan length (the default)", false, false, true,
-       false, false},
+       false, false, make_bfs},
       {"paper", "paper", "the tree search of Thiella et al. 2021, section 3, as written (lifted engine)", false, false,
-       true, false, false},
+       true, false, false, make_paper},
       {"astar", "astar(H())", "A*: shortest plans, with an admissible H (blind, hmax, lmcut)", true, true, true, true,
-       false},
+       false, [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kAStar); }},
       {"gbfs", "gbfs(H())",
        "greedy best-first, lazy evaluation, preferred operators boosted on progress (as LAMA's first search)", true,
-       true, false, false, false},
+       true, false, false, false,
+       [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kGreedy); }},
       {"ehc", "ehc(H())",
        "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount()) when it gets stuck",
-       true, true, false, false, false},
+       true, true, false, false, false, make_ehc},
       {"anytime", "anytime(H())",
        "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1) for shorter plans until the time limit", true,
-       true, false, false, true},
+       true, false, false, true, make_anytime},
   };
   return r;
 }
@@ -117,53 +200,10 @@ Result<SearchSpec> parse_search(std::string_view text) {
 }
 
 Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& c) {
-  using Ptr = std::unique_ptr<SearchAlgorithm>;
   if (Status checked = check_search(spec); !checked) return checked.error();
-  if (spec.algorithm == "paper") return Ptr(std::make_unique<PaperSearch>(c.task, c.lifted, c.limits));
-  if (spec.algorithm == "bfs") {
-    if (c.grounded) {
-      return Ptr(std::make_unique<GroundedBreadthFirstSearch>(c.task, *c.grounded, c.limits, c.symmetries, c.perimeter));
-    }
-    return Ptr(std::make_unique<BreadthFirstSearch>(c.task, c.lifted, c.limits));
-  }
-  if (!c.grounded) return Error{spec.algorithm + " runs on the grounded engine only"};
-  GroundedTask* g = c.grounded;
-  std::vector<std::unique_ptr<Heuristic>> hs;
-  for (const std::string& name : spec.heuristics) {
-    auto h = make_heuristic(name, *g);
-    if (!h) return h.error();
-    h.value()->set_stop(c.limits.stop);
-    hs.push_back(std::move(h.value()));
-  }
-  const std::string& first = spec.heuristics[0];
-  using Kind = GroundedBestFirstSearch::Kind;
-  if (spec.algorithm == "astar" || spec.algorithm == "gbfs") {
-    Kind kind = spec.algorithm == "astar" ? Kind::kAStar : Kind::kGreedy;
-    auto search = std::make_unique<GroundedBestFirstSearch>(c.task, *g, c.limits, kind, std::move(hs[0]), c.symmetries);
-    for (std::size_t i = 1; i < hs.size(); ++i) search->add_heuristic(std::move(hs[i]));
-    return Ptr(std::move(search));
-  }
-  // The hill-climbing falls back on gbfs with h and landmarks, as LAMA.
-  auto fallback = std::make_unique<GroundedBestFirstSearch>(c.task, *g, c.limits, Kind::kGreedy,
-                                                            std::move(make_heuristic(first, *g).value()), c.symmetries);
-  if (g->goal_is_ground()) {
-    auto lmcount = std::move(make_heuristic("lmcount", *g).value());
-    lmcount->set_stop(c.limits.stop);
-    fallback->add_heuristic(std::move(lmcount));
-  }
-  auto ehc = std::make_unique<GroundedHillClimbing>(c.task, *g, c.limits, std::move(hs[0]), std::move(fallback),
-                                                    c.symmetries);
-  if (g->goal_is_ground()) {
-    const std::vector<std::uint64_t> init = g->pack(c.task.initial);
-    ehc->set_agenda(landmark_agenda(*g, LandmarkGraph::find(*g, init.data(), c.limits.stop), init.data()));
-  }
-  if (spec.algorithm == "ehc") return Ptr(std::move(ehc));
-  if (spec.algorithm == "anytime") {
-    return Ptr(std::make_unique<AnytimeSearch>(
-        c.task, *g, c.limits, std::move(ehc), [g, first]() { return std::move(make_heuristic(first, *g).value()); },
-        c.symmetries));
-  }
-  return Error{"unknown search '" + spec.algorithm + "'"};
+  const SearchInfo& info = search_info(spec.algorithm);
+  if (info.grounded_only && c.grounded == nullptr) return Error{spec.algorithm + " runs on the grounded engine only"};
+  return info.make(spec, c);
 }
 
 std::string search_help() {

@@ -7,6 +7,7 @@
 // source of what exists; `--help` is generated from them.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -21,6 +22,11 @@
 
 namespace atomplan::planner {
 
+struct SearchContext;
+struct SearchSpec;
+// One entry a search: name, syntax, documentation, properties and factory;
+// --help, the checks (check_search) and construction (make_search) all come
+// from the entries.
 struct SearchInfo {
   std::string name;         // "astar"
   std::string syntax;       // "astar(H())"
@@ -30,6 +36,7 @@ struct SearchInfo {
   bool optimal;             // its plans are shortest (astar: with an admissible heuristic)
   bool needs_admissible;    // refuses a heuristic that is not admissible (astar)
   bool anytime;             // improves its own plan until the time limit
+  std::function<Result<std::unique_ptr<SearchAlgorithm>>(const SearchSpec&, const SearchContext&)> make;
 };
 const std::vector<SearchInfo>& search_registry();
 // The entry of a registered search (parse_search() checked the name).
