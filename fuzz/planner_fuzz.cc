@@ -96,8 +96,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   LiftedSuccessorGenerator lifted(task);
   SearchLimits limits{10, std::size_t{256} << 20, 200000, nullptr};
   auto spec = parse_search("bfs");
-  auto grounded_bfs = make_search(spec.value(), {task, g.value().get(), lifted, nullptr, limits, 0});
-  auto lifted_bfs = make_search(spec.value(), {task, nullptr, lifted, nullptr, limits, 0});
+  auto grounded_bfs = make_search(spec.value(), {task, g.value().get(), &lifted, nullptr, limits, 0});
+  auto lifted_bfs = make_search(spec.value(), {task, nullptr, &lifted, nullptr, limits, 0});
   if (!grounded_bfs || !lifted_bfs) __builtin_trap();
   const SearchStatus a = grounded_bfs.value()->run(), b2 = lifted_bfs.value()->run();
   if (a == SearchStatus::kSolved && !validate_transitions(task, grounded_bfs.value()->plan()).valid) __builtin_trap();

@@ -381,7 +381,7 @@ SearchRun configured(const Task& task, const std::string& text, SearchLimits lim
   auto spec = parse_search(text);
   EXPECT_TRUE(spec.ok()) << text;
   LiftedSuccessorGenerator lifted(task);
-  auto search = make_search(spec.value(), {task, g.value().get(), lifted, nullptr, limits});
+  auto search = make_search(spec.value(), {task, g.value().get(), &lifted, nullptr, limits});
   EXPECT_TRUE(search.ok()) << (search.ok() ? "" : search.error().message);
   SearchStatus st = search.value()->run();
   return {st, search.value()->plan(), search.value()->statistics()};
@@ -537,7 +537,7 @@ TEST(Landmarks, CountFallsToZeroAlongAPlanAndGuidesGreedySearch) {
   EXPECT_TRUE(valid(*task, alone.plan));
   // Path-dependent: refused where the search does not report paths.
   LiftedSuccessorGenerator lifted(*task);
-  EXPECT_FALSE(make_search(parse_search("astar(lmcount())").value(), {*task, g.value().get(), lifted, nullptr, {}}).ok());
+  EXPECT_FALSE(make_search(parse_search("astar(lmcount())").value(), {*task, g.value().get(), &lifted, nullptr, {}}).ok());
 }
 
 // With the goal orderings as reasonable orderings (LAMA's), stacking d on c

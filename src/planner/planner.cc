@@ -160,10 +160,12 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   if (stop.requested()) return stopped("before the search");
 
   // The search, within what is left of the time.
-  LiftedSuccessorGenerator lifted(task);
+  // The lifted engine only where it runs (a StateView and a matcher an action).
+  std::unique_ptr<LiftedSuccessorGenerator> lifted;
+  if (!grounded || spec->algorithm == "paper") lifted = std::make_unique<LiftedSuccessorGenerator>(task);
   SearchLimits limits{std::max(0.0, request.seconds - seconds_since(t_start)), request.memory_bytes,
                       request.max_expansions, &stop};
-  auto made = make_search(spec.value(), {task, grounded.get(), lifted, &symmetries, limits, request.perimeter});
+  auto made = make_search(spec.value(), {task, grounded.get(), lifted.get(), &symmetries, limits, request.perimeter});
   if (!made) return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest, made.error().message, search_text);
   std::unique_ptr<SearchAlgorithm> search = std::move(made.value());
   if (request.on_plan) {

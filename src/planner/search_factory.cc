@@ -27,14 +27,16 @@ Result<Heuristics> heuristics_of(const SearchSpec& spec, const SearchContext& c)
 }
 
 Made make_paper(const SearchSpec&, const SearchContext& c) {
-  return Ptr(std::make_unique<PaperSearch>(c.task, c.lifted, c.limits));
+  if (c.lifted == nullptr) return Error{"paper runs on the lifted engine"};
+  return Ptr(std::make_unique<PaperSearch>(c.task, *c.lifted, c.limits));
 }
 
 Made make_bfs(const SearchSpec&, const SearchContext& c) {
   if (c.grounded) {
     return Ptr(std::make_unique<GroundedBreadthFirstSearch>(c.task, *c.grounded, c.limits, c.symmetries, c.perimeter));
   }
-  return Ptr(std::make_unique<BreadthFirstSearch>(c.task, c.lifted, c.limits));
+  if (c.lifted == nullptr) return Error{"bfs needs an engine: a grounded task or the lifted engine"};
+  return Ptr(std::make_unique<BreadthFirstSearch>(c.task, *c.lifted, c.limits));
 }
 
 Made make_best_first(const SearchSpec& spec, const SearchContext& c, GroundedBestFirstSearch::Kind kind) {

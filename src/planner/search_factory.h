@@ -66,7 +66,7 @@ Result<std::string> expand_alias(std::string_view alias);
 struct SearchContext {
   const Task& task;
   GroundedTask* grounded;              // null: only the lifted engine
-  LiftedSuccessorGenerator& lifted;
+  LiftedSuccessorGenerator* lifted;    // the lifted engine: needed without `grounded`, and by paper
   const ObjectSymmetries* symmetries;  // may be null
   SearchLimits limits;
   // bfs on the grounded engine: the depth of the goal perimeter (0: none;
