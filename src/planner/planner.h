@@ -24,7 +24,10 @@
 // mutable state, so calls on different Tasks may run at once in different
 // threads. One Task serves one call at a time: the lifted engine and the
 // plan's replay intern atoms into the Task's knowledge base (its AtomTable
-// grows). Results own everything they hold but the Transitions' handles,
+// grows, and builds its type index on first use). Below this call, an
+// ObjectSymmetries and a GroundedTask's const methods may be shared between
+// threads; GroundedTask::is_goal (a goal with variables runs the matcher) and
+// the searches may not. Results own everything they hold but the Transitions' handles,
 // which name atoms of the Task's knowledge base.
 #pragma once
 

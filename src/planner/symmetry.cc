@@ -130,7 +130,6 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
   }
   sym.sig_words_ = (sig_bits + 63) / 64;
   sym.key_words_ = sym.words_ + sym.sig_words_;
-  sym.sig_.resize(sym.sig_words_);
   if (byte_tables) sym.build_byte_tables();
   if (!sym.classes_.empty()) {
     sym.keeps_.reserve(g.operators().size());
@@ -327,7 +326,10 @@ void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* ou
     return;
   }
   // Every member's signature, member after member, class after class ...
-  std::uint64_t* gathered = sig_.data();
+  // Work space of this thread (the object is shared between searches).
+  thread_local std::vector<std::uint64_t> sig, members;
+  sig.resize(sig_words_);
+  std::uint64_t* gathered = sig.data();
   std::fill(gathered, gathered + sig_words_, 0);
   if (lookups_.empty()) {
     gather_by_bits(bits, gathered);
@@ -337,7 +339,7 @@ void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* ou
   // ... then, per class, the signatures sorted (largest first).
   std::uint64_t* key = out + words_;
   std::fill(key, key + sig_words_, 0);
-  std::vector<std::uint64_t>& member = members_;
+  std::vector<std::uint64_t>& member = members;
   std::size_t base = 0;
   for (const Class& c : classes_) {
     const std::size_t k = c.members.size();

@@ -23,6 +23,8 @@
 
 namespace atomplan::planner {
 
+// Its const methods touch no mutable state: one object may serve searches in
+// several threads.
 class ObjectSymmetries {
  public:
   // With `byte_tables` (the default), canonicalize() gathers the classes'
@@ -114,7 +116,6 @@ class ObjectSymmetries {
   std::vector<Step> steps_;
   void build_steps(const GroundedTask& g);
   std::vector<std::uint64_t> outside_;      // the facts about no class member
-  mutable std::vector<std::uint64_t> sig_, members_;  // canonicalize() work space
 };
 
 template <std::size_t W>
