@@ -6,21 +6,17 @@
 #include "query/executor.h"
 
 namespace atomplan::facts {
-namespace {
-
 namespace types = atomspace::types;
 using atomspace::AtomSpace;
 using atomspace::Handle;
 
-Handle concept_node(AtomSpace& kb, const std::string& n) { return kb.add_node(types::kConceptNode, n); }
+Handle concept_node(AtomSpace& kb, const std::string& name) { return kb.add_node(types::kConceptNode, name); }
 
-Handle evaluation(AtomSpace& kb, const std::string& pred, std::vector<Handle> args) {
-  Handle p = kb.add_node(types::kPredicateNode, pred);
+Handle evaluation(AtomSpace& kb, const std::string& predicate, std::vector<Handle> args) {
+  Handle p = kb.add_node(types::kPredicateNode, predicate);
   Handle arg = args.size() == 1 ? args[0] : kb.add_link(types::kListLink, std::move(args));
   return kb.add_link(types::kEvaluationLink, {p, arg});
 }
-
-}  // namespace
 
 std::string Fact::to_string() const {
   std::string s = predicate + "(";

@@ -25,6 +25,12 @@ struct Fact {
   std::string to_string() const;  // "on(SnapRing1, SnapRing2)"
 };
 
+// (Concept name), and (Evaluation (Predicate predicate) arg) with the one
+// argument, or a ListLink of several: the atoms facts are made of.
+atomspace::Handle concept_node(atomspace::AtomSpace& kb, const std::string& name);
+atomspace::Handle evaluation(atomspace::AtomSpace& kb, const std::string& predicate,
+                             std::vector<atomspace::Handle> args);
+
 // The atom of a fact:
 // (Evaluation (Predicate "on") (List (Concept X) (Concept Y))),
 // (Inheritance (Concept X) (Concept K)), (Evaluation (Predicate "in-hand")

@@ -435,13 +435,8 @@ std::optional<Meaning> question(Reader& r) {
   return std::nullopt;
 }
 
-Handle concept_node(AtomSpace& kb, const std::string& n) { return kb.add_node(types::kConceptNode, n); }
-
-Handle evaluation(AtomSpace& kb, const std::string& pred, std::vector<Handle> args) {
-  Handle p = kb.add_node(types::kPredicateNode, pred);
-  Handle arg = args.size() == 1 ? args[0] : kb.add_link(types::kListLink, std::move(args));
-  return kb.add_link(types::kEvaluationLink, {p, arg});
-}
+using facts::concept_node;
+using facts::evaluation;
 
 }  // namespace
 
