@@ -43,6 +43,13 @@ add_test(NAME paper_search_on_the_paper_task
 set_tests_properties(paper_search_on_the_paper_task PROPERTIES LABELS slow TIMEOUT 900)
 add_test(NAME regressions_right_or_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regressions_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})
+# The consumer is built with this build's compiler (and sanitizers, which an
+# instrumented library needs in the program too).
+set(ATOMPLAN_CONSUMER_FLAGS "")
+if(ATOMPLAN_SANITIZE)
+  set(ATOMPLAN_CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME install_and_consume
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CXX_COMPILER} "${ATOMPLAN_CONSUMER_FLAGS}")
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)

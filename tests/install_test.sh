@@ -3,9 +3,9 @@
 # source tree: a program built against the installed copy with
 # find_package(atomplan) plans the installed example; the installed atomplan
 # runs its defaults (demo, shell) and --version; the man page is there.
-#   install_test.sh BUILD_DIR SOURCE_DIR
+#   install_test.sh BUILD_DIR SOURCE_DIR [CXX_COMPILER] [CXX_FLAGS]
 set -uo pipefail
-build=$1 src=$2
+build=$1 src=$2 cxx=${3:-c++} cxxflags=${4:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fails=0 passes=0
@@ -20,6 +20,7 @@ done
 ls "$prefix"/lib*/cmake/atomplan/atomplanConfig.cmake >/dev/null 2>&1 && ok || bad "the CMake package"
 # A consumer, configured and built against the installed copy only.
 cmake -S "$src/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$cxxflags" -DCMAKE_EXE_LINKER_FLAGS="$cxxflags" \
   >"$work/consumer.log" 2>&1 && cmake --build "$work/consumer" >>"$work/consumer.log" 2>&1 && ok ||
   { bad "consumer build"; cat "$work/consumer.log"; }
 cd "$work"
