@@ -251,7 +251,7 @@ void GroundedTask::number_facts(const absl::flat_hash_set<Handle>& reached) {
   std::sort(facts_.begin(), facts_.end());
   for (std::size_t i = 0; i < facts_.size(); ++i) {
     fact_id_[facts_[i]] = static_cast<std::uint32_t>(i);
-    lifted_.add_structure(facts_[i]);
+    if (lifted_) lifted_->add_structure(facts_[i]);
   }
   words_ = std::max<std::size_t>(1, (facts_.size() + 63) / 64);
 }
@@ -498,7 +498,7 @@ bool GroundedTask::is_goal(const std::uint64_t* bits) {
     }
     return true;
   }
-  return lifted_.is_goal(unpack(bits));
+  return lifted_->is_goal(unpack(bits));
 }
 
 }  // namespace atomplan::planner

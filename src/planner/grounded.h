@@ -114,9 +114,11 @@ class GroundedTask {
   static bool holds(const std::uint64_t* bits, std::uint32_t f) { return (bits[f / 64] >> (f % 64)) & 1U; }
 
  private:
-  explicit GroundedTask(const Task& task) : lifted_(task) {}
+  explicit GroundedTask(const Task& task) {
+    if (!task.goal.is_ground()) lifted_ = std::make_unique<LiftedSuccessorGenerator>(task);
+  }
 
-  LiftedSuccessorGenerator lifted_;  // for goals that are patterns with variables
+  std::unique_ptr<LiftedSuccessorGenerator> lifted_;  // only for a goal that is a pattern with variables
   std::vector<Handle> facts_;
   absl::flat_hash_map<Handle, std::uint32_t> fact_id_;
   std::size_t words_ = 1;
