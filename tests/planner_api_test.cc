@@ -40,6 +40,28 @@ bool has_kind(const PlanResult& r, Reason::Kind k) {
   return std::any_of(r.reasons.begin(), r.reasons.end(), [&](const Reason& x) { return x.kind == k; });
 }
 
+TEST(StopFlag, FollowsAnotherFlagForItsReason) {
+  StopFlag caller, call;
+  call.follow(&caller);
+  EXPECT_FALSE(call.requested());
+  EXPECT_FALSE(call.flagged());
+  caller.request(StopReason::kSignal);
+  EXPECT_TRUE(call.flagged());
+  EXPECT_EQ(call.reason(), StopReason::kSignal);
+  // Its own reason, once set, is kept.
+  StopFlag own;
+  own.follow(&caller);
+  own.request(StopReason::kMemory);
+  EXPECT_TRUE(own.requested());
+  EXPECT_EQ(own.reason(), StopReason::kMemory);
+  // A passed deadline stops it too, whatever the other flag says.
+  StopFlag quiet, timed;
+  timed.follow(&quiet);
+  timed.set_deadline(-1);  // already passed
+  EXPECT_TRUE(timed.requested());
+  EXPECT_EQ(timed.reason(), StopReason::kTime);
+}
+
 TEST(PlanCall, SolvesThePaperTaskWithEverySearchAndEngine) {
   auto task = paper();
   ASSERT_TRUE(task);
