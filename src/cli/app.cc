@@ -1,6 +1,8 @@
 // The atomplan command line: every subcommand, parsed with CLI11. Each is a
 // thin layer over the library; exit codes are a contract (README "Exit codes").
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -38,6 +40,13 @@ int run_files(const std::vector<std::string>& files) {
   return kExitOk;
 }
 
+std::string_view command_named(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-') return argv[i];  // global options come first
+  }
+  return {};
+}
+
 int run_app(int argc, char** argv, const Components& components) {
   CLI::App app{"atomplan: a robot task planner whose world model is an AtomSpace-style knowledge base"};
   app.require_subcommand(1);
@@ -48,14 +57,8 @@ int run_app(int argc, char** argv, const Components& components) {
   // is named, for the overview and for CLI11's own message about a misspelt one.
   static constexpr std::string_view kCommands[] = {"run",   "plan",     "validate", "export-pddl", "parse",
                                                    "shell", "perceive", "render",   "demo"};
-  std::string_view named;
-  for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] == '-') continue;  // global options come first
-    for (std::string_view c : kCommands) {
-      if (c == argv[i]) named = c;
-    }
-    break;
-  }
+  std::string_view named = command_named(argc, argv);
+  if (std::find(std::begin(kCommands), std::end(kCommands), named) == std::end(kCommands)) named = {};
   auto want = [&](std::string_view c) { return named.empty() || named == c; };
 
   std::vector<std::string> run_inputs;

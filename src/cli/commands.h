@@ -156,6 +156,9 @@ struct Components {
 };
 // The command line.
 int run_app(int argc, char** argv, const Components& components);
+// The subcommand named on the command line (its first argument that is not
+// an option), or empty.
+std::string_view command_named(int argc, char** argv);
 
 // A file the program ships (a domain, an example), named as in the source
 // tree ("domains/manipulation.scm"): that path if it exists from the current

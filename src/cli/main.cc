@@ -16,17 +16,13 @@ namespace {
 namespace fs = std::filesystem;
 using atomplan::cli::Components;
 
-// The command named on the command line, and whether it plans in English.
-std::string_view command_of(int argc, char** argv, bool& english) {
-  int first = 1;
-  while (first < argc && argv[first][0] == '-') ++first;  // global options come first
-  if (first >= argc) return {};
-  const std::string_view cmd = argv[first];
-  for (int i = first + 1; cmd == "plan" && i < argc; ++i) {
+// Whether the command line plans in English (plan --facts/--goal).
+bool plans_in_english(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
-    if (a == "--facts" || a == "--goal" || a.starts_with("--facts=") || a.starts_with("--goal=")) english = true;
+    if (a == "--facts" || a == "--goal" || a.starts_with("--facts=") || a.starts_with("--goal=")) return true;
   }
-  return cmd;
+  return false;
 }
 
 // Loads a component's module from beside the program (the build tree) or
@@ -56,10 +52,9 @@ void load(const char* module, const char* entry, Components& c, std::string& why
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool english = false;
-  const std::string_view cmd = command_of(argc, argv, english);
+  const std::string_view cmd = atomplan::cli::command_named(argc, argv);
   Components components;
-  if (english || cmd == "parse" || cmd == "shell") {
+  if ((cmd == "plan" && plans_in_english(argc, argv)) || cmd == "parse" || cmd == "shell") {
     load("atomplan-language.so", "atomplan_add_language", components, components.missing_why);
   }
   if (cmd == "perceive" || cmd == "render" || cmd == "demo") {

@@ -176,7 +176,6 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   result.statistics = search->statistics();
   if (status != SearchStatus::kSolved) {
     result.status = status_of(status);
-    std::string message;
     if (status == SearchStatus::kUnsolvable) {
       if (grounded && !grounded->goal_reachable()) {
         result.reasons.push_back({Reason::Kind::kGoalUnreachable,

@@ -1,12 +1,12 @@
 #include "query/opencog_order.h"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
 #include <utility>
-
-#include <absl/container/flat_hash_map.h>
+#include <vector>
 
 #include "atomspace/types.h"
 
@@ -22,46 +22,47 @@ struct OcType {
 };
 
 // The types queries hold, in the order OpenCog 2023 numbers them, with
-// OpenCog's ordered/unordered (ChoiceLink is ordered, AlwaysLink unordered).
-const absl::flat_hash_map<std::string_view, OcType>& oc_types() {
-  static const absl::flat_hash_map<std::string_view, OcType> table = [] {
-    struct Row {
-      std::string_view name;
-      bool unordered;
+// OpenCog's ordered/unordered (ChoiceLink is ordered, AlwaysLink unordered);
+// indexed by atomplan's Type. A type no generated query holds comes after the
+// listed ones, in atomplan's order.
+const std::vector<OcType>& oc_types() {
+  static const std::vector<OcType> table = [] {
+    static constexpr std::string_view kOrder[] = {
+        "ConceptNode",    "NumberNode",     "OrderedLink",     "UnorderedLink",      "PredicateNode",
+        "ListLink",       "SetLink",        "MemberLink",      "SubsetLink",         "ContextLink",
+        "TrueLink",       "FalseLink",      "AndLink",         "OrLink",             "NotLink",
+        "SequentialAndLink", "SequentialOrLink", "ChoiceLink", "PresentLink",        "AbsentLink",
+        "AlwaysLink",     "VariableNode",   "VariableList",    "VariableSet",        "GlobNode",
+        "QuoteLink",      "UnquoteLink",    "LocalQuoteLink",  "DeleteLink",         "UniqueLink",
+        "StateLink",      "DefineLink",     "LambdaLink",      "PutLink",            "MeetLink",
+        "GetLink",        "QueryLink",      "BindLink",        "DualLink",           "EvaluationLink",
+        "TypeNode",       "TypeChoice",     "SignatureLink",   "TypedVariableLink",  "AnchorNode",
+        "GreaterThanLink", "IdenticalLink", "EqualLink",       "SatisfactionLink",   "ExecutionOutputLink",
+        "SchemaNode",     "GroundedPredicateNode", "DefinedPredicateNode", "GroundedSchemaNode",
+        "DefinedSchemaNode", "ImplicationLink", "InheritanceLink", "AssociativeLink", "EquivalenceLink",
+        "ExecutionLink",
     };
-    static constexpr Row kOrder[] = {
-        {"ConceptNode", false},    {"NumberNode", false},      {"OrderedLink", false},     {"UnorderedLink", true},
-        {"PredicateNode", false},  {"ListLink", false},        {"SetLink", true},          {"MemberLink", false},
-        {"SubsetLink", false},     {"ContextLink", false},     {"TrueLink", false},        {"FalseLink", false},
-        {"AndLink", true},         {"OrLink", true},           {"NotLink", true},          {"SequentialAndLink", false},
-        {"SequentialOrLink", false}, {"ChoiceLink", false},    {"PresentLink", true},      {"AbsentLink", true},
-        {"AlwaysLink", true},      {"VariableNode", false},    {"VariableList", false},    {"VariableSet", true},
-        {"GlobNode", false},       {"QuoteLink", false},       {"UnquoteLink", false},     {"LocalQuoteLink", false},
-        {"DeleteLink", false},     {"UniqueLink", false},      {"StateLink", false},       {"DefineLink", false},
-        {"LambdaLink", false},     {"PutLink", false},         {"MeetLink", false},        {"GetLink", false},
-        {"QueryLink", false},      {"BindLink", false},        {"DualLink", false},        {"EvaluationLink", false},
-        {"TypeNode", false},       {"TypeChoice", false},      {"SignatureLink", false},   {"TypedVariableLink", false},
-        {"AnchorNode", false},     {"GreaterThanLink", false}, {"IdenticalLink", true},    {"EqualLink", true},
-        {"SatisfactionLink", false}, {"ExecutionOutputLink", false}, {"SchemaNode", false},
-        {"GroundedPredicateNode", false}, {"DefinedPredicateNode", false}, {"GroundedSchemaNode", false},
-        {"DefinedSchemaNode", false}, {"ImplicationLink", false}, {"InheritanceLink", false},
-        {"AssociativeLink", false}, {"EquivalenceLink", true},  {"ExecutionLink", false},
-    };
-    absl::flat_hash_map<std::string_view, OcType> t;
-    for (std::size_t i = 0; i < std::size(kOrder); ++i) t[kOrder[i].name] = OcType{static_cast<int>(i), kOrder[i].unordered};
+    // OpenCog's unordered links among them (its ChoiceLink is ordered, its AlwaysLink unordered).
+    static constexpr std::string_view kUnordered[] = {"UnorderedLink", "SetLink", "AndLink", "OrLink", "NotLink",
+                                                      "PresentLink", "AbsentLink", "AlwaysLink", "VariableSet",
+                                                      "IdenticalLink", "EqualLink", "EquivalenceLink"};
+    const auto& reg = atomspace::TypeRegistry::instance();
+    std::vector<OcType> t(reg.size());
+    for (std::size_t type = 0; type < reg.size(); ++type) {
+      t[type] = OcType{1000 + static_cast<int>(type), reg.is_unordered(static_cast<Type>(type))};
+    }
+    for (std::size_t i = 0; i < std::size(kOrder); ++i) {
+      auto type = reg.find(kOrder[i]);
+      if (!type) continue;
+      const bool unordered = std::find(std::begin(kUnordered), std::end(kUnordered), kOrder[i]) != std::end(kUnordered);
+      t[*type] = OcType{static_cast<int>(i), unordered};
+    }
     return t;
   }();
   return table;
 }
 
-OcType oc_type(const AtomView& v, Handle h) {
-  const auto& reg = atomspace::TypeRegistry::instance();
-  const auto& t = oc_types();
-  auto it = t.find(reg.name(v.type(h)));
-  if (it != t.end()) return it->second;
-  // A type no generated query holds: after the listed ones, in atomplan's order.
-  return OcType{1000 + v.type(h), reg.is_unordered(v.type(h))};
-}
+OcType oc_type(const AtomView& v, Handle h) { return oc_types()[v.type(h)]; }
 
 using Path = std::vector<std::pair<int, int>>;  // (type number, index) from the variable up
 using Paths = std::multiset<Path>;
@@ -71,7 +72,7 @@ class Scraper {
   Scraper(const AtomView& v, std::span<const Handle> vars) : v_(v), wanted_(vars.begin(), vars.end()) {}
 
   void collect_paths(std::span<const Handle> terms) {
-    const OcType ordered = oc_types().at("OrderedLink");
+    const OcType ordered = oc_types()[types::kOrderedLink];
     for (std::size_t i = 0; i < terms.size(); ++i) {
       Path p{{ordered.rank, static_cast<int>(i)}};
       paths_below(terms[i], p);

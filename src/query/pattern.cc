@@ -390,6 +390,7 @@ Result<Pattern> Pattern::variables_only(const AtomView& view, Handle vardecl, Ha
   std::vector<Handle> terms{body};
   if (vardecl) terms.insert(terms.end(), also_scoped.begin(), also_scoped.end());  // a VariableSet's order counts them
   if (Status s = declare_variables(view, c, vardecl, body, {}, terms); !s) return s.error();
+  p.find_parts();  // no clauses: each variable its own part
   return p;
 }
 
