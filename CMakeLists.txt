@@ -110,6 +110,26 @@ if(ATOMPLAN_WITH_PERCEPTION AND NOT ATOMPLAN_WITH_LANGUAGE)
   message(FATAL_ERROR "ATOMPLAN_WITH_PERCEPTION needs ATOMPLAN_WITH_LANGUAGE (the robot's loop talks to the operator)")
 endif()
 find_package(PkgConfig)
+find_package(nlohmann_json REQUIRED)
+option(ATOMPLAN_WITH_PERSIST "The persistent knowledge base (SQLite, PostgreSQL): --kb, the storage verbs, lessons" ON)
+if(ATOMPLAN_WITH_PERSIST)
+  # libatomplan-persist.so: the store under the AtomSpace, OpenCog's storage
+  # verbs, the lessons learnt. SQLite (public domain) and libpq (PostgreSQL
+  # licence), both linked dynamically.
+  pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+  pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
+  add_library(atomplan_persist SHARED
+    src/persist/sqlite.cc
+    src/persist/postgres.cc
+    src/persist/store.cc
+    src/persist/verbs.cc
+  )
+  set_target_properties(atomplan_persist PROPERTIES OUTPUT_NAME atomplan-persist VERSION ${PROJECT_VERSION}
+    SOVERSION 0)
+  target_link_libraries(atomplan_persist PUBLIC atomplan_core PRIVATE PkgConfig::SQLITE3 PkgConfig::LIBPQ
+    nlohmann_json::nlohmann_json)
+  target_compile_definitions(atomplan_persist INTERFACE ATOMPLAN_HAVE_PERSIST=1)
+endif()
 if(ATOMPLAN_WITH_LANGUAGE)
   # English: Link Grammar (LGPL), linked dynamically; libedit for the shell.
   pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
@@ -144,10 +164,12 @@ endif()
 # live in modules beside it, atomplan-language.so and atomplan-perception.so,
 # loaded only by the commands that need them: planning does not load Link
 # Grammar, cairo and their thirty libraries.
-find_package(nlohmann_json REQUIRED)
 add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc
   src/cli/component_options.cc src/cli/paths.cc)
 target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(ATOMPLAN_WITH_PERSIST)
+  target_link_libraries(atomplan_cli PUBLIC atomplan_persist)
+endif()
 target_compile_definitions(atomplan_cli PRIVATE ATOMPLAN_VERSION="${PROJECT_VERSION}"
   ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(atomplan src/cli/main.cc)
@@ -199,6 +221,12 @@ if(ATOMPLAN_MODULES)
 endif()
 install(TARGETS atomplan_core EXPORT atomplanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(ATOMPLAN_WITH_PERSIST)
+  foreach(h persist/sql.h persist/store.h persist/verbs.h)
+    install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/atomplan/persist)
+  endforeach()
+  install(TARGETS atomplan_persist EXPORT atomplanTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 install(EXPORT atomplanTargets NAMESPACE atomplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/atomplan)
 configure_package_config_file(cmake/atomplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/atomplanConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/atomplan)

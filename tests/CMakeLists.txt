@@ -17,6 +17,14 @@ add_executable(atomplan_tests
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 
 
+if(ATOMPLAN_WITH_PERSIST)
+add_executable(atomplan_persist_tests persist_test.cc)
+pkg_check_modules(SQLITE3_TESTS REQUIRED IMPORTED_TARGET sqlite3)
+target_link_libraries(atomplan_persist_tests PRIVATE atomplan_persist PkgConfig::SQLITE3_TESTS GTest::gtest_main)
+target_compile_definitions(atomplan_persist_tests PRIVATE ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(atomplan_persist_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 if(ATOMPLAN_WITH_LANGUAGE)
 add_executable(atomplan_language_tests language_test.cc)
 target_link_libraries(atomplan_language_tests PRIVATE atomplan_language GTest::gtest_main)

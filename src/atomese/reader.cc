@@ -91,7 +91,9 @@ struct Evaluator::Impl {
 
   std::vector<std::weak_ptr<Env>> envs;  // every environment made, to break closure cycles at the end
 
-  Impl(AtomSpace& s, CogExecute e) : space(s), executor(std::move(e)) {}
+  std::map<std::string, Primitive, std::less<>> primitives;
+
+  Impl(AtomSpace& s, CogExecute e) : space(s), executor(std::move(e)) { define_value_procedures(); }
   ~Impl() {
     // A closure holds its environment, which may hold the closure: clear them all.
     global->vars.clear();
@@ -265,6 +267,7 @@ struct Evaluator::Impl {
       if (auto* c = std::get_if<std::shared_ptr<Closure>>(v)) return call(s, **c, env);
       fail(head, "'" + h + "' is " + describe(*v) + ", not a function");
     }
+    if (auto p = primitives.find(h); p != primitives.end()) return call_primitive(s, p->second, env);
     if (auto type = TypeRegistry::instance().find(h)) return construct(s, *type, env);
     if (!h.empty() && std::isupper(static_cast<unsigned char>(h[0]))) {
       fail(head, "unknown atom type '" + h + "'; did you mean '" + TypeRegistry::instance().nearest(h) + "'?");
@@ -360,6 +363,111 @@ struct Evaluator::Impl {
   Handle atom_arg(const Sexp& s, const SVal& v) {
     if (auto* val = std::get_if<Value>(&v); val != nullptr && val->is_atom()) return val->atom;
     fail(s, "expected an atom, got " + describe(v));
+  }
+
+  SVal call_primitive(const Sexp& s, const Primitive& p, const EnvPtr& env) {
+    std::vector<Value> args;
+    for (std::size_t i = 1; i < s.children.size(); ++i) {
+      SVal v = eval(s.children[i], env);
+      if (auto* val = std::get_if<Value>(&v)) {
+        args.push_back(std::move(*val));
+      } else if (auto* tv = std::get_if<TruthValue>(&v)) {
+        args.push_back(Value::truth(*tv));
+      } else if (auto* str = std::get_if<std::string>(&v)) {
+        args.push_back(Value::string_value({*str}));
+      } else if (auto* sym = std::get_if<Symbol>(&v)) {
+        args.push_back(Value::string_value({sym->name}));
+      } else if (auto* d = std::get_if<double>(&v)) {
+        args.push_back(Value::float_value({*d}));
+      } else if (std::holds_alternative<Unspecified>(v)) {
+        args.push_back(Value::none());
+      } else {
+        fail(s.children[i], "'" + s.children[0].text + "' cannot take " + describe(v));
+      }
+    }
+    Result<Value> r = [&]() -> Result<Value> {
+      try {
+        return p(space, args);
+      } catch (const atomspace::AtomSpaceError& e) {
+        return Error{e.what()};
+      }
+    }();
+    if (!r) fail(s, s.children[0].text + ": " + r.error().message);
+    return r.value();
+  }
+
+  // FloatValue, StringValue, LinkValue and the procedures on atoms' values
+  // and on atoms' removal, as OpenCog's (opencog) module has them.
+  void define_value_procedures() {
+    using Args = std::span<const Value>;
+    auto arity = [](Args a, std::size_t lo, std::size_t hi, const char* usage) -> Status {
+      if (a.size() < lo || a.size() > hi) return Error{std::string("usage: ") + usage};
+      return Ok{};
+    };
+    auto atom = [](const Value& v, const char* what) -> Result<Handle> {
+      if (!v.is_atom()) return Error{std::string(what) + " must be an atom"};
+      return v.atom;
+    };
+    primitives["FloatValue"] = [](AtomSpace&, Args a) -> Result<Value> {
+      std::vector<double> f;
+      for (const Value& v : a) {
+        if (v.kind != Value::Kind::kFloatValue) return Error{"a FloatValue holds numbers"};
+        f.insert(f.end(), v.floats.begin(), v.floats.end());
+      }
+      return Value::float_value(std::move(f));
+    };
+    primitives["StringValue"] = [](AtomSpace&, Args a) -> Result<Value> {
+      std::vector<std::string> str;
+      for (const Value& v : a) {
+        if (v.kind != Value::Kind::kStringValue) return Error{"a StringValue holds strings"};
+        str.insert(str.end(), v.strings.begin(), v.strings.end());
+      }
+      return Value::string_value(std::move(str));
+    };
+    primitives["LinkValue"] = [](AtomSpace&, Args a) -> Result<Value> {
+      std::vector<Handle> items;
+      for (const Value& v : a) {
+        if (!v.is_atom()) return Error{"this LinkValue holds atoms only"};
+        items.push_back(v.atom);
+      }
+      return Value::link_value(std::move(items));
+    };
+    primitives["cog-set-value!"] = [=](AtomSpace& sp, Args a) -> Result<Value> {
+      if (Status st = arity(a, 3, 3, "(cog-set-value! ATOM KEY VALUE)"); !st) return st.error();
+      auto h = atom(a[0], "ATOM");
+      auto key = atom(a[1], "KEY");
+      if (!h) return h.error();
+      if (!key) return key.error();
+      if (a[2].kind != Value::Kind::kNone && !a[2].storable()) {
+        return Error{"VALUE must be a FloatValue, StringValue, LinkValue or truth value"};
+      }
+      sp.set_value(h.value(), key.value(), a[2]);
+      return Value::of(h.value());
+    };
+    primitives["cog-value"] = [=](AtomSpace& sp, Args a) -> Result<Value> {
+      if (Status st = arity(a, 2, 2, "(cog-value ATOM KEY)"); !st) return st.error();
+      auto h = atom(a[0], "ATOM");
+      auto key = atom(a[1], "KEY");
+      if (!h) return h.error();
+      if (!key) return key.error();
+      return sp.value(h.value(), key.value());
+    };
+    primitives["cog-keys"] = [=](AtomSpace& sp, Args a) -> Result<Value> {
+      if (Status st = arity(a, 1, 1, "(cog-keys ATOM)"); !st) return st.error();
+      auto h = atom(a[0], "ATOM");
+      if (!h) return h.error();
+      return Value::link_value(sp.keys(h.value()));
+    };
+    for (const char* name : {"cog-delete!", "cog-extract!", "cog-delete-recursive!", "cog-extract-recursive!"}) {
+      const bool recursive = std::string_view(name).find("recursive") != std::string_view::npos;
+      primitives[name] = [=](AtomSpace& sp, Args a) -> Result<Value> {
+        if (Status st = arity(a, 1, 1, "(cog-delete! ATOM)"); !st) return st.error();
+        auto h = atom(a[0], "ATOM");
+        if (!h) return h.error();
+        // As OpenCog: #t when removed, #f when absent or still held by links.
+        return Value::truth(sp.remove(h.value(), recursive) ? TruthValue::true_tv() : TruthValue::false_tv());
+      };
+    }
   }
 
   SVal eval_execute(const Sexp& s, const EnvPtr& env, bool evaluate) {
@@ -494,6 +602,8 @@ Result<Value> Evaluator::eval_form(const Sexp& form, const std::string& name) {
 }
 
 void Evaluator::set_canonicalizer(Canonicalizer c) { impl_->canonicalizer = std::move(c); }
+
+void Evaluator::define_primitive(const std::string& name, Primitive p) { impl_->primitives[name] = std::move(p); }
 
 Handle Evaluator::lookup_atom(const std::string& name) const {
   auto it = impl_->global->vars.find(name);

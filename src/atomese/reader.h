@@ -4,12 +4,17 @@
 // atom constructors by long or short type name, (stv s c), define (of values
 // and of functions), let/let*, lambda, begin, set!, use-modules (ignored), and
 // cog-execute! / cog-evaluate!, which it hands to an CogExecute so that this
-// module does not depend on the pattern matcher. Any other Scheme form is an
-// "unsupported" error; every error names file:line:column.
+// module does not depend on the pattern matcher. Values on atoms as OpenCog
+// keeps them: FloatValue, StringValue, LinkValue, cog-set-value!, cog-value,
+// cog-keys; and cog-delete!, cog-delete-recursive!, cog-extract!,
+// cog-extract-recursive!. Other modules add procedures by name
+// (define_primitive: the storage verbs of persist/verbs.h). Any other Scheme
+// form is an "unsupported" error; every error names file:line:column.
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +49,13 @@ class Evaluator {
   // OpenCog-compatible readers pass query::alpha_representatives().
   using Canonicalizer = std::function<atomspace::Handle(atomspace::AtomSpace&, atomspace::Handle)>;
   void set_canonicalizer(Canonicalizer c);
+
+  // A procedure that files may call by name, with its evaluated arguments: a
+  // string, number or quoted symbol comes as a StringValue or FloatValue of
+  // one member, #f as kNone. An error is reported at the call. Replaces a
+  // procedure of the same name (e.g. cog-delete!, which storage extends).
+  using Primitive = std::function<Result<atomspace::Value>(atomspace::AtomSpace&, std::span<const atomspace::Value>)>;
+  void define_primitive(const std::string& name, Primitive p);
 
   Status load_file(const std::string& path);
   // Evaluates every form of `text`; `name` is used in error messages.

@@ -86,6 +86,16 @@ std::string write_value(const AtomView& view, const Value& v, const AtomSpace* t
     case Value::Kind::kTruthValue:
       return "(stv " + format_number(v.tv.strength) + " " + format_number(v.tv.confidence) + ")";
     case Value::Kind::kLinkValue: return link_value(v.items, 0);
+    case Value::Kind::kFloatValue: {
+      std::string out = "(FloatValue";
+      for (double d : v.floats) out += " " + format_number(d);
+      return out + ")";
+    }
+    case Value::Kind::kStringValue: {
+      std::string out = "(StringValue";
+      for (const std::string& str : v.strings) out += " " + quote_string(str);
+      return out + ")";
+    }
     case Value::Kind::kQueueValue: {
       std::string out = "(QueueValue";
       for (Handle h : v.items) out += "\n" + write_atom(view, h, tvs, 2);

@@ -103,6 +103,7 @@ void AtomSpace::insert_member(Handle h) {
 
 void AtomSpace::erase_member(Handle h) {
   tvs_.erase(h);
+  values_.erase(h);
   if (parent_ == nullptr) {
     member_bits_[h.id / 64] &= ~(std::uint64_t{1} << (h.id % 64));
     --member_count_;
@@ -215,6 +216,52 @@ void AtomSpace::set_tv(Handle h, TruthValue tv) {
   } else {
     tvs_[h] = tv;
   }
+}
+
+void AtomSpace::set_value(Handle h, Handle key, Value v) {
+  if (v.kind != Value::Kind::kNone && !v.storable()) throw AtomSpaceError("only a LinkValue, FloatValue, StringValue or truth value can be kept on an atom");
+  add(h);
+  add(key);
+  if (v.kind == Value::Kind::kLinkValue) {
+    for (Handle m : v.items) add(m);
+  }
+  auto& kv = values_[h];
+  for (auto& [k, old] : kv) {
+    if (k == key) {
+      old = std::move(v);
+      return;
+    }
+  }
+  kv.emplace_back(key, std::move(v));
+}
+
+Value AtomSpace::value(Handle h, Handle key) const {
+  if (!contains(h)) return Value::none();
+  for (const AtomSpace* s = this; s != nullptr; s = s->parent_.get()) {
+    auto it = s->values_.find(h);
+    if (it == s->values_.end()) continue;
+    for (const auto& [k, v] : it->second) {
+      if (k == key) return v;
+    }
+  }
+  return Value::none();
+}
+
+std::vector<Handle> AtomSpace::keys(Handle h) const {
+  std::vector<Handle> r;
+  if (!contains(h)) return r;
+  std::vector<const AtomSpace*> chain;
+  for (const AtomSpace* s = this; s != nullptr; s = s->parent_.get()) chain.push_back(s);
+  for (auto s = chain.rbegin(); s != chain.rend(); ++s) {
+    auto it = (*s)->values_.find(h);
+    if (it == (*s)->values_.end()) continue;
+    for (const auto& [k, v] : it->second) {
+      if (std::find(r.begin(), r.end(), k) == r.end()) r.push_back(k);
+    }
+  }
+  // A key whose nearest value is kNone was removed.
+  std::erase_if(r, [&](Handle k) { return value(h, k).kind == Value::Kind::kNone; });
+  return r;
 }
 
 std::size_t AtomSpace::size() const {

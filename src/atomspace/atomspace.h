@@ -32,6 +32,7 @@
 #include "atomspace/handle.h"
 #include "atomspace/truth_value.h"
 #include "atomspace/types.h"
+#include "atomspace/value.h"
 
 namespace atomplan::atomspace {
 
@@ -134,6 +135,15 @@ class AtomSpace : public AtomView {
   TruthValue tv(Handle h) const;
   void set_tv(Handle h, TruthValue tv);
 
+  // Values kept on an atom under a key atom, as OpenCog's cog-set-value!
+  // (`v` must be storable(); a kNone value removes the key). Removing the
+  // atom removes its values.
+  void set_value(Handle h, Handle key, Value v);
+  // The value at `key`, or kNone.
+  Value value(Handle h, Handle key) const;
+  // The keys of the atom's values, in the order they were first set.
+  std::vector<Handle> keys(Handle h) const;
+
   // The number of atoms this space sees.
   std::size_t size() const;
   // Every atom this space sees, in handle (creation) order.
@@ -162,6 +172,8 @@ class AtomSpace : public AtomView {
   absl::flat_hash_set<Handle> added_;
   absl::flat_hash_set<Handle> hidden_;
   absl::flat_hash_map<Handle, TruthValue> tvs_;
+  // This space's own values (a frame's shadow its parent's).
+  absl::flat_hash_map<Handle, std::vector<std::pair<Handle, Value>>> values_;
 };
 
 }  // namespace atomplan::atomspace

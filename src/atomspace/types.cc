@@ -104,6 +104,11 @@ constexpr Row kTable[] = {
     {"ForAllLink", "OrderedLink"},
     {"ExistsLink", "OrderedLink"},
     {"UniqueLink", "OrderedLink"},
+    // Storage (persist/verbs.h): OpenCog's StorageNode, its PostgreSQL node,
+    // and atomplan's SQLite node (OpenCog's RocksStorageNode's place).
+    {"StorageNode", "Node"},
+    {"PostgresStorageNode", "StorageNode"},
+    {"SQLiteStorageNode", "StorageNode"},
 };
 
 std::string short_of(std::string_view name) {

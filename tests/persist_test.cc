@@ -1,0 +1,408 @@
+// The persistent knowledge base: the store on SQLite and on a real
+// PostgreSQL server (started by the test on loopback), and OpenCog's storage
+// verbs in Atomese.
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "atomese/writer.h"
+#include "persist/store.h"
+#include "persist/verbs.h"
+#include "test_util.h"
+
+namespace atomplan {
+namespace {
+
+namespace fs = std::filesystem;
+using atomspace::AtomSpace;
+using atomspace::Handle;
+using persist::Store;
+using testing::Kb;
+
+// A folder of its own for each test, removed afterwards.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string t = (fs::temp_directory_path() / "atomplan-persist-XXXXXX").string();
+    path = mkdtemp(t.data());
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string url(const std::string& name = "kb.db") const { return "sqlite://" + (path / name).string(); }
+};
+
+// Every atom of the space with its truth value and values, as text: two
+// spaces hold the same knowledge when these are equal.
+std::set<std::string> contents(const AtomSpace& s) {
+  std::set<std::string> r;
+  for (Handle h : s.atoms()) {
+    std::string line = atomese::write_compact(s, h);
+    if (!s.tv(h).is_default()) line += " tv " + atomese::format_number(s.tv(h).strength) + " " +
+                                       atomese::format_number(s.tv(h).confidence);
+    for (Handle k : s.keys(h)) {
+      line += " [" + atomese::write_compact(s, k) + " = " + atomese::write_value(s, s.value(h, k)) + "]";
+    }
+    r.insert(line);
+  }
+  return r;
+}
+
+constexpr const char* kFacts = R"scm(
+(EvaluationLink (stv 0.8 0.9) (PredicateNode "on") (ListLink (ConceptNode "SnapRing1") (ConceptNode "SnapRing2")))
+(EvaluationLink (PredicateNode "clear") (ListLink (ConceptNode "SnapRing1")))
+(SetLink (ConceptNode "b") (ConceptNode "a") (ConceptNode "c"))
+(InheritanceLink (ConceptNode "SnapRing1") (ConceptNode "movable"))
+(cog-set-value! (ConceptNode "SnapRing1") (PredicateNode "weight") (FloatValue 0.25 3))
+(cog-set-value! (ConceptNode "SnapRing1") (PredicateNode "said") (StringValue "it is on \"SnapRing2\"" "ok"))
+(cog-set-value! (ConceptNode "SnapRing2") (PredicateNode "near") (LinkValue (ConceptNode "Bin") (NumberNode 3)))
+(cog-set-value! (ConceptNode "SnapRing2") (PredicateNode "belief") (stv 0.5 0.5))
+)scm";
+
+// The same checks on either backend.
+void round_trip(const std::string& url) {
+  Kb a;
+  a.load(kFacts);
+  auto store = Store::open(url);
+  ASSERT_TRUE(store) << store.error().message;
+  auto n = store.value()->store_atomspace(a.space);
+  ASSERT_TRUE(n) << n.error().message;
+  EXPECT_EQ(n.value(), a.space.size());
+  auto stored = store.value()->size();
+  ASSERT_TRUE(stored);
+  EXPECT_EQ(stored.value(), a.space.size());
+  // Stored once by content: a second store and another space's copy add nothing.
+  ASSERT_TRUE(store.value()->store_atomspace(a.space));
+  Kb other;
+  other.load(R"((SetLink (ConceptNode "c") (ConceptNode "a") (ConceptNode "b")))");
+  ASSERT_TRUE(store.value()->store_atomspace(other.space));
+  EXPECT_EQ(store.value()->size().value(), a.space.size());
+
+  // Another connection loads what the first stored, values and truth values too.
+  auto again = Store::open(url);
+  ASSERT_TRUE(again) << again.error().message;
+  Kb b;
+  auto loaded = again.value()->load_atomspace(b.space);
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(contents(b.space), contents(a.space));
+
+  // The incoming set of one node, fetched into an empty space.
+  Kb c;
+  Handle ring = c.atom(R"((ConceptNode "SnapRing1"))");
+  auto inc = again.value()->fetch_incoming_set(c.space, ring);
+  ASSERT_TRUE(inc) << inc.error().message;
+  EXPECT_EQ(inc.value(), 3U);  // two ListLinks and the InheritanceLink
+  EXPECT_TRUE(c.space.find_link(atomspace::types::kInheritanceLink,
+                                {ring, c.space.find_node(atomspace::types::kConceptNode, "movable")}));
+  auto inh = again.value()->fetch_incoming_set(c.space, ring, atomspace::types::kListLink);
+  ASSERT_TRUE(inh);
+  EXPECT_EQ(inh.value(), 2U);
+
+  // fetch-atom replaces the values in memory with the stored ones.
+  Handle weight = c.atom(R"((PredicateNode "weight"))");
+  c.space.set_value(ring, weight, atomspace::Value::float_value({9}));
+  ASSERT_TRUE(again.value()->fetch_atom(c.space, ring).value());
+  EXPECT_EQ(c.space.value(ring, weight).floats, (std::vector<double>{0.25, 3}));
+
+  // Removal: refused while a stored link holds the atom, unless recursive.
+  Handle movable = a.atom(R"((ConceptNode "movable"))");
+  EXPECT_FALSE(store.value()->remove(a.space, movable, false).value());
+  EXPECT_TRUE(store.value()->remove(a.space, movable, true).value());
+  EXPECT_EQ(store.value()->size().value(), a.space.size() - 2);
+  Kb d;
+  ASSERT_TRUE(again.value()->load_atomspace(d.space));
+  EXPECT_FALSE(d.space.find_node(atomspace::types::kConceptNode, "movable"));
+}
+
+TEST(Store, RoundTripOnSqlite) {
+  TempDir dir;
+  round_trip(dir.url());
+}
+
+TEST(Store, AStateLinkReplacesTheStoredOneOfItsKey) {
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  ASSERT_TRUE(store);
+  Kb a;
+  Handle s1 = a.atom(R"((StateLink (AnchorNode "hand") (ConceptNode "empty")))");
+  ASSERT_TRUE(store.value()->store_atom(a.space, s1));
+  Handle s2 = a.atom(R"((StateLink (AnchorNode "hand") (ConceptNode "SnapRing1")))");
+  ASSERT_TRUE(store.value()->store_atom(a.space, s2));
+  Kb b;
+  ASSERT_TRUE(store.value()->load_atomspace(b.space));
+  EXPECT_EQ(b.space.of_type(atomspace::types::kStateLink).size(), 1U);
+  EXPECT_TRUE(b.space.find_node(atomspace::types::kConceptNode, "SnapRing1"));
+}
+
+TEST(Store, OnlyTheAtomsOfATypeAreLoadedWhenAsked) {
+  TempDir dir;
+  Kb a;
+  a.load(kFacts);
+  auto store = Store::open(dir.url());
+  ASSERT_TRUE(store.value()->store_atomspace(a.space));
+  Kb b;
+  ASSERT_TRUE(store.value()->load_atomspace(b.space, atomspace::types::kInheritanceLink));
+  EXPECT_EQ(b.space.of_type(atomspace::types::kInheritanceLink).size(), 1U);
+  EXPECT_TRUE(b.space.of_type(atomspace::types::kEvaluationLink).empty());
+}
+
+// Runs SQL on the file behind the store's back (a store edited by hand).
+void poke(const TempDir& dir, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir.path / "kb.db").c_str(), &db), SQLITE_OK);
+  char* err = nullptr;
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+  sqlite3_free(err);
+  sqlite3_close(db);
+}
+
+TEST(Store, AStoreOfAnotherVersionIsRefused) {
+  TempDir dir;
+  ASSERT_TRUE(Store::open(dir.url()));
+  poke(dir, "UPDATE atomplan_meta SET value = '99' WHERE key = 'version'");
+  auto s = Store::open(dir.url());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("another version of atomplan (store version 99)"), std::string::npos)
+      << s.error().message;
+}
+
+TEST(Store, ADatabaseThatIsNotAtomplansIsRefused) {
+  TempDir dir;
+  poke(dir, "CREATE TABLE customers(name TEXT)");
+  auto s = Store::open(dir.url());
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("is not atomplan's"), std::string::npos) << s.error().message;
+  std::FILE* f = std::fopen((dir.path / "junk.db").c_str(), "w");
+  std::fputs("this is not a database, just text that is long enough to be read as a header......", f);
+  std::fclose(f);
+  auto junk = Store::open(dir.url("junk.db"));
+  ASSERT_FALSE(junk);
+  EXPECT_NE(junk.error().message.find("not a database"), std::string::npos) << junk.error().message;
+}
+
+TEST(Store, BadContentIsRefusedAndNothingIsRead) {
+  for (const char* sql : {
+           "INSERT INTO atoms(type, body) VALUES ('MysteryLink', '1')",
+           "INSERT INTO atoms(type, body) VALUES ('ListLink', '1 999')",
+           "INSERT INTO atoms(type, body) VALUES ('ListLink', '1 x')",
+           "INSERT INTO atoms(type, body, strength, confidence) VALUES ('ConceptNode', 'z', 7, 1)",
+           "INSERT INTO atom_values VALUES (1, 1, '{\"float\": \"not a list\"}')",
+           "INSERT INTO atom_values VALUES (1, 1, 'not json')",
+       }) {
+    TempDir dir;
+    {
+      Kb a;
+      a.load(R"((ListLink (ConceptNode "a") (ConceptNode "b")))");
+      auto store = Store::open(dir.url());
+      ASSERT_TRUE(store.value()->store_atomspace(a.space));
+    }
+    poke(dir, sql);
+    auto store = Store::open(dir.url());
+    ASSERT_TRUE(store) << store.error().message;
+    Kb b;
+    auto r = store.value()->load_atomspace(b.space);
+    ASSERT_FALSE(r) << sql;
+    EXPECT_NE(r.error().message.find("has bad content"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("nothing was read"), std::string::npos) << r.error().message;
+    EXPECT_EQ(b.space.size(), 0U) << sql;
+  }
+}
+
+TEST(Store, TwoConnectionsToOneFileWaitForEachOther) {
+  TempDir dir;
+  auto first = Store::open(dir.url());
+  auto second = Store::open(dir.url());
+  ASSERT_TRUE(first && second);
+  Kb a;
+  Handle x = a.atom(R"((ConceptNode "x"))");
+  Handle y = a.atom(R"((ConceptNode "y"))");
+  std::atomic<bool> stored{false};
+  std::thread writer;
+  {
+    Store::Transaction t(*first.value(), true);
+    ASSERT_TRUE(t.status());
+    ASSERT_TRUE(first.value()->store_atom(a.space, x));
+    // The second writer waits for the first one's lock instead of failing.
+    writer = std::thread([&] {
+      Kb b;
+      Handle y2 = b.atom(R"((ConceptNode "y"))");
+      EXPECT_TRUE(second.value()->store_atom(b.space, y2));
+      stored = true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_FALSE(stored);
+    ASSERT_TRUE(t.commit());
+  }
+  writer.join();
+  EXPECT_TRUE(stored);
+  (void)y;
+  EXPECT_EQ(first.value()->size().value(), 2U);
+}
+
+TEST(Store, AnUncommittedTransactionLeavesTheStoreUnchanged) {
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  Kb a;
+  {
+    Store::Transaction t(*store.value(), true);
+    ASSERT_TRUE(store.value()->store_atom(a.space, a.atom(R"((ListLink (ConceptNode "p") (ConceptNode "q")))")));
+  }  // no commit
+  EXPECT_EQ(store.value()->size().value(), 0U);
+}
+
+TEST(Store, BadUrlsAreRefusedWithTheFormsThatWork) {
+  for (const char* url : {"mysql://x", "sqlite://", "sqlite:///tmp/x.db?sync=sometimes", "kb.db"}) {
+    auto s = Store::open(url);
+    ASSERT_FALSE(s) << url;
+    EXPECT_FALSE(s.error().message.empty());
+  }
+  auto missing = Store::open("sqlite:///no/such/folder/kb.db");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("cannot open"), std::string::npos);
+}
+
+// OpenCog's storage script (examples/atomspace/persistence.scm's steps) with
+// the node's type changed from RocksStorageNode.
+TEST(StorageVerbs, AnOpenCogStorageScriptRuns) {
+  TempDir dir;
+  const std::string node = "(SQLiteStorageNode \"" + dir.url() + "\")";
+  {
+    Kb a;
+    auto session = persist::install_storage_verbs(a.eval);
+    a.load(std::string(kFacts) + "(define sto " + node + ")\n(cog-open sto)\n(store-atomspace)\n"
+           "(store-atom (ConceptNode \"extra\" (stv 0.1 0.2)))\n(cog-close sto)");
+  }
+  Kb b;
+  auto session = persist::install_storage_verbs(b.eval);
+  b.load("(cog-open " + node + ")");
+  EXPECT_EQ(b.space.size(), 1U);  // the storage node only
+  b.load(R"((fetch-incoming-set (ConceptNode "SnapRing2")))");
+  EXPECT_TRUE(b.space.find_node(atomspace::types::kConceptNode, "SnapRing1"));
+  b.load("(fetch-atom (ConceptNode \"SnapRing1\"))");
+  atomspace::Value w = b.value(R"((cog-value (ConceptNode "SnapRing1") (PredicateNode "weight")))");
+  EXPECT_EQ(w.floats, (std::vector<double>{0.25, 3}));
+  b.load("(load-atomspace)");
+  Kb a;
+  a.load(kFacts);
+  std::set<std::string> want = contents(a.space);
+  want.insert(R"((ConceptNode "extra") tv 0.1 0.2)");
+  std::set<std::string> got = contents(b.space);
+  got.erase("(SQLiteStorageNode \"" + dir.url() + "\")");
+  EXPECT_EQ(got, want);
+  // Deletion reaches the store; a held atom is not deleted.
+  EXPECT_EQ(b.value(R"((cog-delete! (ConceptNode "SnapRing1")))").tv, atomspace::TruthValue::false_tv());
+  EXPECT_EQ(b.value(R"((cog-delete! (ConceptNode "extra")))").tv, atomspace::TruthValue::true_tv());
+  b.load("(cog-close " + node + ")");
+  Kb c;
+  auto s2 = persist::install_storage_verbs(c.eval);
+  c.load("(cog-open " + node + ") (load-atomspace)");
+  EXPECT_FALSE(c.space.find_node(atomspace::types::kConceptNode, "extra"));
+  EXPECT_TRUE(c.space.find_node(atomspace::types::kConceptNode, "SnapRing1"));
+}
+
+TEST(StorageVerbs, MistakesAreErrorsAtTheirPlace) {
+  TempDir dir;
+  Kb a;
+  auto session = persist::install_storage_verbs(a.eval);
+  Error e = a.load_error("(store-atom (ConceptNode \"x\"))");
+  EXPECT_NE(e.message.find("no storage is open"), std::string::npos) << e.message;
+  EXPECT_EQ(e.line, 1);
+  e = a.load_error("(cog-open (SQLiteStorageNode \"postgresql://x/y\"))");
+  EXPECT_NE(e.message.find("needs a sqlite:// URL"), std::string::npos) << e.message;
+  e = a.load_error("\n  (cog-open (PostgresStorageNode \"postgresql://127.0.0.1:1/none\"))");
+  EXPECT_NE(e.message.find("cannot connect"), std::string::npos) << e.message;
+  EXPECT_EQ(e.line, 2);
+  EXPECT_EQ(e.column, 3);
+  e = a.load_error("(cog-open (ConceptNode \"x\"))");
+  EXPECT_NE(e.message.find("usage: (cog-open STORAGE-NODE)"), std::string::npos) << e.message;
+  e = a.load_error("(cog-close (SQLiteStorageNode \"" + dir.url() + "\"))");
+  EXPECT_NE(e.message.find("is not open"), std::string::npos) << e.message;
+}
+
+// A real PostgreSQL server for the tests of this binary, started once.
+class Postgres : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    std::string cmd = std::string(ATOMPLAN_SOURCE_DIR) + "/tests/postgres.sh start " + (dir_->path / "pg").string();
+    std::FILE* p = popen(cmd.c_str(), "r");
+    char buf[512] = {0};
+    if (p != nullptr && std::fgets(buf, sizeof buf, p) != nullptr) url_ = buf;
+    int rc = p != nullptr ? pclose(p) : -1;
+    while (!url_.empty() && url_.back() == '\n') url_.pop_back();
+    if (rc != 0) url_.clear();
+  }
+  static void TearDownTestSuite() {
+    std::string cmd = std::string(ATOMPLAN_SOURCE_DIR) + "/tests/postgres.sh stop " + (dir_->path / "pg").string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    delete dir_;
+  }
+  void SetUp() override { ASSERT_FALSE(url_.empty()) << "tests/postgres.sh could not start a server"; }
+  // A clean database for each test.
+  std::string fresh() {
+    auto s = Store::open(url_);
+    EXPECT_TRUE(s) << s.error().message;
+    EXPECT_TRUE(s.value()->database().exec("DROP SCHEMA public CASCADE; CREATE SCHEMA public"));
+    return url_;
+  }
+  static TempDir* dir_;
+  static std::string url_;
+};
+TempDir* Postgres::dir_ = nullptr;
+std::string Postgres::url_;
+
+TEST_F(Postgres, RoundTrip) { round_trip(fresh()); }
+
+TEST_F(Postgres, ConnectionsSeeEachOthersAtomsAndWaitForTheWriteLock) {
+  std::string url = fresh();
+  auto first = Store::open(url);
+  auto second = Store::open(url);
+  ASSERT_TRUE(first && second);
+  Kb a;
+  Handle x = a.atom(R"((EvaluationLink (PredicateNode "on") (ListLink (ConceptNode "x") (ConceptNode "y"))))");
+  std::atomic<bool> stored{false};
+  std::thread writer;
+  {
+    Store::Transaction t(*first.value(), true);
+    ASSERT_TRUE(first.value()->store_atom(a.space, x));
+    writer = std::thread([&] {
+      Kb b;
+      EXPECT_TRUE(second.value()->store_atom(b.space, b.atom(R"((ConceptNode "z"))")));
+      stored = true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_FALSE(stored);
+    ASSERT_TRUE(t.commit());
+  }
+  writer.join();
+  Kb c;
+  ASSERT_TRUE(second.value()->load_atomspace(c.space));
+  EXPECT_TRUE(c.space.find_node(atomspace::types::kConceptNode, "z"));
+  EXPECT_EQ(c.space.of_type(atomspace::types::kEvaluationLink).size(), 1U);
+}
+
+TEST_F(Postgres, AnOpenCogStorageScriptRunsWithThePostgresNode) {
+  std::string url = fresh();
+  {
+    Kb a;
+    auto session = persist::install_storage_verbs(a.eval);
+    a.load(std::string(kFacts) + "(cog-open (PostgresStorageNode \"" + url + "\")) (store-atomspace)");
+  }
+  Kb b;
+  auto session = persist::install_storage_verbs(b.eval);
+  b.load("(cog-open (PostgresStorageNode \"" + url + "\")) (load-atomspace)");
+  Kb a;
+  a.load(kFacts);
+  std::set<std::string> got = contents(b.space);
+  got.erase("(PostgresStorageNode \"" + url + "\")");
+  EXPECT_EQ(got, contents(a.space));
+}
+
+}  // namespace
+}  // namespace atomplan
