@@ -123,6 +123,8 @@ if(ATOMPLAN_WITH_PERSIST)
     src/persist/postgres.cc
     src/persist/store.cc
     src/persist/verbs.cc
+    src/persist/belief.cc
+    src/persist/lessons.cc
   )
   set_target_properties(atomplan_persist PROPERTIES OUTPUT_NAME atomplan-persist VERSION ${PROJECT_VERSION}
     SOVERSION 0)
@@ -164,7 +166,7 @@ endif()
 # live in modules beside it, atomplan-language.so and atomplan-perception.so,
 # loaded only by the commands that need them: planning does not load Link
 # Grammar, cairo and their thirty libraries.
-add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc
+add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc src/cli/kb_command.cc
   src/cli/component_options.cc src/cli/paths.cc)
 target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(ATOMPLAN_WITH_PERSIST)
@@ -222,7 +224,7 @@ endif()
 install(TARGETS atomplan_core EXPORT atomplanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(ATOMPLAN_WITH_PERSIST)
-  foreach(h persist/sql.h persist/store.h persist/verbs.h)
+  foreach(h persist/sql.h persist/store.h persist/verbs.h persist/belief.h persist/lessons.h)
     install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/atomplan/persist)
   endforeach()
   install(TARGETS atomplan_persist EXPORT atomplanTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -7,3 +7,8 @@ target_link_libraries(search_bench PRIVATE atomplan_core benchmark::benchmark)
 
 add_executable(language_bench language_bench.cc)
 target_link_libraries(language_bench PRIVATE atomplan_language benchmark::benchmark)
+
+if(ATOMPLAN_WITH_PERSIST)
+  add_executable(persist_bench persist_bench.cc)
+  target_link_libraries(persist_bench PRIVATE atomplan_persist)
+endif()

@@ -24,12 +24,19 @@ case "$action" in
     data=$(mktemp -d /tmp/atomplan-pg.XXXXXX)
     echo "$data" >"$dir/datadir"
     if [ "$(id -u)" -eq 0 ]; then chown postgres "$data"; fi
-    port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
     "${as_owner[@]}" "$bin/initdb" -D "$data/data" -U atomplan --auth=trust -E UTF8 --no-sync >"$dir/initdb.log" 2>&1 \
       || { cat "$dir/initdb.log" >&2; exit 1; }
-    "${as_owner[@]}" "$bin/pg_ctl" -D "$data/data" -l "$data/server.log" -w -t 60 \
-      -o "-c listen_addresses=127.0.0.1 -p $port -k $data -c fsync=off -c max_connections=40" start >/dev/null \
-      || { cat "$data/server.log" >&2; exit 1; }
+    # A random port; another one if it is taken.
+    started=0
+    for attempt in 1 2 3 4 5 6 7 8; do
+      port=$((20000 + RANDOM % 40000))
+      if "${as_owner[@]}" "$bin/pg_ctl" -D "$data/data" -l "$data/server.log" -w -t 60 \
+          -o "-c listen_addresses=127.0.0.1 -p $port -k $data -c fsync=off -c max_connections=40" start >/dev/null; then
+        started=1
+        break
+      fi
+    done
+    if [ "$started" -ne 1 ]; then cat "$data/server.log" >&2; exit 1; fi
     echo "$port" >"$dir/port"
     "${as_owner[@]}" "$bin/createdb" -h 127.0.0.1 -p "$port" -U atomplan atomplan_test
     echo "postgresql://atomplan@127.0.0.1:$port/atomplan_test"

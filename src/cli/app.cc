@@ -16,6 +16,9 @@
 #include "cli/commands.h"
 #include "query/alpha.h"
 #include "query/executor.h"
+#ifdef ATOMPLAN_HAVE_PERSIST
+#include "persist/verbs.h"
+#endif
 
 namespace atomplan::cli {
 
@@ -23,6 +26,9 @@ int run_files(const std::vector<std::string>& files) {
   atomspace::AtomSpace space;
   atomese::Evaluator eval(space, query::cog_execute());
   eval.set_canonicalizer(query::alpha_representatives());
+#ifdef ATOMPLAN_HAVE_PERSIST
+  auto storage = persist::install_storage_verbs(eval);  // cog-open, store-atom, load-atomspace, ...
+#endif
   bool first = true;
   eval.set_result_sink([&](const atomspace::Value& v) {
     if (!first) std::cout << "\n";
@@ -55,8 +61,8 @@ int run_app(int argc, char** argv, const Components& components) {
   // Only the subcommand named on the command line is built (its options, with
   // their help, cost more than planning a small task); all of them when none
   // is named, for the overview and for CLI11's own message about a misspelt one.
-  static constexpr std::string_view kCommands[] = {"run",   "plan",     "validate", "export-pddl", "parse",
-                                                   "shell", "perceive", "render",   "demo"};
+  static constexpr std::string_view kCommands[] = {"run",      "plan",   "validate", "export-pddl", "parse", "shell",
+                                                   "perceive", "render", "demo",     "lessons"};
   std::string_view named = command_named(argc, argv);
   if (std::find(std::begin(kCommands), std::end(kCommands), named) == std::end(kCommands)) named = {};
   auto want = [&](std::string_view c) { return named.empty() || named == c; };
@@ -85,6 +91,9 @@ int run_app(int argc, char** argv, const Components& components) {
   DemoOptions demo_opts;
   CLI::App* demo = want("demo") ? add_demo_command(app, demo_opts) : nullptr;
 
+  LessonsOptions lessons_opts;
+  CLI::App* lessons = want("lessons") ? add_lessons_command(app, lessons_opts) : nullptr;
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,6 +105,7 @@ int run_app(int argc, char** argv, const Components& components) {
   if (parsed(plan)) return run_plan(plan_opts, components);
   if (parsed(validate)) return run_validate(val_opts);
   if (parsed(export_pddl)) return run_export(export_opts);
+  if (parsed(lessons)) return run_lessons(lessons_opts);
   auto missing = [&](const char* command, const char* component, const char* option) {
     std::cerr << "atomplan: " << command << " needs the " << component << " component, which is not available";
     if (!components.missing_why.empty()) std::cerr << ": " << components.missing_why;

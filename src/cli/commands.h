@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,23 @@
 #include "planner/planner.h"
 #include "planner/task.h"
 
+namespace atomplan::persist {
+class Store;
+}
+
 namespace atomplan::cli {
+
+// --kb URL and --agent NAME: the persistent knowledge base of a command
+// (persist/store.h) and the name this process records lessons under.
+struct KbOptions {
+  std::string url;
+  std::string agent;  // default: the host's name
+  std::string agent_name() const;
+};
+void add_kb_options(CLI::App* c, KbOptions& o);
+// Opens o.url (a message and null on failure, or in a build without the
+// persistent knowledge base).
+std::unique_ptr<persist::Store> open_kb(const KbOptions& o);
 
 // A number option's check: finite (NaN and infinities refused, which
 // CLI::Range lets through) and within [lo, hi].
@@ -72,6 +89,9 @@ struct PlanOptions {
   bool quiet = false;
   std::string facts;  // English problem input
   std::string goal;
+  KbOptions kb;                      // plans are remembered and recalled (persist/lessons.h)
+  persist::Store* store = nullptr;   // an open store to use instead of opening kb.url
+  bool memory_note = false;          // say on stdout, even when quiet, that the plan came from memory
 };
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o);
 struct Components;
@@ -93,6 +113,7 @@ int run_parse(const ParseOptions& o);
 
 struct ShellOptions {
   std::string domain = "domains/manipulation.scm";
+  KbOptions kb;
 };
 CLI::App* add_shell_command(CLI::App& app, ShellOptions& o);
 int run_shell(const ShellOptions& o);
@@ -135,9 +156,17 @@ struct DemoOptions {
   unsigned seed = 1;
   bool interactive = false;
   bool insist = false;
+  KbOptions kb;
 };
 CLI::App* add_demo_command(CLI::App& app, DemoOptions& o);
 int run_demo(const DemoOptions& o);
+
+struct LessonsOptions {
+  KbOptions kb;
+  bool json = false;
+};
+CLI::App* add_lessons_command(CLI::App& app, LessonsOptions& o);
+int run_lessons(const LessonsOptions& o);
 
 // The subcommands of the optional components (CMake's ATOMPLAN_WITH_LANGUAGE
 // and ATOMPLAN_WITH_PERCEPTION), from their modules (main.cc): null where

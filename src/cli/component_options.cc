@@ -22,9 +22,13 @@ CLI::App* add_shell_command(CLI::App& app, ShellOptions& o) {
   c->add_option("domain", o.domain, "Atomese domain whose actions `plan` uses")
       ->check(CLI::ExistingFile)
       ->capture_default_str();
+  add_kb_options(c, o.kb);
   c->footer(
       "Lines are English sentences, or commands: plan, show, goal, undo, save FILE, load FILE, help, quit.\n"
-      "Exit codes: 0 at the end of input or after quit, 2 bad input (the domain).");
+      "With --kb, the facts and goal live in the knowledge base: each accepted sentence is committed before the\n"
+      "answer, another shell on the same knowledge base sees it, and plan recalls and remembers plans.\n"
+      "Exit codes: 0 at the end of input or after quit, 2 bad input (the domain, a knowledge base that cannot be\n"
+      "opened or read).");
   return c;
 }
 
@@ -66,6 +70,7 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
   c->add_option("--seed", o.seed, "Seed of the faults and the camera noise")->capture_default_str();
   c->add_flag("--interactive", o.interactive, "Ask the operator's questions on the terminal");
   c->add_flag("--insist", o.insist, "The operator's word beats the camera's where they disagree");
+  add_kb_options(c, o.kb);
   c->footer("Exit codes: 0 the goal was reached, 2 bad input, 6 the run ended without reaching the goal.");
   return c;
 }

@@ -18,6 +18,10 @@
 #include "language/english.h"
 #include "language/link_parser.h"
 #include "planner/task.h"
+#ifdef ATOMPLAN_HAVE_PERSIST
+#include "persist/belief.h"
+#include "persist/store.h"
+#endif
 
 namespace atomplan::cli {
 namespace {
@@ -79,6 +83,93 @@ nlohmann::json fact_json(const Fact& f) {
   for (const std::string& a : f.args) j.push_back(a);
   return j;
 }
+
+// The shell's facts and goal kept in a knowledge base (--kb), shared with
+// every other shell and robot on it. Each change runs in a write
+// transaction: the newest stored belief first (what others said since),
+// then the change, checked as sentences are, then written and committed;
+// only then is the operator answered. A failure leaves the dialogue and
+// the store as they were. Undo takes back this shell's own last change,
+// not what others said meanwhile.
+class SharedBelief {
+ public:
+  SharedBelief(persist::Store* store, Dialogue& dialogue) : store_(store), dialogue_(dialogue) {}
+  bool shared() const { return store_ != nullptr; }
+
+  // Takes what the store holds now; the error says why it cannot.
+  Status refresh() {
+#ifdef ATOMPLAN_HAVE_PERSIST
+    if (store_ == nullptr) return Ok{};
+    auto b = persist::read_belief(*store_);
+    if (!b) return b.error();
+    if (b.value() == dialogue_.state()) return Ok{};
+    if (std::string why = dialogue_.restore(b.value()); !why.empty()) {
+      return Error{"the knowledge base's facts contradict each other: " + why};
+    }
+#endif
+    return Ok{};
+  }
+
+  // Runs `change` on the dialogue as one committed step; the error says why
+  // nothing changed.
+  template <typename F>
+  Status change(F&& change) {
+    if (store_ == nullptr) {
+      change();
+      return Ok{};
+    }
+#ifdef ATOMPLAN_HAVE_PERSIST
+    persist::Store::Transaction t(*store_, true);
+    if (!t.status()) return t.status();
+    if (Status s = refresh(); !s) return s;
+    const facts::Belief before = dialogue_.state();
+    change();
+    const facts::Belief after = dialogue_.state();
+    if (after == before) return Ok{};
+    Status s = persist::write_belief(*store_, before, after);
+    if (s) s = t.commit();
+    if (!s) {
+      dialogue_.restore(before);
+      return s;
+    }
+    mine_.emplace_back(before, after);
+#endif
+    return Ok{};
+  }
+
+  // This shell's last change taken back; false when there is none.
+  bool undo(std::string& why) {
+    if (store_ == nullptr) return dialogue_.undo();
+    if (mine_.empty()) return false;
+    auto [before, after] = mine_.back();
+    bool undone = false;
+    Status s = change([&] {
+      facts::Belief now = dialogue_.state();
+      for (auto [list, b, a] : {std::tuple{&now.facts, &before.facts, &after.facts},
+                                std::tuple{&now.goal, &before.goal, &after.goal}}) {
+        auto in = [](const std::vector<facts::SaidFact>& l, const facts::SaidFact& f) {
+          return std::any_of(l.begin(), l.end(), [&](const facts::SaidFact& g) { return g.fact == f.fact; });
+        };
+        std::erase_if(*list, [&](const facts::SaidFact& f) { return in(*a, f) && !in(*b, f); });
+        for (const facts::SaidFact& f : *b) {
+          if (!in(*a, f) && !in(*list, f)) list->push_back(f);
+        }
+      }
+      why = dialogue_.restore(now);
+      undone = why.empty();
+    });
+    if (!s) why = s.error().message;
+    if (!undone) return false;
+    mine_.pop_back();  // the change() above recorded the undo itself
+    mine_.pop_back();
+    return true;
+  }
+
+ private:
+  persist::Store* store_;
+  Dialogue& dialogue_;
+  std::vector<std::pair<facts::Belief, facts::Belief>> mine_;
+};
 
 }  // namespace
 
@@ -172,8 +263,28 @@ int run_shell(const ShellOptions& options) {
   language::Interpreter interpreter(*parser);
   Dialogue dialogue(interpreter);
   dialogue.set_domain_names(d->concept_names());
+  std::unique_ptr<persist::Store> store;
+  if (!o.kb.url.empty()) {
+    store = open_kb(o.kb);
+    if (!store) return kExitBadInput;
+  }
+  SharedBelief belief(store.get(), dialogue);
+  if (Status s = belief.refresh(); !s) {
+    std::cerr << "atomplan: " << s.error().message << "\n";
+    return kExitBadInput;
+  }
   const bool tty = isatty(STDIN_FILENO) != 0;
   if (tty) std::cout << "atomplan shell: tell me facts and goals in English; `help` lists the commands.\n";
+  if (tty && belief.shared()) {
+    std::cout << "The knowledge base " << o.kb.url << " holds " << dialogue.facts().size() << " facts and a goal of "
+              << dialogue.goal().size() << " facts.\n";
+  }
+  // Reads what other shells and robots said since; false (and a message) when the store cannot be read.
+  auto fresh = [&] {
+    Status s = belief.refresh();
+    if (!s) std::cout << "I cannot read the knowledge base: " << s.error().message << "\n";
+    return s.ok();
+  };
   auto next_line = [&](std::string& line) {
     if (tty) {
       char* l = readline("> ");
@@ -199,12 +310,18 @@ int run_shell(const ShellOptions& options) {
                    "corrections (\"SnapRing1 is not on SnapRing2.\") and questions (\"Where is SnapRing1?\").\n"
                    "Commands: plan, show (the facts), goal, undo, save FILE, load FILE, quit.\n";
     } else if (word == "show") {
-      std::cout << dialogue.to_atomese();
+      if (fresh()) std::cout << dialogue.to_atomese();
     } else if (word == "goal") {
+      if (!fresh()) continue;
       if (dialogue.goal().empty()) std::cout << "No goal yet.\n";
       for (const Fact& f : dialogue.goal()) std::cout << f.to_string() << "\n";
     } else if (word == "undo") {
-      std::cout << (dialogue.undo() ? "Undone.\n" : "Nothing to undo.\n");
+      std::string why;
+      if (belief.undo(why)) {
+        std::cout << "Undone.\n";
+      } else {
+        std::cout << (why.empty() ? "Nothing to undo.\n" : "Cannot undo: " + why + ". Nothing changed.\n");
+      }
     } else if (word == "save") {
       std::ofstream out(arg);
       out << dialogue.to_atomese();
@@ -216,13 +333,21 @@ int run_shell(const ShellOptions& options) {
         continue;
       }
       std::vector<Fact> facts = std::move(file->facts), goal = std::move(file->goal);
-      if (std::string why = dialogue.replace(std::move(facts), std::move(goal)); !why.empty()) {
+      std::string why;
+      Status s = belief.change([&] { why = dialogue.replace(std::move(facts), std::move(goal)); });
+      if (!why.empty()) {
         std::cout << "Cannot load " << arg << ": it contradicts itself: " << why << ". Nothing changed.\n";
+        continue;
+      }
+      if (!s) {
+        std::cout << "Cannot load " << arg << ": the knowledge base refused it: " << s.error().message
+                  << ". Nothing changed.\n";
         continue;
       }
       std::cout << "Loaded " << dialogue.facts().size() << " facts and a goal of " << dialogue.goal().size()
                 << " facts from " << arg << ".\n";
     } else if (word == "plan") {
+      if (!fresh()) continue;
       auto task = dialogue_task(o.domain, dialogue);  // a clean knowledge base for each plan
       if (!task) {
         std::cout << "Cannot plan: " << task.error().message << "\n";
@@ -230,12 +355,22 @@ int run_shell(const ShellOptions& options) {
       }
       PlanOptions po;
       po.quiet = true;
+      po.memory_note = true;  // with a knowledge base, say whether the plan came from memory
       po.domain = o.domain;
+      po.kb = o.kb;
+      po.store = store.get();
       std::cout.flush();
       int rc = plan_task(*task.value(), po, false, 0);
       if (rc != kExitOk) std::cout << "No plan (exit code " << rc << "; see the message above).\n";
     } else {
-      for (const Dialogue::Reply& r : dialogue.tell_text(cmd)) std::cout << r.text << "\n";
+      // Committed (with --kb) before the answer.
+      std::vector<Dialogue::Reply> replies;
+      Status s = belief.change([&] { replies = dialogue.tell_text(cmd); });
+      if (!s) {
+        std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
+      } else {
+        for (const Dialogue::Reply& r : replies) std::cout << r.text << "\n";
+      }
     }
     std::cout.flush();
   }

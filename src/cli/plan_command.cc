@@ -3,6 +3,7 @@
 #include <csignal>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -16,6 +17,10 @@
 #include "planner/search_factory.h"
 #include "planner/task.h"
 #include "planner/validate.h"
+#ifdef ATOMPLAN_HAVE_PERSIST
+#include "persist/lessons.h"
+#include "persist/store.h"
+#endif
 
 namespace atomplan::cli {
 
@@ -64,6 +69,7 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
       ->check(CLI::Range(-1LL, std::numeric_limits<long long>::max()))
       ->capture_default_str();
   c->add_flag("-q,--quiet", o.quiet, "No statistics or progress on stderr");
+  add_kb_options(c, o.kb);
   // Written only when help is asked for (the registries' listing is long).
   c->footer([] {
     return planner::search_help() +
@@ -147,7 +153,36 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       std::cerr << ", memory " << s.peak_bytes / (1024 * 1024) << " MB\n";
     };
   }
+  // With a knowledge base, a plan remembered for this task (by this robot or
+  // another) answers if it replays on the task as it is now.
+  std::unique_ptr<persist::Store> own_store;
+  persist::Store* store = o.store;
+  if (store == nullptr && !o.kb.url.empty()) {
+    own_store = open_kb(o.kb);
+    if (!own_store) return kExitBadInput;
+    store = own_store.get();
+  }
+  nlohmann::json memory;
+#ifdef ATOMPLAN_HAVE_PERSIST
+  std::optional<persist::Lessons::Recalled> recalled;
+  std::optional<persist::Lessons> lessons;
+  if (store != nullptr) lessons.emplace(*store, o.kb.agent_name());
+  const planner::PlanResult r =
+      lessons ? persist::plan_with_lessons(*lessons, task, request, &recalled) : planner::plan(task, request);
+  if (recalled) {
+    memory = {{"age_seconds", recalled->age_seconds}, {"learnt_by", recalled->learnt_by}, {"uses", recalled->uses}};
+    if (o.memory_note) {
+      std::cout << "From memory: a plan learnt " << static_cast<long long>(recalled->age_seconds) << " s ago by "
+                << recalled->learnt_by << ", checked on what I know now.\n";
+    } else if (!o.quiet) {
+      std::cerr << "from memory: a plan learnt " << static_cast<long long>(recalled->age_seconds) << " s ago by "
+                << recalled->learnt_by << " (reused " << recalled->uses
+                << " times before), replayed on this task: it reaches the goal\n";
+    }
+  }
+#else
   const planner::PlanResult r = planner::plan(task, request);
+#endif
   const planner::SearchStatistics& st = r.statistics;
   const bool searched = st.expanded > 0 || st.generated > 0 || r.solved();
   if (!o.quiet && searched) {  // one write (std::cerr writes every piece at once)
@@ -216,6 +251,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                      {"perimeter", st.perimeter},
                      {"perimeter_states", st.perimeter_states},
                      {"found_length", r.found_length}};
+    if (!memory.is_null()) j["from_memory"] = memory;
     if (interrupted) j["interrupted"] = true;  // the best plan so far, not necessarily the search's last word
     std::cout << j.dump() << "\n";
   } else {

@@ -4,11 +4,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "atomese/reader.h"
 #include "atomese/writer.h"
 #include "cli/commands.h"
+#ifdef ATOMPLAN_HAVE_PERSIST
+#include "persist/belief.h"
+#include "persist/lessons.h"
+#include "persist/store.h"
+#endif
 #include "language/english.h"
 #include "language/link_parser.h"
 #include "perception/perception.h"
@@ -152,8 +158,63 @@ int run_demo(const DemoOptions& options) {
   robot::LoopOptions loop;
   loop.domain = o.domain;
   loop.insist = o.insist;
+#ifdef ATOMPLAN_HAVE_PERSIST
+  // With a knowledge base: the operator's answers are committed as they come,
+  // plans are recalled and remembered, every step's outcome is recorded, the
+  // objects that often fail are reported at the start, and the belief at the
+  // end replaces the stored one (where things are now).
+  std::unique_ptr<persist::Store> store;
+  std::optional<persist::Lessons> lessons;
+  if (!o.kb.url.empty()) {
+    store = open_kb(o.kb);
+    if (!store) return kExitBadInput;
+    lessons.emplace(*store, o.kb.agent_name());
+    if (auto trouble = lessons->troublesome(); trouble) {
+      for (const std::string& t : trouble.value()) {
+        loop.notes.push_back("The lessons learnt say " + t + "; I will look after each of its steps, as always, "
+                             "and you may want to check how it is gripped.");
+      }
+    }
+    loop.planner = [&](const planner::Task& task, const planner::PlanRequest& request, std::string& note) {
+      std::optional<persist::Lessons::Recalled> recalled;
+      planner::PlanResult r = persist::plan_with_lessons(*lessons, task, request, &recalled);
+      if (recalled) {
+        note = "I remember a plan for this (learnt " + std::to_string(static_cast<long long>(recalled->age_seconds)) +
+               " s ago by " + recalled->learnt_by + "); it still works from here.";
+      }
+      return r;
+    };
+    loop.on_step = [&](const robot::Command& step, const robot::CommandResult& res, bool as_expected) {
+      using F = robot::CommandResult::Fault;
+      persist::Outcome outcome = res.fault == F::kGraspFailed ? persist::Outcome::kGraspFailed
+                                 : res.fault == F::kDropped   ? persist::Outcome::kDropped
+                                 : res.ok && as_expected      ? persist::Outcome::kDone
+                                                              : persist::Outcome::kFailed;
+      if (Status s = lessons->record(step.action, step.args, outcome, res.message); !s) {
+        std::cerr << "atomplan: cannot record the step in the knowledge base: " << s.error().message << "\n";
+      }
+    };
+    loop.on_told = [&](const facts::Belief& before, const facts::Belief& after) {
+      return persist::write_belief(*store, before, after);
+    };
+  }
+#else
+  if (!o.kb.url.empty()) return open_kb(o.kb) ? kExitOk : kExitBadInput;
+#endif
   robot::LoopReport r =
       robot::run_loop(scene.value(), goal, arm, op, interpreter, look, [&] { return arm.truth(); }, loop);
+#ifdef ATOMPLAN_HAVE_PERSIST
+  if (store) {
+    facts::Belief now;
+    for (const Fact& f : r.belief) now.facts.push_back({f, "what the robot believed at the end of a run"});
+    for (const Fact& f : goal) now.goal.push_back({f, "the goal of a run"});
+    persist::Store::Transaction t(*store, true);
+    auto stored = persist::read_belief(*store);
+    Status s = stored ? persist::write_belief(*store, stored.value(), now) : Status(stored.error());
+    if (s) s = t.commit();
+    if (!s) std::cerr << "atomplan: cannot keep the final belief in the knowledge base: " << s.error().message << "\n";
+  }
+#endif
   for (const std::string& line : r.log) std::cout << line << "\n";
   const fs::path board = fs::path(o.out) / "storyboard.png";
   if (Status s = pictures::draw_storyboard(r.frames, r.frame_titles, board.string()); !s) {

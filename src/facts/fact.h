@@ -40,6 +40,19 @@ atomspace::Handle fact_atom(atomspace::AtomSpace& kb, const Fact& f);
 // The fact an atom states, if it is one of those shapes.
 std::optional<Fact> atom_fact(const atomspace::AtomView& kb, atomspace::Handle h);
 
+// What the operator told, with the sentence each fact came from: the state
+// of a conversation (language/dialogue.h) as a knowledge base keeps it
+// (persist/belief.h).
+struct SaidFact {
+  Fact fact;
+  std::string sentence;
+  bool operator==(const SaidFact&) const = default;
+};
+struct Belief {
+  std::vector<SaidFact> facts, goal;
+  bool operator==(const Belief&) const = default;
+};
+
 // The facts of an Atomese file (every top-level atom of the shapes above)
 // and its goal, (DefineLink (DefinedPredicate "goal") (And ...)).
 struct FactFile {

@@ -89,6 +89,34 @@ std::string Dialogue::conflict(const Fact& f, const std::vector<Fact>& facts,
   return "";
 }
 
+facts::Belief Dialogue::state() const {
+  facts::Belief b;
+  for (std::size_t i = 0; i < facts_.size(); ++i) b.facts.push_back({facts_[i], said_[i]});
+  for (std::size_t i = 0; i < goal_.size(); ++i) b.goal.push_back({goal_[i], goal_said_[i]});
+  return b;
+}
+
+std::string Dialogue::restore(const facts::Belief& belief, bool undoable) {
+  std::vector<Fact> facts, goal;
+  std::vector<std::string> said, goal_said;
+  for (const auto& [list, out, out_said] : {std::tuple{&belief.facts, &facts, &said},
+                                            std::tuple{&belief.goal, &goal, &goal_said}}) {
+    for (const facts::SaidFact& f : *list) {
+      if (holds(*out, f.fact)) continue;
+      if (std::string why = conflict(f.fact, *out, *out_said); !why.empty()) return why;
+      out->push_back(f.fact);
+      out_said->push_back(f.sentence);
+    }
+  }
+  if (undoable) remember();
+  facts_ = std::move(facts);
+  goal_ = std::move(goal);
+  said_ = std::move(said);
+  goal_said_ = std::move(goal_said);
+  refresh_names();
+  return "";
+}
+
 void Dialogue::remember() { history_.push_back(Change{facts_, goal_, said_, goal_said_}); }
 
 bool Dialogue::undo() {

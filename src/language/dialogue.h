@@ -54,6 +54,13 @@ class Dialogue {
   // The facts and goal of a file, checked as sentences are: the first
   // contradiction is returned (the reason) and nothing changes.
   std::string replace(std::vector<Fact> facts, std::vector<Fact> goal);
+  // The facts and goal with the sentence each came from, and back: a
+  // knowledge base keeps them (persist/belief.h). restore() checks them as
+  // sentences are checked: the first contradiction is returned and nothing
+  // changes; otherwise the state is replaced and, when `undoable`, undo()
+  // goes back to the state before.
+  facts::Belief state() const;
+  std::string restore(const facts::Belief& belief, bool undoable = false);
   // Names the interpreter should match (besides the facts' own).
   void set_domain_names(std::vector<std::string> names);
 

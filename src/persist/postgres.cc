@@ -53,6 +53,8 @@ Status check(PGconn* c, PGresult* r, std::string_view what) {
 class PgStatement final : public Statement {
  public:
   PgStatement(PGconn* c, std::string name, std::string sql) : c_(c), name_(std::move(name)), sql_(std::move(sql)) {}
+  // The server keeps a prepared statement until the connection ends.
+  ~PgStatement() override { PQclear(PQexec(c_, ("DEALLOCATE " + name_).c_str())); }
   Status run(std::span<const SqlValue> params, const RowFn& on_row) override {
     std::vector<std::string> text(params.size());
     std::vector<const char*> values(params.size(), nullptr);

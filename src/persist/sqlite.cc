@@ -121,7 +121,8 @@ Result<std::unique_ptr<Database>> open_sqlite(const std::string& path, int busy_
   }
   auto d = std::make_unique<SqliteDatabase>(db);
   sqlite3_busy_timeout(db, busy_ms);
-  std::string pragmas = "PRAGMA journal_mode=WAL; PRAGMA synchronous=";
+  // 16 MB of page cache: a whole-space store does not spill to the file mid-transaction.
+  std::string pragmas = "PRAGMA journal_mode=WAL; PRAGMA cache_size=-16384; PRAGMA synchronous=";
   pragmas += sync_full ? "FULL" : "NORMAL";
   if (Status s = d->exec(pragmas); !s) return Error{"cannot open the knowledge base " + path + ": " + s.error().message};
   return std::unique_ptr<Database>(std::move(d));

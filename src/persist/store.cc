@@ -30,11 +30,11 @@ CREATE TABLE atoms(id INTEGER PRIMARY KEY, type TEXT NOT NULL, body TEXT NOT NUL
 CREATE TABLE incoming(target INTEGER NOT NULL, link INTEGER NOT NULL, PRIMARY KEY(target, link)) WITHOUT ROWID;
 CREATE TABLE atom_values(atom INTEGER NOT NULL, key INTEGER NOT NULL, value TEXT NOT NULL,
                          PRIMARY KEY(atom, key)) WITHOUT ROWID;
-CREATE TABLE lesson_plans(task_key TEXT PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, plan TEXT NOT NULL,
-                          length INTEGER NOT NULL, learnt_at REAL NOT NULL, learnt_by TEXT NOT NULL,
-                          uses INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE lesson_plans(task_key TEXT PRIMARY KEY, domain TEXT NOT NULL, summary TEXT NOT NULL, names TEXT NOT NULL,
+                          plan TEXT NOT NULL, length INTEGER NOT NULL, learnt_at REAL NOT NULL,
+                          learnt_by TEXT NOT NULL, uses INTEGER NOT NULL DEFAULT 0, used_at REAL);
 CREATE TABLE lesson_outcomes(id INTEGER PRIMARY KEY, at REAL NOT NULL, agent TEXT NOT NULL, action TEXT NOT NULL,
-                             object TEXT NOT NULL, step TEXT NOT NULL, outcome TEXT NOT NULL);
+                             object TEXT NOT NULL, step TEXT NOT NULL, outcome TEXT NOT NULL, message TEXT NOT NULL);
 CREATE INDEX lesson_outcomes_object ON lesson_outcomes(object, action);
 )sql";
 
@@ -45,11 +45,12 @@ CREATE TABLE atoms(id BIGSERIAL PRIMARY KEY, type TEXT NOT NULL, body TEXT NOT N
 CREATE UNIQUE INDEX atoms_content ON atoms(type, md5(body));
 CREATE TABLE incoming(target BIGINT NOT NULL, link BIGINT NOT NULL, PRIMARY KEY(target, link));
 CREATE TABLE atom_values(atom BIGINT NOT NULL, key BIGINT NOT NULL, value TEXT NOT NULL, PRIMARY KEY(atom, key));
-CREATE TABLE lesson_plans(task_key TEXT PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, plan TEXT NOT NULL,
-                          length BIGINT NOT NULL, learnt_at DOUBLE PRECISION NOT NULL, learnt_by TEXT NOT NULL,
-                          uses BIGINT NOT NULL DEFAULT 0);
+CREATE TABLE lesson_plans(task_key TEXT PRIMARY KEY, domain TEXT NOT NULL, summary TEXT NOT NULL, names TEXT NOT NULL,
+                          plan TEXT NOT NULL, length BIGINT NOT NULL, learnt_at DOUBLE PRECISION NOT NULL,
+                          learnt_by TEXT NOT NULL, uses BIGINT NOT NULL DEFAULT 0, used_at DOUBLE PRECISION);
 CREATE TABLE lesson_outcomes(id BIGSERIAL PRIMARY KEY, at DOUBLE PRECISION NOT NULL, agent TEXT NOT NULL,
-                             action TEXT NOT NULL, object TEXT NOT NULL, step TEXT NOT NULL, outcome TEXT NOT NULL);
+                             action TEXT NOT NULL, object TEXT NOT NULL, step TEXT NOT NULL, outcome TEXT NOT NULL,
+                             message TEXT NOT NULL);
 CREATE INDEX lesson_outcomes_object ON lesson_outcomes(object, action);
 )sql";
 
@@ -211,13 +212,15 @@ Status Store::Transaction::commit() {
 
 void Store::forget_ids() {
   ids_.clear();
-  ids_table_ = nullptr;
+  ids_owner_.reset();
 }
 
 Result<std::int64_t> Store::id_of(const AtomSpace& space, Handle h, bool create) {
-  if (ids_table_ != &space.table()) {
+  if (ids_owner_.lock() != space.shared_table_ptr()) {
+    // Another family of spaces (a table at a freed one's address is another
+    // table: the weak pointer tells them apart).
     ids_.clear();
-    ids_table_ = &space.table();
+    ids_owner_ = space.shared_table_ptr();
   }
   if (h.id < ids_.size() && ids_[h.id] != 0) return ids_[h.id];
   const auto& reg = TypeRegistry::instance();
@@ -630,10 +633,13 @@ Result<std::vector<Handle>> Store::read_atoms(AtomSpace& space, const std::vecto
     }
     space.set_value(h, key, std::move(val));
   }
+  if (ids_owner_.lock() != space.shared_table_ptr()) {
+    ids_.clear();
+    ids_owner_ = space.shared_table_ptr();
+  }
   for (const auto& [id, h] : made) {
     if (!h) continue;
     if (ids_.size() <= h.id) ids_.resize(h.id + 1, 0);
-    ids_table_ = &space.table();
     ids_[h.id] = id;
   }
   return result;

@@ -113,8 +113,8 @@ class Store {
   std::unique_ptr<Database> db_;
   std::unique_ptr<Statements> st_;
   int depth_ = 0;  // open Transactions
-  const atomspace::AtomTable* ids_table_ = nullptr;
-  std::vector<std::int64_t> ids_;  // by handle id; 0 unknown
+  std::weak_ptr<atomspace::AtomTable> ids_owner_;  // the table ids_ is for
+  std::vector<std::int64_t> ids_;                 // by handle id; 0 unknown
 };
 
 }  // namespace atomplan::persist

@@ -85,8 +85,10 @@ std::vector<Handle> body_clauses(const Task& task, Handle body) {
 
 }  // namespace
 
-ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan) {
+ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan,
+                               std::vector<Transition>* transitions) {
   LiftedSuccessorGenerator gen(task);
+  std::vector<Transition> replayed;
   State s = task.initial;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlanStep& step = plan[i];
@@ -106,12 +108,14 @@ ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& pl
       std::string clause = failing_clause(task, s, a->pattern, parts->vardecl, pre, body_clauses(task, parts->body));
       return {false, where + " " + task.step_text(*a, pre) + ": precondition " + clause + " does not hold"};
     }
-    s = gen.apply(s, Transition{ai, gs.front()});
+    replayed.push_back(Transition{ai, gs.front()});
+    s = gen.apply(s, replayed.back());
   }
   if (!gen.is_goal(s)) {
     std::string clause = failing_clause(task, s, task.goal, Handle(), {}, body_clauses(task, task.goal_atom));
     return {false, "after " + std::to_string(plan.size()) + " steps the goal does not hold: " + clause + " is false"};
   }
+  if (transitions != nullptr) *transitions = std::move(replayed);
   return {true, "the plan reaches the goal in " + std::to_string(plan.size()) + " steps"};
 }
 

@@ -27,7 +27,10 @@ struct ValidationReport {
 //   (unstack (ConceptNode "SnapRing1") (ConceptNode "SnapRing2"))
 Result<std::vector<PlanStep>> parse_plan(Task& task, const std::string& text, const std::string& file);
 
-ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan);
+// When valid and `transitions` is given, it receives the plan as the
+// planner's transitions (every variable of each step bound).
+ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan,
+                               std::vector<Transition>* transitions = nullptr);
 
 // The same for a plan a search found: every plan is replayed so before it is
 // printed or executed, whichever engine and search found it (a failed replay

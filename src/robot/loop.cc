@@ -65,12 +65,15 @@ std::string ScriptedHuman::answer(const std::string& question) {
 }
 
 Result<std::vector<Command>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
-                                     const std::vector<Fact>& goal, const planner::PlanRequest& request) {
+                                     const std::vector<Fact>& goal, const planner::PlanRequest& request,
+                                     const Planner& planner, std::string* note) {
   std::vector<Fact> all = facts;
   all.push_back(Fact{"is-a", {"robot", "robot"}});
   auto task = language::fact_task(domain, all, goal);
   if (!task) return task.error();
-  const planner::PlanResult r = planner::plan(*task.value(), request);
+  std::string said;
+  const planner::PlanResult r = planner ? planner(*task.value(), request, said) : planner::plan(*task.value(), request);
+  if (note != nullptr) *note = said;
   if (!r.solved()) {
     std::string why = "no plan: " + planner::to_string(r.status);
     for (const planner::Reason& reason : r.reasons) why += "; " + reason.message;
@@ -100,6 +103,7 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
     return r;
   }
   for (const std::string& line : p->report()) say("camera", line);
+  for (const std::string& n : options.notes) say("robot", n);
   // Ask about what the camera cannot see.
   language::Dialogue dialogue(interpreter);
   std::vector<std::string> names;
@@ -111,8 +115,14 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
     say("robot", q);
     const std::string a = op.answer(q);
     say("operator", a);
+    const facts::Belief before = dialogue.state();
     for (const auto& reply : dialogue.tell_text(a)) {
       if (!reply.changed) say("robot", reply.text);
+    }
+    if (options.on_told && !(dialogue.state() == before)) {
+      if (Status s = options.on_told(before, dialogue.state()); !s) {
+        say("robot", "I could not keep that in the knowledge base: " + s.error().message);
+      }
     }
   }
   perception::Belief belief = perception::complete_belief(*p, scene, dialogue.facts(), executor.holding(), options.insist);
@@ -124,12 +134,15 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
   }
   world::World world = belief.world;
   while (true) {
+    r.belief = world.facts();
     if (goal_holds(world, goal)) {
       r.reached = true;
       say("robot", "The goal is reached.");
       return r;
     }
-    auto plan = plan_steps(options.domain, world.facts(), goal, options.planning);
+    std::string note;
+    auto plan = plan_steps(options.domain, world.facts(), goal, options.planning, options.planner, &note);
+    if (!note.empty()) say("robot", note);
     if (!plan) {
       r.why = "I cannot plan from what I believe: " + plan.error().message;
       return r;
@@ -149,6 +162,7 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
       r.frames.push_back(truth());
       r.frame_titles.push_back(std::to_string(r.frames.size() - 1) + ". " + step.to_string() + (res.ok ? "" : " (failed)"));
       const bool as_expected = res.ok && applies && visible(expected) == visible(*seen) && expected.held == executor.holding();
+      if (options.on_step) options.on_step(step, res, as_expected);
       if (as_expected) {
         world = expected;
         r.executed.push_back(step);
@@ -169,9 +183,15 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
           say("robot", q);
           const std::string a = op.answer(q);
           say("operator", a);
+          const facts::Belief before = dialogue.state();
           for (const auto& reply : dialogue.tell_text(a)) {
             for (const Fact& f : reply.interpretation.facts) {
               if (reply.interpretation.kind == language::SentenceKind::kFact && f.predicate == "on") hints.push_back(f);
+            }
+          }
+          if (options.on_told && !(dialogue.state() == before)) {
+            if (Status s = options.on_told(before, dialogue.state()); !s) {
+              say("robot", "I could not keep that in the knowledge base: " + s.error().message);
             }
           }
         }

@@ -43,14 +43,19 @@ class ScriptedHuman : public Human {
 // The steps of a plan from `facts` to `goal` with the actions of the Atomese
 // `domain` file, planned as `request` says (by default a shortest plan by
 // breadth-first search, within 30 s); the error gives every reason.
+// How a task is planned: planner::plan by default; a knowledge base's
+// lessons (persist/lessons.h) answer from memory. `note` may say how.
+using Planner = std::function<planner::PlanResult(const planner::Task&, const planner::PlanRequest&, std::string& note)>;
 Result<std::vector<Command>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
-                                     const std::vector<Fact>& goal, const planner::PlanRequest& request);
+                                     const std::vector<Fact>& goal, const planner::PlanRequest& request,
+                                     const Planner& planner = nullptr, std::string* note = nullptr);
 
 struct LoopReport {
   bool reached = false;
   std::string why;                        // when not reached
   std::vector<std::string> log;           // what the robot saw, asked, heard, did
   std::vector<Command> executed;             // the steps that succeeded
+  std::vector<Fact> belief;                  // what the robot believed at the end
   std::vector<world::World> frames;       // the true world first and after each step
   std::vector<std::string> frame_titles;
   int replans = 0;
@@ -65,6 +70,15 @@ struct LoopOptions {
   }();
   int max_replans = 10;
   bool insist = false;     // the operator's word beats the camera's
+  Planner planner;         // null: planner::plan
+  // Called after each executed step: what it was, what the arm said, and
+  // whether what the camera saw afterwards was what the step should do.
+  std::function<void(const Command&, const CommandResult&, bool as_expected)> on_step;
+  // Called when the operator's answers changed what the robot was told,
+  // before it goes on; a failure is logged and the run goes on.
+  std::function<Status(const facts::Belief& before, const facts::Belief& after)> on_told;
+  // Said at the start (e.g. what the lessons learnt say of the objects).
+  std::vector<std::string> notes;
 };
 
 // `look` renders and perceives the current true world; `truth` reads it for

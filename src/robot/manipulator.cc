@@ -33,7 +33,8 @@ CommandResult SimulatedManipulator::act(const Command& step) {
   const bool fault = fault_rate_ > 0 && u(rng_) < fault_rate_;
   if (fault && grasp) {
     ++faults_;
-    return {false, "the grasp of " + step.args[0] + " failed; it did not move"};
+    return {false, "the grasp of " + step.args[0] + " failed; it did not move", {}, {},
+            CommandResult::Fault::kGraspFailed};
   }
   world::World before = truth_;
   Command real = step;
@@ -45,14 +46,15 @@ CommandResult SimulatedManipulator::act(const Command& step) {
     }
   }
   if (Status s = truth_.apply(real.action, real.args); !s) {
-    return {false, "cannot " + step.to_string() + ": " + s.error().message};
+    return {false, "cannot " + step.to_string() + ": " + s.error().message, {}, {}, CommandResult::Fault::kRefused};
   }
   if (fault && !grasp) {  // dropped on the way: it lands on the drop surface instead
     ++faults_;
     truth_ = before;
     truth_.held.reset();
     truth_.piles[drop_surface_].push_back({step.args[0]});
-    return {false, step.args[0] + " slipped from the gripper and fell onto " + drop_surface_};
+    return {false, step.args[0] + " slipped from the gripper and fell onto " + drop_surface_, {}, {},
+            CommandResult::Fault::kDropped};
   }
   return {true, "done: " + step.to_string()};
 }

@@ -26,6 +26,9 @@ struct CommandResult {
   bool ok = false;
   std::string message;                 // what happened, in English
   std::vector<world::Fact> added, removed;  // what changed in the world
+  // Why it did not succeed, when the arm can tell.
+  enum class Fault { kNone, kGraspFailed, kDropped, kRefused };
+  Fault fault = Fault::kNone;
 };
 
 class Manipulator {
