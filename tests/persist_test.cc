@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -14,8 +15,12 @@
 #include <gtest/gtest.h>
 
 #include "atomese/writer.h"
+#include "facts/fact.h"
+#include "persist/belief.h"
+#include "persist/lessons.h"
 #include "persist/store.h"
 #include "persist/verbs.h"
+#include "planner/validate.h"
 #include "test_util.h"
 
 namespace atomplan {
@@ -325,6 +330,144 @@ TEST(StorageVerbs, MistakesAreErrorsAtTheirPlace) {
   EXPECT_NE(e.message.find("is not open"), std::string::npos) << e.message;
 }
 
+// A small manipulation task: `names` renames its objects.
+std::shared_ptr<planner::Task> tower(const std::map<std::string, std::string>& names = {}, bool swap_goal = false) {
+  auto n = [&](const std::string& x) { return names.contains(x) ? names.at(x) : x; };
+  using facts::Fact;
+  std::vector<Fact> facts = {
+      {"is-a", {"robot", "robot"}},       {"hand-free", {"robot"}},         {"is-a", {n("a"), "object"}},
+      {"is-a", {n("b"), "object"}},       {"is-a", {n("c"), "object"}},     {"is-a", {"workbench", "fixed-object"}},
+      {"on", {n("a"), "workbench"}},      {"on", {n("b"), n("a")}},         {"on", {n("c"), "workbench"}},
+      {"clear", {n("b")}},                {"clear", {n("c")}},
+  };
+  std::vector<Fact> goal = {{"on", {n("a"), n(swap_goal ? "b" : "c")}}};
+  auto t = facts::fact_task(std::string(ATOMPLAN_SOURCE_DIR) + "/domains/manipulation.scm", facts, goal);
+  EXPECT_TRUE(t) << t.error().message;
+  return t.value();
+}
+
+TEST(Lessons, TheCanonicalFormIgnoresTheObjectsNamesButNotTheirRoles) {
+  auto plain = persist::canonical_form(*tower());
+  auto renamed = persist::canonical_form(*tower({{"a", "Gear7"}, {"b", "Shaft2"}, {"c", "Nut"}}));
+  EXPECT_EQ(plain.key, renamed.key);
+  EXPECT_EQ(plain.domain, renamed.domain);
+  ASSERT_EQ(plain.objects.size(), 4U);  // a, b, c and the workbench (the domain's actions name neither)
+  // The same roles in the same places: a is Gear7, b is Shaft2, c is Nut.
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::map<std::string, std::string> to{
+        {"a", "Gear7"}, {"b", "Shaft2"}, {"c", "Nut"}, {"workbench", "workbench"}};
+    EXPECT_EQ(to.at(plain.objects[i]), renamed.objects[i]);
+  }
+  // Another goal is another task.
+  EXPECT_NE(persist::canonical_form(*tower({}, true)).key, plain.key);
+  EXPECT_EQ(plain.summary, "on(a, c)");
+}
+
+TEST(Lessons, APlanIsRecalledOnARenamedTaskAndReplayedFirst) {
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  ASSERT_TRUE(store);
+  persist::Lessons lessons(*store.value(), "robot1");
+  auto first = tower();
+  std::optional<persist::Lessons::Recalled> recalled;
+  planner::PlanResult r = persist::plan_with_lessons(lessons, *first, {}, &recalled);
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(recalled);
+  EXPECT_NE(r.search, "memory");
+
+  // Another robot, another connection, the same task under other names.
+  auto again = Store::open(dir.url());
+  persist::Lessons other(*again.value(), "robot2");
+  auto renamed = tower({{"a", "Gear7"}, {"b", "Shaft2"}, {"c", "Nut"}});
+  planner::PlanResult m = persist::plan_with_lessons(other, *renamed, {}, &recalled);
+  ASSERT_TRUE(m.solved());
+  EXPECT_EQ(m.search, "memory");
+  ASSERT_TRUE(recalled);
+  EXPECT_EQ(recalled->learnt_by, "robot1");
+  EXPECT_EQ(m.plan.size(), r.plan.size());
+  EXPECT_TRUE(planner::validate_transitions(*renamed, m.plan).valid);
+  // The steps name the renamed task's objects.
+  const planner::Action& a0 = renamed->actions[static_cast<std::size_t>(m.plan[0].action)];
+  EXPECT_EQ(renamed->kb->name(renamed->step_args(a0, m.plan[0].values)[0]), "Shaft2");
+
+  auto plans = other.plans();
+  ASSERT_TRUE(plans);
+  ASSERT_EQ(plans->size(), 1U);
+  EXPECT_EQ(plans->at(0).uses, 1);
+  EXPECT_EQ(plans->at(0).learnt_by, "robot1");
+  EXPECT_EQ(plans->at(0).steps.size(), r.plan.size());
+}
+
+TEST(Lessons, AStalePlanIsNotUsed) {
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  persist::Lessons lessons(*store.value(), "robot1");
+  auto task = tower();
+  ASSERT_TRUE(persist::plan_with_lessons(lessons, *task, {}).solved());
+  // The stored plan, changed behind the store's back, no longer replays.
+  poke(dir, "UPDATE lesson_plans SET plan = '[{\"action\": \"stack\", \"args\": [0, 2]}]'");
+  std::string stale;
+  auto r = lessons.recall(*task, &stale);
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r.value());
+  EXPECT_NE(stale.find("does not hold"), std::string::npos) << stale;
+  std::vector<std::string> notes;
+  planner::PlanRequest request;
+  request.on_note = [&](const std::string& n) { notes.push_back(n); };
+  planner::PlanResult p = persist::plan_with_lessons(lessons, *task, request);
+  ASSERT_TRUE(p.solved());
+  EXPECT_NE(p.search, "memory");
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("no longer replays"), std::string::npos) << notes[0];
+  // Planned anew and remembered again: the next call answers from memory.
+  EXPECT_EQ(persist::plan_with_lessons(lessons, *task, {}).search, "memory");
+}
+
+TEST(Lessons, OutcomesAreCountedPerActionAndObject) {
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  persist::Lessons lessons(*store.value(), "robot1");
+  using persist::Outcome;
+  for (Outcome o : {Outcome::kDone, Outcome::kGraspFailed, Outcome::kGraspFailed, Outcome::kDone}) {
+    ASSERT_TRUE(lessons.record("unstack", {"Gear7", "Shaft2"}, o, "..."));
+  }
+  ASSERT_TRUE(lessons.record("stack", {"Gear7", "Nut"}, Outcome::kDropped, "it slipped"));
+  ASSERT_TRUE(lessons.record("pickup", {"Nut", "workbench"}, Outcome::kDone, "done"));
+  auto counts = lessons.outcomes();
+  ASSERT_TRUE(counts);
+  ASSERT_EQ(counts->size(), 3U);
+  const persist::OutcomeCount& unstack = counts->at(1);  // by object, then action
+  EXPECT_EQ(unstack.object, "Gear7");
+  EXPECT_EQ(unstack.action, "unstack");
+  EXPECT_EQ(counts->at(0).action, "stack");
+  EXPECT_EQ(counts->at(0).dropped, 1);
+  EXPECT_EQ(counts->at(2).object, "Nut");
+  EXPECT_EQ(unstack.done, 2);
+  EXPECT_EQ(unstack.grasp_failed, 2);
+  auto trouble = lessons.troublesome();
+  ASSERT_TRUE(trouble);
+  ASSERT_EQ(trouble->size(), 1U);
+  EXPECT_EQ(trouble->at(0), "Gear7: 2 failed grasps and 1 drop in 5 steps");
+}
+
+TEST(Belief, TheOperatorsFactsAndGoalRoundTripInOrder) {
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  facts::Belief b;
+  b.facts = {{{"on", {"SnapRing1", "SnapRing2"}}, "SnapRing1 is on SnapRing2."},
+             {{"is-a", {"SnapRing1", "object"}}, "SnapRing1 is an object."},
+             {{"clear", {"SnapRing1"}}, "SnapRing1 is clear."}};
+  b.goal = {{{"on", {"SnapRing2", "workbench"}}, "Put SnapRing2 on the workbench."}};
+  ASSERT_TRUE(persist::write_belief(*store.value(), {}, b));
+  auto back = persist::read_belief(*store.value());
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back.value(), b);
+  facts::Belief less = b;
+  less.facts.erase(less.facts.begin());
+  ASSERT_TRUE(persist::write_belief(*store.value(), b, less));
+  EXPECT_EQ(persist::read_belief(*store.value()).value(), less);
+}
+
 // A real PostgreSQL server for the tests of this binary, started once.
 class Postgres : public ::testing::Test {
  protected:
@@ -385,6 +528,19 @@ TEST_F(Postgres, ConnectionsSeeEachOthersAtomsAndWaitForTheWriteLock) {
   ASSERT_TRUE(second.value()->load_atomspace(c.space));
   EXPECT_TRUE(c.space.find_node(atomspace::types::kConceptNode, "z"));
   EXPECT_EQ(c.space.of_type(atomspace::types::kEvaluationLink).size(), 1U);
+}
+
+TEST_F(Postgres, LessonsAreSharedThroughTheDatabase) {
+  std::string url = fresh();
+  auto one = Store::open(url);
+  auto two = Store::open(url);
+  persist::Lessons first(*one.value(), "robot1"), second(*two.value(), "robot2");
+  ASSERT_TRUE(persist::plan_with_lessons(first, *tower(), {}).solved());
+  std::optional<persist::Lessons::Recalled> recalled;
+  EXPECT_EQ(persist::plan_with_lessons(second, *tower({{"a", "x"}, {"b", "y"}, {"c", "z"}}), {}, &recalled).search,
+            "memory");
+  ASSERT_TRUE(recalled);
+  EXPECT_EQ(recalled->learnt_by, "robot1");
 }
 
 TEST_F(Postgres, AnOpenCogStorageScriptRunsWithThePostgresNode) {
