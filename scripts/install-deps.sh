@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liblink-grammar-dev link-grammar-dictionaries-en libedit-dev
   libapriltag-dev libcairo2-dev
+  libsqlite3-dev libpq-dev   # the persistent knowledge base (--kb)
+  postgresql sqlite3         # its tests: a real PostgreSQL server, and sqlite3 to edit a store by hand
   clang libclang-rt-14-dev   # the fuzz targets (libFuzzer), make fuzz
 )
 

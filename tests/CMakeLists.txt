@@ -46,6 +46,12 @@ gtest_discover_tests(atomplan_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})
 
+if(ATOMPLAN_WITH_PERSIST)
+  # SQLite files and a real PostgreSQL server (tests/postgres.sh), started and stopped by the test.
+  add_test(NAME kb_end_to_end COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kb_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(kb_end_to_end PROPERTIES TIMEOUT 300)
+endif()
+
 add_test(NAME paper_search_on_the_paper_task
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_search_full.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_search_on_the_paper_task PROPERTIES LABELS slow TIMEOUT 900)

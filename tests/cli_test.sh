@@ -3,18 +3,7 @@
 set -u
 bin=$1; src=$2; shared=$3
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0; passes=0
-check() {  # check NAME EXPECTED_EXIT CMD... ; stdout in $tmp/out, stderr in $tmp/err
-  local name=$1 want=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
-  if [ "$got" -ne "$want" ]; then
-    echo "FAIL $name: exit $got, wanted $want"; sed 's/^/  stderr: /' "$tmp/err" | head -5; fails=$((fails+1)); return 1
-  fi
-  passes=$((passes+1)); return 0
-}
-contains() {  # contains NAME FILE TEXT
-  if ! grep -qF -- "$3" "$2"; then echo "FAIL $1: '$3' not in output"; sed 's/^/  /' "$2" | head -10; fails=$((fails+1)); else passes=$((passes+1)); fi
-}
+. "$src/tests/check.sh"
 
 check help 0 "$bin" --help && contains help "$tmp/out" "run"
 check run-help 0 "$bin" run --help && contains run-help "$tmp/out" "cog-execute"

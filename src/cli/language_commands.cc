@@ -100,8 +100,13 @@ class SharedBelief {
   Status refresh() {
 #ifdef ATOMPLAN_HAVE_PERSIST
     if (store_ == nullptr) return Ok{};
+    persist::Store::Transaction t(*store_, false);
+    auto version = persist::belief_version(*store_);
+    if (!version) return version.error();
+    if (version.value() == seen_) return Ok{};  // nobody changed it since
     auto b = persist::read_belief(*store_);
     if (!b) return b.error();
+    seen_ = version.value();
     if (b.value() == dialogue_.state()) return Ok{};
     if (std::string why = dialogue_.restore(b.value()); !why.empty()) {
       return Error{"the knowledge base's facts contradict each other: " + why};
@@ -127,11 +132,14 @@ class SharedBelief {
     const facts::Belief after = dialogue_.state();
     if (after == before) return Ok{};
     Status s = persist::write_belief(*store_, before, after);
-    if (s) s = t.commit();
-    if (!s) {
+    auto version = s ? persist::belief_version(*store_) : Result<std::int64_t>(s.error());
+    if (version) s = t.commit();
+    if (!s || !version) {
       dialogue_.restore(before);
-      return s;
+      seen_ = -1;
+      return s ? Status(version.error()) : s;
     }
+    seen_ = version.value();
     mine_.emplace_back(before, after);
 #endif
     return Ok{};
@@ -168,6 +176,7 @@ class SharedBelief {
  private:
   persist::Store* store_;
   Dialogue& dialogue_;
+  std::int64_t seen_ = -1;  // the belief_version() the dialogue holds
   std::vector<std::pair<facts::Belief, facts::Belief>> mine_;
 };
 

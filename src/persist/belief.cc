@@ -73,7 +73,22 @@ Status write_belief(Store& store, const facts::Belief& before, const facts::Beli
       if (Status s = store.store_atom(space, m); !s) return s;
     }
   }
+  auto bump = store.database().prepare(
+      "INSERT INTO atomplan_meta(key, value) VALUES ('belief_version', '1') ON CONFLICT (key) DO UPDATE SET "
+      "value = CAST(CAST(atomplan_meta.value AS INTEGER) + 1 AS TEXT)");
+  if (!bump) return bump.error();
+  if (Status s = bump.value()->run({}); !s) return s;
   return t.commit();
+}
+
+Result<std::int64_t> belief_version(Store& store) {
+  auto q = store.database().prepare("SELECT value FROM atomplan_meta WHERE key = 'belief_version'");
+  if (!q) return q.error();
+  std::int64_t v = 0;
+  if (Status s = q.value()->run({}, [&](const Row& r) { v = std::stoll(std::string(r.text(0))); }); !s) {
+    return s.error();
+  }
+  return v;
 }
 
 }  // namespace atomplan::persist

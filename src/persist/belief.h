@@ -21,7 +21,10 @@ namespace atomplan::persist {
 
 Result<facts::Belief> read_belief(Store& store);
 // Writes what changed from `before` to `after` (in the caller's transaction,
-// if one is open).
+// if one is open), and counts the change in belief_version().
 Status write_belief(Store& store, const facts::Belief& before, const facts::Belief& after);
+// How many changes write_belief() made to the store, by any process: a
+// reader that saw this number needs no new read while it stays.
+Result<std::int64_t> belief_version(Store& store);
 
 }  // namespace atomplan::persist
