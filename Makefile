@@ -54,12 +54,13 @@ test-clang: deps
 	cmake --build $(CLANG_BUILD) -j $(JOBS)
 	ctest --test-dir $(CLANG_BUILD) --output-on-failure -j $(JOBS) -LE slow
 
-# The core alone (no Link Grammar, apriltag or cairo): it builds and its tests
+# The core alone (no Link Grammar, apriltag, cairo, SQLite or libpq): it builds and its tests
 # pass with a compiler, CMake and the small libraries, and, as in a clone
 # without ../shared, what only ../shared has is skipped; CI runs it.
 test-core: deps
 	cmake -S . -B $(CORE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DATOMPLAN_WITH_LANGUAGE=OFF \
-	  -DATOMPLAN_WITH_PERCEPTION=OFF -DATOMPLAN_BENCH=OFF -DATOMPLAN_SHARED_DIR=$(CURDIR)/tests/no-shared
+	  -DATOMPLAN_WITH_PERCEPTION=OFF -DATOMPLAN_WITH_PERSIST=OFF -DATOMPLAN_BENCH=OFF \
+	  -DATOMPLAN_SHARED_DIR=$(CURDIR)/tests/no-shared
 	cmake --build $(CORE_BUILD) -j $(JOBS)
 	ctest --test-dir $(CORE_BUILD) --output-on-failure -j $(JOBS) -LE slow
 
@@ -94,6 +95,8 @@ fuzz: deps $(FUZZ_BUILD)/build.ninja
 
 bench: build
 	./$(BUILD)/bench/atomspace_bench ../shared/benchmarks/atomspace
+	./$(BUILD)/bench/persist_bench ../shared/benchmarks/atomspace
+	./bench/kb_sentences.sh $(BUILD)/atomplan
 	./$(BUILD)/bench/search_bench
 	./$(BUILD)/bench/language_bench
 	./bench/planner_bench.sh $(BUILD)/atomplan

@@ -11,4 +11,5 @@ target_link_libraries(language_bench PRIVATE atomplan_language benchmark::benchm
 if(ATOMPLAN_WITH_PERSIST)
   add_executable(persist_bench persist_bench.cc)
   target_link_libraries(persist_bench PRIVATE atomplan_persist)
+  target_compile_definitions(persist_bench PRIVATE ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -15,7 +15,9 @@
 #include <vector>
 
 #include "atomese/reader.h"
+#include "persist/lessons.h"
 #include "persist/store.h"
+#include "planner/task.h"
 #include "query/executor.h"
 
 using namespace atomplan;
@@ -112,6 +114,37 @@ int main(int argc, char** argv) {
         },
         "PostgreSQL");
     rows.insert(rows.end(), more.begin(), more.end());
+  }
+  // A remembered task: the paper's assembly, recalled (canonical form, the
+  // store's lookup, the replay) against planning it.
+  {
+    const std::string src = ATOMPLAN_SOURCE_DIR;
+    auto task = planner::load_task({src + "/domains/manipulation.scm", src + "/examples/paper-assembly/problem.scm"});
+    if (!task) {
+      std::fprintf(stderr, "persist_bench: %s\n", task.error().to_string().c_str());
+      return 2;
+    }
+    auto store = persist::Store::open("sqlite://" + tmp + "/lessons.db");
+    persist::Lessons lessons(*store.value(), "bench");
+    auto t = Clock::now();
+    planner::PlanResult planned = persist::plan_with_lessons(lessons, *task.value(), {});
+    const double plan_s = since(t);
+    std::vector<double> form_s, recall_s;
+    for (int r = 0; r < 50; ++r) {
+      t = Clock::now();
+      auto form = persist::canonical_form(*task.value());
+      form_s.push_back(since(t));
+      t = Clock::now();
+      auto back = lessons.recall(*task.value());
+      recall_s.push_back(since(t));
+      if (!back || !back.value() || !planned.solved()) {
+        std::fprintf(stderr, "persist_bench: the paper's task was not recalled\n");
+        return 2;
+      }
+    }
+    rows.push_back({"the paper's task planned (bfs), then remembered", plan_s});
+    rows.push_back({"its canonical form (objects renamed by their roles)", median(form_s)});
+    rows.push_back({"recalled: canonical form, lookup, replay through the matcher", median(recall_s)});
   }
   std::filesystem::remove_all(tmp);
   std::printf("| step | median of %d runs |\n|---|---|\n", runs);

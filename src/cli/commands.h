@@ -27,9 +27,14 @@ struct KbOptions {
   std::string agent_name() const;
 };
 void add_kb_options(CLI::App* c, KbOptions& o);
+// An open store (its type is complete only where the build has it).
+struct StoreDeleter {
+  void operator()(persist::Store* s) const;
+};
+using StorePtr = std::unique_ptr<persist::Store, StoreDeleter>;
 // Opens o.url (a message and null on failure, or in a build without the
 // persistent knowledge base).
-std::unique_ptr<persist::Store> open_kb(const KbOptions& o);
+StorePtr open_kb(const KbOptions& o);
 
 // A number option's check: finite (NaN and infinities refused, which
 // CLI::Range lets through) and within [lo, hi].

@@ -30,16 +30,20 @@ void add_kb_options(CLI::App* c, KbOptions& o) {
 }
 
 #ifdef ATOMPLAN_HAVE_PERSIST
-std::unique_ptr<persist::Store> open_kb(const KbOptions& o) {
+void StoreDeleter::operator()(persist::Store* s) const { delete s; }
+
+StorePtr open_kb(const KbOptions& o) {
   auto s = persist::Store::open(o.url);
   if (!s) {
     std::cerr << "atomplan: " << s.error().message << "\n";
     return nullptr;
   }
-  return std::move(s.value());
+  return StorePtr(s.value().release());
 }
 #else
-std::unique_ptr<persist::Store> open_kb(const KbOptions&) {
+void StoreDeleter::operator()(persist::Store*) const {}
+
+StorePtr open_kb(const KbOptions&) {
   std::cerr << "atomplan: --kb needs the persistent knowledge base, which this build leaves out (built with "
                "ATOMPLAN_WITH_PERSIST=ON?)\n";
   return nullptr;

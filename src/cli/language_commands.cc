@@ -272,7 +272,7 @@ int run_shell(const ShellOptions& options) {
   language::Interpreter interpreter(*parser);
   Dialogue dialogue(interpreter);
   dialogue.set_domain_names(d->concept_names());
-  std::unique_ptr<persist::Store> store;
+  StorePtr store;
   if (!o.kb.url.empty()) {
     store = open_kb(o.kb);
     if (!store) return kExitBadInput;

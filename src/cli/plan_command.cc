@@ -155,7 +155,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   }
   // With a knowledge base, a plan remembered for this task (by this robot or
   // another) answers if it replays on the task as it is now.
-  std::unique_ptr<persist::Store> own_store;
+  StorePtr own_store;
   persist::Store* store = o.store;
   if (store == nullptr && !o.kb.url.empty()) {
     own_store = open_kb(o.kb);

@@ -163,7 +163,7 @@ int run_demo(const DemoOptions& options) {
   // plans are recalled and remembered, every step's outcome is recorded, the
   // objects that often fail are reported at the start, and the belief at the
   // end replaces the stored one (where things are now).
-  std::unique_ptr<persist::Store> store;
+  StorePtr store;
   std::optional<persist::Lessons> lessons;
   if (!o.kb.url.empty()) {
     store = open_kb(o.kb);
