@@ -33,7 +33,8 @@ cat >"$tmp/store.scm" <<EOS
 (Evaluation (Predicate "on") (List (Concept "SnapRing1") (Concept "SnapRing2")))
 (Evaluation (Predicate "on") (List (Concept "SnapRing2") (Concept "RedBin")))
 (cog-set-value! (Concept "SnapRing1") (Predicate "weight") (FloatValue 0.25))
-(define storage (SQLiteStorageNode "sqlite://$tmp/verbs.db"))
+; OpenCog's (RocksStorageNode "rocks://...") with the node's type changed
+(define storage (SQLiteStorageNode "rocks://$tmp/verbs.db"))
 (cog-open storage)
 (store-atomspace)
 (cog-close storage)
@@ -101,6 +102,24 @@ if [ "$have_language" = 1 ]; then
   contains shell-kb-undo "$tmp/out" "Undone."
   contains shell-kb-undo "$tmp/out" "Nothing to undo."
   contains shell-kb-undo "$tmp/out" "Gear7 is on Shaft2."
+
+  # Two operators at once cannot store a contradiction between them: a shell
+  # that read the store before another one wrote checks against the newest.
+  rm -f "$tmp/race.db"*
+  printf 'Gear7 and Shaft2 are objects.\nThe workbench is a fixed object.\n' | "$bin" shell "$dom" --kb "sqlite://$tmp/race.db" >/dev/null 2>&1
+  mkfifo "$tmp/race.fifo"
+  "$bin" shell "$dom" --kb "sqlite://$tmp/race.db" <"$tmp/race.fifo" >"$tmp/race.out" 2>&1 &
+  racer=$!
+  exec 8>"$tmp/race.fifo"
+  echo "Where is Gear7?" >&8
+  for _ in $(seq 1 300); do grep -q "Gear7" "$tmp/race.out" && break; sleep 0.01; done
+  echo "Gear7 is on Shaft2." | "$bin" shell "$dom" --kb "sqlite://$tmp/race.db" >/dev/null 2>&1
+  echo "Gear7 is on the workbench." >&8
+  exec 8>&-
+  wait "$racer"
+  contains race-refused "$tmp/race.out" "That contradicts what I know: Gear7 is already on Shaft2"
+  echo "Where is Gear7?" | "$bin" shell "$dom" --kb "sqlite://$tmp/race.db" >"$tmp/race2.out" 2>&1
+  contains race-store-unchanged "$tmp/race2.out" "Gear7 is on Shaft2."
 
   # SIGKILL in the middle of a stream of writes: every acknowledged sentence
   # is in the store, and the store reads back whole.
@@ -171,15 +190,34 @@ else
     n=$(grep -c '(ConceptNode "Thing' "$tmp/see1.out")
     if [ "$n" -eq 60 ]; then passes=$((passes+1)); else echo "FAIL fleet-no-write-lost: $n of 60"; fails=$((fails+1)); fi
   fi
-  # Plans: one robot solves, the others (at once) reuse its plan.
-  check fleet-plan-first 0 "$bin" plan "$dom" "$paper" --kb "$pg" --agent robot1 --json
-  for r in 2 3 4; do
-    "$bin" plan "$dom" "$tmp/renamed.scm" --kb "$pg" --agent "robot$r" --json >"$tmp/fleet$r.json" 2>"$tmp/fleet$r.err" &
+  # Plans: each robot solves a task of its own, all at once; then each is
+  # given another robot's task under other object names, and reuses that
+  # robot's plan.
+  blocks="$src/tests/data/benchmarks/ipc2000-blocks"
+  probs=(x probBLOCKS-5-0 probBLOCKS-5-1 probBLOCKS-5-2 probBLOCKS-6-0)
+  for r in 1 2 3 4; do
+    "$bin" plan "$blocks/domain.pddl" "$blocks/track1/${probs[$r]}.pddl" --kb "$pg" --agent "robot$r" --json \
+      >"$tmp/own$r.json" 2>"$tmp/own$r.err" &
   done
   wait
-  for r in 2 3 4; do contains "fleet-reuses-$r" "$tmp/fleet$r.json" '"learnt_by":"robot1"'; done
-  check fleet-lessons 0 "$bin" lessons --kb "$pg"
-  contains fleet-lessons "$tmp/out" "reused 3 times"
+  for r in 1 2 3 4; do lacks "fleet-solves-$r" "$tmp/own$r.json" "from_memory"; contains "fleet-solves-$r" "$tmp/own$r.json" '"solved":true'; done
+  for r in 1 2 3 4; do
+    o=$(( r % 4 + 1 ))
+    # Every block renamed: A becomes AA, B becomes BB, ...
+    sed -E ':a; s/([ (])([A-F])([ )])/\1\2\2\3/; ta' "$blocks/track1/${probs[$o]}.pddl" >"$tmp/theirs$r.pddl"
+    "$bin" plan "$blocks/domain.pddl" "$tmp/theirs$r.pddl" --kb "$pg" --agent "robot$r" --json \
+      >"$tmp/theirs$r.json" 2>"$tmp/theirs$r.err" &
+  done
+  wait
+  for r in 1 2 3 4; do
+    o=$(( r % 4 + 1 ))
+    contains "fleet-reuses-$r" "$tmp/theirs$r.json" "\"learnt_by\":\"robot$o\""
+    contains "fleet-reuses-$r" "$tmp/theirs$r.json" '"action":"stack"'
+  done
+  check fleet-lessons 0 "$bin" lessons --kb "$pg" --json
+  contains fleet-lessons "$tmp/out" '"uses":1'
+  n=$(grep -o '"task":' "$tmp/out" | wc -l)
+  if [ "$n" -eq 4 ]; then passes=$((passes+1)); else echo "FAIL fleet-four-tasks: $n tasks"; fails=$((fails+1)); fi
 fi
 
 if [ "$have_perception" = 1 ]; then

@@ -92,6 +92,9 @@ std::shared_ptr<StorageSession> install_storage_verbs(atomese::Evaluator& ev) {
     if (space.type(n) == kStorageNode) return Error{"StorageNode is abstract: use SQLiteStorageNode or PostgresStorageNode"};
     std::string url(space.name(n));
     const bool pg_node = space.type(n) == kPostgresStorageNode;
+    // An OpenCog script's RocksStorageNode URL, the node's type changed:
+    // the SQLite file at the same path.
+    if (!pg_node && url.rfind("rocks://", 0) == 0) url = "sqlite://" + url.substr(8);
     const bool pg_url = url.rfind("postgres", 0) == 0;
     if (pg_node != pg_url) {
       return Error{std::string(atomspace::type_name(space.type(n))) + " needs a " +

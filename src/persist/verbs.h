@@ -8,7 +8,8 @@
 //
 // A storage node is (SQLiteStorageNode "sqlite:///path.db") or
 // (PostgresStorageNode "postgresql://..."): an OpenCog script written for
-// RocksStorageNode runs with the node's type changed.
+// RocksStorageNode runs with the node's type changed (a SQLiteStorageNode
+// takes a rocks:///path URL as the SQLite file at that path).
 #pragma once
 
 #include <memory>
