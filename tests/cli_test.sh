@@ -215,6 +215,13 @@ contains shell-script "$tmp/saved.scm" '(ConceptNode "Gear7")'
 if grep -q "Noted: clear" "$tmp/out"; then echo "FAIL shell went on after quit"; fails=$((fails+1)); else passes=$((passes+1)); fi
 printf 'load %s\nWhere is Gear7?\n' "$tmp/saved.scm" | "$bin" shell "$dom" >"$tmp/out" 2>&1
 contains shell-load "$tmp/out" "Gear7 is on Shaft2."
+# What save wrote is a problem file: it holds the closed world's facts too.
+printf 'load %s\nPut Gear7 on the workbench.\nsave %s\n' "$tmp/saved.scm" "$tmp/saved2.scm" | "$bin" shell "$dom" >/dev/null 2>&1
+check shell-saved-plans 0 "$bin" plan "$dom" "$tmp/saved2.scm"
+contains shell-saved-plans "$tmp/out" '(unstack (ConceptNode "Gear7") (ConceptNode "Shaft2"))'
+printf 'load %s\nShaft2 is on Gear7.\nshow\n' "$tmp/saved.scm" | "$bin" shell "$dom" >"$tmp/out" 2>&1
+contains shell-load-keeps-told "$tmp/out" "contradicts"
+lacks shell-load-not-clear "$tmp/out" '"clear"'
 fi
 
 # Perception, pictures and the whole loop.

@@ -333,7 +333,7 @@ int run_shell(const ShellOptions& options) {
       }
     } else if (word == "save") {
       std::ofstream out(arg);
-      out << dialogue.to_atomese();
+      out << dialogue.to_atomese(true);
       std::cout << (out && !arg.empty() ? "Saved to " + arg + ".\n" : "Cannot write '" + arg + "'.\n");
     } else if (word == "load") {
       auto file = language::read_fact_file(arg);

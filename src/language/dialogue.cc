@@ -14,6 +14,28 @@ bool is_kind(const std::vector<Fact>& facts, const std::string& x, const std::st
 
 std::string quote(const std::string& s) { return "\"" + s + "\""; }
 
+// The facts with what follows from them under the closed world (dialogue.h).
+std::vector<Fact> complete(const std::vector<Fact>& facts) {
+  std::vector<Fact> all = facts;
+  auto add = [&](Fact f) {
+    if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(std::move(f));
+  };
+  add({"is-a", {"robot", "robot"}});
+  bool holding = false;
+  for (const Fact& f : facts) holding = holding || f.predicate == "in-hand";
+  if (!holding) add({"hand-free", {}});
+  for (const Fact& f : facts) {
+    if (f.predicate != "is-a" || f.args[1] != "object") continue;
+    const std::string& x = f.args[0];
+    bool covered = std::any_of(facts.begin(), facts.end(), [&](const Fact& g) {
+      return (g.predicate == "on" && g.args[1] == x) || (g.predicate == "in-hand" && g.args[0] == x);
+    });
+    if (!covered) add({"clear", {x}});
+  }
+  return all;
+}
+
+
 }  // namespace
 
 Dialogue::Dialogue(Interpreter& interpreter) : interpreter_(interpreter) { refresh_names(); }
@@ -205,25 +227,7 @@ std::vector<Dialogue::Reply> Dialogue::tell_text(const std::string& text, bool a
   return out;
 }
 
-std::vector<Fact> Dialogue::completed_facts() const {
-  std::vector<Fact> all = facts_;
-  auto add = [&](Fact f) {
-    if (!holds(all, f)) all.push_back(std::move(f));
-  };
-  add({"is-a", {"robot", "robot"}});
-  bool holding = false;
-  for (const Fact& f : facts_) holding = holding || f.predicate == "in-hand";
-  if (!holding) add({"hand-free", {}});
-  for (const Fact& f : facts_) {
-    if (f.predicate != "is-a" || f.args[1] != "object") continue;
-    const std::string& x = f.args[0];
-    bool covered = std::any_of(facts_.begin(), facts_.end(), [&](const Fact& g) {
-      return (g.predicate == "on" && g.args[1] == x) || (g.predicate == "in-hand" && g.args[0] == x);
-    });
-    if (!covered) add({"clear", {x}});
-  }
-  return all;
-}
+std::vector<Fact> Dialogue::completed_facts() const { return complete(facts_); }
 
 std::shared_ptr<atomspace::AtomSpace> Dialogue::knowledge() const {
   auto kb = std::make_shared<atomspace::AtomSpace>();
@@ -231,10 +235,14 @@ std::shared_ptr<atomspace::AtomSpace> Dialogue::knowledge() const {
   return kb;
 }
 
-std::string Dialogue::to_atomese() const {
+std::string Dialogue::to_atomese(bool completed) const {
   atomspace::AtomSpace kb;
   std::string s = ";; The operator's facts and goal, written by atomplan shell.\n";
-  for (const Fact& f : facts_) s += atomese::write_atom(kb, fact_atom(kb, f)) + "\n";
+  if (completed) {
+    s += ";; With what follows under the closed world (clear, hand-free, the robot): `atomplan plan DOMAIN\n"
+         ";; FILE` plans from it, and the shell's `load` takes back the facts the closed world does not give.\n";
+  }
+  for (const Fact& f : completed ? completed_facts() : facts_) s += atomese::write_atom(kb, fact_atom(kb, f)) + "\n";
   if (!goal_.empty()) {
     s += "(DefineLink\n  (DefinedPredicateNode " + quote("goal") + ")\n  (AndLink";
     for (const Fact& f : goal_) s += "\n    " + atomese::write_compact(kb, fact_atom(kb, f));
@@ -244,6 +252,18 @@ std::string Dialogue::to_atomese() const {
 }
 
 std::string Dialogue::replace(std::vector<Fact> facts, std::vector<Fact> goal) {
+  // What the closed world gives by itself (a file that `save` wrote holds it)
+  // is not taken as told: it follows from the rest.
+  {
+    std::vector<Fact> told;
+    for (const Fact& f : facts) {
+      if (f.predicate != "clear" && f.predicate != "hand-free" && !(f == Fact{"is-a", {"robot", "robot"}})) {
+        told.push_back(f);
+      }
+    }
+    const std::vector<Fact> given = complete(told);
+    std::erase_if(facts, [&](const Fact& f) { return !holds(told, f) && holds(given, f); });
+  }
   std::vector<Fact> checked;
   std::vector<std::string> checked_said;
   for (const Fact& f : facts) {

@@ -49,8 +49,9 @@ class Dialogue {
   std::shared_ptr<atomspace::AtomSpace> knowledge() const;
   // Why `f` cannot join `facts` (a goal joins the goal's facts); empty if it can.
   std::string conflict(const Fact& f, const std::vector<Fact>& facts, const std::vector<std::string>& said) const;
-  // Facts and goal in Atomese, and back (save / load).
-  std::string to_atomese() const;
+  // Facts and goal in Atomese, and back (save / load); `completed`: with
+  // what follows under the closed world, so that the file can be planned from.
+  std::string to_atomese(bool completed = false) const;
   // The facts and goal of a file, checked as sentences are: the first
   // contradiction is returned (the reason) and nothing changes.
   std::string replace(std::vector<Fact> facts, std::vector<Fact> goal);
