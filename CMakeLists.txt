@@ -197,6 +197,44 @@ foreach(m IN LISTS ATOMPLAN_MODULES)
 endforeach()
 set_target_properties(atomplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# ROS 1 (Debian's roscpp, actionlib, genmsg/gencpp/genpy): atomplan_node and
+# atomplan_sim_node, built when ROS is found (ros/README in README.md "ROS").
+option(ATOMPLAN_WITH_ROS "The ROS 1 nodes (roscpp, actionlib), when ROS is installed" ON)
+set(ATOMPLAN_ROS_BUILT OFF)
+if(ATOMPLAN_WITH_ROS AND ATOMPLAN_WITH_PERCEPTION)
+  pkg_check_modules(ROS IMPORTED_TARGET roscpp actionlib)
+  find_program(ATOMPLAN_ROS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(ROS_FOUND AND ATOMPLAN_ROS_PYTHON AND EXISTS /usr/lib/gencpp/gen_cpp.py AND EXISTS /usr/lib/genpy/genmsg_py.py
+     AND EXISTS /usr/lib/actionlib_msgs/genaction.py)
+    set(ATOMPLAN_ROS_BUILT ON)
+    set(ATOMPLAN_MSGS_DIR ${CMAKE_BINARY_DIR}/ros)
+    file(GLOB ATOMPLAN_MSG_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ros/atomplan_msgs/msg/*.msg
+         ${PROJECT_SOURCE_DIR}/ros/atomplan_msgs/srv/*.srv ${PROJECT_SOURCE_DIR}/ros/atomplan_msgs/action/*.action)
+    add_custom_command(OUTPUT ${ATOMPLAN_MSGS_DIR}/stamp
+      COMMAND ${ATOMPLAN_ROS_PYTHON} ${PROJECT_SOURCE_DIR}/ros/generate_messages.py
+              ${PROJECT_SOURCE_DIR}/ros/atomplan_msgs ${ATOMPLAN_MSGS_DIR}
+      DEPENDS ${ATOMPLAN_MSG_FILES} ${PROJECT_SOURCE_DIR}/ros/generate_messages.py
+      COMMENT "Generating atomplan_msgs (gencpp, genpy)")
+    add_custom_target(atomplan_msgs DEPENDS ${ATOMPLAN_MSGS_DIR}/stamp)
+    # ROS 1's message headers need C++17 (std::allocator<void>::rebind is gone
+    # in C++20): the nodes' ROS layer is C++17 and calls a C++20 core
+    # (ros/node_core.h) through plain types.
+    add_library(atomplan_node_core STATIC ros/node_core.cc)
+    target_link_libraries(atomplan_node_core PUBLIC atomplan_cli atomplan_robot)
+    target_include_directories(atomplan_node_core PUBLIC ${PROJECT_SOURCE_DIR}/ros)
+    foreach(node atomplan_node)
+      add_executable(${node} ros/${node}.cc)
+      add_dependencies(${node} atomplan_msgs)
+      set_target_properties(${node} PROPERTIES CXX_STANDARD 17 INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+      target_include_directories(${node} SYSTEM PRIVATE ${ATOMPLAN_MSGS_DIR}/include)
+      target_link_libraries(${node} PRIVATE atomplan_node_core PkgConfig::ROS)
+      install(TARGETS ${node} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    endforeach()
+  else()
+    message(STATUS "ROS 1 (roscpp, actionlib, gencpp, genpy) not found: the ROS nodes are not built")
+  endif()
+endif()
+
 # Installation: the program, the core library with its public headers, a
 # CMake package (find_package(atomplan)), the domains and examples under
 # share/atomplan, and the man page.

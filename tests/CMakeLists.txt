@@ -52,6 +52,13 @@ if(ATOMPLAN_WITH_PERSIST)
   set_tests_properties(kb_end_to_end PROPERTIES TIMEOUT 300)
 endif()
 
+if(ATOMPLAN_ROS_BUILT)
+  # A real roscore on loopback, atomplan_node, and a rospy client (tests/ros_client.py).
+  add_test(NAME ros_nodes_against_roscore COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_test.sh ${CMAKE_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ros_nodes_against_roscore PROPERTIES TIMEOUT 300)
+endif()
+
 add_test(NAME paper_search_on_the_paper_task
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_search_full.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_search_on_the_paper_task PROPERTIES LABELS slow TIMEOUT 900)

@@ -65,11 +65,17 @@ std::optional<Fact> atom_fact(const atomspace::AtomView& kb, Handle h) {
 }
 
 Result<FactFile> read_fact_file(const std::string& path) {
+  Result<std::string> text = atomese::read_file(path);
+  if (!text) return text.error();
+  return read_fact_text(text.value(), path);
+}
+
+Result<FactFile> read_fact_text(std::string_view text, const std::string& path) {
   AtomSpace kb;
   atomese::Evaluator eval(kb, query::cog_execute());
   std::vector<Handle> top;
   eval.set_top_level_sink([&](Handle h) { top.push_back(h); });
-  if (Status st = eval.load_file(path); !st) return st.error();
+  if (Status st = eval.load_string(text, path); !st) return st.error();
   FactFile file;
   for (Handle h : top) {
     if (kb.type(h) == types::kDefineLink) {

@@ -59,6 +59,8 @@ struct FactFile {
   std::vector<Fact> facts, goal;
 };
 Result<FactFile> read_fact_file(const std::string& path);
+// The same from text; `name` is used in error messages.
+Result<FactFile> read_fact_text(std::string_view text, const std::string& name);
 
 // A planning task: the Atomese `domain` file's actions, `facts` as the
 // initial state and `goal` as (DefineLink (DefinedPredicate "goal") (And ...)).

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""A real ROS client (rospy) of atomplan_node: the paper's sentences, a
+question, a plan, and bad requests that must get error replies while the node
+keeps serving. Prints one line per check; exits 1 if any fails.
+
+    ros_client.py EXAMPLE_DIR
+"""
+import os
+import sys
+
+import rospy
+from atomplan_msgs.srv import Ask, GetState, Plan, SetState, Tell
+
+failures = 0
+
+
+def check(name, ok, detail=""):
+    global failures
+    print(("ok   " if ok else "FAIL ") + name + ("" if ok else ": " + str(detail)))
+    if not ok:
+        failures += 1
+
+
+def main():
+    example = sys.argv[1]
+    rospy.init_node("atomplan_test_client", anonymous=True)
+    for s in ("tell", "ask", "plan", "get_state", "set_state"):
+        rospy.wait_for_service(s, timeout=30)
+    tell = rospy.ServiceProxy("tell", Tell)
+    ask = rospy.ServiceProxy("ask", Ask)
+    plan = rospy.ServiceProxy("plan", Plan)
+    get_state = rospy.ServiceProxy("get_state", GetState)
+    set_state = rospy.ServiceProxy("set_state", SetState)
+
+    facts = open(os.path.join(example, "facts.txt")).read()
+    goal = open(os.path.join(example, "goal.txt")).read()
+    r = tell(facts)
+    check("tell the paper's facts", r.understood, r.error)
+    check("tell: the facts come back", any(f.predicate == "on" and list(f.args) == ["SnapRing1", "SnapRing2"] for f in r.facts), r.facts)
+    r = ask("Where is SnapRing2?")
+    check("ask where SnapRing2 is", r.understood and "RedBin" in r.answer, r.answer + r.error)
+    r = plan(goal, "", 0)
+    check("plan the paper's goal", r.solved and r.status == "solved" and len(r.steps) == 10, (r.status, r.reasons, len(r.steps)))
+    check("plan: typed steps", r.steps and r.steps[0].action == "unstack" and list(r.steps[0].args) == ["SnapRing1", "SnapRing2"] and r.steps[0].atomese.startswith("(unstack"), r.steps[:1])
+    # The goal told as commands ("Put SnapRing1 on the workbench.").
+    commands = " ".join("Put " + s.strip().replace(" is on ", " on ") + "." for s in goal.split(".") if s.strip())
+    r = tell(commands)
+    check("tell the goal", r.understood and len(r.goal) == 5, (r.error, commands))
+    r = plan("", "fast", 5)
+    check("plan the stored goal with an alias", r.solved, (r.status, r.reasons))
+    r = plan('(And (Evaluation (Predicate "on") (List (Concept "SnapRing1") (Concept "workbench"))))', "", 0)
+    check("plan an Atomese goal", r.solved and len(r.steps) == 2, (r.status, r.reasons, len(r.steps)))
+
+    # Bad requests: an error reply each, and the node keeps serving.
+    r = tell("Flurble the wug.")
+    check("tell: a sentence that does not parse", not r.understood and "did not understand" in r.error, r.error)
+    r = tell("SnapRing1 is on the YellowBin.")
+    check("tell: a contradiction is refused", not r.understood and "contradicts" in r.error, r.error)
+    r = ask("SnapRing1 is on SnapRing2.")
+    check("ask: not a question", not r.understood and "not a question" in r.error, r.error)
+    r = plan("Put Gear9 on the workbench.", "", 0)
+    check("plan: an unknown object", not r.solved and r.reasons, (r.status, r.reasons))
+    r = plan("Put the workbench on SnapRing1.", "", 0)
+    check("plan: an unreachable goal", not r.solved and r.status in ("unsolvable", "bad input"), (r.status, r.reasons))
+    r = plan("", "nonsense(()", 0)
+    check("plan: a bad search", not r.solved and r.status == "bad request", (r.status, r.reasons))
+    r = set_state('(Evaluation (Predicate "on")')
+    check("set_state: malformed Atomese", not r.ok and "state:1:1" in r.error, r.error)
+    s = get_state()
+    check("get_state", "SnapRing1" in s.atomese and len(s.goal) == 5, (len(s.goal), s.atomese[-300:]))
+    r = set_state(s.atomese)
+    check("set_state takes back what get_state gave", r.ok, r.error)
+    r = ask("Where is SnapRing1?")
+    check("the node still serves", r.understood and "SnapRing2" in r.answer, r.answer + r.error)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
