@@ -1,22 +1,30 @@
 // atomplan_node: the knowledge base and the planner behind ROS 1 interfaces
-// (atomplan_msgs): services tell, ask, plan, get_state and set_state, and a
-// latched topic `belief` (what it believes, in Atomese). README "ROS" has the
+// (atomplan_msgs): services tell, ask, plan, get_state and set_state, the
+// action execute (the paper's loop over the arm's action, the camera's topic
+// and the operator's topics), and a latched topic `belief` (in Atomese). README "ROS" has the
 // table of interfaces. This file only converts messages (C++17, as ROS 1's
 // headers need); node_core.cc does the work.
 //
-//   atomplan_node [--domain D] [--kb URL] [--agent NAME]
-//   (or the private parameters ~domain, ~kb, ~agent)
+//   atomplan_node [--domain D] [--scene S] [--kb URL] [--agent NAME]
+//   (or the private parameters ~domain, ~scene, ~kb, ~agent, ~answer_timeout)
 //
 // A bad request (a sentence that does not parse, an unknown object, an
 // unreachable goal, malformed Atomese) gets an error reply; the node keeps
 // serving.
+#include <actionlib/client/simple_action_client.h>
+#include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Image.h>
 
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <mutex>
 #include <string>
 
 #include <atomplan_msgs/Ask.h>
+#include <atomplan_msgs/ExecuteAction.h>
+#include <atomplan_msgs/ManipulateAction.h>
 #include <atomplan_msgs/GetState.h>
 #include <atomplan_msgs/Plan.h>
 #include <atomplan_msgs/SetState.h>
@@ -40,9 +48,136 @@ std::vector<atomplan_msgs::Fact> to_msgs(const std::vector<FactData>& facts) {
   return r;
 }
 
+atomplan_msgs::Step to_msg(const StepData& s) {
+  atomplan_msgs::Step m;
+  m.action = s.action;
+  m.args = s.args;
+  m.atomese = s.atomese;
+  return m;
+}
+
+// The execution's world over ROS: the arm's action server (`arm`), the
+// camera (`camera/image`), the operator (`question` and `answer`), and the
+// execute action's feedback and preemption.
+class RosExecution final : public ExecutionIO {
+ public:
+  using Server = actionlib::SimpleActionServer<atomplan_msgs::ExecuteAction>;
+  RosExecution(ros::NodeHandle& nh, double answer_timeout) : arm_("arm", false), answer_timeout_(answer_timeout) {
+    image_sub_ = nh.subscribe("camera/image", 2, &RosExecution::on_image, this);
+    answer_sub_ = nh.subscribe("answer", 10, &RosExecution::on_answer, this);
+    question_pub_ = nh.advertise<std_msgs::String>("question", 10);
+  }
+  void begin(Server* server) {
+    server_ = server;
+    std::lock_guard<std::mutex> lock(m_);
+    answers_.clear();
+    // At the start of a run the latest image shows the world as it is.
+    if (images_ > 0) seen_before_step_ = images_ - 1;
+  }
+
+  ArmResult arm(const std::string& action, const std::vector<std::string>& args) override {
+    ArmResult r;
+    if (!arm_.waitForServer(ros::Duration(10))) {
+      r.reached = false;
+      return r;
+    }
+    atomplan_msgs::ManipulateGoal g;
+    g.action = action;
+    g.args = args;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      seen_before_step_ = images_;
+    }
+    arm_.sendGoal(g);
+    if (!arm_.waitForResult(ros::Duration(60))) {
+      arm_.cancelGoal();
+      r.reached = false;
+      return r;
+    }
+    auto res = arm_.getResult();
+    r.ok = res->ok;
+    r.message = res->message;
+    r.fault = res->fault;
+    r.holding = res->holding;
+    holding_ = res->holding;
+    return r;
+  }
+  std::string holding() override { return holding_; }
+  bool image(ImageData& out) override {
+    std::unique_lock<std::mutex> lock(m_);
+    // The first image after the last step (at the start: the latest one).
+    bool got = cv_.wait_for(lock, std::chrono::seconds(10), [&] { return images_ > seen_before_step_ || !ros::ok(); });
+    if (!got || images_ == 0) return false;
+    out = last_;
+    seen_before_step_ = images_;
+    return true;
+  }
+  std::string ask_operator(const std::string& question) override {
+    std_msgs::String q;
+    q.data = question;
+    question_pub_.publish(q);
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait_for(lock, std::chrono::duration<double>(answer_timeout_),
+                 [&] { return !answers_.empty() || !ros::ok() || cancelled(); });
+    if (answers_.empty()) return "";
+    std::string a = answers_.front();
+    answers_.erase(answers_.begin());
+    return a;
+  }
+  void feedback(const std::string& event, const std::string& text, const StepData& step, bool ok) override {
+    if (server_ == nullptr) return;
+    atomplan_msgs::ExecuteFeedback f;
+    f.event = event;
+    f.text = text;
+    f.step = to_msg(step);
+    f.ok = ok;
+    server_->publishFeedback(f);
+  }
+  bool cancelled() override { return server_ != nullptr && (server_->isPreemptRequested() || !ros::ok()); }
+
+ private:
+  void on_image(const sensor_msgs::ImageConstPtr& msg) {
+    if (msg->encoding != "mono8") {
+      ROS_WARN_THROTTLE(10, "atomplan_node: camera/image must be mono8, not %s", msg->encoding.c_str());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(m_);
+    last_.width = static_cast<int>(msg->width);
+    last_.height = static_cast<int>(msg->height);
+    last_.pixels.resize(static_cast<std::size_t>(msg->width) * msg->height);
+    for (std::uint32_t y = 0; y < msg->height; ++y) {
+      std::copy_n(msg->data.begin() + static_cast<std::ptrdiff_t>(y * msg->step), msg->width,
+                  last_.pixels.begin() + static_cast<std::ptrdiff_t>(y * msg->width));
+    }
+    ++images_;
+    cv_.notify_all();
+  }
+  void on_answer(const std_msgs::StringConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(m_);
+    answers_.push_back(msg->data);
+    cv_.notify_all();
+  }
+
+  actionlib::SimpleActionClient<atomplan_msgs::ManipulateAction> arm_;
+  double answer_timeout_;
+  ros::Subscriber image_sub_, answer_sub_;
+  ros::Publisher question_pub_;
+  Server* server_ = nullptr;
+  std::mutex m_;
+  std::condition_variable cv_;
+  ImageData last_;
+  unsigned long images_ = 0, seen_before_step_ = 0;
+  std::vector<std::string> answers_;
+  std::string holding_;
+};
+
 class RosNode {
  public:
-  RosNode(ros::NodeHandle& nh, Core& core) : core_(core) {
+  RosNode(ros::NodeHandle& nh, Core& core, double answer_timeout)
+      : core_(core),
+        execution_(nh, answer_timeout),
+        execute_(nh, "execute", [this](const atomplan_msgs::ExecuteGoalConstPtr& g) { execute(g); }, false) {
+    execute_.start();
     belief_ = nh.advertise<std_msgs::String>("belief", 1, true);
     services_.push_back(nh.advertiseService("tell", &RosNode::tell, this));
     services_.push_back(nh.advertiseService("ask", &RosNode::ask, this));
@@ -106,7 +241,27 @@ class RosNode {
     return true;
   }
 
+  void execute(const atomplan_msgs::ExecuteGoalConstPtr& goal) {
+    execution_.begin(&execute_);
+    ExecuteData d = core_.execute(goal->goal, execution_);
+    publish_belief();
+    atomplan_msgs::ExecuteResult r;
+    r.reached = d.reached;
+    r.why = d.why;
+    r.steps = d.steps;
+    r.replans = d.replans;
+    if (d.why == "cancelled") {
+      execute_.setPreempted(r);
+    } else if (d.reached) {
+      execute_.setSucceeded(r);
+    } else {
+      execute_.setAborted(r, d.why);
+    }
+  }
+
   Core& core_;
+  RosExecution execution_;
+  actionlib::SimpleActionServer<atomplan_msgs::ExecuteAction> execute_;
   ros::Publisher belief_;
   std::vector<ros::ServiceServer> services_;
 };
@@ -120,6 +275,9 @@ int main(int argc, char** argv) {
   pnh.param<std::string>("domain", config.domain, config.domain);
   pnh.param<std::string>("kb", config.kb, config.kb);
   pnh.param<std::string>("agent", config.agent, config.agent);
+  pnh.param<std::string>("scene", config.scene, config.scene);
+  double answer_timeout = 60;
+  pnh.param<double>("answer_timeout", answer_timeout, answer_timeout);
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto value = [&](std::string& into) {
@@ -135,11 +293,15 @@ int main(int argc, char** argv) {
       value(config.kb);
     } else if (a == "--agent") {
       value(config.agent);
+    } else if (a == "--scene") {
+      value(config.scene);
     } else if (a == "--help" || a == "-h") {
       std::printf(
-          "atomplan_node [--domain D] [--kb URL] [--agent NAME]: the knowledge base and the planner as ROS\n"
-          "services (tell, ask, plan, get_state, set_state) and a latched topic `belief`; the options are also\n"
-          "the private parameters ~domain, ~kb and ~agent. README \"ROS\" lists the interfaces.\n");
+          "atomplan_node [--domain D] [--scene S] [--kb URL] [--agent NAME]: the knowledge base and the planner\n"
+          "as ROS services (tell, ask, plan, get_state, set_state), the action `execute` (sense, plan, act over\n"
+          "the `arm` action, `camera/image` and the operator's `question`/`answer` topics) and a latched topic\n"
+          "`belief`; the options are also the private parameters ~domain, ~scene, ~kb, ~agent (and\n"
+          "~answer_timeout, seconds). README \"ROS\" lists the interfaces.\n");
       return 0;
     } else {
       std::fprintf(stderr, "atomplan_node: unknown option '%s' (see --help)\n", a.c_str());
@@ -153,8 +315,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   ros::NodeHandle nh;
-  RosNode node(nh, *core);
+  RosNode node(nh, *core, answer_timeout);
   ROS_INFO("atomplan_node: serving");
-  ros::spin();
+  // Several threads: a service call waiting for an execution must not stop
+  // the arm's results and the camera's images from coming in.
+  ros::AsyncSpinner spinner(4);
+  spinner.start();
+  ros::waitForShutdown();
   return 0;
 }

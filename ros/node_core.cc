@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "atomese/reader.h"
+#include "atomese/writer.h"
 #include "cli/commands.h"
 #include "cli/shared_belief.h"
 #include "facts/fact.h"
@@ -16,7 +17,13 @@
 #include "language/english.h"
 #include "language/link_parser.h"
 #include "planner/planner.h"
+#include "perception/camera.h"
+#include "perception/perception.h"
+#include "perception/scene.h"
 #include "planner/search_factory.h"
+#include "robot/loop.h"
+#include "robot/manipulator.h"
+#include "world/world.h"
 #ifdef ATOMPLAN_HAVE_PERSIST
 #include "persist/lessons.h"
 #include "persist/store.h"
@@ -55,7 +62,7 @@ class CoreImpl final : public Core {
   }
 
   std::string belief() override {
-    std::lock_guard lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     return dialogue_.to_atomese();
   }
 
@@ -71,7 +78,7 @@ class CoreImpl final : public Core {
   }
 
   TellData tell(const std::string& text) override {
-    std::lock_guard lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     struct {
       std::string text;
     } req{text};
@@ -94,7 +101,7 @@ class CoreImpl final : public Core {
   }
 
   AskData ask(const std::string& question) override {
-    std::lock_guard lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     struct {
       std::string question;
     } req{question};
@@ -145,7 +152,7 @@ class CoreImpl final : public Core {
   }
 
   PlanData plan(const std::string& goal_text, const std::string& search, double seconds) override {
-    std::lock_guard lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     struct {
       std::string goal, search;
       double time_limit;
@@ -209,7 +216,7 @@ class CoreImpl final : public Core {
   }
 
   StateData state() override {
-    std::lock_guard lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     (void)belief_->refresh();
     StateData res;
     res.atomese = dialogue_.to_atomese();
@@ -218,8 +225,127 @@ class CoreImpl final : public Core {
     return res;
   }
 
+  ExecuteData execute(const std::string& goal_text, ExecutionIO& io) override {
+    // One run at a time, and no other request meanwhile (the loop shares the
+    // interpreter): they wait.
+    std::lock_guard<std::recursive_mutex> run_lock(mutex_);
+    ExecuteData res;
+    std::vector<Fact> goal;
+    {
+      (void)belief_->refresh();
+      auto g = goal_of(goal_text);
+      if (!g) {
+        res.why = g.error().to_string();
+        return res;
+      }
+      goal = g.value();
+    }
+    auto scene = perception::Scene::load(o_.scene);
+    if (!scene) {
+      res.why = scene.error().to_string();
+      return res;
+    }
+    // The arm behind the ROS action; each step's start and end are feedback.
+    class Arm final : public robot::Manipulator {
+     public:
+      explicit Arm(ExecutionIO& io) : io_(io) {}
+      robot::CommandResult execute(const robot::Command& step) override {
+        io_.feedback("step-start", step.to_string(), {step.action, step.args, ""}, true);
+        ExecutionIO::ArmResult a = io_.arm(step.action, step.args);
+        using F = robot::CommandResult::Fault;
+        robot::CommandResult r{a.ok, a.reached ? a.message : "the arm did not answer", {}, {},
+                               a.fault == "grasp-failed" ? F::kGraspFailed
+                               : a.fault == "dropped"    ? F::kDropped
+                               : a.fault == "refused"    ? F::kRefused
+                                                         : F::kNone};
+        holding_ = a.holding;
+        io_.feedback("step-end", r.message, {step.action, step.args, ""}, r.ok);
+        return r;
+      }
+      std::optional<std::string> holding() const override {
+        return holding_.empty() ? std::nullopt : std::optional<std::string>(holding_);
+      }
+      void set_holding(std::string h) { holding_ = std::move(h); }
+
+     private:
+      ExecutionIO& io_;
+      std::string holding_;
+    } arm(io);
+    arm.set_holding(io.holding());
+    class Operator final : public robot::Human {
+     public:
+      explicit Operator(ExecutionIO& io) : io_(io) {}
+      std::string answer(const std::string& question) override {
+        io_.feedback("question", question, {}, true);
+        std::string a = io_.ask_operator(question);
+        return a.empty() ? "I do not know." : a;
+      }
+
+     private:
+      ExecutionIO& io_;
+    } op(io);
+    auto look = [&]() -> Result<perception::Percept> {
+      ImageData img;
+      if (!io.image(img)) return Error{"no image came from the camera"};
+      perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
+      perception::Percept p = perception::perceive(perception::detect_tags(g, scene.value()), scene.value());
+      return p;
+    };
+    robot::LoopOptions loop;
+    loop.domain = o_.domain;
+    loop.told = dialogue_.state();
+    loop.on_log = [&](const std::string& who, const std::string& text) {
+      const bool replan = text.find("plan anew") != std::string::npos;
+      io.feedback(replan ? "replan" : who, text, {}, true);
+    };
+    loop.cancelled = [&] { return io.cancelled(); };
+    loop.on_told = [&](const facts::Belief&, const facts::Belief& after) -> Status {
+      // The operator's answers join the node's knowledge base (and the store).
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      std::string why;
+      Status s = belief_->change([&] {
+        facts::Belief now = dialogue_.state();
+        for (const facts::SaidFact& f : after.facts) {
+          bool known = std::any_of(now.facts.begin(), now.facts.end(), [&](const auto& g) { return g.fact == f.fact; });
+          if (!known) now.facts.push_back(f);
+        }
+        why = dialogue_.restore(now);
+      });
+      if (!why.empty()) return Error{"it contradicts what I was told before: " + why};
+      return s;
+    };
+#ifdef ATOMPLAN_HAVE_PERSIST
+    std::optional<persist::Lessons> lessons;
+    if (store_) {
+      lessons.emplace(*store_, kb_.agent_name());
+      loop.planner = [&](const planner::Task& task, const planner::PlanRequest& request, std::string& note) {
+        std::optional<persist::Lessons::Recalled> recalled;
+        planner::PlanResult r = persist::plan_with_lessons(*lessons, task, request, &recalled);
+        if (recalled) note = "I remember a plan for this (learnt by " + recalled->learnt_by + "); it still works.";
+        return r;
+      };
+    }
+#endif
+    robot::LoopReport r = robot::run_loop(scene.value(), goal, arm, op, interpreter_, look,
+                                          [] { return world::World{}; }, loop);
+    // What the robot believes at the end replaces what it was told: things moved.
+    if (!r.belief.empty()) {
+      facts::Belief now;
+      for (const Fact& f : r.belief) now.facts.push_back({f, "what the robot saw at the end of a run"});
+      now.goal = dialogue_.state().goal;
+      std::string why;
+      Status s = belief_->change([&] { why = dialogue_.restore(now); });
+      if (!why.empty() || !s) io.feedback("robot", "I could not keep what I believe now: " + (why.empty() ? s.error().message : why), {}, false);
+    }
+    res.reached = r.reached;
+    res.why = r.why;
+    res.steps = static_cast<int>(r.executed.size());
+    res.replans = r.replans;
+    return res;
+  }
+
   SetStateData set_state(const std::string& atomese) override {
-    std::lock_guard lock(mutex_);
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     SetStateData res;
     auto file = facts::read_fact_text(atomese, "state");
     if (!file) {
@@ -247,14 +373,77 @@ class CoreImpl final : public Core {
   cli::StorePtr store_;
   std::optional<cli::SharedBelief> belief_;
   std::vector<std::string> names_;
-  std::mutex mutex_;
+  std::recursive_mutex mutex_;  // execute holds it for the run; its on_told takes it again
 };
 
 }  // namespace
 
+class WorkcellImpl final : public Workcell {
+ public:
+  WorkcellImpl(perception::Scene scene, world::World truth, double fault_rate, unsigned seed)
+      : scene_(std::move(scene)), arm_(std::move(truth), fault_rate, seed), seed_(seed) {}
+  ExecutionIO::ArmResult execute(const std::string& action, const std::vector<std::string>& args) override {
+    robot::CommandResult r = arm_.execute(robot::Command{action, args});
+    using F = robot::CommandResult::Fault;
+    ExecutionIO::ArmResult a;
+    a.ok = r.ok;
+    a.message = r.message;
+    a.fault = r.fault == F::kGraspFailed ? "grasp-failed"
+              : r.fault == F::kDropped   ? "dropped"
+              : r.fault == F::kRefused   ? "refused"
+                                         : "none";
+    a.holding = holding();
+    return a;
+  }
+  std::string holding() override { return arm_.holding().value_or(""); }
+  ImageData image() override {
+    auto img = perception::render_camera(arm_.truth(), scene_, {2.0, 0.15, seed_ + ++shots_});
+    ImageData d;
+    if (!img) return d;
+    d.width = img->width;
+    d.height = img->height;
+    d.pixels.assign(img->pixels.begin(), img->pixels.end());
+    return d;
+  }
+  std::string truth() override {
+    atomspace::AtomSpace kb;
+    std::string s;
+    for (const Fact& f : arm_.truth().facts()) s += atomese::write_compact(kb, facts::fact_atom(kb, f)) + "\n";
+    return s;
+  }
+
+ private:
+  perception::Scene scene_;
+  robot::SimulatedManipulator arm_;
+  unsigned seed_;
+  unsigned shots_ = 0;
+};
+
+std::unique_ptr<Workcell> Workcell::create(const std::string& example, double fault_rate, unsigned seed,
+                                           std::string& error) {
+  const std::string dir = cli::data_file(example);
+  auto scene = perception::Scene::load(dir + "/scene.scm");
+  if (!scene) {
+    error = scene.error().to_string();
+    return nullptr;
+  }
+  auto file = facts::read_fact_file(dir + "/problem.scm");
+  if (!file) {
+    error = file.error().to_string();
+    return nullptr;
+  }
+  auto truth = world::World::from_facts(file->facts);
+  if (!truth) {
+    error = dir + "/problem.scm: " + truth.error().message;
+    return nullptr;
+  }
+  return std::make_unique<WorkcellImpl>(std::move(scene.value()), std::move(truth.value()), fault_rate, seed);
+}
+
 std::unique_ptr<Core> Core::create(const Config& config, std::string& error) {
   Config c = config;
   c.domain = cli::data_file(c.domain);
+  c.scene = cli::data_file(c.scene);
   auto parser = language::LinkParser::open();
   if (!parser) {
     error = parser.error().message;

@@ -46,7 +46,43 @@ struct SetStateData {
   std::string error;
 };
 
+// An image from the camera topic: 8-bit grey, row-major.
+struct ImageData {
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;
+};
+
+// What the ROS layer gives the robot's loop during an execution: the arm (an
+// action client), the camera (a subscription), the operator (a topic), the
+// feedback (the action's), and whether the goal was cancelled.
+class ExecutionIO {
+ public:
+  virtual ~ExecutionIO() = default;
+  struct ArmResult {
+    bool ok = false;
+    std::string message;
+    std::string fault;    // none, grasp-failed, dropped, refused
+    std::string holding;  // what the gripper holds after the step, or empty
+    bool reached = true;  // false: the arm did not answer
+  };
+  virtual ArmResult arm(const std::string& action, const std::vector<std::string>& args) = 0;
+  virtual std::string holding() = 0;
+  // The first image taken after the last step (waits for it); false if none comes.
+  virtual bool image(ImageData& out) = 0;
+  virtual std::string ask_operator(const std::string& question) = 0;
+  // One event: step-start, step-end, camera, robot, operator, question, replan.
+  virtual void feedback(const std::string& event, const std::string& text, const StepData& step, bool ok) = 0;
+  virtual bool cancelled() = 0;
+};
+
+struct ExecuteData {
+  bool reached = false;
+  std::string why;
+  int steps = 0, replans = 0;
+};
+
 struct Config {
+  std::string scene = "examples/paper-assembly/scene.scm";  // what the camera sees (execute)
   std::string domain = "domains/manipulation.scm";
   std::string kb;     // a knowledge base URL, or empty
   std::string agent;  // the name lessons are recorded under
@@ -54,7 +90,7 @@ struct Config {
 
 // The knowledge base, the conversation and the planner of atomplan_node.
 // Calls are served one at a time (a mutex): the services may come from
-// several threads.
+// several threads, and a request made during an execution waits for its end.
 class Core {
  public:
   // Null, with `error` set, when the domain, Link Grammar or the knowledge
@@ -71,6 +107,25 @@ class Core {
   virtual SetStateData set_state(const std::string& atomese) = 0;
   // What it believes, in Atomese (the `belief` topic).
   virtual std::string belief() = 0;
+  // Sense, plan, act toward `goal` (as plan's; empty: the stored one): the
+  // paper's loop over `io`. What the operator answers joins the knowledge base.
+  virtual ExecuteData execute(const std::string& goal, ExecutionIO& io) = 0;
+};
+
+// The simulated workcell of atomplan_sim_node: the true world of an example
+// (problem.scm), the simulated arm with seeded faults, the simulated camera.
+class Workcell {
+ public:
+  // Null, with `error` set, when the example cannot be read.
+  static std::unique_ptr<Workcell> create(const std::string& example, double fault_rate, unsigned seed,
+                                          std::string& error);
+  virtual ~Workcell() = default;
+  virtual ExecutionIO::ArmResult execute(const std::string& action, const std::vector<std::string>& args) = 0;
+  virtual std::string holding() = 0;
+  // The camera's image of the world as it is now (noise and rotation seeded).
+  virtual ImageData image() = 0;
+  // The world as Atomese facts (for tests and for watching).
+  virtual std::string truth() = 0;
 };
 
 }  // namespace atomplan::rosnode

@@ -12,4 +12,17 @@ ros_pids+=($!)
 /usr/bin/python3 "$src/tests/ros_client.py" "$src/examples/paper-assembly"
 rc=$?
 if ! kill -0 "${ros_pids[0]}" 2>/dev/null; then echo "FAIL atomplan_node died:"; tail -5 "$tmp/node.log"; rc=1; fi
+kill "${ros_pids[0]}"; wait "${ros_pids[0]}" 2>/dev/null; ros_pids=()
+
+# The paper's demo over ROS: a fresh atomplan_node, the simulated workcell
+# with faults, and the operator's answers on a topic.
+"$build/atomplan_sim_node" --example "$src/examples/paper-assembly" --fault-rate 0.3 --seed 3 >"$tmp/sim.log" 2>&1 &
+ros_pids+=($!)
+"$build/atomplan_node" --domain "$src/domains/manipulation.scm" --scene "$src/examples/paper-assembly/scene.scm" \
+  >"$tmp/node2.log" 2>&1 &
+ros_pids+=($!)
+/usr/bin/python3 "$src/tests/ros_execute_client.py" "$src/examples/paper-assembly" || rc=1
+for i in 0 1; do
+  if ! kill -0 "${ros_pids[$i]}" 2>/dev/null; then echo "FAIL a node died:"; tail -5 "$tmp/sim.log" "$tmp/node2.log"; rc=1; fi
+done
 exit $rc

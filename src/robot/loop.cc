@@ -94,7 +94,16 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
                     const std::function<Result<perception::Percept>()>& look,
                     const std::function<world::World()>& truth, const LoopOptions& options) {
   LoopReport r;
-  auto say = [&](const std::string& who, const std::string& text) { r.log.push_back(who + ": " + text); };
+  auto say = [&](const std::string& who, const std::string& text) {
+    r.log.push_back(who + ": " + text);
+    if (options.on_log) options.on_log(who, text);
+  };
+  auto cancelled = [&] {
+    if (!options.cancelled || !options.cancelled()) return false;
+    r.why = "cancelled";
+    say("robot", "Cancelled: I stop here.");
+    return true;
+  };
   r.frames.push_back(truth());
   r.frame_titles.push_back("the start");
   auto p = look();
@@ -110,7 +119,17 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
   for (const auto& [id, n] : scene.tags) names.push_back(n);
   for (const Fact& k : scene.kinds) names.push_back(k.args[0]);
   dialogue.set_domain_names(names);
+  if (!options.told.facts.empty()) {
+    if (std::string why = dialogue.restore(options.told); !why.empty()) {
+      say("robot", "What I was told before contradicts itself (" + why + "); I ask again.");
+    }
+  }
   for (const std::string& m : p->missing) {
+    // Not asked when the operator said before where it is.
+    const bool placed = std::any_of(dialogue.facts().begin(), dialogue.facts().end(), [&](const Fact& f) {
+      return (f.predicate == "on" && f.args[0] == m) || (f.predicate == "in-hand" && f.args[0] == m);
+    });
+    if (placed) continue;
     const std::string q = "Where is " + m + "?";
     say("robot", q);
     const std::string a = op.answer(q);
@@ -140,6 +159,7 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
       say("robot", "The goal is reached.");
       return r;
     }
+    if (cancelled()) return r;
     std::string note;
     auto plan = plan_steps(options.domain, world.facts(), goal, options.planning, options.planner, &note);
     if (!note.empty()) say("robot", note);
@@ -150,6 +170,7 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
     say("robot", "My plan has " + std::to_string(plan->size()) + " steps.");
     bool replan = false;
     for (const Command& step : plan.value()) {
+      if (cancelled()) return r;
       CommandResult res = executor.execute(step);
       say("robot", step.to_string() + ": " + res.message);
       world::World expected = world;

@@ -77,8 +77,16 @@ struct LoopOptions {
   // Called when the operator's answers changed what the robot was told,
   // before it goes on; a failure is logged and the run goes on.
   std::function<Status(const facts::Belief& before, const facts::Belief& after)> on_told;
+  // What the operator told before the run (e.g. a knowledge base's facts):
+  // the robot asks only about what it neither sees nor was told.
+  facts::Belief told;
   // Said at the start (e.g. what the lessons learnt say of the objects).
   std::vector<std::string> notes;
+  // Called with each line of the log as it is said (who: camera, robot,
+  // operator), for a live view of the run.
+  std::function<void(const std::string& who, const std::string& text)> on_log;
+  // Asked before each step and each plan: true ends the run ("cancelled").
+  std::function<bool()> cancelled;
 };
 
 // `look` renders and perceives the current true world; `truth` reads it for
