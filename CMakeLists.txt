@@ -230,6 +230,23 @@ if(ATOMPLAN_WITH_ROS AND ATOMPLAN_WITH_PERCEPTION)
       target_link_libraries(${node} PRIVATE atomplan_node_core PkgConfig::ROS)
       install(TARGETS ${node} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     endforeach()
+    # A ROS package folder for roslaunch (ROS_PACKAGE_PATH=build/ros): its
+    # manifest, the launch file, the nodes, the scripts, the domain and examples.
+    set(ATOMPLAN_ROS_PKG ${ATOMPLAN_MSGS_DIR}/atomplan)
+    file(MAKE_DIRECTORY ${ATOMPLAN_ROS_PKG})
+    file(WRITE ${ATOMPLAN_ROS_PKG}/package.xml "<?xml version=\"1.0\"?>\n<package format=\"2\"><name>atomplan</name>"
+      "<version>${PROJECT_VERSION}</version><description>atomplan's ROS nodes</description>"
+      "<maintainer email=\"atomplan@localhost\">atomplan</maintainer><license>MIT</license></package>\n")
+    add_custom_target(atomplan_ros_package ALL
+      COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:atomplan_node> ${ATOMPLAN_ROS_PKG}/atomplan_node
+      COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:atomplan_sim_node> ${ATOMPLAN_ROS_PKG}/atomplan_sim_node
+      COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/ros/scripted_operator.py ${ATOMPLAN_ROS_PKG}/scripted_operator.py
+      COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/ros/run_demo.py ${ATOMPLAN_ROS_PKG}/run_demo.py
+      COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/ros/launch/paper_demo.launch
+              ${ATOMPLAN_ROS_PKG}/paper_demo.launch
+      COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/domains ${ATOMPLAN_ROS_PKG}/domains
+      COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/examples ${ATOMPLAN_ROS_PKG}/examples
+      DEPENDS atomplan_node atomplan_sim_node)
   else()
     message(STATUS "ROS 1 (roscpp, actionlib, gencpp, genpy) not found: the ROS nodes are not built")
   endif()

@@ -16,6 +16,8 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 
+#include <malloc.h>
+
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -269,6 +271,10 @@ class RosNode {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // One malloc arena: requests are served one at a time anyway, and glibc's
+  // per-thread arenas (one per spinner thread) would otherwise grow the
+  // resident memory for many thousands of calls before it levels off.
+  mallopt(M_ARENA_MAX, 1);
   ros::init(argc, argv, "atomplan");  // takes the ROS remappings out of argv
   Config config;
   ros::NodeHandle pnh("~");

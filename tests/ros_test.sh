@@ -25,4 +25,15 @@ ros_pids+=($!)
 for i in 0 1; do
   if ! kill -0 "${ros_pids[$i]}" 2>/dev/null; then echo "FAIL a node died:"; tail -5 "$tmp/sim.log" "$tmp/node2.log"; rc=1; fi
 done
+for p in "${ros_pids[@]}"; do kill "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
+ros_pids=()
+
+# The launch file: the paper's demo over ROS, with a scripted operator.
+ROS_PACKAGE_PATH="$build/ros" timeout 180 roslaunch atomplan paper_demo.launch fault_rate:=0.3 seed:=5 \
+  >"$tmp/launch.log" 2>&1
+if grep -q "The goal was reached" "$tmp/launch.log" && grep -q "\[question\] Where is SnapRing2?" "$tmp/launch.log"; then
+  echo "ok   roslaunch atomplan paper_demo.launch: the goal was reached"
+else
+  echo "FAIL roslaunch atomplan paper_demo.launch:"; grep -vE "^\s*$" "$tmp/launch.log" | tail -15; rc=1
+fi
 exit $rc
