@@ -25,6 +25,7 @@
 #include <string>
 
 #include <atomplan_msgs/Ask.h>
+#include <atomplan_msgs/Belief.h>
 #include <atomplan_msgs/ExecuteAction.h>
 #include <atomplan_msgs/ManipulateAction.h>
 #include <atomplan_msgs/GetState.h>
@@ -181,6 +182,8 @@ class RosNode {
         execute_(nh, "execute", [this](const atomplan_msgs::ExecuteGoalConstPtr& g) { execute(g); }, false) {
     execute_.start();
     belief_ = nh.advertise<std_msgs::String>("belief", 1, true);
+    belief_facts_ = nh.advertise<atomplan_msgs::Belief>("belief/facts", 1, true);
+    side_view_ = nh.advertise<sensor_msgs::Image>("belief/side_view", 1, true);
     services_.push_back(nh.advertiseService("tell", &RosNode::tell, this));
     services_.push_back(nh.advertiseService("ask", &RosNode::ask, this));
     services_.push_back(nh.advertiseService("plan", &RosNode::plan, this));
@@ -194,6 +197,24 @@ class RosNode {
     std_msgs::String m;
     m.data = core_.belief();
     belief_.publish(m);
+    StateData d = core_.state();
+    atomplan_msgs::Belief b;
+    b.facts = to_msgs(d.facts);
+    b.goal = to_msgs(d.goal);
+    belief_facts_.publish(b);
+    sensor_msgs::Image img;
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgb;
+    if (core_.side_view(w, h, rgb)) {
+      img.header.stamp = ros::Time::now();
+      img.header.frame_id = "atomplan_side_view";
+      img.width = static_cast<std::uint32_t>(w);
+      img.height = static_cast<std::uint32_t>(h);
+      img.encoding = "rgb8";
+      img.step = img.width * 3;
+      img.data = std::move(rgb);
+      side_view_.publish(img);
+    }
   }
   bool tell(atomplan_msgs::Tell::Request& req, atomplan_msgs::Tell::Response& res) {
     TellData d = core_.tell(req.text);
@@ -264,7 +285,7 @@ class RosNode {
   Core& core_;
   RosExecution execution_;
   actionlib::SimpleActionServer<atomplan_msgs::ExecuteAction> execute_;
-  ros::Publisher belief_;
+  ros::Publisher belief_, belief_facts_, side_view_;
   std::vector<ros::ServiceServer> services_;
 };
 

@@ -16,6 +16,7 @@
 #include "language/dialogue.h"
 #include "language/english.h"
 #include "language/link_parser.h"
+#include "pictures/pictures.h"
 #include "planner/planner.h"
 #include "perception/camera.h"
 #include "perception/perception.h"
@@ -59,6 +60,18 @@ class CoreImpl final : public Core {
     if (names_.empty()) return Error{"cannot read the domain " + o_.domain};
     dialogue_.set_domain_names(names_);
     return Ok{};
+  }
+
+  bool side_view(int& width, int& height, std::vector<unsigned char>& rgb) override {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    auto w = world::World::from_facts(dialogue_.completed_facts());
+    if (!w) return false;
+    auto img = pictures::render_state(w.value(), "what atomplan_node believes");
+    if (!img) return false;
+    width = img->width;
+    height = img->height;
+    rgb = std::move(img->rgb);
+    return true;
   }
 
   std::string belief() override {

@@ -107,6 +107,9 @@ class Core {
   virtual SetStateData set_state(const std::string& atomese) = 0;
   // What it believes, in Atomese (the `belief` topic).
   virtual std::string belief() = 0;
+  // The belief as a side view (8-bit RGB, row-major): false when the facts do
+  // not make a world of stacks yet (e.g. an object's place is not known).
+  virtual bool side_view(int& width, int& height, std::vector<unsigned char>& rgb) = 0;
   // Sense, plan, act toward `goal` (as plan's; empty: the stored one): the
   // paper's loop over `io`. What the operator answers joins the knowledge base.
   virtual ExecuteData execute(const std::string& goal, ExecutionIO& io) = 0;

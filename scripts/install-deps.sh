@@ -12,7 +12,7 @@ packages=(
   libsqlite3-dev libpq-dev   # the persistent knowledge base (--kb)
   postgresql sqlite3         # its tests: a real PostgreSQL server, and sqlite3 to edit a store by hand
   libroscpp-dev libactionlib-dev libstd-msgs-dev libsensor-msgs-dev   # the ROS 1 nodes
-  ros-message-generation catkin python3-rospy python3-actionlib     # their messages, the rospy test client
+  ros-message-generation catkin python3-rospy python3-actionlib python3-sensor-msgs python3-std-msgs   # messages, rospy
   python3-roslaunch rosbash python3-rosnode python3-rostopic python3-rosservice   # roscore, roslaunch
   clang libclang-rt-14-dev   # the fuzz targets (libFuzzer), make fuzz
 )

@@ -9,7 +9,9 @@ import os
 import sys
 
 import rospy
+from atomplan_msgs.msg import Belief
 from atomplan_msgs.srv import Ask, GetState, Plan, SetState, Tell
+from sensor_msgs.msg import Image
 
 failures = 0
 
@@ -37,6 +39,10 @@ def main():
     r = tell(facts)
     check("tell the paper's facts", r.understood, r.error)
     check("tell: the facts come back", any(f.predicate == "on" and list(f.args) == ["SnapRing1", "SnapRing2"] for f in r.facts), r.facts)
+    b = rospy.wait_for_message("belief/facts", Belief, timeout=10)
+    check("the belief topic holds the facts", any(f.predicate == "on" and list(f.args) == ["SnapRing1", "SnapRing2"] for f in b.facts), b.facts[:3])
+    img = rospy.wait_for_message("belief/side_view", Image, timeout=10)
+    check("the side view is an rgb8 image", img.encoding == "rgb8" and img.width > 100 and len(img.data) == img.height * img.step, (img.encoding, img.width, img.height))
     r = ask("Where is SnapRing2?")
     check("ask where SnapRing2 is", r.understood and "RedBin" in r.answer, r.answer + r.error)
     r = plan(goal, "", 0)

@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 
 namespace atomplan::pictures {
@@ -99,9 +100,41 @@ Status draw_state(const world::World& world, const std::string& title, const std
   return draw_storyboard({world}, {title}, path, 1);
 }
 
+namespace {
+cairo_surface_t* render(const std::vector<world::World>& frames, const std::vector<std::string>& titles, int columns);
+}  // namespace
+
+Result<RgbImage> render_state(const world::World& world, const std::string& title) {
+  cairo_surface_t* surf = render({world}, {title}, 1);
+  cairo_surface_flush(surf);
+  RgbImage img;
+  img.width = cairo_image_surface_get_width(surf);
+  img.height = cairo_image_surface_get_height(surf);
+  const int stride = cairo_image_surface_get_stride(surf);
+  const unsigned char* data = cairo_image_surface_get_data(surf);
+  img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      std::uint32_t px;
+      std::memcpy(&px, data + static_cast<std::ptrdiff_t>(y) * stride + x * 4, 4);  // xRGB, native order
+      unsigned char* out = img.rgb.data() + (static_cast<std::size_t>(y) * img.width + x) * 3;
+      out[0] = static_cast<unsigned char>(px >> 16);
+      out[1] = static_cast<unsigned char>(px >> 8);
+      out[2] = static_cast<unsigned char>(px);
+    }
+  }
+  cairo_surface_destroy(surf);
+  return img;
+}
+
 Status draw_storyboard(const std::vector<world::World>& frames, const std::vector<std::string>& titles,
                        const std::string& path, int columns) {
   if (frames.empty()) return Error{"no frames to draw"};
+  return write(render(frames, titles, columns), path);
+}
+
+namespace {
+cairo_surface_t* render(const std::vector<world::World>& frames, const std::vector<std::string>& titles, int columns) {
   double fw = 0;
   for (const auto& f : frames) fw = std::max(fw, frame_width(f));
   const int cols = std::max(1, std::min<int>(columns, static_cast<int>(frames.size())));
@@ -121,7 +154,8 @@ Status draw_storyboard(const std::vector<world::World>& frames, const std::vecto
     draw_frame(cr, frames[i], i < titles.size() ? titles[i] : "", ox, oy);
   }
   cairo_destroy(cr);
-  return write(surf, path);
+  return surf;
 }
+}  // namespace
 
 }  // namespace atomplan::pictures

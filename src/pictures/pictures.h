@@ -13,6 +13,12 @@
 namespace atomplan::pictures {
 
 Status draw_state(const world::World& world, const std::string& title, const std::string& path);
+// The same side view in memory: 8-bit RGB, row-major (e.g. a ROS image).
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+};
+Result<RgbImage> render_state(const world::World& world, const std::string& title);
 // Frames in a grid, `columns` wide, each with its title.
 Status draw_storyboard(const std::vector<world::World>& frames, const std::vector<std::string>& titles,
                        const std::string& path, int columns = 3);
