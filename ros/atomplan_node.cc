@@ -14,6 +14,7 @@
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 
 #include <malloc.h>
@@ -65,8 +66,11 @@ atomplan_msgs::Step to_msg(const StepData& s) {
 class RosExecution final : public ExecutionIO {
  public:
   using Server = actionlib::SimpleActionServer<atomplan_msgs::ExecuteAction>;
-  RosExecution(ros::NodeHandle& nh, double answer_timeout) : arm_("arm", false), answer_timeout_(answer_timeout) {
+  RosExecution(ros::NodeHandle& nh, Core& core, double answer_timeout)
+      : core_(core), arm_("arm", false), answer_timeout_(answer_timeout) {
     image_sub_ = nh.subscribe("camera/image", 2, &RosExecution::on_image, this);
+    info_sub_ = nh.subscribe("camera/camera_info", 2, &RosExecution::on_info, this);
+    seen_pub_ = nh.advertise<atomplan_msgs::Belief>("camera/facts", 1, true);
     answer_sub_ = nh.subscribe("answer", 10, &RosExecution::on_answer, this);
     question_pub_ = nh.advertise<std_msgs::String>("question", 10);
   }
@@ -144,16 +148,26 @@ class RosExecution final : public ExecutionIO {
       ROS_WARN_THROTTLE(10, "atomplan_node: camera/image must be mono8, not %s", msg->encoding.c_str());
       return;
     }
-    std::lock_guard<std::mutex> lock(m_);
-    last_.width = static_cast<int>(msg->width);
-    last_.height = static_cast<int>(msg->height);
-    last_.pixels.resize(static_cast<std::size_t>(msg->width) * msg->height);
+    ImageData img;
+    img.width = static_cast<int>(msg->width);
+    img.height = static_cast<int>(msg->height);
+    img.pixels.resize(static_cast<std::size_t>(msg->width) * msg->height);
     for (std::uint32_t y = 0; y < msg->height; ++y) {
       std::copy_n(msg->data.begin() + static_cast<std::ptrdiff_t>(y * msg->step), msg->width,
-                  last_.pixels.begin() + static_cast<std::ptrdiff_t>(y * msg->width));
+                  img.pixels.begin() + static_cast<std::ptrdiff_t>(y * msg->width));
     }
+    // What the image shows, as facts (as `atomplan perceive`).
+    std::vector<std::string> report;
+    atomplan_msgs::Belief seen;
+    seen.facts = to_msgs(core_.perceive(img, report));
+    seen_pub_.publish(seen);
+    std::lock_guard<std::mutex> lock(m_);
+    last_ = std::move(img);
     ++images_;
     cv_.notify_all();
+  }
+  void on_info(const sensor_msgs::CameraInfoConstPtr& msg) {
+    if (msg->K[0] > 0 && msg->K[4] > 0) core_.set_camera(msg->K[0], msg->K[4], msg->K[2], msg->K[5]);
   }
   void on_answer(const std_msgs::StringConstPtr& msg) {
     std::lock_guard<std::mutex> lock(m_);
@@ -161,10 +175,11 @@ class RosExecution final : public ExecutionIO {
     cv_.notify_all();
   }
 
+  Core& core_;
   actionlib::SimpleActionClient<atomplan_msgs::ManipulateAction> arm_;
   double answer_timeout_;
-  ros::Subscriber image_sub_, answer_sub_;
-  ros::Publisher question_pub_;
+  ros::Subscriber image_sub_, info_sub_, answer_sub_;
+  ros::Publisher question_pub_, seen_pub_;
   Server* server_ = nullptr;
   std::mutex m_;
   std::condition_variable cv_;
@@ -178,7 +193,7 @@ class RosNode {
  public:
   RosNode(ros::NodeHandle& nh, Core& core, double answer_timeout)
       : core_(core),
-        execution_(nh, answer_timeout),
+        execution_(nh, core, answer_timeout),
         execute_(nh, "execute", [this](const atomplan_msgs::ExecuteGoalConstPtr& g) { execute(g); }, false) {
     execute_.start();
     belief_ = nh.advertise<std_msgs::String>("belief", 1, true);

@@ -53,6 +53,13 @@ class SimNode {
     info.header = img.header;
     info.width = img.width;
     info.height = img.height;
+    double fx = 0, fy = 0, cx = 0, cy = 0;
+    cell_.intrinsics(fx, fy, cx, cy);
+    info.distortion_model = "plumb_bob";
+    info.D.assign(5, 0.0);
+    info.K = {fx, 0, cx, 0, fy, cy, 0, 0, 1};
+    info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info.P = {fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0};
     std_msgs::String t;
     t.data = cell_.truth();
     truth_.publish(t);

@@ -50,6 +50,9 @@ class CoreImpl final : public Core {
   }
 
   Status start() {
+    auto scene = perception::Scene::load(o_.scene);
+    if (!scene) return scene.error();
+    scene_ = std::move(scene.value());
     if (!kb_.url.empty()) {
       store_ = cli::open_kb(kb_);
       if (!store_) return Error{"cannot open the knowledge base " + kb_.url};
@@ -60,6 +63,19 @@ class CoreImpl final : public Core {
     if (names_.empty()) return Error{"cannot read the domain " + o_.domain};
     dialogue_.set_domain_names(names_);
     return Ok{};
+  }
+
+  void set_camera(double fx, double fy, double cx, double cy) override {
+    std::lock_guard<std::mutex> lock(camera_mutex_);
+    camera_ = {fx, fy, cx, cy};
+  }
+
+  std::vector<FactData> perceive(const ImageData& img, std::vector<std::string>& report) override {
+    const perception::Scene scene = current_scene();
+    perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
+    perception::Percept p = perception::perceive(perception::detect_tags(g, scene), scene);
+    report = p.report();
+    return to_data(p.facts());
   }
 
   bool side_view(int& width, int& height, std::vector<unsigned char>& rgb) override {
@@ -253,11 +269,8 @@ class CoreImpl final : public Core {
       }
       goal = g.value();
     }
-    auto scene = perception::Scene::load(o_.scene);
-    if (!scene) {
-      res.why = scene.error().to_string();
-      return res;
-    }
+    const perception::Scene scene_now = current_scene();
+    const perception::Scene* scene = &scene_now;
     // The arm behind the ROS action; each step's start and end are feedback.
     class Arm final : public robot::Manipulator {
      public:
@@ -301,7 +314,7 @@ class CoreImpl final : public Core {
       ImageData img;
       if (!io.image(img)) return Error{"no image came from the camera"};
       perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
-      perception::Percept p = perception::perceive(perception::detect_tags(g, scene.value()), scene.value());
+      perception::Percept p = perception::perceive(perception::detect_tags(g, *scene), *scene);
       return p;
     };
     robot::LoopOptions loop;
@@ -339,7 +352,7 @@ class CoreImpl final : public Core {
       };
     }
 #endif
-    robot::LoopReport r = robot::run_loop(scene.value(), goal, arm, op, interpreter_, look,
+    robot::LoopReport r = robot::run_loop(*scene, goal, arm, op, interpreter_, look,
                                           [] { return world::World{}; }, loop);
     // What the robot believes at the end replaces what it was told: things moved.
     if (!r.belief.empty()) {
@@ -378,8 +391,27 @@ class CoreImpl final : public Core {
   }
 
  private:
+  // The scene with the camera's calibration, if one came.
+  perception::Scene current_scene() {
+    std::lock_guard<std::mutex> lock(camera_mutex_);
+    perception::Scene s = scene_;
+    if (camera_) {
+      s.fx = camera_->fx;
+      s.fy = camera_->fy;
+      s.cx = camera_->cx;
+      s.cy = camera_->cy;
+    }
+    return s;
+  }
+  struct Intrinsics {
+    double fx, fy, cx, cy;
+  };
+
   Config o_;
   cli::KbOptions kb_;
+  perception::Scene scene_;
+  std::mutex camera_mutex_;
+  std::optional<Intrinsics> camera_;
   std::unique_ptr<language::LinkParser> parser_;
   language::Interpreter interpreter_;
   language::Dialogue dialogue_;
@@ -417,6 +449,12 @@ class WorkcellImpl final : public Workcell {
     d.height = img->height;
     d.pixels.assign(img->pixels.begin(), img->pixels.end());
     return d;
+  }
+  void intrinsics(double& fx, double& fy, double& cx, double& cy) override {
+    fx = scene_.fx;
+    fy = scene_.fy;
+    cx = scene_.cx;
+    cy = scene_.cy;
   }
   std::string truth() override {
     atomspace::AtomSpace kb;

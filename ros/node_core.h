@@ -110,6 +110,12 @@ class Core {
   // The belief as a side view (8-bit RGB, row-major): false when the facts do
   // not make a world of stacks yet (e.g. an object's place is not known).
   virtual bool side_view(int& width, int& height, std::vector<unsigned char>& rgb) = 0;
+  // The camera's calibration (from camera_info): used instead of the scene
+  // file's intrinsics from now on.
+  virtual void set_camera(double fx, double fy, double cx, double cy) = 0;
+  // What an image shows (AprilTags to facts, as `atomplan perceive`): the
+  // facts and a line per finding. Safe during an execution.
+  virtual std::vector<FactData> perceive(const ImageData& image, std::vector<std::string>& report) = 0;
   // Sense, plan, act toward `goal` (as plan's; empty: the stored one): the
   // paper's loop over `io`. What the operator answers joins the knowledge base.
   virtual ExecuteData execute(const std::string& goal, ExecutionIO& io) = 0;
@@ -127,6 +133,8 @@ class Workcell {
   virtual std::string holding() = 0;
   // The camera's image of the world as it is now (noise and rotation seeded).
   virtual ImageData image() = 0;
+  // The camera's intrinsics (the scene file's), for camera_info.
+  virtual void intrinsics(double& fx, double& fy, double& cx, double& cy) = 0;
   // The world as Atomese facts (for tests and for watching).
   virtual std::string truth() = 0;
 };

@@ -40,6 +40,10 @@ def main():
         pub.publish(String(reply))
 
     rospy.Subscriber("question", String, on_question)
+    from atomplan_msgs.msg import Belief
+    seen = rospy.wait_for_message("camera/facts", Belief, timeout=30)
+    check("camera/facts: what the camera shows, as facts",
+          any(f.predicate == "clear" and list(f.args) == ["SnapRing1"] for f in seen.facts), seen.facts)
     truth = {}
     rospy.Subscriber("truth", String, lambda m: truth.__setitem__("facts", m.data))
     client = actionlib.SimpleActionClient("execute", ExecuteAction)
