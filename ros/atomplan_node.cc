@@ -259,6 +259,7 @@ class RosNode {
       m.atomese = s.atomese;
       res.steps.push_back(m);
     }
+    res.reason_kinds = d.reason_kinds;
     res.reasons = d.reasons;
     res.from_memory = d.from_memory;
     res.seconds = d.seconds;

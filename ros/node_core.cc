@@ -194,18 +194,21 @@ class CoreImpl final : public Core {
     };
     if (Status s = belief_->refresh(); !s) {
       res.status = "bad input";
+      res.reason_kinds.push_back("bad-input");
       res.reasons.push_back(s.error().message);
       return done();
     }
     auto goal = goal_of(req.goal);
     if (!goal) {
       res.status = "bad input";
+      res.reason_kinds.push_back("bad-input");
       res.reasons.push_back(goal.error().to_string());
       return done();
     }
     auto task = facts::fact_task(o_.domain, dialogue_.completed_facts(), goal.value());
     if (!task) {
       res.status = "bad input";
+      res.reason_kinds.push_back("bad-input");
       res.reasons.push_back(task.error().to_string());
       return done();
     }
@@ -231,7 +234,23 @@ class CoreImpl final : public Core {
 #endif
     res.solved = r.solved();
     res.status = planner::to_string(r.status);
-    for (const planner::Reason& why : r.reasons) res.reasons.push_back(why.message);
+    for (const planner::Reason& why : r.reasons) {
+      using K = planner::Reason::Kind;
+      const char* kind = "bad-request";
+      switch (why.kind) {
+        case K::kContradictoryFacts: kind = "contradictory-facts"; break;
+        case K::kStaticGoalFalse: kind = "static-goal-false"; break;
+        case K::kUnknownObject: kind = "unknown-object"; break;
+        case K::kGoalNeverAdded: kind = "goal-never-added"; break;
+        case K::kGoalUnreachable: kind = "goal-unreachable"; break;
+        case K::kSearchExhausted: kind = "search-exhausted"; break;
+        case K::kLimit: kind = "limit"; break;
+        case K::kBadRequest: kind = "bad-request"; break;
+        case K::kReplayFailed: kind = "replay-failed"; break;
+      }
+      res.reason_kinds.push_back(kind);
+      res.reasons.push_back(why.message);
+    }
     const planner::Task& tk = *task.value();
     for (const planner::Transition& t : r.plan) {
       const planner::Action& a = tk.actions[static_cast<std::size_t>(t.action)];

@@ -33,7 +33,7 @@ struct PlanData {
   bool solved = false;
   std::string status;
   std::vector<StepData> steps;
-  std::vector<std::string> reasons;
+  std::vector<std::string> reason_kinds, reasons;
   bool from_memory = false;
   double seconds = 0;
 };

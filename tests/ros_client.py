@@ -65,7 +65,7 @@ def main():
     r = ask("SnapRing1 is on SnapRing2.")
     check("ask: not a question", not r.understood and "not a question" in r.error, r.error)
     r = plan("Put Gear9 on the workbench.", "", 0)
-    check("plan: an unknown object", not r.solved and r.reasons, (r.status, r.reasons))
+    check("plan: an unknown object", not r.solved and "unknown-object" in r.reason_kinds, (r.status, r.reason_kinds, r.reasons))
     r = plan("Put the workbench on SnapRing1.", "", 0)
     check("plan: an unreachable goal", not r.solved and r.status in ("unsolvable", "bad input"), (r.status, r.reasons))
     r = plan("", "nonsense(()", 0)

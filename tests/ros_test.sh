@@ -14,6 +14,27 @@ rc=$?
 if ! kill -0 "${ros_pids[0]}" 2>/dev/null; then echo "FAIL atomplan_node died:"; tail -5 "$tmp/node.log"; rc=1; fi
 kill "${ros_pids[0]}"; wait "${ros_pids[0]}" 2>/dev/null; ros_pids=()
 
+# --kb: what one node was told is there for the next.
+for round in 1 2; do
+  "$build/atomplan_node" --domain "$src/domains/manipulation.scm" --kb "sqlite://$tmp/kb.db" >"$tmp/kb$round.log" 2>&1 &
+  ros_pids+=($!)
+  /usr/bin/python3 - "$round" <<'EOS' || rc=1
+import sys, rospy
+from atomplan_msgs.srv import GetState, Tell
+rospy.init_node("atomplan_kb_client", anonymous=True)
+rospy.wait_for_service("get_state", timeout=30)
+if sys.argv[1] == "1":
+    r = rospy.ServiceProxy("tell", Tell)("Gear7 is on Shaft2.")
+    ok = r.understood
+else:
+    s = rospy.ServiceProxy("get_state", GetState)()
+    ok = any(f.predicate == "on" and list(f.args) == ["Gear7", "Shaft2"] for f in s.facts)
+print(("ok   " if ok else "FAIL ") + "--kb, node " + sys.argv[1] + (": told" if sys.argv[1] == "1" else ": still knows it"))
+sys.exit(0 if ok else 1)
+EOS
+  kill "${ros_pids[0]}"; wait "${ros_pids[0]}" 2>/dev/null; ros_pids=()
+done
+
 # The paper's demo over ROS: a fresh atomplan_node, the simulated workcell
 # with faults, and the operator's answers on a topic.
 "$build/atomplan_sim_node" --example "$src/examples/paper-assembly" --fault-rate 0.3 --seed 3 >"$tmp/sim.log" 2>&1 &
