@@ -88,18 +88,24 @@ class SharedBelief {
   bool undo(std::string& why) {
     if (store_ == nullptr) return dialogue_.undo();
     if (mine_.empty()) return false;
-    auto [before, after] = mine_.back();
+    const facts::Belief before = mine_.back().first;
+    const facts::Belief after = mine_.back().second;
     bool undone = false;
     Status s = change([&] {
       facts::Belief now = dialogue_.state();
-      for (auto [list, b, a] : {std::tuple{&now.facts, &before.facts, &after.facts},
-                                std::tuple{&now.goal, &before.goal, &after.goal}}) {
-        auto in = [](const std::vector<facts::SaidFact>& l, const facts::SaidFact& f) {
-          return std::any_of(l.begin(), l.end(), [&](const facts::SaidFact& g) { return g.fact == f.fact; });
+      struct Lists {
+        std::vector<facts::SaidFact>* now;
+        const std::vector<facts::SaidFact>* before;
+        const std::vector<facts::SaidFact>* after;
+      };
+      for (const Lists& l :
+           {Lists{&now.facts, &before.facts, &after.facts}, Lists{&now.goal, &before.goal, &after.goal}}) {
+        auto in = [](const std::vector<facts::SaidFact>& list, const facts::SaidFact& f) {
+          return std::any_of(list.begin(), list.end(), [&](const facts::SaidFact& g) { return g.fact == f.fact; });
         };
-        std::erase_if(*list, [&](const facts::SaidFact& f) { return in(*a, f) && !in(*b, f); });
-        for (const facts::SaidFact& f : *b) {
-          if (!in(*a, f) && !in(*list, f)) list->push_back(f);
+        std::erase_if(*l.now, [&](const facts::SaidFact& f) { return in(*l.after, f) && !in(*l.before, f); });
+        for (const facts::SaidFact& f : *l.before) {
+          if (!in(*l.after, f) && !in(*l.now, f)) l.now->push_back(f);
         }
       }
       why = dialogue_.restore(now);
