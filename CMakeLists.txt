@@ -185,8 +185,13 @@ if(ATOMPLAN_WITH_LANGUAGE)
   list(APPEND ATOMPLAN_MODULES atomplan-language)
 endif()
 if(ATOMPLAN_WITH_PERCEPTION)
-  add_library(atomplan-perception MODULE src/cli/robot_commands.cc src/cli/perception_module.cc)
-  target_link_libraries(atomplan-perception PRIVATE atomplan_cli atomplan_robot)
+  add_library(atomplan-perception MODULE src/cli/robot_commands.cc src/cli/serve_command.cc
+    src/cli/perception_module.cc)
+  # atomplan serve: Debian's cpp-httplib (MIT), built as a shared library.
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  find_package(Threads REQUIRED)
+  target_link_libraries(atomplan-perception PRIVATE atomplan_cli atomplan_robot atomplan_service PkgConfig::HTTPLIB
+    Threads::Threads)
   list(APPEND ATOMPLAN_MODULES atomplan-perception)
 endif()
 foreach(m IN LISTS ATOMPLAN_MODULES)
@@ -196,6 +201,12 @@ foreach(m IN LISTS ATOMPLAN_MODULES)
   add_dependencies(atomplan ${m})
 endforeach()
 set_target_properties(atomplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# The robot as a service (the ROS nodes and `atomplan serve` front it).
+if(ATOMPLAN_WITH_PERCEPTION)
+  add_library(atomplan_service STATIC src/service/service.cc)
+  target_link_libraries(atomplan_service PUBLIC atomplan_cli atomplan_robot)
+endif()
 
 # ROS 1 (Debian's roscpp, actionlib, genmsg/gencpp/genpy): atomplan_node and
 # atomplan_sim_node, built when ROS is found (ros/README in README.md "ROS").
@@ -217,17 +228,14 @@ if(ATOMPLAN_WITH_ROS AND ATOMPLAN_WITH_PERCEPTION)
       COMMENT "Generating atomplan_msgs (gencpp, genpy)")
     add_custom_target(atomplan_msgs DEPENDS ${ATOMPLAN_MSGS_DIR}/stamp)
     # ROS 1's message headers need C++17 (std::allocator<void>::rebind is gone
-    # in C++20): the nodes' ROS layer is C++17 and calls a C++20 core
-    # (ros/node_core.h) through plain types.
-    add_library(atomplan_node_core STATIC ros/node_core.cc)
-    target_link_libraries(atomplan_node_core PUBLIC atomplan_cli atomplan_robot)
-    target_include_directories(atomplan_node_core PUBLIC ${PROJECT_SOURCE_DIR}/ros)
+    # in C++20): the nodes' ROS layer is C++17 and calls the C++20 service
+    # (src/service/service.h) through plain types.
     foreach(node atomplan_node atomplan_sim_node)
       add_executable(${node} ros/${node}.cc)
       add_dependencies(${node} atomplan_msgs)
       set_target_properties(${node} PROPERTIES CXX_STANDARD 17 INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
       target_include_directories(${node} SYSTEM PRIVATE ${ATOMPLAN_MSGS_DIR}/include)
-      target_link_libraries(${node} PRIVATE atomplan_node_core PkgConfig::ROS)
+      target_link_libraries(${node} PRIVATE atomplan_service PkgConfig::ROS)
       install(TARGETS ${node} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     endforeach()
     # A ROS package folder for roslaunch (ROS_PACKAGE_PATH=build/ros): its
@@ -291,7 +299,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/atomplanConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/atomplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/atomplanConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/atomplan)
-install(DIRECTORY domains examples DESTINATION ${CMAKE_INSTALL_DATADIR}/atomplan)
+install(DIRECTORY domains examples web DESTINATION ${CMAKE_INSTALL_DATADIR}/atomplan)
 install(FILES docs/atomplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 if(ATOMPLAN_FUZZ)

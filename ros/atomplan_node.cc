@@ -3,7 +3,7 @@
 // action execute (the paper's loop over the arm's action, the camera's topic
 // and the operator's topics), and a latched topic `belief` (in Atomese). README "ROS" has the
 // table of interfaces. This file only converts messages (C++17, as ROS 1's
-// headers need); node_core.cc does the work.
+// headers need); src/service/service.h does the work.
 //
 //   atomplan_node [--domain D] [--scene S] [--kb URL] [--agent NAME]
 //   (or the private parameters ~domain, ~scene, ~kb, ~agent, ~answer_timeout)
@@ -35,11 +35,11 @@
 #include <atomplan_msgs/Tell.h>
 #include <std_msgs/String.h>
 
-#include "node_core.h"
+#include "service/service.h"
 
 namespace {
 
-using namespace atomplan::rosnode;
+using namespace atomplan::service;
 
 std::vector<atomplan_msgs::Fact> to_msgs(const std::vector<FactData>& facts) {
   std::vector<atomplan_msgs::Fact> r;

@@ -4,7 +4,7 @@
 // `camera/camera_info` at the start and after every step, and the true world
 // on `truth` (Atomese facts; a real workcell has none). A real arm and camera
 // replace this node without changing atomplan_node. C++17 (ROS 1's headers);
-// node_core.h's Workcell does the work.
+// src/service/service.h's Workcell does the work.
 //
 //   atomplan_sim_node [--example DIR] [--fault-rate R] [--seed S]
 #include <actionlib/server/simple_action_server.h>
@@ -19,12 +19,12 @@
 
 #include <atomplan_msgs/ManipulateAction.h>
 
-#include "node_core.h"
+#include "service/service.h"
 
 namespace {
 
-using atomplan::rosnode::ImageData;
-using atomplan::rosnode::Workcell;
+using atomplan::service::ImageData;
+using atomplan::service::Workcell;
 
 class SimNode {
  public:

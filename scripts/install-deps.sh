@@ -10,6 +10,8 @@ packages=(
   liblink-grammar-dev link-grammar-dictionaries-en libedit-dev
   libapriltag-dev libcairo2-dev
   libsqlite3-dev libpq-dev   # the persistent knowledge base (--kb)
+  libcpp-httplib-dev         # atomplan serve
+  chromium chromium-driver python3-selenium   # its browser tests (headless Chromium)
   postgresql sqlite3         # its tests: a real PostgreSQL server, and sqlite3 to edit a store by hand
   libroscpp-dev libactionlib-dev libstd-msgs-dev libsensor-msgs-dev   # the ROS 1 nodes
   ros-message-generation catkin python3-rospy python3-actionlib python3-sensor-msgs python3-std-msgs   # messages, rospy

@@ -62,7 +62,7 @@ int run_app(int argc, char** argv, const Components& components) {
   // their help, cost more than planning a small task); all of them when none
   // is named, for the overview and for CLI11's own message about a misspelt one.
   static constexpr std::string_view kCommands[] = {"run",      "plan",   "validate", "export-pddl", "parse", "shell",
-                                                   "perceive", "render", "demo",     "lessons"};
+                                                   "perceive", "render", "demo",     "lessons", "serve"};
   std::string_view named = command_named(argc, argv);
   if (std::find(std::begin(kCommands), std::end(kCommands), named) == std::end(kCommands)) named = {};
   auto want = [&](std::string_view c) { return named.empty() || named == c; };
@@ -91,6 +91,8 @@ int run_app(int argc, char** argv, const Components& components) {
   DemoOptions demo_opts;
   CLI::App* demo = want("demo") ? add_demo_command(app, demo_opts) : nullptr;
 
+  ServeOptions serve_opts;
+  CLI::App* serve = want("serve") ? add_serve_command(app, serve_opts) : nullptr;
   LessonsOptions lessons_opts;
   CLI::App* lessons = want("lessons") ? add_lessons_command(app, lessons_opts) : nullptr;
 
@@ -120,6 +122,7 @@ int run_app(int argc, char** argv, const Components& components) {
   }
   if (parsed(render)) return c.render ? c.render(render_opts) : missing("render", "perception", "ATOMPLAN_WITH_PERCEPTION");
   if (parsed(demo)) return c.demo ? c.demo(demo_opts) : missing("demo", "perception", "ATOMPLAN_WITH_PERCEPTION");
+  if (parsed(serve)) return c.serve ? c.serve(serve_opts) : missing("serve", "perception", "ATOMPLAN_WITH_PERCEPTION");
   return kExitBadInput;
 }
 

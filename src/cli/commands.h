@@ -166,6 +166,18 @@ struct DemoOptions {
 CLI::App* add_demo_command(CLI::App& app, DemoOptions& o);
 int run_demo(const DemoOptions& o);
 
+struct ServeOptions {
+  std::string listen = "127.0.0.1:8080";
+  std::string domain = "domains/manipulation.scm";
+  std::string example = "examples/paper-assembly";  // the simulated workcell: scene.scm, problem.scm
+  std::string web = "web";                          // the page's files
+  double fault_rate = 0;
+  unsigned seed = 1;
+  KbOptions kb;
+};
+CLI::App* add_serve_command(CLI::App& app, ServeOptions& o);
+int run_serve(const ServeOptions& o);
+
 struct LessonsOptions {
   KbOptions kb;
   bool json = false;
@@ -186,6 +198,7 @@ struct Components {
   int (*perceive)(const PerceiveOptions&) = nullptr;
   int (*render)(const RenderOptions&) = nullptr;
   int (*demo)(const DemoOptions&) = nullptr;
+  int (*serve)(const ServeOptions&) = nullptr;
   std::string missing_why;  // why a module was not loaded, if one was wanted
 };
 // The command line.

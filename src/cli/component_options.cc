@@ -75,4 +75,22 @@ CLI::App* add_demo_command(CLI::App& app, DemoOptions& o) {
   return c;
 }
 
+CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
+  CLI::App* c = app.add_subcommand(
+      "serve", "The operator's console in the browser and a JSON API over HTTP, on the simulated workcell");
+  c->add_option("--listen", o.listen, "HOST:PORT to listen on (loopback by default)")->capture_default_str();
+  c->add_option("--domain", o.domain, "Atomese domain")->capture_default_str();
+  c->add_option("--example", o.example, "The workcell: a folder with scene.scm and problem.scm (the true world)")
+      ->capture_default_str();
+  c->add_option("--web", o.web, "The folder of the page's files")->capture_default_str();
+  c->add_option("--fault-rate", o.fault_rate, "Probability that a grasp fails or a held object drops")
+      ->check(finite_range(0.0, 0.9))
+      ->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the faults and the camera noise")->capture_default_str();
+  add_kb_options(c, o.kb);
+  c->footer("The API is under /api/ (README \"The console in the browser\").\n"
+            "Exit codes: 0 stopped by SIGINT or SIGTERM, 2 bad input (an address in use, a missing file).");
+  return c;
+}
+
 }  // namespace atomplan::cli

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   if ((cmd == "plan" && plans_in_english(argc, argv)) || cmd == "parse" || cmd == "shell") {
     load("atomplan-language.so", "atomplan_add_language", components, components.missing_why);
   }
-  if (cmd == "perceive" || cmd == "render" || cmd == "demo") {
+  if (cmd == "perceive" || cmd == "render" || cmd == "demo" || cmd == "serve") {
     load("atomplan-perception.so", "atomplan_add_perception", components, components.missing_why);
   }
   return atomplan::cli::run_app(argc, argv, components);

@@ -1,14 +1,16 @@
-// The ROS nodes' side of atomplan, behind an interface in plain C++17: ROS 1's
-// message headers need C++17 (they use std::allocator<void>::rebind, gone in
-// C++20), atomplan needs C++20, so the ROS layer (atomplan_node.cc, C++17)
-// only converts messages, and this core (node_core.cc, C++20) does the work.
+// The robot as a service: the knowledge base, the conversation, the planner
+// and the sense-plan-act loop behind one object, for the front ends that serve
+// them (the ROS nodes, ros/; the HTTP server, `atomplan serve`). The interface
+// is plain C++17: ROS 1's message headers need C++17 (they use
+// std::allocator<void>::rebind, gone in C++20), so the ROS layers only convert
+// messages and call this, compiled as C++20 with the rest of atomplan.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace atomplan::rosnode {
+namespace atomplan::service {
 
 struct FactData {
   std::string predicate;
@@ -88,7 +90,7 @@ struct Config {
   std::string agent;  // the name lessons are recorded under
 };
 
-// The knowledge base, the conversation and the planner of atomplan_node.
+// The knowledge base, the conversation and the planner of a served robot.
 // Calls are served one at a time (a mutex): the services may come from
 // several threads, and a request made during an execution waits for its end.
 class Core {
@@ -99,6 +101,13 @@ class Core {
   virtual ~Core() = default;
 
   virtual TellData tell(const std::string& text) = 0;
+  // Sentences that state the goal ("SnapRing1 is on the workbench." or "Put
+  // ..."): they replace the goal; the goal is unchanged when one is not understood.
+  virtual TellData set_goal(const std::string& text) = 0;
+  // The last change taken back; false (and `why`) when there is none.
+  virtual bool undo(std::string& why) = 0;
+  // Forgets every fact and the goal.
+  virtual void reset() = 0;
   virtual AskData ask(const std::string& question) = 0;
   // `goal`: English, Atomese, or empty for the stored goal; `search`: an alias
   // or a search as on the command line; `seconds` <= 0: 30.
@@ -121,7 +130,7 @@ class Core {
   virtual ExecuteData execute(const std::string& goal, ExecutionIO& io) = 0;
 };
 
-// The simulated workcell of atomplan_sim_node: the true world of an example
+// The simulated workcell (atomplan_sim_node, atomplan serve): the true world of an example
 // (problem.scm), the simulated arm with seeded faults, the simulated camera.
 class Workcell {
  public:
@@ -139,4 +148,4 @@ class Workcell {
   virtual std::string truth() = 0;
 };
 
-}  // namespace atomplan::rosnode
+}  // namespace atomplan::service

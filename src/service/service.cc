@@ -1,5 +1,5 @@
-// The work of atomplan_node (node_core.h), in C++20.
-#include "node_core.h"
+// The robot as a service (service.h), in C++20.
+#include "service/service.h"
 
 #include <chrono>
 #include <memory>
@@ -30,7 +30,7 @@
 #include "persist/store.h"
 #endif
 
-namespace atomplan::rosnode {
+namespace atomplan::service {
 namespace {
 
 using facts::Fact;
@@ -127,6 +127,50 @@ class CoreImpl final : public Core {
     res.facts = to_data(dialogue_.facts());
     res.goal = to_data(dialogue_.goal());
     return res;
+  }
+
+  TellData set_goal(const std::string& text) override {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    TellData res;
+    std::vector<Fact> goal;
+    for (const auto& in : interpreter_.interpret_text(text, true)) {
+      if (in.kind != language::SentenceKind::kGoal) {
+        res.error = "I did not understand \"" + in.sentence + "\" as a goal" + (in.error.empty() ? "" : ": " + in.error);
+        break;
+      }
+      goal.insert(goal.end(), in.facts.begin(), in.facts.end());
+    }
+    if (res.error.empty() && goal.empty()) res.error = "no goal in \"" + text + "\"";
+    if (res.error.empty()) {
+      std::string why;
+      Status s = belief_->change([&] {
+        facts::Belief b = dialogue_.state();
+        b.goal.clear();
+        for (const Fact& f : goal) b.goal.push_back({f, text});
+        why = dialogue_.restore(b, true);
+      });
+      if (!why.empty()) res.error = "that goal contradicts itself: " + why;
+      else if (!s) res.error = "the knowledge base refused it: " + s.error().message;
+      else res.understood = true;
+    }
+    res.replies.push_back(res.understood ? "The goal is now: " + [&] {
+      std::string g;
+      for (const Fact& f : dialogue_.goal()) g += (g.empty() ? "" : ", ") + f.to_string();
+      return g;
+    }() + "." : res.error);
+    res.facts = to_data(dialogue_.facts());
+    res.goal = to_data(dialogue_.goal());
+    return res;
+  }
+
+  bool undo(std::string& why) override {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    return belief_->undo(why);
+  }
+
+  void reset() override {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    (void)belief_->change([&] { dialogue_.restore(facts::Belief{}, true); });
   }
 
   AskData ask(const std::string& question) override {
@@ -527,5 +571,5 @@ std::unique_ptr<Core> Core::create(const Config& config, std::string& error) {
   return core;
 }
 
-}  // namespace atomplan::rosnode
+}  // namespace atomplan::service
 

@@ -1,0 +1,426 @@
+// `atomplan serve`: the operator's console in the browser and a JSON API,
+// over the robot as a service (service/service.h) on the simulated workcell.
+// README "The console in the browser" documents the API.
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "perception/camera.h"
+#include "service/service.h"
+
+namespace atomplan::cli {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json facts_json(const std::vector<service::FactData>& facts) {
+  json j = json::array();
+  for (const auto& f : facts) {
+    json one = json::array({f.predicate});
+    for (const auto& a : f.args) one.push_back(a);
+    j.push_back(one);
+  }
+  return j;
+}
+
+json step_json(const service::StepData& s) { return {{"action", s.action}, {"args", s.args}, {"atomese", s.atomese}}; }
+
+// Events for the page (Server-Sent Events): each has an id; a client that
+// reconnects gets what it missed (the last 1,000).
+class Events {
+ public:
+  void push(json e) {
+    std::lock_guard lock(m_);
+    e["id"] = ++last_;
+    e["time"] = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    log_.push_back(std::move(e));
+    if (log_.size() > 1000) log_.pop_front();
+    cv_.notify_all();
+  }
+  // Events after `after`, waiting up to `wait` for one.
+  std::vector<json> since(long long after, std::chrono::milliseconds wait) {
+    std::unique_lock lock(m_);
+    cv_.wait_for(lock, wait, [&] { return last_ > after || stopping_; });
+    std::vector<json> r;
+    for (const json& e : log_) {
+      if (e["id"].get<long long>() > after) r.push_back(e);
+    }
+    return r;
+  }
+  void stop() {
+    std::lock_guard lock(m_);
+    stopping_ = true;
+    cv_.notify_all();
+  }
+  bool stopping() {
+    std::lock_guard lock(m_);
+    return stopping_;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<json> log_;
+  long long last_ = 0;
+  bool stopping_ = false;
+};
+
+// The execution's world for `serve`: the simulated workcell, and the
+// operator on the page (a question is an event; the answer comes by POST).
+class WebExecution final : public service::ExecutionIO {
+ public:
+  WebExecution(service::Workcell& cell, Events& events) : cell_(cell), events_(events) {}
+  ArmResult arm(const std::string& action, const std::vector<std::string>& args) override {
+    std::lock_guard lock(cell_m_);
+    return cell_.execute(action, args);
+  }
+  std::string holding() override {
+    std::lock_guard lock(cell_m_);
+    return cell_.holding();
+  }
+  bool image(service::ImageData& out) override {
+    std::lock_guard lock(cell_m_);
+    out = cell_.image();
+    last_image_ = out;
+    return out.width > 0;
+  }
+  std::optional<service::ImageData> last_image() {
+    std::lock_guard lock(cell_m_);
+    if (last_image_.width == 0) last_image_ = cell_.image();
+    return last_image_;
+  }
+  std::string ask_operator(const std::string& question) override {
+    std::unique_lock lock(m_);
+    pending_ = question;
+    answer_.reset();
+    lock.unlock();
+    events_.push({{"event", "question"}, {"text", question}});
+    lock.lock();
+    cv_.wait_for(lock, std::chrono::minutes(10), [&] { return answer_.has_value() || cancel_; });
+    pending_.reset();
+    std::string a = answer_.value_or("");
+    answer_.reset();
+    return a;
+  }
+  // An answer to the question asked; false when none is pending.
+  bool answer(const std::string& a) {
+    std::lock_guard lock(m_);
+    if (!pending_) return false;
+    answer_ = a;
+    cv_.notify_all();
+    return true;
+  }
+  std::optional<std::string> pending() {
+    std::lock_guard lock(m_);
+    return pending_;
+  }
+  void feedback(const std::string& event, const std::string& text, const service::StepData& step, bool ok) override {
+    json e{{"event", event}, {"text", text}, {"ok", ok}};
+    if (!step.action.empty()) e["step"] = step_json(step);
+    events_.push(std::move(e));
+  }
+  bool cancelled() override {
+    std::lock_guard lock(m_);
+    return cancel_;
+  }
+  void set_cancel(bool c) {
+    std::lock_guard lock(m_);
+    cancel_ = c;
+    cv_.notify_all();
+  }
+
+ private:
+  service::Workcell& cell_;
+  Events& events_;
+  std::mutex cell_m_, m_;
+  std::condition_variable cv_;
+  service::ImageData last_image_;
+  std::optional<std::string> pending_, answer_;
+  bool cancel_ = false;
+};
+
+std::string png_of(const service::ImageData& img) {
+  perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
+  std::string path = (fs::temp_directory_path() / ("atomplan-serve-" + std::to_string(getpid()) + "-" +
+                                                   std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) +
+                                                   ".png"))
+                         .string();
+  if (!perception::write_png(g, path)) return "";
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  fs::remove(path);
+  return ss.str();
+}
+
+httplib::Server* g_server = nullptr;
+extern "C" void on_serve_signal(int) {
+  if (g_server != nullptr) g_server->stop();
+}
+
+}  // namespace
+
+int run_serve(const ServeOptions& options) {
+  ServeOptions o = options;
+  const auto colon = o.listen.rfind(':');
+  int port = -1;
+  if (colon != std::string::npos) {
+    try {
+      port = std::stoi(o.listen.substr(colon + 1));
+    } catch (...) {
+      port = -1;
+    }
+  }
+  if (colon == std::string::npos || port < 0 || port > 65535) {
+    std::cerr << "atomplan: --listen wants HOST:PORT, e.g. 127.0.0.1:8080, not '" << o.listen << "'\n";
+    return kExitBadInput;
+  }
+  const std::string host = o.listen.substr(0, colon);
+  o.web = data_file(o.web);
+  if (!fs::is_regular_file(fs::path(o.web) / "index.html")) {
+    std::cerr << "atomplan: no index.html in " << o.web << " (--web)\n";
+    return kExitBadInput;
+  }
+  std::string error;
+  service::Config config;
+  config.domain = o.domain;
+  config.scene = o.example + "/scene.scm";
+  config.kb = o.kb.url;
+  config.agent = o.kb.agent;
+  auto core = service::Core::create(config, error);
+  if (!core) {
+    std::cerr << "atomplan: " << error << "\n";
+    return kExitBadInput;
+  }
+  auto cell = service::Workcell::create(o.example, o.fault_rate, o.seed, error);
+  if (!cell) {
+    std::cerr << "atomplan: " << error << "\n";
+    return kExitBadInput;
+  }
+  Events events;
+  WebExecution execution(*cell, events);
+  std::mutex run_m;
+  std::thread runner;
+  std::atomic<bool> running{false};
+
+  httplib::Server svr;
+  svr.set_payload_max_length(64 * 1024);
+  auto send = [](httplib::Response& res, int status, const json& body) {
+    res.status = status;
+    res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
+  };
+  // The request's JSON object, with only `allowed` fields; a 400 otherwise.
+  auto body = [&](const httplib::Request& req, httplib::Response& res,
+                  const std::set<std::string>& allowed) -> std::optional<json> {
+    json j = req.body.empty() ? json::object() : json::parse(req.body, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) {
+      send(res, 400, {{"error", "the body must be a JSON object"}});
+      return std::nullopt;
+    }
+    for (const auto& [k, v] : j.items()) {
+      if (!allowed.contains(k)) {
+        send(res, 400, {{"error", "unknown field '" + k + "'"}});
+        return std::nullopt;
+      }
+      if (!v.is_string() && !(k == "time_limit" && v.is_number())) {
+        send(res, 400, {{"error", "field '" + k + "' must be a " + (k == "time_limit" ? "number" : "string")}});
+        return std::nullopt;
+      }
+    }
+    return j;
+  };
+  auto field = [](const json& j, const char* k) { return j.contains(k) ? j[k].get<std::string>() : std::string(); };
+  auto tell_json = [](const service::TellData& d) {
+    return json{{"understood", d.understood}, {"replies", d.replies}, {"facts", facts_json(d.facts)},
+                {"goal", facts_json(d.goal)}, {"error", d.error}};
+  };
+  auto belief_event = [&] {
+    service::StateData s = core->state();
+    events.push({{"event", "belief"}, {"facts", facts_json(s.facts)}, {"goal", facts_json(s.goal)}});
+  };
+  auto busy = [&](httplib::Response& res) {
+    if (!running) return false;
+    send(res, 409, {{"error", "the robot is executing a plan: cancel it or wait for its end"}});
+    return true;
+  };
+
+  svr.Post("/api/tell", [&](const httplib::Request& req, httplib::Response& res) {
+    auto j = body(req, res, {"sentence"});
+    if (!j) return;
+    if (busy(res)) return;
+    const std::string sentence = field(*j, "sentence");
+    if (sentence.empty()) return send(res, 400, {{"error", "no sentence"}});
+    service::TellData d = core->tell(sentence);
+    events.push({{"event", "told"}, {"text", sentence}, {"replies", d.replies}, {"understood", d.understood}});
+    if (d.understood) belief_event();
+    send(res, d.understood ? 200 : 422, tell_json(d));
+  });
+  svr.Post("/api/goal", [&](const httplib::Request& req, httplib::Response& res) {
+    auto j = body(req, res, {"goal"});
+    if (!j) return;
+    if (busy(res)) return;
+    service::TellData d = core->set_goal(field(*j, "goal"));
+    if (d.understood) belief_event();
+    send(res, d.understood ? 200 : 422, tell_json(d));
+  });
+  svr.Post("/api/ask", [&](const httplib::Request& req, httplib::Response& res) {
+    auto j = body(req, res, {"question"});
+    if (!j) return;
+    if (busy(res)) return;
+    service::AskData d = core->ask(field(*j, "question"));
+    send(res, d.understood ? 200 : 422, {{"answer", d.answer}, {"error", d.error}});
+  });
+  svr.Post("/api/plan", [&](const httplib::Request& req, httplib::Response& res) {
+    auto j = body(req, res, {"goal", "search", "time_limit"});
+    if (!j) return;
+    if (busy(res)) return;
+    const double seconds = j->contains("time_limit") ? (*j)["time_limit"].get<double>() : 0;
+    if (!(seconds >= 0 && seconds <= 600)) return send(res, 400, {{"error", "time_limit must be from 0 to 600"}});
+    service::PlanData d = core->plan(field(*j, "goal"), field(*j, "search"), seconds);
+    json steps = json::array();
+    for (const auto& s : d.steps) steps.push_back(step_json(s));
+    json out{{"solved", d.solved},   {"status", d.status},           {"steps", steps},
+             {"reasons", d.reasons}, {"reason_kinds", d.reason_kinds}, {"from_memory", d.from_memory},
+             {"seconds", d.seconds}};
+    if (d.solved) events.push({{"event", "plan"}, {"steps", steps}});
+    const bool bad = d.status == "bad input" || d.status == "bad request";
+    send(res, d.solved ? 200 : bad ? 400 : 422, out);
+  });
+  svr.Post("/api/execute", [&](const httplib::Request& req, httplib::Response& res) {
+    auto j = body(req, res, {"goal"});
+    if (!j) return;
+    std::lock_guard lock(run_m);
+    if (busy(res)) return;
+    if (runner.joinable()) runner.join();
+    running = true;
+    execution.set_cancel(false);
+    const std::string goal = field(*j, "goal");
+    events.push({{"event", "run-start"}, {"text", goal}});
+    runner = std::thread([&, goal] {
+      service::ExecuteData d = core->execute(goal, execution);
+      events.push({{"event", "run-end"}, {"reached", d.reached}, {"why", d.why}, {"steps", d.steps},
+                   {"replans", d.replans}});
+      belief_event();
+      running = false;
+    });
+    send(res, 202, {{"started", true}});
+  });
+  svr.Post("/api/answer", [&](const httplib::Request& req, httplib::Response& res) {
+    auto j = body(req, res, {"answer"});
+    if (!j) return;
+    const std::string a = field(*j, "answer");
+    if (!execution.answer(a)) return send(res, 409, {{"error", "the robot has asked nothing"}});
+    events.push({{"event", "answer"}, {"text", a}});
+    send(res, 200, {{"ok", true}});
+  });
+  svr.Post("/api/cancel", [&](const httplib::Request& req, httplib::Response& res) {
+    if (!body(req, res, {})) return;
+    if (!running) return send(res, 409, {{"error", "nothing is running"}});
+    execution.set_cancel(true);
+    send(res, 200, {{"ok", true}});
+  });
+  svr.Post("/api/undo", [&](const httplib::Request& req, httplib::Response& res) {
+    if (!body(req, res, {})) return;
+    if (busy(res)) return;
+    std::string why;
+    if (!core->undo(why)) return send(res, 409, {{"error", why.empty() ? "nothing to undo" : why}});
+    belief_event();
+    send(res, 200, {{"ok", true}});
+  });
+  svr.Post("/api/reset", [&](const httplib::Request& req, httplib::Response& res) {
+    if (!body(req, res, {})) return;
+    if (busy(res)) return;
+    core->reset();
+    belief_event();
+    send(res, 200, {{"ok", true}});
+  });
+  svr.Get("/api/belief", [&](const httplib::Request&, httplib::Response& res) {
+    service::StateData s = core->state();
+    send(res, 200, {{"facts", facts_json(s.facts)}, {"goal", facts_json(s.goal)}, {"atomese", s.atomese},
+                    {"running", running.load()}, {"question", execution.pending().value_or("")}});
+  });
+  svr.Get("/api/camera.png", [&](const httplib::Request&, httplib::Response& res) {
+    auto img = execution.last_image();
+    std::string png = img ? png_of(*img) : "";
+    if (png.empty()) return send(res, 500, {{"error", "no camera image"}});
+    res.set_content(png, "image/png");
+  });
+  svr.Get("/api/camera", [&](const httplib::Request&, httplib::Response& res) {
+    auto img = execution.last_image();
+    std::vector<std::string> report;
+    json facts = img ? facts_json(core->perceive(*img, report)) : json::array();
+    send(res, 200, {{"facts", facts}, {"report", report}});
+  });
+  svr.Get("/api/side_view.png", [&](const httplib::Request&, httplib::Response& res) {
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgb;
+    if (!core->side_view(w, h, rgb)) return send(res, 404, {{"error", "the belief is not a world of stacks yet"}});
+    service::ImageData g{w, h, {}};
+    g.pixels.resize(static_cast<std::size_t>(w) * h);
+    for (std::size_t i = 0; i < g.pixels.size(); ++i) {
+      g.pixels[i] = static_cast<unsigned char>((rgb[3 * i] * 30 + rgb[3 * i + 1] * 59 + rgb[3 * i + 2] * 11) / 100);
+    }
+    res.set_content(png_of(g), "image/png");
+  });
+  svr.Get("/api/events", [&](const httplib::Request& req, httplib::Response& res) {
+    long long after = 0;
+    if (req.has_header("Last-Event-ID")) after = std::atoll(req.get_header_value("Last-Event-ID").c_str());
+    if (req.has_param("after")) after = std::atoll(req.get_param_value("after").c_str());
+    res.set_header("Cache-Control", "no-cache");
+    res.set_chunked_content_provider("text/event-stream", [&, after](size_t, httplib::DataSink& sink) mutable {
+      if (events.stopping()) return false;
+      for (const json& e : events.since(after, std::chrono::milliseconds(1000))) {
+        after = e["id"].get<long long>();
+        std::string msg = "id: " + std::to_string(after) + "\ndata: " + e.dump() + "\n\n";
+        if (!sink.write(msg.data(), msg.size())) return false;
+      }
+      if (!sink.is_writable()) return false;
+      const std::string ping = ": ping\n\n";  // finds closed connections
+      return sink.write(ping.data(), ping.size());
+    });
+  });
+  svr.set_mount_point("/", o.web);
+  svr.set_error_handler([&](const httplib::Request& req, httplib::Response& res) {
+    if (res.status == 413) return send(res, 413, {{"error", "the request is too large (64 KB at most)"}});
+    if (req.path.rfind("/api/", 0) == 0 && res.body.empty()) {
+      send(res, res.status, {{"error", "no such request: " + req.method + " " + req.path}});
+    }
+  });
+
+  if (!svr.bind_to_port(host.c_str(), port)) {
+    std::cerr << "atomplan: cannot listen on " << o.listen << " (in use, or not an address of this machine)\n";
+    return kExitBadInput;
+  }
+  g_server = &svr;
+  struct sigaction sa {};
+  sa.sa_handler = on_serve_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::cout << "atomplan serve: http://" << o.listen << "/ (the API under /api/; Ctrl-C stops)" << std::endl;
+  svr.listen_after_bind();
+  g_server = nullptr;
+  events.stop();
+  execution.set_cancel(true);
+  if (runner.joinable()) runner.join();
+  return kExitOk;
+}
+
+}  // namespace atomplan::cli
