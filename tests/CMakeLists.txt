@@ -59,6 +59,14 @@ if(ATOMPLAN_ROS_BUILT)
   set_tests_properties(ros_nodes_against_roscore PROPERTIES TIMEOUT 300)
 endif()
 
+if(ATOMPLAN_WITH_PERCEPTION)
+  # The real server on loopback: its API from a real HTTP client (and 50 concurrent ones), its page in
+  # headless Chromium; screenshots in build/test-artefacts/.
+  add_test(NAME serve_api_and_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.sh $<TARGET_FILE:atomplan>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-artefacts)
+  set_tests_properties(serve_api_and_browser PROPERTIES TIMEOUT 600)
+endif()
+
 add_test(NAME paper_search_on_the_paper_task
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_search_full.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_search_on_the_paper_task PROPERTIES LABELS slow TIMEOUT 900)

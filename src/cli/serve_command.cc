@@ -111,9 +111,7 @@ class WebExecution final : public service::ExecutionIO {
     std::unique_lock lock(m_);
     pending_ = question;
     answer_.reset();
-    lock.unlock();
-    events_.push({{"event", "question"}, {"text", question}});
-    lock.lock();
+    // The question reaches the page as the loop's feedback ("question").
     cv_.wait_for(lock, std::chrono::minutes(10), [&] { return answer_.has_value() || cancel_; });
     pending_.reset();
     std::string a = answer_.value_or("");
@@ -169,11 +167,6 @@ std::string png_of(const service::ImageData& img) {
   ss << in.rdbuf();
   fs::remove(path);
   return ss.str();
-}
-
-httplib::Server* g_server = nullptr;
-extern "C" void on_serve_signal(int) {
-  if (g_server != nullptr) g_server->stop();
 }
 
 }  // namespace
@@ -409,17 +402,30 @@ int run_serve(const ServeOptions& options) {
     std::cerr << "atomplan: cannot listen on " << o.listen << " (in use, or not an address of this machine)\n";
     return kExitBadInput;
   }
-  g_server = &svr;
-  struct sigaction sa {};
-  sa.sa_handler = on_serve_signal;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  // SIGINT and SIGTERM, taken by one thread (blocked in all the others, which
+  // start after this): the event streams end, a run is cancelled, the server stops.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  std::thread stopper([&] {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    if (sig == 0) return;
+    events.stop();
+    execution.set_cancel(true);
+    svr.stop();
+  });
   std::cout << "atomplan serve: http://" << o.listen << "/ (the API under /api/; Ctrl-C stops)" << std::endl;
   svr.listen_after_bind();
-  g_server = nullptr;
   events.stop();
   execution.set_cancel(true);
   if (runner.joinable()) runner.join();
+  if (stopper.joinable()) {
+    pthread_kill(stopper.native_handle(), SIGTERM);  // a stop that did not come by signal
+    stopper.join();
+  }
   return kExitOk;
 }
 

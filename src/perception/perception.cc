@@ -1,6 +1,7 @@
 #include "perception/perception.h"
 
 #include <algorithm>
+#include <mutex>
 #include <cmath>
 #include <map>
 #include <set>
@@ -38,7 +39,14 @@ std::vector<Detection> detect_tags(const GrayImage& image, const Scene& scene) {
   for (int y = 0; y < image.height; ++y) {
     std::copy_n(image.pixels.data() + static_cast<std::size_t>(y * image.width), image.width, im->buf + y * im->stride);
   }
-  zarray_t* found = apriltag_detector_detect(td, im);
+  // One detection at a time: the detector is shared, and apriltag's is not
+  // safe to use from two threads at once.
+  static std::mutex detecting;
+  zarray_t* found = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(detecting);
+    found = apriltag_detector_detect(td, im);
+  }
   std::vector<Detection> out;
   for (int i = 0; i < zarray_size(found); ++i) {
     apriltag_detection_t* det = nullptr;

@@ -35,6 +35,7 @@ struct Detection {
   double distance = 0;     // metres, from the tag's pose
   int hamming = 0;         // corrected bits
 };
+// Safe to call from several threads (the detections themselves run one at a time).
 std::vector<Detection> detect_tags(const GrayImage& image, const Scene& scene);
 
 struct Sighting {

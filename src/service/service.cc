@@ -79,7 +79,8 @@ class CoreImpl final : public Core {
   }
 
   bool side_view(int& width, int& height, std::vector<unsigned char>& rgb) override {
-    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    std::unique_lock<std::recursive_mutex> lock(mutex_, std::try_to_lock);
+    if (!lock) return false;  // during a run: not now
     auto w = world::World::from_facts(dialogue_.completed_facts());
     if (!w) return false;
     auto img = pictures::render_state(w.value(), "what atomplan_node believes");
@@ -90,10 +91,7 @@ class CoreImpl final : public Core {
     return true;
   }
 
-  std::string belief() override {
-    std::lock_guard<std::recursive_mutex> lock(mutex_);
-    return dialogue_.to_atomese();
-  }
+  std::string belief() override { return state().atomese; }
 
   std::vector<std::string> domain_names() {
     // The domain's names, which sentences may use besides the facts' own.
@@ -308,13 +306,16 @@ class CoreImpl final : public Core {
   }
 
   StateData state() override {
-    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    // During a run (which holds the lock) the last state read is the answer:
+    // readers do not wait for the run.
+    std::unique_lock<std::recursive_mutex> lock(mutex_, std::try_to_lock);
+    std::lock_guard<std::mutex> snap(snapshot_mutex_);
+    if (!lock) return snapshot_;
     (void)belief_->refresh();
-    StateData res;
-    res.atomese = dialogue_.to_atomese();
-    res.facts = to_data(dialogue_.facts());
-    res.goal = to_data(dialogue_.goal());
-    return res;
+    snapshot_.atomese = dialogue_.to_atomese();
+    snapshot_.facts = to_data(dialogue_.facts());
+    snapshot_.goal = to_data(dialogue_.goal());
+    return snapshot_;
   }
 
   ExecuteData execute(const std::string& goal_text, ExecutionIO& io) override {
@@ -473,6 +474,8 @@ class CoreImpl final : public Core {
   Config o_;
   cli::KbOptions kb_;
   perception::Scene scene_;
+  std::mutex snapshot_mutex_;
+  StateData snapshot_;
   std::mutex camera_mutex_;
   std::optional<Intrinsics> camera_;
   std::unique_ptr<language::LinkParser> parser_;

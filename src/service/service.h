@@ -112,12 +112,14 @@ class Core {
   // `goal`: English, Atomese, or empty for the stored goal; `search`: an alias
   // or a search as on the command line; `seconds` <= 0: 30.
   virtual PlanData plan(const std::string& goal, const std::string& search, double seconds) = 0;
+  // During an execution: the state as last read before it (no wait).
   virtual StateData state() = 0;
   virtual SetStateData set_state(const std::string& atomese) = 0;
   // What it believes, in Atomese (the `belief` topic).
   virtual std::string belief() = 0;
   // The belief as a side view (8-bit RGB, row-major): false when the facts do
-  // not make a world of stacks yet (e.g. an object's place is not known).
+  // not make a world of stacks yet (e.g. an object's place is not known), and
+  // during an execution.
   virtual bool side_view(int& width, int& height, std::vector<unsigned char>& rgb) = 0;
   // The camera's calibration (from camera_info): used instead of the scene
   // file's intrinsics from now on.

@@ -1,0 +1,175 @@
+#!/usr/bin/python3
+"""A real HTTP client of `atomplan serve` (urllib): the API, its refusals, the
+events, an execution with faults, and a load of 50 concurrent clients.
+Prints a line per check; exits 1 if any fails.
+
+    serve_client.py BASE_URL EXAMPLE_DIR
+"""
+import json
+import os
+import sys
+import threading
+import time
+import urllib.error
+import urllib.request
+
+BASE = sys.argv[1].rstrip("/")
+EXAMPLE = sys.argv[2]
+failures = 0
+
+
+def check(name, ok, detail=""):
+    global failures
+    print(("ok   " if ok else "FAIL ") + name + ("" if ok else ": " + str(detail)[:400]), flush=True)
+    if not ok:
+        failures += 1
+
+
+def call(method, path, body=None, raw=None):
+    data = raw if raw is not None else (json.dumps(body).encode() if body is not None else None)
+    req = urllib.request.Request(BASE + path, data=data, method=method, headers={"Content-Type": "application/json"})
+    try:
+        with urllib.request.urlopen(req, timeout=60) as r:
+            return r.status, json.loads(r.read() or b"{}")
+    except urllib.error.HTTPError as e:
+        text = e.read()
+        try:
+            return e.code, json.loads(text)
+        except ValueError:
+            return e.code, {"raw": text.decode(errors="replace")}
+
+
+class EventReader(threading.Thread):
+    """Follows /api/events (Server-Sent Events), keeping each event with the time it came."""
+
+    def __init__(self):
+        super().__init__(daemon=True)
+        self.events = []
+        self.lock = threading.Lock()
+        self.start()
+
+    def run(self):
+        with urllib.request.urlopen(BASE + "/api/events", timeout=600) as r:
+            for line in r:
+                line = line.decode().rstrip("\n")
+                if line.startswith("data: "):
+                    with self.lock:
+                        self.events.append((time.time(), json.loads(line[6:])))
+
+    def wait_for(self, pred, timeout):
+        end = time.time() + timeout
+        while time.time() < end:
+            with self.lock:
+                for t, e in self.events:
+                    if pred(e):
+                        return e
+            time.sleep(0.02)
+        return None
+
+
+def main():
+    events = EventReader()
+    facts = open(os.path.join(EXAMPLE, "facts.txt")).read()
+    goal = open(os.path.join(EXAMPLE, "goal.txt")).read()
+    st, b = call("POST", "/api/tell", {"sentence": facts})
+    check("tell the paper's facts", st == 200 and b["understood"], b)
+    check("events: the belief changed", events.wait_for(lambda e: e["event"] == "belief" and any(f == ["on", "SnapRing1", "SnapRing2"] for f in e["facts"]), 5) is not None)
+    before = call("GET", "/api/belief")[1]
+    # Refusals: a 4xx with a message, and nothing changed.
+    for name, raw, code, words in [
+        ("bad JSON", b"{not json", 400, "JSON object"),
+        ("unknown field", json.dumps({"sentense": "x"}).encode(), 400, "unknown field 'sentense'"),
+        ("a field of the wrong type", json.dumps({"sentence": 3}).encode(), 400, "must be a string"),
+        ("a sentence not understood", json.dumps({"sentence": "Flurble the wug."}).encode(), 422, "did not understand"),
+        ("a contradiction", json.dumps({"sentence": "SnapRing1 is on the YellowBin."}).encode(), 422, "contradicts"),
+        ("a request too large", json.dumps({"sentence": "x" * 100000}).encode(), 413, "too large"),
+    ]:
+        st, b = call("POST", "/api/tell", raw=raw)
+        check("refused: " + name, st == code and words in json.dumps(b), (st, b))
+    check("refusals changed nothing", call("GET", "/api/belief")[1]["facts"] == before["facts"])
+    st, b = call("GET", "/api/nothing")
+    check("an unknown path is a 404 with a message", st == 404 and "no such request" in b.get("error", ""), (st, b))
+    st, b = call("POST", "/api/ask", {"question": "Where is SnapRing2?"})
+    check("ask where SnapRing2 is", st == 200 and "RedBin" in b["answer"], b)
+    st, b = call("POST", "/api/goal", {"goal": goal})
+    check("set the goal", st == 200 and len(b["goal"]) == 5, b)
+    st, b = call("POST", "/api/plan", {})
+    check("plan the paper's task", st == 200 and b["solved"] and len(b["steps"]) == 10, b)
+    st, b = call("POST", "/api/plan", {"goal": "Put Gear9 on the workbench."})
+    check("an impossible goal is a 422 with its reason", st == 422 and "unknown-object" in b["reason_kinds"], (st, b))
+    st, b = call("POST", "/api/plan", {"search": "nonsense(("})
+    check("a bad search is a 400", st == 400 and b["status"] == "bad request", (st, b))
+    st, b = call("POST", "/api/tell", {"sentence": "Gear7 is on the workbench."})
+    st, b = call("POST", "/api/undo", {})
+    check("undo", st == 200 and not any("Gear7" in f for f in call("GET", "/api/belief")[1]["facts"]), b)
+    st, b = call("POST", "/api/answer", {"answer": "Yes."})
+    check("an answer nobody asked for is a 409", st == 409, (st, b))
+
+    # An execution with faults: the robot asks what the camera cannot see.
+    call("POST", "/api/reset", {})
+    check("reset forgets everything", call("GET", "/api/belief")[1]["facts"] == [])
+    st, b = call("POST", "/api/goal", {"goal": goal})
+    answers = [s.strip() + "." for s in open(os.path.join(EXAMPLE, "answers.txt")).read().split(".") if s.strip()]
+    seen_questions = set()
+    st, b = call("POST", "/api/execute", {})
+    check("execute starts", st == 202, (st, b))
+    st, b = call("POST", "/api/execute", {})
+    check("a second execute while running is a 409", st == 409, (st, b))
+    deadline = time.time() + 180
+    end = None
+    while time.time() < deadline and end is None:
+        q = events.wait_for(lambda e: e["event"] == "question" and e["id"] not in seen_questions, 0.2)
+        if q:
+            seen_questions.add(q["id"])
+            name = q["text"].replace("Where is ", "").replace("What is under ", "").rstrip("?")
+            call("POST", "/api/answer", {"answer": next((a for a in answers if name in a), "I do not know.")})
+        end = events.wait_for(lambda e: e["event"] == "run-end", 0.05)
+    check("the run ends with the goal reached", end is not None and end["reached"], end)
+    with events.lock:
+        got = list(events.events)
+    kinds = [e["event"] for _, e in got]
+    check("events: questions, camera lines, steps", "question" in kinds and "camera" in kinds and "step-start" in kinds and "step-end" in kinds, kinds[:30])
+    failed = [e for _, e in got if e["event"] == "step-end" and not e["ok"]]
+    check("events: faults are seen and replanned", not failed or "replan" in kinds, (len(failed), kinds.count("replan")))
+    lags = [t - e["time"] for t, e in got if e["event"] == "step-end"]
+    lags.sort()
+    check("a step's end reaches the client within 50 ms (median)", lags and lags[len(lags) // 2] < 0.05, lags[:5])
+    print(f"     step-end event lag: median {lags[len(lags) // 2] * 1000:.1f} ms, max {lags[-1] * 1000:.1f} ms over {len(lags)} steps", flush=True)
+
+    # Load: 50 concurrent clients, 100 requests each; no error, no lost sentence.
+    call("POST", "/api/reset", {})
+    errors, latencies, lock = [], [], threading.Lock()
+
+    def client(c):
+        for i in range(100):
+            t = time.perf_counter()
+            if i % 2 == 0:
+                st, b = call("POST", "/api/tell", {"sentence": f"Load{c}x{i} is on the workbench."})
+                ok = st == 200 and b["understood"]
+            else:
+                st, b = call("POST", "/api/ask", {"question": f"Where is Load{c}x{i - 1}?"})
+                ok = st == 200 and "workbench" in b["answer"]
+            with lock:
+                latencies.append(time.perf_counter() - t)
+                if not ok:
+                    errors.append((c, i, st, b))
+
+    t0 = time.time()
+    threads = [threading.Thread(target=client, args=(c,)) for c in range(50)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=300)
+    took = time.time() - t0
+    facts = call("GET", "/api/belief")[1]["facts"]
+    kept = sum(1 for f in facts if f[0] == "on" and f[1].startswith("Load"))
+    latencies.sort()
+    check("load: 5,000 requests from 50 clients, no error", not errors and len(latencies) == 5000, errors[:3])
+    check("load: no sentence lost", kept == 2500, kept)
+    check("load: bounded in time", took < 300, took)
+    print(f"     load: {took:.1f} s, p50 {latencies[len(latencies) // 2] * 1000:.1f} ms, p99 {latencies[int(len(latencies) * 0.99)] * 1000:.1f} ms", flush=True)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()

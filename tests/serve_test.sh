@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# atomplan serve end to end: usage: serve_test.sh ATOMPLAN SOURCE_DIR [ARTEFACT_DIR]
+# Starts the real server on loopback and a free port, drives its API with a
+# real HTTP client and its page with headless Chromium (Selenium), and stops it.
+set -u
+bin=$1; src=$2; artefacts=${3:-$(pwd)/test-artefacts}
+tmp=$(mktemp -d)
+pid=
+cleanup() { [ -n "$pid" ] && kill "$pid" 2>/dev/null && wait "$pid" 2>/dev/null; rm -rf "$tmp"; }
+trap cleanup EXIT
+if "$bin" serve --help 2>&1 | grep -q "component, which is not available"; then
+  echo "skipped: this build has no perception component"; exit 0
+fi
+start() {  # start ARGS...: the server on a free port; sets $url
+  local attempt
+  for attempt in 1 2 3 4 5; do
+    port=$((20000 + RANDOM % 40000))
+    "$bin" serve --listen "127.0.0.1:$port" "$@" >"$tmp/serve.log" 2>&1 &
+    pid=$!
+    for _ in $(seq 1 100); do
+      if grep -q "atomplan serve: http" "$tmp/serve.log"; then url="http://127.0.0.1:$port"; return 0; fi
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.05
+    done
+    wait "$pid" 2>/dev/null; pid=
+  done
+  echo "FAIL the server did not start:"; cat "$tmp/serve.log"; return 1
+}
+stop() { kill "$pid" 2>/dev/null; wait "$pid"; local rc=$?; pid=; return $rc; }
+rc=0
+start --fault-rate 0.3 --seed 3 || exit 1
+/usr/bin/python3 "$src/tests/serve_client.py" "$url" "$src/examples/paper-assembly" || rc=1
+stop; code=$?
+if [ "$code" -eq 0 ]; then echo "ok   SIGTERM stops the server (exit 0)"; else echo "FAIL the server exited $code on SIGTERM"; rc=1; fi
+if "$bin" serve --listen 127.0.0.1:notaport >"$tmp/o" 2>&1; then echo "FAIL a bad --listen"; rc=1; else echo "ok   a bad --listen is refused"; fi
+
+if [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ] && /usr/bin/python3 -c "import selenium" 2>/dev/null; then
+  mkdir -p "$artefacts"
+  start --fault-rate 0.3 --seed 5 || exit 1
+  /usr/bin/python3 "$src/tests/serve_browser.py" "$url" "$src/examples/paper-assembly" "$artefacts" || rc=1
+  stop
+else
+  echo "FAIL no headless Chromium (apt install chromium chromium-driver python3-selenium)"; rc=1
+fi
+exit $rc
