@@ -201,6 +201,11 @@ int run_demo(const DemoOptions& options) {
 #else
   if (!o.kb.url.empty()) return open_kb(o.kb) ? kExitOk : kExitBadInput;
 #endif
+  // Each line as it is said: the operator sees what the camera saw before the
+  // robot's questions.
+  loop.on_log = [](const std::string& who, const std::string& text) {
+    std::cout << who << ": " << text << std::endl;
+  };
   robot::LoopReport r =
       robot::run_loop(scene.value(), goal, arm, op, interpreter, look, [&] { return arm.truth(); }, loop);
 #ifdef ATOMPLAN_HAVE_PERSIST
@@ -215,7 +220,7 @@ int run_demo(const DemoOptions& options) {
     if (!s) std::cerr << "atomplan: cannot keep the final belief in the knowledge base: " << s.error().message << "\n";
   }
 #endif
-  for (const std::string& line : r.log) std::cout << line << "\n";
+  // (The log was printed as it was said: see loop.on_log above.)
   const fs::path board = fs::path(o.out) / "storyboard.png";
   if (Status s = pictures::draw_storyboard(r.frames, r.frame_titles, board.string()); !s) {
     std::cerr << "atomplan: " << s.error().message << "\n";
