@@ -254,6 +254,17 @@ TEST(Loop, WhatNobodyKnowsEndsTheRunWithAnAccount) {
   robot::LoopReport r = run(0, 1, {});
   EXPECT_FALSE(r.reached);
   EXPECT_NE(r.why.find("I still do not know"), std::string::npos) << r.why;
+  // "I do not know." is answered with what the robot will do, not misread.
+  auto said = [&](const robot::LoopReport& rep, const std::string& text) {
+    return std::any_of(rep.log.begin(), rep.log.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(said(r, "robot: All right: I will work out where SnapRing2 is"));
+  EXPECT_FALSE(said(r, "did not understand"));
+  // One answer left out is worked out from what is seen and what was said.
+  robot::LoopReport one = run(0, 1, {"SnapRing1 is on SnapRing2."});
+  EXPECT_TRUE(one.reached) << one.why;
+  EXPECT_TRUE(said(one, "All right: I will work out where BearingSleeve2 is"));
   robot::LoopReport impossible = run(0, 1, {"SnapRing1 is on SnapRing2.", "BearingSleeve1 is on BearingSleeve2."},
                                      {{"on", {"SnapRing1", "Unicorn"}}});
   EXPECT_FALSE(impossible.reached);

@@ -1,6 +1,7 @@
 #include "robot/loop.h"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <tuple>
 
@@ -63,6 +64,18 @@ std::string ScriptedHuman::answer(const std::string& question) {
   }
   return "I do not know.";
 }
+
+namespace {
+// "I don't know.", "I do not know", "no idea", "dunno": the operator cannot say.
+bool dont_know(const std::string& answer) {
+  std::string a;
+  for (char c : answer) a += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* p : {"i don't know", "i do not know", "i dont know", "don't know", "no idea", "dunno", "not sure"}) {
+    if (a.find(p) != std::string::npos) return true;
+  }
+  return false;
+}
+}  // namespace
 
 Result<std::vector<Command>> plan_steps(const std::string& domain, const std::vector<Fact>& facts,
                                      const std::vector<Fact>& goal, const planner::PlanRequest& request,
@@ -134,6 +147,11 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
     say("robot", q);
     const std::string a = op.answer(q);
     say("operator", a);
+    if (dont_know(a)) {
+      say("robot", "All right: I will work out where " + m +
+                       " is from what I see and what you told me, and ask again if I cannot.");
+      continue;
+    }
     const facts::Belief before = dialogue.state();
     for (const auto& reply : dialogue.tell_text(a)) {
       if (!reply.changed) say("robot", reply.text);
