@@ -52,6 +52,10 @@ try:
     # The camera's view first: what it sees is on the page before any question.
     wait.until(lambda d: "I see" in d.find_element(By.ID, "seen").text)
     check("the page shows what the camera sees", "SnapRing1" in driver.find_element(By.ID, "seen").text)
+    wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#tags .tag")) >= 3)
+    names = [t.text for t in driver.find_elements(By.CSS_SELECTOR, "#tags .tag span")]
+    check("each tag seen is outlined and named on the image", "SnapRing1" in names and "BearingSleeve1" in names, names)
+    driver.save_screenshot(os.path.join(artefacts, "console-start.png"))
     type_line("The workbench is a fixed-object.")
     wait.until(lambda d: any("Noted" in t for t in conversation()))
     type_line("Flurble the wug.")

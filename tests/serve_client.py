@@ -87,6 +87,8 @@ def main():
         st, b = call("POST", "/api/tell", raw=raw)
         check("refused: " + name, st == code and words in json.dumps(b), (st, b))
     check("refusals changed nothing", call("GET", "/api/belief")[1]["facts"] == before["facts"])
+    st, b = call("GET", "/api/camera")
+    check("the camera's tags, named", st == 200 and {"SnapRing1", "RecirculatingBallSleeve"} <= {t["name"] for t in b["tags"]}, b.get("tags"))
     st, b = call("GET", "/api/nothing")
     check("an unknown path is a 404 with a message", st == 404 and "no such request" in b.get("error", ""), (st, b))
     st, b = call("POST", "/api/ask", {"question": "Where is SnapRing2?"})

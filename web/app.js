@@ -23,7 +23,23 @@ function refreshPictures() {
   const side = $("sideview");
   side.src = "api/side_view.png?t=" + t;
   side.onerror = () => { side.removeAttribute("src"); side.alt = "Not a world of stacks yet: tell me where things are."; };
-  fetch("api/camera").then((r) => r.json()).then((c) => { $("seen").textContent = "I see: " + c.report.join("; "); });
+  fetch("api/camera").then((r) => r.json()).then((c) => {
+    $("seen").textContent = "I see: " + c.report.join("; ");
+    // Each tag outlined and named, in the image's proportions.
+    $("tags").replaceChildren(...c.tags.map((t) => {
+      const box = document.createElement("div");
+      box.className = "tag";
+      box.style.left = (100 * t.x / c.width) + "%";
+      box.style.top = (100 * t.y / c.height) + "%";
+      box.style.width = box.style.height = (100 * Math.max(t.size, 12) / c.width) + "%";
+      box.style.height = (100 * Math.max(t.size, 12) / c.height) + "%";
+      const label = document.createElement("span");
+      label.textContent = t.name || ("tag " + t.id);
+      box.appendChild(label);
+      box.title = label.textContent;
+      return box;
+    }));
+  });
 }
 async function post(path, body) {
   const r = await fetch("api/" + path, {method: "POST", headers: {"Content-Type": "application/json"}, body: JSON.stringify(body || {})});

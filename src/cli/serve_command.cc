@@ -360,7 +360,14 @@ int run_serve(const ServeOptions& options) {
     auto img = execution.last_image();
     std::vector<std::string> report;
     json facts = img ? facts_json(core->perceive(*img, report)) : json::array();
-    send(res, 200, {{"facts", facts}, {"report", report}});
+    json tags = json::array();
+    if (img) {
+      for (const service::TagData& t : core->tags(*img)) {
+        tags.push_back({{"id", t.id}, {"name", t.name}, {"x", t.x}, {"y", t.y}, {"size", t.size}});
+      }
+    }
+    send(res, 200, {{"facts", facts}, {"report", report}, {"tags", tags}, {"width", img ? img->width : 0},
+                    {"height", img ? img->height : 0}});
   });
   svr.Get("/api/side_view.png", [&](const httplib::Request&, httplib::Response& res) {
     int w = 0, h = 0;

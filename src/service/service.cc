@@ -78,6 +78,18 @@ class CoreImpl final : public Core {
     return to_data(p.facts());
   }
 
+  std::vector<TagData> tags(const ImageData& img) override {
+    const perception::Scene scene = current_scene();
+    perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
+    std::vector<TagData> r;
+    for (const perception::Detection& d : perception::detect_tags(g, scene)) {
+      auto it = scene.tags.find(d.id);
+      const double size = d.distance > 0 ? scene.tag_size * scene.fx / d.distance : 0;
+      r.push_back({d.id, it == scene.tags.end() ? "" : it->second, d.x, d.y, size});
+    }
+    return r;
+  }
+
   bool side_view(int& width, int& height, std::vector<unsigned char>& rgb) override {
     std::unique_lock<std::recursive_mutex> lock(mutex_, std::try_to_lock);
     if (!lock) return false;  // during a run: not now

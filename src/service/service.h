@@ -43,6 +43,13 @@ struct StateData {
   std::string atomese;
   std::vector<FactData> facts, goal;
 };
+// An AprilTag the camera sees: its id, the object the scene names by it (or
+// empty), its centre and its apparent size, in pixels.
+struct TagData {
+  int id = -1;
+  std::string name;
+  double x = 0, y = 0, size = 0;
+};
 struct SetStateData {
   bool ok = false;
   std::string error;
@@ -127,6 +134,8 @@ class Core {
   // What an image shows (AprilTags to facts, as `atomplan perceive`): the
   // facts and a line per finding. Safe during an execution.
   virtual std::vector<FactData> perceive(const ImageData& image, std::vector<std::string>& report) = 0;
+  // The tags in an image, for drawing them on it.
+  virtual std::vector<TagData> tags(const ImageData& image) = 0;
   // Sense, plan, act toward `goal` (as plan's; empty: the stored one): the
   // paper's loop over `io`. What the operator answers joins the knowledge base.
   virtual ExecuteData execute(const std::string& goal, ExecutionIO& io) = 0;
