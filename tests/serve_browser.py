@@ -89,6 +89,10 @@ try:
     run = [li.text for li in driver.find_elements(By.CSS_SELECTOR, "#run li")]
     check("the execution is shown step by step", any(t.startswith("✓ done") for t in run) and any(t.startswith("▶") for t in run), run[:8])
     check("faults and replans are visible", any(t.startswith("✗") for t in run) and bool(driver.find_elements(By.CSS_SELECTOR, "#run li.replan")), run[:20])
+    wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#storyboard figure")) >= 2)
+    frames = driver.find_elements(By.CSS_SELECTOR, "#storyboard figure")
+    check("the storyboard: a frame for the start and after each step", len(frames) >= 10 and "the start" in frames[0].text
+          and bool(driver.find_elements(By.CSS_SELECTOR, "#storyboard figure.failed")), [f.text for f in frames[:4]])
     check("the side view is drawn", driver.execute_script("const i = document.getElementById('sideview'); return i.complete && i.naturalWidth > 0;"))
     facts = [li.text for li in driver.find_elements(By.CSS_SELECTOR, "#facts li")]
     check("the belief after the run is the tower", "on(SnapRing2, BearingSleeve2)" in facts, facts)

@@ -106,18 +106,42 @@ function runLine(text, cls) {
   $("run").appendChild(li);
   li.scrollIntoView({block: "nearest"});
 }
+let stepsDone = [];
+// The camera's frames of the run (the start, then after each step), with the steps under them.
+async function showStoryboard() {
+  const n = (await (await fetch("api/frames")).json()).count;
+  const t = Date.now();
+  const figures = [];
+  for (let i = 0; i < n; i++) {
+    const fig = document.createElement("figure");
+    const img = document.createElement("img");
+    img.src = "api/frames/" + i + ".png?t=" + t;
+    const step = i === 0 ? {text: "the start", ok: true} : stepsDone[i - 1] || {text: "", ok: true};
+    img.alt = "The camera after " + step.text;
+    const cap = document.createElement("figcaption");
+    cap.textContent = i + ". " + step.text + (step.ok ? "" : " (failed)");
+    if (!step.ok) fig.className = "failed";
+    fig.append(img, cap);
+    figures.push(fig);
+  }
+  $("storyboard").replaceChildren(...figures);
+}
 const source = new EventSource("api/events");
 source.onmessage = (m) => {
   const e = JSON.parse(m.data);
   switch (e.event) {
     case "belief": showList("facts", e.facts); showList("goal", e.goal); refreshPictures(); break;
     case "plan": showSteps(e.steps); break;
-    case "run-start": setRunning(true); $("run").replaceChildren(); $("outcome").textContent = "Executing..."; break;
+    case "run-start":
+      setRunning(true); $("run").replaceChildren(); $("storyboard").replaceChildren(); stepsDone = [];
+      $("outcome").textContent = "Executing...";
+      break;
     case "run-end":
       setRunning(false);
       $("outcome").textContent = e.reached ? "The goal was reached (" + e.steps + " steps, " + e.replans + " replans)." : "The goal was not reached: " + e.why;
       say("robot", $("outcome").textContent);
       refreshPictures();
+      showStoryboard();
       break;
     case "question":
       question = e.text;
@@ -131,6 +155,7 @@ source.onmessage = (m) => {
     case "step-start": runLine("▶ " + e.text); break;
     case "step-end": {
       runLine((e.ok ? "✓ " : "✗ ") + e.text, e.ok ? "" : "replan");
+      stepsDone.push({text: e.step ? e.step.action + " " + e.step.args.join(" ") : e.text, ok: e.ok});
       const key = e.step ? e.step.action + " " + e.step.args.join(" ") : "";
       const li = [...$("steps").children].find((x) => x.dataset.step === key && !x.classList.contains("done"));
       if (li) li.classList.add(e.ok ? "done" : "failed");

@@ -100,7 +100,22 @@ class WebExecution final : public service::ExecutionIO {
     std::lock_guard lock(cell_m_);
     out = cell_.image();
     last_image_ = out;
+    if (frames_.size() < 500) frames_.push_back(out);  // the run's storyboard
     return out.width > 0;
+  }
+  // The images of the current (or last) run, one per look.
+  std::size_t frame_count() {
+    std::lock_guard lock(cell_m_);
+    return frames_.size();
+  }
+  std::optional<service::ImageData> frame(std::size_t i) {
+    std::lock_guard lock(cell_m_);
+    if (i >= frames_.size()) return std::nullopt;
+    return frames_[i];
+  }
+  void new_run() {
+    std::lock_guard lock(cell_m_);
+    frames_.clear();
   }
   std::optional<service::ImageData> last_image() {
     std::lock_guard lock(cell_m_);
@@ -151,6 +166,7 @@ class WebExecution final : public service::ExecutionIO {
   std::mutex cell_m_, m_;
   std::condition_variable cv_;
   service::ImageData last_image_;
+  std::vector<service::ImageData> frames_;
   std::optional<std::string> pending_, answer_;
   bool cancel_ = false;
 };
@@ -305,6 +321,7 @@ int run_serve(const ServeOptions& options) {
     if (runner.joinable()) runner.join();
     running = true;
     execution.set_cancel(false);
+    execution.new_run();
     const std::string goal = field(*j, "goal");
     events.push({{"event", "run-start"}, {"text", goal}});
     runner = std::thread([&, goal] {
@@ -368,6 +385,14 @@ int run_serve(const ServeOptions& options) {
     }
     send(res, 200, {{"facts", facts}, {"report", report}, {"tags", tags}, {"width", img ? img->width : 0},
                     {"height", img ? img->height : 0}});
+  });
+  svr.Get("/api/frames", [&](const httplib::Request&, httplib::Response& res) {
+    send(res, 200, {{"count", execution.frame_count()}});
+  });
+  svr.Get(R"(/api/frames/(\d+)\.png)", [&](const httplib::Request& req, httplib::Response& res) {
+    auto img = execution.frame(static_cast<std::size_t>(std::stoul(req.matches[1].str())));
+    if (!img) return send(res, 404, {{"error", "no such frame"}});
+    res.set_content(png_of(*img), "image/png");
   });
   svr.Get("/api/side_view.png", [&](const httplib::Request&, httplib::Response& res) {
     int w = 0, h = 0;
