@@ -23,6 +23,7 @@
 
 #include "cli/commands.h"
 #include "perception/camera.h"
+#include "pictures/pictures.h"
 #include "service/service.h"
 
 namespace atomplan::cli {
@@ -398,12 +399,17 @@ int run_serve(const ServeOptions& options) {
     int w = 0, h = 0;
     std::vector<unsigned char> rgb;
     if (!core->side_view(w, h, rgb)) return send(res, 404, {{"error", "the belief is not a world of stacks yet"}});
-    service::ImageData g{w, h, {}};
-    g.pixels.resize(static_cast<std::size_t>(w) * h);
-    for (std::size_t i = 0; i < g.pixels.size(); ++i) {
-      g.pixels[i] = static_cast<unsigned char>((rgb[3 * i] * 30 + rgb[3 * i + 1] * 59 + rgb[3 * i + 2] * 11) / 100);
+    std::string path = (fs::temp_directory_path() / ("atomplan-side-" + std::to_string(getpid()) + "-" +
+                        std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) + ".png"))
+                           .string();
+    if (!pictures::write_png(pictures::RgbImage{w, h, std::move(rgb)}, path)) {
+      return send(res, 500, {{"error", "cannot draw the side view"}});
     }
-    res.set_content(png_of(g), "image/png");
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    fs::remove(path);
+    res.set_content(ss.str(), "image/png");
   });
   svr.Get("/api/events", [&](const httplib::Request& req, httplib::Response& res) {
     long long after = 0;

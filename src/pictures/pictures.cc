@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <functional>
 
@@ -38,6 +39,26 @@ void label(cairo_t* cr, const std::string& text, double x, double y, double size
   cairo_show_text(cr, text.c_str());
 }
 
+// A surface's colour: a bin named by its colour (RedBin, the blue bin) is
+// drawn in it; any other surface as wood.
+void surface_colour(cairo_t* cr, const std::string& name) {
+  std::string n;
+  for (char c : name) n += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  struct Named {
+    const char* word;
+    double r, g, b;
+  };
+  for (const Named& c : {Named{"red", 0.8, 0.15, 0.15}, Named{"green", 0.15, 0.6, 0.2}, Named{"blue", 0.15, 0.3, 0.8},
+                         Named{"yellow", 0.9, 0.75, 0.1}, Named{"purple", 0.5, 0.2, 0.6}, Named{"orange", 0.95, 0.5, 0.1},
+                         Named{"black", 0.1, 0.1, 0.1}, Named{"white", 0.85, 0.85, 0.85}}) {
+    if (n.find(c.word) != std::string::npos) {
+      cairo_set_source_rgb(cr, c.r, c.g, c.b);
+      return;
+    }
+  }
+  cairo_set_source_rgb(cr, 0.35, 0.3, 0.25);
+}
+
 // Draws one frame with its top-left corner at (ox, oy).
 void draw_frame(cairo_t* cr, const world::World& w, const std::string& title, double ox, double oy) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -50,7 +71,7 @@ void draw_frame(cairo_t* cr, const world::World& w, const std::string& title, do
     const std::vector<std::vector<std::string>> none;
     const auto& stacks = it == w.piles.end() ? none : it->second;
     const double width = std::max<double>(1, static_cast<double>(stacks.size())) * (kBox * 3.6 + kGap);
-    cairo_set_source_rgb(cr, 0.35, 0.3, 0.25);
+    surface_colour(cr, s);
     cairo_rectangle(cr, x, floor, width, 6);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
@@ -125,6 +146,25 @@ Result<RgbImage> render_state(const world::World& world, const std::string& titl
   }
   cairo_surface_destroy(surf);
   return img;
+}
+
+Status write_png(const RgbImage& img, const std::string& path) {
+  if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<std::size_t>(img.width) * img.height * 3) {
+    return Error{"not an RGB image"};
+  }
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width, img.height);
+  cairo_surface_flush(surf);
+  unsigned char* data = cairo_image_surface_get_data(surf);
+  const int stride = cairo_image_surface_get_stride(surf);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const unsigned char* in = img.rgb.data() + (static_cast<std::size_t>(y) * img.width + x) * 3;
+      const std::uint32_t px = (std::uint32_t{in[0]} << 16) | (std::uint32_t{in[1]} << 8) | in[2];
+      std::memcpy(data + static_cast<std::ptrdiff_t>(y) * stride + x * 4, &px, 4);
+    }
+  }
+  cairo_surface_mark_dirty(surf);
+  return write(surf, path);
 }
 
 Status draw_storyboard(const std::vector<world::World>& frames, const std::vector<std::string>& titles,

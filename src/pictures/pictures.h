@@ -19,6 +19,7 @@ struct RgbImage {
   std::vector<unsigned char> rgb;
 };
 Result<RgbImage> render_state(const world::World& world, const std::string& title);
+Status write_png(const RgbImage& image, const std::string& path);
 // Frames in a grid, `columns` wide, each with its title.
 Status draw_storyboard(const std::vector<world::World>& frames, const std::vector<std::string>& titles,
                        const std::string& path, int columns = 3);

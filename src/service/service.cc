@@ -95,7 +95,7 @@ class CoreImpl final : public Core {
     if (!lock) return false;  // during a run: not now
     auto w = world::World::from_facts(dialogue_.completed_facts());
     if (!w) return false;
-    auto img = pictures::render_state(w.value(), "what atomplan_node believes");
+    auto img = pictures::render_state(w.value(), "what the robot believes");
     if (!img) return false;
     width = img->width;
     height = img->height;
