@@ -13,14 +13,8 @@ from atomplan_msgs.msg import Belief
 from atomplan_msgs.srv import Ask, GetState, Plan, SetState, Tell
 from sensor_msgs.msg import Image
 
-failures = 0
-
-
-def check(name, ok, detail=""):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name + ("" if ok else ": " + str(detail)))
-    if not ok:
-        failures += 1
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def main():
@@ -78,7 +72,7 @@ def main():
     check("set_state takes back what get_state gave", r.ok, r.error)
     r = ask("Where is SnapRing1?")
     check("the node still serves", r.understood and "SnapRing2" in r.answer, r.answer + r.error)
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":

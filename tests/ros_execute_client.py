@@ -16,14 +16,8 @@ from actionlib_msgs.msg import GoalStatus
 from atomplan_msgs.msg import ExecuteAction, ExecuteGoal
 from std_msgs.msg import String
 
-failures = 0
-
-
-def check(name, ok, detail=""):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name + ("" if ok else ": " + str(detail)))
-    if not ok:
-        failures += 1
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def main():
@@ -86,7 +80,7 @@ def main():
     client.cancel_goal()
     check("the cancelled run ends", client.wait_for_result(rospy.Duration(60)))
     check("it ends as preempted", client.get_state() == GoalStatus.PREEMPTED, client.get_state())
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":

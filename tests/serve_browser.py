@@ -18,14 +18,8 @@ from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import WebDriverWait
 
 base, example, artefacts = sys.argv[1], sys.argv[2], sys.argv[3]
-failures = 0
-
-
-def check(name, ok, detail=""):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name + ("" if ok else ": " + str(detail)[:300]), flush=True)
-    if not ok:
-        failures += 1
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 opts = Options()
@@ -102,4 +96,4 @@ try:
     driver.save_screenshot(os.path.join(artefacts, "console-end.png"))
 finally:
     driver.quit()
-sys.exit(1 if failures else 0)
+finish()

@@ -15,14 +15,8 @@ import urllib.request
 
 BASE = sys.argv[1].rstrip("/")
 EXAMPLE = sys.argv[2]
-failures = 0
-
-
-def check(name, ok, detail=""):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name + ("" if ok else ": " + str(detail)[:400]), flush=True)
-    if not ok:
-        failures += 1
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def call(method, path, body=None, raw=None):
@@ -170,7 +164,7 @@ def main():
     check("load: no sentence lost", kept == 2500, kept)
     check("load: bounded in time", took < 300, took)
     print(f"     load: {took:.1f} s, p50 {latencies[len(latencies) // 2] * 1000:.1f} ms, p99 {latencies[int(len(latencies) * 0.99)] * 1000:.1f} ms", flush=True)
-    sys.exit(1 if failures else 0)
+    finish()
 
 
 if __name__ == "__main__":
