@@ -167,7 +167,8 @@ else
     "$bin" plan "$blocks/domain.pddl" "$blocks/track2/probblocks-50-0.pddl" --alias anytime --time-limit 60 \
       --plan-file "$tmp/d15.plan" >"$tmp/d15.out" 2>"$tmp/d15.err" &
     pid=$!
-    for _ in $(seq 1 100); do grep -q "a plan of" "$tmp/d15.err" && break; sleep 0.1; done
+    # The first plan comes in well under a second; a loaded machine under the sanitizers may take much longer.
+    for _ in $(seq 1 500); do grep -q "a plan of" "$tmp/d15.err" && break; sleep 0.1; done
     kill -s "$sig" "$pid"; wait "$pid"; rc=$?
     if [ "$rc" -eq 4 ] && [ -s "$tmp/d15.plan" ] && cmp -s "$tmp/d15.out" "$tmp/d15.plan"; then passes=$((passes+1)); else
       echo "FAIL D15 SIG$sig: exit $rc, plan file $(wc -l <"$tmp/d15.plan" 2>/dev/null) lines"; fails=$((fails+1)); fi
