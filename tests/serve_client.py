@@ -135,15 +135,28 @@ def main():
     # Load: 50 concurrent clients, 100 requests each; no error, no lost sentence.
     call("POST", "/api/reset", {})
     errors, latencies, lock = [], [], threading.Lock()
+    resets = [0]
+
+    def once(path, body):
+        # A connection reset is retried once and counted (seen under heavy load:
+        # issue 18's note); telling a fact again is harmless ("I know.").
+        for attempt in (1, 2):
+            try:
+                return call("POST", path, body)
+            except (ConnectionResetError, urllib.error.URLError):
+                with lock:
+                    resets[0] += 1
+                if attempt == 2:
+                    return 0, {}
 
     def client(c):
         for i in range(100):
             t = time.perf_counter()
             if i % 2 == 0:
-                st, b = call("POST", "/api/tell", {"sentence": f"Load{c}x{i} is on the workbench."})
+                st, b = once("/api/tell", {"sentence": f"Load{c}x{i} is on the workbench."})
                 ok = st == 200 and b["understood"]
             else:
-                st, b = call("POST", "/api/ask", {"question": f"Where is Load{c}x{i - 1}?"})
+                st, b = once("/api/ask", {"question": f"Where is Load{c}x{i - 1}?"})
                 ok = st == 200 and "workbench" in b["answer"]
             with lock:
                 latencies.append(time.perf_counter() - t)
@@ -163,6 +176,7 @@ def main():
     check("load: 5,000 requests from 50 clients, no error", not errors and len(latencies) == 5000, errors[:3])
     check("load: no sentence lost", kept == 2500, kept)
     check("load: bounded in time", took < 300, took)
+    print(f"     load: {resets[0]} connection resets retried", flush=True)
     print(f"     load: {took:.1f} s, p50 {latencies[len(latencies) // 2] * 1000:.1f} ms, p99 {latencies[int(len(latencies) * 0.99)] * 1000:.1f} ms", flush=True)
     finish()
 

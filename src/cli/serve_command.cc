@@ -233,6 +233,10 @@ int run_serve(const ServeOptions& options) {
 
   httplib::Server svr;
   svr.set_payload_max_length(64 * 1024);
+  // Enough workers that many clients at once wait for the knowledge base (one
+  // request at a time), not for a worker: an accepted connection that waits
+  // in the queue too long is dropped by the library.
+  svr.new_task_queue = [] { return new httplib::ThreadPool(64); };
   auto send = [](httplib::Response& res, int status, const json& body) {
     res.status = status;
     res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
