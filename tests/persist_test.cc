@@ -145,6 +145,23 @@ TEST(Store, AStateLinkReplacesTheStoredOneOfItsKey) {
   EXPECT_TRUE(b.space.find_node(atomspace::types::kConceptNode, "SnapRing1"));
 }
 
+TEST(Store, StoreValueStoresThatValueOnly) {
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  Kb a;
+  a.load(R"((cog-set-value! (Concept "x") (Predicate "a") (FloatValue 1))
+            (cog-set-value! (Concept "x") (Predicate "b") (FloatValue 2)))");
+  Handle x = a.atom(R"((Concept "x"))");
+  ASSERT_TRUE(store.value()->store_atom(a.space, x));
+  a.load(R"((cog-set-value! (Concept "x") (Predicate "a") (FloatValue 10))
+            (cog-set-value! (Concept "x") (Predicate "b") (FloatValue 20)))");
+  ASSERT_TRUE(store.value()->store_value(a.space, x, a.atom(R"((Predicate "a"))")));
+  Kb b;
+  ASSERT_TRUE(store.value()->load_atomspace(b.space));
+  EXPECT_EQ(b.value(R"((cog-value (Concept "x") (Predicate "a")))").floats, (std::vector<double>{10}));
+  EXPECT_EQ(b.value(R"((cog-value (Concept "x") (Predicate "b")))").floats, (std::vector<double>{2}));
+}
+
 TEST(Store, OnlyTheAtomsOfATypeAreLoadedWhenAsked) {
   TempDir dir;
   Kb a;

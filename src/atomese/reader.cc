@@ -460,8 +460,9 @@ struct Evaluator::Impl {
     };
     for (const char* name : {"cog-delete!", "cog-extract!", "cog-delete-recursive!", "cog-extract-recursive!"}) {
       const bool recursive = std::string_view(name).find("recursive") != std::string_view::npos;
+      const std::string usage = std::string("(") + name + " ATOM)";
       primitives[name] = [=](AtomSpace& sp, Args a) -> Result<Value> {
-        if (Status st = arity(a, 1, 1, "(cog-delete! ATOM)"); !st) return st.error();
+        if (Status st = arity(a, 1, 1, usage.c_str()); !st) return st.error();
         auto h = atom(a[0], "ATOM");
         if (!h) return h.error();
         // As OpenCog: #t when removed, #f when absent or still held by links.

@@ -172,18 +172,25 @@ class WebExecution final : public service::ExecutionIO {
   bool cancel_ = false;
 };
 
-std::string png_of(const service::ImageData& img) {
-  perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
-  std::string path = (fs::temp_directory_path() / ("atomplan-serve-" + std::to_string(getpid()) + "-" +
-                                                   std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) +
-                                                   ".png"))
-                         .string();
-  if (!perception::write_png(g, path)) return "";
+// The PNG bytes a writer puts in a file of its own (the image writers write
+// files), or empty when it fails.
+template <typename Write>
+std::string png_bytes(Write&& write) {
+  const std::string path =
+      (fs::temp_directory_path() / ("atomplan-serve-" + std::to_string(getpid()) + "-" +
+                                    std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) + ".png"))
+          .string();
+  if (!write(path)) return "";
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   fs::remove(path);
   return ss.str();
+}
+
+std::string png_of(const service::ImageData& img) {
+  perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
+  return png_bytes([&](const std::string& path) { return static_cast<bool>(perception::write_png(g, path)); });
 }
 
 }  // namespace
@@ -403,17 +410,11 @@ int run_serve(const ServeOptions& options) {
     int w = 0, h = 0;
     std::vector<unsigned char> rgb;
     if (!core->side_view(w, h, rgb)) return send(res, 404, {{"error", "the belief is not a world of stacks yet"}});
-    std::string path = (fs::temp_directory_path() / ("atomplan-side-" + std::to_string(getpid()) + "-" +
-                        std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) + ".png"))
-                           .string();
-    if (!pictures::write_png(pictures::RgbImage{w, h, std::move(rgb)}, path)) {
-      return send(res, 500, {{"error", "cannot draw the side view"}});
-    }
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    fs::remove(path);
-    res.set_content(ss.str(), "image/png");
+    pictures::RgbImage image{w, h, std::move(rgb)};
+    std::string png =
+        png_bytes([&](const std::string& path) { return static_cast<bool>(pictures::write_png(image, path)); });
+    if (png.empty()) return send(res, 500, {{"error", "cannot draw the side view"}});
+    res.set_content(png, "image/png");
   });
   svr.Get("/api/events", [&](const httplib::Request& req, httplib::Response& res) {
     long long after = 0;

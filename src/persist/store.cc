@@ -170,7 +170,7 @@ Status Store::init_schema() {
                               "CONFLICT DO NOTHING RETURNING id"},
            {&st_->edge, "INSERT INTO incoming(target, link) VALUES ($1, $2) ON CONFLICT DO NOTHING"},
            {&st_->get, "SELECT type, body, strength, confidence FROM atoms WHERE id = $1"},
-           {&st_->all, "SELECT id, type, body, strength, confidence FROM atoms ORDER BY id"},
+           {&st_->all, "SELECT type, body, strength, confidence, id FROM atoms ORDER BY id"},  // get's columns, then id
            {&st_->incoming, "SELECT link FROM incoming WHERE target = $1 ORDER BY link"},
            {&st_->values_of, "SELECT key, value FROM atom_values WHERE atom = $1"},
            {&st_->all_values, "SELECT atom, key, value FROM atom_values"},
@@ -272,28 +272,32 @@ Result<std::int64_t> Store::id_of(const AtomSpace& space, Handle h, bool create)
   return id;
 }
 
+Status Store::write_value(const AtomSpace& space, Handle h, std::int64_t id, Handle key) {
+  Value v = space.value(h, key);
+  nlohmann::json j;
+  switch (v.kind) {
+    case Value::Kind::kTruthValue: j["stv"] = {v.tv.strength, v.tv.confidence}; break;
+    case Value::Kind::kFloatValue: j["float"] = v.floats; break;
+    case Value::Kind::kStringValue: j["string"] = v.strings; break;
+    case Value::Kind::kLinkValue: {
+      j["link"] = nlohmann::json::array();
+      for (Handle m : v.items) {
+        auto mid = id_of(space, m, true);
+        if (!mid) return mid.error();
+        j["link"].push_back(mid.value());
+      }
+      break;
+    }
+    default: return Ok{};  // not kept on atoms
+  }
+  auto k = id_of(space, key, true);
+  if (!k) return k.error();
+  return st_->put_value->run({id, k.value(), j.dump()});
+}
+
 Status Store::write_values(const AtomSpace& space, Handle h, std::int64_t id) {
   for (Handle key : space.keys(h)) {
-    Value v = space.value(h, key);
-    auto k = id_of(space, key, true);
-    if (!k) return k.error();
-    nlohmann::json j;
-    switch (v.kind) {
-      case Value::Kind::kTruthValue: j["stv"] = {v.tv.strength, v.tv.confidence}; break;
-      case Value::Kind::kFloatValue: j["float"] = v.floats; break;
-      case Value::Kind::kStringValue: j["string"] = v.strings; break;
-      case Value::Kind::kLinkValue: {
-        j["link"] = nlohmann::json::array();
-        for (Handle m : v.items) {
-          auto mid = id_of(space, m, true);
-          if (!mid) return mid.error();
-          j["link"].push_back(mid.value());
-        }
-        break;
-      }
-      default: continue;
-    }
-    if (Status s = st_->put_value->run({id, k.value(), j.dump()}); !s) return s;
+    if (Status s = write_value(space, h, id, key); !s) return s;
   }
   return Ok{};
 }
@@ -357,10 +361,7 @@ Status Store::store_value(const AtomSpace& space, Handle h, Handle key) {
     if (Status s = st_->drop_value->run({id.value(), k.value()}); !s) return s;
     return t.commit();
   }
-  // write_values writes them all; one value is the same statement once.
-  auto k = id_of(space, key, true);
-  if (!k) return k.error();
-  if (Status s = write_values(space, h, id.value()); !s) return s;
+  if (Status s = write_value(space, h, id.value(), key); !s) return s;
   return t.commit();
 }
 
@@ -428,19 +429,7 @@ Result<std::vector<Handle>> Store::read_atoms(AtomSpace& space, const std::vecto
     staged.emplace(id, std::move(s));
   };
   if (all) {
-    if (Status s = st_->all->run({}, [&](const Row& r) {
-          // get's columns are type, body, strength, confidence; all's start with the id.
-          struct Shifted final : Row {
-            const Row& r;
-            explicit Shifted(const Row& row) : r(row) {}
-            bool null(int c) const override { return r.null(c + 1); }
-            std::int64_t integer(int c) const override { return r.integer(c + 1); }
-            double real(int c) const override { return r.real(c + 1); }
-            std::string_view text(int c) const override { return r.text(c + 1); }
-          } shifted(r);
-          stage(r.integer(0), r.text(1), r.text(2), shifted);
-        });
-        !s) {
+    if (Status s = st_->all->run({}, [&](const Row& r) { stage(r.integer(4), r.text(0), r.text(1), r); }); !s) {
       return s.error();
     }
   }

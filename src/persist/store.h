@@ -97,6 +97,8 @@ class Store {
   // The stored id of `h`, storing it (and its members) when `create`; 0 when
   // absent. Valid within one transaction.
   Result<std::int64_t> id_of(const atomspace::AtomSpace& space, atomspace::Handle h, bool create);
+  // The value at `key` of `h` (stored as `id`); all of them.
+  Status write_value(const atomspace::AtomSpace& space, atomspace::Handle h, std::int64_t id, atomspace::Handle key);
   Status write_values(const atomspace::AtomSpace& space, atomspace::Handle h, std::int64_t id);
   // The truth value and values of `h` replace the stored ones.
   Status write_atom_data(const atomspace::AtomSpace& space, atomspace::Handle h, std::int64_t id);
