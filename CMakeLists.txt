@@ -74,6 +74,7 @@ add_library(atomplan_core SHARED
   src/planner/heuristics/lmcut.cc
   src/planner/search/search_algorithm.cc
   src/planner/search/state_registry.cc
+  src/planner/search/state_space.cc
   src/planner/search/breadth_first.cc
   src/planner/search/paper.cc
   src/planner/search/packed_states.cc

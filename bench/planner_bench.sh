@@ -32,7 +32,8 @@ echo "| instance | search | engine | solved | length | expanded | search time | 
 echo "|---|---|---|---|---|---|---|---|---|"
 for entry in "${instances[@]}"; do
   name=${entry%%:*}; prob=${entry#*:}
-  for config in "bfs grounded" "bfs lifted" "paper lifted" "astar(hmax()) grounded" "astar(lmcut()) grounded" "gbfs(hff()) grounded"; do
+  for config in "bfs grounded" "bfs lifted" "paper lifted" "astar(hmax()) grounded" "astar(lmcut()) grounded" \
+      "astar(lmcut()) lifted" "gbfs(hff()) grounded" "gbfs(hff()) lifted" "ehc(hff()) grounded" "ehc(hff()) lifted"; do
     set -- $config; search=$1; engine=$2
     # The tree search is exponential in the plan length: run it where it can end.
     case "$search:$name" in paper:probBLOCKS-7-0|paper:probBLOCKS-8-0|paper:probBLOCKS-1*|paper:probblocks*) continue ;; esac

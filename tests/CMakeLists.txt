@@ -10,6 +10,7 @@ add_executable(atomplan_tests
   corpus_test.cc
   planner_test.cc
   planner_api_test.cc
+  search_space_test.cc
   pddl_test.cc
   export_test.cc
   differential_test.cc

@@ -123,7 +123,13 @@ check plan-ehc-path-dependent 2 "$bin" plan "$dom" "$paper" --search "ehc(lmcoun
 contains plan-ehc-path-dependent "$tmp/err" "depends on the path"
 check plan-bad-search-shape 2 "$bin" plan "$dom" "$paper" --search "astar(hmax("
 contains plan-bad-search-shape "$tmp/err" "unknown search"
-check plan-heuristic-lifted 2 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --engine lifted
+check plan-heuristic-lifted 0 "$bin" plan "$dom" "$paper" --search "gbfs(hff())" --engine lifted --json
+contains plan-heuristic-lifted "$tmp/out" '"engine":"lifted"'
+choice=("$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm")
+check plan-goalcount-ungroundable 0 "$bin" plan "${choice[@]}" --search "gbfs(goalcount())" --plan-file "$tmp/lights.plan"
+check plan-goalcount-ungroundable-valid 0 "$bin" validate "${choice[@]}" "$tmp/lights.plan"
+check plan-hff-ungroundable 2 "$bin" plan "${choice[@]}" --search "gbfs(hff())"
+contains plan-hff-ungroundable "$tmp/err" "goalcount()"
 check plan-help-registry 0 "$bin" plan --help
 for word in "astar(H())" "ehc(H())" "anytime(H())" "lmcut()" "optimal = astar(lmcut())"; do contains plan-help-registry "$tmp/out" "$word"; done
 check plan-ehc 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-10-0.pddl" --alias fast --plan-file "$tmp/ehc.plan"

@@ -162,12 +162,12 @@ struct SearchRun {
   SearchStatistics stats;
 };
 
-SearchRun best_first(const Task& task, GroundedBestFirstSearch::Kind kind, const std::string& h) {
+SearchRun best_first(const Task& task, BestFirstSearch::Kind kind, const std::string& h) {
   auto g = GroundedTask::ground(task);
   EXPECT_TRUE(g.ok());
   auto heur = make_heuristic(h, *g.value());
   EXPECT_TRUE(heur.ok()) << (heur.ok() ? "" : heur.error().message);
-  GroundedBestFirstSearch s(task, *g.value(), {}, kind, std::move(heur.value()));
+  BestFirstSearch s(task, *g.value(), {}, kind, std::move(heur.value()));
   SearchStatus st = s.run();
   return {st, s.plan(), s.statistics()};
 }
@@ -212,8 +212,8 @@ TEST(HeuristicSearch, AStarIsOptimal) {
     auto task = blocks(p);
     ASSERT_TRUE(task);
     SearchRun base = bfs(*task);
-    SearchRun hmax = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "hmax");
-    SearchRun blind = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "blind");
+    SearchRun hmax = best_first(*task, BestFirstSearch::Kind::kAStar, "hmax");
+    SearchRun blind = best_first(*task, BestFirstSearch::Kind::kAStar, "blind");
     ASSERT_EQ(hmax.status, SearchStatus::kSolved) << p;
     EXPECT_EQ(hmax.plan.size(), base.plan.size()) << p;
     EXPECT_EQ(blind.plan.size(), base.plan.size()) << p;
@@ -284,9 +284,8 @@ TEST(HeuristicSearch, IncrementalLmCutIsAdmissibleAlongRandomWalks) {
       const int fresh = scratch.value()->compute(next.data());
       differ += h != fresh ? 1 : 0;
       if (step % 3 == 2) {  // the true distance, by A* with h_max from this state
-        GroundedBestFirstSearch exact(*task, gt, {}, GroundedBestFirstSearch::Kind::kAStar,
-                                      std::move(make_heuristic("hmax", gt).value()));
-        exact.set_start(next);
+        BestFirstSearch exact(*task, std::make_unique<GroundedSpace>(*task, gt, nullptr, next), {},
+                              BestFirstSearch::Kind::kAStar, std::move(make_heuristic("hmax", gt).value()));
         ASSERT_EQ(exact.run(), SearchStatus::kSolved);
         EXPECT_LE(h, static_cast<int>(exact.plan().size())) << "walk " << walk << " step " << step;
         ++checked;
@@ -340,8 +339,8 @@ TEST(HeuristicSearch, LmCutIsAdmissibleAndStrongerThanHmax) {
       s = next;
     }
     EXPECT_TRUE(stronger_somewhere) << p;
-    SearchRun a = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "lmcut");
-    SearchRun b = best_first(*task, GroundedBestFirstSearch::Kind::kAStar, "hmax");
+    SearchRun a = best_first(*task, BestFirstSearch::Kind::kAStar, "lmcut");
+    SearchRun b = best_first(*task, BestFirstSearch::Kind::kAStar, "hmax");
     ASSERT_EQ(a.status, SearchStatus::kSolved) << p;
     EXPECT_EQ(a.plan.size(), base.plan.size()) << p;
     EXPECT_LE(a.stats.expanded, b.stats.expanded) << p;
@@ -352,11 +351,11 @@ TEST(HeuristicSearch, LmCutIsAdmissibleAndStrongerThanHmax) {
 TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
   auto task = blocks("probBLOCKS-10-0.pddl");
   ASSERT_TRUE(task);
-  SearchRun ff = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
+  SearchRun ff = best_first(*task, BestFirstSearch::Kind::kGreedy, "hff");
   ASSERT_EQ(ff.status, SearchStatus::kSolved);
   EXPECT_TRUE(valid(*task, ff.plan));
   EXPECT_GE(ff.plan.size(), 34u);  // the optimum is 34
-  SearchRun add = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hadd");
+  SearchRun add = best_first(*task, BestFirstSearch::Kind::kGreedy, "hadd");
   ASSERT_EQ(add.status, SearchStatus::kSolved);
   EXPECT_TRUE(valid(*task, add.plan));
 }
@@ -367,7 +366,7 @@ TEST(HeuristicSearch, GreedySearchFindsValidPlansFast) {
 TEST(HeuristicSearch, GreedySearchStoresOnlyTheStatesItExpands) {
   auto task = benchmark_task("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-30-1.pddl");
   ASSERT_TRUE(task);
-  SearchRun ff = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
+  SearchRun ff = best_first(*task, BestFirstSearch::Kind::kGreedy, "hff");
   ASSERT_EQ(ff.status, SearchStatus::kSolved);
   EXPECT_TRUE(valid(*task, ff.plan));
   EXPECT_EQ(ff.stats.states, ff.stats.expanded + 1);  // + the goal, seen when generated
@@ -403,7 +402,7 @@ TEST(HeuristicSearch, ShorteningKeepsPlansValidAndRemovesDetours) {
   auto task = blocks("probBLOCKS-12-0.pddl");
   ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
-  SearchRun r = best_first(*task, GroundedBestFirstSearch::Kind::kGreedy, "hff");
+  SearchRun r = best_first(*task, BestFirstSearch::Kind::kGreedy, "hff");
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   std::vector<Transition> shorter = shorten_plan(*g.value(), *task, r.plan);
   EXPECT_LE(shorter.size(), r.plan.size());
@@ -440,7 +439,7 @@ TEST(HeuristicSearch, ShorteningKeepsPlansValidAndRemovesDetours) {
 
 // The bounded A* finds the optimum below a satisficing plan, and proves a
 // shortest plan shortest.
-std::unique_ptr<GroundedHillClimbing> hill_climbing(const Task& task, GroundedTask& g, SearchLimits limits);
+std::unique_ptr<HillClimbing> hill_climbing(const Task& task, GroundedTask& g, SearchLimits limits);
 
 TEST(HeuristicSearch, PolishingFindsAShortestPlanOrProvesThereIsNone) {
   auto task = blocks("probBLOCKS-6-0.pddl");
@@ -628,20 +627,20 @@ TEST(GoalAgenda, IndependentGoalsShareAnEntryAndEveryGoalIsInOne) {
 // With the agenda, hill-climbing solves a 50-block instance (FF: 172 steps)
 // without getting stuck, and the plan replays.
 // FF's hill-climbing with h_FF over the goal agenda, greedy search with h_FF behind it.
-std::unique_ptr<GroundedHillClimbing> hill_climbing(const Task& task, GroundedTask& g, SearchLimits limits) {
-  auto ehc = std::make_unique<GroundedHillClimbing>(
+std::unique_ptr<HillClimbing> hill_climbing(const Task& task, GroundedTask& g, SearchLimits limits) {
+  auto ehc = std::make_unique<HillClimbing>(
       task, g, limits, std::move(make_heuristic("hff", g).value()),
-      std::make_unique<GroundedBestFirstSearch>(task, g, limits, GroundedBestFirstSearch::Kind::kGreedy,
+      std::make_unique<BestFirstSearch>(task, g, limits, BestFirstSearch::Kind::kGreedy,
                                                 std::move(make_heuristic("hff", g).value())));
   ehc->set_agenda(goal_agenda(g));
   return ehc;
 }
 
 // The same with the landmark agenda (landmarks found from the start state).
-std::unique_ptr<GroundedHillClimbing> landmark_climbing(const Task& task, GroundedTask& g, SearchLimits limits) {
-  auto ehc = std::make_unique<GroundedHillClimbing>(
+std::unique_ptr<HillClimbing> landmark_climbing(const Task& task, GroundedTask& g, SearchLimits limits) {
+  auto ehc = std::make_unique<HillClimbing>(
       task, g, limits, std::move(make_heuristic("hff", g).value()),
-      std::make_unique<GroundedBestFirstSearch>(task, g, limits, GroundedBestFirstSearch::Kind::kGreedy,
+      std::make_unique<BestFirstSearch>(task, g, limits, BestFirstSearch::Kind::kGreedy,
                                                 std::move(make_heuristic("hff", g).value())));
   const std::vector<std::uint64_t> init = g.pack(task.initial);
   ehc->set_agenda(landmark_agenda(g, LandmarkGraph::find(g, init.data()), init.data()));
@@ -652,7 +651,7 @@ std::unique_ptr<GroundedHillClimbing> landmark_climbing(const Task& task, Ground
 // fallback, and the plan replays.
 void climb_solves_without_falling_back(
     const std::string& domain, const std::string& problem,
-    std::unique_ptr<GroundedHillClimbing> (*make)(const Task&, GroundedTask&, SearchLimits)) {
+    std::unique_ptr<HillClimbing> (*make)(const Task&, GroundedTask&, SearchLimits)) {
   auto task = benchmark_task(domain, problem);
   ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
@@ -736,7 +735,7 @@ TEST(HeuristicSearch, HillClimbingFollowsTheGoalAgenda) {
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
   auto made = hill_climbing(*task, *g.value(), {});
-  GroundedHillClimbing& ehc = *made;
+  HillClimbing& ehc = *made;
   EXPECT_GT(ehc.agenda_entries(), 1u);
   ASSERT_EQ(ehc.run(), SearchStatus::kSolved);
   EXPECT_FALSE(ehc.fell_back());

@@ -99,10 +99,6 @@ TEST(PlanCall, RefusesBadRequestsWithTheirReason) {
     EXPECT_TRUE(has_kind(r, Reason::Kind::kBadRequest)) << search;
     EXPECT_TRUE(r.plan.empty());
   }
-  PlanRequest lifted;
-  lifted.search = "gbfs(hff())";
-  lifted.engine = Engine::kLifted;
-  EXPECT_EQ(plan(*task, lifted).status, PlanStatus::kBadRequest);
   PlanRequest alias;
   alias.alias = "slow";
   EXPECT_EQ(plan(*task, alias).status, PlanStatus::kBadRequest);

@@ -597,8 +597,8 @@ TEST(Perimeter, DistancesAreTheTrueDistancesUpToItsDepth) {
       for (int step = 0; step < 40; ++step) {
         auto blind = make_heuristic("blind", gt);
         ASSERT_TRUE(blind.ok());
-        GroundedBestFirstSearch astar(*task, gt, {}, GroundedBestFirstSearch::Kind::kAStar, std::move(blind.value()));
-        astar.set_start(state);
+        BestFirstSearch astar(*task, std::make_unique<GroundedSpace>(*task, gt, nullptr, state), {},
+                              BestFirstSearch::Kind::kAStar, std::move(blind.value()));
         const SearchStatus status = astar.run();
         std::uint32_t member = 0;
         const int d = perimeter.distance(state.data(), member);

@@ -10,7 +10,7 @@
 //
 // This header holds the interface and the registry (one entry a heuristic:
 // name, documentation, properties, factory); the heuristics are one a file
-// in planner/heuristics/ (blind, relaxed: h_max/h_add/h_FF, lmcut) and
+// in planner/heuristics/ (blind and goalcount, relaxed: h_max/h_add/h_FF, lmcut) and
 // landmarks.h (lmcount).
 #pragma once
 
@@ -63,6 +63,14 @@ class Heuristic {
   std::vector<std::uint32_t> preferred_;
 };
 
+// The goal as facts: those that must hold and those that must not (a
+// grounded task's goal facts; or, on the lifted engine without a grounding,
+// bits numbering the goal's atoms, LiftedSpace::goal_facts).
+struct GoalFacts {
+  std::vector<std::uint32_t> pos, neg;
+};
+GoalFacts goal_facts(const GroundedTask& task);
+
 // The registry of heuristics: --help, the checks of a search (search_factory.h)
 // and construction all come from it.
 struct HeuristicInfo {
@@ -72,6 +80,9 @@ struct HeuristicInfo {
   bool path_dependent;      // its value depends on the path to a state (gbfs only)
   bool needs_ground_goal;   // a goal without variables
   std::function<std::unique_ptr<Heuristic>(const GroundedTask&)> make;
+  // Made from the goal's facts alone, for a lifted search without a
+  // grounded task; null for a heuristic that needs the grounded task.
+  std::function<std::unique_ptr<Heuristic>(const GoalFacts&)> make_on_goal = nullptr;
 };
 const std::vector<HeuristicInfo>& heuristic_registry();
 const HeuristicInfo* find_heuristic(const std::string& name);
@@ -79,5 +90,8 @@ const HeuristicInfo* find_heuristic(const std::string& name);
 // Makes the named heuristic; an error for an unknown name or a goal it
 // cannot handle.
 Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GroundedTask& task);
+// The same from the goal's facts alone (`ground_goal`: the goal has no
+// variables); an error for a heuristic that needs the grounded task.
+Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GoalFacts& goal, bool ground_goal);
 
 }  // namespace atomplan::planner

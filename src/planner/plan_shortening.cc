@@ -106,7 +106,7 @@ Polished polish_plan(GroundedTask& grounded, const Task& task, const std::vector
   limits.seconds = seconds;
   limits.max_expansions = max_expansions;
   limits.stop = stop;
-  GroundedBestFirstSearch astar(task, grounded, limits, GroundedBestFirstSearch::Kind::kAStar, std::move(h.value()),
+  BestFirstSearch astar(task, grounded, limits, BestFirstSearch::Kind::kAStar, std::move(h.value()),
                                 symmetries);
   astar.set_bound(static_cast<std::uint32_t>(plan.size()));
   const SearchStatus s = astar.run();

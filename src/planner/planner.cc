@@ -100,10 +100,6 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
     return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest, checked.error().message, search_text);
   }
   const SearchInfo& info = search_info(spec->algorithm);
-  if (info.grounded_only && request.engine == Engine::kLifted) {
-    return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest,
-                   spec->algorithm + " runs on the grounded engine only", search_text);
-  }
 
   // What can be told without searching.
   std::vector<Reason> why = diagnose(task);
@@ -130,22 +126,26 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   };
 
   // The engine: grounded where the domain allows it (and the search is not
-  // the paper's, which runs the QueryLinks), else lifted.
+  // the paper's, which runs the QueryLinks), else lifted. A heuristic search
+  // on the lifted engine still grounds, for its heuristics, where it can.
+  const bool lifted_engine = spec->algorithm == "paper" || request.engine == Engine::kLifted;
   std::unique_ptr<GroundedTask> grounded;
-  if (spec->algorithm != "paper" && request.engine != Engine::kLifted) {
+  if (!lifted_engine || (info.takes_heuristic && spec->algorithm != "paper")) {
     auto g = GroundedTask::ground(task, GroundedTask::kDefaultMaxOperators, &stop, request.memory_bytes);
     if (g) {
       grounded = std::move(g.value());
     } else if (g.error().limit) {
       return stopped("while grounding: " + g.error().message);
-    } else if (request.engine == Engine::kGrounded || info.grounded_only) {
+    } else if (request.engine == Engine::kGrounded) {
       return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest,
                      "the grounded engine cannot run this domain: " + g.error().message, search_text);
+    } else if (lifted_engine) {
+      note("the heuristics have no grounded task: " + g.error().message);
     } else {
       note("using the lifted engine: " + g.error().message);
     }
   }
-  result.engine = grounded ? Engine::kGrounded : Engine::kLifted;
+  result.engine = grounded && !lifted_engine ? Engine::kGrounded : Engine::kLifted;
   ObjectSymmetries symmetries;
   if (grounded) {
     result.operators = grounded->operators().size();
@@ -161,11 +161,13 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
 
   // The search, within what is left of the time.
   // The lifted engine only where it runs (a StateView and a matcher an action).
+  const bool on_lifted = result.engine == Engine::kLifted;
   std::unique_ptr<LiftedSuccessorGenerator> lifted;
-  if (!grounded || spec->algorithm == "paper") lifted = std::make_unique<LiftedSuccessorGenerator>(task);
+  if (on_lifted) lifted = std::make_unique<LiftedSuccessorGenerator>(task);
   SearchLimits limits{std::max(0.0, request.seconds - seconds_since(t_start)), request.memory_bytes,
                       request.max_expansions, &stop};
-  auto made = make_search(spec.value(), {task, grounded.get(), lifted.get(), &symmetries, limits, request.perimeter});
+  auto made = make_search(spec.value(),
+                          {task, grounded.get(), lifted.get(), &symmetries, limits, request.perimeter, on_lifted});
   if (!made) return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest, made.error().message, search_text);
   std::unique_ptr<SearchAlgorithm> search = std::move(made.value());
   if (request.on_plan) {

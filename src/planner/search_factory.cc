@@ -14,16 +14,32 @@ using Ptr = std::unique_ptr<SearchAlgorithm>;
 using Made = Result<Ptr>;
 using Heuristics = std::vector<std::unique_ptr<Heuristic>>;
 
-// The heuristics a grounded search names, made for its task and its stop flag.
+bool lifted_engine(const SearchContext& c) { return c.grounded == nullptr || c.on_lifted; }
+
+// The heuristics a search names, made for its task (the grounded task, or
+// the goal alone without one) and its stop flag.
+Result<std::unique_ptr<Heuristic>> heuristic_of(const std::string& name, const SearchContext& c) {
+  auto h = c.grounded ? make_heuristic(name, *c.grounded)
+                      : make_heuristic(name, LiftedSpace::goal_facts(c.task), c.task.goal.is_ground());
+  if (!h) return h.error();
+  h.value()->set_stop(c.limits.stop);
+  return std::move(h.value());
+}
+
 Result<Heuristics> heuristics_of(const SearchSpec& spec, const SearchContext& c) {
   Heuristics hs;
   for (const std::string& name : spec.heuristics) {
-    auto h = make_heuristic(name, *c.grounded);
+    auto h = heuristic_of(name, c);
     if (!h) return h.error();
-    h.value()->set_stop(c.limits.stop);
     hs.push_back(std::move(h.value()));
   }
   return hs;
+}
+
+// A fresh state space of the context's engine.
+std::unique_ptr<StateSpace> space_of(const SearchContext& c) {
+  if (lifted_engine(c)) return std::make_unique<LiftedSpace>(c.task, *c.lifted, c.grounded);
+  return std::make_unique<GroundedSpace>(c.task, *c.grounded, c.symmetries);
 }
 
 Made make_paper(const SearchSpec&, const SearchContext& c) {
@@ -32,41 +48,39 @@ Made make_paper(const SearchSpec&, const SearchContext& c) {
 }
 
 Made make_bfs(const SearchSpec&, const SearchContext& c) {
-  if (c.grounded) {
+  if (!lifted_engine(c)) {
     return Ptr(std::make_unique<GroundedBreadthFirstSearch>(c.task, *c.grounded, c.limits, c.symmetries, c.perimeter));
   }
-  if (c.lifted == nullptr) return Error{"bfs needs an engine: a grounded task or the lifted engine"};
   return Ptr(std::make_unique<BreadthFirstSearch>(c.task, *c.lifted, c.limits));
 }
 
-Made make_best_first(const SearchSpec& spec, const SearchContext& c, GroundedBestFirstSearch::Kind kind) {
+Made make_best_first(const SearchSpec& spec, const SearchContext& c, BestFirstSearch::Kind kind) {
   auto hs = heuristics_of(spec, c);
   if (!hs) return hs.error();
-  auto search = std::make_unique<GroundedBestFirstSearch>(c.task, *c.grounded, c.limits, kind, std::move(hs.value()[0]),
-                                                          c.symmetries);
+  auto search = std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, kind, std::move(hs.value()[0]));
   for (std::size_t i = 1; i < hs.value().size(); ++i) search->add_heuristic(std::move(hs.value()[i]));
   return Ptr(std::move(search));
 }
 
 // FF's hill-climbing over the goal agenda, falling back on gbfs with h and
-// landmarks, as LAMA.
-Result<std::unique_ptr<GroundedHillClimbing>> make_climbing(const SearchSpec& spec, const SearchContext& c) {
+// landmarks, as LAMA (the agenda and the landmarks: with a grounded task).
+Result<std::unique_ptr<HillClimbing>> make_climbing(const SearchSpec& spec, const SearchContext& c) {
   GroundedTask* g = c.grounded;
   auto hs = heuristics_of(spec, c);
   if (!hs) return hs.error();
   auto again = heuristics_of(spec, c);  // the fallback's own copy
   if (!again) return again.error();
-  using Kind = GroundedBestFirstSearch::Kind;
-  auto fallback = std::make_unique<GroundedBestFirstSearch>(c.task, *g, c.limits, Kind::kGreedy,
-                                                            std::move(again.value()[0]), c.symmetries);
-  if (g->goal_is_ground()) {
+  using Kind = BestFirstSearch::Kind;
+  auto fallback =
+      std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, Kind::kGreedy, std::move(again.value()[0]));
+  const bool landmarks = g != nullptr && g->goal_is_ground();
+  if (landmarks) {
     auto lmcount = std::move(make_heuristic("lmcount", *g).value());
     lmcount->set_stop(c.limits.stop);
     fallback->add_heuristic(std::move(lmcount));
   }
-  auto ehc = std::make_unique<GroundedHillClimbing>(c.task, *g, c.limits, std::move(hs.value()[0]),
-                                                    std::move(fallback), c.symmetries);
-  if (g->goal_is_ground()) {
+  auto ehc = std::make_unique<HillClimbing>(c.task, space_of(c), c.limits, std::move(hs.value()[0]), std::move(fallback));
+  if (landmarks) {
     const std::vector<std::uint64_t> init = g->pack(c.task.initial);
     ehc->set_agenda(landmark_agenda(*g, LandmarkGraph::find(*g, init.data(), c.limits.stop), init.data()));
   }
@@ -82,34 +96,34 @@ Made make_ehc(const SearchSpec& spec, const SearchContext& c) {
 Made make_anytime(const SearchSpec& spec, const SearchContext& c) {
   auto ehc = make_climbing(spec, c);
   if (!ehc) return ehc.error();
-  GroundedTask* g = c.grounded;
   const std::string first = spec.heuristics[0];
-  return Ptr(std::make_unique<AnytimeSearch>(c.task, *g, c.limits, std::move(ehc.value()),
-                                             [g, first]() { return std::move(make_heuristic(first, *g).value()); },
-                                             c.symmetries));
+  // What the later searches are made of: copies of the context's pointers.
+  SearchContext later = c;
+  auto make_h = [later, first]() { return std::move(heuristic_of(first, later).value()); };
+  auto make_space = [later]() { return space_of(later); };
+  return Ptr(std::make_unique<AnytimeSearch>(c.task, c.grounded, c.limits, std::move(ehc.value()), make_h, make_space));
 }
 
 }  // namespace
 
 const std::vector<SearchInfo>& search_registry() {
-  using Kind = GroundedBestFirstSearch::Kind;
+  using Kind = BestFirstSearch::Kind;
   static const std::vector<SearchInfo> r = {
-      {"bfs", "bfs", "breadth-first graph search: complete, optimal in plan length (the default)", false, false, true,
-       false, false, make_bfs},
-      {"paper", "paper", "the tree search of Thiella et al. 2021, section 3, as written (lifted engine)", false, false,
-       true, false, false, make_paper},
-      {"astar", "astar(H())", "A*: shortest plans, with an admissible H (blind, hmax, lmcut)", true, true, true, true,
-       false, [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kAStar); }},
+      {"bfs", "bfs", "breadth-first graph search: complete, optimal in plan length (the default)", false, true, false,
+       false, make_bfs},
+      {"paper", "paper", "the tree search of Thiella et al. 2021, section 3, as written (lifted engine)", false, true,
+       false, false, make_paper},
+      {"astar", "astar(H())", "A*: shortest plans, with an admissible H (blind, hmax, lmcut)", true, true, true, false, [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kAStar); }},
       {"gbfs", "gbfs(H())",
        "greedy best-first, lazy evaluation, preferred operators boosted on progress (as LAMA's first search)", true,
-       true, false, false, false,
+       false, false, false,
        [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kGreedy); }},
       {"ehc", "ehc(H())",
        "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount()) when it gets stuck",
-       true, true, false, false, false, make_ehc},
+       true, false, false, false, make_ehc},
       {"anytime", "anytime(H())",
        "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1) for shorter plans until the time limit", true,
-       true, false, false, true, make_anytime},
+       false, false, true, make_anytime},
   };
   return r;
 }
@@ -203,9 +217,10 @@ Result<SearchSpec> parse_search(std::string_view text) {
 
 Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& c) {
   if (Status checked = check_search(spec); !checked) return checked.error();
-  const SearchInfo& info = search_info(spec.algorithm);
-  if (info.grounded_only && c.grounded == nullptr) return Error{spec.algorithm + " runs on the grounded engine only"};
-  return info.make(spec, c);
+  if (c.lifted == nullptr && (c.grounded == nullptr || c.on_lifted || spec.algorithm == "paper")) {
+    return Error{spec.algorithm + " on the lifted engine needs its successor generator"};
+  }
+  return search_info(spec.algorithm).make(spec, c);
 }
 
 std::string search_help() {

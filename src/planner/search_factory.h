@@ -32,7 +32,6 @@ struct SearchInfo {
   std::string syntax;       // "astar(H())"
   std::string description;  // for --help
   bool takes_heuristic;
-  bool grounded_only;
   bool optimal;             // its plans are shortest (astar: with an admissible heuristic)
   bool needs_admissible;    // refuses a heuristic that is not admissible (astar)
   bool anytime;             // improves its own plan until the time limit
@@ -63,15 +62,22 @@ Status check_search(const SearchSpec& spec);
 // What an alias stands for; an error for an unknown alias.
 Result<std::string> expand_alias(std::string_view alias);
 
+// The engine a search runs on: the grounded one (states of `grounded`), or
+// the lifted one (`lifted`: the matcher runs the actions' QueryLinks on each
+// state) when there is no grounded task or `on_lifted` asks for it. A
+// heuristic search on the lifted engine takes its heuristics from the
+// grounded task where there is one, else from the goal alone (blind,
+// goalcount).
 struct SearchContext {
   const Task& task;
-  GroundedTask* grounded;              // null: only the lifted engine
-  LiftedSuccessorGenerator* lifted;    // the lifted engine: needed without `grounded`, and by paper
-  const ObjectSymmetries* symmetries;  // may be null
+  GroundedTask* grounded;              // null: the domain could not be grounded
+  LiftedSuccessorGenerator* lifted;    // needed on the lifted engine, and by paper
+  const ObjectSymmetries* symmetries;  // may be null (grounded engine only)
   SearchLimits limits;
   // bfs on the grounded engine: the depth of the goal perimeter (0: none;
   // GroundedBreadthFirstSearch::kAutoPerimeter: grown as needed).
   int perimeter = GroundedBreadthFirstSearch::kDefaultPerimeter;
+  bool on_lifted = false;  // the lifted engine even with a grounded task
 };
 Result<std::unique_ptr<SearchAlgorithm>> make_search(const SearchSpec& spec, const SearchContext& context);
 

@@ -1,4 +1,8 @@
-// The blind heuristic: 0 at the goal, 1 elsewhere (admissible).
+// The heuristics that read only the goal's facts: blind (0 at the goal, 1
+// elsewhere; admissible) and goal count (the goal facts not yet as the goal
+// wants them; not admissible, since an action may settle several). Both run
+// on a grounded task's states and, without a grounding, on the lifted
+// engine's (GoalFacts).
 #pragma once
 
 #include <memory>
@@ -7,7 +11,7 @@
 
 namespace atomplan::planner {
 
-// The blind heuristic for `task`.
-std::unique_ptr<Heuristic> make_blind(const GroundedTask& task);
+std::unique_ptr<Heuristic> make_blind(const GoalFacts& goal);
+std::unique_ptr<Heuristic> make_goal_count(const GoalFacts& goal);
 
 }  // namespace atomplan::planner

@@ -7,14 +7,14 @@
 
 namespace atomplan::planner {
 
-AnytimeSearch::AnytimeSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                             std::unique_ptr<SearchAlgorithm> first, HeuristicMaker make_h,
-                             const ObjectSymmetries* symmetries, std::vector<int> weights)
+AnytimeSearch::AnytimeSearch(const Task& task, GroundedTask* grounded, SearchLimits limits,
+                             std::unique_ptr<SearchAlgorithm> first, HeuristicMaker make_h, SpaceMaker make_space,
+                             std::vector<int> weights)
     : SearchAlgorithm(task, limits),
       gt_(grounded),
       current_(std::move(first)),
       make_h_(std::move(make_h)),
-      symmetries_(symmetries),
+      make_space_(std::move(make_space)),
       weights_(std::move(weights)) {}
 
 SearchStatus AnytimeSearch::step() {
@@ -26,7 +26,7 @@ SearchStatus AnytimeSearch::step() {
   done_.generated = stats_.generated;
   done_.states = stats_.states;
   if (s == SearchStatus::kSolved && (plan_.empty() || current_->plan().size() < plan_.size())) {
-    plan_ = shorten_plan(gt_, task_, current_->plan());  // a tighter bound for the next search
+    plan_ = gt_ ? shorten_plan(*gt_, task_, current_->plan()) : current_->plan();  // a tighter bound for the next
     ++improvements_;
     if (on_plan_) on_plan_(plan_, stats_);
   } else if (plan_.empty()) {
@@ -34,8 +34,7 @@ SearchStatus AnytimeSearch::step() {
   }
   current_.reset();
   if (next_weight_ >= weights_.size() || plan_.size() <= 1) return SearchStatus::kSolved;
-  auto next = std::make_unique<GroundedBestFirstSearch>(task_, gt_, limits_, GroundedBestFirstSearch::Kind::kAStar,
-                                                        make_h_(), symmetries_);
+  auto next = std::make_unique<BestFirstSearch>(task_, make_space_(), limits_, BestFirstSearch::Kind::kAStar, make_h_());
   next->set_weight(weights_[next_weight_++]);
   next->set_bound(static_cast<std::uint32_t>(plan_.size()));
   current_ = std::move(next);

@@ -8,19 +8,22 @@
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
 #include "planner/search/search_algorithm.h"
-#include "planner/symmetry.h"
+#include "planner/search/state_space.h"
 
 namespace atomplan::planner {
 
 // An anytime search, as LAMA: a first plan from `first`, then weighted A*
 // searches (weights 5, 3, 2, 1 by default) that look only for shorter plans,
 // until the last one ends or a limit is reached; the best plan is kept and
-// reported through on_plan as it improves.
+// reported through on_plan as it improves. Each weighted A* runs on a new
+// space from `make_space`; with a grounded task, each better plan is first
+// shortened on it (plan_shortening.h), a tighter bound for the next search.
 class AnytimeSearch : public SearchAlgorithm {
  public:
   using HeuristicMaker = std::function<std::unique_ptr<Heuristic>()>;
-  AnytimeSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<SearchAlgorithm> first,
-                HeuristicMaker make_h, const ObjectSymmetries* symmetries, std::vector<int> weights = {5, 3, 2, 1});
+  using SpaceMaker = std::function<std::unique_ptr<StateSpace>()>;
+  AnytimeSearch(const Task& task, GroundedTask* grounded, SearchLimits limits, std::unique_ptr<SearchAlgorithm> first,
+                HeuristicMaker make_h, SpaceMaker make_space, std::vector<int> weights = {5, 3, 2, 1});
   void set_on_plan(std::function<void(const std::vector<Transition>&, const SearchStatistics&)> f) {
     on_plan_ = std::move(f);
   }
@@ -32,10 +35,10 @@ class AnytimeSearch : public SearchAlgorithm {
   SearchStatus at_limit(SearchStatus limit) override { return plan_.empty() ? limit : SearchStatus::kSolved; }
 
  private:
-  GroundedTask& gt_;
+  GroundedTask* gt_;
   std::unique_ptr<SearchAlgorithm> current_;
   HeuristicMaker make_h_;
-  const ObjectSymmetries* symmetries_;
+  SpaceMaker make_space_;
   std::vector<int> weights_;
   std::size_t next_weight_ = 0;
   SearchStatistics done_;  // of the searches that ended

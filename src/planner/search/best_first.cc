@@ -4,34 +4,35 @@
 
 namespace atomplan::planner {
 
-GroundedBestFirstSearch::GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                                                 Kind kind, std::unique_ptr<Heuristic> h,
-                                                 const ObjectSymmetries* symmetries)
-    : SearchAlgorithm(task, limits), gt_(grounded), kind_(kind), states_(grounded.words(), symmetries) {
+BestFirstSearch::BestFirstSearch(const Task& task, std::unique_ptr<StateSpace> space, SearchLimits limits, Kind kind,
+                                 std::unique_ptr<Heuristic> h)
+    : SearchAlgorithm(task, limits), space_(std::move(space)), kind_(kind) {
   hs_.push_back(std::move(h));
 }
 
-void GroundedBestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, int h) {
+BestFirstSearch::BestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, Kind kind,
+                                 std::unique_ptr<Heuristic> h, const ObjectSymmetries* symmetries)
+    : BestFirstSearch(task, std::make_unique<GroundedSpace>(task, grounded, symmetries), limits, kind, std::move(h)) {}
+
+void BestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, int h) {
   int key = kind_ == Kind::kAStar ? static_cast<int>(g) + weight_ * h : h;
   q.push(Entry{key, h, g, id});
 }
 
-SearchStatus GroundedBestFirstSearch::step() {
+SearchStatus BestFirstSearch::step() {
   if (kind_ == Kind::kGreedy) return greedy_step();
   Heuristic& h0 = *hs_[0];
   if (!started_) {
     started_ = true;
     hs_.resize(1);
     queues_.resize(1);
-    std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
-    std::copy(init.begin(), init.end(), states_.scratch());
-    states_.insert(0, 0);
+    space_->start();
     stats_.states = 1;
-    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
+    if (!space_->goal_reachable()) return SearchStatus::kUnsolvable;
     for (auto& h : hs_) {
-      if (h->path_dependent()) h->on_initial(0, states_.bits(0));
+      if (h->path_dependent()) h->on_initial(0, space_->facts(0));
     }
-    int h = h0.compute_for(0, states_.bits(0));
+    int h = h0.compute_for(0, space_->facts(0));
     ++stats_.evaluated;
     if (h == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
     stats_.best_h = h;
@@ -46,19 +47,19 @@ SearchStatus GroundedBestFirstSearch::step() {
   q.pop();
   if (closed_[e.id] || e.g != g_of_[e.id]) return SearchStatus::kInProgress;  // stale entry
   closed_[e.id] = 1;
-  if (gt_.is_goal(states_.bits(e.id))) {
-    plan_ = states_.path(e.id, gt_);
+  if (space_->is_goal(e.id)) {
+    plan_ = space_->path(e.id);
     return SearchStatus::kSolved;
   }
   ++stats_.expanded;
-  gt_.applicable_operators(states_.bits(e.id), applicable_);
+  space_->applicable(e.id, applicable_);
   const std::vector<std::uint32_t> ops = applicable_;
   for (std::uint32_t o : ops) {
     ++stats_.generated;
-    gt_.apply(o, states_.bits(e.id), states_.scratch());
     const std::uint32_t g = e.g + 1;
     if (g >= bound_) continue;
-    auto [sid, fresh] = states_.insert(e.id, o);
+    space_->generate(e.id, o);
+    auto [sid, fresh] = space_->insert_pending(e.id, o);
     if (fresh) {
       g_of_.push_back(g);
       closed_.push_back(0);
@@ -71,10 +72,10 @@ SearchStatus GroundedBestFirstSearch::step() {
       if (g < g_of_[sid]) {
         g_of_[sid] = g;
         closed_[sid] = 0;
-        states_.set_parent(sid, e.id, o);
+        space_->set_parent(sid, e.id, o);
         int h = h_of_[sid];  // h depends on the state alone: computed once
         if (h < 0) {
-          h = h0.compute_for(sid, states_.bits(sid));
+          h = h0.compute_for(sid, space_->facts(sid));
           ++stats_.evaluated;
           h_of_[sid] = h;
         }
@@ -83,7 +84,7 @@ SearchStatus GroundedBestFirstSearch::step() {
       continue;
     }
     ++stats_.states;
-    int h = h0.compute_child(e.id, o, sid, states_.bits(sid));
+    int h = h0.compute_child(e.id, o, sid, space_->facts(sid));
     ++stats_.evaluated;
     h_of_[sid] = h;
     if (h == Heuristic::kInfinity || (h0.admissible() && g + static_cast<std::uint32_t>(h) >= bound_)) {
@@ -104,18 +105,18 @@ SearchStatus GroundedBestFirstSearch::step() {
 // list, so that only expanded states are stored (on 100 blocks, a state is
 // 1.3 KB and an expansion has ~20 successors). A goal is still seen when it
 // is generated.
-void GroundedBestFirstSearch::push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h) {
+void BestFirstSearch::push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h) {
   q.push(Entry{h, h, g, parent, op});
 }
 
-std::size_t GroundedBestFirstSearch::memory_bytes() const {
-  std::size_t b = states_.bytes() + g_of_.capacity() * 12;
+std::size_t BestFirstSearch::memory_bytes() const {
+  std::size_t b = space_->bytes() + g_of_.capacity() * 12;
   for (const auto& h : hs_) b += h->bytes();
   for (const Queue& q : queues_) b += q.size() * sizeof(Entry);
   return b;
 }
 
-SearchStatus GroundedBestFirstSearch::greedy_step() {
+SearchStatus BestFirstSearch::greedy_step() {
   std::uint32_t id = 0, g = 0;
   if (!started_) {
     started_ = true;
@@ -123,14 +124,12 @@ SearchStatus GroundedBestFirstSearch::greedy_step() {
     priority_.assign(queues_.size(), 0);
     best_.assign(hs_.size(), Heuristic::kInfinity);
     h_values_.resize(hs_.size());
-    std::vector<std::uint64_t> init = start_.empty() ? gt_.pack(task_.initial) : start_;
-    std::copy(init.begin(), init.end(), states_.scratch());
-    states_.insert(0, 0);
+    space_->start();
     stats_.states = 1;
-    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
-    if (gt_.is_goal(states_.bits(0))) return SearchStatus::kSolved;
+    if (!space_->goal_reachable()) return SearchStatus::kUnsolvable;
+    if (space_->is_goal(0)) return SearchStatus::kSolved;
     for (auto& h : hs_) {
-      if (h->path_dependent()) h->on_initial(0, states_.bits(0));
+      if (h->path_dependent()) h->on_initial(0, space_->facts(0));
     }
   } else {
     // Alternate between the lists as Fast Downward does: take from the one
@@ -143,17 +142,17 @@ SearchStatus GroundedBestFirstSearch::greedy_step() {
     ++priority_[qi];
     const Entry e = queues_[qi].top();
     queues_[qi].pop();
-    gt_.apply(e.op, states_.bits(e.id), states_.scratch());
-    auto [sid, fresh] = states_.insert(e.id, e.op);
+    space_->generate(e.id, e.op);
+    auto [sid, fresh] = space_->insert_pending(e.id, e.op);
     if (!fresh) return SearchStatus::kInProgress;  // reached before: expanded, or a dead end
     ++stats_.states;
     id = sid;
     g = e.g;
     for (auto& h : hs_) {
-      if (h->path_dependent()) h->on_reach(e.id, id, true, states_.bits(id));
+      if (h->path_dependent()) h->on_reach(e.id, id, true, space_->facts(id));
     }
   }
-  const std::uint64_t* bits = states_.bits(id);
+  const std::uint64_t* bits = space_->facts(id);
   bool progress = false;
   preferred_.clear();
   for (std::size_t i = 0; i < hs_.size(); ++i) {
@@ -178,14 +177,14 @@ SearchStatus GroundedBestFirstSearch::greedy_step() {
   std::sort(preferred_.begin(), preferred_.end());
   ++stats_.expanded;
   if (g + 1 >= bound_) return SearchStatus::kInProgress;  // no successor can beat the bound
-  gt_.applicable_operators(bits, applicable_);
+  space_->applicable(id, applicable_);
   for (std::uint32_t o : applicable_) {
     ++stats_.generated;
-    gt_.apply(o, states_.bits(id), states_.scratch());
-    if (gt_.is_goal(states_.scratch())) {
-      const std::uint32_t sid = states_.insert(id, o).first;
+    space_->generate(id, o);
+    if (space_->pending_is_goal()) {
+      const std::uint32_t sid = space_->insert_pending(id, o).first;
       ++stats_.states;
-      plan_ = states_.path(sid, gt_);
+      plan_ = space_->path(sid);
       return SearchStatus::kSolved;
     }
     const bool is_preferred = std::binary_search(preferred_.begin(), preferred_.end(), o);

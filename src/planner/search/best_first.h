@@ -1,4 +1,5 @@
-// GroundedBestFirstSearch: A*, weighted A* and greedy best-first search.
+// BestFirstSearch: A*, weighted A* and greedy best-first search, on any
+// StateSpace (the grounded engine, the lifted one, a toy model).
 #pragma once
 
 #include <cstdint>
@@ -9,13 +10,13 @@
 
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
-#include "planner/search/packed_states.h"
 #include "planner/search/search_algorithm.h"
+#include "planner/search/state_space.h"
 #include "planner/symmetry.h"
 
 namespace atomplan::planner {
 
-// Best-first search on packed states with a heuristic: A* (f = g + h, the
+// Best-first search with a heuristic: A* (f = g + h, the
 // goal tested at expansion; optimal with an admissible h: a closed state
 // reached by a shorter path is reopened, since LM-cut is not consistent) or
 // greedy best-first (h alone, lazy as LAMA's: successors wait under their
@@ -23,17 +24,18 @@ namespace atomplan::planner {
 // only expanded states are stored; the goal is tested when a state is
 // generated; with preferred operators, which h_FF gives, their successors
 // also go to a second open list that is taken from in turn).
-class GroundedBestFirstSearch : public SearchAlgorithm {
+class BestFirstSearch : public SearchAlgorithm {
  public:
   enum class Kind { kAStar, kGreedy };
-  GroundedBestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, Kind kind,
-                          std::unique_ptr<Heuristic> h, const ObjectSymmetries* symmetries = nullptr);
+  BestFirstSearch(const Task& task, std::unique_ptr<StateSpace> space, SearchLimits limits, Kind kind,
+                  std::unique_ptr<Heuristic> h);
+  // On the grounded engine (a GroundedSpace of `grounded`).
+  BestFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, Kind kind,
+                  std::unique_ptr<Heuristic> h, const ObjectSymmetries* symmetries = nullptr);
   // A*: f = g + weight * h (weighted A* for weight > 1).
   void set_weight(int weight) { weight_ = weight; }
   // Only plans shorter than `bound` steps: longer paths are pruned.
   void set_bound(std::uint32_t bound) { bound_ = bound; }
-  // Search from this packed state instead of the initial one.
-  void set_start(std::vector<std::uint64_t> start) { start_ = std::move(start); }
   // Greedy search: one more heuristic, with open lists of its own that the
   // search alternates with (as LAMA alternates h_FF and landmarks).
   void add_heuristic(std::unique_ptr<Heuristic> h) { hs_.push_back(std::move(h)); }
@@ -60,13 +62,11 @@ class GroundedBestFirstSearch : public SearchAlgorithm {
   void push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h);
   SearchStatus greedy_step();
 
-  GroundedTask& gt_;
+  std::unique_ptr<StateSpace> space_;
   Kind kind_;
   int weight_ = 1;
   std::uint32_t bound_ = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint64_t> start_;
   std::vector<std::unique_ptr<Heuristic>> hs_;  // hs_[0] is the search's; greedy search may have more
-  PackedStates states_;
   std::vector<std::uint32_t> g_of_;
   std::vector<int> h_of_;  // A*: each state's h (-1: not computed)
   std::vector<char> closed_;

@@ -8,30 +8,30 @@ namespace atomplan::planner {
 using Clock = std::chrono::steady_clock;
 
 
-GroundedHillClimbing::GroundedHillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits,
-                                           std::unique_ptr<Heuristic> h, std::unique_ptr<SearchAlgorithm> fallback,
-                                           const ObjectSymmetries* symmetries)
-    : SearchAlgorithm(task, limits),
-      gt_(grounded),
-      h_(std::move(h)),
-      symmetries_(symmetries),
-      fallback_(std::move(fallback)) {}
+HillClimbing::HillClimbing(const Task& task, std::unique_ptr<StateSpace> space, SearchLimits limits,
+                           std::unique_ptr<Heuristic> h, std::unique_ptr<SearchAlgorithm> fallback)
+    : SearchAlgorithm(task, limits), start_(std::move(space)), h_(std::move(h)), fallback_(std::move(fallback)) {}
 
-std::size_t GroundedHillClimbing::memory_bytes() const {
+HillClimbing::HillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<Heuristic> h,
+                           std::unique_ptr<SearchAlgorithm> fallback, const ObjectSymmetries* symmetries)
+    : HillClimbing(task, std::make_unique<GroundedSpace>(task, grounded, symmetries), limits, std::move(h),
+                   std::move(fallback)) {}
+
+std::size_t HillClimbing::memory_bytes() const {
   if (falling_back_) return fallback_->memory();
   std::size_t b = phase_ ? phase_->bytes() : 0;
   for (const auto& v : helpful_) b += v.capacity() * sizeof(std::uint32_t) + sizeof(v);
   return b;
 }
 
-void GroundedHillClimbing::set_agenda(std::vector<std::vector<std::uint32_t>> agenda) {
+void HillClimbing::set_agenda(std::vector<std::vector<std::uint32_t>> agenda) {
   Agenda a;
   a.landmarks.resize(agenda.size());
   a.goals = std::move(agenda);
   set_agenda(std::move(a));
 }
 
-void GroundedHillClimbing::set_agenda(Agenda agenda) {
+void HillClimbing::set_agenda(Agenda agenda) {
   agenda_.clear();
   agenda_landmarks_.clear();
   pending_.clear();
@@ -46,39 +46,41 @@ void GroundedHillClimbing::set_agenda(Agenda agenda) {
   pending_ = agenda_landmarks_[0];
 }
 
-bool GroundedHillClimbing::at_current_goal(const std::uint64_t* bits) {
+bool HillClimbing::at_current_goal(std::uint32_t id) {
   if (!pending_.empty()) return false;
-  if (agenda_.empty() || entry_ + 1 == agenda_.size()) return gt_.is_goal(bits);
+  if (agenda_.empty() || entry_ + 1 == agenda_.size()) return phase_->is_goal(id);
+  const std::uint64_t* bits = phase_->facts(id);
   return std::all_of(subgoal_.begin(), subgoal_.end(),
                      [&](std::uint32_t f) { return GroundedTask::holds(bits, f); });
 }
 
-void GroundedHillClimbing::note_reached(std::uint32_t sid) {
-  reached_.resize(gt_.words(), 0);
+void HillClimbing::note_reached(std::uint32_t sid) {
+  reached_.resize(phase_->words(), 0);
   for (std::uint32_t s = sid;; s = phase_->parent(s)) {
-    const std::uint64_t* b = phase_->bits(s);
+    const std::uint64_t* b = phase_->facts(s);
     for (std::size_t w = 0; w < reached_.size(); ++w) reached_[w] |= b[w];
     if (s == 0) break;
   }
 }
 
-bool GroundedHillClimbing::reaches_pending(const std::uint64_t* bits) const {
+bool HillClimbing::reaches_pending(const std::uint64_t* bits) const {
   return std::any_of(pending_.begin(), pending_.end(), [&](std::uint32_t f) { return GroundedTask::holds(bits, f); });
 }
 
-void GroundedHillClimbing::aim() {
+void HillClimbing::aim() {
   std::vector<std::uint32_t> goal = subgoal_;
   goal.insert(goal.end(), pending_.begin(), pending_.end());
   h_->set_goal(goal);
 }
 
-bool GroundedHillClimbing::advance_agenda(const std::uint64_t* bits) {
+bool HillClimbing::advance_agenda(std::uint32_t id) {
+  const std::uint64_t* bits = phase_->facts(id);
   auto holds = [&](std::uint32_t f) { return GroundedTask::holds(bits, f); };
   if (reaches_pending(bits)) {  // reached once: no longer aimed at
     pending_.erase(std::remove_if(pending_.begin(), pending_.end(), holds), pending_.end());
     aim();
   }
-  while (at_current_goal(bits)) {
+  while (at_current_goal(id)) {
     if (agenda_.empty() || entry_ + 1 == agenda_.size()) return true;
     ++entry_;
     subgoal_.insert(subgoal_.end(), agenda_[entry_].begin(), agenda_[entry_].end());
@@ -91,11 +93,10 @@ bool GroundedHillClimbing::advance_agenda(const std::uint64_t* bits) {
   return false;
 }
 
-void GroundedHillClimbing::start_phase(const std::uint64_t* root) {
-  std::vector<std::uint64_t> copy(root, root + gt_.words());
-  phase_ = std::make_unique<PackedStates>(gt_.words(), symmetries_);
-  std::copy(copy.begin(), copy.end(), phase_->scratch());
-  phase_->insert(0, 0);
+void HillClimbing::start_phase(StateSpace& from, std::uint32_t root) {
+  std::unique_ptr<StateSpace> next = from.fork(root);
+  next->start();
+  phase_ = std::move(next);
   helpful_.assign(1, h_->preferred());
   phase_h_.assign(1, best_h_);
   plateau_ = {};
@@ -104,7 +105,7 @@ void GroundedHillClimbing::start_phase(const std::uint64_t* root) {
   next_ = 0;
 }
 
-SearchStatus GroundedHillClimbing::step() {
+SearchStatus HillClimbing::step() {
   if (falling_back_) {
     SearchStatus s = fallback_->advance();
     combine_statistics(before_fallback_, fallback_->statistics());
@@ -121,15 +122,18 @@ SearchStatus GroundedHillClimbing::step() {
   };
   if (!started_) {
     started_ = true;
-    std::vector<std::uint64_t> init = gt_.pack(task_.initial);
-    if (!gt_.goal_reachable()) return SearchStatus::kUnsolvable;
-    reached_ = init;
-    if (advance_agenda(init.data())) return SearchStatus::kSolved;
-    best_h_ = h_->compute(init.data());
+    start_->start();
+    if (!start_->goal_reachable()) return SearchStatus::kUnsolvable;
+    start_phase(*start_, 0);
+    const std::uint64_t* init = phase_->facts(0);
+    reached_.assign(init, init + phase_->words());
+    if (advance_agenda(0)) return SearchStatus::kSolved;
+    best_h_ = h_->compute(phase_->facts(0));
     if (best_h_ == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
     stats_.best_h = best_h_;
     stats_.states = 1;
-    start_phase(init.data());
+    helpful_.assign(1, h_->preferred());
+    phase_h_.assign(1, best_h_);
   }
   if (next_ > kPhaseBudget && !on_plateau_) {  // a wide plateau: best-first from here
     on_plateau_ = true;
@@ -146,9 +150,8 @@ SearchStatus GroundedHillClimbing::step() {
   if (!on_plateau_ && next_ >= phase_->size()) {
     if (all_operators_) return fall_back();  // stuck: no better state reachable from here
     all_operators_ = true;                   // retry the phase with every operator
-    std::vector<std::uint64_t> root(phase_->bits(0), phase_->bits(0) + gt_.words());
-    h_->compute(root.data());
-    start_phase(root.data());
+    h_->compute(phase_->facts(0));
+    start_phase(*phase_, 0);
   }
   std::uint32_t id = 0;
   if (on_plateau_) {
@@ -159,7 +162,7 @@ SearchStatus GroundedHillClimbing::step() {
     id = static_cast<std::uint32_t>(next_++);
   }
   ++stats_.expanded;
-  gt_.applicable_operators(phase_->bits(id), applicable_);
+  phase_->applicable(id, applicable_);
   std::vector<std::uint32_t> ops;
   if (all_operators_) {
     ops = applicable_;
@@ -172,31 +175,30 @@ SearchStatus GroundedHillClimbing::step() {
   }
   for (std::uint32_t o : ops) {
     ++stats_.generated;
-    gt_.apply(o, phase_->bits(id), phase_->scratch());
-    auto [sid, fresh] = phase_->insert(id, o);
+    phase_->generate(id, o);
+    auto [sid, fresh] = phase_->insert_pending(id, o);
     if (!fresh) continue;
     ++stats_.states;
-    const std::uint64_t* bits = phase_->bits(sid);
-    const bool goal = reaches_pending(bits) || at_current_goal(bits);  // the aim, or a step of it
+    const std::uint64_t* bits = phase_->facts(sid);
+    const bool goal = reaches_pending(bits) || at_current_goal(sid);  // the aim, or a step of it
     int h = goal ? 0 : h_->compute(bits);
     helpful_.push_back(h_->preferred());
     phase_h_.push_back(h);
     if (h == Heuristic::kInfinity) continue;
     if (on_plateau_) plateau_.emplace(h, sid);
     if (goal || h < best_h_) {  // better: the path joins the plan and a new phase starts here
-      std::vector<Transition> path = phase_->path(sid, gt_);
+      std::vector<Transition> path = phase_->path(sid);
       plan_.insert(plan_.end(), path.begin(), path.end());
       note_reached(sid);
       if (goal) {
-        if (advance_agenda(bits)) return SearchStatus::kSolved;
+        if (advance_agenda(sid)) return SearchStatus::kSolved;
         h = h_->compute(bits);  // towards the agenda's next entry
         if (h == Heuristic::kInfinity) return fall_back();
       }
       best_h_ = h;
       stats_.best_h = h;
       all_operators_ = false;
-      std::vector<std::uint64_t> root(bits, bits + gt_.words());
-      start_phase(root.data());
+      start_phase(*phase_, sid);
       return SearchStatus::kInProgress;
     }
   }

@@ -1,4 +1,5 @@
-// GroundedHillClimbing: FF's enforced hill-climbing over a goal agenda.
+// HillClimbing: FF's enforced hill-climbing over a goal agenda, on any
+// StateSpace.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +11,8 @@
 #include "planner/goal_agenda.h"
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
-#include "planner/search/packed_states.h"
 #include "planner/search/search_algorithm.h"
+#include "planner/search/state_space.h"
 #include "planner/symmetry.h"
 
 namespace atomplan::planner {
@@ -24,10 +25,17 @@ namespace atomplan::planner {
 // expansions (a wide plateau), the given complete search (a greedy
 // best-first search) takes over from the initial state: complete, fast where
 // h_FF guides well, and with short plans.
-class GroundedHillClimbing : public SearchAlgorithm {
+//
+// A phase's states live in a space forked from the current state (the
+// space given holds the start alone). The goal agenda's goals and landmarks
+// are facts of the heuristics' task (facts() of the space).
+class HillClimbing : public SearchAlgorithm {
  public:
-  GroundedHillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<Heuristic> h,
-                       std::unique_ptr<SearchAlgorithm> fallback, const ObjectSymmetries* symmetries = nullptr);
+  HillClimbing(const Task& task, std::unique_ptr<StateSpace> space, SearchLimits limits,
+               std::unique_ptr<Heuristic> h, std::unique_ptr<SearchAlgorithm> fallback);
+  // On the grounded engine (a GroundedSpace of `grounded`).
+  HillClimbing(const Task& task, GroundedTask& grounded, SearchLimits limits, std::unique_ptr<Heuristic> h,
+               std::unique_ptr<SearchAlgorithm> fallback, const ObjectSymmetries* symmetries = nullptr);
   bool fell_back() const { return falling_back_; }
   // Climb towards the first entry of a goal agenda (goal_agenda.h), then
   // the first two, and so on; ignored if the heuristic cannot take goals.
@@ -43,24 +51,24 @@ class GroundedHillClimbing : public SearchAlgorithm {
   std::size_t memory_bytes() const override;
 
  private:
-  void start_phase(const std::uint64_t* root);
-  // Whether `bits` is at the current goal: the agenda's prefix (its entry's
-  // landmarks all reached), or the task's goal.
-  bool at_current_goal(const std::uint64_t* bits);
+  // A new phase from state `root` of `from` (whose space it replaces).
+  void start_phase(StateSpace& from, std::uint32_t root);
+  // Whether phase state `id` is at the current goal: the agenda's prefix
+  // (its entry's landmarks all reached), or the task's goal.
+  bool at_current_goal(std::uint32_t id);
   // The facts of the states on a path just added to the plan (and of `bits`).
   void note_reached(std::uint32_t sid);
   // Whether `bits` reaches a landmark of the entry not reached yet.
   bool reaches_pending(const std::uint64_t* bits) const;
   // The heuristic's goal: the entries' goals and the landmarks still pending.
   void aim();
-  // Moves on through the agenda while `bits` is at its current goal; true
-  // when `bits` is at the task's goal.
-  bool advance_agenda(const std::uint64_t* bits);
+  // Moves on through the agenda while phase state `id` is at its current
+  // goal; true when it is at the task's goal.
+  bool advance_agenda(std::uint32_t id);
 
-  GroundedTask& gt_;
+  std::unique_ptr<StateSpace> start_;                // the start alone
   std::unique_ptr<Heuristic> h_;
-  const ObjectSymmetries* symmetries_;
-  std::unique_ptr<PackedStates> phase_;              // this phase's states, from its root
+  std::unique_ptr<StateSpace> phase_;                // this phase's states, from its root
   std::vector<std::vector<std::uint32_t>> helpful_;  // per phase state
   std::vector<int> phase_h_;                         // per phase state: its h
   // A plateau wider than the budget: the phase goes on best-first (lowest h,

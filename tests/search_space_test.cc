@@ -1,0 +1,347 @@
+// The heuristic searches on the one successor interface (StateSpace): on toy
+// models (explicit graphs with a heuristic table), where what each algorithm
+// must do can be seen by hand, and on the lifted engine against the grounded
+// one.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "pddl/pddl.h"
+#include "planner/planner.h"
+#include "planner/search.h"
+#include "planner/validate.h"
+
+namespace atomplan::planner {
+namespace {
+
+// A graph as a state space: states are nodes, operator e is edge e (its
+// transition: action e, no values); facts() of a node has the bit of its
+// node alone, so a heuristic can read which node it is given.
+class Graph : public StateSpace {
+ public:
+  Graph(int nodes, std::vector<std::pair<int, int>> edges, std::vector<int> goals, int from = 0)
+      : nodes_(nodes), edges_(std::move(edges)), goals_(std::move(goals)), from_(from) {}
+  void start() override {
+    if (node_.empty()) add(from_, 0, 0);
+  }
+  std::size_t size() const override { return node_.size(); }
+  std::size_t words() const override { return static_cast<std::size_t>(nodes_ + 63) / 64; }
+  const std::uint64_t* facts(std::uint32_t id) override { return bits_[id].data(); }
+  bool is_goal(std::uint32_t id) override { return goal(node_[id]); }
+  void applicable(std::uint32_t id, std::vector<std::uint32_t>& out) override {
+    out.clear();
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (edges_[e].first == node_[id]) out.push_back(e);
+    }
+  }
+  void generate(std::uint32_t, std::uint32_t op) override { pending_ = edges_[op].second; }
+  bool pending_is_goal() override { return goal(pending_); }
+  std::pair<std::uint32_t, bool> insert_pending(std::uint32_t parent, std::uint32_t op) override {
+    auto it = id_.find(pending_);
+    if (it != id_.end()) return {it->second, false};
+    return {add(pending_, parent, op), true};
+  }
+  std::uint32_t parent(std::uint32_t id) const override { return link_[id].first; }
+  void set_parent(std::uint32_t id, std::uint32_t parent, std::uint32_t op) override { link_[id] = {parent, op}; }
+  std::vector<Transition> path(std::uint32_t id) const override {
+    std::vector<Transition> p;
+    for (; id != 0; id = link_[id].first) p.insert(p.begin(), Transition{static_cast<int>(link_[id].second), {}});
+    return p;
+  }
+  std::unique_ptr<StateSpace> fork(std::uint32_t id) override {
+    ++forks;
+    return std::make_unique<Graph>(nodes_, edges_, goals_, node_[id]);
+  }
+  std::size_t bytes() const override { return node_.size() * 64; }
+
+  // The nodes a plan of edges visits from node `from`.
+  std::vector<int> walk(const std::vector<Transition>& plan, int from = 0) const {
+    std::vector<int> at{from};
+    for (const Transition& t : plan) {
+      const auto& e = edges_[static_cast<std::size_t>(t.action)];
+      EXPECT_EQ(e.first, at.back()) << "edge " << t.action << " does not leave node " << at.back();
+      at.push_back(e.second);
+    }
+    return at;
+  }
+  static inline int forks = 0;
+
+ private:
+  bool goal(int n) const { return std::find(goals_.begin(), goals_.end(), n) != goals_.end(); }
+  std::uint32_t add(int n, std::uint32_t parent, std::uint32_t op) {
+    const auto id = static_cast<std::uint32_t>(node_.size());
+    node_.push_back(n);
+    link_.emplace_back(parent, op);
+    bits_.emplace_back(words(), 0);
+    bits_.back()[static_cast<std::size_t>(n) / 64] |= std::uint64_t{1} << (n % 64);
+    id_[n] = id;
+    return id;
+  }
+  int nodes_;
+  std::vector<std::pair<int, int>> edges_;
+  std::vector<int> goals_;
+  int from_;
+  std::vector<int> node_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> link_;
+  std::vector<std::vector<std::uint64_t>> bits_;
+  std::map<int, std::uint32_t> id_;
+  int pending_ = 0;
+};
+
+// h by node from a table (kInfinity: a dead end); preferred operators by node.
+class Table : public Heuristic {
+ public:
+  Table(std::vector<int> h, bool admissible, std::map<int, std::vector<std::uint32_t>> preferred = {})
+      : h_(std::move(h)), admissible_(admissible), preferred_by_node_(std::move(preferred)) {}
+  int compute(const std::uint64_t* s) override {
+    ++calls;
+    const int n = node(s);
+    auto it = preferred_by_node_.find(n);
+    preferred_ = it == preferred_by_node_.end() ? std::vector<std::uint32_t>{} : it->second;
+    return h_[static_cast<std::size_t>(n)];
+  }
+  bool admissible() const override { return admissible_; }
+  int calls = 0;
+
+ private:
+  int node(const std::uint64_t* s) const {
+    for (std::size_t n = 0; n < h_.size(); ++n) {
+      if ((s[n / 64] >> (n % 64)) & 1U) return static_cast<int>(n);
+    }
+    ADD_FAILURE() << "no node bit";
+    return 0;
+  }
+  std::vector<int> h_;
+  bool admissible_;
+  std::map<int, std::vector<std::uint32_t>> preferred_by_node_;
+};
+
+// The toy models' task: an empty knowledge base (the searches count what
+// they add to it against the memory limit), no actions.
+const Task& no_task() {
+  static const Task t = [] {
+    Task empty;
+    empty.kb = std::make_shared<atomspace::AtomSpace>();
+    return empty;
+  }();
+  return t;
+}
+
+using Kind = BestFirstSearch::Kind;
+constexpr int kInf = Heuristic::kInfinity;
+
+// 0 -> 1 -> 4 (goal) is short; 0 -> 2 -> 3 -> 5 -> 4 is long (its edges
+// come first), and looks better to a misleading (inadmissible) h.
+std::unique_ptr<Graph> two_roads() {
+  return std::make_unique<Graph>(6, std::vector<std::pair<int, int>>{{0, 2}, {2, 3}, {3, 5}, {5, 4}, {0, 1}, {1, 4}},
+                                 std::vector<int>{4});
+}
+
+TEST(ToyModel, AStarFindsTheShortestRoadWhereGreedySearchFollowsTheHeuristic) {
+  const std::vector<int> misleading = {3, 3, 1, 1, 0, 1};  // node 1 looks far
+  {
+    BestFirstSearch astar(no_task(), two_roads(), {}, Kind::kAStar, std::make_unique<Table>(
+                                                                          std::vector<int>{2, 1, 1, 1, 0, 1}, true));
+    ASSERT_EQ(astar.run(), SearchStatus::kSolved);
+    EXPECT_EQ(two_roads()->walk(astar.plan()), (std::vector<int>{0, 1, 4}));
+  }
+  BestFirstSearch greedy(no_task(), two_roads(), {}, Kind::kGreedy, std::make_unique<Table>(misleading, false));
+  ASSERT_EQ(greedy.run(), SearchStatus::kSolved);
+  EXPECT_EQ(two_roads()->walk(greedy.plan()), (std::vector<int>{0, 2, 3, 5, 4}));
+  // Weighted A* with w = 5 trusts h as greedy search does; w = 1 does not.
+  BestFirstSearch weighted(no_task(), two_roads(), {}, Kind::kAStar, std::make_unique<Table>(misleading, false));
+  weighted.set_weight(5);
+  ASSERT_EQ(weighted.run(), SearchStatus::kSolved);
+  EXPECT_EQ(weighted.plan().size(), 4U);
+}
+
+TEST(ToyModel, AStarReopensAStateReachedLaterByAShorterPath) {
+  // 0 -> 1 -> 2 -> 3 -> 5 -> 6 (goal) and 0 -> 4 -> 3. h is admissible but
+  // not consistent: h(4) = 3 keeps 4 waiting until 3 has been closed with
+  // g = 3; then 4 reaches 3 with g = 2, and 3 must be opened again for the
+  // plan to be a shortest one.
+  auto space = std::make_unique<Graph>(
+      7, std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 3}, {0, 4}, {4, 3}, {3, 5}, {5, 6}}, std::vector<int>{6});
+  BestFirstSearch astar(no_task(), std::move(space), {}, Kind::kAStar,
+                        std::make_unique<Table>(std::vector<int>{1, 0, 0, 0, 3, 1, 0}, true));
+  ASSERT_EQ(astar.run(), SearchStatus::kSolved);
+  EXPECT_EQ(Graph(7, {{0, 1}, {1, 2}, {2, 3}, {0, 4}, {4, 3}, {3, 5}, {5, 6}}, {6}).walk(astar.plan()),
+            (std::vector<int>{0, 4, 3, 5, 6}));
+  EXPECT_EQ(astar.statistics().expanded, 7);  // 0, 1, 2, 3, 4, 3 again, 5
+}
+
+TEST(ToyModel, NoRoadIsUnsolvableAndADeadEndIsNeverExpanded) {
+  auto closed = std::make_unique<Graph>(3, std::vector<std::pair<int, int>>{{0, 1}, {1, 0}}, std::vector<int>{2});
+  BestFirstSearch astar(no_task(), std::move(closed), {}, Kind::kAStar,
+                        std::make_unique<Table>(std::vector<int>{1, 1, 0}, true));
+  EXPECT_EQ(astar.run(), SearchStatus::kUnsolvable);
+  EXPECT_EQ(astar.statistics().expanded, 2);
+  // Node 2 proven a dead end (h = infinity): the search never expands it.
+  auto roads = two_roads();
+  BestFirstSearch pruned(no_task(), std::move(roads), {}, Kind::kGreedy,
+                         std::make_unique<Table>(std::vector<int>{3, 1, kInf, 1, 0, 1}, false));
+  ASSERT_EQ(pruned.run(), SearchStatus::kSolved);
+  EXPECT_EQ(pruned.plan().size(), 2U);
+  EXPECT_EQ(pruned.statistics().expanded, 2);  // 0 and 1; the goal is seen when generated
+}
+
+TEST(ToyModel, ABoundPrunesLongerPlans) {
+  // Only the long road, 4 steps: a bound of 4 steps finds nothing.
+  auto long_only = std::make_unique<Graph>(
+      6, std::vector<std::pair<int, int>>{{0, 2}, {2, 3}, {3, 5}, {5, 4}}, std::vector<int>{4});
+  BestFirstSearch bounded(no_task(), std::move(long_only), {}, Kind::kAStar,
+                          std::make_unique<Table>(std::vector<int>{0, 0, 0, 0, 0, 0}, true));
+  bounded.set_bound(4);
+  EXPECT_EQ(bounded.run(), SearchStatus::kUnsolvable);
+}
+
+TEST(ToyModel, GreedySearchTakesPreferredOperatorsFirstOnAPlateau) {
+  // A star of 20 dead-end leaves around 0 and one road 0 -> 21 -> 22 (goal),
+  // all with the same h: with the road's edge preferred, the search takes
+  // from the preferred list every other time and expands 0, one leaf and 21;
+  // without, every leaf before 21.
+  std::vector<std::pair<int, int>> edges;
+  for (int leaf = 1; leaf <= 20; ++leaf) edges.emplace_back(0, leaf);
+  edges.emplace_back(0, 21);
+  edges.emplace_back(21, 22);
+  std::vector<int> h(23, 5);
+  h[22] = 0;
+  auto run = [&](bool prefer) {
+    std::map<int, std::vector<std::uint32_t>> preferred;
+    if (prefer) preferred = {{0, {20}}, {21, {21}}};
+    BestFirstSearch s(no_task(), std::make_unique<Graph>(23, edges, std::vector<int>{22}), {}, Kind::kGreedy,
+                      std::make_unique<Table>(h, false, preferred));
+    EXPECT_EQ(s.run(), SearchStatus::kSolved);
+    EXPECT_EQ(s.plan().size(), 2U);
+    return s.statistics().expanded;
+  };
+  EXPECT_EQ(run(true), 3);
+  EXPECT_EQ(run(false), 22);
+}
+
+TEST(ToyModel, HillClimbingClimbsAndFallsBackWhenStuck) {
+  // A ladder 0 -> 1 -> 2 -> 3 (goal), h falling by one a rung, helpful edges
+  // along it: three phases, one step each, no fallback.
+  std::vector<std::pair<int, int>> ladder = {{0, 1}, {1, 2}, {2, 3}, {0, 4}, {4, 0}};
+  auto fallback = [&](std::vector<std::pair<int, int>> edges, std::vector<int> h) {
+    return std::make_unique<BestFirstSearch>(no_task(), std::make_unique<Graph>(5, edges, std::vector<int>{3}),
+                                             SearchLimits{}, Kind::kGreedy, std::make_unique<Table>(h, false));
+  };
+  Graph::forks = 0;
+  HillClimbing climb(no_task(), std::make_unique<Graph>(5, ladder, std::vector<int>{3}), {},
+                     std::make_unique<Table>(std::vector<int>{3, 2, 1, 0, 5}, false,
+                                             std::map<int, std::vector<std::uint32_t>>{{0, {0}}, {1, {1}}, {2, {2}}}),
+                     fallback(ladder, {3, 2, 1, 0, 5}));
+  ASSERT_EQ(climb.run(), SearchStatus::kSolved);
+  EXPECT_FALSE(climb.fell_back());
+  EXPECT_EQ(Graph(5, ladder, {3}).walk(climb.plan()), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(Graph::forks, 3);  // a phase from the start, then from 1 and from 2
+
+  // A trap: from 0 the only better state is 1 (h = 1), a dead end with no
+  // way on; the climb is stuck there and the complete search takes over
+  // from the start, through 4.
+  std::vector<std::pair<int, int>> trap = {{0, 1}, {0, 4}, {4, 3}};
+  HillClimbing stuck(no_task(), std::make_unique<Graph>(5, trap, std::vector<int>{3}), {},
+                     std::make_unique<Table>(std::vector<int>{2, 1, 9, 0, 2}, false), fallback(trap, {2, 1, 9, 0, 2}));
+  ASSERT_EQ(stuck.run(), SearchStatus::kSolved);
+  EXPECT_TRUE(stuck.fell_back());
+  EXPECT_EQ(Graph(5, trap, {3}).walk(stuck.plan()), (std::vector<int>{0, 4, 3}));
+}
+
+TEST(ToyModel, AnytimeSearchImprovesItsFirstPlanToAShortestOne) {
+  const std::vector<int> misleading = {3, 3, 1, 1, 0, 1};
+  auto first = std::make_unique<BestFirstSearch>(no_task(), two_roads(), SearchLimits{}, Kind::kGreedy,
+                                                 std::make_unique<Table>(misleading, false));
+  std::vector<std::size_t> lengths;
+  AnytimeSearch anytime(
+      no_task(), nullptr, {}, std::move(first),
+      [] { return std::make_unique<Table>(std::vector<int>{2, 1, 1, 1, 0, 1}, true); },
+      [] { return std::unique_ptr<StateSpace>(two_roads()); });
+  anytime.set_on_plan([&](const std::vector<Transition>& p, const SearchStatistics&) { lengths.push_back(p.size()); });
+  ASSERT_EQ(anytime.run(), SearchStatus::kSolved);
+  EXPECT_EQ(lengths, (std::vector<std::size_t>{4, 2}));
+  EXPECT_EQ(two_roads()->walk(anytime.plan()), (std::vector<int>{0, 1, 4}));
+}
+
+// The lifted engine: the same searches on the matcher's successors.
+
+std::string src(const std::string& p) { return std::string(ATOMPLAN_SOURCE_DIR) + "/" + p; }
+
+std::shared_ptr<Task> blocks(const std::string& problem) {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = pddl::translate(*kb, src("tests/data/benchmarks/ipc2000-blocks/domain.pddl"),
+                            src("tests/data/benchmarks/ipc2000-blocks/track1/" + problem));
+  EXPECT_TRUE(top.ok()) << (top.ok() ? "" : top.error().to_string());
+  if (!top) return nullptr;
+  auto t = make_task(std::move(kb), top.value());
+  return t.ok() ? t.value() : nullptr;
+}
+
+TEST(LiftedEngine, EveryHeuristicSearchSolvesAsOnTheGroundedEngine) {
+  for (const char* problem : {"probBLOCKS-4-0.pddl", "probBLOCKS-5-1.pddl", "probBLOCKS-6-2.pddl"}) {
+    auto task = blocks(problem);
+    ASSERT_TRUE(task);
+    for (const char* search : {"astar(lmcut())", "astar(hmax())", "astar(blind())", "gbfs(hff())",
+                               "gbfs(hff(), lmcount())", "gbfs(goalcount())", "ehc(hff())", "anytime(hff())"}) {
+      PlanRequest request;
+      request.search = search;
+      request.improve = false;
+      request.seconds = 20;
+      request.engine = Engine::kGrounded;
+      const PlanResult grounded = plan(*task, request);
+      request.engine = Engine::kLifted;
+      const PlanResult lifted = plan(*task, request);
+      ASSERT_EQ(lifted.status, PlanStatus::kSolved) << problem << " " << search;
+      ASSERT_EQ(grounded.status, PlanStatus::kSolved) << problem << " " << search;
+      EXPECT_EQ(lifted.engine, Engine::kLifted);
+      EXPECT_TRUE(validate_transitions(*task, lifted.plan).valid) << problem << " " << search;
+      if (std::string(search).rfind("astar", 0) == 0) {  // optimal: the same length
+        EXPECT_EQ(lifted.plan.size(), grounded.plan.size()) << problem << " " << search;
+      }
+    }
+  }
+}
+
+TEST(LiftedEngine, ItsOperatorsAreTheGroundedTasks) {
+  auto task = blocks("probBLOCKS-5-1.pddl");
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  LiftedSuccessorGenerator gen(*task);
+  auto space = std::make_unique<LiftedSpace>(*task, gen, g.value().get());
+  LiftedSpace& lifted = *space;
+  BestFirstSearch astar(*task, std::move(space), {}, Kind::kAStar, std::move(make_heuristic("lmcut", *g.value()).value()));
+  ASSERT_EQ(astar.run(), SearchStatus::kSolved);
+  EXPECT_EQ(lifted.unmatched_operators(), 0U);  // every transition the matcher found is a grounded operator
+  // The states' facts are the grounded task's: the same h as on packed states.
+  auto h = make_heuristic("hff", *g.value());
+  const std::vector<std::uint64_t> init = g.value()->pack(task->initial);
+  EXPECT_EQ(h.value()->compute(lifted.facts(0)), h.value()->compute(init.data()));
+}
+
+TEST(LiftedEngine, ADomainThatCannotBeGroundedGetsTheGoalsHeuristics) {
+  auto task = load_task({src("tests/data/choice-domain.scm"), src("tests/data/lights-problem.scm")});
+  ASSERT_TRUE(task.ok());
+  for (const char* search : {"gbfs(goalcount())", "astar(blind())", "ehc(goalcount())", "anytime(goalcount())"}) {
+    PlanRequest request;
+    request.search = search;
+    const PlanResult r = plan(*task.value(), request);
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << search;
+    EXPECT_EQ(r.engine, Engine::kLifted);
+    EXPECT_TRUE(validate_transitions(*task.value(), r.plan).valid) << search;
+  }
+  // A* with blind is breadth-first: a shortest plan, as bfs finds.
+  PlanRequest bfs, astar;
+  astar.search = "astar(blind())";
+  EXPECT_EQ(plan(*task.value(), astar).plan.size(), plan(*task.value(), bfs).plan.size());
+  // A heuristic that needs the grounding is refused, naming those that do not.
+  PlanRequest hff;
+  hff.search = "gbfs(hff())";
+  const PlanResult refused = plan(*task.value(), hff);
+  EXPECT_EQ(refused.status, PlanStatus::kBadRequest);
+  ASSERT_FALSE(refused.reasons.empty());
+  EXPECT_NE(refused.reasons[0].message.find("goalcount()"), std::string::npos) << refused.reasons[0].message;
+}
+
+}  // namespace
+}  // namespace atomplan::planner
