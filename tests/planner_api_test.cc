@@ -210,5 +210,56 @@ TEST(PlanCall, CallsOnDifferentTasksRunAtOnce) {
   }
 }
 
+TEST(PlanCall, OneTaskSharedByThreadsServesEachCall) {
+  // Four threads, five calls each, on one task: the lifted engine and the
+  // replays intern atoms into its knowledge base, so the calls take turns
+  // (planner.h); each gets its whole, valid plan.
+  auto task = paper();
+  ASSERT_TRUE(task);
+  std::vector<std::vector<PlanResult>> results(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    threads.emplace_back([&, i] {
+      for (int k = 0; k < 5; ++k) {
+        PlanRequest request;
+        request.engine = (i + static_cast<std::size_t>(k)) % 2 == 0 ? Engine::kGrounded : Engine::kLifted;
+        request.search = k % 3 == 2 ? "gbfs(hff())" : "bfs";
+        results[i].push_back(plan(*task, request));
+        const ValidationReport replay = validate_transitions(*task, results[i].back().plan);
+        EXPECT_TRUE(replay.valid) << replay.message;
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (const auto& per_thread : results) {
+    for (const PlanResult& r : per_thread) {
+      ASSERT_EQ(r.status, PlanStatus::kSolved);
+      EXPECT_GE(r.plan.size(), 10u);
+    }
+  }
+}
+
+TEST(PlanCall, ACallWaitingForItsTurnEndsAtItsLimit) {
+  auto task = big_blocks();
+  ASSERT_TRUE(task);
+  PlanRequest slow;  // bfs on 14 blocks: runs until cancelled
+  StopFlag cancel;
+  slow.cancel = &cancel;
+  slow.seconds = 30;
+  std::thread first([&] { plan(*task, slow); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  PlanRequest waiting;
+  waiting.seconds = 0.2;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanResult r = plan(*task, waiting);
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  cancel.request(StopReason::kCaller);
+  first.join();
+  EXPECT_EQ(r.status, PlanStatus::kTimeLimit);
+  ASSERT_FALSE(r.reasons.empty());
+  EXPECT_NE(r.reasons[0].message.find("another call"), std::string::npos) << r.reasons[0].message;
+  EXPECT_LT(waited, 5.0);  // its own limit, not the first call's 30 s
+}
+
 }  // namespace
 }  // namespace atomplan::planner

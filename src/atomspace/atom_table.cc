@@ -25,9 +25,11 @@ std::uint64_t hash_bytes(std::string_view s) {
 AtomTable::AtomTable() : index_(0, Hash{this}, Eq{this}) {}
 
 void AtomTable::build_type_index() const {
+  std::lock_guard<std::mutex> hold(by_type_lock_);
+  if (by_type_built_.load(std::memory_order_relaxed)) return;  // another thread built it
   by_type_.assign(TypeRegistry::instance().size(), {});
   for (std::uint32_t i = 0; i < records_.size(); ++i) by_type_[records_[i].type].emplace_back(i);
-  by_type_built_ = true;
+  by_type_built_.store(true, std::memory_order_release);
 }
 
 std::uint64_t AtomTable::hash_of(const NodeKey& k) const { return mix(k.type, hash_bytes(k.name)); }
@@ -67,7 +69,7 @@ Handle AtomTable::append(Record r, std::uint64_t hash) {
   in_head_.push_back(kNoSlot);
   in_count_.push_back(0);
   chash_.push_back(hash);
-  if (by_type_built_) by_type_[r.type].push_back(h);
+  if (by_type_built_.load(std::memory_order_relaxed)) by_type_[r.type].push_back(h);
   return h;
 }
 

@@ -12,9 +12,17 @@
 // an atom costs about 24 bytes plus 12 per outgoing slot and its name's bytes
 // (and the hash index's share, about 6 bytes; the type index, 4 more, once
 // something scans by type).
+//
+// Threads: const methods may run at once in any number of threads (the type
+// index is built once, under a lock); interning may not run beside anything
+// else. A caller that interns while others may read -- a planning call, which
+// interns the facts of the states it makes -- holds calls() for as long as it
+// works on the table (planner::plan does).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <span>
 #include <string>
 #include <string_view>
@@ -66,9 +74,13 @@ class AtomTable {
   std::size_t incoming_count(Handle h) const { return in_count_[h.id]; }
   // Built on first use (most uses of a table never scan by type).
   const std::vector<Handle>& of_exact_type(Type t) const {
-    if (!by_type_built_) build_type_index();
+    if (!by_type_built_.load(std::memory_order_acquire)) build_type_index();
     return by_type_[t];
   }
+
+  // The lock of the calls that intern while others may use the table
+  // (recursive: such a call may make another, as plan() replays its plan).
+  std::recursive_timed_mutex& calls() const { return calls_; }
 
   // Total order on content, independent of insertion order: by content hash
   // (as OpenCog orders unordered links), then by type, name and outgoing
@@ -129,7 +141,9 @@ class AtomTable {
   std::vector<std::uint32_t> in_count_;
   std::vector<std::uint64_t> chash_;
   mutable std::vector<std::vector<Handle>> by_type_;
-  mutable bool by_type_built_ = false;
+  mutable std::atomic<bool> by_type_built_ = false;
+  mutable std::mutex by_type_lock_;
+  mutable std::recursive_timed_mutex calls_;
   absl::flat_hash_set<std::uint32_t, Hash, Eq> index_;
 };
 

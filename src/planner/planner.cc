@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <mutex>
 
 #include "planner/grounded.h"
 #include "planner/plan_shortening.h"
@@ -101,16 +102,6 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   }
   const SearchInfo& info = search_info(spec->algorithm);
 
-  // What can be told without searching.
-  std::vector<Reason> why = diagnose(task);
-  if (!why.empty()) {
-    PlanResult r;
-    r.status = std::any_of(why.begin(), why.end(), is_contradiction) ? PlanStatus::kBadInput : PlanStatus::kUnsolvable;
-    r.search = search_text;
-    r.reasons = std::move(why);
-    return r;
-  }
-
   // One flag for the whole call: its deadline (every phase counts), the
   // grounding's memory, and the caller's cancel flag.
   StopFlag stop;
@@ -124,6 +115,24 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
     result.reasons.push_back({Reason::Kind::kLimit, "stopped by " + stop_text(why_stop) + " " + during});
     return result;
   };
+
+  // The call interns atoms into the task's table (the lifted engine's
+  // states, the grounding's facts, the replay): one call at a time on a
+  // table, waiting within the call's limits.
+  std::unique_lock<std::recursive_timed_mutex> hold(task.kb->table().calls(), std::defer_lock);
+  while (!hold.try_lock_for(std::chrono::milliseconds(2))) {
+    if (stop.requested()) return stopped("while another call planned on this task's knowledge base");
+  }
+
+  // What can be told without searching.
+  std::vector<Reason> why = diagnose(task);
+  if (!why.empty()) {
+    PlanResult r;
+    r.status = std::any_of(why.begin(), why.end(), is_contradiction) ? PlanStatus::kBadInput : PlanStatus::kUnsolvable;
+    r.search = search_text;
+    r.reasons = std::move(why);
+    return r;
+  }
 
   // The engine: grounded where the domain allows it (and the search is not
   // the paper's, which runs the QueryLinks), else lifted. A heuristic search

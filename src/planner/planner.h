@@ -21,14 +21,17 @@
 // plan found so far (if any; best_so_far is then set).
 //
 // Threads: plan() keeps no state between calls and touches no global
-// mutable state, so calls on different Tasks may run at once in different
-// threads. One Task serves one call at a time: the lifted engine and the
-// plan's replay intern atoms into the Task's knowledge base (its AtomTable
-// grows, and builds its type index on first use). Below this call, an
-// ObjectSymmetries and a GroundedTask's const methods may be shared between
-// threads; GroundedTask::is_goal (a goal with variables runs the matcher) and
-// the searches may not. Results own everything they hold but the Transitions' handles,
-// which name atoms of the Task's knowledge base.
+// mutable state. Calls on Tasks of different knowledge bases run at once in
+// different threads. A Task (or Tasks of one knowledge base) may be shared
+// between threads too: its calls take turns, since each interns atoms into
+// the knowledge base's table (the lifted engine's states, the grounding's
+// facts, the replay); a call waiting for its turn still ends at its limits
+// and its cancel flag. While a call runs, other threads may read that
+// table's atoms but not add to it (atomspace/atom_table.h). Below this
+// call, an ObjectSymmetries and a GroundedTask's const methods may be shared
+// between threads; GroundedTask::is_goal (a goal with variables runs the
+// matcher) and the searches may not. Results own everything they hold but
+// the Transitions' handles, which name atoms of the Task's knowledge base.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,7 @@
 #include "planner/validate.h"
 
+#include <mutex>
+
 #include <algorithm>
 #include <cctype>
 
@@ -87,6 +89,7 @@ std::vector<Handle> body_clauses(const Task& task, Handle body) {
 
 ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan,
                                std::vector<Transition>* transitions) {
+  std::lock_guard<std::recursive_timed_mutex> hold(task.kb->table().calls());  // the replay interns its states' facts
   LiftedSuccessorGenerator gen(task);
   std::vector<Transition> replayed;
   State s = task.initial;

@@ -28,7 +28,9 @@ struct ValidationReport {
 Result<std::vector<PlanStep>> parse_plan(Task& task, const std::string& text, const std::string& file);
 
 // When valid and `transitions` is given, it receives the plan as the
-// planner's transitions (every variable of each step bound).
+// planner's transitions (every variable of each step bound). Safe beside
+// plan() calls on the same Task in other threads: the replay takes the
+// knowledge base's call lock (planner.h).
 ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& plan,
                                std::vector<Transition>* transitions = nullptr);
 
