@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <thread>
 
 #include "pddl/pddl.h"
 #include "planner/planner.h"
 #include "planner/search.h"
 #include "planner/validate.h"
+#include "util/chunked_vector.h"
 
 namespace atomplan::planner {
 namespace {
@@ -261,6 +263,35 @@ TEST(ToyModel, AnytimeSearchImprovesItsFirstPlanToAShortestOne) {
   ASSERT_EQ(anytime.run(), SearchStatus::kSolved);
   EXPECT_EQ(lengths, (std::vector<std::size_t>{4, 2}));
   EXPECT_EQ(two_roads()->walk(anytime.plan()), (std::vector<int>{0, 1, 4}));
+}
+
+// The state tables' chunks: kept for the thread's next table, within a cap.
+TEST(ChunkCache, AFreedChunkServesTheNextTableOfTheThread) {
+  std::thread([] {
+    EXPECT_EQ(ChunkCache::held(), 0U);
+    const std::size_t chunk = (std::size_t{1} << 10) * 3 * sizeof(std::uint64_t);
+    {
+      ChunkedVector<std::uint64_t, 10> v(3);
+      for (int i = 0; i < 2000; ++i) v.push_back()[0] = static_cast<std::uint64_t>(i);  // two chunks
+      EXPECT_EQ(v[1999][0], 1999U);
+      EXPECT_EQ(v.bytes(), 2 * chunk);
+    }
+    EXPECT_EQ(ChunkCache::held(), 2 * chunk);  // both kept
+    {
+      ChunkedVector<std::uint64_t, 10> w(3);
+      w.push_back()[0] = 7;
+      EXPECT_EQ(ChunkCache::held(), chunk);  // one taken back
+      ChunkedVector<std::uint32_t, 10> other(1);  // another size: a chunk of its own
+      other.push_back()[0] = 1;
+      EXPECT_EQ(ChunkCache::held(), chunk);
+    }
+    // Past the cap a freed chunk goes back to the C library.
+    {
+      ChunkedVector<std::uint64_t, 16> big(8);  // 4 MB chunks
+      big.push_back()[0] = 1;
+    }
+    EXPECT_LE(ChunkCache::held(), ChunkCache::kCachedBytes);
+  }).join();
 }
 
 // The lifted engine: the same searches on the matcher's successors.
