@@ -138,8 +138,9 @@ def main():
     resets = [0]
 
     def once(path, body):
-        # A connection reset is retried once and counted (seen under heavy load:
-        # issue 18's note); telling a fact again is harmless ("I know.").
+        # A connection reset is counted (and fails the test: the server's
+        # accept queue is widened past the library's 5), and retried once so
+        # that the other checks still run; telling a fact again is harmless.
         for attempt in (1, 2):
             try:
                 return call("POST", path, body)
@@ -176,7 +177,7 @@ def main():
     check("load: 5,000 requests from 50 clients, no error", not errors and len(latencies) == 5000, errors[:3])
     check("load: no sentence lost", kept == 2500, kept)
     check("load: bounded in time", took < 300, took)
-    print(f"     load: {resets[0]} connection resets retried", flush=True)
+    check("load: no connection reset", resets[0] == 0, resets[0])
     print(f"     load: {took:.1f} s, p50 {latencies[len(latencies) // 2] * 1000:.1f} ms, p99 {latencies[int(len(latencies) * 0.99)] * 1000:.1f} ms", flush=True)
     finish()
 

@@ -2,6 +2,7 @@
 // over the robot as a service (service/service.h) on the simulated workcell.
 // README "The console in the browser" documents the API.
 #include <signal.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -28,6 +29,16 @@
 
 namespace atomplan::cli {
 namespace {
+
+// Debian's cpp-httplib is compiled with a listen backlog of 5: when 50
+// clients connect at once the kernel's accept queue overflows, and a few of
+// them (a handful in 5,000 under load) saw their connection reset. Calling
+// listen() again on the bound socket widens the queue (Linux adjusts the
+// backlog of a listening socket), up to the system's somaxconn.
+class WideServer : public httplib::Server {
+ public:
+  void widen_backlog(int backlog = 1024) { ::listen(svr_sock_, backlog); }
+};
 
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -238,7 +249,7 @@ int run_serve(const ServeOptions& options) {
   std::thread runner;
   std::atomic<bool> running{false};
 
-  httplib::Server svr;
+  WideServer svr;
   svr.set_payload_max_length(64 * 1024);
   // Enough workers that many clients at once wait for the knowledge base (one
   // request at a time), not for a worker: an accepted connection that waits
@@ -445,6 +456,7 @@ int run_serve(const ServeOptions& options) {
     std::cerr << "atomplan: cannot listen on " << o.listen << " (in use, or not an address of this machine)\n";
     return kExitBadInput;
   }
+  svr.widen_backlog();
   // SIGINT and SIGTERM, taken by one thread (blocked in all the others, which
   // start after this): the event streams end, a run is cancelled, the server stops.
   sigset_t stop_signals;
