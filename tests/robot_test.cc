@@ -271,5 +271,31 @@ TEST(Loop, WhatNobodyKnowsEndsTheRunWithAnAccount) {
   EXPECT_NE(impossible.why.find("cannot plan"), std::string::npos) << impossible.why;
 }
 
+TEST(Loop, AnAnswerTheCameraContradictsIsAnsweredAndTheQuestionAskedAgain) {
+  // The first answer places SnapRing1, which the camera sees stacked in the
+  // RedBin, on the workbench: the robot says so at once, goes by what it
+  // sees, and asks again, since nothing then places SnapRing2.
+  robot::LoopReport r = run(0, 1, {"SnapRing2 is in the RedBin. SnapRing1 is on the workbench.",
+                                   "SnapRing1 is on SnapRing2.", "BearingSleeve1 is on BearingSleeve2."});
+  ASSERT_TRUE(r.reached) << r.why;
+  auto count = [&](const std::string& line) { return std::count(r.log.begin(), r.log.end(), line); };
+  EXPECT_EQ(count("robot: I see SnapRing1 stacked in the RedBin, not on the workbench. I go by what I see."), 1)
+      << testing::PrintToString(r.log);
+  EXPECT_EQ(count("robot: That does not tell me where SnapRing2 is."), 1);
+  EXPECT_EQ(count("robot: Where is SnapRing2?"), 2);
+  EXPECT_EQ(count("robot: Where is BearingSleeve2?"), 1);  // settled by its first answer
+  // An answer that does not parse is asked again too; twice unsettled, the
+  // robot goes on with what it has (here enough: SnapRing2 is the one object
+  // left to be under SnapRing1).
+  robot::LoopReport garbled = run(0, 1, {"SnapRing2 zorp blick.", "SnapRing2 frobs.", "BearingSleeve1 is on BearingSleeve2."});
+  EXPECT_EQ(std::count(garbled.log.begin(), garbled.log.end(), "robot: Where is SnapRing2?"), 2);
+  EXPECT_EQ(std::count(garbled.log.begin(), garbled.log.end(), "robot: That does not tell me where SnapRing2 is."), 1);
+  EXPECT_TRUE(garbled.reached) << garbled.why;
+  EXPECT_NE(std::find(garbled.log.begin(), garbled.log.end(),
+                      "robot: SnapRing2 is the only object I cannot account for, so it must be under SnapRing1 in RedBin."),
+            garbled.log.end())
+      << testing::PrintToString(garbled.log);
+}
+
 }  // namespace
 }  // namespace atomplan

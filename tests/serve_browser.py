@@ -73,13 +73,21 @@ try:
         if len(questions) > answered:
             q = questions[answered].text
             name = q.replace("Where is ", "").replace("What is under ", "").rstrip("?")
-            type_line(next((a for a in answers if name in a), "I do not know."))
+            if answered == 0 and name == "SnapRing2":  # first an answer the camera contradicts
+                type_line("SnapRing2 is in the RedBin. SnapRing1 is on the workbench.")
+            else:
+                type_line(next((a for a in answers if name in a), "I do not know."))
             answered += 1
         time.sleep(0.1)
     driver.save_screenshot(os.path.join(artefacts, "console-after-run.png"))
     outcome = driver.find_element(By.ID, "outcome").text
     check("the page says the goal was reached", "The goal was reached" in outcome, outcome)
     check("the robot's questions came as questions in the conversation", answered >= 1, conversation()[-10:])
+    said = conversation()
+    check("an answer the camera contradicts is answered",
+          any("I see SnapRing1 stacked in the RedBin, not on the workbench" in t for t in said), said[:16])
+    asked = [li.text for li in driver.find_elements(By.CSS_SELECTOR, "#conversation li.question")]
+    check("a question the answer did not settle is asked again", sum("Where is SnapRing2?" in t for t in asked) >= 2, asked)
     run = [li.text for li in driver.find_elements(By.CSS_SELECTOR, "#run li")]
     check("the execution is shown step by step", any(t.startswith("✓ done") for t in run) and any(t.startswith("▶") for t in run), run[:8])
     check("faults and replans are visible", any(t.startswith("✗") for t in run) and bool(driver.find_elements(By.CSS_SELECTOR, "#run li.replan")), run[:20])

@@ -134,18 +134,52 @@ Result<Percept> observe(const world::World& world, const Scene& scene, const Cam
   return perceive(detect_tags(img.value(), scene), scene);
 }
 
+namespace {
+
+// The scene's surfaces: its fixed objects and the surfaces of its regions, sorted.
+std::vector<std::string> surfaces_of(const Scene& scene) {
+  std::vector<std::string> out;
+  for (const Fact& k : scene.kinds) {
+    if (k.predicate == "is-a" && k.args[1] == "fixed-object") out.push_back(k.args[0]);
+  }
+  for (const Region& r : scene.regions) {
+    if (std::find(out.begin(), out.end(), r.surface) == out.end()) out.push_back(r.surface);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Whether a sighting contradicts "it is on `said`": seen on a surface other
+// than the one said, or seen on a stack when said to be on a surface.
+bool contradicts(const Sighting& s, const std::string& said, const std::vector<std::string>& surfaces) {
+  const bool said_surface = std::binary_search(surfaces.begin(), surfaces.end(), said);
+  return (s.level == 0 && said != s.surface) || (s.level > 0 && said_surface);
+}
+
+std::string where_seen(const Sighting& s) { return s.level == 0 ? "on " + s.surface : "stacked in " + s.surface; }
+
+}  // namespace
+
+std::optional<std::string> seen_otherwise(const Percept& p, const Scene& scene, const Fact& told) {
+  if (told.predicate != "on" || told.args.size() != 2) return std::nullopt;
+  const std::vector<std::string> surfaces = surfaces_of(scene);
+  // In a sentence a surface takes "the" ("the RedBin"), an object does not.
+  auto named = [&](const std::string& o) {
+    return std::binary_search(surfaces.begin(), surfaces.end(), o) ? "the " + o : o;
+  };
+  for (const Sighting& s : p.seen) {
+    if (s.object == told.args[0] && contradicts(s, told.args[1], surfaces)) {
+      return "I see " + s.object + " " + (s.level == 0 ? "on " : "stacked in ") + named(s.surface) + ", not on " +
+             named(told.args[1]) + ".";
+    }
+  }
+  return std::nullopt;
+}
+
 Belief complete_belief(const Percept& p, const Scene& scene, const std::vector<Fact>& told,
                        const std::optional<std::string>& held, bool insist) {
   Belief b;
-  for (const Fact& k : scene.kinds) {
-    if (k.predicate == "is-a" && k.args[1] == "fixed-object") b.world.surfaces.push_back(k.args[0]);
-  }
-  for (const Region& r : scene.regions) {
-    if (std::find(b.world.surfaces.begin(), b.world.surfaces.end(), r.surface) == b.world.surfaces.end()) {
-      b.world.surfaces.push_back(r.surface);
-    }
-  }
-  std::sort(b.world.surfaces.begin(), b.world.surfaces.end());
+  b.world.surfaces = surfaces_of(scene);
   b.world.held = held;
   std::map<std::string, std::string> under;  // what the operator says each object rests on
   for (const Fact& f : told) {
@@ -166,9 +200,8 @@ Belief complete_belief(const Percept& p, const Scene& scene, const std::vector<F
     // Conflicts between what is seen and what is said.
     if (auto it = under.find(s.object); it != under.end()) {
       const bool said_surface = is_surface(it->second);
-      if ((s.level == 0 && it->second != s.surface) || (s.level > 0 && said_surface)) {
-        b.notes.push_back(s.object + " was said to be on " + it->second + ", but I see it " +
-                          (s.level == 0 ? "on " + s.surface : "stacked in " + s.surface) +
+      if (contradicts(s, it->second, b.world.surfaces)) {
+        b.notes.push_back(s.object + " was said to be on " + it->second + ", but I see it " + where_seen(s) +
                           (insist ? "; the operator insists, so I believe it." : "; I trust the camera."));
         if (!insist) {
           under.erase(it);

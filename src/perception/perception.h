@@ -63,6 +63,11 @@ struct Belief {
   std::vector<std::string> unplaced;   // objects still nowhere
   bool complete() const { return unplaced.empty(); }
 };
+// What the camera shows against a told fact on(X, Y) about an object it
+// sees: "I see X on S, not on Y." (or "stacked in S"), as complete_belief
+// decides it; nothing when they agree or the camera does not see X.
+std::optional<std::string> seen_otherwise(const Percept& p, const Scene& scene, const Fact& told);
+
 // The state the robot believes in: the percept, completed with the
 // operator's facts (`told`); `held` is what the gripper reports holding.
 Belief complete_belief(const Percept& p, const Scene& scene, const std::vector<Fact>& told,

@@ -137,29 +137,58 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
       say("robot", "What I was told before contradicts itself (" + why + "); I ask again.");
     }
   }
+  // An answer: what it does not change is said back, a fact the camera
+  // contradicts is answered at once and dropped (unless the operator
+  // insists), and the knowledge base keeps the rest.
+  auto hear = [&](const std::string& answer, const perception::Percept& seen, std::vector<Fact>* hints) {
+    const facts::Belief before = dialogue.state();
+    for (const auto& reply : dialogue.tell_text(answer)) {
+      if (!reply.changed) say("robot", reply.text);
+      if (reply.interpretation.kind != language::SentenceKind::kFact) continue;
+      for (const Fact& f : reply.interpretation.facts) {
+        std::optional<std::string> otherwise = perception::seen_otherwise(seen, scene, f);
+        if (!otherwise || options.insist) {
+          if (hints != nullptr && f.predicate == "on") hints->push_back(f);
+          continue;
+        }
+        say("robot", *otherwise + " I go by what I see.");
+        facts::Belief now = dialogue.state();
+        std::erase_if(now.facts, [&](const facts::SaidFact& said) { return said.fact == f; });
+        dialogue.restore(now);
+      }
+    }
+    if (options.on_told && !(dialogue.state() == before)) {
+      if (Status s = options.on_told(before, dialogue.state()); !s) {
+        say("robot", "I could not keep that in the knowledge base: " + s.error().message);
+      }
+    }
+  };
+  // Whether what is seen and what was said place `m`.
+  auto settled = [&](const std::string& m) {
+    const perception::Belief b =
+        perception::complete_belief(*p, scene, dialogue.facts(), executor.holding(), options.insist);
+    return std::find(b.unplaced.begin(), b.unplaced.end(), m) == b.unplaced.end();
+  };
   for (const std::string& m : p->missing) {
     // Not asked when the operator said before where it is.
     const bool placed = std::any_of(dialogue.facts().begin(), dialogue.facts().end(), [&](const Fact& f) {
       return (f.predicate == "on" && f.args[0] == m) || (f.predicate == "in-hand" && f.args[0] == m);
     });
     if (placed) continue;
-    const std::string q = "Where is " + m + "?";
-    say("robot", q);
-    const std::string a = op.answer(q);
-    say("operator", a);
-    if (dont_know(a)) {
-      say("robot", "All right: I will work out where " + m +
-                       " is from what I see and what you told me, and ask again if I cannot.");
-      continue;
-    }
-    const facts::Belief before = dialogue.state();
-    for (const auto& reply : dialogue.tell_text(a)) {
-      if (!reply.changed) say("robot", reply.text);
-    }
-    if (options.on_told && !(dialogue.state() == before)) {
-      if (Status s = options.on_told(before, dialogue.state()); !s) {
-        say("robot", "I could not keep that in the knowledge base: " + s.error().message);
+    // Asked again, once, when the answer does not settle it.
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      if (attempt > 0) say("robot", "That does not tell me where " + m + " is.");
+      const std::string q = "Where is " + m + "?";
+      say("robot", q);
+      const std::string a = op.answer(q);
+      say("operator", a);
+      if (dont_know(a)) {
+        say("robot", "All right: I will work out where " + m +
+                         " is from what I see and what you told me, and ask again if I cannot.");
+        break;
       }
+      hear(a, *p, nullptr);
+      if (settled(m)) break;
     }
   }
   perception::Belief belief = perception::complete_belief(*p, scene, dialogue.facts(), executor.holding(), options.insist);
@@ -222,17 +251,7 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
           say("robot", q);
           const std::string a = op.answer(q);
           say("operator", a);
-          const facts::Belief before = dialogue.state();
-          for (const auto& reply : dialogue.tell_text(a)) {
-            for (const Fact& f : reply.interpretation.facts) {
-              if (reply.interpretation.kind == language::SentenceKind::kFact && f.predicate == "on") hints.push_back(f);
-            }
-          }
-          if (options.on_told && !(dialogue.state() == before)) {
-            if (Status s = options.on_told(before, dialogue.state()); !s) {
-              say("robot", "I could not keep that in the knowledge base: " + s.error().message);
-            }
-          }
+          hear(a, *seen, &hints);
         }
         nb = perception::complete_belief(*seen, scene, hints, executor.holding());
       }
