@@ -162,6 +162,24 @@ TEST(Belief, TheCameraWinsUnlessTheOperatorInsists) {
   EXPECT_EQ(insisted.world.find("RecirculatingBallSleeve")->surface, "YellowBin");
 }
 
+TEST(Perception, ASideViewShowsTheSurfacesAsTheCameraDoes) {
+  // The paper's camera: five bins in a row at the top, the workbench below.
+  World w = paper_world();
+  w.surfaces.push_back("Shelf");  // a surface the camera has no region for
+  std::sort(w.surfaces.begin(), w.surfaces.end());
+  perception::order_as_seen(w, paper_scene());
+  EXPECT_EQ(w.surfaces,
+            (std::vector<std::string>{"PurpleBin", "GreenBin", "RedBin", "BlueBin", "YellowBin", "workbench", "Shelf"}));
+  // Rows are read from the top whatever the scene file's order.
+  perception::Scene turned = paper_scene();
+  std::reverse(turned.regions.begin(), turned.regions.end());
+  for (perception::Region& r : turned.regions) std::swap(r.y0, r.y1), r.y0 = 480 - r.y0, r.y1 = 480 - r.y1;
+  World v = paper_world();
+  perception::order_as_seen(v, turned);  // now the workbench is the top row
+  EXPECT_EQ(v.surfaces.front(), "workbench");
+  EXPECT_EQ(v.surfaces[1], "PurpleBin");
+}
+
 TEST(World, StepsCheckTheirPreconditionsAndFactsRoundTrip) {
   World w = paper_world();
   EXPECT_FALSE(w.apply("pickup", {"SnapRing2", "RedBin"}).ok());  // not clear

@@ -160,6 +160,29 @@ std::string where_seen(const Sighting& s) { return s.level == 0 ? "on " + s.surf
 
 }  // namespace
 
+void order_as_seen(world::World& world, const Scene& scene) {
+  std::vector<const Region*> regions;
+  for (const Region& r : scene.regions) regions.push_back(&r);
+  std::stable_sort(regions.begin(), regions.end(), [](const Region* a, const Region* b) { return a->y0 < b->y0; });
+  std::map<std::string, std::pair<int, double>> place;  // surface -> (row, left edge)
+  int row = -1;
+  double row_bottom = 0;
+  for (const Region* r : regions) {
+    if (row < 0 || r->y0 >= row_bottom) {
+      ++row;
+      row_bottom = r->y1;
+    } else {
+      row_bottom = std::max(row_bottom, r->y1);
+    }
+    place.try_emplace(r->surface, row, r->x0);
+  }
+  std::stable_sort(world.surfaces.begin(), world.surfaces.end(), [&](const std::string& a, const std::string& b) {
+    auto ia = place.find(a), ib = place.find(b);
+    if (ia == place.end() || ib == place.end()) return ia != place.end() && ib == place.end();
+    return ia->second < ib->second;
+  });
+}
+
 std::optional<std::string> seen_otherwise(const Percept& p, const Scene& scene, const Fact& told) {
   if (told.predicate != "on" || told.args.size() != 2) return std::nullopt;
   const std::vector<std::string> surfaces = surfaces_of(scene);

@@ -63,6 +63,12 @@ struct Belief {
   std::vector<std::string> unplaced;   // objects still nowhere
   bool complete() const { return unplaced.empty(); }
 };
+// The surfaces of `world` in the camera's reading order: the scene's regions
+// row by row from the top (regions whose heights overlap are a row), left to
+// right in a row; surfaces without a region keep their order after them.
+// A side view drawn from the world then shows them as the camera does.
+void order_as_seen(world::World& world, const Scene& scene);
+
 // What the camera shows against a told fact on(X, Y) about an object it
 // sees: "I see X on S, not on Y." (or "stacked in S"), as complete_belief
 // decides it; nothing when they agree or the camera does not see X.

@@ -117,7 +117,13 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
     say("robot", "Cancelled: I stop here.");
     return true;
   };
-  r.frames.push_back(truth());
+  // The storyboard's frames: the true world, its surfaces as the camera shows them.
+  auto frame = [&] {
+    world::World w = truth();
+    perception::order_as_seen(w, scene);
+    return w;
+  };
+  r.frames.push_back(frame());
   r.frame_titles.push_back("the start");
   auto p = look();
   if (!p) {
@@ -227,7 +233,7 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
         r.why = "the camera failed: " + seen.error().message;
         return r;
       }
-      r.frames.push_back(truth());
+      r.frames.push_back(frame());
       r.frame_titles.push_back(std::to_string(r.frames.size() - 1) + ". " + step.to_string() + (res.ok ? "" : " (failed)"));
       const bool as_expected = res.ok && applies && visible(expected) == visible(*seen) && expected.held == executor.holding();
       if (options.on_step) options.on_step(step, res, as_expected);

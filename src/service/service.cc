@@ -95,6 +95,7 @@ class CoreImpl final : public Core {
     if (!lock) return false;  // during a run: not now
     auto w = world::World::from_facts(dialogue_.completed_facts());
     if (!w) return false;
+    perception::order_as_seen(w.value(), current_scene());  // surfaces as the camera shows them
     auto img = pictures::render_state(w.value(), "what the robot believes");
     if (!img) return false;
     width = img->width;
