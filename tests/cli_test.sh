@@ -219,6 +219,20 @@ contains shell-script "$tmp/out" '(stack (ConceptNode "Shaft2") (ConceptNode "Ge
 contains shell-script "$tmp/out" "No goal yet."
 contains shell-script "$tmp/saved.scm" '(ConceptNode "Gear7")'
 if grep -q "Noted: clear" "$tmp/out"; then echo "FAIL shell went on after quit"; fails=$((fails+1)); else passes=$((passes+1)); fi
+# Changing the goal, a new goal, clearing it, reset and undo in the shell.
+printf '%s\n' "SnapRing1 and SnapRing2 are objects." "The workbench is a fixed-object." \
+  "SnapRing1 is on the workbench." "SnapRing2 is on the workbench." "Put SnapRing1 on SnapRing2." \
+  "Put SnapRing1 on the workbench." "goal Put SnapRing2 on SnapRing1." "goal Flurble the wug." "goal" \
+  "goal clear" "goal" "Put SnapRing2 on SnapRing1." "plan" "reset" "show" "undo" "goal" >"$tmp/goals.txt"
+check shell-goals 0 "$bin" shell "$dom" <"$tmp/goals.txt"
+contains shell-goals "$tmp/out" "Goal changed: on(SnapRing1, workbench) instead of on(SnapRing1, SnapRing2)."
+contains shell-goals "$tmp/out" "New goal: on(SnapRing2, SnapRing1)."
+contains shell-goals "$tmp/out" "Not a new goal: I did not understand"
+contains shell-goals "$tmp/out" "No goal now."
+contains shell-goals "$tmp/out" '(stack (ConceptNode "SnapRing2") (ConceptNode "SnapRing1"))'
+contains shell-goals "$tmp/out" "Everything forgotten: no facts, no goal."
+lacks shell-goals-reset "$tmp/out" "InheritanceLink"  # the one show comes after reset
+[ "$(tail -n 1 "$tmp/out")" = "on(SnapRing2, SnapRing1)" ] && passes=$((passes+1)) || { echo "FAIL shell-goals: undo after reset"; fails=$((fails+1)); }
 printf 'load %s\nWhere is Gear7?\n' "$tmp/saved.scm" | "$bin" shell "$dom" >"$tmp/out" 2>&1
 contains shell-load "$tmp/out" "Gear7 is on Shaft2."
 # What save wrote is a problem file: it holds the closed world's facts too.

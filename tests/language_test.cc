@@ -183,6 +183,13 @@ TEST(Dialogue, GoalsAccumulateAndSaveAsAtomese) {
   EXPECT_EQ(s.say("Put Gear7 on Shaft2."), "Goal: on(Gear7, Shaft2).");
   EXPECT_EQ(s.say("Put Gear7 on Shaft2."), "That is already part of the goal.");
   EXPECT_EQ(s.d.goal(), (std::vector<Fact>{{"on", {"Gear7", "Shaft2"}}}));
+  // A goal that contradicts a goal fact changes the goal; undo changes it back.
+  s.say("Nut5 is an object. The workbench is a fixed-object.");
+  EXPECT_EQ(s.say("Put Nut5 on the workbench."), "Goal: on(Nut5, workbench).");
+  EXPECT_EQ(s.say("Put Gear7 on the workbench."), "Goal changed: on(Gear7, workbench) instead of on(Gear7, Shaft2).");
+  EXPECT_EQ(s.d.goal(), (std::vector<Fact>{{"on", {"Nut5", "workbench"}}, {"on", {"Gear7", "workbench"}}}));
+  EXPECT_TRUE(s.d.undo());
+  EXPECT_EQ(s.d.goal(), (std::vector<Fact>{{"on", {"Gear7", "Shaft2"}}, {"on", {"Nut5", "workbench"}}}));
   const std::string a = s.d.to_atomese();
   EXPECT_NE(a.find("(DefinedPredicateNode \"goal\")"), std::string::npos);
   EXPECT_NE(a.find("(ConceptNode \"Gear7\")"), std::string::npos);

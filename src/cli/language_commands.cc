@@ -218,13 +218,49 @@ int run_shell(const ShellOptions& options) {
     if (word == "help") {
       std::cout << "Say facts (\"SnapRing1 is on SnapRing2.\"), goals (\"Put SnapRing1 on the workbench.\"),\n"
                    "corrections (\"SnapRing1 is not on SnapRing2.\") and questions (\"Where is SnapRing1?\").\n"
-                   "Commands: plan, show (the facts), goal, undo, save FILE, load FILE, quit.\n";
+                   "A new goal that contradicts the goal changes it.\n"
+                   "Commands: plan, show (the facts), goal (show it), goal SENTENCES (a new goal),\n"
+                   "goal clear, reset (forget every fact and the goal), undo, save FILE, load FILE, quit.\n";
     } else if (word == "show") {
       if (fresh()) std::cout << dialogue.to_atomese();
-    } else if (word == "goal") {
+    } else if (word == "goal" && arg.empty()) {
       if (!fresh()) continue;
       if (dialogue.goal().empty()) std::cout << "No goal yet.\n";
       for (const Fact& f : dialogue.goal()) std::cout << f.to_string() << "\n";
+    } else if (word == "goal" || word == "reset") {
+      // goal clear, goal SENTENCES (the goal they state, in place of the
+      // old one: all of it or nothing), reset: as one change, undoable.
+      const bool reset = word == "reset", clear = reset || arg == "clear";
+      std::vector<Dialogue::Reply> replies;
+      std::string refused;
+      Status s = belief.change([&] {
+        dialogue.replace(reset ? std::vector<Fact>{} : dialogue.facts(), {});
+        if (clear) return;
+        replies = dialogue.tell_text(arg, true);
+        for (const Dialogue::Reply& r : replies) {
+          if (refused.empty() && (!r.understood || r.contradiction || r.interpretation.kind != language::SentenceKind::kGoal)) {
+            refused = r.text.empty() ? "\"" + r.interpretation.sentence + "\" is not a goal" : r.text;
+          }
+        }
+        if (!refused.empty() || dialogue.goal().empty()) {  // all or nothing: every change taken back
+          const auto changes = std::count_if(replies.begin(), replies.end(), [](const auto& r) { return r.changed; });
+          for (long i = 0; i <= changes; ++i) dialogue.undo();
+        }
+      });
+      if (!s) {
+        std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
+      } else if (reset) {
+        std::cout << "Everything forgotten: no facts, no goal.\n";
+      } else if (clear) {
+        std::cout << "No goal now.\n";
+      } else if (!refused.empty() || dialogue.goal().empty()) {
+        std::cout << "Not a new goal: " << (refused.empty() ? "no goal in \"" + arg + "\"" : refused)
+                  << " The goal is unchanged.\n";
+      } else {
+        std::string list;
+        for (const Fact& f : dialogue.goal()) list += (list.empty() ? "" : ", ") + f.to_string();
+        std::cout << "New goal: " << list << ".\n";
+      }
     } else if (word == "undo") {
       std::string why;
       if (belief.undo(why)) {

@@ -36,10 +36,12 @@ Result<std::vector<Fact>> read_facts(const std::string& path) {
   return file->facts;
 }
 
+// The operator at the terminal: the question has just been printed with
+// the rest of the log, so only the prompt is.
 class TerminalHuman : public robot::Human {
  public:
-  std::string answer(const std::string& question) override {
-    std::cout << "robot: " << question << "\n> " << std::flush;
+  std::string answer(const std::string&) override {
+    std::cout << "> " << std::flush;
     std::string line;
     std::getline(std::cin, line);
     return line.empty() ? "I do not know." : line;
@@ -203,7 +205,9 @@ int run_demo(const DemoOptions& options) {
 #endif
   // Each line as it is said: the operator sees what the camera saw before the
   // robot's questions.
-  loop.on_log = [](const std::string& who, const std::string& text) {
+  const bool at_terminal = &op == &terminal;
+  loop.on_log = [at_terminal](const std::string& who, const std::string& text) {
+    if (at_terminal && who == "operator") return;  // typed at the prompt: not echoed
     std::cout << who << ": " << text << std::endl;
   };
   robot::LoopReport r =

@@ -191,9 +191,27 @@ Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
       std::vector<Fact> next = goal ? goal_ : facts_;
       std::vector<std::string> next_said = goal ? goal_said_ : said_;
       std::size_t added = 0;
+      std::vector<Fact> replaced;  // goal facts the new ones take the place of
       for (const Fact& f : in.facts) {
         if (holds(next, f)) continue;
         std::string why = conflict(f, next, next_said);
+        if (!why.empty() && goal) {
+          // A goal the operator changes: the goal facts it contradicts one by
+          // one (SnapRing1 on the workbench, not on SnapRing2 any more) give
+          // way; what it contradicts only with several is still refused.
+          std::vector<Fact> kept;
+          std::vector<std::string> kept_said;
+          for (std::size_t i = 0; i < next.size(); ++i) {
+            const bool clash = !conflict(f, {next[i]}, {next_said[i]}).empty();
+            (clash ? replaced : kept).push_back(next[i]);
+            if (!clash) kept_said.push_back(next_said[i]);
+          }
+          if (conflict(f, kept, kept_said).empty()) {
+            next = std::move(kept);
+            next_said = std::move(kept_said);
+            why.clear();
+          }
+        }
         if (!why.empty()) {
           r.contradiction = true;
           r.text = "That contradicts what I know: " + why + ". Nothing changed.";
@@ -211,9 +229,11 @@ Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
       (goal ? goal_ : facts_) = std::move(next);
       (goal ? goal_said_ : said_) = std::move(next_said);
       r.changed = true;
-      std::string list;
+      std::string list, instead;
       for (const Fact& f : in.facts) list += (list.empty() ? "" : ", ") + f.to_string();
-      r.text = (goal ? "Goal: " : "Noted: ") + list + ".";
+      for (const Fact& f : replaced) instead += (instead.empty() ? "" : ", ") + f.to_string();
+      r.text = replaced.empty() ? (goal ? "Goal: " : "Noted: ") + list + "."
+                                : "Goal changed: " + list + " instead of " + instead + ".";
       refresh_names();
       return r;
     }
