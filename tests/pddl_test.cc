@@ -14,6 +14,7 @@
 #include "planner/heuristics.h"
 #include "planner/landmarks.h"
 #include "planner/plan_shortening.h"
+#include "planner/planner.h"
 #include "planner/search_factory.h"
 #include "planner/search.h"
 #include "planner/task.h"
@@ -116,6 +117,30 @@ TEST(Pddl, TranslatesIntoQueryLinksAndFacts) {
   EXPECT_EQ(t.kb->type(t.find_action("stack")->query), atomspace::types::kQueryLink);
   // 4 clear, 4 ontable, handempty.
   EXPECT_EQ(t.initial.size(), 9u);
+}
+
+TEST(Pddl, AQuestionMarkStartsAVariableWhereverItStands) {
+  // As FF and Fast Downward read it (the IPC's zenotravel writes "(aircraft?a)").
+  const std::string domain =
+      "(define (domain fly) (:requirements :strips) (:predicates (aircraft?a) (at ?a ?c) (city ?c))"
+      " (:action fly :parameters (?a ?from ?to) :precondition (and (aircraft?a) (at?a?from) (city ?to))"
+      "  :effect (and (at ?a ?to) (not (at ?a ?from)))))";
+  const std::string problem =
+      "(define (problem p) (:domain fly) (:objects plane a b) (:init (aircraft plane) (at plane a) (city a) (city b))"
+      " (:goal (at plane b)))";
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = translate_text(*kb, domain, problem, "fly.pddl", "p.pddl");
+  ASSERT_TRUE(top.ok()) << top.error().to_string();
+  auto task = planner::make_task(kb, top.value());
+  ASSERT_TRUE(task.ok());
+  EXPECT_EQ(task.value()->find_action("fly")->parameters.size(), 3u);
+  planner::PlanResult r = planner::plan(*task.value(), {});
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.plan.size(), 1u);
+  // An error after the split still names the column of its part.
+  auto bad = translate_text(*kb, domain, "(define (problem p) (:domain fly) (:objects plane) (:init (nosuch?x)) (:goal (at plane plane)))",
+                            "fly.pddl", "bad.pddl");
+  ASSERT_FALSE(bad.ok());
 }
 
 struct BadPddl {

@@ -303,11 +303,41 @@ class Translator {
   std::map<std::string, int> action_lines_;  // action name -> the line of its (:action ...)
 };
 
+// In PDDL a '?' starts a variable wherever it stands, as FF and Fast
+// Downward read it: "(aircraft?a)" is the predicate aircraft and the variable
+// ?a (the s-expression reader, made for Scheme, reads one symbol).
+void split_variables(Sexp& s) {
+  for (Sexp& c : s.children) split_variables(c);
+  if (std::none_of(s.children.begin(), s.children.end(), [](const Sexp& c) {
+        return c.kind == Sexp::Kind::kSymbol && c.text.find('?', 1) != std::string::npos;
+      })) {
+    return;
+  }
+  std::vector<Sexp> out;
+  for (Sexp& c : s.children) {
+    const std::size_t q = c.kind == Sexp::Kind::kSymbol ? c.text.find('?', 1) : std::string::npos;
+    if (q == std::string::npos) {
+      out.push_back(std::move(c));
+      continue;
+    }
+    for (std::size_t from = 0; from < c.text.size();) {
+      const std::size_t to = std::min(c.text.find('?', from + 1), c.text.size());
+      Sexp part = c;
+      part.text = c.text.substr(from, to - from);
+      part.column = c.column + static_cast<int>(from);
+      out.push_back(std::move(part));
+      from = to;
+    }
+  }
+  s.children = std::move(out);
+}
+
 // `text` holds the file's contents; it is lowered in place (PDDL ignores case).
 Result<Sexp> parse_one(const std::string& path, std::string& text) {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
   Result<std::vector<Sexp>> forms = atomese::parse_sexps(text, path);
   if (!forms) return forms.error();
+  for (Sexp& f : *forms) split_variables(f);
   if (forms->size() != 1) return Error{"a PDDL file holds one (define ...)", path, forms->empty() ? 1 : (*forms)[1].line,
                                        forms->empty() ? 1 : (*forms)[1].column};
   return std::move((*forms)[0]);
