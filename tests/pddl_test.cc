@@ -143,6 +143,82 @@ TEST(Pddl, AQuestionMarkStartsAVariableWhereverItStands) {
   ASSERT_FALSE(bad.ok());
 }
 
+// A road network with lengths: the cost of driving is the road's length.
+const char* kRoadsDomain =
+    "(define (domain roads) (:requirements :typing :action-costs) (:types place)"
+    " (:predicates (at ?p - place) (road ?a ?b - place))"
+    " (:functions (total-cost) - number (length ?a ?b - place) - number)"
+    " (:action drive :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
+    "  :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (length ?a ?b))))"
+    " (:action fly :parameters (?a ?b - place) :precondition (at ?a)"
+    "  :effect (and (at ?b) (not (at ?a)) (increase (total-cost) 100))))";
+std::string roads_problem(bool metric) {
+  return std::string("(define (problem p) (:domain roads) (:objects a b c - place)"
+                     " (:init (at a) (road a b) (road b c) (= (length a b) 3) (= (length b c) 4) (= (total-cost) 0))"
+                     " (:goal (at c))") +
+         (metric ? " (:metric minimize (total-cost)))" : ")");
+}
+
+TEST(Pddl, ActionCostsBecomeDeclaredCostsInAtomese) {
+  auto kb = std::make_shared<atomspace::AtomSpace>();
+  auto top = translate_text(*kb, kRoadsDomain, roads_problem(true), "roads.pddl", "p.pddl");
+  ASSERT_TRUE(top.ok()) << top.error().to_string();
+  auto task = planner::make_task(kb, top.value());
+  ASSERT_TRUE(task.ok()) << task.error().to_string();
+  const planner::Task& t = *task.value();
+  EXPECT_TRUE(t.has_costs);
+  EXPECT_EQ(t.find_action("fly")->cost, 100);
+  EXPECT_GE(t.find_action("drive")->cost_variable, 0);  // bound by (length ?a ?b ?cost)
+  EXPECT_EQ(t.find_action("drive")->parameters.size(), 2u);  // the cost is not a plan argument
+  planner::PlanRequest bfs;
+  planner::PlanResult r = planner::plan(t, bfs);
+  ASSERT_TRUE(r.solved());
+  // bfs finds the one-step flight; its cost is 100. Driving costs 3 + 4.
+  EXPECT_EQ(r.plan.size(), 1u);
+  EXPECT_EQ(t.cost(r.plan), 100);
+  auto steps = planner::parse_plan(*task.value(), "(drive a b)\n(drive b c)\n", "drive.plan");
+  ASSERT_TRUE(steps.ok());
+  std::vector<planner::Transition> driven;
+  planner::ValidationReport v = planner::validate_plan(t, steps.value(), &driven);
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_NE(v.message.find("at a cost of 7"), std::string::npos) << v.message;
+  EXPECT_EQ(t.cost(driven), 7);
+  // Without a metric the costs are ignored (every action costs 1), as Fast Downward does.
+  auto kb2 = std::make_shared<atomspace::AtomSpace>();
+  auto unit = planner::make_task(kb2, translate_text(*kb2, kRoadsDomain, roads_problem(false), "roads.pddl", "p.pddl").value());
+  ASSERT_TRUE(unit.ok());
+  EXPECT_FALSE(unit.value()->has_costs);
+}
+
+TEST(Pddl, NumericsBeyondActionCostsAreRefusedByName) {
+  struct Case {
+    std::string domain, problem, message;
+  };
+  const std::string d = kRoadsDomain;
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string x = d;
+    x.replace(x.find(from), from.size(), to);
+    return x;
+  };
+  for (const Case& c : {
+           Case{with("(increase (total-cost) 100)", "(increase (fuel) 100)"), roads_problem(true), ":numeric-fluents"},
+           Case{with("(increase (total-cost) 100)", "(decrease (total-cost) 1)"), roads_problem(true), "decrease"},
+           Case{d, [] {
+                  std::string p = roads_problem(true);
+                  p.replace(p.find("minimize"), 8, "maximize");
+                  return p;
+                }(), "one metric"},
+           Case{d, "(define (problem p) (:domain roads) (:objects a - place) (:init (at a) (= (total-cost) 5)) (:goal (at a)))",
+                "starts at 0"},
+       }) {
+    atomspace::AtomSpace kb;
+    auto r = translate_text(kb, c.domain, c.problem, "d.pddl", "p.pddl");
+    ASSERT_FALSE(r.ok()) << c.message;
+    EXPECT_NE(r.error().message.find(c.message), std::string::npos) << r.error().to_string();
+    EXPECT_GT(r.error().line, 0);
+  }
+}
+
 struct BadPddl {
   const char* domain;
   const char* problem;

@@ -231,11 +231,15 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     for (atomspace::Handle h : task.step_args(a, t.values)) args.push_back(std::string(task.kb->name(h)));
     steps.push_back({{"action", a.name}, {"args", args}});
   }
+  // With action costs, the plan's cost closes it, as Fast Downward writes it.
+  const double cost = task.cost(r.plan);
+  if (task.has_costs) text += "; cost = " + planner::cost_text(cost) + " (general cost)\n";
   const bool interrupted = r.status == planner::PlanStatus::kInterrupted;
   if (o.json) {
     nlohmann::json j{{"solved", true},
                      {"plan", steps},
                      {"length", r.plan.size()},
+                     {"cost", cost},
                      {"expanded", st.expanded},
                      {"generated", st.generated},
                      {"states", st.states},

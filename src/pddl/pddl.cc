@@ -1,5 +1,10 @@
 #include "pddl/pddl.h"
 
+#include <charconv>
+#include <cmath>
+
+#include "atomese/writer.h"
+
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -66,7 +71,8 @@ class Translator {
       if (h == ":requirements") {
         for (std::size_t k = 1; k < sec.children.size(); ++k) {
           const std::string& r = symbol(sec.children[k], "a requirement");
-          static const std::set<std::string> ok = {":strips", ":typing", ":negative-preconditions", ":equality"};
+          static const std::set<std::string> ok = {":strips", ":typing", ":negative-preconditions", ":equality",
+                                                   ":action-costs"};
           if (!ok.count(r)) fail(sec.children[k], "unsupported requirement " + r);
         }
       } else if (h == ":types") {
@@ -88,6 +94,22 @@ class Translator {
           if (p.kind != Sexp::Kind::kList || p.head().empty()) fail(p, "a predicate is (name ?arg...)");
           predicates_[std::string(p.head())] = typed_list(p.children, 1).size();
         }
+      } else if (h == ":functions") {
+        // (:functions (total-cost) - number (road-length ?a ?b - location) - number):
+        // total-cost and static functions that give actions their costs.
+        for (std::size_t k = 1; k < sec.children.size(); ++k) {
+          const Sexp& f = sec.children[k];
+          if (is_symbol(f) && f.text == "-") {
+            if (k + 1 >= sec.children.size() || symbol(sec.children[k + 1], "a function type") != "number") {
+              fail(f, "a function's type is number");
+            }
+            ++k;
+            continue;
+          }
+          if (f.kind != Sexp::Kind::kList || f.head().empty()) fail(f, "a function is (name ?arg...)");
+          functions_[std::string(f.head())] = typed_list(f.children, 1).size();
+        }
+        if (!functions_.contains("total-cost")) fail(sec, "atomplan reads one kind of function: (total-cost) and the static functions that give its increases");
       } else if (h == ":action") {
         actions_.push_back(&sec);
       } else {
@@ -106,7 +128,21 @@ class Translator {
       } else if (h == ":objects") {
         for (auto& [name, ts] : typed_list(sec.children, 1)) declare_object(sec, name, ts);
       } else if (h == ":init") {
-        for (std::size_t k = 1; k < sec.children.size(); ++k) top_.push_back(fact(sec.children[k], {}));
+        for (std::size_t k = 1; k < sec.children.size(); ++k) {
+          const Sexp& f = sec.children[k];
+          if (f.head() == "=") {
+            function_value(f);
+          } else {
+            top_.push_back(fact(f, {}));
+          }
+        }
+      } else if (h == ":metric") {
+        if (sec.children.size() != 3 || !is_symbol(sec.children[1]) || sec.children[1].text != "minimize" ||
+            sec.children[2].kind != Sexp::Kind::kList || sec.children[2].children.size() != 1 ||
+            sec.children[2].head() != "total-cost") {
+          fail(sec, "atomplan reads one metric: (:metric minimize (total-cost))");
+        }
+        costs_ = true;
       } else if (h == ":goal") {
         if (sec.children.size() != 2) fail(sec, "(:goal <formula>)");
         std::vector<Handle> clauses;
@@ -234,8 +270,28 @@ class Translator {
     } else if (h == "not") {
       if (f.children.size() != 2) fail(f, "(not <atom>)");
       out.push_back(kb_.add_pending_delete(fact(f.children[1], vars)));
-    } else if (h == "forall" || h == "when" || h == "increase" || h == "decrease" || h == "assign") {
-      fail(f, "unsupported effect (" + std::string(h) + " ...): atomplan reads STRIPS effects");
+    } else if (h == "increase") {
+      // (increase (total-cost) N) or (increase (total-cost) (f ?x ...)), f static.
+      if (f.children.size() != 3 || f.children[1].kind != Sexp::Kind::kList || f.children[1].children.size() != 1 ||
+          f.children[1].head() != "total-cost") {
+        fail(f, "unsupported effect: atomplan increases (total-cost) alone (:numeric-fluents is not read)");
+      }
+      if (cost_.given) fail(f, "one (increase (total-cost) ...) an action");
+      cost_.given = true;
+      const Sexp& by = f.children[2];
+      if (by.kind == Sexp::Kind::kNumber) {
+        cost_.value = number_of(by);
+      } else if (by.kind == Sexp::Kind::kList && functions_.contains(std::string(by.head())) && by.head() != "total-cost") {
+        if (functions_[std::string(by.head())] != by.children.size() - 1) {
+          fail(by, "function " + std::string(by.head()) + " takes " + std::to_string(functions_[std::string(by.head())]) +
+                       " arguments");
+        }
+        cost_.term = &by;
+      } else {
+        fail(by, "a cost is a number or a static function's value, (name ?arg...)");
+      }
+    } else if (h == "forall" || h == "when" || h == "decrease" || h == "assign") {
+      fail(f, "unsupported effect (" + std::string(h) + " ...): atomplan reads STRIPS effects with action costs");
     } else {
       out.push_back(fact(f, vars));
     }
@@ -280,8 +336,32 @@ class Translator {
     }
     if (pre != nullptr) condition(*pre, vars, clauses, false);
     std::vector<Handle> effects;
+    cost_ = {};
     if (eff != nullptr) effect(*eff, vars, effects);
     if (effects.empty()) fail(a, "action " + name + " has no effects");
+    // With (:metric minimize (total-cost)) each action declares its cost: a
+    // number, or a variable that a precondition on the static function's
+    // fact binds, (Evaluation (Predicate "road-length") (List ?a ?b ?cost)).
+    // Without a metric the costs are ignored, as Fast Downward does.
+    Handle cost;
+    if (costs_) {
+      if (cost_.term != nullptr) {
+        std::string vname = "?cost";
+        while (vars.contains(vname)) vname += "-";
+        Handle var = kb_.add_node(types::kVariableNode, vname);
+        decl.push_back(kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "NumberNode")}));
+        std::vector<Handle> args;
+        for (std::size_t i = 1; i < cost_.term->children.size(); ++i) args.push_back(argument(cost_.term->children[i], vars));
+        args.push_back(var);
+        clauses.push_back(kb_.add_link(
+            types::kPresentLink,
+            {kb_.add_link(types::kEvaluationLink, {kb_.add_node(types::kPredicateNode, std::string(cost_.term->head())),
+                                                   kb_.add_link(types::kListLink, args)})}));
+        cost = var;
+      } else {
+        cost = kb_.add_node(types::kNumberNode, atomese::format_number(cost_.given ? cost_.value : 0));
+      }
+    }
     std::vector<Handle> query{kb_.add_link(types::kVariableList, decl), kb_.add_link(types::kAndLink, clauses)};
     query.insert(query.end(), effects.begin(), effects.end());
     Handle schema = kb_.add_node(types::kDefinedSchemaNode, name);
@@ -290,7 +370,55 @@ class Translator {
         types::kEvaluationLink,
         {kb_.add_node(types::kPredicateNode, "parameters"),
          kb_.add_link(types::kListLink, {schema, kb_.add_link(types::kListLink, param_vars)})}));
+    if (cost) {
+      top_.push_back(kb_.add_link(types::kEvaluationLink,
+                                  {kb_.add_node(types::kPredicateNode, "cost"), kb_.add_link(types::kListLink, {schema, cost})}));
+    }
   }
+
+  static double number_of(const Sexp& n) {
+    double d = 0;
+    auto res = std::from_chars(n.text.data(), n.text.data() + n.text.size(), d);
+    if (res.ec != std::errc() || res.ptr != n.text.data() + n.text.size() || !std::isfinite(d) || d < 0) {
+      fail(n, "a cost is a number of at least 0");
+    }
+    return d;
+  }
+
+  // (= (f a b) N) of the problem's init: the fact (Evaluation (Predicate f)
+  // (List a b (Number N))); (= (total-cost) 0) starts the count.
+  void function_value(const Sexp& f) {
+    if (f.children.size() != 3 || f.children[1].kind != Sexp::Kind::kList || f.children[1].head().empty() ||
+        f.children[2].kind != Sexp::Kind::kNumber) {
+      fail(f, "a function's value is (= (name arg...) number)");
+    }
+    const Sexp& term = f.children[1];
+    const std::string name(term.head());
+    auto it = functions_.find(name);
+    if (it == functions_.end()) fail(term, "unknown function " + name);
+    const double v = number_of(f.children[2]);
+    if (name == "total-cost") {
+      if (v != 0) fail(f, "(total-cost) starts at 0");
+      return;
+    }
+    if (it->second != term.children.size() - 1) {
+      fail(term, "function " + name + " takes " + std::to_string(it->second) + " arguments");
+    }
+    std::vector<Handle> args;
+    for (std::size_t i = 1; i < term.children.size(); ++i) args.push_back(argument(term.children[i], {}));
+    args.push_back(kb_.add_node(types::kNumberNode, atomese::format_number(v)));
+    top_.push_back(kb_.add_link(types::kEvaluationLink,
+                                {kb_.add_node(types::kPredicateNode, name), kb_.add_link(types::kListLink, args)}));
+  }
+
+  struct Cost {
+    bool given = false;
+    double value = 1;
+    const Sexp* term = nullptr;  // (f ?x ...)
+  };
+  Cost cost_;  // of the action being translated
+  bool costs_ = false;  // (:metric minimize (total-cost))
+  std::map<std::string, std::size_t> functions_;
 
   AtomSpace& kb_;
   std::map<std::string, std::string> parent_;

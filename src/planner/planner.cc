@@ -102,6 +102,11 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   }
   const SearchInfo& info = search_info(spec->algorithm);
 
+  if (task.has_costs) {
+    note("the actions have costs: the plan's cost is reported, but the searches minimise its number of steps, "
+         "not its cost");
+  }
+
   // One flag for the whole call: its deadline (every phase counts), the
   // grounding's memory, and the caller's cancel flag.
   StopFlag stop;

@@ -1,6 +1,9 @@
 #include "planner/task.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/flat_hash_set.h>
@@ -12,6 +15,13 @@
 
 namespace atomplan::planner {
 namespace {
+
+// The value of a NumberNode.
+bool number_of(const AtomSpace& kb, Handle h, double& out) {
+  const std::string_view s = kb.name(h);
+  auto res = std::from_chars(s.data(), s.data() + s.size(), out);
+  return res.ec == std::errc() && res.ptr == s.data() + s.size();
+}
 
 namespace types = atomspace::types;
 using atomspace::AtomView;
@@ -115,6 +125,27 @@ std::string Task::step_text(const Action& a, const std::vector<Handle>& values) 
   return s + ")";
 }
 
+double Task::cost(const Transition& t) const {
+  const Action& a = actions[static_cast<std::size_t>(t.action)];
+  if (a.cost_variable < 0) return a.cost;
+  double v = 0;
+  const Handle h = t.values[static_cast<std::size_t>(a.cost_variable)];
+  return h && kb->type(h) == types::kNumberNode && number_of(*kb, h, v) && v >= 0 ? v : 0;
+}
+
+std::string cost_text(double cost) {
+  if (cost == std::floor(cost) && std::fabs(cost) < 1e15) return std::to_string(static_cast<long long>(cost));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", cost);
+  return buf;
+}
+
+double Task::cost(const std::vector<Transition>& plan) const {
+  double c = 0;
+  for (const Transition& t : plan) c += cost(t);
+  return c;
+}
+
 const Action* Task::find_action(const std::string& name) const {
   for (const Action& a : actions) {
     if (a.name == name) return &a;
@@ -141,6 +172,7 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
   // Actions and the goal, from the DefineLinks.
   std::vector<std::pair<Handle, Handle>> params = declared_pairs(kb, top, "parameters");
   std::vector<std::pair<Handle, Handle>> follows = declared_pairs(kb, top, "follows");
+  std::vector<std::pair<Handle, Handle>> costs = declared_pairs(kb, top, "cost");
   for (Handle def : kb.of_type(types::kDefineLink)) {
     Handle name = kb.outgoing(def)[0];
     Handle body = kb.outgoing(def)[1];
@@ -180,6 +212,19 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
     }
     if (!declared_params) {
       for (std::size_t i = 0; i < a.pattern.variables().size(); ++i) a.parameters.push_back(static_cast<int>(i));
+    }
+    for (auto [schema, c] : costs) {
+      if (schema != name) continue;
+      task->has_costs = true;
+      double v = 0;
+      if (kb.type(c) == types::kNumberNode && number_of(kb, c, v) && v >= 0 && std::isfinite(v)) {
+        a.cost = v;
+      } else if (kb.type(c) == types::kVariableNode && a.pattern.variable_index(c) >= 0) {
+        a.cost_variable = a.pattern.variable_index(c);
+      } else {
+        return Error{"action \"" + a.name + "\": its cost " + atomese::write_compact(kb, c) +
+                     " is neither a NumberNode of at least 0 nor one of its variables"};
+      }
     }
     task->actions.push_back(std::move(a));
   }
@@ -230,8 +275,8 @@ bool is_declaration(const AtomSpace& kb, Handle fact) {
   if (kb.type(fact) != types::kEvaluationLink || kb.outgoing(fact).size() != 2) return false;
   Handle p = kb.outgoing(fact)[0];
   if (kb.type(p) != types::kPredicateNode) return false;
-  static constexpr std::string_view kinds[] = {"parameters", "follows", "functional", "irreflexive", "acyclic",
-                                               "at-most-one"};
+  static constexpr std::string_view kinds[] = {"parameters", "follows", "cost", "functional", "irreflexive",
+                                               "acyclic", "at-most-one"};
   return std::find(std::begin(kinds), std::end(kinds), kb.name(p)) != std::end(kinds);
 }
 

@@ -41,6 +41,11 @@ struct Action {
   std::vector<Handle> rewrites;  // the rewrite terms as written (paper search executes these)
   std::vector<int> parameters;   // indices into pattern.variables()
   std::vector<int> successors;   // actions that may follow (paper search); empty: any
+  // Its cost, declared by (Evaluation (Predicate "cost") (List (DefinedSchema N) C)):
+  // C a NumberNode, or one of the action's variables, bound to a NumberNode
+  // by a precondition (PDDL's (increase (total-cost) (road-length ?a ?b))).
+  double cost = 1;
+  int cost_variable = -1;  // an index into pattern.variables(), or -1
 };
 
 // A plan step: an action of the task (an index into Task::actions) and the
@@ -65,13 +70,21 @@ struct Task {
   // Declared constraints: predicates whose facts must not contradict.
   std::vector<Handle> functional, irreflexive, acyclic, at_most_one;
 
+  bool has_costs = false;  // some action declares a cost (else every action costs 1)
+
   bool is_fluent(Handle h) const;
+  // What step `t` costs, and a plan.
+  double cost(const Transition& t) const;
+  double cost(const std::vector<Transition>& plan) const;
   // Interns a fact built from an effect template and a grounding.
   Handle instantiate(const Action& a, const std::vector<Handle>& values, Handle templ) const;
   std::string step_text(const Action& a, const std::vector<Handle>& values) const;  // (stack (ConceptNode "a") ...)
   std::vector<Handle> step_args(const Action& a, const std::vector<Handle>& values) const;
   const Action* find_action(const std::string& name) const;
 };
+
+// A cost as plans show it: "12", "2.5".
+std::string cost_text(double cost);
 
 // `paths` are Atomese files, loaded in order into one knowledge base.
 Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths);
@@ -80,7 +93,7 @@ Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& paths);
 Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> kb, const std::vector<Handle>& top);
 
 // True for the planner's own declarations among the facts: (Evaluation
-// (Predicate K) ...) with K one of parameters, follows, functional,
+// (Predicate K) ...) with K one of parameters, follows, cost, functional,
 // irreflexive, acyclic, at-most-one.
 bool is_declaration(const AtomSpace& kb, Handle fact);
 

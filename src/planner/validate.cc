@@ -118,8 +118,10 @@ ValidationReport validate_plan(const Task& task, const std::vector<PlanStep>& pl
     std::string clause = failing_clause(task, s, task.goal, Handle(), {}, body_clauses(task, task.goal_atom));
     return {false, "after " + std::to_string(plan.size()) + " steps the goal does not hold: " + clause + " is false"};
   }
+  std::string done = "the plan reaches the goal in " + std::to_string(plan.size()) + " steps";
+  if (task.has_costs) done += " at a cost of " + cost_text(task.cost(replayed));
   if (transitions != nullptr) *transitions = std::move(replayed);
-  return {true, "the plan reaches the goal in " + std::to_string(plan.size()) + " steps"};
+  return {true, done};
 }
 
 ValidationReport validate_transitions(const Task& task, const std::vector<Transition>& plan) {
