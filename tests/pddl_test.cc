@@ -8,6 +8,7 @@
 
 #include "atomese/writer.h"
 
+#include "pddl/export.h"
 #include "pddl/pddl.h"
 #include "planner/goal_agenda.h"
 #include "planner/grounded.h"
@@ -183,6 +184,10 @@ TEST(Pddl, ActionCostsBecomeDeclaredCostsInAtomese) {
   EXPECT_TRUE(v.valid) << v.message;
   EXPECT_NE(v.message.find("at a cost of 7"), std::string::npos) << v.message;
   EXPECT_EQ(t.cost(driven), 7);
+  // export-pddl refuses what it cannot write yet, rather than a PDDL that costs 1 an action.
+  auto exported = export_task(t, "roads", "p");
+  ASSERT_FALSE(exported.ok());
+  EXPECT_NE(exported.error().message.find("costs"), std::string::npos);
   // Without a metric the costs are ignored (every action costs 1), as Fast Downward does.
   auto kb2 = std::make_shared<atomspace::AtomSpace>();
   auto unit = planner::make_task(kb2, translate_text(*kb2, kRoadsDomain, roads_problem(false), "roads.pddl", "p.pddl").value());

@@ -428,6 +428,9 @@ class Exporter {
 
 Result<PddlTask> export_task(const planner::Task& task, const std::string& domain_name,
                              const std::string& problem_name) {
+  if (task.has_costs) {
+    return Error{"the actions declare costs, which export-pddl does not write yet (the PDDL would cost 1 an action)"};
+  }
   return Exporter(task).run(domain_name, problem_name);
 }
 
