@@ -129,7 +129,9 @@ if(ATOMPLAN_WITH_PERSIST)
   )
   set_target_properties(atomplan_persist PROPERTIES OUTPUT_NAME atomplan-persist VERSION ${PROJECT_VERSION}
     SOVERSION 0)
-  target_link_libraries(atomplan_persist PUBLIC atomplan_core PRIVATE PkgConfig::SQLITE3 PkgConfig::LIBPQ
+  # libpq is loaded when a PostgreSQL store is opened (postgres.cc): its headers only.
+  target_include_directories(atomplan_persist PRIVATE ${LIBPQ_INCLUDE_DIRS})
+  target_link_libraries(atomplan_persist PUBLIC atomplan_core PRIVATE PkgConfig::SQLITE3 ${CMAKE_DL_LIBS}
     nlohmann_json::nlohmann_json)
   target_compile_definitions(atomplan_persist INTERFACE ATOMPLAN_HAVE_PERSIST=1)
 endif()
