@@ -1,5 +1,6 @@
 // `atomplan plan` and `atomplan validate`.
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <limits>
@@ -239,7 +240,8 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     nlohmann::json j{{"solved", true},
                      {"plan", steps},
                      {"length", r.plan.size()},
-                     {"cost", cost},
+                     {"cost", cost == std::floor(cost) && cost < 1e15 ? nlohmann::json(static_cast<long long>(cost))
+                                                                        : nlohmann::json(cost)},
                      {"expanded", st.expanded},
                      {"generated", st.generated},
                      {"states", st.states},
