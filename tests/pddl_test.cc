@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "atomese/reader.h"
 #include "atomese/writer.h"
 
 #include "pddl/export.h"
@@ -188,6 +189,27 @@ TEST(Pddl, ActionCostsBecomeDeclaredCostsInAtomese) {
   auto exported = export_task(t, "roads", "p");
   ASSERT_FALSE(exported.ok());
   EXPECT_NE(exported.error().message.find("costs"), std::string::npos);
+  // In Atomese a cost is a number of at least 0 or a variable typed NumberNode; anything else is refused.
+  for (const char* bad : {"(Number -1)", "(Concept \"free\")", "(Variable \"$x\")"}) {
+    auto kb3 = std::make_shared<atomspace::AtomSpace>();
+    atomese::Evaluator eval(*kb3, nullptr);
+    std::vector<atomspace::Handle> top3;
+    eval.set_top_level_sink([&](atomspace::Handle h) { top3.push_back(h); });
+    ASSERT_TRUE(eval.load_string(
+                        "(DefineLink (DefinedSchema \"go\") (QueryLink (TypedVariable (Variable \"$x\") (Type \"ConceptNode\"))"
+                        " (Present (Evaluation (Predicate \"at\") (Variable \"$x\")))"
+                        " (Evaluation (Predicate \"gone\") (Variable \"$x\"))))"
+                        "(Evaluation (Predicate \"cost\") (List (DefinedSchema \"go\") " +
+                            std::string(bad) +
+                            "))"
+                            "(Evaluation (Predicate \"at\") (Concept \"a\"))"
+                            "(DefineLink (DefinedPredicate \"goal\") (And (Evaluation (Predicate \"gone\") (Concept \"a\"))))",
+                        "bad-cost.scm")
+                    .ok());
+    auto refused = planner::make_task(kb3, top3);
+    ASSERT_FALSE(refused.ok()) << bad;
+    EXPECT_NE(refused.error().message.find("cost"), std::string::npos) << refused.error().message;
+  }
   // Without a metric the costs are ignored (every action costs 1), as Fast Downward does.
   auto kb2 = std::make_shared<atomspace::AtomSpace>();
   auto unit = planner::make_task(kb2, translate_text(*kb2, kRoadsDomain, roads_problem(false), "roads.pddl", "p.pddl").value());

@@ -221,6 +221,12 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
         a.cost = v;
       } else if (kb.type(c) == types::kVariableNode && a.pattern.variable_index(c) >= 0) {
         a.cost_variable = a.pattern.variable_index(c);
+        // Typed NumberNode, so that every grounding gives a number.
+        const query::Variable& var = a.pattern.variables()[static_cast<std::size_t>(a.cost_variable)];
+        if (!var.typed || var.types != std::vector<atomspace::Type>{types::kNumberNode}) {
+          return Error{"action \"" + a.name + "\": its cost variable " + atomese::write_compact(kb, c) +
+                       " must be declared (TypedVariable " + atomese::write_compact(kb, c) + " (Type \"NumberNode\"))"};
+        }
       } else {
         return Error{"action \"" + a.name + "\": its cost " + atomese::write_compact(kb, c) +
                      " is neither a NumberNode of at least 0 nor one of its variables"};
