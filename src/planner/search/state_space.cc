@@ -20,16 +20,21 @@ std::unique_ptr<StateSpace> GroundedSpace::fork(std::uint32_t id) {
   return std::make_unique<GroundedSpace>(task_, gt_, symmetries_, std::vector<std::uint64_t>(b, b + gt_.words()));
 }
 
-GoalFacts LiftedSpace::goal_facts(const Task& task) {
-  GoalFacts g;
-  const std::uint32_t pos = static_cast<std::uint32_t>(task.goal.constant_clauses().size());
-  for (std::uint32_t i = 0; i < pos; ++i) g.pos.push_back(i);
-  std::uint32_t next = pos;
+void LiftedSpace::goal_atoms(const Task& task, std::vector<Handle>& pos, std::vector<Handle>& neg) {
+  pos = task.goal.constant_clauses();
+  neg.clear();
   for (const query::Check& c : task.goal.checks()) {
     if (c.kind != query::Check::Kind::kAbsent) continue;
-    if (task.kb->table().has_variables(task.goal.terms()[static_cast<std::size_t>(c.term)].atom)) continue;
-    g.neg.push_back(next++);
+    Handle h = task.goal.terms()[static_cast<std::size_t>(c.term)].atom;
+    if (!task.kb->table().has_variables(h)) neg.push_back(h);
   }
+}
+
+GoalFacts LiftedSpace::goal_facts(const Task& task) {
+  std::vector<Handle> pos, neg;
+  goal_atoms(task, pos, neg);
+  GoalFacts g;
+  for (std::uint32_t i = 0; i < pos.size() + neg.size(); ++i) (i < pos.size() ? g.pos : g.neg).push_back(i);
   return g;
 }
 
@@ -52,12 +57,7 @@ LiftedSpace::LiftedSpace(const Task& task, LiftedSuccessorGenerator& generator, 
   if (relaxed_ != nullptr) {
     words_ = relaxed_->words();
   } else {
-    goal_pos_ = task.goal.constant_clauses();
-    for (const query::Check& c : task.goal.checks()) {
-      if (c.kind != query::Check::Kind::kAbsent) continue;
-      Handle h = task.goal.terms()[static_cast<std::size_t>(c.term)].atom;
-      if (!task.kb->table().has_variables(h)) goal_neg_.push_back(h);
-    }
+    goal_atoms(task, goal_pos_, goal_neg_);
     words_ = std::max<std::size_t>(1, (goal_pos_.size() + goal_neg_.size() + 63) / 64);
   }
   facts_ = ChunkedVector<std::uint64_t, 12>(words_);
@@ -110,14 +110,21 @@ void LiftedSpace::applicable(std::uint32_t id, std::vector<std::uint32_t>& out) 
     for (const Transition& t : transitions_) expanded_ops_.push_back(number(t));
     expanded_ = id;
   }
+  next_ = 0;
   out = expanded_ops_;
 }
 
 void LiftedSpace::generate(std::uint32_t id, std::uint32_t op) {
   if (expanded_ == id) {
-    auto it = std::find(expanded_ops_.begin(), expanded_ops_.end(), op);
-    if (it != expanded_ops_.end()) {
-      pending_ = successors_[static_cast<std::size_t>(it - expanded_ops_.begin())];
+    // The searches generate a state's successors in the order applicable()
+    // gave them: look at the next one first.
+    std::size_t k = next_ < expanded_ops_.size() && expanded_ops_[next_] == op
+                        ? next_
+                        : static_cast<std::size_t>(std::find(expanded_ops_.begin(), expanded_ops_.end(), op) -
+                                                   expanded_ops_.begin());
+    if (k < expanded_ops_.size()) {
+      pending_ = successors_[k];
+      next_ = k + 1;
       return;
     }
   }

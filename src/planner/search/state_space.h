@@ -109,8 +109,10 @@ class LiftedSpace : public StateSpace {
   // task's initial state.
   LiftedSpace(const Task& task, LiftedSuccessorGenerator& generator, const GroundedTask* relaxed,
               std::optional<State> start = std::nullopt);
-  // The layout of facts() without a grounded task.
+  // The layout of facts() without a grounded task: the goal's atoms that
+  // must hold (goal_atoms' `pos`), then those that must not (`neg`).
   static GoalFacts goal_facts(const Task& task);
+  static void goal_atoms(const Task& task, std::vector<Handle>& pos, std::vector<Handle>& neg);
   void start() override;
   bool goal_reachable() const override { return relaxed_ == nullptr || relaxed_->goal_reachable(); }
   std::size_t size() const override { return states_.size(); }
@@ -159,6 +161,7 @@ class LiftedSpace : public StateSpace {
   std::vector<Transition> transitions_;
   std::vector<State> successors_;
   std::vector<std::uint32_t> expanded_ops_;
+  std::size_t next_ = 0;  // the successor generate() expects next
   State pending_;
 };
 
