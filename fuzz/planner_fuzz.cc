@@ -5,7 +5,8 @@
 // written as PDDL, translated, and planned with grounded breadth-first
 // search. A plan must replay through the matcher on the task as read; an
 // "unsolvable" must agree with the lifted engine's exhaustive search; and the
-// two shortest plans must have one length.
+// two shortest plans must have one length. Actions cost 0 to 3: A* with
+// LM-cut (grounded) and blind A* (lifted) must agree on the cheapest cost.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -42,8 +43,8 @@ std::string atom(Bytes& b, int objects_or_vars, bool vars, unsigned binary_from)
 
 std::string task_text(Bytes& b, std::string& problem) {
   const int objects = 1 + static_cast<int>(b.next(3));
-  std::string d = "(define (domain f) (:requirements :strips :negative-preconditions)\n"
-                  " (:predicates (p0 ?a) (p1 ?a) (q0 ?a ?b) (q1 ?a ?b))\n";
+  std::string d = "(define (domain f) (:requirements :strips :negative-preconditions :action-costs)\n"
+                  " (:predicates (p0 ?a) (p1 ?a) (q0 ?a ?b) (q1 ?a ?b)) (:functions (total-cost) - number)\n";
   const unsigned actions = 1 + b.next(3);
   for (unsigned a = 0; a < actions; ++a) {
     const int params = 1 + static_cast<int>(b.next(2));
@@ -59,7 +60,7 @@ std::string task_text(Bytes& b, std::string& problem) {
       std::string at = atom(b, params, true, 2);
       d += b.next(3) == 0 ? " (not " + at + ")" : " " + at;
     }
-    d += "))\n";
+    d += " (increase (total-cost) " + std::to_string(b.next(4)) + ")))\n";
   }
   d += ")\n";
   problem = "(define (problem f1) (:domain f) (:objects";
@@ -71,7 +72,7 @@ std::string task_text(Bytes& b, std::string& problem) {
     std::string at = atom(b, objects, false, 2);
     problem += b.next(5) == 0 ? " (not " + at + ")" : " " + at;
   }
-  problem += ")))\n";
+  problem += "))\n (:metric minimize (total-cost)))\n";
   return d;
 }
 
@@ -108,6 +109,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (decided && a == SearchStatus::kSolved &&
       grounded_bfs.value()->plan().size() != lifted_bfs.value()->plan().size()) {
     __builtin_trap();  // both are shortest plans
+  }
+  // A* by cost: LM-cut on the grounded engine and blind search on the lifted
+  // one find plans of one cost, the cheapest (so no dearer than bfs's).
+  auto lmcut = make_search(parse_search("astar(lmcut())").value(), {task, g.value().get(), &lifted, nullptr, limits, 0});
+  auto blind = make_search(parse_search("astar(blind())").value(), {task, nullptr, &lifted, nullptr, limits, 0});
+  if (!lmcut || !blind) __builtin_trap();
+  const SearchStatus c = lmcut.value()->run(), d2 = blind.value()->run();
+  if (c == SearchStatus::kSolved && !validate_transitions(task, lmcut.value()->plan()).valid) __builtin_trap();
+  if (d2 == SearchStatus::kSolved && !validate_transitions(task, blind.value()->plan()).valid) __builtin_trap();
+  if (decided && (c == SearchStatus::kSolved || c == SearchStatus::kUnsolvable) && c != a) __builtin_trap();
+  if (c == SearchStatus::kSolved && d2 == SearchStatus::kSolved) {
+    const long long x = task.search_cost(lmcut.value()->plan()), y = task.search_cost(blind.value()->plan());
+    if (x != y) __builtin_trap();
+    if (a == SearchStatus::kSolved && x > task.search_cost(grounded_bfs.value()->plan())) __builtin_trap();
   }
   return 0;
 }

@@ -14,6 +14,7 @@ add_executable(atomplan_tests
   pddl_test.cc
   export_test.cc
   differential_test.cc
+  costs_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 

@@ -273,7 +273,8 @@ Status GroundedTask::make_operators(const Task& task, const std::vector<std::vec
     const Action& a = task.actions[ai];
     for (const auto& values : groundings[ai]) {
       if (auto e = budget(a)) return *e;
-      Operator op{static_cast<int>(ai), values, {}, {}, {}, {}};
+      Operator op{static_cast<int>(ai), values, {}, {}, {}, {}, 1};
+      if (task.has_costs) op.cost = task.search_cost(Transition{static_cast<int>(ai), values});
       bool possible = true;
       auto fluent_id = [&](Handle h, std::vector<std::uint32_t>& into) {
         auto it = fact_id_.find(h);
@@ -311,7 +312,31 @@ Status GroundedTask::make_operators(const Task& task, const std::vector<std::vec
       ops_.push_back(std::move(op));
     }
   }
+  cost_unit_ = task.cost_scale;
+  unit_costs_ = std::all_of(ops_.begin(), ops_.end(), [&](const Operator& o) { return o.cost == ops_[0].cost; });
   return Ok{};
+}
+
+std::vector<int> GroundedTask::costs(CostType type) const {
+  std::vector<int> c(ops_.size());
+  for (std::uint32_t o = 0; o < ops_.size(); ++o) c[o] = cost(o, type);
+  return c;
+}
+
+std::string to_string(CostType t) {
+  switch (t) {
+    case CostType::kOne: return "one";
+    case CostType::kPlusOne: return "plusone";
+    case CostType::kNormal: break;
+  }
+  return "normal";
+}
+
+std::optional<CostType> parse_cost_type(std::string_view text) {
+  for (CostType t : {CostType::kNormal, CostType::kOne, CostType::kPlusOne}) {
+    if (text == to_string(t)) return t;
+  }
+  return std::nullopt;
 }
 
 // The achievers of each fact, and the applicability index: each operator

@@ -18,6 +18,8 @@
 #include <absl/container/flat_hash_set.h>
 
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include <functional>
 
@@ -39,7 +41,16 @@ struct Operator {
   int action = -1;
   std::vector<Handle> values;  // a value per action variable
   std::vector<std::uint32_t> pre, neg, add, del;
+  int cost = 1;  // Task::search_cost of the step
 };
+
+// What a search or a heuristic counts for a step (LAMA's cost types):
+// its cost, 1 (the plan's length), or its cost plus one unit (so that a
+// step that costs nothing still counts).
+enum class CostType { kNormal, kOne, kPlusOne };
+std::string to_string(CostType t);
+// kNormal for "normal", and so on; nullopt for another word.
+std::optional<CostType> parse_cost_type(std::string_view text);
 
 class GroundedTask {
  public:
@@ -60,6 +71,19 @@ class GroundedTask {
   // The operators that add fact `f`, in operator order.
   const std::vector<std::uint32_t>& achievers(std::uint32_t f) const { return achievers_[f]; }
   Handle fact(std::uint32_t id) const { return facts_[id]; }
+  // Operator o's cost as counted under `type`, and every operator's.
+  int cost(std::uint32_t o, CostType type) const {
+    switch (type) {
+      case CostType::kOne: return 1;
+      case CostType::kPlusOne: return ops_[o].cost + cost_unit_;
+      case CostType::kNormal: break;
+    }
+    return ops_[o].cost;
+  }
+  std::vector<int> costs(CostType type) const;
+  // Whether every operator costs the same (each one 1 when the task
+  // declares no costs): a search by cost is then one by length.
+  bool unit_costs() const { return unit_costs_; }
 
   // Packed states: words() 64-bit words, bit i = fact i.
   std::vector<std::uint64_t> pack(const State& s) const;
@@ -149,6 +173,8 @@ class GroundedTask {
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition
   bool goal_is_ground_ = false;
   bool goal_reachable_ = true;
+  bool unit_costs_ = true;
+  int cost_unit_ = 1;  // the task's cost_scale: 1 in search costs
   std::vector<std::uint32_t> goal_pos_, goal_neg_;
 };
 

@@ -1,9 +1,10 @@
 // Heuristics on the grounded engine's states (delete relaxation).
 //
-// A Heuristic implements one compute(state): an estimate of the number of
-// actions to the goal, or kInfinity when the goal is unreachable even with
+// A Heuristic implements one compute(state): an estimate of the cost of
+// reaching the goal (the operators' costs under the heuristic's cost type:
+// the number of actions under CostType::kOne), or kInfinity when the goal is unreachable even with
 // deletes ignored (a proven dead end). h_max and h_add are computed by one
-// relaxed exploration (a Dijkstra over facts, unit costs); h_FF extracts a
+// relaxed exploration (a Dijkstra over facts); h_FF extracts a
 // relaxed plan from h_add's best supporters and reports its operators that
 // apply in the state as preferred. h_max is admissible (and consistent);
 // h_add and h_FF are not. All need a goal without variables.
@@ -79,19 +80,28 @@ struct HeuristicInfo {
   bool admissible;
   bool path_dependent;      // its value depends on the path to a state (gbfs only)
   bool needs_ground_goal;   // a goal without variables
-  std::function<std::unique_ptr<Heuristic>(const GroundedTask&)> make;
-  // Made from the goal's facts alone, for a lifted search without a
-  // grounded task; null for a heuristic that needs the grounded task.
-  std::function<std::unique_ptr<Heuristic>(const GoalFacts&)> make_on_goal = nullptr;
+  // Made for a grounded task, counting its operators' costs under a cost type.
+  std::function<std::unique_ptr<Heuristic>(const GroundedTask&, CostType)> make;
+  // Made from the goal's facts alone (and the least a step can cost), for a
+  // lifted search without a grounded task; null for a heuristic that needs
+  // the grounded task.
+  std::function<std::unique_ptr<Heuristic>(const GoalFacts&, int)> make_on_goal = nullptr;
 };
 const std::vector<HeuristicInfo>& heuristic_registry();
 const HeuristicInfo* find_heuristic(const std::string& name);
 
 // Makes the named heuristic; an error for an unknown name or a goal it
 // cannot handle.
-Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GroundedTask& task);
+Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GroundedTask& task,
+                                                  CostType type = CostType::kNormal);
 // The same from the goal's facts alone (`ground_goal`: the goal has no
-// variables); an error for a heuristic that needs the grounded task.
-Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GoalFacts& goal, bool ground_goal);
+// variables; `least_step`: the least a step costs); an error for a
+// heuristic that needs the grounded task.
+Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const GoalFacts& goal, bool ground_goal,
+                                                  int least_step = 1);
+// The least a step costs under `type`: over a grounded task's operators, or
+// over a task's declared costs (0 where one is a variable).
+int least_step_cost(const GroundedTask& task, CostType type);
+int least_step_cost(const Task& task, CostType type);
 
 }  // namespace atomplan::planner

@@ -93,7 +93,7 @@ LandmarkGraph LandmarkGraph::find(const GroundedTask& t, const std::uint64_t* in
   return g;
 }
 
-LandmarkCount::LandmarkCount(const GroundedTask& task) : task_(task) {}
+LandmarkCount::LandmarkCount(const GroundedTask& task, CostType type) : task_(task), cost_type_(type) {}
 
 void LandmarkCount::prepare(const std::uint64_t* init) {
   if (prepared_) return;
@@ -126,6 +126,16 @@ void LandmarkCount::prepare(const std::uint64_t* init) {
     if (comp[b] != comp[a]) reasonable_[a].push_back(b);
   }
   scratch_.assign(words_, 0);
+  weight_.assign(n, 1);
+  if (cost_type_ != CostType::kOne) {
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const auto& by = task_.achievers(graph_.facts[i]);
+      if (by.empty()) continue;
+      int least = Heuristic::kInfinity;
+      for (std::uint32_t o : by) least = std::min(least, task_.cost(o, cost_type_));
+      weight_[i] = least;
+    }
+  }
 }
 
 bool LandmarkCount::ready(const std::uint64_t* acc, std::uint32_t i) const {
@@ -186,12 +196,12 @@ int LandmarkCount::compute_for(std::uint32_t id, const std::uint64_t* bits) {
 
 int LandmarkCount::count(const std::uint64_t* acc, const std::uint64_t* bits) {
   auto is_accepted = [&](std::uint32_t i) { return ((acc[i / 64] >> (i % 64)) & 1U) != 0; };
-  int h = 0;
+  long long h = 0;
   preferred_.clear();
   for (std::uint32_t i = 0; i < graph_.facts.size(); ++i) {
     const bool true_now = holds(bits, graph_.facts[i]);
     if (!is_accepted(i)) {
-      ++h;
+      h += weight_[i];
       // A next landmark: its achievers that apply now are preferred.
       if (ready(acc, i)) {
         for (std::uint32_t o : task_.achievers(graph_.facts[i])) {
@@ -204,11 +214,11 @@ int LandmarkCount::count(const std::uint64_t* acc, const std::uint64_t* bits) {
     // Accepted but false: needed again if a goal, or before an unaccepted one.
     bool again = graph_.is_goal[i] != 0;
     for (std::size_t k = 0; !again && k < children_[i].size(); ++k) again = !is_accepted(children_[i][k]);
-    if (again) ++h;
+    if (again) h += weight_[i];
   }
   std::sort(preferred_.begin(), preferred_.end());
   preferred_.erase(std::unique(preferred_.begin(), preferred_.end()), preferred_.end());
-  return h;
+  return h >= Heuristic::kInfinity ? Heuristic::kInfinity - 1 : static_cast<int>(h);
 }
 
 }  // namespace atomplan::planner

@@ -39,7 +39,9 @@ struct LandmarkGraph {
 
 class LandmarkCount : public Heuristic {
  public:
-  explicit LandmarkCount(const GroundedTask& task);
+  // Each landmark not yet reached counts its cheapest achiever's cost
+  // under `type` (1 each under kOne: the count).
+  explicit LandmarkCount(const GroundedTask& task, CostType type = CostType::kOne);
   bool admissible() const override { return false; }
   bool path_dependent() const override { return true; }
   int compute(const std::uint64_t* state) override;  // as if only the state's true landmarks were accepted
@@ -57,6 +59,8 @@ class LandmarkCount : public Heuristic {
   bool holds(const std::uint64_t* bits, std::uint32_t fact) const { return (bits[fact / 64] >> (fact % 64)) & 1U; }
 
   const GroundedTask& task_;
+  CostType cost_type_;
+  std::vector<int> weight_;  // per landmark: what it counts
   const StopFlag* stop_ = nullptr;
   bool prepared_ = false;
   LandmarkGraph graph_;

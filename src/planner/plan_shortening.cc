@@ -108,7 +108,7 @@ Polished polish_plan(GroundedTask& grounded, const Task& task, const std::vector
   limits.stop = stop;
   BestFirstSearch astar(task, grounded, limits, BestFirstSearch::Kind::kAStar, std::move(h.value()),
                                 symmetries);
-  astar.set_bound(static_cast<std::uint32_t>(plan.size()));
+  astar.set_bound(static_cast<std::uint32_t>(std::min<long long>(task.search_cost(plan), UINT32_MAX)));
   const SearchStatus s = astar.run();
   out.expanded = astar.statistics().expanded;
   if (s == SearchStatus::kSolved) {

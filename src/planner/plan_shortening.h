@@ -3,10 +3,10 @@
 // tried for removal together with the later actions that its removal makes
 // inapplicable ("greedy action elimination", Nakhost & Müller 2010); a
 // removal is kept when the rest still reaches the goal. The result is a
-// valid plan, never longer than the input. Linear in the plan for the loops,
+// valid plan, never longer or costlier than the input. Linear in the plan for the loops,
 // quadratic for the elimination, in cheap bit operations.
 //
-// polish_plan then looks for a shortest plan within a small budget.
+// polish_plan then looks for a cheapest plan within a small budget.
 #pragma once
 
 #include <vector>
@@ -22,11 +22,11 @@ namespace atomplan::planner {
 // if a step is not one of the grounded operators.
 std::vector<Transition> shorten_plan(GroundedTask& grounded, const Task& task, const std::vector<Transition>& plan);
 
-// A brief search for a shortest plan: A* with LM-cut, bounded by the length
-// of `plan`, for at most `seconds` (or `max_expansions`, or until `stop`). Cheap on small
+// A brief search for a cheapest plan (a shortest one where steps have no
+// costs): A* with LM-cut, bounded by the cost of `plan`, for at most `seconds` (or `max_expansions`, or until `stop`). Cheap on small
 // tasks, where a satisficing plan is most often a few steps too long.
 struct Polished {
-  std::vector<Transition> plan;  // a shortest plan, or `plan` itself
+  std::vector<Transition> plan;  // a cheapest plan, or `plan` itself
   bool optimal = false;          // proven: the search ended within its budget
   long long expanded = 0;
 };

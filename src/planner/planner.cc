@@ -102,9 +102,9 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   }
   const SearchInfo& info = search_info(spec->algorithm);
 
-  if (task.has_costs) {
-    note("the actions have costs: the plan's cost is reported, but the searches minimise its number of steps, "
-         "not its cost");
+  if (task.has_costs && (!info.takes_heuristic || spec->cost == CostType::kOne)) {
+    note("the actions have costs: " + (info.takes_heuristic ? spec->algorithm + " with cost=one" : spec->algorithm) +
+         " counts steps, not costs (--alias optimal finds a cheapest plan, --alias anytime cheaper ones over time)");
   }
 
   // One flag for the whole call: its deadline (every phase counts), the
@@ -226,11 +226,14 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
     const double budget = std::min({std::max(0.0005, so_far / 2), 1.0, request.seconds - so_far});
     if (budget > 0 && !stop.requested()) {
       Polished p = polish_plan(*grounded, task, plan, budget, &symmetries, -1, &stop);
-      if (p.plan.size() < plan.size()) {
-        note("a shortest plan: " + std::to_string(p.plan.size()) + " steps (bounded A* with LM-cut, " +
+      const std::string what = task.has_costs ? "cheapest" : "shortest";
+      if (task.search_cost(p.plan) < task.search_cost(plan)) {
+        note("a " + what + " plan: " + std::to_string(p.plan.size()) + " steps" +
+             (task.has_costs ? ", cost " + cost_text(task.cost(p.plan)) : std::string()) + " (bounded A* with LM-cut, " +
              std::to_string(p.expanded) + " expansions)");
       } else if (p.optimal) {
-        note("the plan is a shortest one (bounded A* with LM-cut found none shorter)");
+        note("the plan is a " + what + " one (bounded A* with LM-cut found none " +
+             (task.has_costs ? "cheaper" : "shorter") + ")");
       }
       plan = std::move(p.plan);
     }

@@ -1,6 +1,7 @@
 #include "planner/search_factory.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "planner/goal_agenda.h"
 #include "planner/heuristics.h"
@@ -16,11 +17,20 @@ using Heuristics = std::vector<std::unique_ptr<Heuristic>>;
 
 bool lifted_engine(const SearchContext& c) { return c.grounded == nullptr || c.on_lifted; }
 
+// Where every step costs the same, plusone is normal (LAMA's if-unit-cost):
+// a heuristic counting twice what g counts would double a search's weight.
+CostType resolve(CostType type, const SearchContext& c) {
+  const bool unit = c.grounded ? c.grounded->unit_costs() : !c.task.has_costs;
+  return unit && type == CostType::kPlusOne ? CostType::kNormal : type;
+}
+
 // The heuristics a search names, made for its task (the grounded task, or
-// the goal alone without one) and its stop flag.
-Result<std::unique_ptr<Heuristic>> heuristic_of(const std::string& name, const SearchContext& c) {
-  auto h = c.grounded ? make_heuristic(name, *c.grounded)
-                      : make_heuristic(name, LiftedSpace::goal_facts(c.task), c.task.goal.is_ground());
+// the goal alone without one), its cost type and its stop flag.
+Result<std::unique_ptr<Heuristic>> heuristic_of(const std::string& name, const SearchContext& c, CostType type) {
+  type = resolve(type, c);
+  auto h = c.grounded ? make_heuristic(name, *c.grounded, type)
+                      : make_heuristic(name, LiftedSpace::goal_facts(c.task), c.task.goal.is_ground(),
+                                       least_step_cost(c.task, type));
   if (!h) return h.error();
   h.value()->set_stop(c.limits.stop);
   return std::move(h.value());
@@ -29,7 +39,7 @@ Result<std::unique_ptr<Heuristic>> heuristic_of(const std::string& name, const S
 Result<Heuristics> heuristics_of(const SearchSpec& spec, const SearchContext& c) {
   Heuristics hs;
   for (const std::string& name : spec.heuristics) {
-    auto h = heuristic_of(name, c);
+    auto h = heuristic_of(name, c, spec.cost);
     if (!h) return h.error();
     hs.push_back(std::move(h.value()));
   }
@@ -58,6 +68,7 @@ Made make_best_first(const SearchSpec& spec, const SearchContext& c, BestFirstSe
   auto hs = heuristics_of(spec, c);
   if (!hs) return hs.error();
   auto search = std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, kind, std::move(hs.value()[0]));
+  search->set_cost_type(resolve(spec.cost, c));
   for (std::size_t i = 1; i < hs.value().size(); ++i) search->add_heuristic(std::move(hs.value()[i]));
   return Ptr(std::move(search));
 }
@@ -73,9 +84,10 @@ Result<std::unique_ptr<HillClimbing>> make_climbing(const SearchSpec& spec, cons
   using Kind = BestFirstSearch::Kind;
   auto fallback =
       std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, Kind::kGreedy, std::move(again.value()[0]));
+  fallback->set_cost_type(resolve(spec.cost, c));
   const bool landmarks = g != nullptr && g->goal_is_ground();
   if (landmarks) {
-    auto lmcount = std::move(make_heuristic("lmcount", *g).value());
+    auto lmcount = std::move(make_heuristic("lmcount", *g, resolve(spec.cost, c)).value());
     lmcount->set_stop(c.limits.stop);
     fallback->add_heuristic(std::move(lmcount));
   }
@@ -99,7 +111,7 @@ Made make_anytime(const SearchSpec& spec, const SearchContext& c) {
   const std::string first = spec.heuristics[0];
   // What the later searches are made of: copies of the context's pointers.
   SearchContext later = c;
-  auto make_h = [later, first]() { return std::move(heuristic_of(first, later).value()); };
+  auto make_h = [later, first]() { return std::move(heuristic_of(first, later, CostType::kPlusOne).value()); };
   auto make_space = [later]() { return space_of(later); };
   return Ptr(std::make_unique<AnytimeSearch>(c.task, c.grounded, c.limits, std::move(ehc.value()), make_h, make_space));
 }
@@ -113,7 +125,7 @@ const std::vector<SearchInfo>& search_registry() {
        false, make_bfs},
       {"paper", "paper", "the tree search of Thiella et al. 2021, section 3, as written (lifted engine)", false, true,
        false, false, make_paper},
-      {"astar", "astar(H())", "A*: shortest plans, with an admissible H (blind, hmax, lmcut)", true, true, true, false, [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kAStar); }},
+      {"astar", "astar(H())", "A*: cheapest plans (shortest without action costs), with an admissible H (blind, hmax, lmcut)", true, true, true, false, [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kAStar); }},
       {"gbfs", "gbfs(H())",
        "greedy best-first, lazy evaluation, preferred operators boosted on progress (as LAMA's first search)", true,
        false, false, false,
@@ -122,7 +134,7 @@ const std::vector<SearchInfo>& search_registry() {
        "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount()) when it gets stuck",
        true, false, false, false, make_ehc},
       {"anytime", "anytime(H())",
-       "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1) for shorter plans until the time limit", true,
+       "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1; g the plan's cost, H with cost=plusone) for cheaper plans until the time limit", true,
        false, false, true, make_anytime},
   };
   return r;
@@ -130,9 +142,9 @@ const std::vector<SearchInfo>& search_registry() {
 
 const std::vector<AliasInfo>& search_aliases() {
   static const std::vector<AliasInfo> r = {
-      {"fast", "ehc(hff())", "a plan quickly, not necessarily the shortest"},
-      {"optimal", "astar(lmcut())", "a shortest plan, with the strongest admissible heuristic"},
-      {"anytime", "anytime(hff())", "a plan quickly, then shorter ones until --time-limit"},
+      {"fast", "ehc(hff(), cost=one)", "a plan quickly, not necessarily the shortest or cheapest"},
+      {"optimal", "astar(lmcut())", "a cheapest plan (a shortest where actions have no costs), with the strongest admissible heuristic"},
+      {"anytime", "anytime(hff(), cost=one)", "a plan quickly, then cheaper ones until --time-limit"},
   };
   return r;
 }
@@ -198,6 +210,18 @@ Result<SearchSpec> parse_search(std::string_view text) {
   while (!inner.empty()) {
     while (!inner.empty() && inner.front() == ' ') inner.remove_prefix(1);
     const std::size_t end = inner.find("()");
+    if (inner.substr(0, 5) == "cost=") {
+      const std::size_t stop = inner.find_first_of(", ");
+      const std::string_view word = inner.substr(5, stop == std::string_view::npos ? inner.size() - 5 : stop - 5);
+      std::optional<CostType> type = parse_cost_type(word);
+      if (!type) return bad("cost= takes normal, one or plusone");
+      if (spec.heuristics.empty()) return bad("cost= comes after the heuristics");
+      spec.cost = *type;
+      inner.remove_prefix(5 + word.size());
+      while (!inner.empty() && inner.front() == ' ') inner.remove_prefix(1);
+      if (!inner.empty()) return bad("cost= is the last argument");
+      break;
+    }
     if (end == std::string_view::npos || end == 0) return bad("write each heuristic as NAME(), e.g. hff()");
     std::string name(inner.substr(0, end));
     if (name.find_first_of("(), ") != std::string::npos) return bad("write each heuristic as NAME(), e.g. hff()");

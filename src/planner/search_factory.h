@@ -3,7 +3,9 @@
 //
 // Syntax: `bfs`, `paper`, or ALGORITHM(HEURISTIC()), e.g. "astar(lmcut())",
 // "gbfs(hff())", "ehc(hff())", "anytime(hff())"; gbfs takes a list,
-// "gbfs(hff(), lmcount())", and alternates between them. The registries are the one
+// "gbfs(hff(), lmcount())", and alternates between them. A last argument
+// cost=normal|one|plusone says what a step counts (LAMA's cost types; the
+// default, normal, is the action's cost, 1 where actions have no costs). The registries are the one
 // source of what exists; `--help` is generated from them.
 #pragma once
 
@@ -51,9 +53,12 @@ const std::vector<AliasInfo>& search_aliases();
 struct SearchSpec {
   std::string algorithm;                // a search_registry() name
   std::vector<std::string> heuristics;  // heuristic_registry() names; gbfs alone takes several
+  // What the search and its heuristics count for a step (`cost=one`, ...);
+  // anytime's later searches count costs, their heuristics plusone.
+  CostType cost = CostType::kNormal;
 };
-// Reads "astar(lmcut())", "gbfs(hff(), lmcount())" and the like; the error
-// says what is expected.
+// Reads "astar(lmcut())", "gbfs(hff(), lmcount())", "ehc(hff(), cost=one)"
+// and the like; the error says what is expected.
 Result<SearchSpec> parse_search(std::string_view text);
 // The registry's checks of a parsed search: each heuristic exists, and has
 // the properties the search needs (astar: admissible; only gbfs takes a

@@ -133,6 +133,47 @@ double Task::cost(const Transition& t) const {
   return h && kb->type(h) == types::kNumberNode && number_of(*kb, h, v) && v >= 0 ? v : 0;
 }
 
+int Task::search_cost(const Transition& t) const {
+  if (!has_costs) return 1;
+  const double scaled = std::round(cost(t) * cost_scale);
+  return scaled >= kMaxSearchCost ? kMaxSearchCost : static_cast<int>(scaled);
+}
+
+long long Task::search_cost(const std::vector<Transition>& plan) const {
+  long long c = 0;
+  for (const Transition& t : plan) c += search_cost(t);
+  return c;
+}
+
+namespace {
+
+// The least of 1, 10, 100 and 1000 that makes every cost an action can have
+// whole: its declared number, or any NumberNode for a cost variable.
+int cost_scale_of(const AtomSpace& kb, const std::vector<Action>& actions) {
+  std::vector<double> costs;
+  bool variable = false;
+  for (const Action& a : actions) {
+    if (a.cost_variable >= 0) variable = true; else costs.push_back(a.cost);
+  }
+  if (variable) {
+    kb.for_each_of_type(types::kNumberNode, [&](Handle h) {
+      double v = 0;
+      if (number_of(kb, h, v) && v >= 0 && v <= Task::kMaxSearchCost) costs.push_back(v);
+    });
+  }
+  for (int scale : {1, 10, 100}) {
+    if (std::all_of(costs.begin(), costs.end(), [&](double c) {
+          const double s = c * scale;
+          return std::fabs(s - std::round(s)) <= 1e-9 * std::max(1.0, s);
+        })) {
+      return scale;
+    }
+  }
+  return 1000;
+}
+
+}  // namespace
+
 std::string cost_text(double cost) {
   if (cost == std::floor(cost) && std::fabs(cost) < 1e15) return std::to_string(static_cast<long long>(cost));
   char buf[32];
@@ -218,6 +259,10 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
       task->has_costs = true;
       double v = 0;
       if (kb.type(c) == types::kNumberNode && number_of(kb, c, v) && v >= 0 && std::isfinite(v)) {
+        if (v > Task::kMaxSearchCost) {
+          return Error{"action \"" + a.name + "\": its cost " + atomese::write_compact(kb, c) + " is above " +
+                       std::to_string(Task::kMaxSearchCost) + ", the most a step may cost"};
+        }
         a.cost = v;
       } else if (kb.type(c) == types::kVariableNode && a.pattern.variable_index(c) >= 0) {
         a.cost_variable = a.pattern.variable_index(c);
@@ -246,6 +291,7 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
       }
     }
   }
+  if (task->has_costs) task->cost_scale = cost_scale_of(kb, task->actions);
   if (!task->goal_atom) return Error{"no goal: define it as (DefineLink (DefinedPredicateNode \"goal\") (And ...))"};
   Result<query::Pattern> goal = query::Pattern::compile(kb, Handle(), task->goal_atom);
   if (!goal) return Error{"goal: " + goal.error().message};

@@ -71,11 +71,20 @@ struct Task {
   std::vector<Handle> functional, irreflexive, acyclic, at_most_one;
 
   bool has_costs = false;  // some action declares a cost (else every action costs 1)
+  // The searches add whole numbers: a step's cost in units of 1/cost_scale
+  // (1, 10, 100 or 1000: the least that makes every cost the task can give
+  // whole; costs finer than 0.001 are rounded to it), at most kMaxSearchCost.
+  static constexpr int kMaxSearchCost = 1'000'000;
+  int cost_scale = 1;
 
   bool is_fluent(Handle h) const;
   // What step `t` costs, and a plan.
   double cost(const Transition& t) const;
   double cost(const std::vector<Transition>& plan) const;
+  // What step `t` costs the searches (cost(t) * cost_scale, rounded, at most
+  // kMaxSearchCost).
+  int search_cost(const Transition& t) const;
+  long long search_cost(const std::vector<Transition>& plan) const;
   // Interns a fact built from an effect template and a grounding.
   Handle instantiate(const Action& a, const std::vector<Handle>& values, Handle templ) const;
   std::string step_text(const Action& a, const std::vector<Handle>& values) const;  // (stack (ConceptNode "a") ...)

@@ -15,12 +15,13 @@ int unsettled(const GoalFacts& g, const std::uint64_t* s) {
 
 class Blind : public Heuristic {
  public:
-  explicit Blind(GoalFacts g) : g_(std::move(g)) {}
-  int compute(const std::uint64_t* s) override { return unsettled(g_, s) == 0 ? 0 : 1; }
+  Blind(GoalFacts g, int step) : g_(std::move(g)), step_(step) {}
+  int compute(const std::uint64_t* s) override { return unsettled(g_, s) == 0 ? 0 : step_; }
   bool admissible() const override { return true; }
 
  private:
   GoalFacts g_;
+  int step_;
 };
 
 class GoalCount : public Heuristic {
@@ -35,7 +36,9 @@ class GoalCount : public Heuristic {
 
 }  // namespace
 
-std::unique_ptr<Heuristic> make_blind(const GoalFacts& goal) { return std::make_unique<Blind>(goal); }
+std::unique_ptr<Heuristic> make_blind(const GoalFacts& goal, int least_step) {
+  return std::make_unique<Blind>(goal, least_step);
+}
 std::unique_ptr<Heuristic> make_goal_count(const GoalFacts& goal) { return std::make_unique<GoalCount>(goal); }
 
 }  // namespace atomplan::planner

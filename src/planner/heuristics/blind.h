@@ -1,5 +1,5 @@
-// The heuristics that read only the goal's facts: blind (0 at the goal, 1
-// elsewhere; admissible) and goal count (the goal facts not yet as the goal
+// The heuristics that read only the goal's facts: blind (0 at the goal,
+// elsewhere the least a step costs; admissible) and goal count (the goal facts not yet as the goal
 // wants them; not admissible, since an action may settle several). Both run
 // on a grounded task's states and, without a grounding, on the lifted
 // engine's (GoalFacts).
@@ -11,7 +11,7 @@
 
 namespace atomplan::planner {
 
-std::unique_ptr<Heuristic> make_blind(const GoalFacts& goal);
+std::unique_ptr<Heuristic> make_blind(const GoalFacts& goal, int least_step = 1);
 std::unique_ptr<Heuristic> make_goal_count(const GoalFacts& goal);
 
 }  // namespace atomplan::planner

@@ -6,6 +6,7 @@
 #include <absl/container/flat_hash_map.h>
 
 #include "planner/heuristics/flat_operators.h"
+#include "util/monotone_queue.h"
 
 namespace atomplan::planner {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 // generation stamps, so nothing is cleared between rounds.
 class LmCut : public Heuristic {
  public:
-  explicit LmCut(const GroundedTask& t) : t_(t), ops_(t) {
+  LmCut(const GroundedTask& t, CostType type) : t_(t), ops_(t), base_cost_(t.costs(type)) {
     const std::size_t nf = t.num_facts();
     const std::size_t nops = ops_.size();
     value_.resize(nf);
@@ -36,18 +37,19 @@ class LmCut : public Heuristic {
     chosen_head_.resize(nf);
     chosen_next_.resize(nops);
     chosen_prev_.resize(nops);
-    can_keep_ = nops <= std::numeric_limits<std::uint16_t>::max();
+    const int most = base_cost_.empty() ? 0 : *std::max_element(base_cost_.begin(), base_cost_.end());
+    can_keep_ = nops <= std::numeric_limits<std::uint16_t>::max() && most <= std::numeric_limits<std::uint16_t>::max();
   }
   bool admissible() const override { return true; }
 
   int compute(const std::uint64_t* s) override {
-    std::fill(cost_.begin(), cost_.end(), 1);
+    std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
     return cut_rounds(s, 0, nullptr);
   }
 
   // A search's state: its landmarks are kept for its children.
   int compute_for(std::uint32_t id, const std::uint64_t* s) override {
-    std::fill(cost_.begin(), cost_.end(), 1);
+    std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
     if (!can_keep_) return cut_rounds(s, 0, nullptr);
     Landmarks& out = kept_[id];
     kept_bytes_ -= out.capacity() * sizeof(std::uint16_t);
@@ -66,7 +68,7 @@ class LmCut : public Heuristic {
     kept_bytes_ -= out.capacity() * sizeof(std::uint16_t);
     out.clear();
     const Landmarks& in = kept_.find(parent)->second;
-    std::fill(cost_.begin(), cost_.end(), 1);
+    std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
     int h = 0;
     for (std::size_t i = 0; i < in.size();) {
       const int m = in[i];
@@ -95,8 +97,8 @@ class LmCut : public Heuristic {
 
  private:
   // A state's landmarks: (cost, size, operators...)*, in 16 bits (so only
-  // for tasks of up to 65,535 operators; costs are 1 at most, the unit costs
-  // cut down).
+  // for tasks of up to 65,535 operators, each costing at most 65,535; a
+  // landmark's cost is at most its operators').
   using Landmarks = std::vector<std::uint16_t>;
 
   // LM-cut's rounds from the costs in cost_ and h found so far; each cut is
@@ -200,11 +202,11 @@ class LmCut : public Heuristic {
   }
 
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  static int sum(int a, int b) { return a >= kInfinity - b ? kInfinity - 1 : a + b; }
 
   void push(std::uint32_t f, int c) {
     value_[f] = c;
-    if (static_cast<std::size_t>(c) >= buckets_.size()) buckets_.resize(static_cast<std::size_t>(c) + 1);
-    buckets_[static_cast<std::size_t>(c)].push_back(f);
+    queue_.push(c, f);
   }
 
   // The lists of operators by chosen precondition (intrusive, doubly linked).
@@ -227,7 +229,7 @@ class LmCut : public Heuristic {
   // (its costliest precondition; kNone for none).
   void explore(const std::uint64_t* s) {
     std::fill(value_.begin(), value_.end(), kInfinity);
-    for (auto& b : buckets_) b.clear();
+    queue_.clear();
     for (std::size_t w = 0; w < t_.words(); ++w) {
       for (std::uint64_t word = s[w]; word != 0; word &= word - 1) {
         push(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(word))), 0);
@@ -245,22 +247,21 @@ class LmCut : public Heuristic {
     const std::uint32_t* add_begin = ops_.add_begin.data();
     const std::uint32_t* add = ops_.add.data();
     auto fire = [&](std::uint32_t o, int at) {
-      const int c = at + cost[o];
+      const int c = sum(at, cost[o]);
       for (std::uint32_t i = add_begin[o], end = add_begin[o + 1]; i < end; ++i) {
         if (c < value[add[i]]) push(add[i], c);
       }
     };
     for (std::uint32_t o : ops_.no_pre) fire(o, 0);
-    for (std::size_t c = 0; c < buckets_.size(); ++c) {
-      for (std::size_t i = 0; i < buckets_[c].size(); ++i) {  // the bucket may grow while read
-        const std::uint32_t f = buckets_[c][i];
-        if (value[f] != static_cast<int>(c)) continue;
-        for (std::uint32_t j = by_pre_begin[f], end = by_pre_begin[f + 1]; j < end; ++j) {
-          const std::uint32_t o = by_pre[j];
-          if (--unsat[o] == 0) {
-            pcf[o] = f;  // the last precondition reached is a costliest one
-            fire(o, static_cast<int>(c));
-          }
+    int c = 0;
+    std::uint32_t f = 0;
+    while (queue_.pop(c, f)) {
+      if (value[f] != c) continue;
+      for (std::uint32_t j = by_pre_begin[f], end = by_pre_begin[f + 1]; j < end; ++j) {
+        const std::uint32_t o = by_pre[j];
+        if (--unsat[o] == 0) {
+          pcf[o] = f;  // the last precondition reached is a costliest one
+          fire(o, c);
         }
       }
     }
@@ -271,7 +272,7 @@ class LmCut : public Heuristic {
   // Downward does), and an operator's precondition choice is recomputed
   // when its chosen precondition fell.
   void update_after_cut() {
-    for (auto& b : buckets_) b.clear();
+    queue_.clear();
     int* value = value_.data();
     const int* cost = cost_.data();
     const std::uint32_t* unsat = unsat_.data();
@@ -283,7 +284,7 @@ class LmCut : public Heuristic {
     const std::uint32_t* add_begin = ops_.add_begin.data();
     const std::uint32_t* add = ops_.add.data();
     auto lower = [&](std::uint32_t o, int base) {
-      const int c = base + cost[o];
+      const int c = sum(base, cost[o]);
       for (std::uint32_t i = add_begin[o], end = add_begin[o + 1]; i < end; ++i) {
         if (c < value[add[i]]) push(add[i], c);
       }
@@ -292,31 +293,31 @@ class LmCut : public Heuristic {
       const std::uint32_t o = cut_[i];
       lower(o, pcf[o] == kNone ? 0 : value[pcf[o]]);
     }
-    for (std::size_t c = 0; c < buckets_.size(); ++c) {
-      for (std::size_t i = 0; i < buckets_[c].size(); ++i) {
-        const std::uint32_t f = buckets_[c][i];
-        if (value[f] != static_cast<int>(c)) continue;
-        for (std::uint32_t j = by_pre_begin[f], end = by_pre_begin[f + 1]; j < end; ++j) {
-          const std::uint32_t o = by_pre[j];
-          if (unsat[o] != 0 || pcf[o] != f) continue;
-          int best = -1;
-          std::uint32_t arg = f;
-          for (std::uint32_t k = pre_begin[o], kend = pre_begin[o + 1]; k < kend; ++k) {
-            if (value[pre[k]] > best) best = value[pre[k]], arg = pre[k];
-          }
-          if (arg != f) {
-            unlink_chosen(o, f);
-            link_chosen(o, arg);
-          }
-          pcf[o] = arg;
-          lower(o, best);
+    int c = 0;
+    std::uint32_t f = 0;
+    while (queue_.pop(c, f)) {
+      if (value[f] != c) continue;
+      for (std::uint32_t j = by_pre_begin[f], end = by_pre_begin[f + 1]; j < end; ++j) {
+        const std::uint32_t o = by_pre[j];
+        if (unsat[o] != 0 || pcf[o] != f) continue;
+        int best = -1;
+        std::uint32_t arg = f;
+        for (std::uint32_t k = pre_begin[o], kend = pre_begin[o + 1]; k < kend; ++k) {
+          if (value[pre[k]] > best) best = value[pre[k]], arg = pre[k];
         }
+        if (arg != f) {
+          unlink_chosen(o, f);
+          link_chosen(o, arg);
+        }
+        pcf[o] = arg;
+        lower(o, best);
       }
     }
   }
 
   const GroundedTask& t_;
   FlatOperators ops_;
+  std::vector<int> base_cost_;  // the operators' costs under the heuristic's cost type
   std::vector<int> value_, cost_;
   std::vector<std::uint32_t> unsat_, pcf_, stack_, cut_, zone_, reached_, pre_count_;
   std::vector<std::uint32_t> chosen_head_, chosen_next_, chosen_prev_;  // operators by pcf_
@@ -325,11 +326,13 @@ class LmCut : public Heuristic {
   absl::flat_hash_map<std::uint32_t, Landmarks> kept_;  // per search state: its landmarks, until forgotten
   std::size_t kept_bytes_ = 0;
   std::uint32_t stamp_ = 0;
-  std::vector<std::vector<std::uint32_t>> buckets_;
+  MonotoneQueue queue_;
 };
 
 }  // namespace
 
-std::unique_ptr<Heuristic> make_lmcut(const GroundedTask& task) { return std::make_unique<LmCut>(task); }
+std::unique_ptr<Heuristic> make_lmcut(const GroundedTask& task, CostType type) {
+  return std::make_unique<LmCut>(task, type);
+}
 
 }  // namespace atomplan::planner

@@ -7,7 +7,8 @@
 
 namespace atomplan::planner {
 
-// LM-cut for `task`; in A* a state starts from its parent's landmarks.
-std::unique_ptr<Heuristic> make_lmcut(const GroundedTask& task);
+// LM-cut for `task`, with the operators' costs under `type`; in A* a state
+// starts from its parent's landmarks.
+std::unique_ptr<Heuristic> make_lmcut(const GroundedTask& task, CostType type = CostType::kNormal);
 
 }  // namespace atomplan::planner

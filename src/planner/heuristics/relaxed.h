@@ -8,7 +8,8 @@
 namespace atomplan::planner {
 
 enum class RelaxedKind { kMax, kAdd, kFF };
-// kMax: the costliest goal fact; kAdd: the sum of their costs; kFF: a relaxed plan's length.
-std::unique_ptr<Heuristic> make_relaxed(const GroundedTask& task, RelaxedKind kind);
+// kMax: the costliest goal fact; kAdd: the sum of their costs; kFF: a
+// relaxed plan's cost; each with the operators' costs under `type`.
+std::unique_ptr<Heuristic> make_relaxed(const GroundedTask& task, RelaxedKind kind, CostType type = CostType::kNormal);
 
 }  // namespace atomplan::planner

@@ -1,6 +1,7 @@
 #include "planner/search/anytime.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "planner/plan_shortening.h"
 #include "planner/search/best_first.h"
@@ -25,7 +26,9 @@ SearchStatus AnytimeSearch::step() {
   done_.expanded = stats_.expanded;
   done_.generated = stats_.generated;
   done_.states = stats_.states;
-  if (s == SearchStatus::kSolved && (plan_.empty() || current_->plan().size() < plan_.size())) {
+  if (s == SearchStatus::kSolved &&
+      (plan_.empty() || task_.search_cost(current_->plan()) < task_.search_cost(plan_) ||
+       (task_.search_cost(current_->plan()) == task_.search_cost(plan_) && current_->plan().size() < plan_.size()))) {
     plan_ = gt_ ? shorten_plan(*gt_, task_, current_->plan()) : current_->plan();  // a tighter bound for the next
     ++improvements_;
     if (on_plan_) on_plan_(plan_, stats_);
@@ -33,10 +36,11 @@ SearchStatus AnytimeSearch::step() {
     return s;  // no first plan: as the first search says
   }
   current_.reset();
-  if (next_weight_ >= weights_.size() || plan_.size() <= 1) return SearchStatus::kSolved;
+  const long long cost = task_.search_cost(plan_);
+  if (next_weight_ >= weights_.size() || cost == 0) return SearchStatus::kSolved;
   auto next = std::make_unique<BestFirstSearch>(task_, make_space_(), limits_, BestFirstSearch::Kind::kAStar, make_h_());
   next->set_weight(weights_[next_weight_++]);
-  next->set_bound(static_cast<std::uint32_t>(plan_.size()));
+  next->set_bound(static_cast<std::uint32_t>(std::min<long long>(cost, std::numeric_limits<std::uint32_t>::max())));
   current_ = std::move(next);
   return SearchStatus::kInProgress;
 }

@@ -13,7 +13,8 @@
 namespace atomplan::planner {
 
 // An anytime search, as LAMA: a first plan from `first`, then weighted A*
-// searches (weights 5, 3, 2, 1 by default) that look only for shorter plans,
+// searches (weights 5, 3, 2, 1 by default; g the plans' cost, the heuristic
+// from `make_h`) that look only for cheaper plans,
 // until the last one ends or a limit is reached; the best plan is kept and
 // reported through on_plan as it improves. Each weighted A* runs on a new
 // space from `make_space`; with a grounded task, each better plan is first

@@ -1,8 +1,20 @@
 #include "planner/search/best_first.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace atomplan::planner {
+
+namespace {
+
+// g + c, at most just below UINT32_MAX (a bound of UINT32_MAX prunes nothing).
+std::uint32_t add_cost(std::uint32_t g, int c) {
+  const std::uint64_t sum = std::uint64_t{g} + static_cast<std::uint64_t>(c);
+  return sum >= std::numeric_limits<std::uint32_t>::max() - 1 ? std::numeric_limits<std::uint32_t>::max() - 1
+                                                             : static_cast<std::uint32_t>(sum);
+}
+
+}  // namespace
 
 BestFirstSearch::BestFirstSearch(const Task& task, std::unique_ptr<StateSpace> space, SearchLimits limits, Kind kind,
                                  std::unique_ptr<Heuristic> h)
@@ -15,7 +27,8 @@ BestFirstSearch::BestFirstSearch(const Task& task, GroundedTask& grounded, Searc
     : BestFirstSearch(task, std::make_unique<GroundedSpace>(task, grounded, symmetries), limits, kind, std::move(h)) {}
 
 void BestFirstSearch::push(Queue& q, std::uint32_t id, std::uint32_t g, int h) {
-  int key = kind_ == Kind::kAStar ? static_cast<int>(g) + weight_ * h : h;
+  const long long f = static_cast<long long>(g) + static_cast<long long>(weight_) * h;
+  const int key = kind_ == Kind::kAStar ? static_cast<int>(std::min<long long>(f, Heuristic::kInfinity - 1)) : h;
   q.push(Entry{key, h, g, id});
 }
 
@@ -56,7 +69,7 @@ SearchStatus BestFirstSearch::step() {
   const std::vector<std::uint32_t> ops = applicable_;
   for (std::uint32_t o : ops) {
     ++stats_.generated;
-    const std::uint32_t g = e.g + 1;
+    const std::uint32_t g = add_cost(e.g, space_->cost(o, cost_type_));
     if (g >= bound_) continue;
     space_->generate(e.id, o);
     auto [sid, fresh] = space_->insert_pending(e.id, o);
@@ -87,7 +100,7 @@ SearchStatus BestFirstSearch::step() {
     int h = h0.compute_child(e.id, o, sid, space_->facts(sid));
     ++stats_.evaluated;
     h_of_[sid] = h;
-    if (h == Heuristic::kInfinity || (h0.admissible() && g + static_cast<std::uint32_t>(h) >= bound_)) {
+    if (h == Heuristic::kInfinity || (h0.admissible() && std::uint64_t{g} + static_cast<std::uint64_t>(h) >= bound_)) {
       h0.forget(sid);  // a dead end, even relaxed, or it cannot beat the bound: never expanded
       continue;
     }
@@ -176,9 +189,10 @@ SearchStatus BestFirstSearch::greedy_step() {
   stats_.best_h = best_[0];
   std::sort(preferred_.begin(), preferred_.end());
   ++stats_.expanded;
-  if (g + 1 >= bound_) return SearchStatus::kInProgress;  // no successor can beat the bound
   space_->applicable(id, applicable_);
   for (std::uint32_t o : applicable_) {
+    const std::uint32_t gs = add_cost(g, space_->cost(o, cost_type_));
+    if (gs >= bound_) continue;  // it cannot beat the bound
     ++stats_.generated;
     space_->generate(id, o);
     if (space_->pending_is_goal()) {
@@ -189,8 +203,8 @@ SearchStatus BestFirstSearch::greedy_step() {
     }
     const bool is_preferred = std::binary_search(preferred_.begin(), preferred_.end(), o);
     for (std::size_t i = 0; i < hs_.size(); ++i) {
-      push_successor(queues_[2 * i], id, o, g + 1, h_values_[i]);
-      if (is_preferred) push_successor(queues_[2 * i + 1], id, o, g + 1, h_values_[i]);
+      push_successor(queues_[2 * i], id, o, gs, h_values_[i]);
+      if (is_preferred) push_successor(queues_[2 * i + 1], id, o, gs, h_values_[i]);
     }
   }
   return SearchStatus::kInProgress;

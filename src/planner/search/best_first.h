@@ -16,9 +16,9 @@
 
 namespace atomplan::planner {
 
-// Best-first search with a heuristic: A* (f = g + h, the
+// Best-first search with a heuristic: A* (f = g + h, g the path's cost, the
 // goal tested at expansion; optimal with an admissible h: a closed state
-// reached by a shorter path is reopened, since LM-cut is not consistent) or
+// reached by a cheaper path is reopened, since LM-cut is not consistent) or
 // greedy best-first (h alone, lazy as LAMA's: successors wait under their
 // parent's h as (parent, operator) pairs and become states when taken, so
 // only expanded states are stored; the goal is tested when a state is
@@ -34,7 +34,11 @@ class BestFirstSearch : public SearchAlgorithm {
                   std::unique_ptr<Heuristic> h, const ObjectSymmetries* symmetries = nullptr);
   // A*: f = g + weight * h (weighted A* for weight > 1).
   void set_weight(int weight) { weight_ = weight; }
-  // Only plans shorter than `bound` steps: longer paths are pruned.
+  // What g counts: the operators' costs (the default), the steps (kOne), or
+  // the costs plus one unit each. The heuristics count what they were made with.
+  void set_cost_type(CostType type) { cost_type_ = type; }
+  // Only plans that cost less than `bound` (under the cost type): costlier
+  // paths are pruned.
   void set_bound(std::uint32_t bound) { bound_ = bound; }
   // Greedy search: one more heuristic, with open lists of its own that the
   // search alternates with (as LAMA alternates h_FF and landmarks).
@@ -65,6 +69,7 @@ class BestFirstSearch : public SearchAlgorithm {
   std::unique_ptr<StateSpace> space_;
   Kind kind_;
   int weight_ = 1;
+  CostType cost_type_ = CostType::kNormal;
   std::uint32_t bound_ = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::unique_ptr<Heuristic>> hs_;  // hs_[0] is the search's; greedy search may have more
   std::vector<std::uint32_t> g_of_;

@@ -101,6 +101,13 @@ Transition LiftedSpace::transition(std::uint32_t op) const {
   return ops_->extra[op - ops_->base];
 }
 
+int LiftedSpace::cost(std::uint32_t op, CostType type) const {
+  if (op < ops_->base) return relaxed_->cost(op, type);
+  if (type == CostType::kOne) return 1;
+  const int c = task_.search_cost(ops_->extra[op - ops_->base]);
+  return type == CostType::kPlusOne ? c + task_.cost_scale : c;
+}
+
 void LiftedSpace::applicable(std::uint32_t id, std::vector<std::uint32_t>& out) {
   if (expanded_ != id) {
     transitions_.clear();

@@ -63,6 +63,9 @@ class StateSpace {
   virtual void set_parent(std::uint32_t id, std::uint32_t parent, std::uint32_t op) = 0;
   // The plan steps from state 0 to state `id`.
   virtual std::vector<Transition> path(std::uint32_t id) const = 0;
+  // What operator `op` costs under `type` (GroundedTask::cost; in a model
+  // without costs, 1 a step).
+  virtual int cost(std::uint32_t /*op*/, CostType type) const { return type == CostType::kPlusOne ? 2 : 1; }
   // A new space of the same kind whose start is state `id` of this one.
   virtual std::unique_ptr<StateSpace> fork(std::uint32_t id) = 0;
   virtual std::size_t bytes() const = 0;
@@ -92,6 +95,7 @@ class GroundedSpace : public StateSpace {
     states_.set_parent(id, parent, op);
   }
   std::vector<Transition> path(std::uint32_t id) const override { return states_.path(id, gt_); }
+  int cost(std::uint32_t op, CostType type) const override { return gt_.cost(op, type); }
   std::unique_ptr<StateSpace> fork(std::uint32_t id) override;
   std::size_t bytes() const override { return states_.bytes(); }
 
@@ -126,6 +130,7 @@ class LiftedSpace : public StateSpace {
   std::uint32_t parent(std::uint32_t id) const override { return links_[id].first; }
   void set_parent(std::uint32_t id, std::uint32_t parent, std::uint32_t op) override { links_[id] = {parent, op}; }
   std::vector<Transition> path(std::uint32_t id) const override;
+  int cost(std::uint32_t op, CostType type) const override;
   std::unique_ptr<StateSpace> fork(std::uint32_t id) override;
   std::size_t bytes() const override;
   // Transitions the matcher found that the heuristics' task has no operator
