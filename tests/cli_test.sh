@@ -271,5 +271,18 @@ contains demo-faults "$tmp/out" "plan anew"
 check demo-bad-rate 2 "$bin" demo --fault-rate 2
 fi
 
+# Action costs: the optimal alias finds a cheapest plan, and export-pddl writes
+# the costs back (the exported task has the same optimum).
+if [ -e "$shared/benchmarks/ipc/elevators-sat08-strips/p01.pddl" ]; then
+  el="$shared/benchmarks/ipc/elevators-sat08-strips"
+  check costs-optimal 0 "$bin" plan "$el/domain.pddl" "$el/p01.pddl" --alias optimal && contains costs-optimal "$tmp/out" "; cost = 52 (general cost)"
+  check costs-fast 0 "$bin" plan "$el/domain.pddl" "$el/p01.pddl" --alias fast && contains costs-fast "$tmp/err" "counts steps, not costs"
+  check costs-export 0 "$bin" export-pddl "$el/domain.pddl" "$el/p01.pddl" "$tmp/elevators"
+  contains costs-export-domain "$tmp/elevators/domain.pddl" "(increase (total-cost) (travel-slow"
+  check costs-reexported 0 "$bin" plan "$tmp/elevators/domain.pddl" "$tmp/elevators/problem.pddl" --alias optimal && contains costs-reexported "$tmp/out" "; cost = 52 (general cost)"
+else
+  echo "skipped: costs ($shared/benchmarks/ipc is absent: ../shared beside the project)"
+fi
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

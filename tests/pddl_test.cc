@@ -185,10 +185,25 @@ TEST(Pddl, ActionCostsBecomeDeclaredCostsInAtomese) {
   EXPECT_TRUE(v.valid) << v.message;
   EXPECT_NE(v.message.find("at a cost of 7"), std::string::npos) << v.message;
   EXPECT_EQ(t.cost(driven), 7);
-  // export-pddl refuses what it cannot write yet, rather than a PDDL that costs 1 an action.
+  // export-pddl writes the costs back (a number, or a static function's
+  // value): read again, the task has the same cheapest plan.
   auto exported = export_task(t, "roads", "p");
-  ASSERT_FALSE(exported.ok());
-  EXPECT_NE(exported.error().message.find("costs"), std::string::npos);
+  ASSERT_TRUE(exported.ok()) << exported.error().message;
+  EXPECT_NE(exported->domain.find(":action-costs"), std::string::npos) << exported->domain;
+  EXPECT_NE(exported->domain.find("(increase (total-cost) 100)"), std::string::npos) << exported->domain;
+  EXPECT_NE(exported->domain.find("(increase (total-cost) (length ?"), std::string::npos) << exported->domain;
+  EXPECT_NE(exported->problem.find("(= (length a b) 3)"), std::string::npos) << exported->problem;
+  EXPECT_NE(exported->problem.find("(:metric minimize (total-cost))"), std::string::npos) << exported->problem;
+  auto kb4 = std::make_shared<atomspace::AtomSpace>();
+  auto again = translate_text(*kb4, exported->domain, exported->problem, "roads-out.pddl", "p-out.pddl");
+  ASSERT_TRUE(again.ok()) << again.error().to_string() << "\n" << exported->domain << exported->problem;
+  auto reread = planner::make_task(kb4, again.value());
+  ASSERT_TRUE(reread.ok()) << reread.error().to_string();
+  planner::PlanRequest cheapest;
+  cheapest.alias = "optimal";
+  planner::PlanResult rr = planner::plan(*reread.value(), cheapest);
+  ASSERT_TRUE(rr.solved());
+  EXPECT_EQ(reread.value()->cost(rr.plan), 7);
   // In Atomese a cost is a number of at least 0 or a variable typed NumberNode; anything else is refused.
   for (const char* bad : {"(Number -1)", "(Concept \"free\")", "(Variable \"$x\")"}) {
     auto kb3 = std::make_shared<atomspace::AtomSpace>();

@@ -103,6 +103,8 @@ struct Components;
 int run_plan(const PlanOptions& o, const Components& components);
 // Plans a loaded task and prints the plan (the second half of run_plan).
 int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms);
+// A task from Atomese or PDDL files, by their extension.
+Result<std::shared_ptr<planner::Task>> load_any_task(const std::string& domain, const std::string& problem);
 // A task from an Atomese domain and English facts and goal (files, or the
 // goal's sentences themselves); on failure, the message is printed and
 // `exit_code` says why.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <absl/container/flat_hash_map.h>
@@ -74,6 +75,10 @@ class Exporter {
       if (!planner::is_declaration(kb_, f)) facts.push_back(f);
     }
     for (Handle f : facts) {
+      if (auto value = function_value(f)) {
+        init.push_back(*value);
+        continue;
+      }
       auto lit = literal(f, {});
       if (!lit) return Error{"fact " + show(f) + ": " + lit.error().message};
       init.push_back(lit.value());
@@ -113,6 +118,7 @@ class Exporter {
     if (equality_) d += " :equality";
     if (existential_) d += " :existential-preconditions";
     if (disjunctive_) d += " :disjunctive-preconditions";
+    if (task_.has_costs) d += " :action-costs";
     d += ")\n";
     if (typed) {
       d += "  (:types";
@@ -128,6 +134,15 @@ class Exporter {
       d += ")";
     }
     d += ")\n";
+    if (task_.has_costs) {
+      d += "  (:functions (total-cost) - number";
+      for (const auto& [f, arity] : functions_) {
+        d += "\n    (" + f;
+        for (std::size_t i = 0; i < arity; ++i) d += " ?a" + std::to_string(i + 1);
+        d += ") - number";
+      }
+      d += ")\n";
+    }
     for (const ActionText& a : actions) d += render(a, typed);
     d += ")\n";
 
@@ -137,7 +152,10 @@ class Exporter {
     if (!objects.empty()) p += "  (:objects" + typed_list(objects) + ")\n";
     p += "  (:init";
     for (const std::string& f : init) p += "\n    " + f;
-    p += ")\n  (:goal " + g.value() + "))\n";
+    if (task_.has_costs) p += "\n    (= (total-cost) 0)";
+    p += ")\n  (:goal " + g.value() + ")";
+    if (task_.has_costs) p += "\n  (:metric minimize (total-cost))";
+    p += ")\n";
     return PddlTask{d, p};
   }
 
@@ -293,16 +311,39 @@ class Exporter {
       std::string pname = "?" + local.get(std::to_string(v.atom.id), n);
       vars.emplace(v.atom, pname);
       text.params.emplace_back(pname, &v);
-      if (v.typed) declared_types_.push_back(v.types);
+      const bool is_cost = &v - a.pattern.variables().data() == a.cost_variable;  // a number, not a parameter
+      if (v.typed && !is_cost) declared_types_.push_back(v.types);
     }
     std::vector<std::string>& pre = text.pre;
     const std::vector<Handle> clauses = conjuncts(parts->body);
+    // A cost variable is the last argument of the clause that binds it: a
+    // static function's value, (= (road-length a b) 3) in PDDL.
+    Handle cost_clause, cost_var;
+    std::string cost_term;
+    if (a.cost_variable >= 0) {
+      cost_var = a.pattern.variables()[static_cast<std::size_t>(a.cost_variable)].atom;
+      for (Handle c : clauses) {
+        if (auto term = function_term(c, cost_var, vars)) {
+          cost_clause = c;
+          cost_term = *term;
+          break;
+        }
+      }
+      if (!cost_clause) {
+        return err("its cost variable " + show(cost_var) +
+                   " is not the last argument of a precondition (Evaluation (Predicate F) (List ... " + show(cost_var) +
+                   ")), which PDDL would write (F ...)");
+      }
+      std::erase_if(text.params, [&](const auto& p) { return p.second->atom == cost_var; });
+    }
     for (Handle c : clauses) {
+      if (c == cost_clause) continue;
       if (Status s = condition(c, false, vars, pre); !s) return err(s.error().message);
     }
     // A variable in no positive precondition would be existential in
     // OpenCog but a free parameter in PDDL.
     for (const query::Variable& v : a.pattern.variables()) {
+      if (v.atom == cost_var) continue;
       const std::string& n = vars.at(v.atom);
       bool bound = std::any_of(pre.begin(), pre.end(), [&](const std::string& p) {
         return p.rfind("(not", 0) != 0 && p.rfind("(=", 0) != 0 && mentions(p, n);
@@ -325,7 +366,57 @@ class Exporter {
         eff.push_back(del ? "(not " + lit.value() + ")" : lit.value());
       }
     }
+    if (task_.has_costs) {
+      eff.push_back("(increase (total-cost) " + (cost_var ? cost_term : planner::cost_text(a.cost)) + ")");
+    }
     return text;
+  }
+
+  // (Present (Evaluation (Predicate F) (List x... var))): F's value at x...
+  // as PDDL writes it, "(F ?x...)" (F becomes a function); nullopt for
+  // another clause.
+  std::optional<std::string> function_term(Handle clause, Handle var, const VarNames& vars) {
+    if (kb_.type(clause) != types::kPresentLink || kb_.outgoing(clause).size() != 1) return std::nullopt;
+    auto [name, args] = function_parts(kb_.outgoing(clause)[0]);
+    if (name.empty() || args.empty() || args.back() != var) return std::nullopt;
+    std::string term = "(" + function(name, args.size() - 1);
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == var) return std::nullopt;
+      auto arg = argument(args[i], vars);
+      if (!arg) return std::nullopt;
+      term += " " + arg.value();
+    }
+    return term + ")";
+  }
+
+  // An Evaluation of a predicate on a list: its name and arguments.
+  std::pair<std::string, std::vector<Handle>> function_parts(Handle h) const {
+    if (kb_.type(h) != types::kEvaluationLink || kb_.outgoing(h).size() != 2) return {};
+    auto out = kb_.outgoing(h);
+    if (kb_.type(out[0]) != types::kPredicateNode || kb_.type(out[1]) != types::kListLink) return {};
+    auto list = kb_.outgoing(out[1]);
+    return {std::string(kb_.name(out[0])), std::vector<Handle>(list.begin(), list.end())};
+  }
+
+  const std::string& function(const std::string& name, std::size_t arity) {
+    const std::string& f = names_.get("F " + name + "/" + std::to_string(arity), name);
+    functions_.emplace(f, arity);
+    function_keys_.insert(name + "/" + std::to_string(arity));
+    return f;
+  }
+
+  // A fact of a cost function, (Evaluation (Predicate F) (List a b (Number 3))),
+  // as "(= (F a b) 3)"; nullopt for any other fact.
+  std::optional<std::string> function_value(Handle fact) {
+    auto [name, args] = function_parts(fact);
+    if (name.empty() || args.empty() || kb_.type(args.back()) != types::kNumberNode) return std::nullopt;
+    if (!function_keys_.contains(name + "/" + std::to_string(args.size() - 1))) return std::nullopt;
+    std::string s = "(= (" + function(name, args.size() - 1);
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (!kb_.is_node(args[i])) return std::nullopt;
+      s += " " + object(args[i]);
+    }
+    return s + ") " + std::string(kb_.name(args.back())) + ")";
   }
 
   static bool mentions(const std::string& lit, const std::string& var) {
@@ -418,6 +509,8 @@ class Exporter {
   Names names_;          // predicates and actions
   Names objects_names_;  // objects
   std::map<std::string, std::size_t> predicates_;
+  std::map<std::string, std::size_t> functions_;  // cost functions: name -> arity
+  std::set<std::string> function_keys_;           // their Atomese predicates, "name/arity"
   absl::flat_hash_set<Handle> objects_, constants_;
   std::vector<std::string> type_names_;
   std::vector<std::vector<atomspace::Type>> declared_types_;
@@ -428,9 +521,6 @@ class Exporter {
 
 Result<PddlTask> export_task(const planner::Task& task, const std::string& domain_name,
                              const std::string& problem_name) {
-  if (task.has_costs) {
-    return Error{"the actions declare costs, which export-pddl does not write yet (the PDDL would cost 1 an action)"};
-  }
   return Exporter(task).run(domain_name, problem_name);
 }
 
