@@ -15,6 +15,7 @@ add_executable(atomplan_tests
   export_test.cc
   differential_test.cc
   costs_test.cc
+  adl_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 

@@ -106,8 +106,8 @@ check plan-pddl 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl"
 contains plan-pddl "$tmp/out" "(pick-up b)"
 [ "$(wc -l <"$tmp/bw.plan")" -eq 6 ] && passes=$((passes+1)) || { echo "FAIL pddl plan length"; fails=$((fails+1)); }
 check validate-pddl 0 "$bin" validate "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl" "$tmp/bw.plan"
-check plan-pddl-unsupported 2 "$bin" plan "$src/tests/data/pddl/adl-domain.pddl" "$src/tests/data/pddl/tiny-problem.pddl"
-contains plan-pddl-unsupported "$tmp/err" "adl-domain.pddl:2:26: unsupported requirement :conditional-effects"
+check plan-pddl-unsupported 2 "$bin" plan "$src/tests/data/pddl/derived-domain.pddl" "$src/tests/data/pddl/tiny-problem.pddl"
+contains plan-pddl-unsupported "$tmp/err" "derived-domain.pddl:2:26: unsupported requirement :derived-predicates"
 # Heuristic search.
 check plan-optimal 0 "$bin" plan "$dom" "$paper" --alias optimal -q
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL astar(lmcut()) length"; fails=$((fails+1)); }

@@ -271,8 +271,8 @@ struct BadPddl {
 };
 
 TEST(Pddl, ErrorsNameTheFileLineAndWhatIsUnsupported) {
-  for (const BadPddl& b : {BadPddl{"adl-domain.pddl", "tiny-problem.pddl", "adl-domain.pddl", 2, 26,
-                                   "unsupported requirement :conditional-effects"},
+  for (const BadPddl& b : {BadPddl{"derived-domain.pddl", "tiny-problem.pddl", "derived-domain.pddl", 2, 26,
+                                   "unsupported requirement :derived-predicates"},
                            BadPddl{"bad-formula-domain.pddl", "tiny-problem.pddl", "bad-formula-domain.pddl", 6, 19,
                                    "unsupported formula (or ...)"},
                            BadPddl{"rooms-domain.pddl", "unknown-predicate-problem.pddl",

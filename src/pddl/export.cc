@@ -119,6 +119,7 @@ class Exporter {
     if (existential_) d += " :existential-preconditions";
     if (disjunctive_) d += " :disjunctive-preconditions";
     if (task_.has_costs) d += " :action-costs";
+    if (conditional_) d += " :conditional-effects";
     d += ")\n";
     if (typed) {
       d += "  (:types";
@@ -352,6 +353,12 @@ class Exporter {
     }
     std::vector<std::string>& eff = text.eff;
     for (Handle rw : parts->rewrites) {
+      if (kb_.type(rw) == types::kBindLink) {
+        auto ce = conditional_effect(rw, vars);
+        if (!ce) return err(ce.error().message);
+        eff.push_back(ce.value());
+        continue;
+      }
       const bool del = kb_.type(rw) == types::kDeleteLink;
       std::vector<Handle> atoms;
       if (del) {
@@ -370,6 +377,61 @@ class Exporter {
       eff.push_back("(increase (total-cost) " + (cost_var ? cost_term : planner::cost_text(a.cost)) + ")");
     }
     return text;
+  }
+
+  // A conditional effect, (BindLink (VariableList own...) condition atoms...),
+  // as (forall (?own...) (when <condition> <atoms>)); without variables of
+  // its own, the when alone.
+  Result<std::string> conditional_effect(Handle bind, const VarNames& outer) {
+    auto parts = query::split_query(kb_, bind);
+    if (!parts) return parts.error();
+    VarNames vars = outer;
+    std::vector<std::string> own;
+    std::vector<Handle> decls;
+    if (parts->vardecl) {
+      if (kb_.type(parts->vardecl) == types::kVariableList) {
+        auto d = kb_.outgoing(parts->vardecl);
+        decls.assign(d.begin(), d.end());
+      } else {
+        decls.push_back(parts->vardecl);
+      }
+    }
+    for (Handle d : decls) {
+      Handle v = kb_.type(d) == types::kTypedVariableLink ? kb_.outgoing(d)[0] : d;
+      if (kb_.type(v) != types::kVariableNode) return Error{"the conditional effect " + show(bind) + " has a GlobNode"};
+      std::string n(kb_.name(v));
+      if (!n.empty() && n[0] == '$') n.erase(0, 1);
+      if (!n.empty() && n[0] == '?') n.erase(0, 1);
+      std::string name = "?" + effect_names_.get(std::to_string(v.id), n);
+      vars[v] = name;
+      own.push_back(name);
+    }
+    std::vector<std::string> cond, atoms;
+    for (Handle c : conjuncts(parts->body)) {
+      if (Status st = condition(c, false, vars, cond); !st) return Error{"the conditional effect " + show(bind) + ": " + st.error().message};
+    }
+    for (Handle rw : parts->rewrites) {
+      const bool del = kb_.type(rw) == types::kDeleteLink;
+      std::vector<Handle> xs;
+      if (del) {
+        auto o = kb_.outgoing(rw);
+        xs.assign(o.begin(), o.end());
+      } else {
+        xs.push_back(rw);
+      }
+      for (Handle x : xs) {
+        auto lit = literal(x, vars);
+        if (!lit) return Error{"the conditional effect " + show(bind) + ": " + lit.error().message};
+        atoms.push_back(del ? "(not " + lit.value() + ")" : lit.value());
+      }
+    }
+    conditional_ = true;
+    std::string body = cond.empty() ? conjunction(atoms, "        ")
+                                    : "(when " + conjunction(cond, "          ") + " " + conjunction(atoms, "          ") + ")";
+    if (own.empty()) return body;
+    std::string decl;
+    for (const std::string& n : own) decl += (decl.empty() ? "" : " ") + n;
+    return "(forall (" + decl + ") " + body + ")";
   }
 
   // (Present (Evaluation (Predicate F) (List x... var))): F's value at x...
@@ -514,7 +576,8 @@ class Exporter {
   absl::flat_hash_set<Handle> objects_, constants_;
   std::vector<std::string> type_names_;
   std::vector<std::vector<atomspace::Type>> declared_types_;
-  bool negative_ = false, equality_ = false, existential_ = false, disjunctive_ = false;
+  bool negative_ = false, equality_ = false, existential_ = false, disjunctive_ = false, conditional_ = false;
+  Names effect_names_;  // the variables of conditional effects
 };
 
 }  // namespace

@@ -71,8 +71,10 @@ class Translator {
       if (h == ":requirements") {
         for (std::size_t k = 1; k < sec.children.size(); ++k) {
           const std::string& r = symbol(sec.children[k], "a requirement");
+          // :adl is read for its conditional and universal effects; a
+          // quantified or disjunctive condition is refused where it stands.
           static const std::set<std::string> ok = {":strips", ":typing", ":negative-preconditions", ":equality",
-                                                   ":action-costs"};
+                                                   ":action-costs", ":conditional-effects", ":adl"};
           if (!ok.count(r)) fail(sec.children[k], "unsupported requirement " + r);
         }
       } else if (h == ":types") {
@@ -261,12 +263,52 @@ class Translator {
     }
   }
 
-  void effect(const Sexp& f, const std::map<std::string, Handle>& vars, std::vector<Handle>& out) {
+  // The variables and conditions that a conditional effect has gathered
+  // from the forall and when around it.
+  struct Scope {
+    std::vector<Handle> decl, cond;
+  };
+
+  // Appends an effect's atoms to `out`; a forall or when becomes a
+  // conditional effect of its own, (BindLink (VariableList <forall's
+  // variables>) (And <their types> <when's condition>) <its atoms>...), in
+  // `top` (the action's rewrite), nested ones with the conditions of all
+  // around them (every condition reads the state before the step).
+  void effect(const Sexp& f, const std::map<std::string, Handle>& vars, std::vector<Handle>& out,
+              std::vector<Handle>& top, const Scope* scope = nullptr) {
     if (f.kind != Sexp::Kind::kList) fail(f, "expected an effect");
     if (f.children.empty()) return;
     std::string_view h = f.head();
+    if (h == "forall" || h == "when") {
+      Scope inner = scope != nullptr ? *scope : Scope{};
+      std::map<std::string, Handle> inner_vars = vars;
+      if (f.children.size() != 3) fail(f, h == "forall" ? "(forall (?v - type ...) <effect>)" : "(when <condition> <effect>)");
+      if (h == "forall") {
+        if (f.children[1].kind != Sexp::Kind::kList) fail(f.children[1], "forall takes a list of variables");
+        for (auto& [v, ts] : typed_list(f.children[1].children, 0)) {
+          if (v.empty() || v[0] != '?') fail(f.children[1], "variable " + v + " must start with '?'");
+          Handle var = kb_.add_node(types::kVariableNode, v);
+          inner_vars[v] = var;
+          inner.decl.push_back(
+              kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "ConceptNode")}));
+          inner.cond.push_back(kb_.add_link(
+              types::kPresentLink, {kb_.add_link(types::kInheritanceLink, {var, concept_node(type_name(ts))})}));
+        }
+      } else {
+        condition(f.children[1], inner_vars, inner.cond, false);
+      }
+      std::vector<Handle> atoms;
+      effect(f.children[2], inner_vars, atoms, top, &inner);
+      if (atoms.empty()) return;
+      std::vector<Handle> bind{kb_.add_link(types::kVariableList, inner.decl), kb_.add_link(types::kAndLink, inner.cond)};
+      bind.insert(bind.end(), atoms.begin(), atoms.end());
+      top.push_back(kb_.add_link(types::kBindLink, bind));
+      return;
+    }
     if (h == "and") {
-      for (std::size_t i = 1; i < f.children.size(); ++i) effect(f.children[i], vars, out);
+      for (std::size_t i = 1; i < f.children.size(); ++i) effect(f.children[i], vars, out, top, scope);
+    } else if (h == "increase" && scope != nullptr) {
+      fail(f, "a cost inside forall or when: atomplan reads one (increase (total-cost) ...) an action, unconditional");
     } else if (h == "not") {
       if (f.children.size() != 2) fail(f, "(not <atom>)");
       out.push_back(kb_.add_pending_delete(fact(f.children[1], vars)));
@@ -290,8 +332,9 @@ class Translator {
       } else {
         fail(by, "a cost is a number or a static function's value, (name ?arg...)");
       }
-    } else if (h == "forall" || h == "when" || h == "decrease" || h == "assign") {
-      fail(f, "unsupported effect (" + std::string(h) + " ...): atomplan reads STRIPS effects with action costs");
+    } else if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
+      fail(f, "unsupported effect (" + std::string(h) + " ...): atomplan reads (increase (total-cost) ...) alone "
+              "(:numeric-fluents is not read)");
     } else {
       out.push_back(fact(f, vars));
     }
@@ -337,7 +380,11 @@ class Translator {
     if (pre != nullptr) condition(*pre, vars, clauses, false);
     std::vector<Handle> effects;
     cost_ = {};
-    if (eff != nullptr) effect(*eff, vars, effects);
+    if (eff != nullptr) {
+      std::vector<Handle> conditional;
+      effect(*eff, vars, effects, conditional);
+      effects.insert(effects.end(), conditional.begin(), conditional.end());
+    }
     if (effects.empty()) fail(a, "action " + name + " has no effects");
     // With (:metric minimize (total-cost)) each action declares its cost: a
     // number, or a variable that a precondition on the static function's

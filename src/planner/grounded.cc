@@ -1,11 +1,13 @@
 #include "planner/grounded.h"
 
 #include <functional>
+#include <initializer_list>
 #include <optional>
 
 #include <algorithm>
 
 #include <absl/container/flat_hash_set.h>
+#include <absl/container/inlined_vector.h>
 
 #include "atomese/writer.h"
 #include "query/matcher.h"
@@ -38,17 +40,25 @@ bool reads_no_state(const query::Pattern& p, int ti) {
   }
 }
 
-Status supported(const Action& a) {
-  for (const query::Clause& c : a.pattern.clauses()) {
+Status supported(const Action& a, const query::Pattern& p, const char* what) {
+  for (const query::Clause& c : p.clauses()) {
     if (c.alternatives.size() != 1 || c.alternatives[0] != c.term) {
-      return Error{"action \"" + a.name + "\" has a ChoiceLink precondition"};
+      return Error{"action \"" + a.name + "\" has a ChoiceLink " + what};
     }
   }
-  for (const query::Check& ch : a.pattern.checks()) {
-    if (ch.kind == query::Check::Kind::kAlways) return Error{"action \"" + a.name + "\" has an AlwaysLink"};
-    if (ch.kind == query::Check::Kind::kEvaluate && !reads_no_state(a.pattern, ch.term)) {
-      return Error{"action \"" + a.name + "\" has an evaluable precondition that reads the state"};
+  for (const query::Check& ch : p.checks()) {
+    if (ch.kind == query::Check::Kind::kAlways) return Error{"action \"" + a.name + "\" has an AlwaysLink " + what};
+    if (ch.kind == query::Check::Kind::kEvaluate && !reads_no_state(p, ch.term)) {
+      return Error{"action \"" + a.name + "\" has an evaluable " + what + " that reads the state"};
     }
+  }
+  return Ok{};
+}
+
+Status supported(const Action& a) {
+  if (Status s = supported(a, a.pattern, "precondition"); !s) return s;
+  for (const ConditionalEffect& ce : a.conditional) {
+    if (Status s = supported(a, ce.pattern, "effect condition"); !s) return s;
   }
   return Ok{};
 }
@@ -95,6 +105,18 @@ class Grounder {
         reached_(task.initial.begin(), task.initial.end()) {
     for (const Action& a : task.actions) relaxed_.push_back(a.pattern.without_negative_checks());
     for (const query::Pattern& p : relaxed_) matchers_.emplace_back(p);
+    // The conditional effects' conditions, relaxed too (all made before any
+    // matcher refers to them).
+    cond_relaxed_.resize(task.actions.size());
+    for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
+      for (const ConditionalEffect& ce : task.actions[ai].conditional) {
+        cond_relaxed_[ai].push_back(ce.pattern.without_negative_checks());
+      }
+    }
+    cond_matchers_.resize(task.actions.size());
+    for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
+      for (const query::Pattern& p : cond_relaxed_[ai]) cond_matchers_[ai].emplace_back(p);
+    }
   }
 
   // The delete-relaxed fixpoint, semi-naive: after a first full match of
@@ -103,6 +125,18 @@ class Grounder {
   // blocks takes n rounds, each of which would otherwise match everything).
   Status reach() {
     show({});
+    if (task_.has_conditional_effects) {
+      // A new fact may enable an effect of a grounding already found: each
+      // round matches everything again (naive), until nothing new appears.
+      for (;;) {
+        for (std::size_t ai = 0; ai < task_.actions.size(); ++ai) {
+          if (!run(ai, {})) return limit_error(task_.actions[ai]);
+        }
+        if (next_.empty()) return Ok{};
+        show(next_);
+        next_.clear();
+      }
+    }
     for (std::size_t ai = 0; ai < task_.actions.size(); ++ai) {
       if (!run(ai, {})) return limit_error(task_.actions[ai]);
     }
@@ -150,8 +184,22 @@ class Grounder {
         return limit_error(task_.actions[ai], std::to_string(groundings_[ai].size()) + "+");
       }
     }
+    conditional_.assign(task_.actions.size(), {});
+    for (std::size_t ai = 0; ai < task_.actions.size(); ++ai) {
+      if (task_.actions[ai].conditional.empty()) continue;
+      for (const auto& values : groundings_[ai]) {
+        conditional_[ai].emplace_back();
+        auto& out = conditional_[ai].back();
+        bool ok = effects(ai, values, [&](int k, const std::vector<Handle>& v) {
+          out.emplace_back(k, v);
+          return ++total_ <= 4 * max_operators_ && !out_of_budget();
+        });
+        if (!ok) return limit_error(task_.actions[ai]);
+      }
+    }
     return Ok{};
   }
+  const CondGroundings& conditional() const { return conditional_; }
 
   const absl::flat_hash_set<Handle>& reached() const { return reached_; }
   const std::vector<std::vector<std::vector<Handle>>>& groundings() const { return groundings_; }
@@ -186,14 +234,44 @@ class Grounder {
  private:
   bool run(std::size_t ai, std::span<const Handle> prebound) {
     const Action& a = task_.actions[ai];
+    std::vector<std::vector<Handle>> found;  // for the conditional effects, after the action's match
     query::GroundingSink sink = [&](const query::Grounding& gr) {
       for (Handle add : a.adds) {
         Handle h = task_.instantiate(a, gr.values, add);
         if (reached_.insert(h).second) next_.push_back(h);
       }
+      if (!a.conditional.empty()) found.push_back(gr.values);
       return ++found_ <= 4 * max_operators_ && !out_of_budget();
     };
-    return matchers_[ai].run(view_, prebound, sink);
+    if (!matchers_[ai].run(view_, prebound, sink)) return false;
+    for (const auto& values : found) {
+      bool ok = effects(ai, values, [&](int k, const std::vector<Handle>& v) {
+        const ConditionalEffect& ce = a.conditional[static_cast<std::size_t>(k)];
+        for (Handle add : ce.adds) {
+          Handle h = task_.instantiate(ce.pattern, v, add);
+          if (reached_.insert(h).second) next_.push_back(h);
+        }
+        return ++found_ <= 4 * max_operators_ && !out_of_budget();
+      });
+      if (!ok) return false;
+    }
+    return true;
+  }
+  // The relaxed groundings of action ai's conditional effects for its
+  // grounding `values`, each given to `f` (effect index, values); false
+  // when `f` asks to stop.
+  template <typename F>
+  bool effects(std::size_t ai, const std::vector<Handle>& values, F&& f) {
+    const Action& a = task_.actions[ai];
+    std::vector<Handle> prebound;
+    for (std::size_t k = 0; k < a.conditional.size(); ++k) {
+      const ConditionalEffect& ce = a.conditional[k];
+      prebound.assign(ce.pattern.variables().size(), Handle());
+      for (std::size_t i = 0; i < ce.outer.size(); ++i) prebound[static_cast<std::size_t>(ce.outer[i])] = values[i];
+      query::GroundingSink sink = [&](const query::Grounding& gr) { return f(static_cast<int>(k), gr.values); };
+      if (!cond_matchers_[ai][k].run(view_, prebound, sink)) return false;
+    }
+    return true;
   }
   void show(const std::vector<Handle>& facts) {
     for (Handle h : facts) view_.add_structure(h);
@@ -208,6 +286,9 @@ class Grounder {
   std::size_t memory_bytes_;
   std::vector<query::Pattern> relaxed_;
   std::vector<query::Matcher> matchers_;
+  std::vector<std::vector<query::Pattern>> cond_relaxed_;   // per action, per conditional effect
+  std::vector<std::vector<query::Matcher>> cond_matchers_;  // on cond_relaxed_
+  CondGroundings conditional_;
   StateView view_;
   absl::flat_hash_set<Handle> reached_;
   std::vector<Handle> delta_, next_;
@@ -231,7 +312,7 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   std::unique_ptr<GroundedTask> g(new GroundedTask(task));
   g->number_facts(grounder.reached());
   const absl::flat_hash_set<Handle> statics(task.static_facts.begin(), task.static_facts.end());
-  if (Status s = g->make_operators(task, grounder.groundings(), grounder.total(), statics,
+  if (Status s = g->make_operators(task, grounder.groundings(), grounder.conditional(), grounder.total(), statics,
                                    [&](const Action& a) -> std::optional<Error> {
                                      if (grounder.out_of_budget()) return grounder.limit_error(a);
                                      return std::nullopt;
@@ -260,7 +341,8 @@ void GroundedTask::number_facts(const absl::flat_hash_set<Handle>& reached) {
 // fluent precondition was never reached, or whose absent static fact holds,
 // is no operator.
 Status GroundedTask::make_operators(const Task& task, const std::vector<std::vector<std::vector<Handle>>>& groundings,
-                                    std::size_t total, const absl::flat_hash_set<Handle>& statics,
+                                    const CondGroundings& conditional, std::size_t total,
+                                    const absl::flat_hash_set<Handle>& statics,
                                     const std::function<std::optional<Error>(const Action&)>& budget) {
   ops_.reserve(total);
   absl::flat_hash_map<Handle, bool> shape_is_fluent;  // the few static atoms recur in every operator
@@ -269,46 +351,79 @@ Status GroundedTask::make_operators(const Task& task, const std::vector<std::vec
     if (fresh) it->second = task.is_fluent(h);
     return it->second;
   };
+  auto fluent_id = [&](Handle h, std::vector<std::uint32_t>& into) {
+    auto it = fact_id_.find(h);
+    if (it == fact_id_.end()) return false;
+    into.push_back(it->second);
+    return true;
+  };
+  // A pattern's clauses under `values` as facts that must hold and must not;
+  // false when no state can meet them. A numbered fact is fluent; only an
+  // atom that is not one needs the (costlier) shape test: a fluent never
+  // reached makes them impossible, a static one is no condition.
+  auto conditions = [&](const Action& a, const query::Pattern& p, const std::vector<Handle>& values,
+                        std::vector<std::uint32_t>& pre, std::vector<std::uint32_t>& neg) -> Result<bool> {
+    bool possible = true;
+    for (const query::Clause& c : p.clauses()) {
+      Handle h = task.instantiate(p, values, p.terms()[static_cast<std::size_t>(c.term)].atom);
+      if (!fluent_id(h, pre) && is_fluent(h)) possible = false;
+    }
+    for (Handle h : p.constant_clauses()) {
+      if (!fluent_id(h, pre) && is_fluent(h)) possible = false;
+    }
+    for (const query::Check& ch : p.checks()) {
+      if (ch.kind != query::Check::Kind::kAbsent) continue;
+      Handle h = task.instantiate(p, values, p.terms()[static_cast<std::size_t>(ch.term)].atom);
+      if (task.kb->table().has_variables(h)) {
+        return Error{"action \"" + a.name + "\" has an AbsentLink with a variable of its own"};
+      }
+      // A fluent that can never hold never blocks; a static fact that holds does.
+      if (!fluent_id(h, neg) && !is_fluent(h) && statics.contains(h)) possible = false;
+    }
+    return possible;
+  };
+  auto tidy = [](std::initializer_list<std::vector<std::uint32_t>*> lists) {
+    for (auto* v : lists) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+  };
   for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
     const Action& a = task.actions[ai];
-    for (const auto& values : groundings[ai]) {
+    for (std::size_t gi = 0; gi < groundings[ai].size(); ++gi) {
+      const std::vector<Handle>& values = groundings[ai][gi];
       if (auto e = budget(a)) return *e;
-      Operator op{static_cast<int>(ai), values, {}, {}, {}, {}, 1};
+      Operator op{static_cast<int>(ai), values, {}, {}, {}, {}, 1, {}};
       if (task.has_costs) op.cost = task.search_cost(Transition{static_cast<int>(ai), values});
-      bool possible = true;
-      auto fluent_id = [&](Handle h, std::vector<std::uint32_t>& into) {
-        auto it = fact_id_.find(h);
-        if (it == fact_id_.end()) return false;
-        into.push_back(it->second);
-        return true;
-      };
-      // A numbered fact is fluent; only an atom that is not one needs the
-      // (costlier) shape test: a fluent never reached makes the operator
-      // impossible, a static one is no precondition.
-      for (const query::Clause& c : a.pattern.clauses()) {
-        Handle h = task.instantiate(a, values, a.pattern.terms()[static_cast<std::size_t>(c.term)].atom);
-        if (!fluent_id(h, op.pre) && is_fluent(h)) possible = false;
-      }
-      for (Handle h : a.pattern.constant_clauses()) {
-        if (!fluent_id(h, op.pre) && is_fluent(h)) possible = false;
-      }
-      for (const query::Check& ch : a.pattern.checks()) {
-        if (ch.kind != query::Check::Kind::kAbsent) continue;
-        Handle h = task.instantiate(a, values, a.pattern.terms()[static_cast<std::size_t>(ch.term)].atom);
-        if (task.kb->table().has_variables(h)) {
-          return Error{"action \"" + a.name + "\" has an AbsentLink with a variable of its own"};
-        }
-        // A fluent that can never hold never blocks; a static fact that holds does.
-        if (!fluent_id(h, op.neg) && !is_fluent(h) && statics.contains(h)) possible = false;
-      }
-      if (!possible) continue;
+      Result<bool> possible = conditions(a, a.pattern, values, op.pre, op.neg);
+      if (!possible) return possible.error();
+      if (!possible.value()) continue;
       for (Handle add : a.adds) fluent_id(task.instantiate(a, values, add), op.add);
       for (Handle del : a.deletes) fluent_id(task.instantiate(a, values, del), op.del);
-      std::erase_if(op.del, [&](std::uint32_t f) { return std::find(op.add.begin(), op.add.end(), f) != op.add.end(); });
-      for (auto* v : {&op.pre, &op.neg, &op.add, &op.del}) {
-        std::sort(v->begin(), v->end());
-        v->erase(std::unique(v->begin(), v->end()), v->end());
+      if (!a.conditional.empty()) {
+        for (const auto& [k, cv] : conditional[ai][gi]) {
+          const ConditionalEffect& ce = a.conditional[static_cast<std::size_t>(k)];
+          CondEffect e;
+          Result<bool> can = conditions(a, ce.pattern, cv, e.pre, e.neg);
+          if (!can) return can.error();
+          if (!can.value()) continue;
+          for (Handle add : ce.adds) fluent_id(task.instantiate(ce.pattern, cv, add), e.add);
+          for (Handle del : ce.deletes) fluent_id(task.instantiate(ce.pattern, cv, del), e.del);
+          // What the step's own preconditions already say is no condition.
+          std::erase_if(e.pre, [&](std::uint32_t f) { return std::find(op.pre.begin(), op.pre.end(), f) != op.pre.end(); });
+          if (e.pre.empty() && e.neg.empty()) {  // unconditional after all (a forall without when)
+            op.add.insert(op.add.end(), e.add.begin(), e.add.end());
+            op.del.insert(op.del.end(), e.del.begin(), e.del.end());
+            continue;
+          }
+          if (e.add.empty() && e.del.empty()) continue;
+          tidy({&e.pre, &e.neg, &e.add, &e.del});
+          op.cond.push_back(std::move(e));
+        }
       }
+      std::erase_if(op.del, [&](std::uint32_t f) { return std::find(op.add.begin(), op.add.end(), f) != op.add.end(); });
+      tidy({&op.pre, &op.neg, &op.add, &op.del});
+      conditional_ = conditional_ || !op.cond.empty();
       ops_.push_back(std::move(op));
     }
   }
@@ -345,6 +460,11 @@ void GroundedTask::build_index() {
   achievers_.assign(facts_.size(), {});
   for (std::uint32_t o = 0; o < ops_.size(); ++o) {
     for (std::uint32_t f : ops_[o].add) achievers_[f].push_back(o);
+    for (const CondEffect& e : ops_[o].cond) {
+      for (std::uint32_t f : e.add) {
+        if (achievers_[f].empty() || achievers_[f].back() != o) achievers_[f].push_back(o);
+      }
+    }
   }
 
   // The applicability index.
@@ -510,6 +630,27 @@ void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uin
   for (std::size_t i = 0; i < words_; ++i) out[i] = bits[i];
   for (std::uint32_t f : op.del) out[f / 64] &= ~(std::uint64_t{1} << (f % 64));
   for (std::uint32_t f : op.add) out[f / 64] |= std::uint64_t{1} << (f % 64);
+  if (!op.cond.empty()) apply_conditional(op, bits, out);
+}
+
+void GroundedTask::apply_conditional(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const {
+  if (op.cond.empty()) return;
+  auto set = [&](std::uint32_t f) { out[f / 64] |= std::uint64_t{1} << (f % 64); };
+  absl::InlinedVector<const CondEffect*, 8> firing;
+  for (const CondEffect& e : op.cond) {
+    if (std::all_of(e.pre.begin(), e.pre.end(), [&](std::uint32_t f) { return holds(bits, f); }) &&
+        std::none_of(e.neg.begin(), e.neg.end(), [&](std::uint32_t f) { return holds(bits, f); })) {
+      firing.push_back(&e);
+      for (std::uint32_t f : e.del) out[f / 64] &= ~(std::uint64_t{1} << (f % 64));
+    }
+  }
+  // Adds after every delete: an add wins, the step's own too.
+  for (const CondEffect* e : firing) {
+    for (std::uint32_t f : e->add) set(f);
+  }
+  if (!firing.empty()) {
+    for (std::uint32_t f : op.add) set(f);
+  }
 }
 
 bool GroundedTask::is_goal(const std::uint64_t* bits) {

@@ -37,12 +37,23 @@
 
 namespace atomplan::planner {
 
+// A conditional effect, ground: when `pre` hold and `neg` do not, in the
+// state before the step, `del` are deleted and `add` added.
+struct CondEffect {
+  std::vector<std::uint32_t> pre, neg, add, del;
+};
+
 struct Operator {
   int action = -1;
   std::vector<Handle> values;  // a value per action variable
   std::vector<std::uint32_t> pre, neg, add, del;
   int cost = 1;  // Task::search_cost of the step
+  std::vector<CondEffect> cond;
 };
+
+// Per action, per grounding: its conditional effects' groundings (the
+// effect's index, its pattern's values); the grounding's own (grounded.cc).
+using CondGroundings = std::vector<std::vector<std::vector<std::pair<int, std::vector<Handle>>>>>;
 
 // What a search or a heuristic counts for a step (LAMA's cost types):
 // its cost, 1 (the plan's length), or its cost plus one unit (so that a
@@ -108,7 +119,11 @@ class GroundedTask {
     for (const WordMask* m = eff_masks_.data() + eff_begin_[o], *e = eff_masks_.data() + eff_begin_[o + 1]; m != e; ++m) {
       out[m->word] = (out[m->word] & ~m->b) | m->a;
     }
+    if (conditional_) apply_conditional(ops_[o], bits, out);
   }
+  // Some operator has conditional effects (then LM-cut, the goal perimeter
+  // and symmetry reduction are not used).
+  bool has_conditional_effects() const { return conditional_; }
   // The same for states of W words (W = words(), at most kDenseWords), known
   // when compiled: each operator's masks are W words each, the loops unroll.
   static constexpr std::size_t kDenseWords = 4;
@@ -123,6 +138,7 @@ class GroundedTask {
   void apply_fixed(std::uint32_t o, const std::uint64_t* bits, std::uint64_t* out) const {
     const std::uint64_t* m = dense_.data() + o * 4 * W + 2 * W;
     for (std::size_t i = 0; i < W; ++i) out[i] = (bits[i] & ~m[W + i]) | m[i];
+    if (conditional_) apply_conditional(ops_[o], bits, out);
   }
   template <std::size_t W>
   void applicable_operators_fixed(const std::uint64_t* bits, std::vector<std::uint32_t>& out) const;
@@ -162,10 +178,15 @@ class GroundedTask {
   // The facts that key some operator (words() words).
   std::vector<std::uint64_t> keys_;
   void build_masks();
+  // The conditional effects of `op` that hold in `bits`, onto `out` (which
+  // has its unconditional effects; an add wins over a delete).
+  void apply_conditional(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const;
+  bool conditional_ = false;
   // The phases of ground() after the grounder's (grounded.cc).
   void number_facts(const absl::flat_hash_set<Handle>& reached);
   Status make_operators(const Task& task, const std::vector<std::vector<std::vector<Handle>>>& groundings,
-                        std::size_t total, const absl::flat_hash_set<Handle>& statics,
+                        const CondGroundings& conditional, std::size_t total,
+                        const absl::flat_hash_set<Handle>& statics,
                         const std::function<std::optional<Error>(const Action&)>& budget);
   void build_index();
   void set_goal(const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics);

@@ -70,6 +70,11 @@ Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const
   if (info->needs_ground_goal && !task.goal_is_ground()) {
     return Error{"heuristic " + name + " needs a goal without variables"};
   }
+  if (name == "lmcut" && task.has_conditional_effects()) {
+    // A step whose effects are several relaxed operators would be counted
+    // once for each: not admissible (Fast Downward's LM-cut refuses them too).
+    return Error{"lmcut() does not take conditional effects: use astar(hmax()) for a cheapest plan"};
+  }
   return info->make(task, type);
 }
 

@@ -25,6 +25,14 @@ std::vector<char> reachable_without(const GroundedTask& t, const std::vector<std
     for (std::uint32_t f : add) {
       if (!reached[f]) reached[f] = 1, queue.push_back(f);
     }
+    // Conditional effects as if their conditions held (more is reached: the
+    // landmarks found stay landmarks), but not one that adds `without`.
+    for (const CondEffect& e : ops[o].cond) {
+      if (std::find(e.add.begin(), e.add.end(), without) != e.add.end()) continue;
+      for (std::uint32_t f : e.add) {
+        if (!reached[f]) reached[f] = 1, queue.push_back(f);
+      }
+    }
   };
   for (std::uint32_t f = 0; f < t.num_facts(); ++f) {
     if ((init[f / 64] >> (f % 64)) & 1U) reached[f] = 1, queue.push_back(f);

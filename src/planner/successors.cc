@@ -7,7 +7,11 @@
 namespace atomplan::planner {
 
 LiftedSuccessorGenerator::LiftedSuccessorGenerator(const Task& task) : task_(task), view_(task), goal_(task.goal) {
-  for (const Action& a : task.actions) actions_.emplace_back(a.pattern);
+  for (const Action& a : task.actions) {
+    actions_.emplace_back(a.pattern);
+    conditional_.emplace_back();
+    for (const ConditionalEffect& ce : a.conditional) conditional_.back().emplace_back(ce.pattern);
+  }
 }
 
 void LiftedSuccessorGenerator::expand(const State& s, std::vector<Transition>& transitions,
@@ -34,12 +38,29 @@ State LiftedSuccessorGenerator::apply(const State& s, const Transition& t) {
   std::vector<Handle>& del = scratch_;
   del.clear();
   for (Handle d : act.deletes) del.push_back(task_.instantiate(act, t.values, d));
+  adds_.clear();
+  for (Handle add : act.adds) adds_.push_back(task_.instantiate(act, t.values, add));
+  if (!act.conditional.empty()) {
+    // Every condition is matched on the state before the step.
+    view_.load(s);
+    std::vector<Handle> prebound;
+    for (std::size_t k = 0; k < act.conditional.size(); ++k) {
+      const ConditionalEffect& ce = act.conditional[k];
+      prebound.assign(ce.pattern.variables().size(), Handle());
+      for (std::size_t i = 0; i < ce.outer.size(); ++i) prebound[static_cast<std::size_t>(ce.outer[i])] = t.values[i];
+      query::GroundingSink sink = [&](const query::Grounding& g) {
+        for (Handle d : ce.deletes) del.push_back(task_.instantiate(ce.pattern, g.values, d));
+        for (Handle add : ce.adds) adds_.push_back(task_.instantiate(ce.pattern, g.values, add));
+        return true;
+      };
+      conditional_[static_cast<std::size_t>(t.action)][k].run(view_, prebound, sink);
+    }
+  }
   std::sort(del.begin(), del.end());
   State r;
-  r.reserve(s.size() + act.adds.size());
+  r.reserve(s.size() + adds_.size());
   std::set_difference(s.begin(), s.end(), del.begin(), del.end(), std::back_inserter(r));
-  for (Handle add : act.adds) {
-    Handle h = task_.instantiate(act, t.values, add);
+  for (Handle h : adds_) {
     view_.add_structure(h);
     r.push_back(h);
   }

@@ -19,7 +19,8 @@ class SuccessorGenerator {
   // Appends each applicable transition and the state it leads to.
   virtual void expand(const State& s, std::vector<Transition>& transitions, std::vector<State>& next) = 0;
   virtual bool is_goal(const State& s) = 0;
-  // The state after `t` (its preconditions are not checked).
+  // The state after `t` (its preconditions are not checked; conditional
+  // effects are matched on `s`).
   virtual State apply(const State& s, const Transition& t) = 0;
 };
 
@@ -39,6 +40,8 @@ class LiftedSuccessorGenerator : public SuccessorGenerator {
   const Task& task_;
   StateView view_;
   std::vector<query::Matcher> actions_;  // one reusable search per action
+  std::vector<std::vector<query::Matcher>> conditional_;  // per action: one per conditional effect
+  std::vector<Handle> adds_;
   query::Matcher goal_;
   std::vector<Handle> scratch_;
 };

@@ -36,6 +36,7 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
                                         const StopFlag* stop) {
   ObjectSymmetries sym;
   sym.words_ = g.words();
+  if (g.has_conditional_effects()) return sym;  // the checks below read unconditional effects alone
   const AtomSpace& kb = *task.kb;
 
   // Candidates: nodes of facts that the goal and the actions do not name.

@@ -95,10 +95,14 @@ bool Task::is_fluent(Handle h) const {
 }
 
 Handle Task::instantiate(const Action& a, const std::vector<Handle>& values, Handle templ) const {
+  return instantiate(a.pattern, values, templ);
+}
+
+Handle Task::instantiate(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const {
   const AtomView& v = *kb;
   if (v.is_node(templ)) {
     if (v.type(templ) == types::kVariableNode) {
-      int i = a.pattern.variable_index(templ);
+      int i = p.variable_index(templ);
       if (i >= 0 && values[static_cast<std::size_t>(i)]) return values[static_cast<std::size_t>(i)];
     }
     return templ;
@@ -108,7 +112,7 @@ Handle Task::instantiate(const Action& a, const std::vector<Handle>& values, Han
   // outgoing storage (AtomTable::outgoing).
   const absl::InlinedVector<Handle, 8> members(v.outgoing(templ).begin(), v.outgoing(templ).end());
   absl::InlinedVector<Handle, 8> out;
-  for (Handle o : members) out.push_back(instantiate(a, values, o));
+  for (Handle o : members) out.push_back(instantiate(p, values, o));
   v.canonicalize(v.type(templ), out);
   return kb->shared_table().intern_link(v.type(templ), out);
 }
@@ -146,6 +150,41 @@ long long Task::search_cost(const std::vector<Transition>& plan) const {
 }
 
 namespace {
+
+// A rewrite term (BindLink <own variables> <condition> <rewrite>...) of an
+// action whose variables `outer` declares, as a conditional effect.
+Result<ConditionalEffect> conditional_effect(AtomSpace& kb, const query::Pattern& outer, Handle bind) {
+  const std::string what = "the conditional effect " + atomese::write_compact(kb, bind);
+  Result<query::QueryParts> parts = query::split_query(kb, bind);
+  if (!parts) return Error{what + ": " + parts.error().message};
+  // Its variables: the action's, then its own (a VariableList, one
+  // declaration, or none: a `when` without `forall`).
+  std::vector<Handle> decl;
+  for (const query::Variable& v : outer.variables()) decl.push_back(v.atom);
+  if (parts->vardecl) {
+    if (kb.type(parts->vardecl) == types::kVariableList) {
+      for (Handle d : kb.outgoing(parts->vardecl)) decl.push_back(d);
+    } else {
+      decl.push_back(parts->vardecl);
+    }
+  }
+  Handle vardecl = kb.add_link(types::kVariableList, decl);
+  Result<query::Pattern> pat = query::Pattern::compile(kb, vardecl, parts->body, {}, true);
+  if (!pat) return Error{what + ": " + pat.error().message};
+  ConditionalEffect ce{bind, std::move(pat.value()), {}, {}, {}};
+  for (const query::Variable& v : outer.variables()) ce.outer.push_back(ce.pattern.variable_index(v.atom));
+  for (Handle rw : parts->rewrites) {
+    if (kb.type(rw) == types::kDeleteLink) {
+      for (Handle d : kb.outgoing(rw)) ce.deletes.push_back(d);
+    } else if (kb.type(rw) == types::kBindLink || kb.type(rw) == types::kQueryLink) {
+      return Error{what + " holds another; conditional effects do not nest"};
+    } else {
+      ce.adds.push_back(rw);
+    }
+  }
+  if (ce.adds.empty() && ce.deletes.empty()) return Error{what + " has no rewrite terms"};
+  return ce;
+}
 
 // The least of 1, 10, 100 and 1000 that makes every cost an action can have
 // whole: its declared number, or any NumberNode for a cost variable.
@@ -231,11 +270,16 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
     for (Handle rw : parts->rewrites) {
       if (kb.type(rw) == types::kDeleteLink) {
         for (Handle d : kb.outgoing(rw)) a.deletes.push_back(d);
+      } else if (kb.type(rw) == types::kBindLink) {
+        Result<ConditionalEffect> ce = conditional_effect(kb, a.pattern, rw);
+        if (!ce) return Error{"action \"" + a.name + "\": " + ce.error().message};
+        a.conditional.push_back(std::move(ce.value()));
+        task->has_conditional_effects = true;
       } else {
         a.adds.push_back(rw);
       }
     }
-    if (a.adds.empty() && a.deletes.empty()) {
+    if (a.adds.empty() && a.deletes.empty() && a.conditional.empty()) {
       return Error{"action \"" + a.name + "\" has no effects (a QueryLink needs rewrite terms)"};
     }
     bool declared_params = false;
@@ -303,6 +347,10 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> space, const 
   for (const Action& a : task->actions) {
     task->fluent_templates.insert(task->fluent_templates.end(), a.adds.begin(), a.adds.end());
     task->fluent_templates.insert(task->fluent_templates.end(), a.deletes.begin(), a.deletes.end());
+    for (const ConditionalEffect& ce : a.conditional) {
+      task->fluent_templates.insert(task->fluent_templates.end(), ce.adds.begin(), ce.adds.end());
+      task->fluent_templates.insert(task->fluent_templates.end(), ce.deletes.begin(), ce.deletes.end());
+    }
   }
   // Facts: top-level atoms that are neither definitions nor patterns.
   absl::flat_hash_set<Handle> seen;
@@ -425,8 +473,13 @@ std::vector<Reason> diagnose(const Task& task) {
       }
     }
     bool initially = std::any_of(facts.begin(), facts.end(), [&](Handle f) { return has_shape(kb, g, f); });
+    auto adds = [&](const std::vector<Handle>& templates) {
+      return std::any_of(templates.begin(), templates.end(),
+                         [&](Handle t) { return has_shape(kb, t, g) || has_shape(kb, g, t); });
+    };
     bool added = std::any_of(task.actions.begin(), task.actions.end(), [&](const Action& a) {
-      return std::any_of(a.adds.begin(), a.adds.end(), [&](Handle t) { return has_shape(kb, t, g) || has_shape(kb, g, t); });
+      return adds(a.adds) || std::any_of(a.conditional.begin(), a.conditional.end(),
+                                         [&](const ConditionalEffect& ce) { return adds(ce.adds); });
     });
     if (!initially && !added) {
       why.push_back({K::kGoalNeverAdded, "no action makes " + show(g) + " true and the initial state lacks it"});

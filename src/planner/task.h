@@ -31,6 +31,20 @@ using atomspace::Handle;
 
 using State = std::vector<Handle>;  // sorted by handle, no duplicates
 
+// A conditional effect (PDDL's `when`, and `forall` over effects): a
+// rewrite term of the action's QueryLink that is itself a BindLink, written
+//   (BindLink (VariableList <its own variables>) <condition> <rewrite>...)
+// with the action's variables free in it. Its condition is matched on the
+// state before the step (every effect of a step sees the same state, as in
+// PDDL), the action's variables bound; each grounding applies its rewrite's
+// adds and DeleteLinks, with the step's own (an add wins over a delete).
+struct ConditionalEffect {
+  Handle atom;             // the BindLink
+  query::Pattern pattern;  // the condition: the action's variables (untyped, prebound), then its own
+  std::vector<Handle> adds, deletes;
+  std::vector<int> outer;  // per variable of the action: its index in `pattern`
+};
+
 struct Action {
   std::string name;
   Handle schema;                 // the DefinedSchemaNode
@@ -46,6 +60,7 @@ struct Action {
   // by a precondition (PDDL's (increase (total-cost) (road-length ?a ?b))).
   double cost = 1;
   int cost_variable = -1;  // an index into pattern.variables(), or -1
+  std::vector<ConditionalEffect> conditional;
 };
 
 // A plan step: an action of the task (an index into Task::actions) and the
@@ -71,6 +86,7 @@ struct Task {
   std::vector<Handle> functional, irreflexive, acyclic, at_most_one;
 
   bool has_costs = false;  // some action declares a cost (else every action costs 1)
+  bool has_conditional_effects = false;
   // The searches add whole numbers: a step's cost in units of 1/cost_scale
   // (1, 10, 100 or 1000: the least that makes every cost the task can give
   // whole; costs finer than 0.001 are rounded to it), at most kMaxSearchCost.
@@ -87,6 +103,8 @@ struct Task {
   long long search_cost(const std::vector<Transition>& plan) const;
   // Interns a fact built from an effect template and a grounding.
   Handle instantiate(const Action& a, const std::vector<Handle>& values, Handle templ) const;
+  // The same with the variables of `p` (a conditional effect's).
+  Handle instantiate(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const;
   std::string step_text(const Action& a, const std::vector<Handle>& values) const;  // (stack (ConceptNode "a") ...)
   std::vector<Handle> step_args(const Action& a, const std::vector<Handle>& values) const;
   const Action* find_action(const std::string& name) const;

@@ -19,7 +19,9 @@ namespace {
 class Relaxed : public Heuristic {
  public:
   enum class Kind { kMax, kAdd, kFF };
-  Relaxed(const GroundedTask& t, Kind k, CostType type) : t_(t), kind_(k), ops_(t), op_cost_(t.costs(type)) {
+  Relaxed(const GroundedTask& t, Kind k, CostType type) : t_(t), kind_(k), ops_(t) {
+    const std::vector<int> costs = t.costs(type);
+    for (std::uint32_t p : ops_.parent) op_cost_.push_back(costs[p]);  // a conditional effect costs its step
     unit_ = std::all_of(op_cost_.begin(), op_cost_.end(), [](int c) { return c == 1; });
     cost_.resize(t.num_facts());
     supporter_.resize(t.num_facts());
@@ -61,7 +63,11 @@ class Relaxed : public Heuristic {
       marked_[o] = stamp;
       plan += op_cost_[o];
       open.insert(open.end(), ops_.pre.begin() + ops_.pre_begin[o], ops_.pre.begin() + ops_.pre_begin[o + 1]);
-      if (t_.applicable(o, s)) preferred_.push_back(o);
+      if (t_.applicable(ops_.parent[o], s)) preferred_.push_back(ops_.parent[o]);
+    }
+    if (ops_.size() > t_.operators().size()) {  // a step's effects may each have been used
+      std::sort(preferred_.begin(), preferred_.end());
+      preferred_.erase(std::unique(preferred_.begin(), preferred_.end()), preferred_.end());
     }
     return clamp(plan);
   }

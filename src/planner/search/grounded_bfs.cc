@@ -29,7 +29,8 @@ bool same_words(const std::uint64_t* a, const std::uint64_t* b, std::size_t n) {
 
 GroundedBreadthFirstSearch::GroundedBreadthFirstSearch(const Task& task, GroundedTask& grounded, SearchLimits limits,
                                                        const ObjectSymmetries* symmetries, int perimeter)
-    : SearchAlgorithm(task, limits), g_(grounded), states_(grounded.words(), symmetries), perimeter_depth_(perimeter) {}
+    : SearchAlgorithm(task, limits), g_(grounded), states_(grounded.words(), symmetries),
+      perimeter_depth_(grounded.has_conditional_effects() ? 0 : perimeter) {}  // regression reads unconditional effects
 
 void GroundedBreadthFirstSearch::plan_through(std::uint32_t id, std::uint32_t member) {
   plan_ = states_.path(id, g_);

@@ -1,4 +1,4 @@
-(define (domain fancy)
-  (:requirements :strips :conditional-effects)
+(define (domain derived)
+  (:requirements :strips :derived-predicates)
   (:predicates (p))
   (:action a :parameters () :precondition (p) :effect (not (p))))
