@@ -149,6 +149,102 @@ TEST(ConditionalEffects, AnEffectInsideAnotherOrACostInsideOneIsRefused) {
   EXPECT_NE(r.error().message.find("inside forall or when"), std::string::npos) << r.error().to_string();
 }
 
+// Quantified, disjunctive and implied conditions: a box is sealed once every
+// red item is in it; an item goes in if it is red or the box holds
+// something already; the goal asks for a sealed box holding a plain item.
+const char* kBoxes =
+    "(define (domain boxes) (:requirements :adl :typing) (:types item box)"
+    " (:predicates (in ?i - item ?b - box) (sealed ?b - box) (loose ?i - item) (red ?i - item))"
+    " (:action seal :parameters (?b - box)"
+    "  :precondition (and (not (sealed ?b)) (forall (?i - item) (imply (red ?i) (in ?i ?b))))"
+    "  :effect (sealed ?b))"
+    " (:action put :parameters (?i - item ?b - box)"
+    "  :precondition (and (loose ?i) (not (sealed ?b)) (or (red ?i) (exists (?j - item) (in ?j ?b))))"
+    "  :effect (and (in ?i ?b) (not (loose ?i)))))";
+const char* kBoxesProblem =
+    "(define (problem b) (:domain boxes) (:objects r1 r2 w1 w2 - item b1 b2 - box)"
+    " (:init (red r1) (red r2) (loose r1) (loose r2) (loose w1) (loose w2))"
+    " (:goal (and (sealed b1) (exists (?i - item) (and (in ?i b1) (not (red ?i)))))))";
+
+TEST(Formulas, QuantifiedAndDisjunctiveConditionsOnBothEngines) {
+  auto task = load(kBoxes, kBoxesProblem);
+  ASSERT_TRUE(task);
+  // put r1, put r2 (red: allowed), put w1 (the box holds something), seal.
+  PlanResult lifted = plan_with(*task, "bfs", Engine::kLifted);
+  PlanResult grounded = plan_with(*task, "bfs", Engine::kGrounded);
+  ASSERT_TRUE(lifted.solved());
+  ASSERT_TRUE(grounded.solved());
+  EXPECT_EQ(lifted.plan.size(), 4u);
+  EXPECT_EQ(grounded.plan.size(), 4u);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok()) << g.error().message;
+  EXPECT_FALSE(g.value()->goal_is_ground());  // two alternatives (w1 or w2): the matcher tests the goal
+  for (const char* search : {"bfs", "astar(blind())"}) {
+    PlanResult r = plan_with(*task, search);
+    ASSERT_TRUE(r.solved()) << search;
+    EXPECT_TRUE(validate_transitions(*task, r.plan).valid) << search;
+  }
+  PlanResult refused = plan_with(*task, "astar(hmax())");
+  EXPECT_EQ(refused.status, PlanStatus::kBadRequest);
+  ASSERT_FALSE(refused.reasons.empty());
+  EXPECT_NE(refused.reasons[0].message.find("blind()"), std::string::npos) << refused.reasons[0].message;
+  // A plain item first is refused: the box holds nothing and w1 is not red.
+  auto kb_plan = parse_plan(*task, "(put w1 b1)\n", "plan");
+  ASSERT_TRUE(kb_plan.ok());
+  ValidationReport v = validate_plan(*task, kb_plan.value());
+  EXPECT_FALSE(v.valid);
+  // Sealing before the red items are in is refused too.
+  auto early = parse_plan(*task, "(seal b1)\n", "plan");
+  ASSERT_TRUE(early.ok());
+  EXPECT_FALSE(validate_plan(*task, early.value()).valid);
+  // Written back as PDDL and read again: the same shortest plan.
+  auto out = pddl::export_task(*task, "boxes", "b");
+  ASSERT_TRUE(out.ok()) << out.error().message;
+  EXPECT_NE(out->domain.find(":disjunctive-preconditions"), std::string::npos);
+  auto again = load(out->domain, out->problem);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(plan_with(*again, "bfs").plan.size(), 4u);
+}
+
+TEST(Formulas, AGoalFormulaThatFoldsToFactsKeepsTheHeuristics) {
+  // forall over the red items: the static red facts fold it into two goal facts.
+  std::string problem = kBoxesProblem;
+  problem.replace(problem.find("(:goal"), std::string::npos,
+                  "(:goal (forall (?i - item) (imply (red ?i) (in ?i b2)))))");
+  auto task = load(kBoxes, problem);
+  ASSERT_TRUE(task);
+  auto g = GroundedTask::ground(*task);
+  ASSERT_TRUE(g.ok());
+  EXPECT_TRUE(g.value()->goal_is_ground());
+  EXPECT_EQ(g.value()->goal_facts().size(), 2u);
+  PlanResult r = plan_with(*task, "gbfs(hff(), lmcount())");
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.plan.size(), 2u);
+}
+
+// IPC's assembly (quantified and disjunctive preconditions, conditional
+// effects whose conditions quantify), where ../shared is.
+TEST(Formulas, AssemblyIsSolved) {
+  const std::filesystem::path dir = std::filesystem::path(ATOMPLAN_SHARED_DIR) / "benchmarks" / "ipc" / "assembly";
+  if (!std::filesystem::exists(dir / "domain.pddl")) GTEST_SKIP() << dir << " is absent";
+  auto read = [](const std::filesystem::path& p) {
+    std::ifstream s(p);
+    return std::string(std::istreambuf_iterator<char>(s), {});
+  };
+  for (const char* name : {"prob01.pddl", "prob02.pddl"}) {
+    auto task = load(read(dir / "domain.pddl"), read(dir / name));
+    ASSERT_TRUE(task) << name;
+    PlanRequest r;
+    r.alias = "fast";
+    r.seconds = 20;
+    PlanResult res = plan(*task, r);
+    ASSERT_TRUE(res.solved()) << name;
+    EXPECT_TRUE(validate_transitions(*task, res.plan).valid) << name;
+    PlanResult lifted = plan_with(*task, "gbfs(hff())", Engine::kLifted);
+    ASSERT_TRUE(lifted.solved()) << name;
+  }
+}
+
 // Random tasks with conditional effects (seeded): the two engines decide
 // each alike, with plans of one length; the heuristic searches' plans are
 // valid and never shorter.
@@ -160,7 +256,7 @@ std::pair<std::string, std::string> random_task(std::mt19937& rng) {
     return p < 2 ? "(p" + std::to_string(p) + " " + arg() + ")" : "(q" + std::to_string(p - 2) + " " + arg() + " " + arg() + ")";
   };
   auto literal = [&](const std::vector<std::string>& args) { return pick(4) == 0 ? "(not " + atom(args) + ")" : atom(args); };
-  std::string d = "(define (domain r) (:requirements :strips :negative-preconditions :conditional-effects)"
+  std::string d = "(define (domain r) (:requirements :adl)"
                   " (:predicates (p0 ?a) (p1 ?a) (q0 ?a ?b) (q1 ?a ?b))";
   for (int a = 0, n = 2 + pick(3); a < n; ++a) {
     std::vector<std::string> params;
@@ -169,6 +265,15 @@ std::pair<std::string, std::string> random_task(std::mt19937& rng) {
     for (const std::string& v : params) d += " " + v;
     d += ") :precondition (and";
     for (int k = 0, m = 1 + pick(2); k < m; ++k) d += " " + literal(params);
+    std::vector<std::string> with_w = params;
+    with_w.push_back("?w");
+    switch (pick(6)) {  // a formula, read by the matcher on one engine and folded into preconditions on the other
+      case 0: d += " (or " + literal(params) + " " + literal(params) + ")"; break;
+      case 1: d += " (forall (?w) (imply " + atom(with_w) + " " + literal(with_w) + "))"; break;
+      case 2: d += " (not (exists (?w) (and " + atom(with_w) + " " + literal(with_w) + ")))"; break;
+      case 3: d += " (exists (?w) " + literal(with_w) + ")"; break;
+      default: break;
+    }
     d += ") :effect (and";
     for (int k = 0, m = pick(2); k < m; ++k) d += " " + literal(params);
     for (int k = 0, m = 1 + pick(2); k < m; ++k) {

@@ -274,7 +274,7 @@ TEST(Pddl, ErrorsNameTheFileLineAndWhatIsUnsupported) {
   for (const BadPddl& b : {BadPddl{"derived-domain.pddl", "tiny-problem.pddl", "derived-domain.pddl", 2, 26,
                                    "unsupported requirement :derived-predicates"},
                            BadPddl{"bad-formula-domain.pddl", "tiny-problem.pddl", "bad-formula-domain.pddl", 6, 19,
-                                   "unsupported formula (or ...)"},
+                                   "unsupported formula (> ...): numeric conditions"},
                            BadPddl{"rooms-domain.pddl", "unknown-predicate-problem.pddl",
                                    "unknown-predicate-problem.pddl", 2, 25, "unknown predicate flying"}}) {
     auto t = load(data(b.domain), data(b.problem));

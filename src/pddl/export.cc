@@ -252,15 +252,60 @@ class Exporter {
       out.push_back(negated ? "(not " + eq + ")" : eq);
       return Ok{};
     }
-    if (t == types::kChoiceLink || t == types::kAlwaysLink || t == types::kOrLink || t == types::kGreaterThanLink ||
-        t == types::kAndLink || t == types::kNotLink) {
-      return Error{"STRIPS PDDL has no equivalent of " + show(c)};
+    if (t == types::kOrLink || t == types::kAndLink || t == types::kNotLink || t == types::kTrueLink ||
+        t == types::kFalseLink) {
+      auto f = formula(c, negated, vars);
+      if (!f) return f.error();
+      disjunctive_ = true;
+      out.push_back(f.value());
+      return Ok{};
+    }
+    if (t == types::kChoiceLink || t == types::kAlwaysLink || t == types::kGreaterThanLink) {
+      return Error{"PDDL has no equivalent of " + show(c)};
     }
     auto lit = literal(c, vars);
     if (!lit) return lit.error();
     if (negated) negative_ = true;
     out.push_back(negated ? "(not " + lit.value() + ")" : lit.value());
     return Ok{};
+  }
+
+  // An evaluable formula (AndLink, OrLink, NotLink of PresentLink,
+  // AbsentLink, EqualLink and atoms) as a PDDL formula, negated when
+  // `negated` (the negation written at the atoms).
+  Result<std::string> formula(Handle c, bool negated, const VarNames& vars) {
+    const atomspace::Type t = kb_.type(c);
+    auto members = kb_.outgoing(c);
+    auto junction = [&](bool all, bool neg, bool literals) -> Result<std::string> {
+      if (members.size() == 1) return literals ? literal_text(members[0], neg, vars) : formula(members[0], neg, vars);
+      std::string s = (all != neg) ? "(and" : "(or";
+      for (Handle m : members) {
+        Result<std::string> part = literals ? literal_text(m, neg, vars) : formula(m, neg, vars);
+        if (!part) return part;
+        s += " " + part.value();
+      }
+      return s + ")";
+    };
+    switch (t) {
+      case types::kTrueLink: return std::string(negated ? "(or)" : "(and)");
+      case types::kFalseLink: return std::string(negated ? "(and)" : "(or)");
+      case types::kAndLink: return junction(true, negated, false);
+      case types::kOrLink: return junction(false, negated, false);
+      case types::kNotLink: return junction(true, !negated, false);
+      case types::kPresentLink: return junction(true, negated, true);
+      case types::kAbsentLink: return junction(true, !negated, true);
+      default: break;
+    }
+    std::vector<std::string> out;
+    if (Status st = condition(c, negated, vars, out); !st) return st.error();
+    if (out.size() != 1) return Error{"cannot write " + show(c) + " as one PDDL formula"};
+    return out[0];
+  }
+  Result<std::string> literal_text(Handle atom, bool negated, const VarNames& vars) {
+    auto lit = literal(atom, vars);
+    if (!lit) return lit;
+    if (negated) negative_ = true;
+    return negated ? "(not " + lit.value() + ")" : lit.value();
   }
 
   static std::string conjunction(const std::vector<std::string>& parts, const std::string& indent) {

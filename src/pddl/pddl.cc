@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <functional>
 #include <set>
 
 #include "atomese/reader.h"
@@ -71,10 +72,10 @@ class Translator {
       if (h == ":requirements") {
         for (std::size_t k = 1; k < sec.children.size(); ++k) {
           const std::string& r = symbol(sec.children[k], "a requirement");
-          // :adl is read for its conditional and universal effects; a
-          // quantified or disjunctive condition is refused where it stands.
-          static const std::set<std::string> ok = {":strips", ":typing", ":negative-preconditions", ":equality",
-                                                   ":action-costs", ":conditional-effects", ":adl"};
+          static const std::set<std::string> ok = {
+              ":strips", ":typing", ":negative-preconditions", ":equality", ":action-costs", ":conditional-effects",
+              ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
+              ":quantified-preconditions"};
           if (!ok.count(r)) fail(sec.children[k], "unsupported requirement " + r);
         }
       } else if (h == ":types") {
@@ -241,26 +242,124 @@ class Translator {
   }
 
   // Appends the clauses of a precondition or goal: atoms (in a PresentLink),
-  // AbsentLinks for negated atoms, EqualLinks.
+  // AbsentLinks for negated atoms, EqualLinks; an exists directly in the
+  // conjunction gives the action (or the goal) variables of its own, typed
+  // by clauses; any other or, imply, forall, exists or not becomes one
+  // evaluable clause (formula()).
   void condition(const Sexp& f, const std::map<std::string, Handle>& vars, std::vector<Handle>& out, bool negated) {
     if (f.kind != Sexp::Kind::kList) fail(f, "expected a formula");
     if (f.children.empty()) return;  // () : no condition
     std::string_view h = f.head();
     if (h == "and" && !negated) {
       for (std::size_t i = 1; i < f.children.size(); ++i) condition(f.children[i], vars, out, false);
-    } else if (h == "not") {
-      if (f.children.size() != 2 || negated) fail(f, "(not <atom>)");
-      condition(f.children[1], vars, out, true);
+    } else if (h == "not" && f.children.size() == 2 && is_literal(f.children[1])) {
+      condition(f.children[1], vars, out, !negated);
     } else if (h == "=") {
       if (f.children.size() != 3) fail(f, "(= a b)");
       Handle eq = kb_.add_link(types::kEqualLink, {argument(f.children[1], vars), argument(f.children[2], vars)});
       out.push_back(negated ? kb_.add_link(types::kNotLink, {eq}) : eq);
-    } else if (h == "or" || h == "imply" || h == "forall" || h == "exists" || h == "when") {
-      fail(f, "unsupported formula (" + std::string(h) + " ...): atomplan reads STRIPS conditions");
+    } else if (h == "exists" && !negated && existential_ != nullptr) {
+      if (f.children.size() != 3 || f.children[1].kind != Sexp::Kind::kList) fail(f, "(exists (?v - type ...) <formula>)");
+      std::map<std::string, Handle> inner = vars;
+      for (auto& [v, ts] : typed_list(f.children[1].children, 0)) {
+        if (v.empty() || v[0] != '?') fail(f.children[1], "variable " + v + " must start with '?'");
+        std::string name = v;
+        while (used_variables_.contains(name)) name += "'";
+        used_variables_.insert(name);
+        Handle var = kb_.add_node(types::kVariableNode, name);
+        inner[v] = var;
+        existential_->push_back(
+            kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "ConceptNode")}));
+        out.push_back(kb_.add_link(types::kPresentLink,
+                                   {kb_.add_link(types::kInheritanceLink, {var, concept_node(type_name(ts))})}));
+      }
+      condition(f.children[2], inner, out, false);
+    } else if (h == "or" || h == "imply" || h == "forall" || h == "exists" || h == "not" || h == "and") {
+      out.push_back(formula(f, vars, negated));
+    } else if (h == "when") {
+      fail(f, "(when ...) is an effect, not a condition");
+    } else if (h == "<" || h == ">" || h == "<=" || h == ">=") {
+      fail(f, "unsupported formula (" + std::string(h) + " ...): numeric conditions are not read (:numeric-fluents)");
     } else {
       Handle a = fact(f, vars);
       out.push_back(kb_.add_link(negated ? types::kAbsentLink : types::kPresentLink, {a}));
     }
+  }
+
+  static bool is_literal(const Sexp& f) {
+    if (f.kind != Sexp::Kind::kList || f.children.empty()) return false;
+    static const std::set<std::string_view> connectives = {"and", "or", "not", "imply", "forall", "exists", "when"};
+    return !connectives.contains(f.head());
+  }
+
+  // A formula as one evaluable term, its negation pushed to the atoms: a
+  // literal is a PresentLink or AbsentLink, and/or are AndLink/OrLink,
+  // (imply a b) is (or (not a) b), and a forall or exists is expanded over
+  // the objects of its variables' types (known: the actions are read after
+  // the problem) into an AndLink or OrLink. The matcher evaluates it on a
+  // state once the action's variables are bound; the grounding folds it
+  // over the static facts into preconditions.
+  Handle formula(const Sexp& f, const std::map<std::string, Handle>& vars, bool negated) {
+    if (f.kind != Sexp::Kind::kList || f.children.empty()) fail(f, "expected a formula");
+    if (++formula_nodes_ > kMaxFormulaNodes) {
+      fail(f, "the quantifiers expand into more than " + std::to_string(kMaxFormulaNodes) +
+                  " terms over the problem's objects");
+    }
+    std::string_view h = f.head();
+    auto junction = [&](bool all, std::vector<Handle> parts) {
+      if (parts.empty()) return kb_.add_link(all ? types::kTrueLink : types::kFalseLink, std::vector<Handle>{});
+      if (parts.size() == 1) return parts[0];
+      return kb_.add_link(all ? types::kAndLink : types::kOrLink, parts);
+    };
+    if (h == "and" || h == "or") {
+      std::vector<Handle> parts;
+      for (std::size_t i = 1; i < f.children.size(); ++i) parts.push_back(formula(f.children[i], vars, negated));
+      return junction((h == "and") != negated, parts);
+    }
+    if (h == "not") {
+      if (f.children.size() != 2) fail(f, "(not <formula>)");
+      return formula(f.children[1], vars, !negated);
+    }
+    if (h == "imply") {
+      if (f.children.size() != 3) fail(f, "(imply <formula> <formula>)");
+      std::vector<Handle> parts{formula(f.children[1], vars, !negated), formula(f.children[2], vars, negated)};
+      return junction(negated, parts);  // not (a -> b) is (and a (not b))
+    }
+    if (h == "forall" || h == "exists") {
+      if (f.children.size() != 3 || f.children[1].kind != Sexp::Kind::kList) {
+        fail(f, "(" + std::string(h) + " (?v - type ...) <formula>)");
+      }
+      auto declared = typed_list(f.children[1].children, 0);
+      std::vector<Handle> parts;
+      std::map<std::string, Handle> inner = vars;
+      // Every combination of objects of the variables' types.
+      std::function<void(std::size_t)> expand = [&](std::size_t i) {
+        if (i == declared.size()) {
+          parts.push_back(formula(f.children[2], inner, negated));
+          return;
+        }
+        const auto& [v, ts] = declared[i];
+        if (v.empty() || v[0] != '?') fail(f.children[1], "variable " + v + " must start with '?'");
+        const std::string t = type_name(ts);
+        for (const auto& [obj, type] : typed_) {
+          if (type != t) continue;
+          inner[v] = concept_node(obj);
+          expand(i + 1);
+        }
+      };
+      expand(0);
+      return junction((h == "forall") != negated, parts);
+    }
+    if (h == "=") {
+      if (f.children.size() != 3) fail(f, "(= a b)");
+      Handle eq = kb_.add_link(types::kEqualLink, {argument(f.children[1], vars), argument(f.children[2], vars)});
+      return negated ? kb_.add_link(types::kNotLink, {eq}) : eq;
+    }
+    if (h == "when") fail(f, "(when ...) is an effect, not a condition");
+    if (h == "<" || h == ">" || h == "<=" || h == ">=") {
+      fail(f, "unsupported formula (" + std::string(h) + " ...): numeric conditions are not read (:numeric-fluents)");
+    }
+    return kb_.add_link(negated ? types::kAbsentLink : types::kPresentLink, {fact(f, vars)});
   }
 
   // The variables and conditions that a conditional effect has gathered
@@ -295,7 +394,10 @@ class Translator {
               types::kPresentLink, {kb_.add_link(types::kInheritanceLink, {var, concept_node(type_name(ts))})}));
         }
       } else {
+        std::vector<Handle>* outer = existential_;
+        existential_ = &inner.decl;
         condition(f.children[1], inner_vars, inner.cond, false);
+        existential_ = outer;
       }
       std::vector<Handle> atoms;
       effect(f.children[2], inner_vars, atoms, top, &inner);
@@ -377,7 +479,11 @@ class Translator {
             types::kPresentLink, {kb_.add_link(types::kInheritanceLink, {var, concept_node(type_name(ts))})}));
       }
     }
+    used_variables_.clear();
+    for (const auto& [v, var] : vars) used_variables_.insert(v);
+    existential_ = &decl;
     if (pre != nullptr) condition(*pre, vars, clauses, false);
+    existential_ = nullptr;
     std::vector<Handle> effects;
     cost_ = {};
     if (eff != nullptr) {
@@ -473,6 +579,13 @@ class Translator {
   std::map<std::string, std::size_t> predicates_;
   std::set<std::string> objects_;
   std::set<std::pair<std::string, std::string>> typed_;
+  // Where an exists in a conjunction declares its variables (the action's
+  // or the conditional effect's declaration; null for the goal, whose free
+  // variables are its own), and the names taken.
+  std::vector<Handle>* existential_ = nullptr;
+  std::set<std::string> used_variables_;
+  static constexpr std::size_t kMaxFormulaNodes = 1'000'000;
+  std::size_t formula_nodes_ = 0;
   std::vector<const Sexp*> actions_;
   std::vector<Handle> top_;
   std::map<std::string, int> action_lines_;  // action name -> the line of its (:action ...)

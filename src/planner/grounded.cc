@@ -3,6 +3,7 @@
 #include <functional>
 #include <initializer_list>
 #include <optional>
+#include <span>
 
 #include <algorithm>
 
@@ -17,25 +18,39 @@ namespace {
 
 namespace types = atomspace::types;
 
-// An evaluable check that reads only its variables' values (not the state).
-bool reads_no_state(const query::Pattern& p, int ti) {
-  const query::Term& t = p.terms()[static_cast<std::size_t>(ti)];
-  if (t.kind == query::Term::Kind::kVar) return true;
-  if (t.kind == query::Term::Kind::kConst) {
-    return t.type != types::kPresentLink && t.type != types::kAbsentLink;
+// Whether a closed atom's truth, as the matcher evaluates it, depends on
+// what the state holds: a PresentLink, AbsentLink or plain atom does (its
+// presence), EqualLink and the like do not, connectives as their members.
+bool atom_reads_state(const atomspace::AtomTable& tab, Handle h) {
+  switch (tab.type(h)) {
+    case types::kTrueLink:
+    case types::kFalseLink:
+    case types::kEqualLink:
+    case types::kIdenticalLink:
+    case types::kGreaterThanLink: return false;
+    case types::kNotLink:
+    case types::kOrLink:
+    case types::kAndLink: {
+      auto out = tab.outgoing(h);
+      return std::any_of(out.begin(), out.end(), [&](Handle o) { return atom_reads_state(tab, o); });
+    }
+    default: return true;
   }
-  if (t.kind != query::Term::Kind::kLink) return false;
+}
+
+// An evaluable check that reads only its variables' values (not the state).
+bool reads_no_state(const atomspace::AtomTable& tab, const query::Pattern& p, int ti) {
+  const query::Term& t = p.terms()[static_cast<std::size_t>(ti)];
+  if (t.kind == query::Term::Kind::kConst) return !atom_reads_state(tab, t.atom);
+  if (t.kind != query::Term::Kind::kLink) return false;  // a variable: its value's presence
   switch (t.type) {
     case types::kNotLink:
     case types::kOrLink:
     case types::kAndLink:
+      return std::all_of(t.children.begin(), t.children.end(), [&](int c) { return reads_no_state(tab, p, c); });
     case types::kEqualLink:
     case types::kIdenticalLink:
-    case types::kGreaterThanLink:
-      return std::all_of(t.children.begin(), t.children.end(), [&](int c) {
-        const query::Term& ct = p.terms()[static_cast<std::size_t>(c)];
-        return ct.kind == query::Term::Kind::kVar || ct.kind == query::Term::Kind::kConst || reads_no_state(p, c);
-      });
+    case types::kGreaterThanLink: return true;  // its members are values, not evaluated
     default: return false;
   }
 }
@@ -48,11 +63,143 @@ Status supported(const Action& a, const query::Pattern& p, const char* what) {
   }
   for (const query::Check& ch : p.checks()) {
     if (ch.kind == query::Check::Kind::kAlways) return Error{"action \"" + a.name + "\" has an AlwaysLink " + what};
-    if (ch.kind == query::Check::Kind::kEvaluate && !reads_no_state(p, ch.term)) {
-      return Error{"action \"" + a.name + "\" has an evaluable " + what + " that reads the state"};
-    }
   }
   return Ok{};
+}
+
+// The checks that read the state (an OrLink, NotLink or AndLink of atoms:
+// a PDDL formula): the grounding's relaxation leaves them out (it would
+// otherwise judge an AbsentLink inside by facts that need not hold
+// together), and make_operators folds them into preconditions.
+bool reads_state(const atomspace::AtomTable& tab, const query::Pattern& p, const query::Check& ch) {
+  return ch.kind == query::Check::Kind::kEvaluate && !reads_no_state(tab, p, ch.term);
+}
+
+// A formula's disjunctive normal form over atoms: alternatives, each atoms
+// that must hold (pos) and must not (neg). No alternative: false; one
+// empty one: true.
+struct Conj {
+  std::vector<Handle> pos, neg;
+};
+using Dnf = std::vector<Conj>;
+constexpr std::size_t kMaxAlternatives = 256;
+
+// Each alternative's atoms sorted once; contradictory alternatives dropped;
+// an alternative that another's atoms imply (a superset) absorbed.
+void simplify(Dnf& d) {
+  for (Conj& c : d) {
+    for (auto* v : {&c.pos, &c.neg}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+  }
+  std::erase_if(d, [](const Conj& c) {
+    return std::any_of(c.pos.begin(), c.pos.end(), [&](Handle h) { return std::binary_search(c.neg.begin(), c.neg.end(), h); });
+  });
+  auto within = [](const Conj& small, const Conj& big) {
+    return std::includes(big.pos.begin(), big.pos.end(), small.pos.begin(), small.pos.end()) &&
+           std::includes(big.neg.begin(), big.neg.end(), small.neg.begin(), small.neg.end());
+  };
+  std::vector<char> absorbed(d.size(), 0);
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    for (std::size_t j = 0; j < d.size() && !absorbed[i]; ++j) {
+      if (j == i || !within(d[j], d[i])) continue;
+      absorbed[i] = !within(d[i], d[j]) || j < i;  // of two equal ones, the first stays
+    }
+  }
+  Dnf kept;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (!absorbed[i]) kept.push_back(std::move(d[i]));  // moved once every comparison is done
+  }
+  d = std::move(kept);
+}
+
+Result<Dnf> product(const Dnf& a, const Dnf& b) {
+  if (a.size() * b.size() > kMaxAlternatives) {
+    return Error{"a precondition has more than " + std::to_string(kMaxAlternatives) +
+                 " alternatives once the static facts are folded in"};
+  }
+  Dnf out;
+  for (const Conj& x : a) {
+    for (const Conj& y : b) {
+      Conj c = x;
+      c.pos.insert(c.pos.end(), y.pos.begin(), y.pos.end());
+      c.neg.insert(c.neg.end(), y.neg.begin(), y.neg.end());
+      out.push_back(std::move(c));
+    }
+  }
+  simplify(out);
+  return out;
+}
+
+// The DNF of the formula term `templ` of pattern `p` under `values`
+// (negated when `negated`), read off the template so that nothing is
+// interned: static atoms are decided by `statics`, fluents become literals,
+// and an atom the table does not hold is false.
+Result<Dnf> dnf(const Task& task, const query::Pattern& p, const std::vector<Handle>& values, Handle templ,
+                bool negated, const absl::flat_hash_set<Handle>& statics) {
+  const atomspace::AtomTable& tab = task.kb->table();
+  const Dnf yes{Conj{}}, no{};
+  auto literal = [&](Handle t, bool neg) -> Result<Dnf> {
+    const Handle atom = task.find_instance(p, values, t);
+    if (!atom) return neg ? yes : no;
+    if (tab.has_variables(atom)) {
+      return Error{"a formula holds " + atomese::write_compact(*task.kb, atom) + ", with a variable of its own"};
+    }
+    if (statics.contains(atom)) return neg ? no : yes;
+    if (!task.is_fluent(atom)) return neg ? yes : no;  // an atom no state holds
+    Conj c;
+    (neg ? c.neg : c.pos).push_back(atom);
+    return Dnf{c};
+  };
+  // all (an AndLink's reading) or any of `parts`, each negated when `neg`.
+  auto junction = [&](std::span<const Handle> parts, bool all, bool neg, auto&& each) -> Result<Dnf> {
+    const bool conjunction = all != neg;
+    Dnf acc = conjunction ? yes : no;
+    for (Handle part : parts) {
+      Result<Dnf> d = each(part, neg);
+      if (!d) return d;
+      if (conjunction) {
+        Result<Dnf> both = product(acc, d.value());
+        if (!both) return both;
+        acc = std::move(both.value());
+        if (acc.empty()) break;  // false
+      } else {
+        acc.insert(acc.end(), d->begin(), d->end());
+        simplify(acc);
+        if (acc.size() > kMaxAlternatives) {
+          return Error{"a precondition has more than " + std::to_string(kMaxAlternatives) +
+                       " alternatives once the static facts are folded in"};
+        }
+        if (acc.size() == 1 && acc[0].pos.empty() && acc[0].neg.empty()) break;  // true
+      }
+    }
+    return acc;
+  };
+  const std::vector<Handle> out(tab.outgoing(templ).begin(), tab.outgoing(templ).end());
+  auto sub = [&](Handle x, bool neg) { return dnf(task, p, values, x, neg, statics); };
+  switch (tab.type(templ)) {
+    case types::kTrueLink: return negated ? no : yes;
+    case types::kFalseLink: return negated ? yes : no;
+    case types::kAndLink: return junction(out, true, negated, sub);
+    case types::kOrLink: return junction(out, false, negated, sub);
+    case types::kNotLink: return junction(out, true, !negated, sub);  // not all of them
+    case types::kPresentLink: return junction(out, true, negated, literal);
+    case types::kAbsentLink: return junction(out, true, !negated, literal);
+    case types::kEqualLink:
+    case types::kIdenticalLink: {
+      std::vector<Handle> ground;
+      for (Handle o : out) ground.push_back(task.find_instance(p, values, o));
+      const bool same = std::all_of(ground.begin(), ground.end(), [&](Handle o) { return o && o == ground[0]; });
+      return same != negated ? yes : no;
+    }
+    default: break;
+  }
+  return literal(templ, negated);
+}
+
+query::Pattern relaxed(const atomspace::AtomTable& tab, const query::Pattern& p) {
+  return p.without_negative_checks().without_checks([&](const query::Check& ch) { return reads_state(tab, p, ch); });
 }
 
 Status supported(const Action& a) {
@@ -103,14 +250,14 @@ class Grounder {
   Grounder(const Task& task, std::size_t max_operators, StopFlag* stop, std::size_t memory_bytes)
       : task_(task), max_operators_(max_operators), stop_(stop), memory_bytes_(memory_bytes), view_(task),
         reached_(task.initial.begin(), task.initial.end()) {
-    for (const Action& a : task.actions) relaxed_.push_back(a.pattern.without_negative_checks());
+    for (const Action& a : task.actions) relaxed_.push_back(relaxed(task.kb->table(), a.pattern));
     for (const query::Pattern& p : relaxed_) matchers_.emplace_back(p);
     // The conditional effects' conditions, relaxed too (all made before any
     // matcher refers to them).
     cond_relaxed_.resize(task.actions.size());
     for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
       for (const ConditionalEffect& ce : task.actions[ai].conditional) {
-        cond_relaxed_[ai].push_back(ce.pattern.without_negative_checks());
+        cond_relaxed_[ai].push_back(relaxed(task.kb->table(), ce.pattern));
       }
     }
     cond_matchers_.resize(task.actions.size());
@@ -322,7 +469,7 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
   }
   g->build_index();
   g->build_masks();
-  g->set_goal(task.goal, statics);
+  g->set_goal(task, task.goal, statics);
   return g;
 }
 
@@ -388,6 +535,35 @@ Status GroundedTask::make_operators(const Task& task, const std::vector<std::vec
       v->erase(std::unique(v->begin(), v->end()), v->end());
     }
   };
+  // The checks of `p` that read the state (PDDL's or, imply, forall, exists,
+  // not of a formula), ground under `values` and folded over the static
+  // facts, as alternatives: each facts that must hold and must not. None:
+  // no state meets them; one empty alternative: no condition.
+  auto formulas = [&](const Action& a, const query::Pattern& p, const std::vector<Handle>& values) -> Result<Dnf> {
+    Dnf all{Conj{}};
+    for (const query::Check& ch : p.checks()) {
+      if (!reads_state(task.kb->table(), p, ch)) continue;
+      Result<Dnf> d = dnf(task, p, values, p.terms()[static_cast<std::size_t>(ch.term)].atom, false, statics);
+      if (!d) return Error{"action \"" + a.name + "\": " + d.error().message};
+      Result<Dnf> both = product(all, d.value());
+      if (!both) return Error{"action \"" + a.name + "\": " + both.error().message};
+      all = std::move(both.value());
+      if (all.empty()) break;
+    }
+    return all;
+  };
+  // The facts of `c` as numbered facts; false if a fact that must hold is
+  // not one (it never holds: the alternative is impossible).
+  auto numbered = [&](const Conj& c, std::vector<std::uint32_t>& pre, std::vector<std::uint32_t>& neg) {
+    for (Handle h : c.pos) {
+      if (!fluent_id(h, pre)) return false;
+    }
+    for (Handle h : c.neg) fluent_id(h, neg);  // a fact never reached never blocks
+    return true;
+  };
+  auto contradicts = [](const std::vector<std::uint32_t>& pre, const std::vector<std::uint32_t>& neg) {
+    return std::any_of(pre.begin(), pre.end(), [&](std::uint32_t f) { return std::find(neg.begin(), neg.end(), f) != neg.end(); });
+  };
   for (std::size_t ai = 0; ai < task.actions.size(); ++ai) {
     const Action& a = task.actions[ai];
     for (std::size_t gi = 0; gi < groundings[ai].size(); ++gi) {
@@ -398,33 +574,48 @@ Status GroundedTask::make_operators(const Task& task, const std::vector<std::vec
       Result<bool> possible = conditions(a, a.pattern, values, op.pre, op.neg);
       if (!possible) return possible.error();
       if (!possible.value()) continue;
+      Result<Dnf> alternatives = formulas(a, a.pattern, values);
+      if (!alternatives) return alternatives.error();
+      if (alternatives->empty()) continue;
       for (Handle add : a.adds) fluent_id(task.instantiate(a, values, add), op.add);
       for (Handle del : a.deletes) fluent_id(task.instantiate(a, values, del), op.del);
       if (!a.conditional.empty()) {
         for (const auto& [k, cv] : conditional[ai][gi]) {
           const ConditionalEffect& ce = a.conditional[static_cast<std::size_t>(k)];
-          CondEffect e;
-          Result<bool> can = conditions(a, ce.pattern, cv, e.pre, e.neg);
+          CondEffect base;
+          Result<bool> can = conditions(a, ce.pattern, cv, base.pre, base.neg);
           if (!can) return can.error();
           if (!can.value()) continue;
-          for (Handle add : ce.adds) fluent_id(task.instantiate(ce.pattern, cv, add), e.add);
-          for (Handle del : ce.deletes) fluent_id(task.instantiate(ce.pattern, cv, del), e.del);
-          // What the step's own preconditions already say is no condition.
-          std::erase_if(e.pre, [&](std::uint32_t f) { return std::find(op.pre.begin(), op.pre.end(), f) != op.pre.end(); });
-          if (e.pre.empty() && e.neg.empty()) {  // unconditional after all (a forall without when)
-            op.add.insert(op.add.end(), e.add.begin(), e.add.end());
-            op.del.insert(op.del.end(), e.del.begin(), e.del.end());
-            continue;
+          Result<Dnf> when = formulas(a, ce.pattern, cv);
+          if (!when) return when.error();
+          for (Handle add : ce.adds) fluent_id(task.instantiate(ce.pattern, cv, add), base.add);
+          for (Handle del : ce.deletes) fluent_id(task.instantiate(ce.pattern, cv, del), base.del);
+          if (base.add.empty() && base.del.empty()) continue;
+          for (const Conj& alt : when.value()) {
+            CondEffect e = base;
+            if (!numbered(alt, e.pre, e.neg) || contradicts(e.pre, e.neg)) continue;
+            // What the step's own preconditions already say is no condition.
+            std::erase_if(e.pre, [&](std::uint32_t f) { return std::find(op.pre.begin(), op.pre.end(), f) != op.pre.end(); });
+            if (e.pre.empty() && e.neg.empty()) {  // unconditional after all (a forall without when)
+              op.add.insert(op.add.end(), e.add.begin(), e.add.end());
+              op.del.insert(op.del.end(), e.del.begin(), e.del.end());
+              break;
+            }
+            tidy({&e.pre, &e.neg, &e.add, &e.del});
+            op.cond.push_back(std::move(e));
           }
-          if (e.add.empty() && e.del.empty()) continue;
-          tidy({&e.pre, &e.neg, &e.add, &e.del});
-          op.cond.push_back(std::move(e));
         }
       }
       std::erase_if(op.del, [&](std::uint32_t f) { return std::find(op.add.begin(), op.add.end(), f) != op.add.end(); });
-      tidy({&op.pre, &op.neg, &op.add, &op.del});
       conditional_ = conditional_ || !op.cond.empty();
-      ops_.push_back(std::move(op));
+      // An operator per alternative of its formulas (one, without any).
+      for (std::size_t i = 0; i < alternatives->size(); ++i) {
+        Operator alt = i + 1 < alternatives->size() ? op : std::move(op);
+        if (!numbered((*alternatives)[i], alt.pre, alt.neg)) continue;
+        tidy({&alt.pre, &alt.neg, &alt.add, &alt.del});
+        if (contradicts(alt.pre, alt.neg)) continue;
+        ops_.push_back(std::move(alt));
+      }
     }
   }
   cost_unit_ = task.cost_scale;
@@ -495,10 +686,44 @@ void GroundedTask::build_index() {
   }
 }
 
-void GroundedTask::set_goal(const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics) {
-  // A goal without variables is a set of facts that must (not) hold.
-  if (goal.is_ground()) {
-    goal_is_ground_ = true;
+void GroundedTask::set_goal(const Task& task, const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics) {
+  // A goal without variables is a set of facts that must (not) hold; a
+  // formula in it (PDDL's or, forall, exists, imply) is folded over the
+  // static facts, and kept as facts when that leaves one alternative (with
+  // more, the goal test is the matcher's, and only goalcount and blind apply).
+  const bool closed = goal.variables().empty() && goal.clauses().empty() &&
+                      std::all_of(goal.checks().begin(), goal.checks().end(), [&](const query::Check& ch) {
+                        return ch.kind == query::Check::Kind::kAbsent || reads_state(task.kb->table(), goal, ch);
+                      });
+  if (!closed) return;
+  Dnf alternatives{Conj{}};
+  for (const query::Check& ch : goal.checks()) {
+    if (ch.kind != query::Check::Kind::kEvaluate) continue;
+    Result<Dnf> d = dnf(task, goal, {}, goal.terms()[static_cast<std::size_t>(ch.term)].atom, false, statics);
+    if (!d) return;
+    Result<Dnf> both = product(alternatives, d.value());
+    if (!both) return;
+    alternatives = std::move(both.value());
+  }
+  if (alternatives.size() > 1) return;
+  goal_is_ground_ = true;
+  if (alternatives.empty()) {
+    goal_reachable_ = false;
+    return;
+  }
+  for (Handle h : alternatives[0].pos) {
+    auto it = fact_id_.find(h);
+    if (it != fact_id_.end()) {
+      goal_pos_.push_back(it->second);
+    } else {
+      goal_reachable_ = false;  // a fluent never reached (the static ones were folded)
+    }
+  }
+  for (Handle h : alternatives[0].neg) {
+    auto it = fact_id_.find(h);
+    if (it != fact_id_.end()) goal_neg_.push_back(it->second);
+  }
+  {
     for (Handle h : goal.constant_clauses()) {
       auto it = fact_id_.find(h);
       if (it != fact_id_.end()) {
@@ -508,6 +733,7 @@ void GroundedTask::set_goal(const query::Pattern& goal, const absl::flat_hash_se
       }
     }
     for (const query::Check& ch : goal.checks()) {
+      if (ch.kind != query::Check::Kind::kAbsent) continue;
       Handle h = goal.terms()[static_cast<std::size_t>(ch.term)].atom;
       auto it = fact_id_.find(h);
       if (it != fact_id_.end()) {

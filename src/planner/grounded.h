@@ -189,7 +189,7 @@ class GroundedTask {
                         const absl::flat_hash_set<Handle>& statics,
                         const std::function<std::optional<Error>(const Action&)>& budget);
   void build_index();
-  void set_goal(const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics);
+  void set_goal(const Task& task, const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics);
   std::vector<std::vector<std::uint32_t>> achievers_;   // fact -> operators adding it
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition
   bool goal_is_ground_ = false;

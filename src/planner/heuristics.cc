@@ -68,7 +68,8 @@ Result<std::unique_ptr<Heuristic>> make_heuristic(const std::string& name, const
   const HeuristicInfo* info = find_heuristic(name);
   if (info == nullptr) return Error{"unknown heuristic '" + name + "'"};
   if (info->needs_ground_goal && !task.goal_is_ground()) {
-    return Error{"heuristic " + name + " needs a goal without variables"};
+    return Error{"heuristic " + name + " needs a goal without variables or alternatives (facts that must and must "
+                 "not hold): use blind()"};
   }
   if (name == "lmcut" && task.has_conditional_effects()) {
     // A step whose effects are several relaxed operators would be counted

@@ -117,6 +117,27 @@ Handle Task::instantiate(const query::Pattern& p, const std::vector<Handle>& val
   return kb->shared_table().intern_link(v.type(templ), out);
 }
 
+Handle Task::find_instance(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const {
+  const AtomView& v = *kb;
+  if (v.is_node(templ)) {
+    if (v.type(templ) == types::kVariableNode) {
+      int i = p.variable_index(templ);
+      if (i >= 0 && values[static_cast<std::size_t>(i)]) return values[static_cast<std::size_t>(i)];
+    }
+    return templ;
+  }
+  if (!v.table().has_variables(templ)) return templ;
+  const absl::InlinedVector<Handle, 8> members(v.outgoing(templ).begin(), v.outgoing(templ).end());
+  absl::InlinedVector<Handle, 8> out;
+  for (Handle o : members) {
+    Handle h = find_instance(p, values, o);
+    if (!h) return Handle();
+    out.push_back(h);
+  }
+  v.canonicalize(v.type(templ), out);
+  return kb->table().find_link(v.type(templ), out);
+}
+
 std::vector<Handle> Task::step_args(const Action& a, const std::vector<Handle>& values) const {
   std::vector<Handle> args;
   for (int p : a.parameters) args.push_back(values[static_cast<std::size_t>(p)]);

@@ -105,6 +105,9 @@ struct Task {
   Handle instantiate(const Action& a, const std::vector<Handle>& values, Handle templ) const;
   // The same with the variables of `p` (a conditional effect's).
   Handle instantiate(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const;
+  // The atom `templ` becomes under `values` if the table holds it already,
+  // else undefined (nothing is added: no fact can be an atom never made).
+  Handle find_instance(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const;
   std::string step_text(const Action& a, const std::vector<Handle>& values) const;  // (stack (ConceptNode "a") ...)
   std::vector<Handle> step_args(const Action& a, const std::vector<Handle>& values) const;
   const Action* find_action(const std::string& name) const;

@@ -267,6 +267,13 @@ int Pattern::variable_index(Handle var) const {
   return -1;
 }
 
+Pattern Pattern::without_checks(const std::function<bool(const Check&)>& drop) const {
+  Pattern p = *this;
+  std::erase_if(p.checks_, drop);
+  p.has_always_ = std::any_of(p.checks_.begin(), p.checks_.end(), [](const Check& c) { return c.kind == Check::Kind::kAlways; });
+  return p;
+}
+
 Pattern Pattern::without_negative_checks() const {
   Pattern p = *this;
   std::erase_if(p.checks_, [](const Check& c) { return c.kind != Check::Kind::kEvaluate; });

@@ -15,6 +15,8 @@
 // many views (the planner compiles each action once).
 #pragma once
 
+#include <functional>
+
 #include <cstdint>
 #include <span>
 #include <string>
@@ -119,6 +121,8 @@ class Pattern {
   // The same pattern without its AbsentLink and AlwaysLink checks: the
   // delete relaxation used to ground actions over a reachability fixpoint.
   Pattern without_negative_checks() const;
+  // The same pattern without the checks `drop` names.
+  Pattern without_checks(const std::function<bool(const Check&)>& drop) const;
 
   // OpenCog's reading of a query executed in a space that holds the query
   // itself (what cog-execute! does), which the planner (whose states do not

@@ -1,7 +1,7 @@
-(define (domain disjunctive)
+(define (domain numeric)
   (:requirements :strips)
   (:predicates (p) (q))
   (:action a
     :parameters ()
-    :precondition (or (p) (q))
+    :precondition (> (p) (q))
     :effect (not (p))))
