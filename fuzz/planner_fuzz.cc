@@ -6,7 +6,9 @@
 // search. A plan must replay through the matcher on the task as read; an
 // "unsolvable" must agree with the lifted engine's exhaustive search; and the
 // two shortest plans must have one length. Actions cost 0 to 3: A* with
-// LM-cut (grounded) and blind A* (lifted) must agree on the cheapest cost.
+// LM-cut (grounded) and blind A* (lifted) must agree on the cheapest cost
+// (h_max where an action has a conditional effect, which LM-cut refuses).
+// Preconditions may hold a disjunction or a forall, effects a when.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -43,7 +45,7 @@ std::string atom(Bytes& b, int objects_or_vars, bool vars, unsigned binary_from)
 
 std::string task_text(Bytes& b, std::string& problem) {
   const int objects = 1 + static_cast<int>(b.next(3));
-  std::string d = "(define (domain f) (:requirements :strips :negative-preconditions :action-costs)\n"
+  std::string d = "(define (domain f) (:requirements :adl :action-costs)\n"
                   " (:predicates (p0 ?a) (p1 ?a) (q0 ?a ?b) (q1 ?a ?b)) (:functions (total-cost) - number)\n";
   const unsigned actions = 1 + b.next(3);
   for (unsigned a = 0; a < actions; ++a) {
@@ -55,10 +57,27 @@ std::string task_text(Bytes& b, std::string& problem) {
       std::string at = atom(b, params, true, 2);
       d += b.next(4) == 0 ? " (not " + at + ")" : " " + at;
     }
+    // Sometimes a formula: a disjunction, or a universal implication over ?w.
+    switch (b.next(4)) {
+      case 1: d += " (or " + atom(b, params, true, 2) + " (not " + atom(b, params, true, 2) + "))"; break;
+      case 2: {
+        std::string lhs = atom(b, params + 1, true, 2), rhs = atom(b, params + 1, true, 2);
+        for (std::string* x : {&lhs, &rhs}) {  // ?v<params> stands for the quantified ?w
+          const std::string v = "?v" + std::to_string(params);
+          for (std::size_t at = x->find(v); at != std::string::npos; at = x->find(v)) x->replace(at, v.size(), "?w");
+        }
+        d += " (forall (?w) (imply " + lhs + " " + rhs + "))";
+        break;
+      }
+      default: break;
+    }
     d += ")\n  :effect (and";
     for (unsigned k = 0, n = 1 + b.next(3); k < n; ++k) {
       std::string at = atom(b, params, true, 2);
       d += b.next(3) == 0 ? " (not " + at + ")" : " " + at;
+    }
+    if (b.next(3) == 0) {  // a conditional effect
+      d += " (when " + atom(b, params, true, 2) + " " + (b.next(2) ? "(not " + atom(b, params, true, 2) + ")" : atom(b, params, true, 2)) + ")";
     }
     d += " (increase (total-cost) " + std::to_string(b.next(4)) + ")))\n";
   }
@@ -112,7 +131,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // A* by cost: LM-cut on the grounded engine and blind search on the lifted
   // one find plans of one cost, the cheapest (so no dearer than bfs's).
-  auto lmcut = make_search(parse_search("astar(lmcut())").value(), {task, g.value().get(), &lifted, nullptr, limits, 0});
+  const char* optimal = g.value()->has_conditional_effects() ? "astar(hmax())" : "astar(lmcut())";
+  auto lmcut = make_search(parse_search(optimal).value(), {task, g.value().get(), &lifted, nullptr, limits, 0});
   auto blind = make_search(parse_search("astar(blind())").value(), {task, nullptr, &lifted, nullptr, limits, 0});
   if (!lmcut || !blind) __builtin_trap();
   const SearchStatus c = lmcut.value()->run(), d2 = blind.value()->run();

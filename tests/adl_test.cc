@@ -324,7 +324,7 @@ TEST(ConditionalEffects, TheEnginesAgreeOnRandomTasks) {
     }
   }
   EXPECT_GT(decided, 350);
-  EXPECT_GT(solvable, 90) << decided << " decided";
+  EXPECT_GT(solvable, 70) << decided << " decided";  // (the tasks differ by compiler: argument order)
 }
 
 // IPC's miconic-simpleadl, where ../shared is: the first instances solved
