@@ -143,7 +143,7 @@ SearchStatus HillClimbing::step() {
     }
   }
   if (on_plateau_ ? plateau_expanded_ > kPlateauBudget || plateau_.empty() ||
-                        stats_.seconds - plateau_started_ > limits_.seconds * 2 / 3
+                        stats_.seconds - plateau_started_ > std::min(limits_.seconds * 2 / 3, kPlateauSeconds)
                   : next_ > kPhaseBudget) {
     return fall_back();
   }

@@ -73,8 +73,9 @@ class HillClimbing : public SearchAlgorithm {
   std::vector<int> phase_h_;                         // per phase state: its h
   // A plateau wider than the budget: the phase goes on best-first (lowest h,
   // then first reached) until a better state turns up, for at most two
-  // thirds of the time limit (or kPlateauBudget expansions), before the
-  // fallback.
+  // thirds of the time limit and kPlateauSeconds (or kPlateauBudget
+  // expansions), before the fallback: a longer limit must not keep the
+  // search longer on a plateau the fallback would leave sooner.
   std::priority_queue<std::pair<int, std::uint32_t>, std::vector<std::pair<int, std::uint32_t>>, std::greater<>>
       plateau_;
   bool on_plateau_ = false;
@@ -95,6 +96,7 @@ class HillClimbing : public SearchAlgorithm {
   std::vector<std::uint64_t> reached_;  // the facts true somewhere on the plan so far
   static constexpr std::size_t kPhaseBudget = 2000;     // expansions, breadth-first
   static constexpr std::size_t kPlateauBudget = 1000000;  // then best-first
+  static constexpr double kPlateauSeconds = 5;
 };
 
 }  // namespace atomplan::planner
