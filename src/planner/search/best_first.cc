@@ -118,14 +118,38 @@ SearchStatus BestFirstSearch::step() {
 // list, so that only expanded states are stored (on 100 blocks, a state is
 // 1.3 KB and an expansion has ~20 successors). A goal is still seen when it
 // is generated.
-void BestFirstSearch::push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h) {
+void BestFirstSearch::push_successor(GreedyList& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h) {
   q.push(Entry{h, h, g, parent, op});
+}
+
+void BestFirstSearch::GreedyList::push(const Entry& e) {
+  ++size_;
+  if (e.key >= kBuckets || e.key < 0) {
+    beyond_.push(e);
+    return;
+  }
+  const auto k = static_cast<std::size_t>(e.key);
+  if (k >= buckets_.size()) buckets_.resize(k + 1);
+  buckets_[k].push(e);
+  least_ = std::min(least_, k);
+}
+
+BestFirstSearch::Entry BestFirstSearch::GreedyList::pop() {
+  --size_;
+  while (least_ < buckets_.size() && buckets_[least_].empty()) ++least_;
+  if (least_ == buckets_.size()) {
+    Entry e = beyond_.top();
+    beyond_.pop();
+    return e;
+  }
+  return buckets_[least_].pop();
 }
 
 std::size_t BestFirstSearch::memory_bytes() const {
   std::size_t b = space_->bytes() + g_of_.capacity() * 12;
   for (const auto& h : hs_) b += h->bytes();
   for (const Queue& q : queues_) b += q.size() * sizeof(Entry);
+  for (const GreedyList& q : lists_) b += q.size() * sizeof(Entry);
   return b;
 }
 
@@ -133,8 +157,8 @@ SearchStatus BestFirstSearch::greedy_step() {
   std::uint32_t id = 0, g = 0;
   if (!started_) {
     started_ = true;
-    queues_.resize(2 * hs_.size());
-    priority_.assign(queues_.size(), 0);
+    lists_.resize(2 * hs_.size());
+    priority_.assign(lists_.size(), 0);
     best_.assign(hs_.size(), Heuristic::kInfinity);
     h_values_.resize(hs_.size());
     space_->start();
@@ -147,14 +171,13 @@ SearchStatus BestFirstSearch::greedy_step() {
   } else {
     // Alternate between the lists as Fast Downward does: take from the one
     // with the lowest priority counter; progress boosts the preferred lists.
-    std::size_t qi = queues_.size();
-    for (std::size_t i = 0; i < queues_.size(); ++i) {
-      if (!queues_[i].empty() && (qi == queues_.size() || priority_[i] < priority_[qi])) qi = i;
+    std::size_t qi = lists_.size();
+    for (std::size_t i = 0; i < lists_.size(); ++i) {
+      if (!lists_[i].empty() && (qi == lists_.size() || priority_[i] < priority_[qi])) qi = i;
     }
-    if (qi == queues_.size()) return SearchStatus::kUnsolvable;
+    if (qi == lists_.size()) return SearchStatus::kUnsolvable;
     ++priority_[qi];
-    const Entry e = queues_[qi].top();
-    queues_[qi].pop();
+    const Entry e = lists_[qi].pop();
     space_->generate(e.id, e.op);
     auto [sid, fresh] = space_->insert_pending(e.id, e.op);
     if (!fresh) return SearchStatus::kInProgress;  // reached before: expanded, or a dead end
@@ -184,7 +207,7 @@ SearchStatus BestFirstSearch::greedy_step() {
     preferred_.insert(preferred_.end(), hs_[i]->preferred().begin(), hs_[i]->preferred().end());
   }
   if (progress) {
-    for (std::size_t i = 1; i < queues_.size(); i += 2) priority_[i] -= kBoost;  // trust the preferred operators
+    for (std::size_t i = 1; i < lists_.size(); i += 2) priority_[i] -= kBoost;  // trust the preferred operators
   }
   stats_.best_h = best_[0];
   std::sort(preferred_.begin(), preferred_.end());
@@ -203,8 +226,8 @@ SearchStatus BestFirstSearch::greedy_step() {
     }
     const bool is_preferred = std::binary_search(preferred_.begin(), preferred_.end(), o);
     for (std::size_t i = 0; i < hs_.size(); ++i) {
-      push_successor(queues_[2 * i], id, o, gs, h_values_[i]);
-      if (is_preferred) push_successor(queues_[2 * i + 1], id, o, gs, h_values_[i]);
+      push_successor(lists_[2 * i], id, o, gs, h_values_[i]);
+      if (is_preferred) push_successor(lists_[2 * i + 1], id, o, gs, h_values_[i]);
     }
   }
   return SearchStatus::kInProgress;

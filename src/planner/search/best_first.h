@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <queue>
@@ -62,8 +63,60 @@ class BestFirstSearch : public SearchAlgorithm {
     }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+  // A greedy search's open list: a FIFO bucket a value of h, each a deque,
+  // so that no push copies the list (a vector doubling past a gigabyte
+  // stalled one step for seconds, past the time limit). It takes entries in
+  // the heap's order: within a bucket, by parent then operator, since the
+  // parent is the state just expanded and states are numbered as they are
+  // expanded. Values of h from kBuckets on go to a heap.
+  class GreedyList {
+   public:
+    static constexpr int kBuckets = 1 << 14;
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+    void push(const Entry& e);
+    Entry pop();  // the least; the list must not be empty
+
+   private:
+    // A bucket: entries in blocks of kBlock, so that growing copies nothing
+    // and freeing a list of gigabytes is a few thousand frees, not millions.
+    class Fifo {
+     public:
+      static constexpr std::size_t kBlock = 4096;
+      Fifo() = default;
+      Fifo(const Fifo&) = delete;  // so that a vector of them moves them
+      Fifo(Fifo&&) = default;
+      Fifo& operator=(const Fifo&) = delete;
+      Fifo& operator=(Fifo&&) = default;
+      bool empty() const { return blocks_.empty(); }
+      void push(const Entry& e) {
+        if (blocks_.empty() || tail_ == kBlock) {
+          blocks_.push_back(std::make_unique<Entry[]>(kBlock));
+          tail_ = 0;
+        }
+        blocks_.back()[tail_++] = e;
+      }
+      Entry pop() {
+        const Entry e = blocks_.front()[head_++];
+        if (head_ == kBlock || (blocks_.size() == 1 && head_ == tail_)) {
+          blocks_.pop_front();
+          head_ = 0;
+          if (blocks_.empty()) tail_ = 0;
+        }
+        return e;
+      }
+
+     private:
+      std::deque<std::unique_ptr<Entry[]>> blocks_;
+      std::size_t head_ = 0, tail_ = 0;  // in the first block, and in the last
+    };
+    std::vector<Fifo> buckets_;
+    std::size_t least_ = 0;  // no bucket below holds an entry
+    Queue beyond_;
+    std::size_t size_ = 0;
+  };
   void push(Queue& q, std::uint32_t id, std::uint32_t g, int h);
-  void push_successor(Queue& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h);
+  void push_successor(GreedyList& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h);
   SearchStatus greedy_step();
 
   std::unique_ptr<StateSpace> space_;
@@ -75,7 +128,8 @@ class BestFirstSearch : public SearchAlgorithm {
   std::vector<std::uint32_t> g_of_;
   std::vector<int> h_of_;  // A*: each state's h (-1: not computed)
   std::vector<char> closed_;
-  std::vector<Queue> queues_;        // per heuristic i: 2i all successors, 2i + 1 preferred ones
+  std::vector<Queue> queues_;        // A*: the open list
+  std::vector<GreedyList> lists_;    // greedy, per heuristic i: 2i all successors, 2i + 1 preferred ones
   std::vector<long long> priority_;  // per queue: taken from when lowest
   std::vector<int> best_;            // per heuristic: the best h expanded
   std::vector<int> h_values_;
