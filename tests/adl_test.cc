@@ -6,6 +6,7 @@
 // miconic-simpleadl (read from ../shared where present).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -116,15 +117,22 @@ TEST(ConditionalEffects, BothEnginesFindTheSameShortestPlans) {
   }
 }
 
-TEST(ConditionalEffects, LmCutIsRefusedWithWhatToUseInstead) {
+TEST(ConditionalEffects, LmCutIsRefusedAndTheOptimalAliasTakesHmax) {
   auto task = load(kLift, kLiftProblem);
   ASSERT_TRUE(task);
+  PlanResult refused = plan_with(*task, "astar(lmcut())");
+  EXPECT_EQ(refused.status, PlanStatus::kBadRequest);
+  ASSERT_FALSE(refused.reasons.empty());
+  EXPECT_NE(refused.reasons[0].message.find("astar(hmax())"), std::string::npos) << refused.reasons[0].message;
   PlanRequest r;
   r.alias = "optimal";
+  std::vector<std::string> notes;
+  r.on_note = [&](const std::string& n) { notes.push_back(n); };
   PlanResult res = plan(*task, r);
-  EXPECT_EQ(res.status, PlanStatus::kBadRequest);
-  ASSERT_FALSE(res.reasons.empty());
-  EXPECT_NE(res.reasons[0].message.find("astar(hmax())"), std::string::npos) << res.reasons[0].message;
+  ASSERT_TRUE(res.solved());
+  EXPECT_EQ(res.search, "astar(hmax())");
+  EXPECT_EQ(res.plan.size(), plan_with(*task, "bfs", Engine::kLifted).plan.size());
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("LM-cut") != std::string::npos; }));
 }
 
 TEST(ConditionalEffects, ExportPddlWritesThemBack) {

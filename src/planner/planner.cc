@@ -159,6 +159,14 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
       note("using the lifted engine: " + g.error().message);
     }
   }
+  // The optimal alias on conditional effects, which LM-cut does not take:
+  // h_max, admissible on them.
+  if (request.alias == "optimal" && grounded && grounded->has_conditional_effects()) {
+    search_text = "astar(hmax())";
+    spec = parse_search(search_text);
+    result.search = search_text;
+    note("the actions have conditional effects, which LM-cut does not take: --alias optimal runs astar(hmax())");
+  }
   result.engine = grounded && !lifted_engine ? Engine::kGrounded : Engine::kLifted;
   ObjectSymmetries symmetries;
   if (grounded) {
