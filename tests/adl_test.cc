@@ -19,27 +19,14 @@
 #include "planner/successors.h"
 #include "planner/task.h"
 #include "planner/validate.h"
+#include "pddl_helpers.h"
 
 namespace atomplan::planner {
 namespace {
 
-std::shared_ptr<Task> load(const std::string& domain, const std::string& problem) {
-  auto kb = std::make_shared<atomspace::AtomSpace>();
-  auto top = pddl::translate_text(*kb, domain, problem, "domain.pddl", "problem.pddl");
-  EXPECT_TRUE(top.ok()) << (top.ok() ? "" : top.error().to_string());
-  if (!top) return nullptr;
-  auto task = make_task(kb, top.value());
-  EXPECT_TRUE(task.ok()) << (task.ok() ? "" : task.error().to_string());
-  return task.ok() ? task.value() : nullptr;
-}
-
-PlanResult plan_with(const Task& task, const std::string& search, Engine engine = Engine::kAuto) {
-  PlanRequest r;
-  r.search = search;
-  r.engine = engine;
-  r.seconds = 20;
-  return plan(task, r);
-}
+using test::load_pddl;
+using test::plan_with;
+std::shared_ptr<Task> load(const std::string& d, const std::string& p) { return load_pddl(d, p); }
 
 // Every lamp that is on goes off and every lamp that is off goes on, in one
 // step: each condition reads the state before it (read one after the other,

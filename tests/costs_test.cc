@@ -24,33 +24,15 @@
 #include "planner/successors.h"
 #include "planner/task.h"
 #include "planner/validate.h"
+#include "pddl_helpers.h"
 
 namespace atomplan::planner {
 namespace {
 
-// Three places; driving a-b-c costs 3 + 4, flying a-c costs 100 in one step.
-const char* kRoads =
-    "(define (domain roads) (:requirements :typing :action-costs) (:types place)"
-    " (:predicates (at ?p - place) (road ?a ?b - place))"
-    " (:functions (total-cost) - number (length ?a ?b - place) - number)"
-    " (:action drive :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
-    "  :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (length ?a ?b))))"
-    " (:action fly :parameters (?a ?b - place) :precondition (at ?a)"
-    "  :effect (and (at ?b) (not (at ?a)) (increase (total-cost) 100))))";
-const char* kRoadsProblem =
-    "(define (problem p) (:domain roads) (:objects a b c - place)"
-    " (:init (at a) (road a b) (road b c) (= (length a b) 3) (= (length b c) 4) (= (total-cost) 0))"
-    " (:goal (at c)) (:metric minimize (total-cost)))";
-
-std::shared_ptr<Task> load(const std::string& domain, const std::string& problem) {
-  auto kb = std::make_shared<atomspace::AtomSpace>();
-  auto top = pddl::translate_text(*kb, domain, problem, "domain.pddl", "problem.pddl");
-  EXPECT_TRUE(top.ok()) << (top.ok() ? "" : top.error().to_string());
-  if (!top) return nullptr;
-  auto task = make_task(kb, top.value());
-  EXPECT_TRUE(task.ok()) << (task.ok() ? "" : task.error().to_string());
-  return task.ok() ? task.value() : nullptr;
-}
+using test::load_pddl;
+std::shared_ptr<Task> load(const std::string& d, const std::string& p) { return load_pddl(d, p); }
+const char* const kRoads = test::kRoadsDomain;
+const std::string kRoadsProblem = test::roads_problem(true);
 
 PlanResult plan_with(const Task& task, const std::string& search, Engine engine = Engine::kAuto) {
   PlanRequest r;

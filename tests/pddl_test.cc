@@ -21,6 +21,7 @@
 #include "planner/search.h"
 #include "planner/task.h"
 #include "planner/validate.h"
+#include "pddl_helpers.h"
 
 namespace atomplan::pddl {
 namespace {
@@ -146,20 +147,8 @@ TEST(Pddl, AQuestionMarkStartsAVariableWhereverItStands) {
 }
 
 // A road network with lengths: the cost of driving is the road's length.
-const char* kRoadsDomain =
-    "(define (domain roads) (:requirements :typing :action-costs) (:types place)"
-    " (:predicates (at ?p - place) (road ?a ?b - place))"
-    " (:functions (total-cost) - number (length ?a ?b - place) - number)"
-    " (:action drive :parameters (?a ?b - place) :precondition (and (at ?a) (road ?a ?b))"
-    "  :effect (and (at ?b) (not (at ?a)) (increase (total-cost) (length ?a ?b))))"
-    " (:action fly :parameters (?a ?b - place) :precondition (at ?a)"
-    "  :effect (and (at ?b) (not (at ?a)) (increase (total-cost) 100))))";
-std::string roads_problem(bool metric) {
-  return std::string("(define (problem p) (:domain roads) (:objects a b c - place)"
-                     " (:init (at a) (road a b) (road b c) (= (length a b) 3) (= (length b c) 4) (= (total-cost) 0))"
-                     " (:goal (at c))") +
-         (metric ? " (:metric minimize (total-cost)))" : ")");
-}
+using test::kRoadsDomain;
+using test::roads_problem;
 
 TEST(Pddl, ActionCostsBecomeDeclaredCostsInAtomese) {
   auto kb = std::make_shared<atomspace::AtomSpace>();

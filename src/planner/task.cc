@@ -98,8 +98,13 @@ Handle Task::instantiate(const Action& a, const std::vector<Handle>& values, Han
   return instantiate(a.pattern, values, templ);
 }
 
-Handle Task::instantiate(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const {
-  const AtomView& v = *kb;
+namespace {
+
+// `templ` with the pattern's variables replaced by `values`: interned when
+// kIntern, else looked up (undefined if the table does not hold it).
+template <bool kIntern>
+Handle substitute(const Task& task, const query::Pattern& p, const std::vector<Handle>& values, Handle templ) {
+  const AtomView& v = *task.kb;
   if (v.is_node(templ)) {
     if (v.type(templ) == types::kVariableNode) {
       int i = p.variable_index(templ);
@@ -112,30 +117,27 @@ Handle Task::instantiate(const query::Pattern& p, const std::vector<Handle>& val
   // outgoing storage (AtomTable::outgoing).
   const absl::InlinedVector<Handle, 8> members(v.outgoing(templ).begin(), v.outgoing(templ).end());
   absl::InlinedVector<Handle, 8> out;
-  for (Handle o : members) out.push_back(instantiate(p, values, o));
-  v.canonicalize(v.type(templ), out);
-  return kb->shared_table().intern_link(v.type(templ), out);
-}
-
-Handle Task::find_instance(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const {
-  const AtomView& v = *kb;
-  if (v.is_node(templ)) {
-    if (v.type(templ) == types::kVariableNode) {
-      int i = p.variable_index(templ);
-      if (i >= 0 && values[static_cast<std::size_t>(i)]) return values[static_cast<std::size_t>(i)];
-    }
-    return templ;
-  }
-  if (!v.table().has_variables(templ)) return templ;
-  const absl::InlinedVector<Handle, 8> members(v.outgoing(templ).begin(), v.outgoing(templ).end());
-  absl::InlinedVector<Handle, 8> out;
   for (Handle o : members) {
-    Handle h = find_instance(p, values, o);
+    Handle h = substitute<kIntern>(task, p, values, o);
     if (!h) return Handle();
     out.push_back(h);
   }
   v.canonicalize(v.type(templ), out);
-  return kb->table().find_link(v.type(templ), out);
+  if constexpr (kIntern) {
+    return task.kb->shared_table().intern_link(v.type(templ), out);
+  } else {
+    return task.kb->table().find_link(v.type(templ), out);
+  }
+}
+
+}  // namespace
+
+Handle Task::instantiate(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const {
+  return substitute<true>(*this, p, values, templ);
+}
+
+Handle Task::find_instance(const query::Pattern& p, const std::vector<Handle>& values, Handle templ) const {
+  return substitute<false>(*this, p, values, templ);
 }
 
 std::vector<Handle> Task::step_args(const Action& a, const std::vector<Handle>& values) const {
