@@ -135,6 +135,10 @@ SearchStatus HillClimbing::step() {
     helpful_.assign(1, h_->preferred());
     phase_h_.assign(1, best_h_);
   }
+  // The climb may take a third of the time limit; the fallback, complete,
+  // gets the rest (on parking the phases' evaluations, a millisecond each,
+  // used all 30 s that greedy search needs half of).
+  if (stats_.seconds > limits_.seconds * kClimbShare) return fall_back();
   if (next_ > kPhaseBudget && !on_plateau_) {  // a wide plateau: best-first from here
     on_plateau_ = true;
     plateau_started_ = stats_.seconds;

@@ -24,7 +24,8 @@ namespace atomplan::planner {
 // operator. When that fails too, or a phase exceeds its budget of
 // expansions (a wide plateau), the given complete search (a greedy
 // best-first search) takes over from the initial state: complete, fast where
-// h_FF guides well, and with short plans.
+// h_FF guides well, and with short plans. The climb takes at most a third of
+// the time limit.
 //
 // A phase's states live in a space forked from the current state (the
 // space given holds the start alone). The goal agenda's goals and landmarks
@@ -97,6 +98,7 @@ class HillClimbing : public SearchAlgorithm {
   static constexpr std::size_t kPhaseBudget = 2000;     // expansions, breadth-first
   static constexpr std::size_t kPlateauBudget = 1000000;  // then best-first
   static constexpr double kPlateauSeconds = 5;
+  static constexpr double kClimbShare = 1.0 / 3;  // of the time limit, before the fallback
 };
 
 }  // namespace atomplan::planner
