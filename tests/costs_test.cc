@@ -34,13 +34,9 @@ std::shared_ptr<Task> load(const std::string& d, const std::string& p) { return 
 const char* const kRoads = test::kRoadsDomain;
 const std::string kRoadsProblem = test::roads_problem(true);
 
+// The searches' own plans, unpolished.
 PlanResult plan_with(const Task& task, const std::string& search, Engine engine = Engine::kAuto) {
-  PlanRequest r;
-  r.search = search;
-  r.engine = engine;
-  r.seconds = 20;
-  r.improve = false;
-  return plan(task, r);
+  return test::plan_with(task, search, engine, false);
 }
 
 // The cheapest plan's cost by uniform-cost search over the lifted engine's

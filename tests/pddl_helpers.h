@@ -24,12 +24,14 @@ inline std::shared_ptr<planner::Task> load_pddl(const std::string& domain, const
   return task.ok() ? task.value() : nullptr;
 }
 
+// `improve`: shorten and polish a satisficing search's plan (PlanRequest::improve).
 inline planner::PlanResult plan_with(const planner::Task& task, const std::string& search,
-                                     planner::Engine engine = planner::Engine::kAuto) {
+                                     planner::Engine engine = planner::Engine::kAuto, bool improve = true) {
   planner::PlanRequest r;
   r.search = search;
   r.engine = engine;
   r.seconds = 20;
+  r.improve = improve;
   return planner::plan(task, r);
 }
 

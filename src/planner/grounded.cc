@@ -856,7 +856,7 @@ void GroundedTask::apply(const Operator& op, const std::uint64_t* bits, std::uin
   for (std::size_t i = 0; i < words_; ++i) out[i] = bits[i];
   for (std::uint32_t f : op.del) out[f / 64] &= ~(std::uint64_t{1} << (f % 64));
   for (std::uint32_t f : op.add) out[f / 64] |= std::uint64_t{1} << (f % 64);
-  if (!op.cond.empty()) apply_conditional(op, bits, out);
+  apply_conditional(op, bits, out);
 }
 
 void GroundedTask::apply_conditional(const Operator& op, const std::uint64_t* bits, std::uint64_t* out) const {
