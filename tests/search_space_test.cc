@@ -4,6 +4,7 @@
 // one.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <map>
 #include <thread>
 
@@ -248,6 +249,67 @@ TEST(ToyModel, HillClimbingClimbsAndFallsBackWhenStuck) {
   ASSERT_EQ(stuck.run(), SearchStatus::kSolved);
   EXPECT_TRUE(stuck.fell_back());
   EXPECT_EQ(Graph(5, trap, {3}).walk(stuck.plan()), (std::vector<int>{0, 4, 3}));
+}
+
+// A Table whose every evaluation takes at least 100 microseconds (as h_FF on
+// a large task does), so that the climb's time caps act before it runs out
+// of states.
+class SlowTable : public Table {
+ public:
+  using Table::Table;
+  int compute(const std::uint64_t* s) override {
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    return Table::compute(s);
+  }
+};
+
+// A plateau: the chain 0 -> 1 -> ... -> 5999, h = 5 all along and each
+// step helpful, so the climb never finds a better state there; the goal
+// 6000 (h = 0) hangs off node 0 by an edge that is not helpful, which the
+// complete fallback takes at once. How many states the climb expanded
+// before it fell back tells which cap stopped it: running out of the chain
+// takes 6,000 expansions (at least 0.6 s).
+long long climb_on_a_plateau(double seconds, HillClimbing::TimeCaps caps) {
+  constexpr int kChain = 6000;
+  std::vector<std::pair<int, int>> edges;
+  std::map<int, std::vector<std::uint32_t>> helpful;
+  for (int n = 0; n + 1 < kChain; ++n) {
+    helpful[n] = {static_cast<std::uint32_t>(edges.size())};
+    edges.emplace_back(n, n + 1);
+  }
+  edges.emplace_back(0, kChain);
+  std::vector<int> h(kChain + 1, 5);
+  h[kChain] = 0;
+  SearchLimits limits;
+  limits.seconds = seconds;
+  auto fallback =
+      std::make_unique<BestFirstSearch>(no_task(), std::make_unique<Graph>(kChain + 1, edges, std::vector<int>{kChain}),
+                                        limits, Kind::kGreedy, std::make_unique<Table>(h, false));
+  HillClimbing climb(no_task(), std::make_unique<Graph>(kChain + 1, edges, std::vector<int>{kChain}), limits,
+                     std::make_unique<SlowTable>(h, false, helpful), std::move(fallback));
+  climb.set_time_caps(caps);
+  EXPECT_EQ(climb.run(), SearchStatus::kSolved);
+  EXPECT_TRUE(climb.fell_back());
+  EXPECT_EQ(climb.plan().size(), 1U);
+  return climb.statistics().expanded;  // the climb's, and the fallback's one
+}
+
+TEST(ToyModel, HillClimbingLeavesAWidePlateauAfterItsTimeCap) {
+  // After 2,000 breadth-first expansions the phase walks the plateau
+  // best-first; a 0.1 s cap ends the walk long before the chain's end.
+  EXPECT_LT(climb_on_a_plateau(60, {.plateau_seconds = 0.1, .climb_share = 1}), 4500);
+  // Without the cap (100 s), the walk goes to the end of the chain.
+  EXPECT_GE(climb_on_a_plateau(60, {.plateau_seconds = 100, .climb_share = 1}), 5999);
+}
+
+TEST(ToyModel, HillClimbingTakesAtMostItsShareOfTheTimeLimit) {
+  // A third of a 0.9 s limit: the climb falls back after 0.3 s, fewer than
+  // 3,000 expansions (and a few while the clock is read less often); the
+  // fallback then solves well within the limit.
+  EXPECT_LT(climb_on_a_plateau(0.9, {.plateau_seconds = 100, .climb_share = 1.0 / 3}), 3300);
+  // With the whole limit as its share, it walks the chain to its end first
+  // (as it needs no more than 0.6 s of the 60 s).
+  EXPECT_GE(climb_on_a_plateau(60, {.plateau_seconds = 100, .climb_share = 1}), 5999);
 }
 
 TEST(ToyModel, AnytimeSearchImprovesItsFirstPlanToAShortestOne) {

@@ -138,7 +138,7 @@ SearchStatus HillClimbing::step() {
   // The climb may take a third of the time limit; the fallback, complete,
   // gets the rest (on parking the phases' evaluations, a millisecond each,
   // used all 30 s that greedy search needs half of).
-  if (stats_.seconds > limits_.seconds * kClimbShare) return fall_back();
+  if (stats_.seconds > limits_.seconds * caps_.climb_share) return fall_back();
   if (next_ > kPhaseBudget && !on_plateau_) {  // a wide plateau: best-first from here
     on_plateau_ = true;
     plateau_started_ = stats_.seconds;
@@ -147,7 +147,7 @@ SearchStatus HillClimbing::step() {
     }
   }
   if (on_plateau_ ? plateau_expanded_ > kPlateauBudget || plateau_.empty() ||
-                        stats_.seconds - plateau_started_ > std::min(limits_.seconds * 2 / 3, kPlateauSeconds)
+                        stats_.seconds - plateau_started_ > std::min(limits_.seconds * 2 / 3, caps_.plateau_seconds)
                   : next_ > kPhaseBudget) {
     return fall_back();
   }

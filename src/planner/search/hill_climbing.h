@@ -46,6 +46,14 @@ class HillClimbing : public SearchAlgorithm {
   // forward (the landmark is then dropped from the aim).
   void set_agenda(Agenda agenda);
   std::size_t agenda_entries() const { return agenda_.size(); }
+  // How long the climb may take before the complete fallback: on a wide
+  // plateau at most plateau_seconds (and two thirds of the time limit), and
+  // in all at most climb_share of the time limit.
+  struct TimeCaps {
+    double plateau_seconds = 5;
+    double climb_share = 1.0 / 3;
+  };
+  void set_time_caps(TimeCaps caps) { caps_ = caps; }
 
  protected:
   SearchStatus step() override;
@@ -74,9 +82,9 @@ class HillClimbing : public SearchAlgorithm {
   std::vector<int> phase_h_;                         // per phase state: its h
   // A plateau wider than the budget: the phase goes on best-first (lowest h,
   // then first reached) until a better state turns up, for at most two
-  // thirds of the time limit and kPlateauSeconds (or kPlateauBudget
-  // expansions), before the fallback: a longer limit must not keep the
-  // search longer on a plateau the fallback would leave sooner.
+  // thirds of the time limit and the caps' plateau_seconds (or
+  // kPlateauBudget expansions), before the fallback: a longer limit must not
+  // keep the search longer on a plateau the fallback would leave sooner.
   std::priority_queue<std::pair<int, std::uint32_t>, std::vector<std::pair<int, std::uint32_t>>, std::greater<>>
       plateau_;
   bool on_plateau_ = false;
@@ -97,8 +105,7 @@ class HillClimbing : public SearchAlgorithm {
   std::vector<std::uint64_t> reached_;  // the facts true somewhere on the plan so far
   static constexpr std::size_t kPhaseBudget = 2000;     // expansions, breadth-first
   static constexpr std::size_t kPlateauBudget = 1000000;  // then best-first
-  static constexpr double kPlateauSeconds = 5;
-  static constexpr double kClimbShare = 1.0 / 3;  // of the time limit, before the fallback
+  TimeCaps caps_;
 };
 
 }  // namespace atomplan::planner
