@@ -40,6 +40,8 @@ domain_of() {
 
 summary="$tmp/summary"
 : >"$summary"
+times="$tmp/times"  # per instance: our seconds (the limit when unsolved), lama-first's, and whether it solved
+: >"$times"
 total_score=0
 for dom in "${domains[@]}"; do
   dir=$ipc/$dom
@@ -75,6 +77,10 @@ for dom in "${domains[@]}"; do
     fi
     lc=$(field "$dom" "$p" 6); ls_=$(field "$dom" "$p" 3); fl=$(field "$dom" "$p" 9); fs=$(field "$dom" "$p" 7)
     [ "$ls_" = 1 ] && lama=$((lama + 1))
+    if [ -n "$ls_" ]; then
+      ours=$wall; [ "$ok" = true ] || ours=$limit
+      echo "$ours $(field "$dom" "$p" 4) $ls_" >>"$times"
+    fi
     [ "$fs" = 1 ] && ff=$((ff + 1))
     if [ "$ok" = true ]; then
       best=$cost
@@ -94,3 +100,15 @@ echo "| domain | instances | solved | lama-first solved | FF solved | IPC score 
 echo "|---|---|---|---|---|---|"
 awk -F'|' '{ printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6; n += $2; s += $3; l += $4; f += $5 }
   END { printf "| all | %d | %d | %d | %d | %s |\n", n, s, l, f, "'"$total_score"'" }' "$summary"
+# Time to the first plan against lama-first's, on the instances lama-first
+# solved (ours counted at the limit where we did not): the medians, and how
+# often ours came first (REFERENCE's times include Fast Downward's ~0.6 s translator).
+if [ -s "$times" ]; then
+  echo
+  awk '$3 == 1 { n++; o[n] = $1; l[n] = $2; if ($1 <= $2) first++ }
+    function median(a, n,   i, j, t) {
+      for (i = 2; i <= n; i++) { t = a[i]; for (j = i - 1; j >= 1 && a[j] > t; j--) a[j + 1] = a[j]; a[j + 1] = t }
+      return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
+    }
+    END { if (n) printf "Time to the first plan on the %d instances lama-first solved: median %.2f s (lama-first %.2f s); ours as fast or faster on %d.\n", n, median(o, n), median(l, n), first }' "$times"
+fi
