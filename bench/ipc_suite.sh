@@ -6,7 +6,8 @@
 # beside lama-first's and FF's figures where REFERENCE.tsv has them) and a
 # summary: coverage per domain against lama-first's and FF's on the same
 # instances, and the IPC quality score (for each instance, the best known
-# cost -- lama-first's or ours -- divided by ours; 0 when unsolved).
+# cost -- lama-first's or ours -- divided by ours; 0 when unsolved), ours and
+# lama-first's on the same best known costs.
 # Asserts nothing about time. Needs GNU time.
 #
 #   bench/ipc_suite.sh [ATOMPLAN] [TIME_LIMIT] [ALIAS] [sample|all] [DOMAIN...]
@@ -42,7 +43,6 @@ summary="$tmp/summary"
 : >"$summary"
 times="$tmp/times"  # per instance: our seconds (the limit when unsolved), lama-first's, and whether it solved
 : >"$times"
-total_score=0
 for dom in "${domains[@]}"; do
   dir=$ipc/$dom
   if [ "$which" = sample ]; then
@@ -55,7 +55,7 @@ for dom in "${domains[@]}"; do
   echo
   echo "| problem | solved | cost | length | seconds | peak RSS | lama-first cost | FF length |"
   echo "|---|---|---|---|---|---|---|---|"
-  solved=0; lama=0; ff=0; score=0
+  solved=0; lama=0; ff=0; score=0; lscore=0
   for p in "${probs[@]}"; do
     d=$(domain_of "$dir" "$p")
     /usr/bin/time -f "%e %M" -o "$tmp/time" timeout $((limit + 30)) "$bin" plan "$d" "$dir/$p" --alias "$alias" \
@@ -87,19 +87,23 @@ for dom in "${domains[@]}"; do
       [ -n "$lc" ] && best=$(awk -v a="$lc" -v b="$cost" 'BEGIN { print (a < b ? a : b) }')
       score=$(awk -v s="$score" -v b="$best" -v c="$cost" 'BEGIN { printf "%.3f", s + (c > 0 ? b / c : 1) }')
     fi
+    if [ "$ls_" = 1 ] && [ -n "$lc" ]; then
+      best=$lc
+      [ "$ok" = true ] && best=$(awk -v a="$lc" -v b="$cost" 'BEGIN { print (a < b ? a : b) }')
+      lscore=$(awk -v s="$lscore" -v b="$best" -v c="$lc" 'BEGIN { printf "%.3f", s + (c > 0 ? b / c : 1) }')
+    fi
     printf "| %s | %s | %s | %s | %s | %.1f MB | %s | %s |\n" "$p" "$ok" "$cost" "$length" "$wall" \
       "$(echo "${rss:-0}" | awk '{print $1/1024}')" "${lc:--}" "${fl:--}"
   done
   echo
-  echo "$dom|${#probs[@]}|$solved|$lama|$ff|$score" >>"$summary"
-  total_score=$(awk -v t="$total_score" -v s="$score" 'BEGIN { printf "%.3f", t + s }')
+  echo "$dom|${#probs[@]}|$solved|$lama|$ff|$score|$lscore" >>"$summary"
 done
 echo "### Summary ($alias, $limit s, $which)"
 echo
-echo "| domain | instances | solved | lama-first solved | FF solved | IPC score |"
-echo "|---|---|---|---|---|---|"
-awk -F'|' '{ printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6; n += $2; s += $3; l += $4; f += $5 }
-  END { printf "| all | %d | %d | %d | %d | %s |\n", n, s, l, f, "'"$total_score"'" }' "$summary"
+echo "| domain | instances | solved | lama-first solved | FF solved | IPC score | lama-first's |"
+echo "|---|---|---|---|---|---|---|"
+awk -F'|' '{ printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7; n += $2; s += $3; l += $4; f += $5; q += $6; r += $7 }
+  END { printf "| all | %d | %d | %d | %d | %.3f | %.3f |\n", n, s, l, f, q, r }' "$summary"
 # Time to the first plan against lama-first's, on the instances lama-first
 # solved (ours counted at the limit where we did not): the medians, and how
 # often ours came first (REFERENCE's times include Fast Downward's ~0.6 s translator).
