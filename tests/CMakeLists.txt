@@ -16,6 +16,7 @@ add_executable(atomplan_tests
   differential_test.cc
   costs_test.cc
   adl_test.cc
+  plan_neighbourhood_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 

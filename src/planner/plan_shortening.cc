@@ -45,8 +45,7 @@ std::vector<std::uint32_t> without_loops(const GroundedTask& g, const Bits& init
 
 }  // namespace
 
-std::vector<Transition> shorten_plan(GroundedTask& g, const Task& task, const std::vector<Transition>& plan) {
-  // The plan's steps as operators.
+std::optional<std::vector<std::uint32_t>> operator_ids(const GroundedTask& g, const std::vector<Transition>& plan) {
   absl::flat_hash_map<std::pair<int, std::vector<Handle>>, std::uint32_t> wanted;
   for (const Transition& t : plan) wanted.emplace(std::pair{t.action, t.values}, UINT32_MAX);
   std::size_t found = 0;
@@ -54,9 +53,17 @@ std::vector<Transition> shorten_plan(GroundedTask& g, const Task& task, const st
     auto it = wanted.find(std::pair{g.operators()[o].action, g.operators()[o].values});
     if (it != wanted.end() && it->second == UINT32_MAX) it->second = o, ++found;
   }
-  if (found < wanted.size()) return plan;
+  if (found < wanted.size()) return std::nullopt;
   std::vector<std::uint32_t> ops;
+  ops.reserve(plan.size());
   for (const Transition& t : plan) ops.push_back(wanted.at(std::pair{t.action, t.values}));
+  return ops;
+}
+
+std::vector<Transition> shorten_plan(GroundedTask& g, const Task& task, const std::vector<Transition>& plan) {
+  std::optional<std::vector<std::uint32_t>> steps = operator_ids(g, plan);
+  if (!steps) return plan;
+  std::vector<std::uint32_t> ops = std::move(*steps);
 
   const Bits init = g.pack(task.initial);
   ops = without_loops(g, init, std::move(ops));

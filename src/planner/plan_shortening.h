@@ -9,6 +9,7 @@
 // polish_plan then looks for a cheapest plan within a small budget.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "planner/grounded.h"
@@ -17,6 +18,9 @@
 #include "planner/task.h"
 
 namespace atomplan::planner {
+
+// The grounded operator of each step of `plan`; nullopt if a step is none of them.
+std::optional<std::vector<std::uint32_t>> operator_ids(const GroundedTask& grounded, const std::vector<Transition>& plan);
 
 // `plan` must be valid from the task's initial state; returns it unchanged
 // if a step is not one of the grounded operators.

@@ -6,6 +6,7 @@
 #include "planner/goal_agenda.h"
 #include "planner/heuristics.h"
 #include "planner/landmarks.h"
+#include "planner/search/plan_neighbourhood.h"
 
 namespace atomplan::planner {
 
@@ -113,7 +114,16 @@ Made make_anytime(const SearchSpec& spec, const SearchContext& c) {
   SearchContext later = c;
   auto make_h = [later, first]() { return std::move(heuristic_of(first, later, CostType::kPlusOne).value()); };
   auto make_space = [later]() { return space_of(later); };
-  return Ptr(std::make_unique<AnytimeSearch>(c.task, c.grounded, c.limits, std::move(ehc.value()), make_h, make_space));
+  auto anytime = std::make_unique<AnytimeSearch>(c.task, c.grounded, c.limits, std::move(ehc.value()), make_h, make_space);
+  if (!lifted_engine(c)) {
+    // Each plan found is first improved around itself, for at most a fifth of the time.
+    anytime->set_improver([later](const std::vector<Transition>& plan) {
+      SearchLimits limits = later.limits;
+      limits.seconds /= 5;
+      return std::make_unique<PlanNeighbourhoodSearch>(later.task, *later.grounded, limits, plan, later.symmetries);
+    });
+  }
+  return Ptr(std::move(anytime));
 }
 
 }  // namespace
@@ -134,7 +144,7 @@ const std::vector<SearchInfo>& search_registry() {
        "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount()) when it gets stuck",
        true, false, false, false, make_ehc},
       {"anytime", "anytime(H())",
-       "a first plan by ehc(H()), then weighted A* (w = 5, 3, 2, 1; g the plan's cost, H with cost=plusone) for cheaper plans until the time limit", true,
+       "a first plan by ehc(H()), then cheaper plans until the time limit: each plan found improved in its neighbourhood graph (grounded engine), then weighted A* (w = 5, 3, 2, 1; g the plan's cost, H with cost=plusone)", true,
        false, false, true, make_anytime},
   };
   return r;

@@ -5,6 +5,7 @@
 
 #include "planner/plan_shortening.h"
 #include "planner/search/best_first.h"
+#include "planner/search/plan_neighbourhood.h"
 
 namespace atomplan::planner {
 
@@ -18,24 +19,42 @@ AnytimeSearch::AnytimeSearch(const Task& task, GroundedTask* grounded, SearchLim
       make_space_(std::move(make_space)),
       weights_(std::move(weights)) {}
 
+bool AnytimeSearch::offer(const std::vector<Transition>& plan) {
+  if (!plan_.empty()) {
+    const long long cost = task_.search_cost(plan), best = task_.search_cost(plan_);
+    if (cost > best || (cost == best && plan.size() >= plan_.size())) return false;
+  }
+  plan_ = gt_ ? shorten_plan(*gt_, task_, plan) : plan;  // a tighter bound for the next
+  ++improvements_;
+  if (on_plan_) on_plan_(plan_, stats_);
+  return true;
+}
+
 SearchStatus AnytimeSearch::step() {
   if (!current_) return plan_.empty() ? SearchStatus::kUnsolvable : SearchStatus::kSolved;
   SearchStatus s = current_->advance();
   combine_statistics(done_, current_->statistics());
+  if (improver_ != nullptr && improver_->improvements() > improver_seen_) {
+    // A better plan from the neighbourhood counts at once (a stop keeps it).
+    improver_seen_ = improver_->improvements();
+    offer(improver_->plan());
+  }
   if (s == SearchStatus::kInProgress) return s;
   done_.expanded = stats_.expanded;
   done_.generated = stats_.generated;
   done_.states = stats_.states;
-  if (s == SearchStatus::kSolved &&
-      (plan_.empty() || task_.search_cost(current_->plan()) < task_.search_cost(plan_) ||
-       (task_.search_cost(current_->plan()) == task_.search_cost(plan_) && current_->plan().size() < plan_.size()))) {
-    plan_ = gt_ ? shorten_plan(*gt_, task_, current_->plan()) : current_->plan();  // a tighter bound for the next
-    ++improvements_;
-    if (on_plan_) on_plan_(plan_, stats_);
-  } else if (plan_.empty()) {
-    return s;  // no first plan: as the first search says
-  }
+  const bool fresh = s == SearchStatus::kSolved && improver_ == nullptr && offer(current_->plan());
+  if (plan_.empty()) return s;  // no first plan: as the first search says
   current_.reset();
+  const bool was_improving = improver_ != nullptr;
+  improver_ = nullptr;
+  if (fresh && improve_ && !was_improving) {  // a search's plan: improved around itself first
+    auto next = improve_(plan_);
+    improver_ = next.get();
+    improver_seen_ = 0;
+    current_ = std::move(next);
+    return SearchStatus::kInProgress;
+  }
   const long long cost = task_.search_cost(plan_);
   if (next_weight_ >= weights_.size() || cost == 0) return SearchStatus::kSolved;
   auto next = std::make_unique<BestFirstSearch>(task_, make_space_(), limits_, BestFirstSearch::Kind::kAStar, make_h_());

@@ -7,6 +7,7 @@
 
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
+#include "planner/search/plan_neighbourhood.h"
 #include "planner/search/search_algorithm.h"
 #include "planner/search/state_space.h"
 
@@ -19,15 +20,20 @@ namespace atomplan::planner {
 // reported through on_plan as it improves. Each weighted A* runs on a new
 // space from `make_space`; with a grounded task, each better plan is first
 // shortened on it (plan_shortening.h), a tighter bound for the next search.
+// With `improve` (set_improver), each plan a search finds is then given to
+// the plan neighbourhood search it makes (plan_neighbourhood.h) before the
+// next weighted A*; each cheaper plan that finds is the new best at once.
 class AnytimeSearch : public SearchAlgorithm {
  public:
   using HeuristicMaker = std::function<std::unique_ptr<Heuristic>()>;
   using SpaceMaker = std::function<std::unique_ptr<StateSpace>()>;
+  using Improver = std::function<std::unique_ptr<PlanNeighbourhoodSearch>(const std::vector<Transition>&)>;
   AnytimeSearch(const Task& task, GroundedTask* grounded, SearchLimits limits, std::unique_ptr<SearchAlgorithm> first,
                 HeuristicMaker make_h, SpaceMaker make_space, std::vector<int> weights = {5, 3, 2, 1});
   void set_on_plan(std::function<void(const std::vector<Transition>&, const SearchStatistics&)> f) {
     on_plan_ = std::move(f);
   }
+  void set_improver(Improver improve) { improve_ = std::move(improve); }
   int improvements() const { return improvements_; }
 
  protected:
@@ -42,6 +48,11 @@ class AnytimeSearch : public SearchAlgorithm {
   SpaceMaker make_space_;
   std::vector<int> weights_;
   std::size_t next_weight_ = 0;
+  Improver improve_;
+  PlanNeighbourhoodSearch* improver_ = nullptr;  // current_, when it is improve_'s
+  int improver_seen_ = 0;                        // its improvements taken
+  // Takes `plan` as the best if it is cheaper (or as cheap and shorter).
+  bool offer(const std::vector<Transition>& plan);
   SearchStatistics done_;  // of the searches that ended
   int improvements_ = 0;
   std::function<void(const std::vector<Transition>&, const SearchStatistics&)> on_plan_;

@@ -15,6 +15,36 @@ void GroundedSpace::start() {
   states_.insert(0, 0);
 }
 
+std::vector<Transition> GroundedSpace::path(std::uint32_t id) const {
+  if (symmetries_ == nullptr || symmetries_->empty()) return states_.path(id, gt_);
+  std::vector<std::uint32_t> chain;  // the states after each step
+  for (std::uint32_t s = id; s != 0; s = states_.parent(s)) chain.push_back(s);
+  std::reverse(chain.begin(), chain.end());
+  const std::size_t words = gt_.words(), key_words = symmetries_->key_words();
+  std::vector<std::uint64_t> at(states_.bits(0), states_.bits(0) + words), next(words), want(key_words), got(key_words);
+  std::vector<std::uint32_t> applicable;
+  std::vector<Transition> plan;
+  auto leads_to_wanted = [&](std::uint32_t o) {
+    if (!gt_.applicable(gt_.operators()[o], at.data())) return false;
+    gt_.apply(o, at.data(), next.data());
+    symmetries_->canonicalize(next.data(), got.data());
+    return got == want;
+  };
+  for (std::uint32_t s : chain) {
+    symmetries_->canonicalize(states_.bits(s), want.data());
+    std::uint32_t o = states_.op(s);
+    if (!leads_to_wanted(o)) {
+      gt_.applicable_operators(at.data(), applicable);
+      auto it = std::find_if(applicable.begin(), applicable.end(), leads_to_wanted);
+      if (it == applicable.end()) return states_.path(id, gt_);  // cannot happen; the plan's replay would say so
+      o = *it;
+    }
+    at.swap(next);
+    plan.push_back(Transition{gt_.operators()[o].action, gt_.operators()[o].values});
+  }
+  return plan;
+}
+
 std::unique_ptr<StateSpace> GroundedSpace::fork(std::uint32_t id) {
   const std::uint64_t* b = states_.bits(id);
   return std::make_unique<GroundedSpace>(task_, gt_, symmetries_, std::vector<std::uint64_t>(b, b + gt_.words()));

@@ -94,7 +94,13 @@ class GroundedSpace : public StateSpace {
   void set_parent(std::uint32_t id, std::uint32_t parent, std::uint32_t op) override {
     states_.set_parent(id, parent, op);
   }
-  std::vector<Transition> path(std::uint32_t id) const override { return states_.path(id, gt_); }
+  // With symmetries, a state reached again by a path of its own (set_parent)
+  // keeps the facts it was first stored with, which that path need not
+  // reach: only a state symmetric to them. The steps are then replayed from
+  // the start and each one that does not lead to the next state's canonical
+  // form is replaced by an applicable operator that does (symmetric states
+  // have symmetric successors), so the plan is a real path.
+  std::vector<Transition> path(std::uint32_t id) const override;
   int cost(std::uint32_t op, CostType type) const override { return gt_.cost(op, type); }
   std::unique_ptr<StateSpace> fork(std::uint32_t id) override;
   std::size_t bytes() const override { return states_.bytes(); }
