@@ -184,6 +184,22 @@ TEST(Costs, SearchSyntaxTakesACostType) {
     ASSERT_FALSE(r.ok()) << bad;
     EXPECT_NE(r.error().message.find("cost="), std::string::npos) << r.error().message;
   }
+  // The options in any order, after the heuristics.
+  auto t = parse_search("gbfs(hff(), lmcount(), types=on, cost=one)");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_EQ(t->heuristics.size(), 2u);
+  EXPECT_EQ(t->types, std::optional<bool>(true));
+  EXPECT_EQ(t->cost, CostType::kOne);
+  auto u = parse_search("ehc(hff(), cost=one, types=off)");
+  ASSERT_TRUE(u.ok()) << u.error().message;
+  EXPECT_EQ(u->types, std::optional<bool>(false));
+  EXPECT_FALSE(parse_search("gbfs(hff())")->types.has_value());
+  for (const char* bad : {"astar(lmcut(), types=on)", "gbfs(hff(), types=maybe)", "gbfs(types=on)"}) {
+    auto r = parse_search(bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_NE(r.error().message.find("types="), std::string::npos) << r.error().message;
+  }
+  EXPECT_FALSE(parse_search("gbfs(hff(), depth=3)").ok());
 }
 
 TEST(Costs, FractionalCostsAreCountedInThousandthsAtMost) {

@@ -335,11 +335,17 @@ TEST(GroundedEngine, GroundsThePaperTaskIntoOperators) {
   ASSERT_TRUE(task);
   auto g = GroundedTask::ground(*task);
   ASSERT_TRUE(g.ok());
-  // pickup and place: 5 objects x 6 surfaces; stack and unstack: 5 x 5 objects
-  // (X on X is reachable in the delete relaxation, though never in a real state).
+  // pickup and place: 5 objects x 6 surfaces; stack and unstack: 5 x 4
+  // objects. X on X is reachable in the delete relaxation, though never in a
+  // real state: h^2 finds its preconditions mutex (X held and X clear), and
+  // those 10 operators go.
   std::map<std::string, int> per_action;
   for (const Operator& op : g.value()->operators()) ++per_action[task->actions[static_cast<std::size_t>(op.action)].name];
-  EXPECT_EQ(per_action, (std::map<std::string, int>{{"pickup", 30}, {"place", 30}, {"stack", 25}, {"unstack", 25}}));
+  EXPECT_EQ(per_action, (std::map<std::string, int>{{"pickup", 30}, {"place", 30}, {"stack", 20}, {"unstack", 20}}));
+  EXPECT_EQ(g.value()->pruned_operators(), 10U);
+  for (const Operator& op : g.value()->operators()) {
+    EXPECT_NE(op.values.front(), op.values.back()) << task->actions[static_cast<std::size_t>(op.action)].name;
+  }
   for (const Operator& op : g.value()->operators()) {
     EXPECT_FALSE(op.pre.empty());
     EXPECT_FALSE(op.add.empty());

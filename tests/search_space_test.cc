@@ -222,6 +222,32 @@ TEST(ToyModel, GreedySearchTakesPreferredOperatorsFirstOnAPlateau) {
   EXPECT_EQ(run(false), 22);
 }
 
+TEST(ToyModel, TypeBasedExplorationLeavesAMisleadingRegion) {
+  // From 0 (h = 10): a chain of 3,000 states that all look close (h = 1)
+  // and lead nowhere, and node 3001 (h = 5), one step from the goal 3002.
+  // Greedy search takes the whole chain first; with a type-based list
+  // beside, a type (h, g) is drawn at random every other time, and the
+  // chain's states, each a type of its own (h 1, g k), leave the start's
+  // type (h 10, g 1), where 3001 waits, a fair chance: it comes out soon.
+  constexpr int kChain = 3000;
+  std::vector<std::pair<int, int>> edges{{0, 1}, {0, kChain + 1}, {kChain + 1, kChain + 2}};
+  for (int n = 1; n < kChain; ++n) edges.emplace_back(n, n + 1);
+  std::vector<int> h(kChain + 3, 1);
+  h[0] = 10;
+  h[kChain + 1] = 5;
+  h[kChain + 2] = 0;
+  auto run = [&](bool types) {
+    BestFirstSearch s(no_task(), std::make_unique<Graph>(kChain + 3, edges, std::vector<int>{kChain + 2}), {},
+                      Kind::kGreedy, std::make_unique<Table>(h, false));
+    s.set_type_based(types);
+    EXPECT_EQ(s.run(), SearchStatus::kSolved);
+    EXPECT_EQ(s.plan().size(), 2U);
+    return s.statistics().expanded;
+  };
+  EXPECT_GE(run(false), kChain);
+  EXPECT_LT(run(true), 100);
+}
+
 TEST(ToyModel, HillClimbingClimbsAndFallsBackWhenStuck) {
   // A ladder 0 -> 1 -> 2 -> 3 (goal), h falling by one a rung, helpful edges
   // along it: three phases, one step each, no fallback.

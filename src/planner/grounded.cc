@@ -11,6 +11,7 @@
 #include <absl/container/inlined_vector.h>
 
 #include "atomese/writer.h"
+#include "planner/mutexes.h"
 #include "query/matcher.h"
 
 namespace atomplan::planner {
@@ -467,10 +468,28 @@ Result<std::unique_ptr<GroundedTask>> GroundedTask::ground(const Task& task, std
       !s) {
     return s.error();
   }
+  if (!g->conditional_) g->prune_inapplicable(task, stop);
   g->build_index();
   g->build_masks();
   g->set_goal(task, task.goal, statics);
   return g;
+}
+
+void GroundedTask::prune_inapplicable(const Task& task, const StopFlag* stop) {
+  // The delete relaxation reaches operators whose preconditions no state
+  // ever holds together (parking: a car behind another car and at a curb);
+  // h^2 finds many of them (mutexes.h), and they go: fewer operators for
+  // every heuristic, and relaxed plans that do not use them. Not with
+  // conditional effects (h^2 here ignores them), nor where the pairs would
+  // take more than kPruneBytes or the fixpoint more than kPruneWork a round.
+  const std::size_t n = facts_.size();
+  if (n == 0 || n * n / 8 > kPruneBytes || ops_.size() * n > kPruneWork) return;
+  const std::vector<std::uint64_t> init = pack(task.initial);
+  const FactMutexes mutexes = FactMutexes::compute(*this, init.data(), kPruneWork, stop);
+  if (!mutexes.computed()) return;
+  const auto kept = std::remove_if(ops_.begin(), ops_.end(), [&](const Operator& o) { return !mutexes.possible(o.pre); });
+  pruned_ = static_cast<std::size_t>(ops_.end() - kept);
+  ops_.erase(kept, ops_.end());
 }
 
 // Facts, numbered in handle order.

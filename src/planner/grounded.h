@@ -77,6 +77,8 @@ class GroundedTask {
                                                       std::size_t memory_bytes = std::numeric_limits<std::size_t>::max());
 
   std::size_t num_facts() const { return facts_.size(); }
+  // Operators dropped after grounding as never applicable (h^2 mutex preconditions).
+  std::size_t pruned_operators() const { return pruned_; }
   std::size_t words() const { return words_; }
   const std::vector<Operator>& operators() const { return ops_; }
   // The operators that add fact `f`, in operator order.
@@ -189,6 +191,11 @@ class GroundedTask {
                         const absl::flat_hash_set<Handle>& statics,
                         const std::function<std::optional<Error>(const Action&)>& budget);
   void build_index();
+  // Drops the operators whose preconditions are h^2 mutex (before build_index).
+  void prune_inapplicable(const Task& task, const StopFlag* stop);
+  static constexpr std::size_t kPruneWork = 400'000'000;      // operators times facts
+  static constexpr std::size_t kPruneBytes = std::size_t{64} << 20;  // the pairs' table
+  std::size_t pruned_ = 0;
   void set_goal(const Task& task, const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics);
   std::vector<std::vector<std::uint32_t>> achievers_;   // fact -> operators adding it
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition

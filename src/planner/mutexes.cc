@@ -6,7 +6,8 @@
 
 namespace atomplan::planner {
 
-FactMutexes FactMutexes::compute(const GroundedTask& g, const std::uint64_t* initial, std::size_t max_work) {
+FactMutexes FactMutexes::compute(const GroundedTask& g, const std::uint64_t* initial, std::size_t max_work,
+                                 const StopFlag* stop) {
   FactMutexes m;
   const std::size_t n = g.num_facts(), w = g.words();
   const std::vector<Operator>& ops = g.operators();
@@ -21,7 +22,9 @@ FactMutexes FactMutexes::compute(const GroundedTask& g, const std::uint64_t* ini
   std::vector<std::uint64_t> with(w);
   for (bool changed = true; changed;) {
     changed = false;
-    for (const Operator& op : ops) {
+    for (std::size_t k = 0; k < ops.size(); ++k) {
+      const Operator& op = ops[k];
+      if ((k & 4095) == 0 && stop_requested(stop)) return FactMutexes{};
       // Applicable when its preconditions are pairwise reachable (each with
       // itself: reachable at all).
       bool applicable = true;

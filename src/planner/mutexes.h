@@ -9,7 +9,8 @@
 // taken as met, which only keeps more pairs reachable.
 //
 // Used to drop partial states that no reachable state satisfies (the goal
-// perimeter's regression, for one: a hand that holds two objects).
+// perimeter's regression, for one: a hand that holds two objects), and
+// operators that no reachable state can apply (GroundedTask::ground).
 #pragma once
 
 #include <cstdint>
@@ -17,6 +18,7 @@
 
 #include "planner/grounded.h"
 #include "util/bits.h"
+#include "util/stop.h"
 
 namespace atomplan::planner {
 
@@ -26,7 +28,9 @@ class FactMutexes {
   FactMutexes() = default;
   // The fixpoint from the packed state `initial`; none when it would take
   // more than `max_work` (operators times facts per round: large tasks).
-  static FactMutexes compute(const GroundedTask& g, const std::uint64_t* initial, std::size_t max_work = 4'000'000);
+  // `stop` ends it early with none (always sound).
+  static FactMutexes compute(const GroundedTask& g, const std::uint64_t* initial, std::size_t max_work = 4'000'000,
+                             const StopFlag* stop = nullptr);
 
   bool computed() const { return !rows_.empty(); }
   // False when two facts of the packed set `facts` are mutex (or one is
@@ -34,6 +38,16 @@ class FactMutexes {
   bool consistent(const std::uint64_t* facts) const;
   bool mutex(std::uint32_t f, std::uint32_t g) const {
     return computed() && !test_bit(rows_.data() + std::size_t{f} * words_, g);
+  }
+  // Whether the facts of `facts` may hold together in a reachable state:
+  // each is reachable and no two are mutex (true when none are known).
+  bool possible(const std::vector<std::uint32_t>& facts) const {
+    for (std::uint32_t f : facts) {
+      for (std::uint32_t g : facts) {
+        if (mutex(f, g)) return false;
+      }
+    }
+    return true;
   }
   // The number of unordered pairs of distinct reachable facts that are mutex.
   std::size_t count() const;

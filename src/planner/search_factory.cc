@@ -70,6 +70,7 @@ Made make_best_first(const SearchSpec& spec, const SearchContext& c, BestFirstSe
   if (!hs) return hs.error();
   auto search = std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, kind, std::move(hs.value()[0]));
   search->set_cost_type(resolve(spec.cost, c));
+  if (kind == BestFirstSearch::Kind::kGreedy) search->set_type_based(spec.types.value_or(false));
   for (std::size_t i = 1; i < hs.value().size(); ++i) search->add_heuristic(std::move(hs.value()[i]));
   return Ptr(std::move(search));
 }
@@ -86,6 +87,9 @@ Result<std::unique_ptr<HillClimbing>> make_climbing(const SearchSpec& spec, cons
   auto fallback =
       std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, Kind::kGreedy, std::move(again.value()[0]));
   fallback->set_cost_type(resolve(spec.cost, c));
+  // The complete search runs where the climb got stuck, where h_FF misleads
+  // (nomystery's fuel): the type-based list keeps it exploring elsewhere too.
+  fallback->set_type_based(spec.types.value_or(true));
   const bool landmarks = g != nullptr && g->goal_is_ground();
   if (landmarks) {
     auto lmcount = std::move(make_heuristic("lmcount", *g, resolve(spec.cost, c)).value());
@@ -141,7 +145,7 @@ const std::vector<SearchInfo>& search_registry() {
        false, false, false,
        [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kGreedy); }},
       {"ehc", "ehc(H())",
-       "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount()) when it gets stuck",
+       "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount(), types=on) when it gets stuck",
        true, false, false, false, make_ehc},
       {"anytime", "anytime(H())",
        "a first plan by ehc(H()), then cheaper plans until the time limit: each plan found improved in its neighbourhood graph (grounded engine), then weighted A* (w = 5, 3, 2, 1; g the plan's cost, H with cost=plusone)", true,
@@ -217,21 +221,35 @@ Result<SearchSpec> parse_search(std::string_view text) {
   }
   std::string_view inner = text.substr(open + 1, text.size() - open - 2);
   SearchSpec spec{algo, {}};
+  bool options = false;  // an option was read: no heuristic may follow
   while (!inner.empty()) {
     while (!inner.empty() && inner.front() == ' ') inner.remove_prefix(1);
     const std::size_t end = inner.find("()");
-    if (inner.substr(0, 5) == "cost=") {
-      const std::size_t stop = inner.find_first_of(", ");
-      const std::string_view word = inner.substr(5, stop == std::string_view::npos ? inner.size() - 5 : stop - 5);
-      std::optional<CostType> type = parse_cost_type(word);
-      if (!type) return bad("cost= takes normal, one or plusone");
-      if (spec.heuristics.empty()) return bad("cost= comes after the heuristics");
-      spec.cost = *type;
-      inner.remove_prefix(5 + word.size());
-      while (!inner.empty() && inner.front() == ' ') inner.remove_prefix(1);
-      if (!inner.empty()) return bad("cost= is the last argument");
-      break;
+    if (const std::size_t eq = inner.find('='); eq != std::string_view::npos && eq < inner.find_first_of("(,")) {
+      // An option, after the heuristics: NAME=VALUE.
+      const std::string_view key = inner.substr(0, eq);
+      const std::size_t stop = inner.find(',', eq);
+      std::string_view word = inner.substr(eq + 1, stop == std::string_view::npos ? std::string_view::npos : stop - eq - 1);
+      while (!word.empty() && word.back() == ' ') word.remove_suffix(1);
+      if (spec.heuristics.empty()) return bad(std::string(key) + "= comes after the heuristics");
+      if (key == "cost") {
+        std::optional<CostType> type = parse_cost_type(word);
+        if (!type) return bad("cost= takes normal, one or plusone");
+        spec.cost = *type;
+      } else if (key == "types") {
+        if (word != "on" && word != "off") return bad("types= takes on or off");
+        if (algo != "gbfs" && algo != "ehc" && algo != "anytime") return bad("types= is for gbfs, ehc and anytime");
+        spec.types = word == "on";
+      } else {
+        return bad("the options are cost= and types=");
+      }
+      if (stop == std::string_view::npos) break;
+      inner.remove_prefix(stop + 1);
+      if (inner.find_first_not_of(' ') == std::string_view::npos) return bad("an option is missing after ','");
+      options = true;
+      continue;
     }
+    if (options) return bad("the heuristics come before the options (cost=, types=)");
     if (end == std::string_view::npos || end == 0) return bad("write each heuristic as NAME(), e.g. hff()");
     std::string name(inner.substr(0, end));
     if (name.find_first_of("(), ") != std::string::npos) return bad("write each heuristic as NAME(), e.g. hff()");
@@ -262,6 +280,10 @@ std::string search_help() {
   for (const SearchInfo& i : search_registry()) s += "\n  " + i.syntax + ": " + i.description;
   s += "\nHeuristics H:";
   for (const HeuristicInfo& h : heuristic_registry()) s += "\n  " + h.name + "(): " + h.description;
+  s += "\nOptions, after the heuristics, e.g. gbfs(hff(), lmcount(), types=on, cost=one):";
+  s += "\n  cost=normal|one|plusone: what a step counts for the search and its heuristics (LAMA's cost types)";
+  s += "\n  types=on|off: gbfs, ehc, anytime: a type-based open list (by h and g, drawn at random: Xie, Muller & "
+       "Holte 2014) beside the heuristics' (default: on in ehc's and anytime's fallback, off in gbfs)";
   s += "\nAliases (--alias):";
   for (const AliasInfo& a : search_aliases()) s += "\n  " + a.name + " = " + a.search + ": " + a.purpose;
   return s;

@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,9 +57,14 @@ struct SearchSpec {
   // What the search and its heuristics count for a step (`cost=one`, ...);
   // anytime's later searches count costs, their heuristics plusone.
   CostType cost = CostType::kNormal;
+  // Greedy search: a type-based open list beside the heuristics' (`types=on`,
+  // BestFirstSearch::set_type_based); unset: on in ehc's and anytime's
+  // fallback, off in gbfs.
+  std::optional<bool> types;
 };
-// Reads "astar(lmcut())", "gbfs(hff(), lmcount())", "ehc(hff(), cost=one)"
-// and the like; the error says what is expected.
+// Reads "astar(lmcut())", "gbfs(hff(), lmcount())", "ehc(hff(), cost=one)",
+// "gbfs(hff(), types=on, cost=one)" and the like: the heuristics, then
+// options NAME=VALUE in any order; the error says what is expected.
 Result<SearchSpec> parse_search(std::string_view text);
 // The registry's checks of a parsed search: each heuristic exists, and has
 // the properties the search needs (astar: admissible; only gbfs takes a

@@ -145,11 +145,51 @@ BestFirstSearch::Entry BestFirstSearch::GreedyList::pop() {
   return buckets_[least_].pop();
 }
 
+std::uint64_t BestFirstSearch::TypeList::next_random() {
+  rng_ ^= rng_ << 13;  // xorshift64
+  rng_ ^= rng_ >> 7;
+  rng_ ^= rng_ << 17;
+  return rng_;
+}
+
+void BestFirstSearch::TypeList::push(const Entry& e) {
+  const std::uint64_t type = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(e.h)) << 32) | e.g;
+  auto [it, fresh] = bucket_of_.try_emplace(type, static_cast<std::uint32_t>(buckets_.size()));
+  if (fresh) {
+    buckets_.emplace_back();
+    types_.push_back(type);
+  }
+  buckets_[it->second].push_back(e);
+  ++size_;
+}
+
+BestFirstSearch::Entry BestFirstSearch::TypeList::pop() {
+  const std::size_t b = next_random() % buckets_.size();
+  std::vector<Entry>& bucket = buckets_[b];
+  const std::size_t k = next_random() % bucket.size();
+  const Entry e = bucket[k];
+  bucket[k] = bucket.back();
+  bucket.pop_back();
+  --size_;
+  if (bucket.empty()) {  // the last bucket takes its place
+    bucket_of_.erase(types_[b]);
+    if (b + 1 != buckets_.size()) {
+      buckets_[b] = std::move(buckets_.back());
+      types_[b] = types_.back();
+      bucket_of_[types_[b]] = static_cast<std::uint32_t>(b);
+    }
+    buckets_.pop_back();
+    types_.pop_back();
+  }
+  return e;
+}
+
 std::size_t BestFirstSearch::memory_bytes() const {
   std::size_t b = space_->bytes() + g_of_.capacity() * 12;
   for (const auto& h : hs_) b += h->bytes();
   for (const Queue& q : queues_) b += q.size() * sizeof(Entry);
   for (const GreedyList& q : lists_) b += q.size() * sizeof(Entry);
+  b += types_.size() * sizeof(Entry);
   return b;
 }
 
@@ -158,7 +198,7 @@ SearchStatus BestFirstSearch::greedy_step() {
   if (!started_) {
     started_ = true;
     lists_.resize(2 * hs_.size());
-    priority_.assign(lists_.size(), 0);
+    priority_.assign(lists_.size() + (type_based_ ? 1 : 0), 0);
     best_.assign(hs_.size(), Heuristic::kInfinity);
     h_values_.resize(hs_.size());
     space_->start();
@@ -171,13 +211,15 @@ SearchStatus BestFirstSearch::greedy_step() {
   } else {
     // Alternate between the lists as Fast Downward does: take from the one
     // with the lowest priority counter; progress boosts the preferred lists.
-    std::size_t qi = lists_.size();
-    for (std::size_t i = 0; i < lists_.size(); ++i) {
-      if (!lists_[i].empty() && (qi == lists_.size() || priority_[i] < priority_[qi])) qi = i;
+    const std::size_t none = priority_.size();
+    std::size_t qi = none;
+    for (std::size_t i = 0; i < priority_.size(); ++i) {
+      const bool empty = i < lists_.size() ? lists_[i].empty() : types_.empty();
+      if (!empty && (qi == none || priority_[i] < priority_[qi])) qi = i;
     }
-    if (qi == lists_.size()) return SearchStatus::kUnsolvable;
+    if (qi == none) return SearchStatus::kUnsolvable;
     ++priority_[qi];
-    const Entry e = lists_[qi].pop();
+    const Entry e = qi < lists_.size() ? lists_[qi].pop() : types_.pop();
     space_->generate(e.id, e.op);
     auto [sid, fresh] = space_->insert_pending(e.id, e.op);
     if (!fresh) return SearchStatus::kInProgress;  // reached before: expanded, or a dead end
@@ -229,6 +271,7 @@ SearchStatus BestFirstSearch::greedy_step() {
       push_successor(lists_[2 * i], id, o, gs, h_values_[i]);
       if (is_preferred) push_successor(lists_[2 * i + 1], id, o, gs, h_values_[i]);
     }
+    if (type_based_) types_.push(Entry{h_values_[0], h_values_[0], gs, id, o});
   }
   return SearchStatus::kInProgress;
 }

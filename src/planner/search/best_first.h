@@ -9,6 +9,8 @@
 #include <queue>
 #include <vector>
 
+#include <absl/container/flat_hash_map.h>
+
 #include "planner/grounded.h"
 #include "planner/heuristics.h"
 #include "planner/search/search_algorithm.h"
@@ -44,6 +46,9 @@ class BestFirstSearch : public SearchAlgorithm {
   // Greedy search: one more heuristic, with open lists of its own that the
   // search alternates with (as LAMA alternates h_FF and landmarks).
   void add_heuristic(std::unique_ptr<Heuristic> h) { hs_.push_back(std::move(h)); }
+  // Greedy search: one more open list, a type-based one (TypeList), taken
+  // from in turn with the others (never boosted).
+  void set_type_based(bool on) { type_based_ = on; }
 
  protected:
   SearchStatus step() override;
@@ -115,6 +120,24 @@ class BestFirstSearch : public SearchAlgorithm {
     Queue beyond_;
     std::size_t size_ = 0;
   };
+  // Type-based exploration (Xie, Müller & Holte 2014): entries by type, the
+  // pair (h of the first heuristic, g); a pop takes a type uniformly at
+  // random, then one of its entries at random (a fixed seed: runs repeat).
+  class TypeList {
+   public:
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+    void push(const Entry& e);
+    Entry pop();  // the list must not be empty
+
+   private:
+    absl::flat_hash_map<std::uint64_t, std::uint32_t> bucket_of_;  // type -> bucket
+    std::vector<std::vector<Entry>> buckets_;
+    std::vector<std::uint64_t> types_;  // per bucket
+    std::size_t size_ = 0;
+    std::uint64_t rng_ = 0x9e3779b97f4a7c15ULL;
+    std::uint64_t next_random();
+  };
   void push(Queue& q, std::uint32_t id, std::uint32_t g, int h);
   void push_successor(GreedyList& q, std::uint32_t parent, std::uint32_t op, std::uint32_t g, int h);
   SearchStatus greedy_step();
@@ -130,6 +153,8 @@ class BestFirstSearch : public SearchAlgorithm {
   std::vector<char> closed_;
   std::vector<Queue> queues_;        // A*: the open list
   std::vector<GreedyList> lists_;    // greedy, per heuristic i: 2i all successors, 2i + 1 preferred ones
+  bool type_based_ = false;
+  TypeList types_;                   // greedy with type_based_: taken from after lists_ in turn
   std::vector<long long> priority_;  // per queue: taken from when lowest
   std::vector<int> best_;            // per heuristic: the best h expanded
   std::vector<int> h_values_;
