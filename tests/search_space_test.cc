@@ -295,7 +295,7 @@ class SlowTable : public Table {
 // complete fallback takes at once. How many states the climb expanded
 // before it fell back tells which cap stopped it: running out of the chain
 // takes 6,000 expansions (at least 0.6 s).
-long long climb_on_a_plateau(double seconds, HillClimbing::TimeCaps caps) {
+long long climb_on_a_plateau(double seconds, HillClimbing::TimeCaps caps, bool in_anytime = false) {
   constexpr int kChain = 6000;
   std::vector<std::pair<int, int>> edges;
   std::map<int, std::vector<std::uint32_t>> helpful;
@@ -311,13 +311,24 @@ long long climb_on_a_plateau(double seconds, HillClimbing::TimeCaps caps) {
   auto fallback =
       std::make_unique<BestFirstSearch>(no_task(), std::make_unique<Graph>(kChain + 1, edges, std::vector<int>{kChain}),
                                         limits, Kind::kGreedy, std::make_unique<Table>(h, false));
-  HillClimbing climb(no_task(), std::make_unique<Graph>(kChain + 1, edges, std::vector<int>{kChain}), limits,
-                     std::make_unique<SlowTable>(h, false, helpful), std::move(fallback));
-  climb.set_time_caps(caps);
-  EXPECT_EQ(climb.run(), SearchStatus::kSolved);
-  EXPECT_TRUE(climb.fell_back());
-  EXPECT_EQ(climb.plan().size(), 1U);
-  return climb.statistics().expanded;  // the climb's, and the fallback's one
+  auto climb = std::make_unique<HillClimbing>(no_task(), std::make_unique<Graph>(kChain + 1, edges, std::vector<int>{kChain}),
+                                              limits, std::make_unique<SlowTable>(h, false, helpful), std::move(fallback));
+  climb->set_time_caps(caps);
+  HillClimbing* climbing = climb.get();
+  if (in_anytime) {
+    // Driven step by step by an anytime search (which then finds no
+    // cheaper plan than the one step): the caps must count its time too.
+    AnytimeSearch anytime(
+        no_task(), nullptr, limits, std::move(climb), [&] { return std::make_unique<Table>(h, true); },
+        [&] { return std::unique_ptr<StateSpace>(std::make_unique<Graph>(kChain + 1, edges, std::vector<int>{kChain})); });
+    EXPECT_EQ(anytime.run(), SearchStatus::kSolved);
+    EXPECT_EQ(anytime.plan().size(), 1U);
+    return anytime.statistics().expanded;
+  }
+  EXPECT_EQ(climbing->run(), SearchStatus::kSolved);
+  EXPECT_TRUE(climbing->fell_back());
+  EXPECT_EQ(climbing->plan().size(), 1U);
+  return climbing->statistics().expanded;  // the climb's, and the fallback's one
 }
 
 TEST(ToyModel, HillClimbingLeavesAWidePlateauAfterItsTimeCap) {
@@ -336,6 +347,9 @@ TEST(ToyModel, HillClimbingTakesAtMostItsShareOfTheTimeLimit) {
   // With the whole limit as its share, it walks the chain to its end first
   // (as it needs no more than 0.6 s of the 60 s).
   EXPECT_GE(climb_on_a_plateau(60, {.plateau_seconds = 100, .climb_share = 1}), 5999);
+  // The same share when the climb is an anytime search's first (the anytime
+  // alias's climb never fell back before: barman and visitall unsolved).
+  EXPECT_LT(climb_on_a_plateau(0.9, {.plateau_seconds = 100, .climb_share = 1.0 / 3}, true), 3300);
 }
 
 TEST(ToyModel, AnytimeSearchImprovesItsFirstPlanToAShortestOne) {

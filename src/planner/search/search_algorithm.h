@@ -3,6 +3,8 @@
 // implements step(), one expansion, returning a status.
 #pragma once
 
+#include <chrono>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -17,8 +19,17 @@ class SearchAlgorithm {
   virtual ~SearchAlgorithm() = default;
 
   SearchStatus run();
-  // One step without the limits (for searches made of other searches).
-  SearchStatus advance() { return step(); }
+  // One step without the limits (for searches made of other searches); the
+  // statistics' seconds still count from the first advance (read every 16
+  // steps), for the parts that budget their own time (hill-climbing's caps).
+  SearchStatus advance() {
+    if ((advances_++ & 15) == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (advances_ == 1) first_advance_ = now;
+      stats_.seconds = std::chrono::duration<double>(now - first_advance_).count();
+    }
+    return step();
+  }
   std::size_t memory() const { return memory_bytes(); }
   const std::vector<Transition>& plan() const { return plan_; }
   const SearchStatistics& statistics() const { return stats_; }
@@ -51,6 +62,8 @@ class SearchAlgorithm {
  private:
   std::function<void(const SearchStatistics&)> progress_;
   bool ended_at_limit_ = false;
+  std::uint64_t advances_ = 0;
+  std::chrono::steady_clock::time_point first_advance_;
 };
 
 }  // namespace atomplan::planner
