@@ -74,22 +74,39 @@ std::uint32_t operator_named(const Task& task, const GroundedTask& g, const std:
   return 0;
 }
 
+// A grounded gripper task of `balls` balls, its hands interchangeable
+// (symmetries found) or not.
+struct Grounded {
+  std::shared_ptr<Task> task;
+  std::unique_ptr<GroundedTask> grounded;
+  ObjectSymmetries symmetries;
+};
+Grounded ground(const std::string& domain, const std::string& problem, bool symmetric) {
+  Grounded out;
+  out.task = test::load_pddl(domain, problem);
+  if (!out.task) return out;
+  auto g = GroundedTask::ground(*out.task);
+  EXPECT_TRUE(g.ok());
+  if (!g.ok()) return Grounded{};
+  out.grounded = std::move(g.value());
+  if (symmetric) {
+    out.symmetries = ObjectSymmetries::find(*out.task, *out.grounded);
+    EXPECT_FALSE(out.symmetries.empty());
+  }
+  return out;
+}
+
 TEST(PlanNeighbourhood, GripperComesToCarryTwoBallsATrip) {
   // Six balls one a trip: 23 steps; both hands: 3 trips of 5 steps and 2
   // walks back, 17 (the whole space is small: the last round explores all
   // of it, so the plan is a shortest one). With the hands interchangeable
   // the graph merges symmetric states and the plan must still replay.
   for (const bool symmetric : {false, true}) {
-    auto task = test::load_pddl(kGripper, gripper_problem(6));
-    ASSERT_TRUE(task);
-    auto grounded = GroundedTask::ground(*task);
-    ASSERT_TRUE(grounded.ok());
-    GroundedTask& g = *grounded.value();
-    ObjectSymmetries symmetries;
-    if (symmetric) {
-      symmetries = ObjectSymmetries::find(*task, g);
-      ASSERT_FALSE(symmetries.empty());
-    }
+    Grounded t = ground(kGripper, gripper_problem(6), symmetric);
+    ASSERT_TRUE(t.grounded);
+    Task* task = t.task.get();
+    GroundedTask& g = *t.grounded;
+    const ObjectSymmetries& symmetries = t.symmetries;
     const std::vector<Transition> slow = transitions_of(*task, one_ball_a_trip(6));
     ASSERT_EQ(slow.size(), 23U);
     PlanNeighbourhoodSearch search(*task, g, {}, slow, symmetric ? &symmetries : nullptr);
@@ -106,11 +123,10 @@ TEST(PlanNeighbourhood, ARoundExploresNoMoreThanItsStates) {
   // at most 2,000 states (a state's successors past the limit aside) the
   // graph holds the plan's near neighbours only: shorter trips where they
   // are found, a plan that still replays; the whole space gives 29.
-  auto task = test::load_pddl(kGripper, gripper_problem(10));
-  ASSERT_TRUE(task);
-  auto grounded = GroundedTask::ground(*task);
-  ASSERT_TRUE(grounded.ok());
-  GroundedTask& g = *grounded.value();
+  Grounded t = ground(kGripper, gripper_problem(10), false);
+  ASSERT_TRUE(t.grounded);
+  Task* task = t.task.get();
+  GroundedTask& g = *t.grounded;
   const std::vector<Transition> slow = transitions_of(*task, one_ball_a_trip(10));
   ASSERT_EQ(slow.size(), 39U);
   PlanNeighbourhoodSearch near(*task, g, {}, slow, nullptr, 2000);
@@ -126,11 +142,10 @@ TEST(PlanNeighbourhood, ARoundExploresNoMoreThanItsStates) {
 
 TEST(PlanNeighbourhood, ACheapestPlanIsKeptAndCostsCount) {
   // Roads: flying a-c costs 100; driving a-b-c, two steps, 7: found.
-  auto task = test::load_pddl(test::kRoadsDomain, test::roads_problem(true));
-  ASSERT_TRUE(task);
-  auto grounded = GroundedTask::ground(*task);
-  ASSERT_TRUE(grounded.ok());
-  GroundedTask& g = *grounded.value();
+  Grounded t = ground(test::kRoadsDomain, test::roads_problem(true), false);
+  ASSERT_TRUE(t.grounded);
+  Task* task = t.task.get();
+  GroundedTask& g = *t.grounded;
   PlanNeighbourhoodSearch fly(*task, g, {}, transitions_of(*task, "(fly a c)\n"));
   ASSERT_EQ(fly.run(), SearchStatus::kSolved);
   EXPECT_EQ(fly.improvements(), 1);
@@ -149,13 +164,11 @@ TEST(GroundedSpace, APathThroughASymmetricStateStillReplays) {
   // right) reaches the same state up to the hands. Making that the first
   // step of the path to the state after (drop ball1 roomb left) needs the
   // drop to be by the right hand: path() replaces it.
-  auto task = test::load_pddl(kGripper, gripper_problem(1));
-  ASSERT_TRUE(task);
-  auto grounded = GroundedTask::ground(*task);
-  ASSERT_TRUE(grounded.ok());
-  GroundedTask& g = *grounded.value();
-  const ObjectSymmetries symmetries = ObjectSymmetries::find(*task, g);
-  ASSERT_FALSE(symmetries.empty());
+  Grounded t = ground(kGripper, gripper_problem(1), true);
+  ASSERT_TRUE(t.grounded);
+  Task* task = t.task.get();
+  GroundedTask& g = *t.grounded;
+  const ObjectSymmetries& symmetries = t.symmetries;
   GroundedSpace space(*task, g, &symmetries);
   space.start();
   std::uint32_t at = 0;
@@ -186,13 +199,11 @@ TEST(GroundedSpace, WeightedAStarReopensSymmetricStatesIntoPlansThatReplay) {
   // states (merged by symmetry) and reopens them: its plans are the paths of
   // such re-parented states (each of these four did not replay before, nor
   // did the anytime alias's plan on IPC's prob20: exit 70).
-  auto task = test::load_pddl(kGripper, gripper_problem(10));
-  ASSERT_TRUE(task);
-  auto grounded = GroundedTask::ground(*task);
-  ASSERT_TRUE(grounded.ok());
-  GroundedTask& g = *grounded.value();
-  const ObjectSymmetries symmetries = ObjectSymmetries::find(*task, g);
-  ASSERT_FALSE(symmetries.empty());
+  Grounded t = ground(kGripper, gripper_problem(10), true);
+  ASSERT_TRUE(t.grounded);
+  Task* task = t.task.get();
+  GroundedTask& g = *t.grounded;
+  const ObjectSymmetries& symmetries = t.symmetries;
   for (const int weight : {5, 3, 2, 1}) {
     BestFirstSearch search(*task, g, {}, BestFirstSearch::Kind::kAStar,
                            std::move(make_heuristic("hff", g, CostType::kPlusOne).value()), &symmetries);
