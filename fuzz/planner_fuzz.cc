@@ -8,7 +8,10 @@
 // two shortest plans must have one length. Actions cost 0 to 3: A* with
 // LM-cut (grounded) and blind A* (lifted) must agree on the cheapest cost
 // (h_max where an action has a conditional effect, which LM-cut refuses).
-// Preconditions may hold a disjunction or a forall, effects a when.
+// Preconditions may hold a disjunction or a forall, effects a when. The
+// satisficing searches (the fast and anytime aliases, gbfs with a type-based
+// list), on states merged by symmetry: plans that replay, never cheaper than
+// A*'s, none where bfs proved the task unsolvable.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -20,6 +23,7 @@
 #include "planner/grounded.h"
 #include "planner/search.h"
 #include "planner/search_factory.h"
+#include "planner/symmetry.h"
 #include "planner/successors.h"
 #include "planner/task.h"
 #include "planner/validate.h"
@@ -143,6 +147,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const long long x = task.search_cost(lmcut.value()->plan()), y = task.search_cost(blind.value()->plan());
     if (x != y) __builtin_trap();
     if (a == SearchStatus::kSolved && x > task.search_cost(grounded_bfs.value()->plan())) __builtin_trap();
+  }
+  // The satisficing searches, with the task's object symmetries (re-parented
+  // paths replayed): their plans replay, none is cheaper than A*'s, and none
+  // exists where bfs proved there is none.
+  const ObjectSymmetries symmetries = ObjectSymmetries::find(task, *g.value());
+  for (const char* satisficing : {"ehc(hff(), cost=one)", "gbfs(hff(), lmcount(), types=on)", "anytime(hff(), cost=one)"}) {
+    auto sat = make_search(parse_search(satisficing).value(), {task, g.value().get(), &lifted, &symmetries, limits, 0});
+    if (!sat) continue;  // (landmarks need a goal without variables)
+    const SearchStatus e = sat.value()->run();
+    if (e != SearchStatus::kSolved) continue;
+    if (!validate_transitions(task, sat.value()->plan()).valid) __builtin_trap();
+    if (a == SearchStatus::kUnsolvable) __builtin_trap();
+    if (c == SearchStatus::kSolved && task.search_cost(sat.value()->plan()) < task.search_cost(lmcut.value()->plan())) {
+      __builtin_trap();
+    }
   }
   return 0;
 }
