@@ -138,6 +138,15 @@ TEST(PlanNeighbourhood, ARoundExploresNoMoreThanItsStates) {
   PlanNeighbourhoodSearch whole(*task, g, {}, slow);
   ASSERT_EQ(whole.run(), SearchStatus::kSolved);
   EXPECT_EQ(whole.plan().size(), 29U);
+  // Stopped by its time limit long before that: solved still, with the best
+  // plan so far (the given one at worst), which replays.
+  SearchLimits brief;
+  brief.seconds = 0.005;
+  PlanNeighbourhoodSearch stopped(*task, g, brief, slow);
+  ASSERT_EQ(stopped.run(), SearchStatus::kSolved);
+  EXPECT_LE(stopped.plan().size(), 39U);
+  EXPECT_LT(stopped.statistics().states, whole.statistics().states);
+  EXPECT_TRUE(validate_transitions(*task, stopped.plan()).valid);
 }
 
 TEST(PlanNeighbourhood, ACheapestPlanIsKeptAndCostsCount) {

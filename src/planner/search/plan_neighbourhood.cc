@@ -19,16 +19,18 @@ PlanNeighbourhoodSearch::PlanNeighbourhoodSearch(const Task& task, GroundedTask&
 
 bool PlanNeighbourhoodSearch::restart() {
   const std::optional<std::vector<std::uint32_t>> ops = operator_ids(gt_, plan_);
+  space_.reset();  // no graph unless the plan is one of this task's
   if (!ops) return false;
-  space_ = std::make_unique<GroundedSpace>(task_, gt_, symmetries_);
-  space_->start();
+  auto space = std::make_unique<GroundedSpace>(task_, gt_, symmetries_);
+  space->start();
   std::uint32_t at = 0;
   for (std::uint32_t o : *ops) {
-    if (!gt_.applicable(o, space_->facts(at))) return false;  // not a plan of this task
-    space_->generate(at, o);
-    at = space_->insert_pending(at, o).first;
+    if (!gt_.applicable(o, space->facts(at))) return false;
+    space->generate(at, o);
+    at = space->insert_pending(at, o).first;
   }
-  if (!space_->is_goal(at)) return false;
+  if (!space->is_goal(at)) return false;
+  space_ = std::move(space);
   next_ = 0;
   edge_begin_.assign(1, 0);
   edges_.clear();
@@ -39,16 +41,9 @@ bool PlanNeighbourhoodSearch::restart() {
 SearchStatus PlanNeighbourhoodSearch::step() {
   if (!started_) {
     started_ = true;
-    started_at_ = std::chrono::steady_clock::now();
     if (plan_.empty() || !restart()) return SearchStatus::kSolved;  // nothing to improve (or not ours): as given
   }
-  if ((stats_.expanded & 63) == 0) {
-    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count();
-    if (stats_.seconds > limits_.seconds) {
-      cheapest();  // what this round found so far
-      return SearchStatus::kSolved;
-    }
-  }
+  if (stats_.seconds > limits_.seconds) return at_limit(SearchStatus::kTimeLimit);  // driven by advance()
   const bool exhausted = next_ >= space_->size();
   if (!exhausted && space_->size() < limit_ && edges_.size() < limit_ * kEdgesPerState) {
     const auto id = static_cast<std::uint32_t>(next_++);

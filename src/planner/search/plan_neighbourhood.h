@@ -2,7 +2,6 @@
 // plan neighbourhood graph search, ICAPS 2010).
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,9 +24,9 @@ namespace atomplan::planner {
 // a cheapest path is found (Dijkstra over the operators' costs); a cheaper
 // plan restarts the exploration around itself. Ends (solved, with the best
 // plan, the given one if nothing cheaper was found) when a round explores
-// every state reachable or reaches `max_states`, or after limits.seconds
-// (counted from its first step: it checks its clock itself, since an
-// anytime search drives it step by step; the best plan so far is kept).
+// every state reachable or reaches `max_states`, or at a limit (its
+// seconds counted by run(), or from its first advance() when an anytime
+// search drives it): the best plan so far, with this round's graph searched.
 //
 // On the grounded engine only; states are merged by `symmetries` when
 // given (the plans stay real paths: GroundedSpace::path).
@@ -40,14 +39,16 @@ class PlanNeighbourhoodSearch : public SearchAlgorithm {
   PlanNeighbourhoodSearch(const Task& task, GroundedTask& grounded, SearchLimits limits, std::vector<Transition> plan,
                           const ObjectSymmetries* symmetries = nullptr, std::size_t max_states = kMaxStates);
   int improvements() const { return improvements_; }
-  // The states the last round explored to.
-  std::size_t round_states() const { return limit_; }
 
  protected:
   SearchStatus step() override;
   std::size_t memory_bytes() const override;
-  // A limit ends the search with the best plan so far (the given one at least).
-  SearchStatus at_limit(SearchStatus) override { return SearchStatus::kSolved; }
+  // A limit ends the search with the best plan so far (the given one at
+  // least), after a last look at this round's graph.
+  SearchStatus at_limit(SearchStatus) override {
+    if (space_) cheapest();
+    return SearchStatus::kSolved;
+  }
 
  private:
   // A new graph: the plan's states.
@@ -69,7 +70,6 @@ class PlanNeighbourhoodSearch : public SearchAlgorithm {
   long long cost_ = 0;  // plan_'s, in search units
   int improvements_ = 0;
   bool started_ = false;
-  std::chrono::steady_clock::time_point started_at_;
 };
 
 }  // namespace atomplan::planner
