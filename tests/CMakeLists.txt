@@ -17,6 +17,7 @@ add_executable(atomplan_tests
   costs_test.cc
   adl_test.cc
   plan_neighbourhood_test.cc
+  pruning_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 

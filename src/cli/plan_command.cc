@@ -189,7 +189,14 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   if (!o.quiet && searched) {  // one write (std::cerr writes every piece at once)
     std::ostringstream line;
     line << "search " << r.search << " (" << planner::to_string(r.engine);
-    if (r.engine == planner::Engine::kGrounded) line << ", " << r.operators << " operators, " << r.facts << " facts";
+    if (r.engine == planner::Engine::kGrounded) {
+      line << ", " << r.operators << " operators";
+      if (r.inapplicable_operators + r.dead_end_operators > 0) {
+        line << " (dropped: " << r.inapplicable_operators << " never applicable, " << r.dead_end_operators
+             << " leading to dead ends)";
+      }
+      line << ", " << r.facts << " facts";
+    }
     for (std::size_t n : r.interchangeable) line << ", " << n << " interchangeable objects";
     if (st.perimeter > 0) line << ", perimeter " << st.perimeter << " (" << st.perimeter_states << " partial states)";
     line << "): " << planner::to_string(r.status) << "; "
@@ -252,6 +259,8 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                      {"search", r.search},
                      {"engine", planner::to_string(r.engine)},
                      {"operators", r.operators},
+                     {"dropped_operators", {{"never_applicable", r.inapplicable_operators},
+                                            {"dead_ends", r.dead_end_operators}}},
                      {"facts", r.facts},
                      {"interchangeable", r.interchangeable},
                      {"perimeter", st.perimeter},

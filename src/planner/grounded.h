@@ -70,15 +70,21 @@ class GroundedTask {
   static constexpr std::size_t kDefaultMaxOperators = 2'000'000;
   // `stop` ends the grounding early (an Error with `limit` set); so does
   // holding more than `memory_bytes` (the atoms made and the facts reached),
-  // which is then requested as a stop for the memory.
+  // which is then requested as a stop for the memory. `prune`: drop the
+  // operators that never apply and those that lead only to dead ends
+  // (prune_operators; without, every operator of the delete relaxation).
   static Result<std::unique_ptr<GroundedTask>> ground(const Task& task,
                                                       std::size_t max_operators = kDefaultMaxOperators,
                                                       StopFlag* stop = nullptr,
-                                                      std::size_t memory_bytes = std::numeric_limits<std::size_t>::max());
+                                                      std::size_t memory_bytes = std::numeric_limits<std::size_t>::max(),
+                                                      bool prune = true);
 
   std::size_t num_facts() const { return facts_.size(); }
   // Operators dropped after grounding as never applicable (h^2 mutex preconditions).
   std::size_t pruned_operators() const { return pruned_; }
+  // Operators dropped after those as leading only to dead ends (they need or
+  // add a fact from which the goal cannot be reached: FactMutexes::dead_ends).
+  std::size_t dead_end_operators() const { return dead_end_ops_; }
   std::size_t words() const { return words_; }
   const std::vector<Operator>& operators() const { return ops_; }
   // The operators that add fact `f`, in operator order.
@@ -192,10 +198,11 @@ class GroundedTask {
                         const std::function<std::optional<Error>(const Action&)>& budget);
   void build_index();
   // Drops the operators whose preconditions are h^2 mutex (before build_index).
-  void prune_inapplicable(const Task& task, const StopFlag* stop);
+  void prune_operators(const Task& task, const StopFlag* stop);
   static constexpr std::size_t kPruneWork = 400'000'000;      // operators times facts
   static constexpr std::size_t kPruneBytes = std::size_t{64} << 20;  // the pairs' table
   std::size_t pruned_ = 0;
+  std::size_t dead_end_ops_ = 0;
   void set_goal(const Task& task, const query::Pattern& goal, const absl::flat_hash_set<Handle>& statics);
   std::vector<std::vector<std::uint32_t>> achievers_;   // fact -> operators adding it
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition

@@ -87,4 +87,58 @@ std::size_t FactMutexes::count() const {
   return mutex;
 }
 
+std::vector<std::uint32_t> FactMutexes::dead_ends(const GroundedTask& g, const std::vector<std::uint32_t>& goal,
+                                                  const std::uint64_t* initial, std::size_t max_work,
+                                                  const StopFlag* stop) const {
+  std::vector<std::uint32_t> dead;
+  if (!computed() || goal.empty()) return dead;
+  const std::vector<Operator>& ops = g.operators();
+  std::vector<std::vector<std::uint32_t>> achievers(facts_);
+  for (std::uint32_t o = 0; o < ops.size(); ++o) {
+    for (std::uint32_t f : ops[o].add) achievers[f].push_back(o);
+  }
+  auto row = [&](std::uint32_t f) { return rows_.data() + std::size_t{f} * words_; };
+  std::vector<std::uint64_t> have(words_);
+  std::vector<std::uint32_t> missing;
+  std::size_t work = 0;
+  for (std::uint32_t f = 0; f < facts_; ++f) {
+    if (!test_bit(row(f), f) || test_bit(initial, f)) continue;  // unreachable, or true at the start
+    if ((f & 255) == 0 && stop_requested(stop)) break;
+    std::copy(row(f), row(f) + words_, have.begin());
+    auto goal_in = [&] {
+      return std::all_of(goal.begin(), goal.end(), [&](std::uint32_t q) { return test_bit(have.data(), q); });
+    };
+    if (goal_in()) continue;
+    // The facts mutex with f (the others are in `have` already), added back
+    // round by round as some achiever's preconditions are all in.
+    missing.clear();
+    for (std::uint32_t q = 0; q < facts_; ++q) {
+      if (!test_bit(have.data(), q) && !achievers[q].empty()) missing.push_back(q);
+    }
+    bool alive = false;
+    for (bool changed = true; changed && !alive && work <= max_work;) {
+      changed = false;
+      for (std::size_t i = 0; i < missing.size(); ++i) {
+        const std::uint32_t q = missing[i];
+        for (std::uint32_t o : achievers[q]) {
+          work += ops[o].pre.size() + 1;
+          if (!std::all_of(ops[o].pre.begin(), ops[o].pre.end(),
+                           [&](std::uint32_t p) { return test_bit(have.data(), p); })) {
+            continue;
+          }
+          set_bit(have.data(), q);
+          missing[i--] = missing.back();
+          missing.pop_back();
+          changed = true;
+          break;
+        }
+      }
+      alive = goal_in();
+    }
+    if (work > max_work) break;  // f not decided
+    if (!alive) dead.push_back(f);
+  }
+  return dead;
+}
+
 }  // namespace atomplan::planner

@@ -9,8 +9,9 @@
 // taken as met, which only keeps more pairs reachable.
 //
 // Used to drop partial states that no reachable state satisfies (the goal
-// perimeter's regression, for one: a hand that holds two objects), and
-// operators that no reachable state can apply (GroundedTask::ground).
+// perimeter's regression, for one: a hand that holds two objects),
+// operators that no reachable state can apply, and operators that lead only
+// to dead ends (GroundedTask::ground).
 #pragma once
 
 #include <cstdint>
@@ -51,6 +52,20 @@ class FactMutexes {
   }
   // The number of unordered pairs of distinct reachable facts that are mutex.
   std::size_t count() const;
+
+  // Facts that no plan can pass through (the backward use of h^2, as in
+  // Alcazar & Torralba's h^2 preprocessing, ICAPS 2015): a reachable state
+  // that holds f holds no fact mutex with f, so when the delete relaxation,
+  // started from every fact not mutex with f at once, reaches not all of
+  // `goal`, no state holding f is on the way to the goal (parking: a car
+  // moved behind itself is never clear again). Facts true in `initial` are
+  // not tested. A test adds back the facts mutex with f that achievers reach
+  // and stops once the goal is in; `max_work` bounds the precondition tests
+  // of them all (facts not tested by then are not reported), and so does
+  // `stop`. Empty when no mutexes are known.
+  std::vector<std::uint32_t> dead_ends(const GroundedTask& g, const std::vector<std::uint32_t>& goal,
+                                       const std::uint64_t* initial, std::size_t max_work,
+                                       const StopFlag* stop = nullptr) const;
 
  private:
   std::size_t words_ = 0, facts_ = 0;

@@ -171,6 +171,8 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   ObjectSymmetries symmetries;
   if (grounded) {
     result.operators = grounded->operators().size();
+    result.inapplicable_operators = grounded->pruned_operators();
+    result.dead_end_operators = grounded->dead_end_operators();
     result.facts = grounded->num_facts();
     if (request.symmetry) {
       symmetries = ObjectSymmetries::find(task, *grounded, true, &stop);

@@ -98,6 +98,9 @@ struct PlanResult {
   SearchStatistics statistics;
   double grounding_seconds = 0;  // grounding and symmetry detection
   std::size_t operators = 0, facts = 0;        // grounded engine: the grounded task's size
+  // Grounded engine: operators the grounding dropped as never applicable, and
+  // as leading only to dead ends (GroundedTask::pruned_operators, dead_end_operators).
+  std::size_t inapplicable_operators = 0, dead_end_operators = 0;
   std::vector<std::size_t> interchangeable;    // sizes of the classes of interchangeable objects
   std::size_t found_length = 0;  // the search's plan, before shortening and polishing
 
