@@ -18,6 +18,7 @@ add_executable(atomplan_tests
   adl_test.cc
   plan_neighbourhood_test.cc
   pruning_test.cc
+  symmetry_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 

@@ -39,9 +39,13 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
   if (g.has_conditional_effects()) return sym;  // the checks below read unconditional effects alone
   const AtomSpace& kb = *task.kb;
 
-  // Candidates: nodes of facts that the goal and the actions do not name.
+  // Candidates: nodes of facts that the actions do not name, nor the goal
+  // unless it is a set of facts (that must hold, or must not): then the
+  // goal's facts about a candidate join its signature, so that a class's
+  // members are wanted alike (gripper's balls, all wanted in room b).
   absl::flat_hash_set<Handle> named;
-  nodes_of(kb, task.goal_atom, named);
+  const bool goal_facts = g.goal_is_ground() && g.goal_reachable();
+  if (!goal_facts) nodes_of(kb, task.goal_atom, named);
   for (const Action& a : task.actions) nodes_of(kb, a.query, named);
   // Kinds (the targets of InheritanceLinks: "object", a PDDL type) are not
   // objects: they relate every member of a class.
@@ -50,7 +54,14 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
   }
   std::vector<Handle> facts = task.static_facts;
   for (std::uint32_t f = 0; f < g.num_facts(); ++f) facts.push_back(g.fact(f));
+  // A fact about two candidates entangles them (a class's signatures are
+  // facts about one member). Rather than give up both, as few as can be are
+  // taken as fixed objects (a greedy vertex cover of the entanglement
+  // graph: the candidate in most pairs first), and the others stay
+  // candidates: childsnack's trays are fixed, and its sandwiches, each on
+  // one of the trays, become a class.
   absl::flat_hash_set<Handle> candidates, entangled;
+  absl::flat_hash_map<Handle, absl::flat_hash_set<Handle>> partners;
   for (Handle f : facts) {
     absl::flat_hash_set<Handle> ns;
     nodes_of(kb, f, ns);
@@ -59,7 +70,25 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
       if (!named.contains(n)) here.push_back(n);
     }
     for (Handle n : here) candidates.insert(n);
-    if (here.size() > 1) entangled.insert(here.begin(), here.end());
+    for (Handle a : here) {
+      for (Handle b : here) {
+        if (a != b) partners[a].insert(b);
+      }
+    }
+  }
+  if (stop_requested(stop)) return ObjectSymmetries{};
+  {
+    std::vector<std::pair<std::size_t, Handle>> by_degree;
+    for (const auto& [n, ps] : partners) by_degree.emplace_back(ps.size(), n);
+    std::sort(by_degree.begin(), by_degree.end(), [](const auto& x, const auto& y) {
+      return x.first != y.first ? x.first > y.first : x.second < y.second;
+    });
+    // Degrees fall as partners are fixed; a candidate whose partners are all
+    // fixed by its turn stays free.
+    for (const auto& [degree, n] : by_degree) {
+      const auto& ps = partners[n];
+      if (std::any_of(ps.begin(), ps.end(), [&](Handle p) { return !entangled.contains(p); })) entangled.insert(n);
+    }
   }
   // Group by static signature: each static fact adds its template to the
   // signature of every candidate it holds (one pass over the facts).
@@ -74,6 +103,19 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
       nodes_of(kb, f, ns);
       for (Handle n : ns) {
         if (candidates.contains(n) && !entangled.contains(n)) static_sig[n].push_back(template_of(kb, f, n));
+      }
+    }
+  }
+  if (goal_facts) {
+    absl::flat_hash_set<Handle> ns;
+    for (const auto* list : {&g.goal_facts(), &g.goal_negative_facts()}) {
+      const std::string kind = list == &g.goal_facts() ? "goal " : "goal not ";
+      for (std::uint32_t f : *list) {
+        ns.clear();
+        nodes_of(kb, g.fact(f), ns);
+        for (Handle n : ns) {
+          if (candidates.contains(n) && !entangled.contains(n)) static_sig[n].push_back(kind + template_of(kb, g.fact(f), n));
+        }
       }
     }
   }

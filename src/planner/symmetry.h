@@ -1,10 +1,13 @@
 // Object symmetries: interchangeable objects, found in the task's atoms, and
 // the canonical form of a state under them.
 //
-// Two objects are interchangeable when neither occurs in the goal or in any
-// action, no fact relates either to another candidate, and their static
-// facts are the same up to renaming (e.g. the empty bins of the paper's
-// task). Each class of interchangeable objects acts as a full symmetric
+// Two objects are interchangeable when neither occurs in any action, the
+// goal wants them alike (a goal that is a set of facts: the same facts up to
+// renaming; another goal: neither occurs in it), no fact relates either to
+// another candidate, and their static facts are the same up to renaming
+// (e.g. the empty bins of the paper's task, gripper's balls). Where facts
+// relate candidates (a sandwich on a tray), a greedy vertex cover of those
+// pairs is kept fixed, so that the others stay candidates. Each class of interchangeable objects acts as a full symmetric
 // group. canonicalize() writes a key: the state's facts about no class
 // member, then per class the multiset of its members' signatures (which of
 // the class's fact templates hold of each), sorted. Two states have the same
