@@ -83,6 +83,7 @@ add_library(atomplan_core SHARED
   src/planner/search/hill_climbing.cc
   src/planner/search/anytime.cc
   src/planner/search/plan_neighbourhood.cc
+  src/planner/search/portfolio.cc
   src/planner/search_factory.cc
   src/planner/plan_shortening.cc
   src/planner/landmarks.cc

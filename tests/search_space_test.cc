@@ -248,6 +248,47 @@ TEST(ToyModel, TypeBasedExplorationLeavesAMisleadingRegion) {
   EXPECT_LT(run(true), 100);
 }
 
+TEST(ToyModel, APortfolioSolvesWhatItsQuickestMemberSolves) {
+  // The misleading chain of the test above: greedy search alone expands the
+  // whole chain, with a type-based list it gets out within 100 expansions.
+  // Side by side, a step each in turn, the portfolio ends when the second
+  // does: at most twice its steps, its plan, the members' counts summed.
+  constexpr int kChain = 3000;
+  std::vector<std::pair<int, int>> edges{{0, 1}, {0, kChain + 1}, {kChain + 1, kChain + 2}};
+  for (int n = 1; n < kChain; ++n) edges.emplace_back(n, n + 1);
+  std::vector<int> h(kChain + 3, 1);
+  h[0] = 10;
+  h[kChain + 1] = 5;
+  h[kChain + 2] = 0;
+  auto greedy = [&](bool types) {
+    auto s = std::make_unique<BestFirstSearch>(no_task(),
+                                               std::make_unique<Graph>(kChain + 3, edges, std::vector<int>{kChain + 2}),
+                                               SearchLimits{}, Kind::kGreedy, std::make_unique<Table>(h, false));
+    s->set_type_based(types);
+    return s;
+  };
+  std::vector<std::unique_ptr<SearchAlgorithm>> members;
+  members.push_back(greedy(false));
+  members.push_back(greedy(true));
+  PortfolioSearch both(no_task(), {}, std::move(members));
+  ASSERT_EQ(both.run(), SearchStatus::kSolved);
+  EXPECT_EQ(both.winner(), 1);
+  EXPECT_EQ(Graph(kChain + 3, edges, {kChain + 2}).walk(both.plan()), (std::vector<int>{0, kChain + 1, kChain + 2}));
+  EXPECT_LT(both.statistics().expanded, 200);
+  EXPECT_GT(both.statistics().expanded, 2);  // both members' expansions
+  // A member that proves there is no plan ends it: no road to the goal,
+  // both members run dry, and the first to do so (the first to step) answers.
+  std::vector<std::unique_ptr<SearchAlgorithm>> dry;
+  for (int k = 0; k < 2; ++k) {
+    dry.push_back(std::make_unique<BestFirstSearch>(
+        no_task(), std::make_unique<Graph>(3, std::vector<std::pair<int, int>>{{0, 1}}, std::vector<int>{2}),
+        SearchLimits{}, Kind::kGreedy, std::make_unique<Table>(std::vector<int>{2, 1, 0}, false)));
+  }
+  PortfolioSearch none(no_task(), {}, std::move(dry));
+  EXPECT_EQ(none.run(), SearchStatus::kUnsolvable);
+  EXPECT_EQ(none.winner(), 0);
+}
+
 TEST(ToyModel, HillClimbingClimbsAndFallsBackWhenStuck) {
   // A ladder 0 -> 1 -> 2 -> 3 (goal), h falling by one a rung, helpful edges
   // along it: three phases, one step each, no fallback.

@@ -50,10 +50,14 @@ class LandmarkCount : public Heuristic {
   int compute_for(std::uint32_t id, const std::uint64_t* bits) override;
   void set_stop(const StopFlag* stop) override { stop_ = stop; }
   std::size_t size() const { return graph_.facts.size(); }
+  // The landmarks are found from the first state the heuristic sees, or
+  // from `init` here, once: a copy made before any state is evaluated shares
+  // none of its states and needs no search of its own (searches side by
+  // side, the goal agenda).
+  void prepare(const std::uint64_t* init);
+  const LandmarkGraph& graph() const { return graph_; }
 
  private:
-  // The landmarks are found from the first state the heuristic sees.
-  void prepare(const std::uint64_t* init);
   int count(const std::uint64_t* accepted, const std::uint64_t* bits);
   std::uint64_t* accepted(std::uint32_t id);
   bool holds(const std::uint64_t* bits, std::uint32_t fact) const { return (bits[fact / 64] >> (fact % 64)) & 1U; }

@@ -20,6 +20,7 @@
 #include "planner/search/hill_climbing.h"
 #include "planner/search/packed_states.h"
 #include "planner/search/paper.h"
+#include "planner/search/portfolio.h"
 #include "planner/search/search_algorithm.h"
 #include "planner/search/state_registry.h"
 #include "planner/search/state_space.h"

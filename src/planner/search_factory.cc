@@ -7,6 +7,7 @@
 #include "planner/heuristics.h"
 #include "planner/landmarks.h"
 #include "planner/search/plan_neighbourhood.h"
+#include "planner/search/portfolio.h"
 
 namespace atomplan::planner {
 
@@ -81,26 +82,47 @@ Result<std::unique_ptr<HillClimbing>> make_climbing(const SearchSpec& spec, cons
   GroundedTask* g = c.grounded;
   auto hs = heuristics_of(spec, c);
   if (!hs) return hs.error();
-  auto again = heuristics_of(spec, c);  // the fallback's own copy
-  if (!again) return again.error();
   using Kind = BestFirstSearch::Kind;
-  auto fallback =
-      std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, Kind::kGreedy, std::move(again.value()[0]));
-  fallback->set_cost_type(resolve(spec.cost, c));
-  // The complete search runs where the climb got stuck, where h_FF misleads
-  // (nomystery's fuel): the type-based list keeps it exploring elsewhere too.
-  fallback->set_type_based(spec.types.value_or(true));
   const bool landmarks = g != nullptr && g->goal_is_ground();
+  // The landmarks, found once, for the agenda and each greedy search.
+  std::unique_ptr<LandmarkCount> found;
+  const std::vector<std::uint64_t> init = g != nullptr ? g->pack(c.task.initial) : std::vector<std::uint64_t>{};
   if (landmarks) {
-    auto lmcount = std::move(make_heuristic("lmcount", *g, resolve(spec.cost, c)).value());
-    lmcount->set_stop(c.limits.stop);
-    fallback->add_heuristic(std::move(lmcount));
+    found = std::make_unique<LandmarkCount>(*g, resolve(spec.cost, c));
+    found->set_stop(c.limits.stop);
+    found->prepare(init.data());
+  }
+  // A greedy search with h and landmarks, from the start, with its own copies.
+  auto greedy = [&](bool types) -> Result<std::unique_ptr<SearchAlgorithm>> {
+    auto again = heuristics_of(spec, c);
+    if (!again) return again.error();
+    auto s = std::make_unique<BestFirstSearch>(c.task, space_of(c), c.limits, Kind::kGreedy, std::move(again.value()[0]));
+    s->set_cost_type(resolve(spec.cost, c));
+    s->set_type_based(types);
+    if (landmarks) s->add_heuristic(std::make_unique<LandmarkCount>(*found));
+    return std::unique_ptr<SearchAlgorithm>(std::move(s));
+  };
+  // The complete search runs where the climb got stuck. A type-based list
+  // keeps it exploring elsewhere too, which rescues it where h_FF misleads
+  // (nomystery's fuel) and ruins it where dead ends abound that h_FF cannot
+  // see (childsnack's gluten-free bread spent on others): unless types= says
+  // which, both run side by side (PortfolioSearch), the first plan wins.
+  std::unique_ptr<SearchAlgorithm> fallback;
+  if (spec.types) {
+    auto one = greedy(*spec.types);
+    if (!one) return one.error();
+    fallback = std::move(one.value());
+  } else {
+    std::vector<std::unique_ptr<SearchAlgorithm>> members;
+    for (bool types : {false, true}) {
+      auto one = greedy(types);
+      if (!one) return one.error();
+      members.push_back(std::move(one.value()));
+    }
+    fallback = std::make_unique<PortfolioSearch>(c.task, c.limits, std::move(members));
   }
   auto ehc = std::make_unique<HillClimbing>(c.task, space_of(c), c.limits, std::move(hs.value()[0]), std::move(fallback));
-  if (landmarks) {
-    const std::vector<std::uint64_t> init = g->pack(c.task.initial);
-    ehc->set_agenda(landmark_agenda(*g, LandmarkGraph::find(*g, init.data(), c.limits.stop), init.data()));
-  }
+  if (landmarks) ehc->set_agenda(landmark_agenda(*g, found->graph(), init.data()));
   return ehc;
 }
 
@@ -145,7 +167,7 @@ const std::vector<SearchInfo>& search_registry() {
        false, false, false,
        [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, Kind::kGreedy); }},
       {"ehc", "ehc(H())",
-       "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back to gbfs(H(), lmcount(), types=on) when it gets stuck",
+       "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn (FF), with the landmarks that must be reached before an entry's goals, falling back, when it gets stuck, to gbfs(H(), lmcount()) with and without types=on side by side (or as types= says)",
        true, false, false, false, make_ehc},
       {"anytime", "anytime(H())",
        "a first plan by ehc(H()), then cheaper plans until the time limit: each plan found improved in its neighbourhood graph (grounded engine), then weighted A* (w = 5, 3, 2, 1; g the plan's cost, H with cost=plusone)", true,
@@ -283,7 +305,7 @@ std::string search_help() {
   s += "\nOptions, after the heuristics, e.g. gbfs(hff(), lmcount(), types=on, cost=one):";
   s += "\n  cost=normal|one|plusone: what a step counts for the search and its heuristics (LAMA's cost types)";
   s += "\n  types=on|off: gbfs, ehc, anytime: a type-based open list (by h and g, drawn at random: Xie, Muller & "
-       "Holte 2014) beside the heuristics' (default: on in ehc's and anytime's fallback, off in gbfs)";
+       "Holte 2014) beside the heuristics' (default: off in gbfs; ehc's and anytime's fallback runs with and without side by side)";
   s += "\nAliases (--alias):";
   for (const AliasInfo& a : search_aliases()) s += "\n  " + a.name + " = " + a.search + ": " + a.purpose;
   return s;
