@@ -29,7 +29,8 @@ domain_of() {
 echo "| domain | problem | solved | cost | seconds | FD solved | FD cost |"
 echo "|---|---|---|---|---|---|---|"
 ours=0; theirs=0; rows=0; bad=0
-while IFS=$'\t' read -r dom prob _ _ _ _ _ _ _ fd_solved _ fd_cost; do
+# (Tabs become '|' first: read would take a run of tabs, an empty field between, as one.)
+while IFS='|' read -r dom prob _ _ _ _ _ _ _ fd_solved _ fd_cost; do
   [ -n "$fd_solved" ] || continue
   rows=$((rows + 1))
   dir=$ipc/$dom
@@ -53,7 +54,7 @@ while IFS=$'\t' read -r dom prob _ _ _ _ _ _ _ fd_solved _ fd_cost; do
   [ "$fd_solved" = 1 ] && theirs=$((theirs + 1))
   printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$dom" "$prob" "$solved" "$cost" "$secs" \
     "$([ "$fd_solved" = 1 ] && echo yes || echo no)" "${fd_cost:--}"
-done < <(grep -v '^#' "$ref" | tail -n +2)
+done < <(grep -v '^#' "$ref" | tail -n +2 | tr '\t' '|')
 echo
 echo "Solved: atomplan $ours, Fast Downward's A* with LM-cut $theirs, of $rows (limit $limit s)."
 exit $bad
