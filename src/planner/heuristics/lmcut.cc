@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 
 #include <absl/container/flat_hash_map.h>
 
@@ -44,17 +45,17 @@ class LmCut : public Heuristic {
 
   int compute(const std::uint64_t* s) override {
     std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
-    return cut_rounds(s, 0, nullptr);
+    return cut_rounds_impl(s, 0, nullptr);
   }
 
   // A search's state: its landmarks are kept for its children.
   int compute_for(std::uint32_t id, const std::uint64_t* s) override {
     std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
-    if (!can_keep_) return cut_rounds(s, 0, nullptr);
-    Landmarks& out = kept_[id];
-    kept_bytes_ -= out.capacity() * sizeof(std::uint16_t);
-    out.clear();
-    return cut_rounds(s, 0, &out);
+    if (!can_keep_) return cut_rounds_impl(s, 0, nullptr);
+    record_.clear();
+    const int h = cut_rounds_impl(s, 0, &record_);
+    keep(id);
+    return h;
   }
 
   // Incremental LM-cut (Pommerening & Helmert, ICAPS 2013): every landmark
@@ -63,36 +64,37 @@ class LmCut : public Heuristic {
   // with those and their costs taken off their operators, and cuts only
   // what is left: a cost partitioning, admissible, and far fewer rounds.
   int compute_child(std::uint32_t parent, std::uint32_t op, std::uint32_t child, const std::uint64_t* s) override {
-    if (!can_keep_ || !kept_.contains(parent)) return compute_for(child, s);
-    Landmarks& out = kept_[child];  // inserted before the parent is looked up: no rehash after
-    kept_bytes_ -= out.capacity() * sizeof(std::uint16_t);
-    out.clear();
-    const Landmarks& in = kept_.find(parent)->second;
+    auto found = can_keep_ ? kept_.find(parent) : kept_.end();
+    if (found == kept_.end()) return compute_for(child, s);
+    const Ref from = found->second;
+    const std::uint16_t* in = at(from);
+    record_.clear();
     std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
     int h = 0;
-    for (std::size_t i = 0; i < in.size();) {
+    for (std::size_t i = 0; i < from.size;) {
       const int m = in[i];
       const std::size_t n = in[i + 1];
-      const std::uint16_t* ops = in.data() + i + 2;
+      const std::uint16_t* ops = in + i + 2;
       if (std::find(ops, ops + n, op) == ops + n) {
         h += m;
         for (std::size_t k = 0; k < n; ++k) cost_[ops[k]] -= m;
-        out.insert(out.end(), in.begin() + static_cast<std::ptrdiff_t>(i),
-                   in.begin() + static_cast<std::ptrdiff_t>(i + 2 + n));
+        record_.insert(record_.end(), in + i, in + i + 2 + n);
       }
       i += 2 + n;
     }
-    return cut_rounds(s, h, &out);
+    h = cut_rounds_impl(s, h, &record_);
+    keep(child);
+    return h;
   }
 
   void forget(std::uint32_t id) override {
     auto it = kept_.find(id);
     if (it == kept_.end()) return;
-    kept_bytes_ -= it->second.capacity() * sizeof(std::uint16_t);
+    release(it->second);
     kept_.erase(it);
   }
   std::size_t bytes() const override {
-    return kept_bytes_ + kept_.capacity() * (sizeof(std::pair<std::uint32_t, Landmarks>) + 1);
+    return block_bytes_ + kept_.capacity() * (sizeof(std::pair<std::uint32_t, Ref>) + 1);
   }
 
  private:
@@ -101,14 +103,67 @@ class LmCut : public Heuristic {
   // landmark's cost is at most its operators').
   using Landmarks = std::vector<std::uint16_t>;
 
-  // LM-cut's rounds from the costs in cost_ and h found so far; each cut is
-  // appended to `record` (when given), which counts in kept_bytes_.
-  int cut_rounds(const std::uint64_t* s, int h, Landmarks* record) {
-    const int result = cut_rounds_impl(s, h, record);
-    if (record != nullptr) kept_bytes_ += record->capacity() * sizeof(std::uint16_t);
-    return result;
+  // The kept records live in blocks of kBlock entries (a record is never
+  // split; a longer one gets a block of its own), and a block is freed when
+  // its last record is forgotten: a search's end frees a few thousand
+  // blocks, not a small vector a state (millions of them took rovers p14's
+  // A* 0.9 s past its time limit).
+  struct Ref {
+    std::uint32_t block, offset, size;
+  };
+  static constexpr std::size_t kBlock = std::size_t{1} << 16;
+  const std::uint16_t* at(const Ref& r) const { return r.size == 0 ? nullptr : blocks_[r.block].data.get() + r.offset; }
+  // record_ becomes state id's record (replacing the one it had).
+  void keep(std::uint32_t id) {
+    const Ref r = store(record_);
+    auto [it, fresh] = kept_.try_emplace(id, r);
+    if (!fresh) {
+      release(it->second);
+      it->second = r;
+    }
+  }
+  Ref store(const Landmarks& rec) {
+    if (rec.empty()) return Ref{0, 0, 0};
+    const auto n = static_cast<std::uint32_t>(rec.size());
+    if (!has_current_ || blocks_[current_].used + n > blocks_[current_].capacity) {
+      const std::size_t capacity = std::max<std::size_t>(kBlock, n);
+      std::uint32_t b;
+      if (!free_.empty()) {
+        b = free_.back();
+        free_.pop_back();
+      } else {
+        b = static_cast<std::uint32_t>(blocks_.size());
+        blocks_.emplace_back();
+      }
+      blocks_[b].data = std::make_unique<std::uint16_t[]>(capacity);
+      blocks_[b].capacity = static_cast<std::uint32_t>(capacity);
+      blocks_[b].used = 0;
+      blocks_[b].live = 0;
+      block_bytes_ += capacity * sizeof(std::uint16_t);
+      current_ = b;
+      has_current_ = true;
+    }
+    Block& blk = blocks_[current_];
+    std::copy(rec.begin(), rec.end(), blk.data.get() + blk.used);
+    const Ref r{current_, blk.used, n};
+    blk.used += n;
+    ++blk.live;
+    return r;
+  }
+  void release(const Ref& r) {
+    if (r.size == 0) return;
+    if (--blocks_[r.block].live == 0) free_block(r.block);
+  }
+  void free_block(std::uint32_t b) {
+    block_bytes_ -= std::size_t{blocks_[b].capacity} * sizeof(std::uint16_t);
+    blocks_[b].data.reset();
+    blocks_[b].capacity = blocks_[b].used = 0;
+    free_.push_back(b);
+    if (has_current_ && b == current_) has_current_ = false;
   }
 
+  // LM-cut's rounds from the costs in cost_ and h found so far; each cut is
+  // appended to `record` (when given).
   int cut_rounds_impl(const std::uint64_t* s, int h, Landmarks* record) {
     explore(s);
     // Each fact's list of the operators that chose it as their precondition:
@@ -323,8 +378,17 @@ class LmCut : public Heuristic {
   std::vector<std::uint32_t> chosen_head_, chosen_next_, chosen_prev_;  // operators by pcf_
   std::size_t cut_count_ = 0;  // cut_'s first cut_count_ entries are the last cut
   bool can_keep_ = false;  // whether operators fit in 16 bits
-  absl::flat_hash_map<std::uint32_t, Landmarks> kept_;  // per search state: its landmarks, until forgotten
-  std::size_t kept_bytes_ = 0;
+  absl::flat_hash_map<std::uint32_t, Ref> kept_;  // per search state: its landmarks, until forgotten
+  struct Block {
+    std::unique_ptr<std::uint16_t[]> data;
+    std::uint32_t capacity = 0, used = 0, live = 0;
+  };
+  std::vector<Block> blocks_;
+  std::vector<std::uint32_t> free_;  // indices of freed blocks
+  std::uint32_t current_ = 0;        // the block records go into, if has_current_
+  bool has_current_ = false;
+  std::size_t block_bytes_ = 0;
+  Landmarks record_;  // the record being made
   std::uint32_t stamp_ = 0;
   MonotoneQueue queue_;
 };
