@@ -222,6 +222,21 @@ TEST(ToyModel, GreedySearchTakesPreferredOperatorsFirstOnAPlateau) {
   EXPECT_EQ(run(false), 22);
 }
 
+// From 0 (h = 10): a chain of kLength states that all look close (h = 1)
+// and lead nowhere, and node kLength + 1 (h = 5), one step from the goal
+// kLength + 2.
+struct MisleadingChain {
+  static constexpr int kLength = 3000;
+  std::vector<std::pair<int, int>> edges{{0, 1}, {0, kLength + 1}, {kLength + 1, kLength + 2}};
+  std::vector<int> h = std::vector<int>(kLength + 3, 1);
+  MisleadingChain() {
+    for (int n = 1; n < kLength; ++n) edges.emplace_back(n, n + 1);
+    h[0] = 10;
+    h[kLength + 1] = 5;
+    h[kLength + 2] = 0;
+  }
+};
+
 TEST(ToyModel, TypeBasedExplorationLeavesAMisleadingRegion) {
   // From 0 (h = 10): a chain of 3,000 states that all look close (h = 1)
   // and lead nowhere, and node 3001 (h = 5), one step from the goal 3002.
@@ -229,13 +244,10 @@ TEST(ToyModel, TypeBasedExplorationLeavesAMisleadingRegion) {
   // beside, a type (h, g) is drawn at random every other time, and the
   // chain's states, each a type of its own (h 1, g k), leave the start's
   // type (h 10, g 1), where 3001 waits, a fair chance: it comes out soon.
-  constexpr int kChain = 3000;
-  std::vector<std::pair<int, int>> edges{{0, 1}, {0, kChain + 1}, {kChain + 1, kChain + 2}};
-  for (int n = 1; n < kChain; ++n) edges.emplace_back(n, n + 1);
-  std::vector<int> h(kChain + 3, 1);
-  h[0] = 10;
-  h[kChain + 1] = 5;
-  h[kChain + 2] = 0;
+  constexpr int kChain = MisleadingChain::kLength;
+  const MisleadingChain chain;
+  const auto& edges = chain.edges;
+  const auto& h = chain.h;
   auto run = [&](bool types) {
     BestFirstSearch s(no_task(), std::make_unique<Graph>(kChain + 3, edges, std::vector<int>{kChain + 2}), {},
                       Kind::kGreedy, std::make_unique<Table>(h, false));
@@ -253,13 +265,10 @@ TEST(ToyModel, APortfolioSolvesWhatItsQuickestMemberSolves) {
   // whole chain, with a type-based list it gets out within 100 expansions.
   // Side by side, a step each in turn, the portfolio ends when the second
   // does: at most twice its steps, its plan, the members' counts summed.
-  constexpr int kChain = 3000;
-  std::vector<std::pair<int, int>> edges{{0, 1}, {0, kChain + 1}, {kChain + 1, kChain + 2}};
-  for (int n = 1; n < kChain; ++n) edges.emplace_back(n, n + 1);
-  std::vector<int> h(kChain + 3, 1);
-  h[0] = 10;
-  h[kChain + 1] = 5;
-  h[kChain + 2] = 0;
+  constexpr int kChain = MisleadingChain::kLength;
+  const MisleadingChain chain;
+  const auto& edges = chain.edges;
+  const auto& h = chain.h;
   auto greedy = [&](bool types) {
     auto s = std::make_unique<BestFirstSearch>(no_task(),
                                                std::make_unique<Graph>(kChain + 3, edges, std::vector<int>{kChain + 2}),
