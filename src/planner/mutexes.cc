@@ -112,9 +112,15 @@ std::vector<std::uint32_t> FactMutexes::dead_ends(const GroundedTask& g, const s
     // The facts mutex with f (the others are in `have` already), added back
     // round by round as some achiever's preconditions are all in.
     missing.clear();
-    for (std::uint32_t q = 0; q < facts_; ++q) {
-      if (!test_bit(have.data(), q) && !achievers[q].empty()) missing.push_back(q);
+    for (std::size_t w = 0; w < words_; ++w) {
+      std::uint64_t out = ~have[w];
+      if (w + 1 == words_ && facts_ % 64 != 0) out &= (std::uint64_t{1} << (facts_ % 64)) - 1;
+      for_each_bit(&out, 1, [&](std::uint32_t b) {
+        const auto q = static_cast<std::uint32_t>(w * 64 + b);
+        if (!achievers[q].empty()) missing.push_back(q);
+      });
     }
+    work += words_ + missing.size();
     bool alive = false;
     for (bool changed = true; changed && !alive && work <= max_work;) {
       changed = false;
