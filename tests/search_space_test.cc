@@ -235,6 +235,14 @@ struct MisleadingChain {
     h[kLength + 1] = 5;
     h[kLength + 2] = 0;
   }
+  Graph graph() const { return Graph(kLength + 3, edges, {kLength + 2}); }
+  // Greedy search on it, with a type-based list or without.
+  std::unique_ptr<BestFirstSearch> greedy(bool types) const {
+    auto s = std::make_unique<BestFirstSearch>(no_task(), std::make_unique<Graph>(graph()), SearchLimits{}, Kind::kGreedy,
+                                               std::make_unique<Table>(h, false));
+    s->set_type_based(types);
+    return s;
+  }
 };
 
 TEST(ToyModel, TypeBasedExplorationLeavesAMisleadingRegion) {
@@ -244,19 +252,14 @@ TEST(ToyModel, TypeBasedExplorationLeavesAMisleadingRegion) {
   // beside, a type (h, g) is drawn at random every other time, and the
   // chain's states, each a type of its own (h 1, g k), leave the start's
   // type (h 10, g 1), where 3001 waits, a fair chance: it comes out soon.
-  constexpr int kChain = MisleadingChain::kLength;
   const MisleadingChain chain;
-  const auto& edges = chain.edges;
-  const auto& h = chain.h;
   auto run = [&](bool types) {
-    BestFirstSearch s(no_task(), std::make_unique<Graph>(kChain + 3, edges, std::vector<int>{kChain + 2}), {},
-                      Kind::kGreedy, std::make_unique<Table>(h, false));
-    s.set_type_based(types);
-    EXPECT_EQ(s.run(), SearchStatus::kSolved);
-    EXPECT_EQ(s.plan().size(), 2U);
-    return s.statistics().expanded;
+    auto s = chain.greedy(types);
+    EXPECT_EQ(s->run(), SearchStatus::kSolved);
+    EXPECT_EQ(s->plan().size(), 2U);
+    return s->statistics().expanded;
   };
-  EXPECT_GE(run(false), kChain);
+  EXPECT_GE(run(false), MisleadingChain::kLength);
   EXPECT_LT(run(true), 100);
 }
 
@@ -267,22 +270,13 @@ TEST(ToyModel, APortfolioSolvesWhatItsQuickestMemberSolves) {
   // does: at most twice its steps, its plan, the members' counts summed.
   constexpr int kChain = MisleadingChain::kLength;
   const MisleadingChain chain;
-  const auto& edges = chain.edges;
-  const auto& h = chain.h;
-  auto greedy = [&](bool types) {
-    auto s = std::make_unique<BestFirstSearch>(no_task(),
-                                               std::make_unique<Graph>(kChain + 3, edges, std::vector<int>{kChain + 2}),
-                                               SearchLimits{}, Kind::kGreedy, std::make_unique<Table>(h, false));
-    s->set_type_based(types);
-    return s;
-  };
   std::vector<std::unique_ptr<SearchAlgorithm>> members;
-  members.push_back(greedy(false));
-  members.push_back(greedy(true));
+  members.push_back(chain.greedy(false));
+  members.push_back(chain.greedy(true));
   PortfolioSearch both(no_task(), {}, std::move(members));
   ASSERT_EQ(both.run(), SearchStatus::kSolved);
   EXPECT_EQ(both.winner(), 1);
-  EXPECT_EQ(Graph(kChain + 3, edges, {kChain + 2}).walk(both.plan()), (std::vector<int>{0, kChain + 1, kChain + 2}));
+  EXPECT_EQ(chain.graph().walk(both.plan()), (std::vector<int>{0, kChain + 1, kChain + 2}));
   EXPECT_LT(both.statistics().expanded, 200);
   EXPECT_GT(both.statistics().expanded, 2);  // both members' expansions
   // A member that proves there is no plan ends it: no road to the goal,

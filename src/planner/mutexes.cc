@@ -102,8 +102,8 @@ std::vector<std::uint32_t> FactMutexes::dead_ends(const GroundedTask& g, const s
   std::vector<std::uint32_t> missing;
   std::size_t work = 0;
   for (std::uint32_t f = 0; f < facts_; ++f) {
-    if (!test_bit(row(f), f) || test_bit(initial, f)) continue;  // unreachable, or true at the start
     if ((f & 255) == 0 && stop_requested(stop)) break;
+    if (!test_bit(row(f), f) || test_bit(initial, f)) continue;  // unreachable, or true at the start
     std::copy(row(f), row(f) + words_, have.begin());
     auto goal_in = [&] {
       return std::all_of(goal.begin(), goal.end(), [&](std::uint32_t q) { return test_bit(have.data(), q); });
