@@ -53,6 +53,10 @@ expanded=$(json_number expanded)
 [ "$(json_number perimeter)" -gt 0 ] 2>/dev/null && passes=$((passes+1)) || { echo "FAIL plan-paper-json perimeter"; fails=$((fails+1)); }
 contains plan-paper-json "$tmp/out" '"engine":"grounded"'
 contains plan-paper-json "$tmp/out" '"length":10'
+# The operators the grounding dropped: the paper task's 10 stacks of an object on itself (h^2), no dead ends.
+contains plan-paper-json "$tmp/out" '"dropped_operators":{"dead_ends":0,"never_applicable":10}'
+check plan-paper-stats 0 "$bin" plan "$dom" "$paper"
+contains plan-paper-stats "$tmp/err" "100 operators (dropped: 10 never applicable, 0 leading to dead ends)"
 # A perimeter of a fixed depth: the goal regressed twice, 9 partial states once mutex pairs are left out.
 check plan-perimeter-2 0 "$bin" plan "$dom" "$paper" --perimeter 2
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan-perimeter-2 length"; fails=$((fails+1)); }
