@@ -56,6 +56,7 @@ add_library(atomplan_core SHARED
   src/atomese/writer.cc
   src/query/pattern.cc
   src/query/opencog_order.cc
+  src/query/opencog_start.cc
   src/query/alpha.cc
   src/query/matcher.cc
   src/query/executor.cc

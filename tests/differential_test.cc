@@ -32,17 +32,10 @@ fs::path corpus_dir() { return fs::path(ATOMPLAN_SHARED_DIR) / "opencog-differen
 // with their class named, and a listed case that comes to answer as OpenCog
 // fails until it is taken off the list.
 const std::map<std::string, std::string>& known_differences() {
-  static const char kDeleteDuring[] =
-      "a rewrite's DeleteLink acts while OpenCog searches (later groundings, in its search order, miss the atom)";
-  static const char kAlwaysGroup[] =
-      "which groundings an AlwaysLink must hold for together (OpenCog: those of one starting atom, e.g. a SetLink's "
-      "permutations)";
   static const char kAbsentSelf[] =
       "an AbsentLink whose own variable occurs nowhere else, in an unordered link (OpenCog gives no grounding)";
   static const char kAlways[] = "an AlwaysLink in a pattern of disconnected parts (OpenCog ignores it)";
   static const std::map<std::string, std::string> kDifferences = {
-      {"case-0012", kDeleteDuring}, {"case-0489", kDeleteDuring}, {"case-0352", kDeleteDuring},
-      {"case-0372", kAlwaysGroup},
       {"case-0134", kAbsentSelf}, {"extra-always-disconnected", kAlways},
   };
   return kDifferences;

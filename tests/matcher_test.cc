@@ -2,6 +2,7 @@
 
 #include "query/alpha.h"
 #include "query/matcher.h"
+#include "query/opencog_start.h"
 #include "test_util.h"
 
 namespace atomplan {
@@ -56,6 +57,147 @@ TEST(Matcher, DeleteLinkInRewriteRemovesTheGroundedAtom) {
       (Evaluation (Predicate "clear") (List (Variable "$x"))))))");
   EXPECT_EQ(kb.arity(left), 0u);
   EXPECT_TRUE(kb.space.find_node(types::kConceptNode, "A").valid());
+}
+
+// OpenCog judges an AlwaysLink per atom its search starts from
+// (query/opencog_start.h): the groundings found from one atom are kept only
+// if the AlwaysLink held for each of them.
+TEST(Matcher, AlwaysHoldsForEveryGroundingOfOneStartingAtom) {
+  Kb kb;
+  kb.load(R"(
+(Set (Concept "Tom") (Concept "Ann") (Concept "box"))
+(Evaluation (Predicate "pair") (List (Concept "Tom") (Concept "Ann")))
+(Evaluation (Predicate "pair") (List (Concept "Ann") (Concept "Tom")))
+(Evaluation (Predicate "left-of") (List (Concept "Tom") (Concept "Ann")))
+)");
+  // Both orders of the one SetLink come from one starting atom: one of them
+  // breaks the AlwaysLink, so neither is kept.
+  Handle from_set = kb.atom(R"((cog-execute! (Get
+      (VariableList (TypedVariable (Variable "$z") (Type "ConceptNode")) (TypedVariable (Variable "$c") (Type "ConceptNode")))
+      (And (Set (Variable "$z") (Variable "$c") (Concept "box"))
+           (Always (Evaluation (Predicate "left-of") (List (Variable "$z") (Variable "$c"))))))))");
+  EXPECT_EQ(kb.arity(from_set), 0u) << kb.str(from_set);
+  // Two EvaluationLinks are two starting atoms: the one the AlwaysLink holds for stays.
+  Handle from_pairs = kb.atom(R"((cog-execute! (Get
+      (VariableList (TypedVariable (Variable "$z") (Type "ConceptNode")) (TypedVariable (Variable "$c") (Type "ConceptNode")))
+      (And (Evaluation (Predicate "pair") (List (Variable "$z") (Variable "$c")))
+           (Always (Evaluation (Predicate "left-of") (List (Variable "$z") (Variable "$c"))))))))");
+  EXPECT_EQ(from_pairs, kb.atom(R"((Set (List (Concept "Tom") (Concept "Ann"))))")) << kb.str(from_pairs);
+}
+
+// A ChoiceLink makes each alternative a start of its own; the starting atom
+// of a grounding is the one its alternative was found at.
+TEST(Matcher, AlwaysWithAChoiceIsJudgedPerAlternativesStartingAtom) {
+  Kb kb;
+  kb.load(R"(
+(Inheritance (Concept "D") (Concept "block"))
+(Inheritance (Concept "tray") (Concept "block"))
+(Inheritance (Concept "Joe") (Concept "block"))
+(Evaluation (Predicate "owns") (List (Concept "D") (Concept "Joe")))
+(Evaluation (Predicate "owns") (List (Concept "tray") (Concept "Joe")))
+(Evaluation (Predicate "owns") (List (Concept "tray") (Concept "cup")))
+)");
+  // From (List tray Joe) the search finds b = Joe and b = cup, and cup is no
+  // block; from (List D Joe) only b = Joe.
+  Handle r = kb.atom(R"((cog-execute! (Get (VariableList (Variable "$b") (Variable "$y"))
+      (And (Choice (Set (Variable "$y") (Concept "Joe") (Variable "$b"))
+                   (Evaluation (Predicate "owns") (List (Variable "$y") (Concept "Joe"))))
+           (Evaluation (Predicate "owns") (List (Variable "$y") (Variable "$b")))
+           (Always (Inheritance (Variable "$b") (Concept "block")))))))");
+  EXPECT_EQ(r, kb.atom(R"((Set (List (Concept "Joe") (Concept "D"))))")) << kb.str(r);
+}
+
+// The start is the constant with the fewest incoming links, in the link that
+// holds it directly.
+TEST(Matcher, OpenCogsSearchStartsAtTheThinnestConstant) {
+  Kb kb;
+  kb.load(R"(
+(Evaluation (Predicate "on") (List (Concept "A") (Concept "rare")))
+(Evaluation (Predicate "on") (List (Concept "A") (Concept "B")))
+(Evaluation (Predicate "on") (List (Concept "B") (Concept "C")))
+)");
+  Handle body = kb.atom(R"((Evaluation (Predicate "on") (List (Variable "$x") (Concept "rare"))))");
+  Result<query::Pattern> p = query::Pattern::compile(kb.space, Handle(), body);
+  ASSERT_TRUE(p.ok()) << p.error().to_string();
+  std::optional<query::SearchStart> start = query::opencog_search_start(kb.space, p.value(), body);
+  ASSERT_TRUE(start.has_value());
+  ASSERT_EQ(start->choices.size(), 1u);
+  EXPECT_EQ(kb.str(start->choices[0].term), R"((ListLink (VariableNode "$x") (ConceptNode "rare")))");
+  // With no constant at all there is no start (OpenCog scans a type).
+  Handle open = kb.atom(R"((Evaluation (Variable "$p") (Variable "$x")))");
+  Result<query::Pattern> q = query::Pattern::compile(kb.space, Handle(), open);
+  ASSERT_TRUE(q.ok());
+  EXPECT_FALSE(query::opencog_search_start(kb.space, q.value(), open).has_value());
+}
+
+// OpenCog runs a rewrite as soon as it finds its grounding, and its search
+// goes on in the changed space: a grounding it meets later no longer finds
+// what an earlier DeleteLink removed, except the atom its search is exploring
+// from and the groundings of one-variable clauses it remembers.
+constexpr const char* kDeleteRewrite = R"((List (List (Variable "$x") (Variable "$y"))
+                                               (Delete (Evaluation (Predicate "pair") (Set (Variable "$x") (Variable "$y"))))))";
+
+TEST(Matcher, DeleteInARewriteKeepsTheAtomTheSearchExploresFrom) {
+  Kb kb;
+  kb.load(R"(
+(Member (Concept "a") (Concept "kit"))
+(Member (Concept "b") (Concept "kit"))
+(Evaluation (Predicate "pair") (Set (Concept "a") (Concept "b")))
+)");
+  // "pair" is the thinnest constant: both groundings come from the one pair,
+  // which the search holds while the first rewrite deletes it.
+  Handle r = kb.atom(std::string(R"((cog-execute! (Bind (VariableList (Variable "$x") (Variable "$y"))
+      (And (Member (Variable "$x") (Concept "kit")) (Member (Variable "$y") (Concept "kit"))
+           (Evaluation (Predicate "pair") (Set (Variable "$x") (Variable "$y"))))
+      )") + kDeleteRewrite + "))");
+  EXPECT_EQ(kb.arity(r), 2u) << kb.str(r);
+}
+
+TEST(Matcher, DeleteInARewriteHidesTheAtomFromLaterNeighbourhoods) {
+  Kb kb;
+  kb.load(R"(
+(Member (Concept "a") (Concept "kit"))
+(Member (Concept "b") (Concept "kit"))
+(Evaluation (Predicate "pair") (Set (Concept "a") (Concept "b")))
+(Evaluation (Predicate "pair") (Set (Concept "c") (Concept "d")))
+(Evaluation (Predicate "pair") (Set (Concept "e") (Concept "f")))
+(Evaluation (Predicate "pair") (Set (Concept "g") (Concept "h")))
+)");
+  // Now "kit" is the thinnest: the search starts at (Member a kit), whose
+  // grounding deletes the pair, so the one from (Member b kit) is not found.
+  Handle r = kb.atom(std::string(R"((cog-execute! (Bind (VariableList (Variable "$x") (Variable "$y"))
+      (And (Member (Variable "$x") (Concept "kit"))
+           (Evaluation (Predicate "pair") (Set (Variable "$x") (Variable "$y"))))
+      )") + kDeleteRewrite + "))");
+  EXPECT_EQ(r, kb.atom(R"((Set (List (List (Concept "a") (Concept "b")))))")) << kb.str(r);
+}
+
+TEST(Matcher, DeleteInARewriteSparesAOneVariableClauseTheSearchRemembers) {
+  Kb kb;
+  kb.load(R"(
+(Member (Concept "a") (Concept "kit"))
+(Member (Concept "b") (Concept "kit"))
+(Evaluation (Predicate "uses") (List (Concept "a") (Concept "h")))
+(Evaluation (Predicate "uses") (List (Concept "b") (Concept "h")))
+(Evaluation (Predicate "uses") (List (Concept "z1") (Concept "z2")))
+(Evaluation (Predicate "uses") (List (Concept "z2") (Concept "z3")))
+(Inheritance (Concept "h") (Concept "hub"))
+(Inheritance (Concept "z1") (Concept "hub"))
+(Inheritance (Concept "z2") (Concept "hub"))
+(Inheritance (Concept "z3") (Concept "hub"))
+)");
+  // Both groundings need (Inheritance h hub), which the first deletes; the
+  // second is found all the same: the clause of $y alone was grounded for h
+  // already, and OpenCog does not look again.
+  Handle r = kb.atom(R"((cog-execute! (Bind (VariableList (Variable "$x") (Variable "$y"))
+      (And (Member (Variable "$x") (Concept "kit"))
+           (Evaluation (Predicate "uses") (List (Variable "$x") (Variable "$y")))
+           (Inheritance (Variable "$y") (Concept "hub")))
+      (List (Variable "$x") (Delete (Inheritance (Variable "$y") (Concept "hub")))))))");
+  EXPECT_EQ(r, kb.atom(R"((Set (List (Concept "a")) (List (Concept "b"))))")) << kb.str(r);
+  EXPECT_FALSE(kb.space.find_link(types::kInheritanceLink, {kb.space.find_node(types::kConceptNode, "h"),
+                                                            kb.space.find_node(types::kConceptNode, "hub")})
+                   .valid());
 }
 
 // OpenCog's canonical order of undeclared variables (query/opencog_order.h):

@@ -176,4 +176,24 @@ class AtomSpace : public AtomView {
   absl::flat_hash_map<Handle, std::vector<std::pair<Handle, Value>>> values_;
 };
 
+// A space seen with some atoms more, which the space may no longer hold (what
+// OpenCog's search still holds of atoms a rewrite deletes while it explores:
+// the atom it started from, the clause groundings it remembers).
+class HeldAtomView : public AtomView {
+ public:
+  HeldAtomView(const AtomSpace& space, Handle held, const absl::flat_hash_set<Handle>* also = nullptr)
+      : AtomView(space.shared_table_ptr()), space_(space), held_(held), also_(also) {}
+  const AtomSpace& space() const { return space_; }
+
+ protected:
+  bool contains_slow(Handle h) const override {
+    return h == held_ || space_.contains(h) || (also_ != nullptr && also_->contains(h));
+  }
+
+ private:
+  const AtomSpace& space_;
+  Handle held_;
+  const absl::flat_hash_set<Handle>* also_;
+};
+
 }  // namespace atomplan::atomspace

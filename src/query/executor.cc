@@ -1,12 +1,14 @@
 #include "query/executor.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/flat_hash_set.h>
 #include <absl/container/inlined_vector.h>
 
 #include "atomese/writer.h"
+#include "query/opencog_start.h"
 
 namespace atomplan::query {
 namespace {
@@ -103,38 +105,95 @@ bool only_absent_variables(const Pattern& p) {
                      [](const Check& c) { return c.kind == Check::Kind::kAbsent && !c.vars.empty(); });
 }
 
-// Drops the groundings of groups in which an AlwaysLink failed; a group is
-// the set of groundings that agree on the variables of `key_terms`.
-std::vector<Grounding> apply_always(const AtomView& v, const Pattern& p, std::vector<Grounding> gs,
-                                    const std::vector<Handle>& key_terms) {
+// Drops the groundings of neighbourhoods in which an AlwaysLink failed. A
+// neighbourhood is what OpenCog's search explores from one atom at its start
+// (query/opencog_start.h); a grounding it reaches from several (through the
+// alternatives of a ChoiceLink) is kept if one of them held. Without a
+// constant to start from, OpenCog scans a type and each grounding is judged
+// on its own.
+std::vector<Grounding> apply_always(const AtomView& v, const Pattern& p, std::vector<Grounding> gs, Handle body) {
   if (!p.has_always()) return gs;
-  std::vector<std::size_t> key_vars;
-  for (std::size_t i = 0; i < p.variables().size(); ++i) {
-    bool used = key_terms.empty();
-    std::vector<Handle> stack(key_terms.begin(), key_terms.end());
-    while (!used && !stack.empty()) {
-      Handle h = stack.back();
-      stack.pop_back();
-      if (h == p.variables()[i].atom) used = true;
-      for (Handle o : v.outgoing(h)) stack.push_back(o);
-    }
-    if (used) key_vars.push_back(i);
+  std::optional<SearchStart> start = opencog_search_start(v, p, body);
+  if (!start) {
+    std::erase_if(gs, [](const Grounding& g) { return !g.always_ok; });
+    return gs;
   }
-  auto key_of = [&](const Grounding& g) {
-    std::vector<Handle> k;
-    for (std::size_t i : key_vars) k.push_back(g.values[i]);
-    return k;
-  };
-  absl::flat_hash_map<std::vector<Handle>, bool> group_ok;
-  for (const Grounding& g : gs) {
-    auto [it, inserted] = group_ok.try_emplace(key_of(g), true);
-    it->second = it->second && g.always_ok;
+  std::vector<std::vector<std::pair<int, Handle>>> where(gs.size());
+  absl::flat_hash_map<std::pair<int, Handle>, bool> ok;
+  for (std::size_t i = 0; i < gs.size(); ++i) {
+    where[i] = neighbourhoods(v, p, *start, gs[i]);
+    for (const auto& n : where[i]) {
+      auto [it, inserted] = ok.try_emplace(n, true);
+      it->second = it->second && gs[i].always_ok;
+    }
   }
   std::vector<Grounding> kept;
-  for (Grounding& g : gs) {
-    if (group_ok[key_of(g)]) kept.push_back(std::move(g));
+  for (std::size_t i = 0; i < gs.size(); ++i) {
+    const bool keep = where[i].empty() ? gs[i].always_ok
+                                       : std::any_of(where[i].begin(), where[i].end(), [&](const auto& n) { return ok[n]; });
+    if (keep) kept.push_back(std::move(gs[i]));
   }
   return kept;
+}
+
+// Does `h` hold a DeleteLink that instantiating it would run?
+bool deletes(const AtomView& v, Handle h, bool quoted = false) {
+  const Type t = v.type(h);
+  if (t == types::kDeleteLink && !quoted) return true;
+  if (t == types::kQuoteLink) quoted = true;
+  if (t == types::kUnquoteLink) quoted = false;
+  return std::any_of(v.outgoing(h).begin(), v.outgoing(h).end(), [&](Handle o) { return deletes(v, o, quoted); });
+}
+
+// The groundings in the order OpenCog's search meets them, each with the atom
+// its neighbourhood starts from (undefined where there is no start): the
+// neighbourhoods in turn (a ChoiceLink's alternatives in order, the atoms of
+// each in the order they were made, as OpenCog's incoming sets give them),
+// and within one the matcher's order.
+std::vector<std::pair<std::size_t, Handle>> in_search_order(const AtomView& v, const Pattern& p,
+                                                            const std::vector<Grounding>& gs, Handle body) {
+  std::optional<SearchStart> start = opencog_search_start(v, p, body);
+  struct Keyed {
+    int choice;
+    Handle atom;
+    std::size_t index;
+  };
+  std::vector<Keyed> keyed;
+  for (std::size_t i = 0; i < gs.size(); ++i) {
+    std::vector<std::pair<int, Handle>> ns;
+    if (start) ns = neighbourhoods(v, p, *start, gs[i]);
+    keyed.push_back(ns.empty() ? Keyed{std::numeric_limits<int>::max(), Handle(), i} : Keyed{ns[0].first, ns[0].second, i});
+  }
+  std::stable_sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return a.choice != b.choice ? a.choice < b.choice : a.atom.id < b.atom.id;
+  });
+  std::vector<std::pair<std::size_t, Handle>> out;
+  for (const Keyed& k : keyed) out.emplace_back(k.index, k.atom);
+  return out;
+}
+
+// Does grounding `g` still hold in `space`, where a rewrite run for an
+// earlier grounding may have deleted what it needs? OpenCog's search still
+// holds `held`, the atom it is exploring from, and the groundings it
+// remembers (`remembered`).
+bool still_holds(const AtomSpace& space, const Pattern& p, const Grounding& g, Handle held,
+                 const absl::flat_hash_set<Handle>& remembered) {
+  if (p.has_globs()) return true;
+  atomspace::HeldAtomView view(space, held, &remembered);
+  Matcher m(p);
+  return m.satisfiable(view, g.values);
+}
+
+// OpenCog remembers, for the whole search, how a clause of one variable was
+// grounded for a value of it, and does not look again: what the clauses of
+// one variable are in `space` under `g` is added to `remembered`.
+void remember_clauses(const AtomSpace& space, const Pattern& p, const Grounding& g,
+                      absl::flat_hash_set<Handle>& remembered) {
+  for (const Clause& cl : p.clauses()) {
+    if (cl.vars.size() != 1 || cl.alternatives.size() != 1) continue;
+    Handle a = grounded_atom(space, p, g, p.terms()[static_cast<std::size_t>(cl.term)].atom);
+    if (a) remembered.insert(a);
+  }
 }
 
 Result<Value> execute_put(AtomSpace& space, Handle put) {
@@ -245,10 +304,14 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   const std::size_t n = pat->variables().size();
   std::size_t count = 0;
   const bool finds_nothing = t == types::kGetLink && only_absent_variables(pat.value());
-  if (pat->has_always() || pat->has_globs() || n == 0) {
+  // OpenCog runs a rewrite as soon as it finds the grounding: a DeleteLink in
+  // it acts on the search still going on.
+  const bool rewrite_deletes = std::any_of(parts->rewrites.begin(), parts->rewrites.end(),
+                                           [&](Handle rw) { return deletes(space, rw); });
+  if (pat->has_always() || pat->has_globs() || n == 0 || rewrite_deletes) {
     std::vector<Grounding> found;
     if (!finds_nothing) found = find_groundings(space, pat.value());
-    gs = apply_always(space, pat.value(), std::move(found), parts->rewrites);
+    gs = apply_always(space, pat.value(), std::move(found), parts->body);
     count = gs.size();
   } else {
     GroundingSink sink = [&](const Grounding& g) {
@@ -278,6 +341,16 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   results.reserve(count);
   if (t == types::kGetLink || t == types::kMeetLink) {
     for (std::size_t i = 0; i < count; ++i) results.push_back(grounding_atom(space, pat.value(), grounding(i)));
+  } else if (rewrite_deletes) {
+    absl::flat_hash_set<Handle> remembered;
+    for (auto [i, held] : in_search_order(space, pat.value(), gs, parts->body)) {
+      remember_clauses(space, pat.value(), gs[i], remembered);
+      if (!still_holds(space, pat.value(), gs[i], held, remembered)) continue;
+      for (Handle rw : parts->rewrites) {
+        Handle r = instantiate(space, pat.value(), gs[i], rw);
+        if (r) results.push_back(r);
+      }
+    }
   } else {
     for (std::size_t i = 0; i < count; ++i) {
       const Grounding& g = grounding(i);

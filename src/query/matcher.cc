@@ -35,7 +35,8 @@ class Search {
         glob_(p.variables().size()),
         glob_bound_(p.variables().size(), 0),
         clause_done_(p.clauses().size(), 0),
-        check_done_at_(p.checks().size(), -1) {}
+        check_done_at_(p.checks().size(), -1),
+        alt_taken_(p.clauses().size(), 0) {}
 
   bool run(const AtomView& view, std::span<const Handle> prebound, const GroundingSink& sink) {
     v_ = &view;
@@ -340,6 +341,7 @@ class Search {
     const bool choice = cl.alternatives.size() > 1;  // the branch taken is part of a reported grounding
     for (std::size_t a = 0; a < cl.alternatives.size() && keep_going; ++a) {
       if (choice) choice_path_.push_back(static_cast<int>(a));
+      alt_taken_[best] = static_cast<int>(a);
       if (ground_clause) {
         cands.clear();
         if (Handle h = visible_substitute(cl.alternatives[a])) cands.push_back(h);
@@ -419,6 +421,7 @@ class Search {
     }
     g.values.assign(val_.begin(), val_.end());
     if (p_.has_globs()) g.globs = glob_;
+    if (p_.has_always()) g.alternatives = alt_taken_;
     if (p_.needs_dedup()) {
       // Choices, unordered links and globs can reach one grounding twice.
       std::vector<Handle> key = val_;
@@ -527,6 +530,7 @@ class Search {
   // the default (stv 1 0) for an atom the space does not hold.
   bool true_by_truth_value(Handle h) const {
     const auto* space = dynamic_cast<const atomspace::AtomSpace*>(v_);
+    if (const auto* held = dynamic_cast<const atomspace::HeldAtomView*>(v_)) space = &held->space();
     if (!h || !space || !v_->contains(h)) return true;
     return space->tv(h).strength >= 0.5;
   }
@@ -573,6 +577,7 @@ class Search {
   const GroundingSink* sink_ = nullptr;
   absl::flat_hash_set<std::vector<Handle>> seen_;
   std::vector<int> choice_path_;  // the alternative taken at each ChoiceLink clause level
+  std::vector<int> alt_taken_;    // per clause: the alternative it was last grounded by
 };
 
 Matcher::Matcher(const Pattern& pattern) : search_(std::make_unique<Search>(pattern)) {}

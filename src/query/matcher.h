@@ -29,6 +29,10 @@ struct Grounding {
   std::vector<Handle> values;
   std::vector<std::vector<Handle>> globs;  // empty unless the pattern has globs
   bool always_ok = true;                   // every AlwaysLink held for it
+  // Per clause of Pattern::clauses(): the alternative of a ChoiceLink clause
+  // that found this grounding (0 for other clauses). Filled only for patterns
+  // with AlwaysLinks, which OpenCog checks per place its search started from.
+  std::vector<int> alternatives;
 };
 
 // Reports a grounding; return false to stop the search.
