@@ -27,14 +27,15 @@ using atomese::Sexp;
 
 fs::path corpus_dir() { return fs::path(ATOMPLAN_SHARED_DIR) / "opencog-differential"; }
 
-// Where atomplan does not yet answer as OpenCog 2023 (README, "Differences
-// from OpenCog"): case name -> the class of the difference. These are skipped
-// with their class named, and a listed case that comes to answer as OpenCog
-// fails until it is taken off the list.
+// Where atomplan does not answer as OpenCog 2023 by choice (README,
+// "Differences from OpenCog"): OpenCog's answer contradicts its own semantics.
+// case name -> why. These are skipped with the reason named, and a listed case
+// that comes to answer as OpenCog fails until the choice is revisited.
 const std::map<std::string, std::string>& known_differences() {
   static const char kAbsentSelf[] =
-      "an AbsentLink whose own variable occurs nowhere else, in an unordered link (OpenCog gives no grounding)";
-  static const char kAlways[] = "an AlwaysLink in a pattern of disconnected parts (OpenCog ignores it)";
+      "OpenCog refuses every grounding of an AbsentLink that no SetLink of the space can match (documented choice)";
+  static const char kAlways[] =
+      "OpenCog ignores an AlwaysLink that fails, in a pattern of two disconnected parts (documented choice)";
   static const std::map<std::string, std::string> kDifferences = {
       {"case-0134", kAbsentSelf}, {"extra-always-disconnected", kAlways},
   };
@@ -144,9 +145,9 @@ TEST_P(OpenCogDifferential, AnswersAsOpenCog) {
   std::vector<std::string> got = canonical_blocks(printed, name + " (atomplan)");
   auto known = known_differences().find(name);
   if (known != known_differences().end()) {
-    ASSERT_NE(got, want) << name << " is listed as a known difference (" << known->second
-                         << ") but now answers as OpenCog: take it off the list";
-    GTEST_SKIP() << "known difference from OpenCog: " << known->second;
+    ASSERT_NE(got, want) << name << " is listed as a documented difference (" << known->second
+                         << ") but now answers as OpenCog: revisit the choice";
+    GTEST_SKIP() << "documented difference from OpenCog: " << known->second;
   }
   ASSERT_EQ(got.size(), want.size()) << "results printed:\n" << printed;
   for (std::size_t i = 0; i < want.size(); ++i) {
