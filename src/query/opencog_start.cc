@@ -39,13 +39,16 @@ class StartFinder {
 
   // OpenCog's search clauses, in the order its pattern holds them: the
   // members of the AndLink (PresentLink members each a clause; constants,
-  // absent, always and evaluable clauses not), or the body itself.
+  // absent, always and evaluable clauses not), or the body itself. OpenCog
+  // takes the AndLink's members from a set ordered by address, which is the
+  // order the atoms were made in as long as memory is not reused.
   std::vector<Handle> clauses(Handle body) const {
     std::vector<Handle> top;
     if (v_.type(body) == types::kAndLink) {
       for (Handle h : v_.outgoing(body)) {
         if (std::find(top.begin(), top.end(), h) == top.end()) top.push_back(h);
       }
+      std::sort(top.begin(), top.end(), [](Handle a, Handle b) { return a.id < b.id; });
     } else {
       top.push_back(body);
     }
