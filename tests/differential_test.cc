@@ -32,12 +32,10 @@ fs::path corpus_dir() { return fs::path(ATOMPLAN_SHARED_DIR) / "opencog-differen
 // case name -> why. These are skipped with the reason named, and a listed case
 // that comes to answer as OpenCog fails until the choice is revisited.
 const std::map<std::string, std::string>& known_differences() {
-  static const char kAbsentSelf[] =
-      "OpenCog refuses every grounding of an AbsentLink that no SetLink of the space can match (documented choice)";
   static const char kAlways[] =
       "OpenCog ignores an AlwaysLink that fails, in a pattern of two disconnected parts (documented choice)";
   static const std::map<std::string, std::string> kDifferences = {
-      {"case-0134", kAbsentSelf}, {"extra-always-disconnected", kAlways},
+      {"extra-always-disconnected", kAlways},
   };
   return kDifferences;
 }

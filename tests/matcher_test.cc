@@ -262,6 +262,28 @@ TEST(Matcher, AbsentRejectsGroundingsWhoseAtomExists) {
   EXPECT_EQ(r, kb.atom(R"((Set (Concept "A") (Concept "C")))")) << atomese::write_atom(kb.space, r);
 }
 
+// OpenCog searches for an AbsentLink that holds a variable no clause grounds,
+// climbing from a grounded value through its incoming set; when the query's
+// own link holds that value beside the variable, it meets the query's own
+// atom there and takes it for a match. An AbsentLink with every variable
+// grounded is looked up instead, and the query's own atom never counts.
+TEST(Matcher, AbsentSearchMeetsTheQuerysOwnAtom) {
+  Kb kb;
+  kb.load(R"(
+(Member (Concept "Tom") (Concept "kit"))
+(Member (Concept "Ann") (Concept "kit"))
+)");
+  // (Set $y $a Tom) holds Tom: for $y = Tom the search meets it; not for $y = Ann.
+  Handle r = kb.atom(R"((cog-execute! (Bind (VariableList (TypedVariable (Variable "$y") (Type "ConceptNode")) (Variable "$a"))
+      (And (Member (Variable "$y") (Concept "kit")) (Absent (Set (Variable "$y") (Variable "$a") (Concept "Tom"))))
+      (Variable "$y"))))");
+  EXPECT_EQ(r, kb.atom(R"((Set (Concept "Ann")))")) << kb.str(r);
+  // No variable of its own: looked up, and (Set Tom Tom) is no atom of the space.
+  Handle g = kb.atom(R"((cog-execute! (Get (TypedVariable (Variable "$y") (Type "ConceptNode"))
+      (And (Member (Variable "$y") (Concept "kit")) (Absent (Set (Variable "$y") (Concept "Tom")))))))");
+  EXPECT_EQ(g, kb.atom(R"((Set (Concept "Tom") (Concept "Ann")))")) << kb.str(g);
+}
+
 TEST(Matcher, UndeclaredVariableIsAConstant) {
   Kb kb;
   kb.load(R"((Inheritance (Variable "$c") (Concept "thing")) (Inheritance (Concept "x") (Concept "thing")))");

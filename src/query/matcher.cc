@@ -386,8 +386,36 @@ class Search {
   }
 
   bool check(const Check& ch) {
-    if (ch.kind == Check::Kind::kAbsent) return !exists(ch.term);
+    if (ch.kind == Check::Kind::kAbsent) {
+      if (exists(ch.term)) return false;
+      // With a variable no clause grounds, OpenCog searches for the absent
+      // clause (else it looks the grounded atom up), and may meet the query's
+      // own atom on the way.
+      return !(p_.truth_value_evaluation() && !all_bound(ch.vars) && reaches_own_atom(ch.term));
+    }
     return evaluate(ch.term);
+  }
+
+  // OpenCog's search for a clause climbs from a grounded variable's value
+  // through its incoming set, and takes the query's own atom for a match when
+  // it meets it there (it compares an atom to itself as equal; only mandatory
+  // clauses are then refused for grounding themselves). It meets it when the
+  // link that holds the variable in the query holds the variable's value too,
+  // as (Set $y $a G Tom) does for $y = Tom.
+  bool reaches_own_atom(int ti) const {
+    const Term& t = terms_[static_cast<std::size_t>(ti)];
+    if (t.kind != Term::Kind::kLink) return false;
+    auto own = tab_->outgoing(t.atom);
+    for (int c : t.children) {
+      const Term& ct = terms_[static_cast<std::size_t>(c)];
+      if (ct.kind == Term::Kind::kVar) {
+        Handle g = val_[static_cast<std::size_t>(ct.var)];
+        if (g && std::find(own.begin(), own.end(), g) != own.end()) return true;
+      } else if (reaches_own_atom(c)) {
+        return true;
+      }
+    }
+    return false;
   }
 
   bool enumerate_implicit(std::size_t i) {
