@@ -36,7 +36,9 @@ class Search {
         glob_bound_(p.variables().size(), 0),
         clause_done_(p.clauses().size(), 0),
         check_done_at_(p.checks().size(), -1),
-        alt_taken_(p.clauses().size(), 0) {}
+        alt_taken_(p.clauses().size(), 0),
+        record_alternatives_(std::any_of(p.clauses().begin(), p.clauses().end(),
+                                         [](const Clause& c) { return c.alternatives.size() > 1; })) {}
 
   bool run(const AtomView& view, std::span<const Handle> prebound, const GroundingSink& sink) {
     v_ = &view;
@@ -449,7 +451,7 @@ class Search {
     }
     g.values.assign(val_.begin(), val_.end());
     if (p_.has_globs()) g.globs = glob_;
-    if (p_.has_always()) g.alternatives = alt_taken_;
+    if (record_alternatives_) g.alternatives = alt_taken_;
     if (p_.needs_dedup()) {
       // Choices, unordered links and globs can reach one grounding twice.
       std::vector<Handle> key = val_;
@@ -606,6 +608,7 @@ class Search {
   absl::flat_hash_set<std::vector<Handle>> seen_;
   std::vector<int> choice_path_;  // the alternative taken at each ChoiceLink clause level
   std::vector<int> alt_taken_;    // per clause: the alternative it was last grounded by
+  bool record_alternatives_;      // some clause is a ChoiceLink: report alt_taken_
 };
 
 Matcher::Matcher(const Pattern& pattern) : search_(std::make_unique<Search>(pattern)) {}

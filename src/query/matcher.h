@@ -30,8 +30,9 @@ struct Grounding {
   std::vector<std::vector<Handle>> globs;  // empty unless the pattern has globs
   bool always_ok = true;                   // every AlwaysLink held for it
   // Per clause of Pattern::clauses(): the alternative of a ChoiceLink clause
-  // that found this grounding (0 for other clauses). Filled only for patterns
-  // with AlwaysLinks, which OpenCog checks per place its search started from.
+  // that found this grounding (0 for other clauses); empty for patterns
+  // without ChoiceLink clauses. (OpenCog starts a search from each
+  // alternative: query/opencog_start.h.)
   std::vector<int> alternatives;
 };
 
