@@ -123,7 +123,8 @@ class StartFinder {
     const Type t = v_.type(h);
     if (v_.is_node(h)) {
       if (is_variable_type(t)) return Handle();
-      width = v_.table().incoming_count(h);
+      width = 0;  // the links of the view (the table also counts deleted ones)
+      v_.for_each_incoming(h, [&](Handle) { ++width; });
       return h;
     }
     std::size_t deepest = depth, thinnest = kNone;
