@@ -123,6 +123,26 @@ TEST(Matcher, OpenCogsSearchStartsAtTheThinnestConstant) {
   ASSERT_TRUE(start.has_value());
   ASSERT_EQ(start->choices.size(), 1u);
   EXPECT_EQ(kb.str(start->choices[0].term), R"((ListLink (VariableNode "$x") (ConceptNode "rare")))");
+  // Only the links the space holds count: deleted ones leave the incoming set.
+  kb.load(R"(
+(Member (Concept "a") (Concept "kit"))
+(Member (Concept "b") (Concept "kit"))
+(Member (Concept "c") (Concept "kit"))
+(Member (Concept "d") (Concept "kit"))
+(Evaluation (Predicate "pair") (List (Concept "a") (Concept "x")))
+(Evaluation (Predicate "pair") (List (Concept "b") (Concept "y")))
+(cog-delete! (Member (Concept "b") (Concept "kit")))
+(cog-delete! (Member (Concept "c") (Concept "kit")))
+(cog-delete! (Member (Concept "d") (Concept "kit")))
+)");
+  Handle two = kb.atom(R"((And (Evaluation (Predicate "pair") (List (Variable "$v") (Variable "$w")))
+                               (Member (Variable "$v") (Concept "kit"))))");
+  Result<query::Pattern> tp = query::Pattern::compile(kb.space, Handle(), two);
+  ASSERT_TRUE(tp.ok()) << tp.error().to_string();
+  std::optional<query::SearchStart> ts = query::opencog_search_start(kb.space, tp.value(), two);
+  ASSERT_TRUE(ts.has_value());
+  ASSERT_EQ(ts->choices.size(), 1u);
+  EXPECT_EQ(kb.str(ts->choices[0].term), R"((MemberLink (VariableNode "$v") (ConceptNode "kit")))");
   // With no constant at all there is no start (OpenCog scans a type).
   Handle open = kb.atom(R"((Evaluation (Variable "$p") (Variable "$x")))");
   Result<query::Pattern> q = query::Pattern::compile(kb.space, Handle(), open);
