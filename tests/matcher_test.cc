@@ -85,6 +85,20 @@ TEST(Matcher, AlwaysHoldsForEveryGroundingOfOneStartingAtom) {
   EXPECT_EQ(from_pairs, kb.atom(R"((Set (List (Concept "Tom") (Concept "Ann"))))")) << kb.str(from_pairs);
 }
 
+// Without a constant, every atom of the start clause's type is a starting
+// atom: both orders of one SetLink are again judged together.
+TEST(Matcher, AlwaysWithoutAConstantIsJudgedPerAtomOfTheStartType) {
+  Kb kb;
+  kb.load(R"(
+(Set (Concept "a") (Concept "b"))
+(Inheritance (Concept "a") (Concept "b"))
+)");
+  Handle r = kb.atom(R"((cog-execute! (Get
+      (VariableList (TypedVariable (Variable "$x") (Type "ConceptNode")) (TypedVariable (Variable "$y") (Type "ConceptNode")))
+      (And (Set (Variable "$x") (Variable "$y")) (Always (Inheritance (Variable "$x") (Variable "$y")))))))");
+  EXPECT_EQ(kb.arity(r), 0u) << kb.str(r);
+}
+
 // A ChoiceLink makes each alternative a start of its own; the starting atom
 // of a grounding is the one its alternative was found at.
 TEST(Matcher, AlwaysWithAChoiceIsJudgedPerAlternativesStartingAtom) {
@@ -143,11 +157,15 @@ TEST(Matcher, OpenCogsSearchStartsAtTheThinnestConstant) {
   ASSERT_TRUE(ts.has_value());
   ASSERT_EQ(ts->choices.size(), 1u);
   EXPECT_EQ(kb.str(ts->choices[0].term), R"((MemberLink (VariableNode "$v") (ConceptNode "kit")))");
-  // With no constant at all there is no start (OpenCog scans a type).
-  Handle open = kb.atom(R"((Evaluation (Variable "$p") (Variable "$x")))");
+  // With no constant at all, the start is the clause of the type the space
+  // holds fewest of (OpenCog explores every atom of it).
+  Handle open = kb.atom(R"((And (Evaluation (Variable "$p") (Variable "$x")) (Member (Variable "$x") (Variable "$k"))))");
   Result<query::Pattern> q = query::Pattern::compile(kb.space, Handle(), open);
   ASSERT_TRUE(q.ok());
-  EXPECT_FALSE(query::opencog_search_start(kb.space, q.value(), open).has_value());
+  std::optional<query::SearchStart> os = query::opencog_search_start(kb.space, q.value(), open);
+  ASSERT_TRUE(os.has_value());
+  ASSERT_EQ(os->choices.size(), 1u);
+  EXPECT_EQ(kb.str(os->choices[0].term), R"((MemberLink (VariableNode "$x") (VariableNode "$k")))");
 }
 
 // OpenCog runs a rewrite as soon as it finds its grounding, and its search

@@ -108,8 +108,8 @@ bool only_absent_variables(const Pattern& p) {
 // Drops the groundings of neighbourhoods in which an AlwaysLink failed. A
 // neighbourhood is what OpenCog's search explores from one atom at its start
 // (query/opencog_start.h); a grounding it reaches from several (through the
-// alternatives of a ChoiceLink) is kept if one of them held. Without a
-// constant to start from, OpenCog scans a type and each grounding is judged
+// alternatives of a ChoiceLink) is kept if one of them held. Where there is
+// no start at all (no clause OpenCog would search), each grounding is judged
 // on its own.
 std::vector<Grounding> apply_always(const AtomView& v, const Pattern& p, std::vector<Grounding> gs, Handle body) {
   if (!p.has_always()) return gs;

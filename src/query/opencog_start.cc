@@ -83,13 +83,34 @@ class StartFinder {
       if (!start_.choices.empty()) break;  // OpenCog takes the first clause's choices as they are
     }
     if (!start_.choices.empty()) return std::move(start_);
-    if (!best_term) return std::nullopt;
+    if (!best_term) return rarest_type_start(body);
     SearchStart s;
     s.choices.push_back(SearchStart::Choice{clause_index(best_clause_), 0, best_term});
     return s;
   }
 
  private:
+  // With no constant to start from, OpenCog explores every atom of the type
+  // of a clause: the clause whose type the space holds fewest of (the first
+  // on a tie, none it holds no atom of).
+  std::optional<SearchStart> rarest_type_start(Handle body) const {
+    std::size_t fewest = kNone;
+    Handle root;
+    for (Handle clause : clauses(body)) {
+      if (v_.is_node(clause) || v_.type(clause) == types::kChoiceLink) continue;
+      std::size_t n = 0;
+      v_.for_each_of_type(v_.type(clause), [&](Handle) { ++n; });
+      if (n > 0 && n < fewest) {
+        fewest = n;
+        root = clause;
+      }
+    }
+    if (!root) return std::nullopt;
+    SearchStart s;
+    s.choices.push_back(SearchStart::Choice{clause_index(root), 0, root});
+    return s;
+  }
+
   bool has_variable(Handle h) const {
     if (p_.variable_index(h) >= 0) return true;
     for (Handle o : v_.outgoing(h)) {

@@ -37,7 +37,9 @@ struct SearchStart {
 
 // The start OpenCog's search takes for `body` compiled as `pattern`, in
 // `view` (whose incoming sets count, as OpenCog's do, the query's own atoms).
-// nullopt: the body has no constant to start from (OpenCog then scans a type).
+// Without a constant, the start is the clause whose type the space holds
+// fewest atoms of (OpenCog then explores every atom of that type); nullopt
+// when there is none (every clause evaluable, or of a type the space lacks).
 std::optional<SearchStart> opencog_search_start(const AtomView& view, const Pattern& pattern, Handle body);
 
 // The neighbourhoods grounding `g` belongs to: the indices of `start.choices`
