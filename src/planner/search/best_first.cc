@@ -130,7 +130,7 @@ void BestFirstSearch::GreedyList::push(const Entry& e) {
   }
   const auto k = static_cast<std::size_t>(e.key);
   if (k >= buckets_.size()) buckets_.resize(k + 1);
-  buckets_[k].push(e);
+  buckets_[k].push(Slot{e.id, e.op});
   least_ = std::min(least_, k);
 }
 
@@ -142,7 +142,13 @@ BestFirstSearch::Entry BestFirstSearch::GreedyList::pop() {
     beyond_.pop();
     return e;
   }
-  return buckets_[least_].pop();
+  const Slot slot = buckets_[least_].pop();
+  const int h = static_cast<int>(least_);
+  return Entry{h, h, 0, slot.id, slot.op};
+}
+
+std::size_t BestFirstSearch::GreedyList::bytes() const {
+  return (size_ - beyond_.size()) * sizeof(Slot) + beyond_.size() * sizeof(Entry);
 }
 
 std::uint64_t BestFirstSearch::TypeList::next_random() {
@@ -188,7 +194,8 @@ std::size_t BestFirstSearch::memory_bytes() const {
   std::size_t b = space_->bytes() + g_of_.capacity() * 12;
   for (const auto& h : hs_) b += h->bytes();
   for (const Queue& q : queues_) b += q.size() * sizeof(Entry);
-  for (const GreedyList& q : lists_) b += q.size() * sizeof(Entry);
+  for (const GreedyList& q : lists_) b += q.bytes();
+  b += g_expanded_.capacity() * sizeof(std::uint32_t);
   b += types_.size() * sizeof(Entry);
   return b;
 }
@@ -225,7 +232,7 @@ SearchStatus BestFirstSearch::greedy_step() {
     if (!fresh) return SearchStatus::kInProgress;  // reached before: expanded, or a dead end
     ++stats_.states;
     id = sid;
-    g = e.g;
+    g = add_cost(g_expanded_[e.id], space_->cost(e.op, cost_type_));  // what was pushed as the successor's g
     for (auto& h : hs_) {
       if (h->path_dependent()) h->on_reach(e.id, id, true, space_->facts(id));
     }
@@ -254,6 +261,8 @@ SearchStatus BestFirstSearch::greedy_step() {
   stats_.best_h = best_[0];
   std::sort(preferred_.begin(), preferred_.end());
   ++stats_.expanded;
+  if (id >= g_expanded_.size()) g_expanded_.resize(std::max<std::size_t>(id + 1, g_expanded_.size() * 2), 0);
+  g_expanded_[id] = g;
   space_->applicable(id, applicable_);
   for (std::uint32_t o : applicable_) {
     const std::uint32_t gs = add_cost(g, space_->cost(o, cost_type_));

@@ -73,16 +73,23 @@ class BestFirstSearch : public SearchAlgorithm {
   // stalled one step for seconds, past the time limit). It takes entries in
   // the heap's order: within a bucket, by parent then operator, since the
   // parent is the state just expanded and states are numbered as they are
-  // expanded. Values of h from kBuckets on go to a heap.
+  // expanded. Values of h from kBuckets on go to a heap. A bucket keeps only
+  // (parent, operator), 8 bytes, as Fast Downward's lazy search does: its h
+  // is the bucket's, and the successor's g is the caller's to work out (from
+  // the parent's); a popped entry's g is undefined.
   class GreedyList {
    public:
     static constexpr int kBuckets = 1 << 14;
     bool empty() const { return size_ == 0; }
     std::size_t size() const { return size_; }
+    std::size_t bytes() const;
     void push(const Entry& e);
     Entry pop();  // the least; the list must not be empty
 
    private:
+    struct Slot {
+      std::uint32_t id, op;
+    };
     // A bucket: entries in blocks of kBlock, so that growing copies nothing
     // and freeing a list of gigabytes is a few thousand frees, not millions.
     class Fifo {
@@ -94,15 +101,15 @@ class BestFirstSearch : public SearchAlgorithm {
       Fifo& operator=(const Fifo&) = delete;
       Fifo& operator=(Fifo&&) = default;
       bool empty() const { return blocks_.empty(); }
-      void push(const Entry& e) {
+      void push(const Slot& e) {
         if (blocks_.empty() || tail_ == kBlock) {
-          blocks_.push_back(std::make_unique<Entry[]>(kBlock));
+          blocks_.push_back(std::make_unique<Slot[]>(kBlock));
           tail_ = 0;
         }
         blocks_.back()[tail_++] = e;
       }
-      Entry pop() {
-        const Entry e = blocks_.front()[head_++];
+      Slot pop() {
+        const Slot e = blocks_.front()[head_++];
         if (head_ == kBlock || (blocks_.size() == 1 && head_ == tail_)) {
           blocks_.pop_front();
           head_ = 0;
@@ -112,7 +119,7 @@ class BestFirstSearch : public SearchAlgorithm {
       }
 
      private:
-      std::deque<std::unique_ptr<Entry[]>> blocks_;
+      std::deque<std::unique_ptr<Slot[]>> blocks_;
       std::size_t head_ = 0, tail_ = 0;  // in the first block, and in the last
     };
     std::vector<Fifo> buckets_;
@@ -149,6 +156,7 @@ class BestFirstSearch : public SearchAlgorithm {
   std::uint32_t bound_ = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::unique_ptr<Heuristic>> hs_;  // hs_[0] is the search's; greedy search may have more
   std::vector<std::uint32_t> g_of_;
+  std::vector<std::uint32_t> g_expanded_;  // greedy search: g of each expanded state (by id)
   std::vector<int> h_of_;  // A*: each state's h (-1: not computed)
   std::vector<char> closed_;
   std::vector<Queue> queues_;        // A*: the open list
