@@ -111,9 +111,9 @@ bool only_absent_variables(const Pattern& p) {
 // alternatives of a ChoiceLink) is kept if one of them held. Where there is
 // no start at all (no clause OpenCog would search), each grounding is judged
 // on its own.
-std::vector<Grounding> apply_always(const AtomView& v, const Pattern& p, std::vector<Grounding> gs, Handle body) {
+std::vector<Grounding> apply_always(const AtomView& v, const Pattern& p, std::vector<Grounding> gs,
+                                    const std::optional<SearchStart>& start) {
   if (!p.has_always()) return gs;
-  std::optional<SearchStart> start = opencog_search_start(v, p, body);
   if (!start) {
     std::erase_if(gs, [](const Grounding& g) { return !g.always_ok; });
     return gs;
@@ -151,8 +151,8 @@ bool deletes(const AtomView& v, Handle h, bool quoted = false) {
 // each in the order they were made, as OpenCog's incoming sets give them),
 // and within one the matcher's order.
 std::vector<std::pair<std::size_t, Handle>> in_search_order(const AtomView& v, const Pattern& p,
-                                                            const std::vector<Grounding>& gs, Handle body) {
-  std::optional<SearchStart> start = opencog_search_start(v, p, body);
+                                                            const std::vector<Grounding>& gs,
+                                                            const std::optional<SearchStart>& start) {
   struct Keyed {
     int choice;
     Handle atom;
@@ -175,12 +175,11 @@ std::vector<std::pair<std::size_t, Handle>> in_search_order(const AtomView& v, c
 // Does grounding `g` still hold in `space`, where a rewrite run for an
 // earlier grounding may have deleted what it needs? OpenCog's search still
 // holds `held`, the atom it is exploring from, and the groundings it
-// remembers (`remembered`).
-bool still_holds(const AtomSpace& space, const Pattern& p, const Grounding& g, Handle held,
+// remembers (`remembered`). `m` is a Matcher of `g`'s pattern.
+bool still_holds(Matcher& m, const AtomSpace& space, const Pattern& p, const Grounding& g, Handle held,
                  const absl::flat_hash_set<Handle>& remembered) {
   if (p.has_globs()) return true;
   atomspace::HeldAtomView view(space, held, &remembered);
-  Matcher m(p);
   return m.satisfiable(view, g.values);
 }
 
@@ -308,10 +307,14 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   // it acts on the search still going on.
   const bool rewrite_deletes = std::any_of(parts->rewrites.begin(), parts->rewrites.end(),
                                            [&](Handle rw) { return deletes(space, rw); });
+  // Where OpenCog's search starts: what its AlwaysLinks and its order of
+  // deleting rewrites turn on.
+  std::optional<SearchStart> start;
+  if (pat->has_always() || rewrite_deletes) start = opencog_search_start(space, pat.value(), parts->body);
   if (pat->has_always() || pat->has_globs() || n == 0 || rewrite_deletes) {
     std::vector<Grounding> found;
     if (!finds_nothing) found = find_groundings(space, pat.value());
-    gs = apply_always(space, pat.value(), std::move(found), parts->body);
+    gs = apply_always(space, pat.value(), std::move(found), start);
     count = gs.size();
   } else {
     GroundingSink sink = [&](const Grounding& g) {
@@ -343,9 +346,10 @@ Result<Value> execute(AtomSpace& space, Handle h) {
     for (std::size_t i = 0; i < count; ++i) results.push_back(grounding_atom(space, pat.value(), grounding(i)));
   } else if (rewrite_deletes) {
     absl::flat_hash_set<Handle> remembered;
-    for (auto [i, held] : in_search_order(space, pat.value(), gs, parts->body)) {
+    Matcher check(pat.value());
+    for (auto [i, held] : in_search_order(space, pat.value(), gs, start)) {
       remember_clauses(space, pat.value(), gs[i], remembered);
-      if (!still_holds(space, pat.value(), gs[i], held, remembered)) continue;
+      if (!still_holds(check, space, pat.value(), gs[i], held, remembered)) continue;
       for (Handle rw : parts->rewrites) {
         Handle r = instantiate(space, pat.value(), gs[i], rw);
         if (r) results.push_back(r);

@@ -178,30 +178,22 @@ class StartFinder {
   SearchStart start_;
 };
 
-// The atom of `view` that `h` (a body atom) stands for under `g`, if any.
-Handle ground(const AtomView& v, const Pattern& p, const Grounding& g, Handle h) {
-  const int vi = p.variable_index(h);
-  if (vi >= 0) return p.variables()[static_cast<std::size_t>(vi)].glob ? Handle() : g.values[static_cast<std::size_t>(vi)];
-  if (v.is_node(h)) return h;
-  std::vector<Handle> out;
-  for (Handle o : v.outgoing(h)) {
-    Handle go = ground(v, p, g, o);
-    if (!go) return Handle();
-    out.push_back(go);
-  }
-  const Type t = v.type(h);
-  const auto& tab = v.table();
-  if (atomspace::TypeRegistry::instance().is_unordered(t)) {
-    std::sort(out.begin(), out.end(), [&](Handle a, Handle b) { return tab.compare(a, b) < 0; });
-  }
-  Handle r = tab.find_link(t, out);
-  return r && v.contains(r) ? r : Handle();
-}
-
 }  // namespace
 
 Handle grounded_atom(const AtomView& view, const Pattern& pattern, const Grounding& g, Handle term) {
-  return ground(view, pattern, g, term);
+  const int vi = pattern.variable_index(term);
+  if (vi >= 0) {
+    const auto i = static_cast<std::size_t>(vi);
+    return pattern.variables()[i].glob ? Handle() : g.values[i];
+  }
+  if (view.is_node(term)) return term;
+  std::vector<Handle> out;
+  for (Handle o : view.outgoing(term)) {
+    Handle go = grounded_atom(view, pattern, g, o);
+    if (!go) return Handle();
+    out.push_back(go);
+  }
+  return view.find_link(view.type(term), std::move(out));
 }
 
 std::optional<SearchStart> opencog_search_start(const AtomView& view, const Pattern& pattern, Handle body) {
@@ -218,7 +210,7 @@ std::vector<std::pair<int, Handle>> neighbourhoods(const AtomView& view, const P
         g.alternatives[static_cast<std::size_t>(c.clause)] != c.alternative) {
       continue;  // found through another alternative of that ChoiceLink
     }
-    if (Handle a = ground(view, pattern, g, c.term)) out.emplace_back(static_cast<int>(k), a);
+    if (Handle a = grounded_atom(view, pattern, g, c.term)) out.emplace_back(static_cast<int>(k), a);
   }
   return out;
 }
