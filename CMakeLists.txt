@@ -57,9 +57,11 @@ add_library(atomplan_core SHARED
   src/query/pattern.cc
   src/query/opencog_order.cc
   src/query/opencog_start.cc
+  src/query/opencog_hash.cc
   src/query/alpha.cc
   src/query/matcher.cc
   src/query/executor.cc
+  src/query/put.cc
   src/pddl/pddl.cc
   src/pddl/export.cc
   src/planner/task.cc

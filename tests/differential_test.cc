@@ -110,7 +110,7 @@ Scenario scenario(const std::string& id) {
 
 std::vector<std::string> case_names() {
   std::vector<std::string> names;
-  for (std::string dir : {"opencog-differential", "regressions/opencog"}) {
+  for (std::string dir : {"opencog-differential", "opencog-differential/shapes", "regressions/opencog"}) {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(fs::path(ATOMPLAN_SHARED_DIR) / dir, ec)) {
       if (e.path().extension() == ".scm") names.push_back(dir + "/" + e.path().stem().string());
@@ -155,7 +155,9 @@ TEST_P(OpenCogDifferential, AnswersAsOpenCog) {
 
 INSTANTIATE_TEST_SUITE_P(Corpus, OpenCogDifferential, ::testing::ValuesIn(case_names()),
                          [](const ::testing::TestParamInfo<std::string>& p) {
-                           std::string n = p.param.starts_with("regressions/") ? "regression_" : "";
+                           std::string n = p.param.starts_with("regressions/")  ? "regression_"
+                                           : p.param.find("/shapes/") != std::string::npos ? "shape_"
+                                                                                            : "";
                            n += fs::path(p.param).filename().string();
                            for (char& c : n) {
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

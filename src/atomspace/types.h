@@ -74,6 +74,9 @@ enum : Type {
   kImplicationLink,
   kTrueLink,
   kFalseLink,
+  kSequentialAndLink,
+  kSequentialOrLink,
+  kSubsetLink,
   kNamedTypeCount  // not a type: the number of named constants above
 };
 }  // namespace types

@@ -9,6 +9,7 @@
 
 #include "atomese/writer.h"
 #include "query/opencog_start.h"
+#include "query/put.h"
 
 namespace atomplan::query {
 namespace {
@@ -26,6 +27,50 @@ Error bad(const AtomView& v, const std::string& msg, Handle h) {
 }
 
 using HandleBuffer = absl::InlinedVector<Handle, 8>;
+
+Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle term, bool quoted,
+                  HandleBuffer* splice);
+
+// The variables a PutLink binds itself: its declaration's, or its
+// LambdaLink's (they are not the pattern's, whatever their names).
+std::vector<Handle> put_bound(const AtomSpace& space, Handle put) {
+  std::vector<Handle> bound;
+  auto declared = [&](auto&& self, Handle d) -> void {
+    const Type dt = space.type(d);
+    if (dt == types::kVariableNode || dt == types::kGlobNode) bound.push_back(d);
+    if (dt == types::kTypedVariableLink) bound.push_back(space.outgoing(d)[0]);
+    if (dt == types::kVariableList || dt == types::kVariableSet) {
+      for (Handle o : space.outgoing(d)) self(self, o);
+    }
+  };
+  auto out = space.outgoing(put);
+  if (out.size() == 3) declared(declared, out[0]);
+  if (out.size() >= 2 && space.type(out[out.size() - 2]) == types::kLambdaLink) {
+    auto lo = space.outgoing(out[out.size() - 2]);
+    if (lo.size() == 2) declared(declared, lo[0]);
+  }
+  return bound;
+}
+
+// A PutLink in a rewrite: OpenCog puts the grounding's values in place of
+// its free variables, then reduces it (query/put.h). A PutLink that cannot
+// be reduced stays as it was written, with the values in it.
+Handle substitute_put(AtomSpace& space, const Pattern& p, const Grounding& g, Handle put) {
+  Grounding inner = g;
+  for (Handle b : put_bound(space, put)) {
+    const int i = p.variable_index(b);
+    if (i >= 0 && static_cast<std::size_t>(i) < inner.values.size()) inner.values[static_cast<std::size_t>(i)] = Handle();
+  }
+  HandleBuffer members;
+  const HandleBuffer out(space.outgoing(put).begin(), space.outgoing(put).end());
+  for (Handle o : out) {
+    Handle r = substitute(space, p, inner, o, false, &members);
+    if (r) members.push_back(r);
+  }
+  Handle written = space.add_link(types::kPutLink, members);
+  Result<Handle> reduced = reduce_put(space, written);
+  return reduced && reduced.value() ? reduced.value() : written;
+}
 
 // OpenCog's instantiation: the grounding's values put in place of the
 // pattern's variables (a glob's sequence spliced into its link).
@@ -58,6 +103,7 @@ Handle substitute(AtomSpace& space, const Pattern& p, const Grounding& g, Handle
     }
     return Handle();
   }
+  if (t == types::kPutLink && !quoted) return substitute_put(space, p, g, term);
   if (!space.table().has_variables(term)) return space.add(term);
   if (t == types::kQuoteLink) quoted = true;
   if (t == types::kUnquoteLink) quoted = false;
@@ -195,66 +241,6 @@ void remember_clauses(const AtomSpace& space, const Pattern& p, const Grounding&
   }
 }
 
-Result<Value> execute_put(AtomSpace& space, Handle put) {
-  auto out = space.outgoing(put);
-  if (out.size() != 2 && out.size() != 3) return bad(space, "PutLink takes [variables] body values", put);
-  Handle decl = out.size() == 3 ? out[0] : Handle();
-  Handle body = out[out.size() - 2];
-  Handle values = out.back();
-  if (space.type(body) == types::kLambdaLink) {
-    auto lo = space.outgoing(body);
-    if (lo.size() == 2) {
-      decl = lo[0];
-      body = lo[1];
-    } else if (lo.size() == 1) {
-      body = lo[0];
-    }
-  }
-  Result<Pattern> pat = Pattern::variables_only(space, decl, body, std::span<const Handle>(&values, 1));
-  if (!pat) return pat.error();
-  const std::size_t n = pat->variables().size();
-  std::vector<Handle> arg_sets;
-  Handle args = values;
-  Type vt = space.type(values);
-  if (vt == types::kGetLink || vt == types::kBindLink || vt == types::kPutLink) {  // values computed first
-    Result<Value> computed = execute(space, values);
-    if (!computed) return computed.error();
-    if (!computed->is_atom()) return bad(space, "PutLink values did not give an atom", values);
-    args = computed->atom;
-  }
-  bool many = space.type(args) == types::kSetLink;
-  if (many) {
-    auto a = space.outgoing(args);
-    arg_sets.assign(a.begin(), a.end());
-  } else {
-    arg_sets.push_back(args);
-  }
-  std::vector<Handle> results;
-  for (Handle a : arg_sets) {
-    Grounding g;
-    if (n == 1) {
-      g.values = {a};
-    } else if (space.type(a) == types::kListLink && space.outgoing(a).size() == n) {
-      auto ao = space.outgoing(a);
-      g.values.assign(ao.begin(), ao.end());
-    } else {
-      return bad(space, "PutLink needs " + std::to_string(n) + " values (a ListLink) for", a);
-    }
-    bool fits = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Variable& vr = pat->variables()[i];
-      if (vr.typed && std::find(vr.types.begin(), vr.types.end(), space.type(g.values[i])) == vr.types.end()) {
-        fits = false;
-      }
-    }
-    if (!fits) continue;  // OpenCog drops ill-typed arguments
-    Handle r = instantiate(space, pat.value(), g, body);
-    if (r) results.push_back(r);
-  }
-  if (!many) return results.empty() ? Value::none() : Value::of(results[0]);
-  return Value::of(space.add_link(types::kSetLink, std::move(results)));
-}
-
 }  // namespace
 
 Result<QueryParts> split_query(const AtomView& v, Handle q) {
@@ -286,7 +272,11 @@ Result<Value> execute(AtomSpace& space, Handle h) {
     if (def) return execute(space, def);
     return Value::of(h);
   }
-  if (t == types::kPutLink) return execute_put(space, h);
+  if (t == types::kPutLink) {
+    Result<Handle> r = reduce_put(space, h);
+    if (!r) return r.error();
+    return r.value() ? Value::of(r.value()) : Value::none();
+  }
   if (t == types::kSatisfactionLink) return evaluate(space, h);
   if (t != types::kGetLink && t != types::kBindLink && t != types::kQueryLink && t != types::kMeetLink) {
     return Value::of(h);
@@ -307,13 +297,19 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   // it acts on the search still going on.
   const bool rewrite_deletes = std::any_of(parts->rewrites.begin(), parts->rewrites.end(),
                                            [&](Handle rw) { return deletes(space, rw); });
-  // Where OpenCog's search starts: what its AlwaysLinks and its order of
-  // deleting rewrites turn on.
+  // Where OpenCog's search starts: what its AlwaysLinks, its order of
+  // deleting rewrites and its ChoiceLinks turn on.
+  const bool has_choice = std::any_of(pat->clauses().begin(), pat->clauses().end(),
+                                      [](const Clause& cl) { return cl.alternatives.size() > 1; });
   std::optional<SearchStart> start;
-  if (pat->has_always() || rewrite_deletes) start = opencog_search_start(space, pat.value(), parts->body);
-  if (pat->has_always() || pat->has_globs() || n == 0 || rewrite_deletes) {
+  if (pat->has_always() || rewrite_deletes || has_choice) start = opencog_search_start(space, pat.value(), parts->body);
+  if (pat->has_always() || pat->has_globs() || n == 0 || rewrite_deletes || has_choice) {
     std::vector<Grounding> found;
     if (!finds_nothing) found = find_groundings(space, pat.value());
+    if (start && start->from_choice) {
+      // OpenCog searches from the ChoiceLink's alternatives alone.
+      std::erase_if(found, [&](const Grounding& g) { return neighbourhoods(space, pat.value(), *start, g).empty(); });
+    }
     gs = apply_always(space, pat.value(), std::move(found), start);
     count = gs.size();
   } else {

@@ -1,6 +1,8 @@
 #include "query/matcher.h"
 
 #include <algorithm>
+#include <span>
+#include <optional>
 #include <charconv>
 #include <deque>
 #include <limits>
@@ -534,9 +536,14 @@ class Search {
         return std::none_of(t.children.begin(), t.children.end(), [&](int c) { return exists(c); });
       case types::kNotLink:
         return !std::all_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c, true); });
+      // The sequential forms evaluate their members in order and stop at the
+      // first that decides, as OpenCog's do; nothing a query evaluates has an
+      // effect, so they agree with OrLink and AndLink.
       case types::kOrLink:
+      case types::kSequentialOrLink:
         return std::any_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c, true); });
       case types::kAndLink:
+      case types::kSequentialAndLink:
         return std::all_of(t.children.begin(), t.children.end(), [&](int c) { return evaluate(c, true); });
       case types::kEqualLink:
       case types::kIdenticalLink: {
@@ -551,14 +558,45 @@ class Search {
         return number_of(*v_, substitute(t.children[0]), a) && number_of(*v_, substitute(t.children[1]), b) && a > b;
       }
       default:
-        if (connective && p_.truth_value_evaluation() && all_bound(t.vars)) return true_by_truth_value(substitute(ti));
+        if (connective && p_.truth_value_evaluation() && all_bound(t.vars)) return true_by_truth_value(ti);
         return exists(ti);
     }
   }
 
-  // OpenCog's crisp evaluation of a plain atom: its truth value's strength,
-  // the default (stv 1 0) for an atom the space does not hold.
-  bool true_by_truth_value(Handle h) const {
+  // OpenCog's crisp evaluation of a plain atom under a connective (its
+  // TermMatchMixin, then EvaluationLink::crisp_eval_scratch): an
+  // EvaluationLink, InheritanceLink or ImplicationLink is true by its truth
+  // value's strength, the default (stv 1 0) for an atom the space does not
+  // hold; a MemberLink is set membership ((Member A (Set ... A ...)));
+  // a SubsetLink, that one SetLink's members are all another's; any other
+  // link cannot be evaluated, which OpenCog takes as false.
+  bool true_by_truth_value(int ti) const {
+    const Term& t = terms_[static_cast<std::size_t>(ti)];
+    auto set_members = [&](int c) -> std::optional<std::span<const Handle>> {
+      Handle h = substitute(c);
+      if (!h || tab_->type(h) != types::kSetLink) return std::nullopt;
+      return tab_->outgoing(h);
+    };
+    switch (t.type) {
+      case types::kEvaluationLink:
+      case types::kInheritanceLink:
+      case types::kImplicationLink: break;
+      case types::kMemberLink: {
+        if (t.children.size() != 2) return false;
+        Handle member = substitute(t.children[0]);
+        auto set = set_members(t.children[1]);
+        return member && set && std::find(set->begin(), set->end(), member) != set->end();
+      }
+      case types::kSubsetLink: {
+        if (t.children.size() != 2) return false;
+        auto sub = set_members(t.children[0]), super = set_members(t.children[1]);
+        return sub && super && std::all_of(sub->begin(), sub->end(), [&](Handle m) {
+          return std::find(super->begin(), super->end(), m) != super->end();
+        });
+      }
+      default: return false;
+    }
+    Handle h = substitute(ti);
     const auto* space = dynamic_cast<const atomspace::AtomSpace*>(v_);
     if (const auto* held = dynamic_cast<const atomspace::HeldAtomView*>(v_)) space = &held->space();
     if (!h || !space || !v_->contains(h)) return true;
@@ -572,8 +610,10 @@ class Search {
       case types::kTrueLink: return true;
       case types::kFalseLink: return false;
       case types::kNotLink: return !std::all_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
-      case types::kOrLink: return std::any_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
-      case types::kAndLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
+      case types::kOrLink:
+      case types::kSequentialOrLink: return std::any_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
+      case types::kAndLink:
+      case types::kSequentialAndLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return evaluate_atom(o); });
       case types::kPresentLink: return std::all_of(out.begin(), out.end(), [&](Handle o) { return v_->contains(o); });
       case types::kAbsentLink: return std::none_of(out.begin(), out.end(), [&](Handle o) { return v_->contains(o); });
       case types::kEqualLink:

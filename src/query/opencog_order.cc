@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "atomspace/types.h"
+#include "query/opencog_hash.h"
 
 namespace atomplan::query {
 namespace {
@@ -69,7 +70,7 @@ using Paths = std::multiset<Path>;
 
 class Scraper {
  public:
-  Scraper(const AtomView& v, std::span<const Handle> vars) : v_(v), wanted_(vars.begin(), vars.end()) {}
+  Scraper(const AtomView& v, std::span<const Handle> vars) : v_(v), content_(v), wanted_(vars.begin(), vars.end()) {}
 
   void collect_paths(std::span<const Handle> terms) {
     const OcType ordered = oc_types()[types::kOrderedLink];
@@ -142,9 +143,9 @@ class Scraper {
       }
       return false;
     }
-    // Constant nodes: OpenCog compares the atoms' addresses, which follow
-    // the order they were made in, as handles do.
-    if (!is_variable(a)) return a < b;
+    // Constant nodes: OpenCog compares them by content (Handle's operator<:
+    // the atoms' content hashes first).
+    if (!is_variable(a)) return content_.less(a, b);
     return paths(a) < paths(b);
   }
 
@@ -162,6 +163,7 @@ class Scraper {
   }
 
   const AtomView& v_;
+  mutable OpenCogOrder content_;
   std::set<Handle> wanted_;
   std::map<Handle, Paths> paths_;
 };

@@ -4,7 +4,7 @@
 // OpenCog orders them by their place in the body, not by the order they are
 // written in, so that alpha-equivalent queries agree: the members of an
 // unordered link are sorted (by OpenCog's type number, then arity, then
-// members; constant nodes by the order they were made in; variables by the
+// members; constant nodes by their content hashes; variables by the
 // multiset of their paths to the root), and the variables taken in that
 // order, each at its first occurrence. That order is the order of the values
 // in each result ListLink, so atomplan reproduces it to give OpenCog's

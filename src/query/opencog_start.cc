@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "atomspace/types.h"
+#include "query/opencog_hash.h"
 
 namespace atomplan::query {
 namespace {
@@ -40,15 +41,16 @@ class StartFinder {
   // OpenCog's search clauses, in the order its pattern holds them: the
   // members of the AndLink (PresentLink members each a clause; constants,
   // absent, always and evaluable clauses not), or the body itself. OpenCog
-  // takes the AndLink's members from a set ordered by address, which is the
-  // order the atoms were made in as long as memory is not reused.
+  // takes the AndLink's members from a set ordered by content
+  // (opencog_hash.h).
   std::vector<Handle> clauses(Handle body) const {
     std::vector<Handle> top;
     if (v_.type(body) == types::kAndLink) {
       for (Handle h : v_.outgoing(body)) {
         if (std::find(top.begin(), top.end(), h) == top.end()) top.push_back(h);
       }
-      std::sort(top.begin(), top.end(), [](Handle a, Handle b) { return a.id < b.id; });
+      OpenCogOrder order(v_);
+      std::sort(top.begin(), top.end(), [&](Handle a, Handle b) { return order.less(a, b); });
     } else {
       top.push_back(body);
     }
@@ -82,7 +84,10 @@ class StartFinder {
       }
       if (!start_.choices.empty()) break;  // OpenCog takes the first clause's choices as they are
     }
-    if (!start_.choices.empty()) return std::move(start_);
+    if (!start_.choices.empty()) {
+      start_.from_choice = true;
+      return std::move(start_);
+    }
     if (!best_term) return rarest_type_start(body);
     SearchStart s;
     s.choices.push_back(SearchStart::Choice{clause_index(best_clause_), 0, best_term});

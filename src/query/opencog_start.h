@@ -33,6 +33,10 @@ struct SearchStart {
   };
   // One start, or one per ChoiceLink alternative that holds a constant.
   std::vector<Choice> choices;
+  // The starts are a ChoiceLink's alternatives: OpenCog searches from them
+  // alone, and so finds no grounding that grounds none of their start terms
+  // (one through an alternative without a constant, for one).
+  bool from_choice = false;
 };
 
 // The start OpenCog's search takes for `body` compiled as `pattern`, in

@@ -195,7 +195,7 @@ class PatternCompiler {
   static bool is_evaluable(Type t) {
     return t == types::kEqualLink || t == types::kIdenticalLink || t == types::kGreaterThanLink ||
            t == types::kNotLink || t == types::kOrLink || t == types::kTrueLink || t == types::kFalseLink ||
-           t == types::kSatisfactionLink;
+           t == types::kSatisfactionLink || t == types::kSequentialAndLink || t == types::kSequentialOrLink;
   }
   bool is_evaluable(Handle h) const {
     Type t = v_.type(h);
@@ -214,7 +214,8 @@ class PatternCompiler {
                      "\" would run Scheme or Python code, which atomplan does not embed",
                  h);
     }
-    if (t == types::kNotLink || t == types::kOrLink) {
+    if (t == types::kNotLink || t == types::kOrLink || t == types::kSequentialAndLink ||
+        t == types::kSequentialOrLink) {
       for (Handle o : v_.outgoing(h)) {
         if (is_evaluable(o)) {
           if (Status s = check_evaluable(o); !s) return s;
@@ -299,8 +300,10 @@ bool static_truth(const AtomView& v, Handle h, bool& is_static) {
     case types::kNotLink:
       return !std::all_of(out.begin(), out.end(), [&](Handle o) { return static_truth(v, o, is_static); });
     case types::kAndLink:
+    case types::kSequentialAndLink:
       return std::all_of(out.begin(), out.end(), [&](Handle o) { return static_truth(v, o, is_static); });
     case types::kOrLink:
+    case types::kSequentialOrLink:
       return std::any_of(out.begin(), out.end(), [&](Handle o) { return static_truth(v, o, is_static); });
     default: break;
   }
