@@ -56,20 +56,14 @@ std::vector<Handle> put_bound(const AtomSpace& space, Handle put) {
 // its free variables, then reduces it (query/put.h). A PutLink that cannot
 // be reduced stays as it was written, with the values in it.
 Handle substitute_put(AtomSpace& space, const Pattern& p, const Grounding& g, Handle put) {
-  Grounding inner = g;
-  for (Handle b : put_bound(space, put)) {
-    const int i = p.variable_index(b);
-    if (i >= 0 && static_cast<std::size_t>(i) < inner.values.size()) inner.values[static_cast<std::size_t>(i)] = Handle();
+  absl::flat_hash_map<Handle, Handle> values;
+  for (std::size_t i = 0; i < p.variables().size() && i < g.values.size(); ++i) {
+    if (g.values[i]) values[p.variables()[i].atom] = g.values[i];
   }
-  HandleBuffer members;
-  const HandleBuffer out(space.outgoing(put).begin(), space.outgoing(put).end());
-  for (Handle o : out) {
-    Handle r = substitute(space, p, inner, o, false, &members);
-    if (r) members.push_back(r);
-  }
-  Handle written = space.add_link(types::kPutLink, members);
+  for (Handle b : put_bound(space, put)) values.erase(b);
+  Handle written = substitute_free(space, put, values);
   Result<Handle> reduced = reduce_put(space, written);
-  return reduced && reduced.value() ? reduced.value() : written;
+  return add_made(space, reduced && reduced.value() ? reduced.value() : written);
 }
 
 // OpenCog's instantiation: the grounding's values put in place of the
@@ -275,7 +269,7 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   if (t == types::kPutLink) {
     Result<Handle> r = reduce_put(space, h);
     if (!r) return r.error();
-    return r.value() ? Value::of(r.value()) : Value::none();
+    return r.value() ? Value::of(add_made(space, r.value())) : Value::none();
   }
   if (t == types::kSatisfactionLink) return evaluate(space, h);
   if (t != types::kGetLink && t != types::kBindLink && t != types::kQueryLink && t != types::kMeetLink) {

@@ -9,6 +9,8 @@
 #include "query/executor.h"
 #include "query/pattern.h"
 
+#include <absl/container/flat_hash_map.h>
+
 namespace atomplan::query {
 namespace {
 
@@ -18,6 +20,14 @@ using atomspace::Type;
 Error bad(const AtomView& v, const std::string& msg, Handle h) { return Error{msg + ": " + atomese::write_compact(v, h)}; }
 
 bool is_query(Type t) { return t == types::kGetLink || t == types::kBindLink || t == types::kPutLink; }
+
+// A link made as OpenCog's createLink makes one: interned in the family's
+// table, in no space (so that a later query does not meet it), with the
+// members of an unordered link in canonical order.
+Handle free_link(AtomSpace& space, Type t, std::vector<Handle> out) {
+  space.canonicalize(t, out);
+  return space.shared_table().intern_link(t, out);
+}
 
 // What a PutLink's variables are bound in: the body to substitute into, its
 // variables in OpenCog's order, the declaration they come from, and whether
@@ -104,16 +114,16 @@ Result<std::optional<Handle>> beta_reduce(AtomSpace& space, const Scope& s, cons
   if (seq.size() != vars.size()) {
     return Error{"PutLink needs " + std::to_string(vars.size()) + " values, and has " + std::to_string(seq.size())};
   }
-  Grounding g;
-  g.values = seq;
+  absl::flat_hash_map<Handle, Handle> values;
   std::vector<Handle> still_bound;
   for (std::size_t i = 0; i < vars.size(); ++i) {
     const Variable& v = vars[i];
     const bool variable_value = space.type(seq[i]) == types::kVariableNode;
+    values[v.atom] = seq[i];
     if (variable_value && s.lambda) {
       Handle d = declaration_of(space, s.decl, v.atom);
       if (d != v.atom && space.type(d) == types::kTypedVariableLink) {
-        d = space.add_link(types::kTypedVariableLink, {seq[i], space.outgoing(d)[1]});
+        d = free_link(space, types::kTypedVariableLink, {seq[i], space.outgoing(d)[1]});
       } else {
         d = seq[i];
       }
@@ -124,10 +134,10 @@ Result<std::optional<Handle>> beta_reduce(AtomSpace& space, const Scope& s, cons
       return std::optional<Handle>();  // OpenCog leaves an argument of the wrong type out
     }
   }
-  Handle r = instantiate(space, s.pattern, g, s.body);
-  if (!r || still_bound.empty()) return std::optional<Handle>(r);
-  Handle decl = still_bound.size() == 1 ? still_bound[0] : space.add_link(types::kVariableList, still_bound);
-  return std::optional<Handle>(space.add_link(types::kLambdaLink, {decl, r}));
+  Handle r = substitute_free(space, s.body, values);
+  if (still_bound.empty()) return std::optional<Handle>(r);
+  Handle decl = still_bound.size() == 1 ? still_bound[0] : free_link(space, types::kVariableList, still_bound);
+  return std::optional<Handle>(free_link(space, types::kLambdaLink, {decl, r}));
 }
 
 // PutLink::do_reduce: the values applied to the body.
@@ -175,10 +185,30 @@ Result<Handle> do_reduce(AtomSpace& space, Handle put) {
     if (!r) return r.error();
     if (r.value() && *r.value()) results.push_back(*r.value());
   }
-  return space.add_link(types::kSetLink, std::move(results));
+  return free_link(space, types::kSetLink, std::move(results));
 }
 
 }  // namespace
+
+Handle add_made(AtomSpace& space, Handle h) {
+  if (!h || space.contains(h)) return h;
+  if (space.is_node(h)) return space.add(h);
+  std::vector<Handle> out;
+  const std::size_t arity = space.outgoing(h).size();
+  for (std::size_t i = 0; i < arity; ++i) out.push_back(add_made(space, space.outgoing(h)[i]));
+  return space.add_link(space.type(h), out);
+}
+
+Handle substitute_free(AtomSpace& space, Handle term, const absl::flat_hash_map<Handle, Handle>& values) {
+  if (auto it = values.find(term); it != values.end()) return it->second;
+  if (space.is_node(term) || !space.table().has_variables(term)) return term;
+  const Type t = space.type(term);
+  if (t == types::kQuoteLink) return term;
+  std::vector<Handle> out;
+  const std::size_t arity = space.outgoing(term).size();
+  for (std::size_t i = 0; i < arity; ++i) out.push_back(substitute_free(space, space.outgoing(term)[i], values));
+  return free_link(space, t, std::move(out));
+}
 
 Result<Handle> execute_inside(AtomSpace& space, Handle h) {
   if (space.is_node(h)) return h;
@@ -189,6 +219,13 @@ Result<Handle> execute_inside(AtomSpace& space, Handle h) {
     Result<Value> v = execute(space, h);
     if (!v) return v.error();
     return v->is_atom() ? v->atom : h;
+  }
+  if (t == types::kDeleteLink) {
+    // A closed DeleteLink deletes its atoms and leaves nothing in its place.
+    if (space.table().has_variables(h)) return h;
+    const std::vector<Handle> targets(space.outgoing(h).begin(), space.outgoing(h).end());
+    for (Handle target : targets) space.remove(target, true);
+    return Handle();
   }
   std::vector<Handle> members;
   bool changed = false;
@@ -205,7 +242,7 @@ Result<Handle> execute_inside(AtomSpace& space, Handle h) {
     changed = changed || r.value() != o;
     members.push_back(r.value());
   }
-  return changed ? space.add_link(t, members) : h;
+  return changed ? free_link(space, t, std::move(members)) : h;
 }
 
 Result<Handle> reduce_put(AtomSpace& space, Handle put) {

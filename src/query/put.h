@@ -17,17 +17,29 @@
 // way once the grounding's values are in it (executor.cc).
 #pragma once
 
+#include <absl/container/flat_hash_map.h>
+
 #include "atomspace/atomspace.h"
 #include "util/result.h"
 
 namespace atomplan::query {
 
-// The reduced and walked result; undefined when a single value has the wrong
-// type (OpenCog returns nothing).
+// The reduced and walked result, made in the table (a member of no space,
+// as OpenCog's reductions are in no AtomSpace until the caller adds them);
+// undefined when a single value has the wrong type (OpenCog returns nothing).
 Result<atomspace::Handle> reduce_put(atomspace::AtomSpace& space, atomspace::Handle put);
 
 // `h` walked as OpenCog's instantiator walks a reduced PutLink: queries in it
 // executed, PutLinks reduced (quoted parts are left as they are).
 Result<atomspace::Handle> execute_inside(atomspace::AtomSpace& space, atomspace::Handle h);
+
+// Adds an atom made in the table to `space` as if it were written: the
+// StateLink and DefineLink rules apply (AtomSpace::add_link).
+atomspace::Handle add_made(atomspace::AtomSpace& space, atomspace::Handle h);
+
+// `term` with each variable of `values` replaced by its value, made in the
+// table only.
+atomspace::Handle substitute_free(atomspace::AtomSpace& space, atomspace::Handle term,
+                                  const absl::flat_hash_map<atomspace::Handle, atomspace::Handle>& values);
 
 }  // namespace atomplan::query
