@@ -20,7 +20,7 @@ pair() {  # pair TARGET DOMAIN PROBLEM: one PDDL seed, the two files joined by a
 }
 
 seed atomese_fuzz "$src"/domains/*.scm "$src"/examples/*.scm "$src"/examples/*/*.scm "$src"/tests/data/*.scm \
-  "$shared"/regressions/opencog/*.scm "$shared"/opencog-corpus/tq__*.scm "$shared"/opencog-differential/case-0[0-4]*.scm
+  "$shared"/regressions/opencog/*.scm "$shared"/opencog-corpus/tq__*.scm "$shared"/opencog-differential/case-0[0-4]*.scm "$shared"/opencog-differential/shapes/case-0*.scm
 seed english_fuzz "$src"/examples/paper-assembly/*.txt
 mkdir -p "$work/english_fuzz"
 i=0

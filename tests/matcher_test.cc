@@ -441,6 +441,96 @@ TEST(Matcher, PutLinkSubstitutes) {
                    .valid());
 }
 
+// OpenCog's PutLink (query/put.h): each case fails under the rule of
+// returning the substituted body as written.
+TEST(Matcher, PutLinkInARewriteIsReduced) {
+  Kb kb;
+  kb.load(R"((Inheritance (Concept "ball") (Concept "object")))");
+  Handle r = kb.atom(R"((cog-execute! (Bind (Variable "$x") (Inheritance (Variable "$x") (Concept "object"))
+      (Put (Lambda (Variable "$p") (Evaluation (Predicate "near") (List (Variable "$x") (Variable "$p"))))
+           (Set (Concept "E") (Concept "F"))))))");
+  EXPECT_EQ(r, kb.atom(R"((Set (Set (Evaluation (Predicate "near") (List (Concept "ball") (Concept "E")))
+                                     (Evaluation (Predicate "near") (List (Concept "ball") (Concept "F"))))))"))
+      << kb.str(r);
+  // The substituted PutLink itself was never a member of the space: a query does not meet it.
+  Handle own = kb.atom(R"((cog-execute! (Get (Variable "$v")
+      (Evaluation (Predicate "near") (List (Concept "ball") (Variable "$v"))))))");
+  EXPECT_EQ(own, kb.atom(R"((Set (Concept "E") (Concept "F")))")) << kb.str(own);
+}
+
+TEST(Matcher, PutLinkRunsTheQueryItBuilds) {
+  Kb kb;
+  kb.load(R"((Evaluation (Predicate "owns") (List (Concept "C") (Concept "cup"))))");
+  Handle r = kb.atom(R"((cog-execute! (Put (Variable "$x")
+      (Get (Variable "$y") (Evaluation (Predicate "owns") (List (Variable "$x") (Variable "$y"))))
+      (Concept "C"))))");
+  EXPECT_EQ(r, kb.atom(R"((Set (Concept "cup")))")) << kb.str(r);
+}
+
+TEST(Matcher, PutLinkOfAVariableKeepsTheLambda) {
+  Kb kb;
+  // OpenCog alpha-converts instead of substituting: the variable stays bound.
+  Handle r = kb.atom(R"((cog-execute! (Put (Lambda (Variable "$a") (Inheritance (Variable "$a") (Concept "block")))
+                                           (Variable "$a"))))");
+  EXPECT_EQ(r, kb.atom(R"((Lambda (Variable "$a") (Inheritance (Variable "$a") (Concept "block"))))")) << kb.str(r);
+  Handle two = kb.atom(R"((cog-execute! (Put (Lambda (VariableList (Variable "$a") (Variable "$b"))
+                                                     (Evaluation (Predicate "on") (List (Variable "$a") (Variable "$b"))))
+                                             (List (Concept "A") (Variable "$z")))))");
+  EXPECT_EQ(kb.str(two), R"((LambdaLink (VariableNode "$z") (EvaluationLink (PredicateNode "on") (ListLink (ConceptNode "A") (VariableNode "$z")))))");
+}
+
+TEST(Matcher, PutLinkReductionsAreBounded) {
+  Kb kb;
+  kb.load(R"((Inheritance (Put (Variable "$x") (Get (Variable "$y") (Inheritance (Variable "$y") (Concept "T"))))
+                           (Concept "T")))");
+  Error e = kb.load_error(
+      R"((cog-execute! (Put (Variable "$x") (Get (Variable "$y") (Inheritance (Variable "$y") (Concept "T"))))))");
+  EXPECT_NE(e.message.find("nest deeper"), std::string::npos) << e.message;
+}
+
+// Plain atoms under a connective, as OpenCog's crisp evaluation takes them.
+TEST(Matcher, MemberLinkUnderAnOrLinkIsSetMembership) {
+  Kb kb;
+  kb.load(R"((Inheritance (Concept "bin") (Concept "obj"))
+             (Inheritance (Concept "cup") (Concept "obj")))");
+  Handle r = kb.atom(R"((cog-execute! (Get (Variable "$s") (And (Inheritance (Variable "$s") (Concept "obj"))
+      (Or (Member (Variable "$s") (Set (Concept "cup") (Concept "pan"))) (Member (Variable "$s") (Concept "kit")))))))");
+  EXPECT_EQ(r, kb.atom(R"((Set (Concept "cup")))")) << kb.str(r);
+  // An EvaluationLink the space lacks has the default truth value: true.
+  Handle e = kb.atom(R"((cog-execute! (Get (Variable "$s") (And (Inheritance (Variable "$s") (Concept "obj"))
+      (Or (Evaluation (Predicate "clear") (Variable "$s")) (Member (Variable "$s") (Concept "kit")))))))");
+  EXPECT_EQ(kb.arity(e), 2u) << kb.str(e);
+}
+
+TEST(Matcher, SequentialLinksAreEvaluatedInOrder) {
+  Kb kb;
+  kb.load(R"((Inheritance (Concept "A") (Concept "block")) (Inheritance (Concept "B") (Concept "block")))");
+  Handle a = kb.atom(R"((cog-execute! (Get (Variable "$x") (And (Inheritance (Variable "$x") (Concept "block"))
+      (SequentialAnd (Not (Equal (Variable "$x") (Concept "B"))) (Not (Equal (Variable "$x") (Concept "C"))))))))");
+  EXPECT_EQ(a, kb.atom(R"((Set (Concept "A")))")) << kb.str(a);
+  Handle o = kb.atom(R"((cog-execute! (Get (Variable "$x") (And (Inheritance (Variable "$x") (Concept "block"))
+      (SequentialOr (Equal (Variable "$x") (Concept "B")) (Equal (Variable "$x") (Concept "C")))))))");
+  EXPECT_EQ(o, kb.atom(R"((Set (Concept "B")))")) << kb.str(o);
+}
+
+// A search that starts from a ChoiceLink's alternatives finds nothing through
+// an alternative without a constant.
+TEST(Matcher, ChoiceStartsFindOnlyTheirNeighbourhoods) {
+  Kb kb;
+  kb.load(R"((Evaluation (Predicate "part-of") (List (Concept "bin") (Concept "D")))
+             (Set (Concept "bin") (Concept "C")))");
+  Handle r = kb.atom(R"((cog-execute! (Get (VariableList (Variable "$x") (Variable "$y"))
+      (And (Evaluation (Predicate "part-of") (List (Variable "$x") (Concept "D")))
+           (Choice (Set (Variable "$x") (Variable "$y")) (Member (Variable "$y") (Concept "kit")))))))");
+  EXPECT_EQ(kb.arity(r), 0u) << kb.str(r);
+  // Once the alternative with the constant has a neighbourhood, its grounding is found.
+  kb.load(R"((Member (Concept "C") (Concept "kit")))");
+  Handle found = kb.atom(R"((cog-execute! (Get (VariableList (Variable "$x") (Variable "$y"))
+      (And (Evaluation (Predicate "part-of") (List (Variable "$x") (Concept "D")))
+           (Choice (Set (Variable "$x") (Variable "$y")) (Member (Variable "$y") (Concept "kit")))))))");
+  EXPECT_EQ(found, kb.atom(R"((Set (List (Concept "bin") (Concept "C"))))")) << kb.str(found);
+}
+
 TEST(Matcher, UnsupportedGroundedPredicateIsAClearError) {
   Kb kb;
   Result<atomspace::Value> r = kb.eval.eval_string(

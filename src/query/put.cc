@@ -246,6 +246,17 @@ Result<Handle> execute_inside(AtomSpace& space, Handle h) {
 }
 
 Result<Handle> reduce_put(AtomSpace& space, Handle put) {
+  // A reduction runs queries, whose results may hold PutLinks that run the
+  // same queries again: the nesting is bounded, never the stack.
+  static thread_local int depth = 0;
+  constexpr int kMaxDepth = 200;
+  if (depth >= kMaxDepth) {
+    return bad(space, "PutLink reductions nest deeper than " + std::to_string(kMaxDepth) + " levels", put);
+  }
+  ++depth;
+  struct Leave {
+    ~Leave() { --depth; }
+  } leave;
   Result<Handle> reduced = do_reduce(space, put);
   if (!reduced || !reduced.value()) return reduced;
   return execute_inside(space, reduced.value());
