@@ -34,6 +34,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # g++ 12 reports false -Wrestrict positives on std::string concatenation (GCC bug 105329).
   add_compile_options(-Wno-restrict)
 endif()
+# Source paths as the tree names them (src/query/matcher.cc), in __FILE__
+# (ROS's log macros) and debug information alike: nothing built names the
+# machine's checkout.
+add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
 if(ATOMPLAN_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -45,57 +49,30 @@ endif()
 find_package(absl REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# The core library, libatomplan.so: what a program embeds (planner/planner.h),
-# and what the program and its component modules share.
-add_library(atomplan_core SHARED
-  src/atomspace/types.cc
-  src/atomspace/atom_table.cc
-  src/atomspace/atomspace.cc
-  src/atomese/sexp.cc
-  src/atomese/reader.cc
-  src/atomese/writer.cc
-  src/query/pattern.cc
-  src/query/opencog_order.cc
-  src/query/opencog_start.cc
-  src/query/opencog_hash.cc
-  src/query/alpha.cc
-  src/query/matcher.cc
-  src/query/executor.cc
-  src/query/put.cc
-  src/pddl/pddl.cc
-  src/pddl/export.cc
-  src/planner/task.cc
-  src/planner/state_view.cc
-  src/planner/successors.cc
-  src/planner/grounded.cc
-  src/planner/symmetry.cc
-  src/planner/mutexes.cc
-  src/planner/perimeter.cc
-  src/planner/heuristics.cc
-  src/planner/heuristics/blind.cc
-  src/planner/heuristics/relaxed.cc
-  src/planner/heuristics/lmcut.cc
-  src/planner/search/search_algorithm.cc
-  src/planner/search/state_registry.cc
-  src/planner/search/state_space.cc
-  src/planner/search/breadth_first.cc
-  src/planner/search/paper.cc
-  src/planner/search/packed_states.cc
-  src/planner/search/grounded_bfs.cc
-  src/planner/search/best_first.cc
-  src/planner/search/hill_climbing.cc
-  src/planner/search/anytime.cc
-  src/planner/search/plan_neighbourhood.cc
-  src/planner/search/portfolio.cc
-  src/planner/search_factory.cc
-  src/planner/plan_shortening.cc
-  src/planner/landmarks.cc
-  src/planner/goal_agenda.cc
-  src/planner/validate.cc
-  src/planner/planner.cc
-  src/facts/fact.cc
-)
-target_include_directories(atomplan_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+# The modules, lowest first (docs/architecture.md; tests/layers_test.py holds
+# each module to the ones below it). A module is a folder of src/; its sources
+# are every .cc in it.
+function(atomplan_sources out)
+  set(files)
+  foreach(dir IN LISTS ARGN)
+    file(GLOB found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${dir}/*.cc)
+    list(APPEND files ${found})
+  endforeach()
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
+
+# The core library, libatomplan.so: the knowledge base, Atomese, the matcher,
+# the planner, PDDL and the public interface (include/atomplan/planner.h),
+# what a program embeds and what atomplan's program and modules share.
+atomplan_sources(ATOMPLAN_CORE_SOURCES util atomspace atomese query planner/task planner/grounding planner/analysis
+  planner/landmarks planner/heuristics planner/search planner pddl api facts)
+add_library(atomplan_core SHARED ${ATOMPLAN_CORE_SOURCES})
+# The public headers (include/atomplan/) for every user; atomplan's own
+# targets also see its internal headers (src/), which are not installed.
+target_include_directories(atomplan_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_compile_features(atomplan_core PUBLIC cxx_std_20)
 set_target_properties(atomplan_core PROPERTIES OUTPUT_NAME atomplan VERSION ${PROJECT_VERSION} SOVERSION 0)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # Calls inside the library bind inside it (clang's default): a shared
@@ -104,7 +81,19 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 # The libraries below go into the component modules.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(atomplan_core PUBLIC absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
+# abseil's containers appear in internal headers only: private to users of the
+# installed library, public to atomplan's own targets.
+target_link_libraries(atomplan_core PRIVATE absl::flat_hash_map absl::flat_hash_set absl::function_ref absl::hash)
+target_link_libraries(atomplan_core INTERFACE
+  $<BUILD_INTERFACE:absl::flat_hash_map> $<BUILD_INTERFACE:absl::flat_hash_set> $<BUILD_INTERFACE:absl::function_ref>
+  $<BUILD_INTERFACE:absl::hash>)
+
+# The files the program ships, as an installed program finds them beside it
+# (util/data_file.h): BUILD/share/atomplan/ links to the source tree's.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/atomplan)
+foreach(d domains examples web)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${d} ${CMAKE_BINARY_DIR}/share/atomplan/${d} SYMBOLIC)
+endforeach()
 
 # The core: knowledge base, Atomese, matcher, PDDL, planner. It needs only a
 # compiler, CMake, abseil (and the tests GoogleTest).
@@ -124,14 +113,8 @@ if(ATOMPLAN_WITH_PERSIST)
   # licence), both linked dynamically.
   pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
   pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
-  add_library(atomplan_persist SHARED
-    src/persist/sqlite.cc
-    src/persist/postgres.cc
-    src/persist/store.cc
-    src/persist/verbs.cc
-    src/persist/belief.cc
-    src/persist/lessons.cc
-  )
+  atomplan_sources(ATOMPLAN_PERSIST_SOURCES persist)
+  add_library(atomplan_persist SHARED ${ATOMPLAN_PERSIST_SOURCES})
   set_target_properties(atomplan_persist PROPERTIES OUTPUT_NAME atomplan-persist VERSION ${PROJECT_VERSION}
     SOVERSION 0)
   # libpq is loaded when a PostgreSQL store is opened (postgres.cc): its headers only.
@@ -144,26 +127,20 @@ if(ATOMPLAN_WITH_LANGUAGE)
   # English: Link Grammar (LGPL), linked dynamically; libedit for the shell.
   pkg_check_modules(LINKGRAMMAR REQUIRED IMPORTED_TARGET link-grammar)
   pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
-  add_library(atomplan_language
-    src/language/link_parser.cc
-    src/language/english.cc
-    src/language/dialogue.cc
-  )
+  atomplan_sources(ATOMPLAN_LANGUAGE_SOURCES language)
+  add_library(atomplan_language ${ATOMPLAN_LANGUAGE_SOURCES})
   target_link_libraries(atomplan_language PUBLIC atomplan_core PRIVATE PkgConfig::LINKGRAMMAR)
+  if(ATOMPLAN_WITH_PERSIST)
+    # The conversation shared through a knowledge base (language/shared_belief.h).
+    target_link_libraries(atomplan_language PUBLIC atomplan_persist)
+  endif()
 endif()
 if(ATOMPLAN_WITH_PERCEPTION)
   # Perception and acting: apriltag (BSD) and cairo.
   pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-  add_library(atomplan_robot
-    src/world/world.cc
-    src/perception/scene.cc
-    src/perception/camera.cc
-    src/perception/perception.cc
-    src/robot/manipulator.cc
-    src/robot/loop.cc
-    src/pictures/pictures.cc
-  )
+  atomplan_sources(ATOMPLAN_ROBOT_SOURCES world perception pictures robot)
+  add_library(atomplan_robot ${ATOMPLAN_ROBOT_SOURCES})
   find_library(APRILTAG_UTILS apriltag-utils REQUIRED)  # image_u8_*: Debian ships them apart
   target_link_libraries(atomplan_robot PUBLIC atomplan_language PRIVATE PkgConfig::APRILTAG ${APRILTAG_UTILS}
                         PkgConfig::CAIRO)
@@ -175,13 +152,12 @@ endif()
 # loaded only by the commands that need them: planning does not load Link
 # Grammar, cairo and their thirty libraries.
 add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc src/cli/kb_command.cc
-  src/cli/component_options.cc src/cli/paths.cc)
+  src/cli/component_options.cc)
 target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(ATOMPLAN_WITH_PERSIST)
   target_link_libraries(atomplan_cli PUBLIC atomplan_persist)
 endif()
-target_compile_definitions(atomplan_cli PRIVATE ATOMPLAN_VERSION="${PROJECT_VERSION}"
-  ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(atomplan_cli PRIVATE ATOMPLAN_VERSION="${PROJECT_VERSION}")
 add_executable(atomplan src/cli/main.cc)
 target_link_libraries(atomplan PRIVATE atomplan_cli ${CMAKE_DL_LIBS})
 set(ATOMPLAN_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/atomplan)
@@ -212,8 +188,15 @@ set_target_properties(atomplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INST
 
 # The robot as a service (the ROS nodes and `atomplan serve` front it).
 if(ATOMPLAN_WITH_PERCEPTION)
-  add_library(atomplan_service STATIC src/service/service.cc)
-  target_link_libraries(atomplan_service PUBLIC atomplan_cli atomplan_robot)
+  # Its interface (service.h) is plain C++17 for the ROS nodes: the libraries
+  # below it are its own (PRIVATE), so their C++20 does not reach the nodes.
+  atomplan_sources(ATOMPLAN_SERVICE_SOURCES service)
+  add_library(atomplan_service STATIC ${ATOMPLAN_SERVICE_SOURCES})
+  target_link_libraries(atomplan_service PRIVATE atomplan_robot atomplan_language atomplan_core)
+  if(ATOMPLAN_WITH_PERSIST)
+    target_link_libraries(atomplan_service PRIVATE atomplan_persist)
+  endif()
+  target_include_directories(atomplan_service INTERFACE ${PROJECT_SOURCE_DIR}/src)
 endif()
 
 # ROS 1 (Debian's roscpp, actionlib, genmsg/gencpp/genpy): atomplan_node and
@@ -272,22 +255,9 @@ endif()
 # CMake package (find_package(atomplan)), the domains and examples under
 # share/atomplan, and the man page.
 include(CMakePackageConfigHelpers)
-set(ATOMPLAN_PUBLIC_HEADERS
-  atomspace/atom_table.h atomspace/atomspace.h atomspace/handle.h atomspace/truth_value.h atomspace/types.h
-  atomspace/value.h
-  atomese/reader.h atomese/sexp.h atomese/writer.h
-  query/alpha.h query/executor.h query/matcher.h query/pattern.h
-  pddl/pddl.h pddl/export.h
-  planner/planner.h planner/reason.h planner/search_types.h planner/task.h planner/validate.h
-  planner/successors.h planner/state_view.h
-  facts/fact.h
-  util/result.h util/stop.h)
-foreach(h IN LISTS ATOMPLAN_PUBLIC_HEADERS)
-  get_filename_component(dir ${h} DIRECTORY)
-  install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/atomplan/${dir})
-endforeach()
-target_include_directories(atomplan_core INTERFACE
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/atomplan>)
+# The public interface is exactly include/atomplan/ (atomplan/planner.h and
+# the headers it includes); everything in src/ stays internal.
+install(DIRECTORY include/atomplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS atomplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(ATOMPLAN_MODULES)
   install(TARGETS ${ATOMPLAN_MODULES} LIBRARY DESTINATION ${ATOMPLAN_MODULE_DIR})
@@ -295,10 +265,8 @@ endif()
 install(TARGETS atomplan_core EXPORT atomplanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(ATOMPLAN_WITH_PERSIST)
-  foreach(h persist/sql.h persist/store.h persist/verbs.h persist/belief.h persist/lessons.h)
-    install(FILES src/${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/atomplan/persist)
-  endforeach()
-  install(TARGETS atomplan_persist EXPORT atomplanTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # The program and its modules load it; it is not part of the public interface.
+  install(TARGETS atomplan_persist LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 install(EXPORT atomplanTargets NAMESPACE atomplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/atomplan)
 configure_package_config_file(cmake/atomplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/atomplanConfig.cmake

@@ -17,7 +17,7 @@
 #include "atomese/reader.h"
 #include "persist/lessons.h"
 #include "persist/store.h"
-#include "planner/task.h"
+#include "planner/task/task.h"
 #include "query/executor.h"
 
 using namespace atomplan;

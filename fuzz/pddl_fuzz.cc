@@ -8,7 +8,7 @@
 
 #include "atomspace/atomspace.h"
 #include "pddl/pddl.h"
-#include "planner/task.h"
+#include "planner/task/task.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace atomplan;

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "planner/task.h"
-#include "planner/validate.h"
+#include "planner/task/task.h"
+#include "planner/task/validate.h"
 
 #ifndef ATOMPLAN_SOURCE_DIR
 #error "ATOMPLAN_SOURCE_DIR must name the project's folder"

@@ -15,6 +15,7 @@ add_executable(atomplan_tests
   export_test.cc
   differential_test.cc
   costs_test.cc
+  registry_test.cc
   adl_test.cc
   plan_neighbourhood_test.cc
   pruning_test.cc

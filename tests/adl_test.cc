@@ -13,12 +13,12 @@
 
 #include "pddl/export.h"
 #include "pddl/pddl.h"
-#include "planner/grounded.h"
-#include "planner/planner.h"
-#include "planner/search_factory.h"
-#include "planner/successors.h"
-#include "planner/task.h"
-#include "planner/validate.h"
+#include "planner/grounding/grounded_task.h"
+#include "atomplan/planner.h"
+#include "planner/search/registry.h"
+#include "planner/task/successors.h"
+#include "planner/task/task.h"
+#include "planner/task/validate.h"
 #include "pddl_helpers.h"
 
 namespace atomplan::planner {
@@ -119,7 +119,7 @@ TEST(ConditionalEffects, LmCutIsRefusedAndTheOptimalAliasTakesHmax) {
   ASSERT_TRUE(res.solved());
   EXPECT_EQ(res.search, "astar(hmax())");
   EXPECT_EQ(res.plan.size(), plan_with(*task, "bfs", Engine::kLifted).plan.size());
-  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("LM-cut") != std::string::npos; }));
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("conditional effects") != std::string::npos && n.find("astar(hmax())") != std::string::npos; }));
 }
 
 TEST(ConditionalEffects, ExportPddlWritesThemBack) {

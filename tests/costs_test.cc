@@ -17,13 +17,13 @@
 #include <absl/container/flat_hash_map.h>
 
 #include "pddl/pddl.h"
-#include "planner/grounded.h"
-#include "planner/heuristics.h"
-#include "planner/planner.h"
-#include "planner/search_factory.h"
-#include "planner/successors.h"
-#include "planner/task.h"
-#include "planner/validate.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/heuristics/registry.h"
+#include "atomplan/planner.h"
+#include "planner/search/registry.h"
+#include "planner/task/successors.h"
+#include "planner/task/task.h"
+#include "planner/task/validate.h"
 #include "pddl_helpers.h"
 
 namespace atomplan::planner {

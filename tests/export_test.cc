@@ -8,10 +8,20 @@
 
 #include "pddl/export.h"
 #include "pddl/pddl.h"
-#include "planner/grounded.h"
-#include "planner/search.h"
-#include "planner/task.h"
-#include "planner/validate.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/search/anytime.h"
+#include "planner/search/best_first.h"
+#include "planner/search/breadth_first.h"
+#include "planner/search/grounded_bfs.h"
+#include "planner/search/hill_climbing.h"
+#include "planner/search/packed_states.h"
+#include "planner/search/paper.h"
+#include "planner/search/portfolio.h"
+#include "planner/search/search_algorithm.h"
+#include "planner/search/state_registry.h"
+#include "planner/search/state_space.h"
+#include "planner/task/task.h"
+#include "planner/task/validate.h"
 
 namespace atomplan::pddl {
 namespace {

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # `cmake --install` into a fresh prefix, then, from a directory outside the
-# source tree: a program built against the installed copy with
-# find_package(atomplan) plans the installed example; the installed atomplan
-# runs its defaults (demo, shell) and --version; the man page is there.
+# source tree: the embedding example (examples/embed) built against the
+# installed copy with find_package(atomplan) plans the installed example and
+# a task built in code; the installed tree holds exactly the public headers and
+# no path of the source or build tree; the installed atomplan runs its
+# defaults (demo, shell) and --version; the man page is there.
 #   install_test.sh BUILD_DIR SOURCE_DIR [CXX_COMPILER] [CXX_FLAGS]
 set -uo pipefail
 build=$1 src=$2 cxx=${3:-c++} cxxflags=${4:-}
@@ -14,22 +16,40 @@ bad() { echo "FAIL $1"; fails=$((fails+1)); }
 prefix="$work/prefix"
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 && ok || { bad install; cat "$work/install.log"; }
 for f in bin/atomplan share/atomplan/domains/manipulation.scm share/atomplan/examples/paper-assembly/problem.scm \
-         include/atomplan/planner/planner.h share/man/man1/atomplan.1; do
+         include/atomplan/planner.h share/man/man1/atomplan.1; do
   [ -e "$prefix/$f" ] && ok || bad "installed $f"
 done
 ls "$prefix"/lib*/cmake/atomplan/atomplanConfig.cmake >/dev/null 2>&1 && ok || bad "the CMake package"
-# A consumer, configured and built against the installed copy only.
-cmake -S "$src/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+# The public interface is exactly atomplan/planner.h and the headers it includes.
+headers=$(cd "$prefix/include" && find . -type f | sort | tr '\n' ' ')
+[ "$headers" = "./atomplan/handle.h ./atomplan/planner.h ./atomplan/result.h ./atomplan/stop.h " ] && ok ||
+  bad "installed headers: $headers"
+# No installed file names the source or the build tree.
+if grep -rlF -e "$src" -e "$(cd "$build" && pwd)" "$prefix" >"$work/paths" 2>/dev/null; then
+  bad "installed files name the source or build tree: $(tr '\n' ' ' <"$work/paths")"
+else
+  ok
+fi
+# The embedding example, configured and built against the installed copy only
+# (no C++ standard set by hand: the package carries C++20).
+cmake -S "$src/examples/embed" -B "$work/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="$cxxflags" -DCMAKE_EXE_LINKER_FLAGS="$cxxflags" \
   >"$work/consumer.log" 2>&1 && cmake --build "$work/consumer" >>"$work/consumer.log" 2>&1 && ok ||
   { bad "consumer build"; cat "$work/consumer.log"; }
 cd "$work"
 share="$prefix/share/atomplan"
-if "$work/consumer/consumer" "$share/domains/manipulation.scm" "$share/examples/paper-assembly/problem.scm" \
+if "$work/consumer/embed" "$share/domains/manipulation.scm" "$share/examples/paper-assembly/problem.scm" \
     >"$work/out" 2>"$work/err"; then
-  [ "$(wc -l <"$work/out")" -eq 10 ] && ok || { bad "consumer plan length"; cat "$work/out"; }
+  [ "$(grep -vc '^;' "$work/out")" -eq 10 ] && ok || { bad "embedded plan length"; cat "$work/out"; }
 else
-  bad "consumer run"; cat "$work/err"
+  bad "embedded run"; cat "$work/err"
+fi
+# A task built in code: swapping two stacked cubes takes four steps.
+if "$work/consumer/embed" --built-in "$share/domains/manipulation.scm" >"$work/out" 2>"$work/err"; then
+  [ "$(grep -vc '^;' "$work/out")" -eq 4 ] && grep -q '^(unstack (ConceptNode "Cube1")' "$work/out" && ok ||
+    { bad "built-in plan"; cat "$work/out"; }
+else
+  bad "built-in run"; cat "$work/err"
 fi
 "$prefix/bin/atomplan" --version >"$work/out" 2>&1 && grep -q "^atomplan [0-9]" "$work/out" && ok || bad "--version"
 "$prefix/bin/atomplan" plan "$share/domains/manipulation.scm" "$share/examples/paper-assembly/problem.scm" -q \

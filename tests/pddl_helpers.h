@@ -9,8 +9,8 @@
 #include <string>
 
 #include "pddl/pddl.h"
-#include "planner/planner.h"
-#include "planner/task.h"
+#include "atomplan/planner.h"
+#include "planner/task/task.h"
 
 namespace atomplan::test {
 

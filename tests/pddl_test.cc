@@ -11,16 +11,26 @@
 
 #include "pddl/export.h"
 #include "pddl/pddl.h"
-#include "planner/goal_agenda.h"
-#include "planner/grounded.h"
-#include "planner/heuristics.h"
-#include "planner/landmarks.h"
-#include "planner/plan_shortening.h"
-#include "planner/planner.h"
-#include "planner/search_factory.h"
-#include "planner/search.h"
-#include "planner/task.h"
-#include "planner/validate.h"
+#include "planner/landmarks/goal_agenda.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/heuristics/registry.h"
+#include "planner/heuristics/landmark_count.h"
+#include "planner/search/plan_shortening.h"
+#include "atomplan/planner.h"
+#include "planner/search/registry.h"
+#include "planner/search/anytime.h"
+#include "planner/search/best_first.h"
+#include "planner/search/breadth_first.h"
+#include "planner/search/grounded_bfs.h"
+#include "planner/search/hill_climbing.h"
+#include "planner/search/packed_states.h"
+#include "planner/search/paper.h"
+#include "planner/search/portfolio.h"
+#include "planner/search/search_algorithm.h"
+#include "planner/search/state_registry.h"
+#include "planner/search/state_space.h"
+#include "planner/task/task.h"
+#include "planner/task/validate.h"
 #include "pddl_helpers.h"
 
 namespace atomplan::pddl {
@@ -882,28 +892,6 @@ TEST(HeuristicSearch, HillClimbingFollowsTheGoalAgenda) {
 TEST(HeuristicSearch, HillClimbingCrossesAWidePlateauBestFirst) {
   climb_solves_without_falling_back("ipc2000-blocks/domain.pddl", "ipc2000-blocks/track2/probblocks-44-0.pddl",
                                     hill_climbing);
-}
-
-TEST(SearchRegistry, ParsesEveryRegisteredSearchAndRefusesOthers) {
-  for (const SearchInfo& s : search_registry()) {
-    auto spec = parse_search(s.takes_heuristic ? s.name + "(hff())" : s.name);
-    ASSERT_TRUE(spec.ok()) << s.name;
-    EXPECT_EQ(spec->algorithm, s.name);
-  }
-  EXPECT_EQ(parse_search("astar(lmcut())")->heuristics, std::vector<std::string>{"lmcut"});
-  EXPECT_EQ(parse_search("gbfs(hff(), lmcount())")->heuristics, (std::vector<std::string>{"hff", "lmcount"}));
-  EXPECT_FALSE(parse_search("astar(hff(), lmcut())").ok());
-  EXPECT_FALSE(parse_search("gbfs(hff(),)").ok());
-  EXPECT_FALSE(parse_search("gbfs()").ok());
-  EXPECT_FALSE(parse_search("astar").ok());
-  EXPECT_FALSE(parse_search("astar(lmcut(").ok());
-  EXPECT_FALSE(parse_search("bfs(hff())").ok());
-  EXPECT_FALSE(parse_search("dfs").ok());
-  for (const AliasInfo& a : search_aliases()) EXPECT_TRUE(parse_search(expand_alias(a.name).value()).ok()) << a.name;
-  EXPECT_FALSE(expand_alias("slow").ok());
-  const std::string help = search_help();
-  for (const HeuristicInfo& h : heuristic_registry()) EXPECT_NE(help.find(h.name + "()"), std::string::npos);
-  for (const SearchInfo& s : search_registry()) EXPECT_NE(help.find(s.syntax), std::string::npos);
 }
 
 TEST(HeuristicSearch, RelaxedUnreachableGoalsAreDeadEnds) {

@@ -20,7 +20,7 @@
 #include "persist/lessons.h"
 #include "persist/store.h"
 #include "persist/verbs.h"
-#include "planner/validate.h"
+#include "planner/task/validate.h"
 #include "test_util.h"
 
 namespace atomplan {

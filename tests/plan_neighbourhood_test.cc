@@ -5,13 +5,13 @@
 #include <string>
 
 #include "pddl_helpers.h"
-#include "planner/grounded.h"
-#include "planner/heuristics.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/heuristics/registry.h"
 #include "planner/search/best_first.h"
 #include "planner/search/plan_neighbourhood.h"
 #include "planner/search/state_space.h"
-#include "planner/symmetry.h"
-#include "planner/validate.h"
+#include "planner/analysis/symmetry.h"
+#include "planner/task/validate.h"
 
 namespace atomplan::planner {
 namespace {

@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "pddl/pddl.h"
-#include "planner/planner.h"
-#include "planner/validate.h"
+#include "atomplan/planner.h"
+#include "planner/task/validate.h"
 
 namespace atomplan::planner {
 namespace {

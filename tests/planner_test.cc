@@ -9,13 +9,23 @@
 #include <set>
 
 #include "atomese/writer.h"
-#include "planner/heuristics.h"
-#include "planner/perimeter.h"
-#include "planner/search.h"
-#include "planner/successors.h"
-#include "planner/symmetry.h"
-#include "planner/task.h"
-#include "planner/validate.h"
+#include "planner/heuristics/registry.h"
+#include "planner/analysis/perimeter.h"
+#include "planner/search/anytime.h"
+#include "planner/search/best_first.h"
+#include "planner/search/breadth_first.h"
+#include "planner/search/grounded_bfs.h"
+#include "planner/search/hill_climbing.h"
+#include "planner/search/packed_states.h"
+#include "planner/search/paper.h"
+#include "planner/search/portfolio.h"
+#include "planner/search/search_algorithm.h"
+#include "planner/search/state_registry.h"
+#include "planner/search/state_space.h"
+#include "planner/task/successors.h"
+#include "planner/analysis/symmetry.h"
+#include "planner/task/task.h"
+#include "planner/task/validate.h"
 
 namespace atomplan::planner {
 namespace {

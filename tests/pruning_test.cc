@@ -12,10 +12,10 @@
 
 #include "atomese/writer.h"
 #include "pddl_helpers.h"
-#include "planner/grounded.h"
-#include "planner/mutexes.h"
-#include "planner/planner.h"
-#include "planner/task.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/grounding/mutexes.h"
+#include "atomplan/planner.h"
+#include "planner/task/task.h"
 
 namespace atomplan::planner {
 namespace {

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "pddl_helpers.h"
-#include "planner/grounded.h"
-#include "planner/planner.h"
-#include "planner/symmetry.h"
-#include "planner/task.h"
+#include "planner/grounding/grounded_task.h"
+#include "atomplan/planner.h"
+#include "planner/analysis/symmetry.h"
+#include "planner/task/task.h"
 
 namespace atomplan::planner {
 namespace {

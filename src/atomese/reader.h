@@ -22,7 +22,7 @@
 #include "atomese/sexp.h"
 #include "atomspace/atomspace.h"
 #include "atomspace/value.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::atomese {
 

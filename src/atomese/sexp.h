@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::atomese {
 

@@ -30,7 +30,7 @@
 
 #include <absl/container/flat_hash_set.h>
 
-#include "atomspace/handle.h"
+#include "atomplan/handle.h"
 #include "atomspace/types.h"
 
 namespace atomplan::atomspace {

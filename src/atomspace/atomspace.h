@@ -29,7 +29,7 @@
 #include <absl/container/flat_hash_set.h>
 
 #include "atomspace/atom_table.h"
-#include "atomspace/handle.h"
+#include "atomplan/handle.h"
 #include "atomspace/truth_value.h"
 #include "atomspace/types.h"
 #include "atomspace/value.h"

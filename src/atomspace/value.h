@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "atomspace/handle.h"
+#include "atomplan/handle.h"
 #include "atomspace/truth_value.h"
 
 namespace atomplan::atomspace {

@@ -10,8 +10,9 @@
 #include <CLI/CLI.hpp>
 
 #include "atomese/reader.h"
-#include "planner/planner.h"
-#include "planner/task.h"
+#include "util/data_file.h"
+#include "atomplan/planner.h"
+#include "planner/task/task.h"
 
 namespace atomplan::persist {
 class Store;
@@ -103,8 +104,6 @@ struct Components;
 int run_plan(const PlanOptions& o, const Components& components);
 // Plans a loaded task and prints the plan (the second half of run_plan).
 int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms);
-// A task from Atomese or PDDL files, by their extension.
-Result<std::shared_ptr<planner::Task>> load_any_task(const std::string& domain, const std::string& problem);
 // A task from an Atomese domain and English facts and goal (files, or the
 // goal's sentences themselves); on failure, the message is printed and
 // `exit_code` says why.
@@ -209,10 +208,5 @@ int run_app(int argc, char** argv, const Components& components);
 // an option), or empty.
 std::string_view command_named(int argc, char** argv);
 
-// A file the program ships (a domain, an example), named as in the source
-// tree ("domains/manipulation.scm"): that path if it exists from the current
-// directory, else the installed copy (PREFIX/share/atomplan/...), else the
-// build's source tree; `path` itself when none has it (the error names it).
-std::string data_file(const std::string& path);
 
 }  // namespace atomplan::cli

@@ -5,7 +5,7 @@
 
 #include "cli/commands.h"
 #include "pddl/export.h"
-#include "planner/task.h"
+#include "planner/task/task.h"
 
 namespace atomplan::cli {
 
@@ -21,7 +21,7 @@ CLI::App* add_export_command(CLI::App& app, ExportOptions& o) {
 }
 
 int run_export(const ExportOptions& o) {
-  auto task = load_any_task(o.domain, o.problem);
+  auto task = planner::read_task(o.domain, o.problem);
   if (!task) {
     std::cerr << "atomplan: " << task.error().to_string() << "\n";
     return kExitBadInput;

@@ -1,7 +1,5 @@
 // --kb and --agent, and `atomplan lessons`: the persistent knowledge base on
 // the command line.
-#include <unistd.h>
-
 #include <ctime>
 #include <iostream>
 
@@ -16,10 +14,11 @@
 namespace atomplan::cli {
 
 std::string KbOptions::agent_name() const {
-  if (!agent.empty()) return agent;
-  char host[256] = {0};
-  if (gethostname(host, sizeof host - 1) != 0 || host[0] == '\0') return "atomplan";
-  return host;
+#ifdef ATOMPLAN_HAVE_PERSIST
+  return persist::agent_name(agent);
+#else
+  return agent.empty() ? "atomplan" : agent;
+#endif
 }
 
 void add_kb_options(CLI::App* c, KbOptions& o) {

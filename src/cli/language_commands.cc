@@ -17,8 +17,8 @@
 #include "language/dialogue.h"
 #include "language/english.h"
 #include "language/link_parser.h"
-#include "planner/task.h"
-#include "cli/shared_belief.h"
+#include "planner/task/task.h"
+#include "language/shared_belief.h"
 
 namespace atomplan::cli {
 namespace {
@@ -178,7 +178,7 @@ int run_shell(const ShellOptions& options) {
     store = open_kb(o.kb);
     if (!store) return kExitBadInput;
   }
-  SharedBelief belief(store.get(), dialogue);
+  language::SharedBelief belief(store.get(), dialogue);
   if (Status s = belief.refresh(); !s) {
     std::cerr << "atomplan: " << s.error().message << "\n";
     return kExitBadInput;

@@ -14,16 +14,48 @@
 #include "atomese/writer.h"
 #include "cli/commands.h"
 #include "pddl/pddl.h"
-#include "planner/planner.h"
-#include "planner/search_factory.h"
-#include "planner/task.h"
-#include "planner/validate.h"
+#include "atomplan/planner.h"
+#include "planner/search/registry.h"
+#include "planner/task/task.h"
+#include "planner/task/validate.h"
 #ifdef ATOMPLAN_HAVE_PERSIST
 #include "persist/lessons.h"
 #include "persist/store.h"
 #endif
 
 namespace atomplan::cli {
+
+namespace {
+// The searches, heuristics and aliases, a line each, from the registry.
+std::string registry_help() {
+  std::string s = "Searches:";
+  std::string typed;
+  for (const planner::SearchInfo& i : planner::list_searches()) {
+    s += "\n  " + i.syntax + ": " + i.description;
+    if (i.properties.type_based_option) typed += (typed.empty() ? "" : ", ") + i.name;
+  }
+  s += "\nHeuristics H:";
+  for (const planner::HeuristicInfo& h : planner::list_heuristics()) s += "\n  " + h.name + "(): " + h.description;
+  s += "\nOptions, after the heuristics, e.g. gbfs(hff(), lmcount(), types=on, cost=one):";
+  s += "\n  cost=normal|one|plusone: what a step counts for the search and its heuristics (LAMA's cost types)";
+  s += "\n  types=on|off: " + typed +
+       ": a type-based open list (by h and g, drawn at random: Xie, Muller & Holte 2014) beside the heuristics' "
+       "(default: off in gbfs; ehc's and anytime's fallback runs with and without side by side)";
+  s += "\nAliases (--alias):";
+  for (const planner::AliasInfo& a : planner::list_aliases()) s += "\n  " + a.name + " = " + a.search + ": " + a.purpose;
+  return s;
+}
+
+// Whether the search that ran (`text`, its syntax) counts iterations as its
+// expansions (the paper's).
+bool counts_iterations(const std::string& text) {
+  const std::string name = text.substr(0, text.find('('));
+  for (const planner::SearchInfo& i : planner::list_searches()) {
+    if (i.name == name) return i.properties.counts_iterations;
+  }
+  return false;
+}
+}  // namespace
 
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   CLI::App* c = app.add_subcommand("plan", "Find a plan: the shortest sequence of actions from the facts to the goal");
@@ -40,7 +72,7 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   c->add_option("--search", o.search, "The search: bfs (default), paper, or ALGORITHM(H()); listed below")
       ->capture_default_str();
   std::vector<std::string> aliases;
-  for (const auto& a : planner::search_aliases()) aliases.push_back(a.name);
+  for (const planner::AliasInfo& a : planner::list_aliases()) aliases.push_back(a.name);
   c->add_option("--alias", o.alias, "A named configuration, listed below; overrides --search")
       ->check(CLI::IsMember(aliases));
   c->add_option("--engine", o.engine,
@@ -73,7 +105,7 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   add_kb_options(c, o.kb);
   // Written only when help is asked for (the registries' listing is long).
   c->footer([] {
-    return planner::search_help() +
+    return registry_help() +
            "\nExit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
            "4 a limit was reached without a plan, 70 internal error (a plan found did not replay).";
   });
@@ -107,15 +139,6 @@ struct SignalStop {
 
 }  // namespace
 
-// Atomese or PDDL, by the files' extension.
-Result<std::shared_ptr<planner::Task>> load_any_task(const std::string& domain, const std::string& problem) {
-  if (!pddl::is_pddl_file(domain) && !pddl::is_pddl_file(problem)) return planner::load_task({domain, problem});
-  auto kb = std::make_shared<atomspace::AtomSpace>();
-  auto top = pddl::translate(*kb, domain, problem);
-  if (!top) return top.error();
-  return planner::make_task(std::move(kb), top.value());
-}
-
 // A plan step: the paper's format for Atomese tasks, FF's for PDDL ones.
 std::string step_line(const planner::Task& task, const planner::Transition& t, bool pddl_style) {
   const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
@@ -133,7 +156,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                    : o.engine == "grounded" ? planner::Engine::kGrounded
                                             : planner::Engine::kAuto;
   request.symmetry = !o.no_symmetry;
-  request.perimeter = o.perimeter == "auto" ? planner::GroundedBreadthFirstSearch::kAutoPerimeter
+  request.perimeter = o.perimeter == "auto" ? planner::kAutoPerimeter
                                             : std::stoi(o.perimeter);  // checked: 0-64
   request.seconds = o.time_limit;
   request.memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
@@ -200,7 +223,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     for (std::size_t n : r.interchangeable) line << ", " << n << " interchangeable objects";
     if (st.perimeter > 0) line << ", perimeter " << st.perimeter << " (" << st.perimeter_states << " partial states)";
     line << "): " << planner::to_string(r.status) << "; "
-         << (r.search == "paper" ? "iterations (expanded) " : "expanded ") << st.expanded << ", generated "
+         << (counts_iterations(r.search) ? "iterations (expanded) " : "expanded ") << st.expanded << ", generated "
          << st.generated << ", states " << st.states;
     if (st.evaluated > 0) line << ", evaluated " << st.evaluated;
     line << ", " << st.seconds * 1000 << " ms, peak " << st.peak_bytes / 1024 << " KB (load " << load_ms
@@ -313,7 +336,7 @@ int run_plan(const PlanOptions& o, const Components& components) {
       std::cerr << "atomplan: plan needs a PROBLEM file (or --facts and --goal); see plan --help\n";
       return kExitBadInput;
     }
-    loaded = load_any_task(o.domain, o.problem);
+    loaded = planner::read_task(o.domain, o.problem);
     if (!loaded) {
       std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
       return kExitBadInput;
@@ -335,7 +358,7 @@ CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o) {
 }
 
 int run_validate(const ValidateOptions& o) {
-  auto loaded = load_any_task(o.domain, o.problem);
+  auto loaded = planner::read_task(o.domain, o.problem);
   if (!loaded) {
     std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
     return kExitBadInput;

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "atomspace/atomspace.h"
-#include "planner/task.h"
-#include "util/result.h"
+#include "planner/task/task.h"
+#include "atomplan/result.h"
 
 namespace atomplan::facts {
 

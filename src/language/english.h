@@ -35,7 +35,7 @@
 #include "atomspace/atomspace.h"
 #include "facts/fact.h"
 #include "language/link_parser.h"
-#include "planner/task.h"
+#include "planner/task/task.h"
 
 namespace atomplan::language {
 

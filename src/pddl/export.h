@@ -19,8 +19,8 @@
 
 #include <string>
 
-#include "planner/task.h"
-#include "util/result.h"
+#include "planner/task/task.h"
+#include "atomplan/result.h"
 
 namespace atomplan::pddl {
 

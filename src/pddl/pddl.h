@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "atomspace/atomspace.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::pddl {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "perception/scene.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 #include "world/world.h"
 
 namespace atomplan::perception {

@@ -1,5 +1,7 @@
 #include "persist/lessons.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,7 +12,7 @@
 
 #include "atomese/writer.h"
 #include "facts/fact.h"
-#include "planner/validate.h"
+#include "planner/task/validate.h"
 
 namespace atomplan::persist {
 
@@ -446,6 +448,13 @@ planner::PlanResult plan_with_lessons(Lessons& lessons, const Task& task, const 
     if (Status s = lessons.remember(task, res.plan); !s) note("lessons: cannot remember the plan: " + s.error().message);
   }
   return res;
+}
+
+std::string agent_name(const std::string& given) {
+  if (!given.empty()) return given;
+  char host[256] = {0};
+  if (gethostname(host, sizeof host - 1) != 0 || host[0] == '\0') return "atomplan";
+  return host;
 }
 
 }  // namespace atomplan::persist

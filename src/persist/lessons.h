@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/planner.h"
+#include "atomplan/planner.h"
 #include "persist/store.h"
 
 namespace atomplan::persist {
@@ -50,6 +50,9 @@ struct OutcomeCount {
   long long done = 0, grasp_failed = 0, dropped = 0, failed = 0;
   long long total() const { return done + grasp_failed + dropped + failed; }
 };
+
+// The name lessons are recorded under: `given`, or the host's name.
+std::string agent_name(const std::string& given);
 
 class Lessons {
  public:

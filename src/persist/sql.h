@@ -16,7 +16,7 @@
 #include <string_view>
 #include <variant>
 
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::persist {
 

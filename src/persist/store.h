@@ -25,7 +25,7 @@
 
 #include "atomspace/atomspace.h"
 #include "persist/sql.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::persist {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "util/result.h"
+#include "atomplan/result.h"
 #include "world/world.h"
 
 namespace atomplan::pictures {

@@ -1,15 +1,15 @@
-#include "planner/planner.h"
+#include "atomplan/planner.h"
 
 #include <algorithm>
 #include <chrono>
 #include <memory>
 #include <mutex>
 
-#include "planner/grounded.h"
-#include "planner/plan_shortening.h"
-#include "planner/search_factory.h"
-#include "planner/symmetry.h"
-#include "planner/validate.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/search/plan_shortening.h"
+#include "planner/search/registry.h"
+#include "planner/analysis/symmetry.h"
+#include "planner/task/validate.h"
 
 namespace atomplan::planner {
 namespace {
@@ -67,6 +67,22 @@ std::string to_string(Engine e) {
   return "?";
 }
 
+std::string to_string(Reason::Kind kind) {
+  using K = Reason::Kind;
+  switch (kind) {
+    case K::kContradictoryFacts: return "contradictory-facts";
+    case K::kStaticGoalFalse: return "static-goal-false";
+    case K::kUnknownObject: return "unknown-object";
+    case K::kGoalNeverAdded: return "goal-never-added";
+    case K::kGoalUnreachable: return "goal-unreachable";
+    case K::kSearchExhausted: return "search-exhausted";
+    case K::kLimit: return "limit";
+    case K::kBadRequest: return "bad-request";
+    case K::kReplayFailed: return "replay-failed";
+  }
+  return "bad-request";
+}
+
 std::string to_string(PlanStatus s) {
   switch (s) {
     case PlanStatus::kSolved: return "solved";
@@ -100,7 +116,7 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   if (Status checked = check_search(spec.value()); !checked) {
     return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest, checked.error().message, search_text);
   }
-  const SearchInfo& info = search_info(spec->algorithm);
+  const SearchProperties& info = find_search(spec->algorithm)->info.properties;
 
   if (task.has_costs && (!info.takes_heuristic || spec->cost == CostType::kOne)) {
     note("the actions have costs: " + (info.takes_heuristic ? spec->algorithm + " with cost=one" : spec->algorithm) +
@@ -142,9 +158,9 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
   // The engine: grounded where the domain allows it (and the search is not
   // the paper's, which runs the QueryLinks), else lifted. A heuristic search
   // on the lifted engine still grounds, for its heuristics, where it can.
-  const bool lifted_engine = spec->algorithm == "paper" || request.engine == Engine::kLifted;
+  const bool lifted_engine = info.lifted_only || request.engine == Engine::kLifted;
   std::unique_ptr<GroundedTask> grounded;
-  if (!lifted_engine || (info.takes_heuristic && spec->algorithm != "paper")) {
+  if (!lifted_engine || (info.takes_heuristic && !info.lifted_only)) {
     auto g = GroundedTask::ground(task, GroundedTask::kDefaultMaxOperators, &stop, request.memory_bytes);
     if (g) {
       grounded = std::move(g.value());
@@ -159,13 +175,17 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
       note("using the lifted engine: " + g.error().message);
     }
   }
-  // The optimal alias on conditional effects, which LM-cut does not take:
-  // h_max, admissible on them.
-  if (request.alias == "optimal" && grounded && grounded->has_conditional_effects()) {
-    search_text = "astar(hmax())";
-    spec = parse_search(search_text);
-    result.search = search_text;
-    note("the actions have conditional effects, which LM-cut does not take: --alias optimal runs astar(hmax())");
+  // An alias whose heuristic does not take conditional effects runs what it
+  // names for them (the optimal alias: h_max, admissible on them).
+  if (!request.alias.empty() && grounded && grounded->has_conditional_effects()) {
+    for (const AliasEntry& a : alias_registry()) {
+      if (a.info.name != request.alias || a.on_conditional_effects.empty()) continue;
+      search_text = a.on_conditional_effects;
+      spec = parse_search(search_text);
+      result.search = search_text;
+      note("the actions have conditional effects, which the heuristic of " + a.info.search +
+           " does not take: --alias " + a.info.name + " runs " + search_text);
+    }
   }
   result.engine = grounded && !lifted_engine ? Engine::kGrounded : Engine::kLifted;
   ObjectSymmetries symmetries;
@@ -194,9 +214,7 @@ PlanResult plan(const Task& task, const PlanRequest& request) {
                           {task, grounded.get(), lifted.get(), &symmetries, limits, request.perimeter, on_lifted});
   if (!made) return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest, made.error().message, search_text);
   std::unique_ptr<SearchAlgorithm> search = std::move(made.value());
-  if (request.on_plan) {
-    if (auto* anytime = dynamic_cast<AnytimeSearch*>(search.get())) anytime->set_on_plan(request.on_plan);
-  }
+  if (request.on_plan) search->set_on_plan(request.on_plan);
   if (request.on_progress) search->set_progress(request.on_progress);
   const SearchStatus status = search->run();
   result.statistics = search->statistics();

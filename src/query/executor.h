@@ -21,7 +21,7 @@
 #include "atomspace/value.h"
 #include "query/matcher.h"
 #include "query/pattern.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::query {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "atomspace/atomspace.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::query {
 

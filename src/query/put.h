@@ -20,7 +20,7 @@
 #include <absl/container/flat_hash_map.h>
 
 #include "atomspace/atomspace.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::query {
 

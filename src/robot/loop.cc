@@ -5,7 +5,7 @@
 #include <set>
 #include <tuple>
 
-#include "planner/task.h"
+#include "planner/task/task.h"
 
 namespace atomplan::robot {
 namespace {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "language/dialogue.h"
-#include "planner/planner.h"
+#include "atomplan/planner.h"
 #include "perception/perception.h"
 #include "robot/manipulator.h"
 

@@ -10,18 +10,18 @@
 
 #include "atomese/reader.h"
 #include "atomese/writer.h"
-#include "cli/commands.h"
-#include "cli/shared_belief.h"
+#include "language/shared_belief.h"
+#include "util/data_file.h"
 #include "facts/fact.h"
 #include "language/dialogue.h"
 #include "language/english.h"
 #include "language/link_parser.h"
 #include "pictures/pictures.h"
-#include "planner/planner.h"
+#include "atomplan/planner.h"
 #include "perception/camera.h"
 #include "perception/perception.h"
 #include "perception/scene.h"
-#include "planner/search_factory.h"
+#include "planner/search/registry.h"
 #include "robot/loop.h"
 #include "robot/manipulator.h"
 #include "world/world.h"
@@ -45,19 +45,23 @@ class CoreImpl final : public Core {
  public:
   CoreImpl(Config o, std::unique_ptr<language::LinkParser> parser)
       : o_(std::move(o)), parser_(std::move(parser)), interpreter_(*parser_), dialogue_(interpreter_) {
-    kb_.url = o_.kb;
-    kb_.agent = o_.agent;
   }
 
   Status start() {
     auto scene = perception::Scene::load(o_.scene);
     if (!scene) return scene.error();
     scene_ = std::move(scene.value());
-    if (!kb_.url.empty()) {
-      store_ = cli::open_kb(kb_);
-      if (!store_) return Error{"cannot open the knowledge base " + kb_.url};
+#ifdef ATOMPLAN_HAVE_PERSIST
+    if (!o_.kb.empty()) {
+      auto store = persist::Store::open(o_.kb);
+      if (!store) return Error{"cannot open the knowledge base " + o_.kb + ": " + store.error().message};
+      store_ = std::move(store.value());
     }
     belief_.emplace(store_.get(), dialogue_);
+#else
+    if (!o_.kb.empty()) return Error{"a knowledge base needs the persistent knowledge base, which this build leaves out"};
+    belief_.emplace(nullptr, dialogue_);
+#endif
     if (Status s = belief_->refresh(); !s) return s;
     names_ = domain_names();
     if (names_.empty()) return Error{"cannot read the domain " + o_.domain};
@@ -269,16 +273,12 @@ class CoreImpl final : public Core {
     }
     planner::PlanRequest request;
     request.seconds = req.time_limit > 0 ? req.time_limit : 30;
-    if (!req.search.empty()) {
-      bool alias = false;
-      for (const auto& a : planner::search_aliases()) alias = alias || a.name == req.search;
-      (alias ? request.alias : request.search) = req.search;
-    }
+    if (!req.search.empty()) (planner::is_alias(req.search) ? request.alias : request.search) = req.search;
     planner::PlanResult r;
 #ifdef ATOMPLAN_HAVE_PERSIST
     std::optional<persist::Lessons::Recalled> recalled;
     if (store_) {
-      persist::Lessons lessons(*store_, kb_.agent_name());
+      persist::Lessons lessons(*store_, persist::agent_name(o_.agent));
       r = persist::plan_with_lessons(lessons, *task.value(), request, &recalled);
     } else {
       r = planner::plan(*task.value(), request);
@@ -290,20 +290,7 @@ class CoreImpl final : public Core {
     res.solved = r.solved();
     res.status = planner::to_string(r.status);
     for (const planner::Reason& why : r.reasons) {
-      using K = planner::Reason::Kind;
-      const char* kind = "bad-request";
-      switch (why.kind) {
-        case K::kContradictoryFacts: kind = "contradictory-facts"; break;
-        case K::kStaticGoalFalse: kind = "static-goal-false"; break;
-        case K::kUnknownObject: kind = "unknown-object"; break;
-        case K::kGoalNeverAdded: kind = "goal-never-added"; break;
-        case K::kGoalUnreachable: kind = "goal-unreachable"; break;
-        case K::kSearchExhausted: kind = "search-exhausted"; break;
-        case K::kLimit: kind = "limit"; break;
-        case K::kBadRequest: kind = "bad-request"; break;
-        case K::kReplayFailed: kind = "replay-failed"; break;
-      }
-      res.reason_kinds.push_back(kind);
+      res.reason_kinds.push_back(planner::to_string(why.kind));
       res.reasons.push_back(why.message);
     }
     const planner::Task& tk = *task.value();
@@ -420,7 +407,7 @@ class CoreImpl final : public Core {
 #ifdef ATOMPLAN_HAVE_PERSIST
     std::optional<persist::Lessons> lessons;
     if (store_) {
-      lessons.emplace(*store_, kb_.agent_name());
+      lessons.emplace(*store_, persist::agent_name(o_.agent));
       loop.planner = [&](const planner::Task& task, const planner::PlanRequest& request, std::string& note) {
         std::optional<persist::Lessons::Recalled> recalled;
         planner::PlanResult r = persist::plan_with_lessons(*lessons, task, request, &recalled);
@@ -485,7 +472,6 @@ class CoreImpl final : public Core {
   };
 
   Config o_;
-  cli::KbOptions kb_;
   perception::Scene scene_;
   std::mutex snapshot_mutex_;
   StateData snapshot_;
@@ -494,8 +480,10 @@ class CoreImpl final : public Core {
   std::unique_ptr<language::LinkParser> parser_;
   language::Interpreter interpreter_;
   language::Dialogue dialogue_;
-  cli::StorePtr store_;
-  std::optional<cli::SharedBelief> belief_;
+#ifdef ATOMPLAN_HAVE_PERSIST
+  std::unique_ptr<persist::Store> store_;
+#endif
+  std::optional<language::SharedBelief> belief_;
   std::vector<std::string> names_;
   std::recursive_mutex mutex_;  // execute holds it for the run; its on_told takes it again
 };
@@ -551,7 +539,7 @@ class WorkcellImpl final : public Workcell {
 
 std::unique_ptr<Workcell> Workcell::create(const std::string& example, double fault_rate, unsigned seed,
                                            std::string& error) {
-  const std::string dir = cli::data_file(example);
+  const std::string dir = data_file(example);
   auto scene = perception::Scene::load(dir + "/scene.scm");
   if (!scene) {
     error = scene.error().to_string();
@@ -572,8 +560,8 @@ std::unique_ptr<Workcell> Workcell::create(const std::string& example, double fa
 
 std::unique_ptr<Core> Core::create(const Config& config, std::string& error) {
   Config c = config;
-  c.domain = cli::data_file(c.domain);
-  c.scene = cli::data_file(c.scene);
+  c.domain = data_file(c.domain);
+  c.scene = data_file(c.scene);
   auto parser = language::LinkParser::open();
   if (!parser) {
     error = parser.error().message;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "facts/fact.h"
-#include "util/result.h"
+#include "atomplan/result.h"
 
 namespace atomplan::world {
 

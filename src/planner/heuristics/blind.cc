@@ -1,4 +1,5 @@
 #include "planner/heuristics/blind.h"
+#include "planner/heuristics/registry.h"
 
 namespace atomplan::planner {
 namespace {
@@ -40,5 +41,22 @@ std::unique_ptr<Heuristic> make_blind(const GoalFacts& goal, int least_step) {
   return std::make_unique<Blind>(goal, least_step);
 }
 std::unique_ptr<Heuristic> make_goal_count(const GoalFacts& goal) { return std::make_unique<GoalCount>(goal); }
+
+HeuristicEntry blind_heuristic() {
+  return {{.name = "blind",
+           .description = "0 at the goal, elsewhere the least a step costs",
+           .properties = {.admissible = true}},
+          [](const GroundedTask& t, CostType c) { return make_blind(goal_facts(t), least_step_cost(t, c)); },
+          [](const GoalFacts& g, int least) { return make_blind(g, least); }};
+}
+
+HeuristicEntry goalcount_heuristic() {
+  return {{.name = "goalcount",
+           .description = "the goal facts not yet as the goal wants them (needs no grounding: runs on the lifted "
+                          "engine too)",
+           .properties = {.needs_ground_goal = true}},
+          [](const GroundedTask& t, CostType) { return make_goal_count(goal_facts(t)); },
+          [](const GoalFacts& g, int) { return make_goal_count(g); }};
+}
 
 }  // namespace atomplan::planner

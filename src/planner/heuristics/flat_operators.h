@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "planner/grounded.h"
+#include "planner/grounding/grounded_task.h"
 
 namespace atomplan::planner {
 

@@ -1,4 +1,5 @@
 #include "planner/heuristics/lmcut.h"
+#include "planner/heuristics/registry.h"
 
 #include <algorithm>
 #include <limits>
@@ -397,6 +398,17 @@ class LmCut : public Heuristic {
 
 std::unique_ptr<Heuristic> make_lmcut(const GroundedTask& task, CostType type) {
   return std::make_unique<LmCut>(task, type);
+}
+
+HeuristicEntry lmcut_heuristic() {
+  return {{.name = "lmcut",
+           .description = "LM-cut: a sum of disjunctive action landmarks from h_max cuts (admissible, much stronger "
+                          "than hmax); in A*, a state starts from its parent's landmarks",
+           .properties = {.admissible = true,
+                          .needs_ground_goal = true,
+                          .needs_grounding = true,
+                          .conditional_effects = false}},
+          [](const GroundedTask& t, CostType c) { return make_lmcut(t, c); }};
 }
 
 }  // namespace atomplan::planner

@@ -1,4 +1,5 @@
 #include "planner/heuristics/relaxed.h"
+#include "planner/heuristics/registry.h"
 
 #include <algorithm>
 #include <limits>
@@ -177,6 +178,27 @@ std::unique_ptr<Heuristic> make_relaxed(const GroundedTask& task, RelaxedKind ki
     case RelaxedKind::kFF: break;
   }
   return std::make_unique<Relaxed>(task, Relaxed::Kind::kFF, type);
+}
+
+HeuristicEntry hmax_heuristic() {
+  return {{.name = "hmax",
+           .description = "the costliest goal fact under the delete relaxation (admissible)",
+           .properties = {.admissible = true, .needs_ground_goal = true, .needs_grounding = true}},
+          [](const GroundedTask& t, CostType c) { return make_relaxed(t, RelaxedKind::kMax, c); }};
+}
+
+HeuristicEntry hadd_heuristic() {
+  return {{.name = "hadd",
+           .description = "the sum of the goal facts' relaxed costs",
+           .properties = {.needs_ground_goal = true, .needs_grounding = true}},
+          [](const GroundedTask& t, CostType c) { return make_relaxed(t, RelaxedKind::kAdd, c); }};
+}
+
+HeuristicEntry hff_heuristic() {
+  return {{.name = "hff",
+           .description = "the cost of a relaxed plan (FF's heuristic), with preferred operators",
+           .properties = {.needs_ground_goal = true, .needs_grounding = true}},
+          [](const GroundedTask& t, CostType c) { return make_relaxed(t, RelaxedKind::kFF, c); }};
 }
 
 }  // namespace atomplan::planner

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "planner/heuristics.h"
+#include "planner/heuristics/heuristic.h"
 
 namespace atomplan::planner {
 

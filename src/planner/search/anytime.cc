@@ -1,9 +1,11 @@
 #include "planner/search/anytime.h"
+#include "planner/search/registry.h"
+#include "planner/search/hill_climbing.h"
 
 #include <algorithm>
 #include <limits>
 
-#include "planner/plan_shortening.h"
+#include "planner/search/plan_shortening.h"
 #include "planner/search/best_first.h"
 #include "planner/search/plan_neighbourhood.h"
 
@@ -62,6 +64,39 @@ SearchStatus AnytimeSearch::step() {
   next->set_bound(static_cast<std::uint32_t>(std::min<long long>(cost, std::numeric_limits<std::uint32_t>::max())));
   current_ = std::move(next);
   return SearchStatus::kInProgress;
+}
+
+namespace {
+Result<std::unique_ptr<SearchAlgorithm>> make_anytime(const SearchSpec& spec, const SearchContext& c) {
+  auto ehc = make_climbing(spec, c);
+  if (!ehc) return ehc.error();
+  const std::string first = spec.heuristics[0];
+  // What the later searches are made of: copies of the context's pointers.
+  SearchContext later = c;
+  auto make_h = [later, first]() { return std::move(later.heuristic(first, CostType::kPlusOne).value()); };
+  auto make_space = [later]() { return later.space(); };
+  auto anytime = std::make_unique<AnytimeSearch>(c.task, c.grounded, c.limits, std::move(ehc.value()), make_h, make_space);
+  if (!c.lifted_engine()) {
+    // Each plan found is first improved around itself, for at most a fifth of the time.
+    anytime->set_improver([later](const std::vector<Transition>& plan) {
+      SearchLimits limits = later.limits;
+      limits.seconds /= 5;
+      return std::make_unique<PlanNeighbourhoodSearch>(later.task, *later.grounded, limits, plan, later.symmetries);
+    });
+  }
+  return std::unique_ptr<SearchAlgorithm>(std::move(anytime));
+}
+
+}  // namespace
+
+SearchEntry anytime_search() {
+  return {{.name = "anytime",
+           .syntax = "anytime(H())",
+           .description = "a first plan by ehc(H()), then cheaper plans until the time limit: each plan found "
+                          "improved in its neighbourhood graph (grounded engine), then weighted A* (w = 5, 3, 2, 1; g "
+                          "the plan's cost, H with cost=plusone)",
+           .properties = {.takes_heuristic = true, .anytime = true, .type_based_option = true}},
+          make_anytime};
 }
 
 }  // namespace atomplan::planner

@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "planner/grounded.h"
-#include "planner/heuristics.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/heuristics/heuristic.h"
 #include "planner/search/plan_neighbourhood.h"
 #include "planner/search/search_algorithm.h"
 #include "planner/search/state_space.h"
@@ -30,7 +30,7 @@ class AnytimeSearch : public SearchAlgorithm {
   using Improver = std::function<std::unique_ptr<PlanNeighbourhoodSearch>(const std::vector<Transition>&)>;
   AnytimeSearch(const Task& task, GroundedTask* grounded, SearchLimits limits, std::unique_ptr<SearchAlgorithm> first,
                 HeuristicMaker make_h, SpaceMaker make_space, std::vector<int> weights = {5, 3, 2, 1});
-  void set_on_plan(std::function<void(const std::vector<Transition>&, const SearchStatistics&)> f) {
+  void set_on_plan(std::function<void(const std::vector<Transition>&, const SearchStatistics&)> f) override {
     on_plan_ = std::move(f);
   }
   void set_improver(Improver improve) { improve_ = std::move(improve); }

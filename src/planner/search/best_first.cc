@@ -1,4 +1,5 @@
 #include "planner/search/best_first.h"
+#include "planner/search/registry.h"
 
 #include <algorithm>
 #include <limits>
@@ -283,6 +284,40 @@ SearchStatus BestFirstSearch::greedy_step() {
     if (type_based_) types_.push(Entry{h_values_[0], h_values_[0], gs, id, o});
   }
   return SearchStatus::kInProgress;
+}
+
+namespace {
+Result<std::unique_ptr<SearchAlgorithm>> make_best_first(const SearchSpec& spec, const SearchContext& c,
+                                                         BestFirstSearch::Kind kind) {
+  auto hs = c.heuristics(spec);
+  if (!hs) return hs.error();
+  auto search = std::make_unique<BestFirstSearch>(c.task, c.space(), c.limits, kind, std::move(hs.value()[0]));
+  search->set_cost_type(c.resolve(spec.cost));
+  if (kind == BestFirstSearch::Kind::kGreedy) search->set_type_based(spec.types.value_or(false));
+  for (std::size_t i = 1; i < hs.value().size(); ++i) search->add_heuristic(std::move(hs.value()[i]));
+  return std::unique_ptr<SearchAlgorithm>(std::move(search));
+}
+}  // namespace
+
+SearchEntry astar_search() {
+  return {{.name = "astar",
+           .syntax = "astar(H())",
+           .description = "A*: cheapest plans (shortest without action costs), with an admissible H (blind, hmax, "
+                          "lmcut)",
+           .properties = {.takes_heuristic = true, .optimal = true, .needs_admissible = true}},
+          [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, BestFirstSearch::Kind::kAStar); }};
+}
+
+SearchEntry gbfs_search() {
+  return {{.name = "gbfs",
+           .syntax = "gbfs(H())",
+           .description = "greedy best-first, lazy evaluation, preferred operators boosted on progress (as LAMA's "
+                          "first search)",
+           .properties = {.takes_heuristic = true,
+                          .several_heuristics = true,
+                          .path_dependent_heuristics = true,
+                          .type_based_option = true}},
+          [](const SearchSpec& s, const SearchContext& c) { return make_best_first(s, c, BestFirstSearch::Kind::kGreedy); }};
 }
 
 }  // namespace atomplan::planner

@@ -11,11 +11,11 @@
 
 #include <absl/container/flat_hash_map.h>
 
-#include "planner/grounded.h"
-#include "planner/heuristics.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/heuristics/heuristic.h"
 #include "planner/search/search_algorithm.h"
 #include "planner/search/state_space.h"
-#include "planner/symmetry.h"
+#include "planner/analysis/symmetry.h"
 
 namespace atomplan::planner {
 

@@ -1,4 +1,6 @@
 #include "planner/search/breadth_first.h"
+#include "planner/search/registry.h"
+#include "planner/search/grounded_bfs.h"
 
 #include <algorithm>
 
@@ -64,6 +66,20 @@ SearchStatus BreadthFirstSearch::step() {
     }
   }
   return SearchStatus::kInProgress;
+}
+
+SearchEntry bfs_search() {
+  return {{.name = "bfs",
+           .syntax = "bfs",
+           .description = "breadth-first graph search: complete, optimal in plan length (the default)",
+           .properties = {.optimal = true}},
+          [](const SearchSpec&, const SearchContext& c) -> Result<std::unique_ptr<SearchAlgorithm>> {
+            if (!c.lifted_engine()) {
+              return std::unique_ptr<SearchAlgorithm>(std::make_unique<GroundedBreadthFirstSearch>(
+                  c.task, *c.grounded, c.limits, c.symmetries, c.perimeter));
+            }
+            return std::unique_ptr<SearchAlgorithm>(std::make_unique<BreadthFirstSearch>(c.task, *c.lifted, c.limits));
+          }};
 }
 
 }  // namespace atomplan::planner

@@ -9,7 +9,7 @@
 
 #include "planner/search/search_algorithm.h"
 #include "planner/search/state_registry.h"
-#include "planner/successors.h"
+#include "planner/task/successors.h"
 
 namespace atomplan::planner {
 

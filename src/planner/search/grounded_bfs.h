@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "planner/grounded.h"
-#include "planner/perimeter.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/analysis/perimeter.h"
 #include "planner/search/packed_states.h"
 #include "planner/search/search_algorithm.h"
-#include "planner/symmetry.h"
+#include "planner/analysis/symmetry.h"
 
 namespace atomplan::planner {
 

@@ -1,4 +1,8 @@
 #include "planner/search/hill_climbing.h"
+#include "planner/search/registry.h"
+#include "planner/search/portfolio.h"
+#include "planner/search/best_first.h"
+#include "planner/heuristics/landmark_count.h"
 
 #include <algorithm>
 #include <chrono>
@@ -207,6 +211,71 @@ SearchStatus HillClimbing::step() {
     }
   }
   return SearchStatus::kInProgress;
+}
+
+// FF's hill-climbing over the goal agenda, falling back on gbfs with h and
+// landmarks, as LAMA (the agenda and the landmarks: with a grounded task).
+Result<std::unique_ptr<HillClimbing>> make_climbing(const SearchSpec& spec, const SearchContext& c) {
+  GroundedTask* g = c.grounded;
+  auto hs = c.heuristics(spec);
+  if (!hs) return hs.error();
+  using Kind = BestFirstSearch::Kind;
+  const bool landmarks = g != nullptr && g->goal_is_ground();
+  // The landmarks, found once, for the agenda and each greedy search.
+  std::unique_ptr<LandmarkCount> found;
+  const std::vector<std::uint64_t> init = g != nullptr ? g->pack(c.task.initial) : std::vector<std::uint64_t>{};
+  if (landmarks) {
+    found = std::make_unique<LandmarkCount>(*g, c.resolve(spec.cost));
+    found->set_stop(c.limits.stop);
+    found->prepare(init.data());
+  }
+  // A greedy search with h and landmarks, from the start, with its own copies.
+  auto greedy = [&](bool types) -> Result<std::unique_ptr<SearchAlgorithm>> {
+    auto again = c.heuristics(spec);
+    if (!again) return again.error();
+    auto s = std::make_unique<BestFirstSearch>(c.task, c.space(), c.limits, Kind::kGreedy, std::move(again.value()[0]));
+    s->set_cost_type(c.resolve(spec.cost));
+    s->set_type_based(types);
+    if (landmarks) s->add_heuristic(std::make_unique<LandmarkCount>(*found));
+    return std::unique_ptr<SearchAlgorithm>(std::move(s));
+  };
+  // The complete search runs where the climb got stuck. A type-based list
+  // keeps it exploring elsewhere too, which rescues it where h_FF misleads
+  // (nomystery's fuel) and ruins it where dead ends abound that h_FF cannot
+  // see (childsnack's gluten-free bread spent on others): unless types= says
+  // which, both run side by side (PortfolioSearch), the first plan wins.
+  std::unique_ptr<SearchAlgorithm> fallback;
+  if (spec.types) {
+    auto one = greedy(*spec.types);
+    if (!one) return one.error();
+    fallback = std::move(one.value());
+  } else {
+    std::vector<std::unique_ptr<SearchAlgorithm>> members;
+    for (bool types : {false, true}) {
+      auto one = greedy(types);
+      if (!one) return one.error();
+      members.push_back(std::move(one.value()));
+    }
+    fallback = std::make_unique<PortfolioSearch>(c.task, c.limits, std::move(members));
+  }
+  auto ehc = std::make_unique<HillClimbing>(c.task, c.space(), c.limits, std::move(hs.value()[0]), std::move(fallback));
+  if (landmarks) ehc->set_agenda(landmark_agenda(*g, found->graph(), init.data()));
+  return ehc;
+}
+
+SearchEntry ehc_search() {
+  return {{.name = "ehc",
+           .syntax = "ehc(H())",
+           .description = "enforced hill-climbing over helpful operators to each entry of the goal agenda in turn "
+                          "(FF), with the landmarks that must be reached before an entry's goals, falling back, when "
+                          "it gets stuck, to gbfs(H(), lmcount()) with and without types=on side by side (or as "
+                          "types= says)",
+           .properties = {.takes_heuristic = true, .type_based_option = true}},
+          [](const SearchSpec& spec, const SearchContext& c) -> Result<std::unique_ptr<SearchAlgorithm>> {
+            auto ehc = make_climbing(spec, c);
+            if (!ehc) return ehc.error();
+            return std::unique_ptr<SearchAlgorithm>(std::move(ehc.value()));
+          }};
 }
 
 }  // namespace atomplan::planner

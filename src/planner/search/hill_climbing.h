@@ -8,12 +8,12 @@
 #include <utility>
 #include <vector>
 
-#include "planner/goal_agenda.h"
-#include "planner/grounded.h"
-#include "planner/heuristics.h"
+#include "planner/landmarks/goal_agenda.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/heuristics/heuristic.h"
 #include "planner/search/search_algorithm.h"
 #include "planner/search/state_space.h"
-#include "planner/symmetry.h"
+#include "planner/analysis/symmetry.h"
 
 namespace atomplan::planner {
 
@@ -107,5 +107,10 @@ class HillClimbing : public SearchAlgorithm {
   static constexpr std::size_t kPlateauBudget = 1000000;  // then best-first
   TimeCaps caps_;
 };
+
+struct SearchSpec;
+struct SearchContext;
+// The ehc entry's search (registry.h), also the first search of anytime's.
+Result<std::unique_ptr<HillClimbing>> make_climbing(const SearchSpec& spec, const SearchContext& c);
 
 }  // namespace atomplan::planner

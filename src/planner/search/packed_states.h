@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "planner/grounded.h"
-#include "planner/symmetry.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/analysis/symmetry.h"
 #include "util/chunked_vector.h"
 
 namespace atomplan::planner {

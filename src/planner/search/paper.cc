@@ -1,4 +1,5 @@
 #include "planner/search/paper.h"
+#include "planner/search/registry.h"
 
 #include <algorithm>
 
@@ -130,6 +131,17 @@ SearchStatus PaperSearch::step() {
     }
   }
   return SearchStatus::kInProgress;
+}
+
+SearchEntry paper_search() {
+  return {{.name = "paper",
+           .syntax = "paper",
+           .description = "the tree search of Thiella et al. 2021, section 3, as written (lifted engine)",
+           .properties = {.optimal = true, .lifted_only = true, .counts_iterations = true}},
+          [](const SearchSpec&, const SearchContext& c) -> Result<std::unique_ptr<SearchAlgorithm>> {
+            if (c.lifted == nullptr) return Error{"paper runs on the lifted engine"};
+            return std::unique_ptr<SearchAlgorithm>(std::make_unique<PaperSearch>(c.task, *c.lifted, c.limits));
+          }};
 }
 
 }  // namespace atomplan::planner

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "planner/search/search_algorithm.h"
-#include "planner/successors.h"
+#include "planner/task/successors.h"
 
 namespace atomplan::planner {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <queue>
 
-#include "planner/plan_shortening.h"
+#include "planner/search/plan_shortening.h"
 
 namespace atomplan::planner {
 

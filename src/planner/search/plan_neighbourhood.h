@@ -6,10 +6,10 @@
 #include <memory>
 #include <vector>
 
-#include "planner/grounded.h"
+#include "planner/grounding/grounded_task.h"
 #include "planner/search/search_algorithm.h"
 #include "planner/search/state_space.h"
-#include "planner/symmetry.h"
+#include "planner/analysis/symmetry.h"
 
 namespace atomplan::planner {
 

@@ -8,8 +8,8 @@
 #include <functional>
 #include <vector>
 
-#include "planner/search_types.h"
-#include "planner/task.h"
+#include "planner/search/search_types.h"
+#include "planner/task/task.h"
 
 namespace atomplan::planner {
 
@@ -35,6 +35,9 @@ class SearchAlgorithm {
   const SearchStatistics& statistics() const { return stats_; }
   // Called about once a second during run().
   void set_progress(std::function<void(const SearchStatistics&)> f) { progress_ = std::move(f); }
+  // Called with each better plan as an anytime search finds it (the others
+  // find one plan, returned by plan(), and never call it).
+  virtual void set_on_plan(std::function<void(const std::vector<Transition>&, const SearchStatistics&)>) {}
   // Whether run() ended at a limit or a stop (an anytime search then reports
   // its best plan as solved).
   bool ended_at_limit() const { return ended_at_limit_; }

@@ -9,7 +9,7 @@
 
 #include <absl/container/flat_hash_set.h>
 
-#include "planner/task.h"
+#include "planner/task/task.h"
 
 namespace atomplan::planner {
 

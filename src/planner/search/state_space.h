@@ -28,13 +28,13 @@
 
 #include <absl/container/flat_hash_map.h>
 
-#include "planner/grounded.h"
-#include "planner/heuristics.h"
+#include "planner/grounding/grounded_task.h"
+#include "planner/heuristics/heuristic.h"
 #include "planner/search/packed_states.h"
 #include "planner/search/state_registry.h"
-#include "planner/successors.h"
-#include "planner/symmetry.h"
-#include "planner/task.h"
+#include "planner/task/successors.h"
+#include "planner/analysis/symmetry.h"
+#include "planner/task/task.h"
 #include "util/chunked_vector.h"
 
 namespace atomplan::planner {

@@ -1,0 +1,84 @@
+#include "planner/task/successors.h"
+
+#include <algorithm>
+
+#include "query/matcher.h"
+
+namespace atomplan::planner {
+
+LiftedSuccessorGenerator::LiftedSuccessorGenerator(const Task& task) : task_(task), view_(task), goal_(task.goal) {
+  for (const Action& a : task.actions) {
+    actions_.emplace_back(a.pattern);
+    conditional_.emplace_back();
+    for (const ConditionalEffect& ce : a.conditional) conditional_.back().emplace_back(ce.pattern);
+  }
+}
+
+void LiftedSuccessorGenerator::expand(const State& s, std::vector<Transition>& transitions,
+                                      std::vector<State>& next) {
+  view_.load(s);
+  const std::size_t first = transitions.size();
+  for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+    query::GroundingSink sink = [&](const query::Grounding& g) {
+      transitions.push_back(Transition{static_cast<int>(a), g.values});
+      return true;
+    };
+    actions_[a].run(view_, {}, sink);
+  }
+  for (std::size_t i = first; i < transitions.size(); ++i) next.push_back(apply(s, transitions[i]));
+}
+
+bool LiftedSuccessorGenerator::is_goal(const State& s) {
+  view_.load(s);
+  return goal_.satisfiable(view_);
+}
+
+State LiftedSuccessorGenerator::apply(const State& s, const Transition& t) {
+  const Action& act = task_.actions[static_cast<std::size_t>(t.action)];
+  std::vector<Handle>& del = scratch_;
+  del.clear();
+  for (Handle d : act.deletes) del.push_back(task_.instantiate(act, t.values, d));
+  adds_.clear();
+  for (Handle add : act.adds) adds_.push_back(task_.instantiate(act, t.values, add));
+  if (!act.conditional.empty()) {
+    // Every condition is matched on the state before the step.
+    view_.load(s);
+    std::vector<Handle> prebound;
+    for (std::size_t k = 0; k < act.conditional.size(); ++k) {
+      const ConditionalEffect& ce = act.conditional[k];
+      prebound.assign(ce.pattern.variables().size(), Handle());
+      for (std::size_t i = 0; i < ce.outer.size(); ++i) prebound[static_cast<std::size_t>(ce.outer[i])] = t.values[i];
+      query::GroundingSink sink = [&](const query::Grounding& g) {
+        for (Handle d : ce.deletes) del.push_back(task_.instantiate(ce.pattern, g.values, d));
+        for (Handle add : ce.adds) adds_.push_back(task_.instantiate(ce.pattern, g.values, add));
+        return true;
+      };
+      conditional_[static_cast<std::size_t>(t.action)][k].run(view_, prebound, sink);
+    }
+  }
+  std::sort(del.begin(), del.end());
+  State r;
+  r.reserve(s.size() + adds_.size());
+  std::set_difference(s.begin(), s.end(), del.begin(), del.end(), std::back_inserter(r));
+  for (Handle h : adds_) {
+    view_.add_structure(h);
+    r.push_back(h);
+  }
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end()), r.end());
+  return r;
+}
+
+std::vector<std::vector<Handle>> LiftedSuccessorGenerator::groundings(const State& s, int action,
+                                                                     const std::vector<Handle>& prebound) {
+  view_.load(s);
+  std::vector<std::vector<Handle>> r;
+  query::GroundingSink sink = [&](const query::Grounding& g) {
+    r.push_back(g.values);
+    return true;
+  };
+  actions_[static_cast<std::size_t>(action)].run(view_, prebound, sink);
+  return r;
+}
+
+}  // namespace atomplan::planner
