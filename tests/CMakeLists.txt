@@ -50,6 +50,10 @@ target_compile_definitions(atomplan_tests PRIVATE
   ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atomplan_tests DISCOVERY_TIMEOUT 60)
 
+# The include graph: each module includes only the ones below it.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layers_point_one_way COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR} ${ATOMPLAN_SHARED_DIR})
 

@@ -15,7 +15,6 @@
 #include "cli/commands.h"
 #include "pddl/pddl.h"
 #include "atomplan/planner.h"
-#include "planner/search/registry.h"
 #include "planner/task/task.h"
 #include "planner/task/validate.h"
 #ifdef ATOMPLAN_HAVE_PERSIST

@@ -21,7 +21,6 @@
 #include "perception/camera.h"
 #include "perception/perception.h"
 #include "perception/scene.h"
-#include "planner/search/registry.h"
 #include "robot/loop.h"
 #include "robot/manipulator.h"
 #include "world/world.h"
