@@ -144,6 +144,10 @@ if(ATOMPLAN_WITH_PERCEPTION)
   find_library(APRILTAG_UTILS apriltag-utils REQUIRED)  # image_u8_*: Debian ships them apart
   target_link_libraries(atomplan_robot PUBLIC atomplan_language PRIVATE PkgConfig::APRILTAG ${APRILTAG_UTILS}
                         PkgConfig::CAIRO)
+  if(ATOMPLAN_WITH_PERSIST)
+    # The loop with a knowledge base's lessons (robot/loop.h, run_with_lessons).
+    target_link_libraries(atomplan_robot PUBLIC atomplan_persist)
+  endif()
 endif()
 
 # The program: one `atomplan`, ordinarily (dynamically) linked. The

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -102,180 +103,247 @@ Result<std::vector<Command>> plan_steps(const std::string& domain, const std::ve
   return steps;
 }
 
-LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Manipulator& executor,
-                    Human& op, language::Interpreter& interpreter,
-                    const std::function<Result<perception::Percept>()>& look,
-                    const std::function<world::World()>& truth, const LoopOptions& options) {
-  LoopReport r;
-  auto say = [&](const std::string& who, const std::string& text) {
-    r.log.push_back(who + ": " + text);
-    if (options.on_log) options.on_log(who, text);
-  };
-  auto cancelled = [&] {
-    if (!options.cancelled || !options.cancelled()) return false;
-    r.why = "cancelled";
+namespace {
+
+// One run of the loop, phase by phase: look, ask about what the camera
+// cannot see, then plan and execute until the goal holds, recovering from
+// what the camera shows after a step that did not go as expected.
+class LoopRun {
+ public:
+  LoopRun(const perception::Scene& scene, const std::vector<Fact>& goal, Manipulator& executor, Human& op,
+          language::Interpreter& interpreter, const std::function<Result<perception::Percept>()>& look,
+          const std::function<world::World()>& truth, const LoopOptions& options)
+      : scene_(scene), goal_(goal), executor_(executor), op_(op), look_(look), truth_(truth), options_(options),
+        dialogue_(interpreter) {}
+
+  LoopReport run() {
+    r_.frames.push_back(frame());
+    r_.frame_titles.push_back("the start");
+    auto p = look_();
+    if (!p) {
+      r_.why = "the camera failed: " + p.error().message;
+      return std::move(r_);
+    }
+    first_look_ = std::move(p.value());
+    for (const std::string& line : first_look_.report()) say("camera", line);
+    for (const std::string& n : options_.notes) say("robot", n);
+    remember_what_was_told();
+    ask_about_the_missing();
+    perception::Belief belief =
+        perception::complete_belief(first_look_, scene_, dialogue_.facts(), executor_.holding(), options_.insist);
+    for (const std::string& n : belief.notes) say("robot", n);
+    if (!belief.complete()) {
+      r_.why = "I still do not know where these are: ";
+      for (std::size_t i = 0; i < belief.unplaced.size(); ++i) r_.why += (i ? ", " : "") + belief.unplaced[i];
+      return std::move(r_);
+    }
+    plan_and_act(belief.world);
+    return std::move(r_);
+  }
+
+ private:
+  void say(const std::string& who, const std::string& text) {
+    r_.log.push_back(who + ": " + text);
+    if (options_.on_log) options_.on_log(who, text);
+  }
+
+  bool cancelled() {
+    if (!options_.cancelled || !options_.cancelled()) return false;
+    r_.why = "cancelled";
     say("robot", "Cancelled: I stop here.");
     return true;
-  };
-  // The storyboard's frames: the true world, its surfaces as the camera shows them.
-  auto frame = [&] {
-    world::World w = truth();
-    perception::order_as_seen(w, scene);
-    return w;
-  };
-  r.frames.push_back(frame());
-  r.frame_titles.push_back("the start");
-  auto p = look();
-  if (!p) {
-    r.why = "the camera failed: " + p.error().message;
-    return r;
   }
-  for (const std::string& line : p->report()) say("camera", line);
-  for (const std::string& n : options.notes) say("robot", n);
-  // Ask about what the camera cannot see.
-  language::Dialogue dialogue(interpreter);
-  std::vector<std::string> names;
-  for (const auto& [id, n] : scene.tags) names.push_back(n);
-  for (const Fact& k : scene.kinds) names.push_back(k.args[0]);
-  dialogue.set_domain_names(names);
-  if (!options.told.facts.empty()) {
-    if (std::string why = dialogue.restore(options.told); !why.empty()) {
+
+  // The storyboard's frames: the true world, its surfaces as the camera shows them.
+  world::World frame() {
+    world::World w = truth_();
+    perception::order_as_seen(w, scene_);
+    return w;
+  }
+
+  void remember_what_was_told() {
+    std::vector<std::string> names;
+    for (const auto& [id, n] : scene_.tags) names.push_back(n);
+    for (const Fact& k : scene_.kinds) names.push_back(k.args[0]);
+    dialogue_.set_domain_names(names);
+    if (options_.told.facts.empty()) return;
+    if (std::string why = dialogue_.restore(options_.told); !why.empty()) {
       say("robot", "What I was told before contradicts itself (" + why + "); I ask again.");
     }
   }
+
   // An answer: what it does not change is said back, a fact the camera
   // contradicts is answered at once and dropped (unless the operator
   // insists), and the knowledge base keeps the rest.
-  auto hear = [&](const std::string& answer, const perception::Percept& seen, std::vector<Fact>* hints) {
-    const facts::Belief before = dialogue.state();
-    for (const auto& reply : dialogue.tell_text(answer)) {
+  void hear(const std::string& answer, const perception::Percept& seen, std::vector<Fact>* hints) {
+    const facts::Belief before = dialogue_.state();
+    for (const auto& reply : dialogue_.tell_text(answer)) {
       if (!reply.changed) say("robot", reply.text);
       if (reply.interpretation.kind != language::SentenceKind::kFact) continue;
       for (const Fact& f : reply.interpretation.facts) {
-        std::optional<std::string> otherwise = perception::seen_otherwise(seen, scene, f);
-        if (!otherwise || options.insist) {
+        std::optional<std::string> otherwise = perception::seen_otherwise(seen, scene_, f);
+        if (!otherwise || options_.insist) {
           if (hints != nullptr && f.predicate == "on") hints->push_back(f);
           continue;
         }
         say("robot", *otherwise + " I go by what I see.");
-        facts::Belief now = dialogue.state();
+        facts::Belief now = dialogue_.state();
         std::erase_if(now.facts, [&](const facts::SaidFact& said) { return said.fact == f; });
-        dialogue.restore(now);
+        dialogue_.restore(now);
       }
     }
-    if (options.on_told && !(dialogue.state() == before)) {
-      if (Status s = options.on_told(before, dialogue.state()); !s) {
+    if (options_.on_told && !(dialogue_.state() == before)) {
+      if (Status s = options_.on_told(before, dialogue_.state()); !s) {
         say("robot", "I could not keep that in the knowledge base: " + s.error().message);
       }
     }
-  };
+  }
+
   // Whether what is seen and what was said place `m`.
-  auto settled = [&](const std::string& m) {
+  bool settled(const std::string& m) {
     const perception::Belief b =
-        perception::complete_belief(*p, scene, dialogue.facts(), executor.holding(), options.insist);
+        perception::complete_belief(first_look_, scene_, dialogue_.facts(), executor_.holding(), options_.insist);
     return std::find(b.unplaced.begin(), b.unplaced.end(), m) == b.unplaced.end();
-  };
-  for (const std::string& m : p->missing) {
-    // Not asked when the operator said before where it is.
-    const bool placed = std::any_of(dialogue.facts().begin(), dialogue.facts().end(), [&](const Fact& f) {
-      return (f.predicate == "on" && f.args[0] == m) || (f.predicate == "in-hand" && f.args[0] == m);
-    });
-    if (placed) continue;
-    // Asked again, once, when the answer does not settle it.
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      if (attempt > 0) say("robot", "That does not tell me where " + m + " is.");
-      const std::string q = "Where is " + m + "?";
-      say("robot", q);
-      const std::string a = op.answer(q);
-      say("operator", a);
-      if (dont_know(a)) {
-        say("robot", "All right: I will work out where " + m +
-                         " is from what I see and what you told me, and ask again if I cannot.");
-        break;
+  }
+
+  // The objects the camera cannot see, each asked about (again, once, when
+  // the answer does not settle it) unless the operator said before where it is.
+  void ask_about_the_missing() {
+    for (const std::string& m : first_look_.missing) {
+      const bool placed = std::any_of(dialogue_.facts().begin(), dialogue_.facts().end(), [&](const Fact& f) {
+        return (f.predicate == "on" && f.args[0] == m) || (f.predicate == "in-hand" && f.args[0] == m);
+      });
+      if (placed) continue;
+      for (int attempt = 0; attempt < 2; ++attempt) {
+        if (attempt > 0) say("robot", "That does not tell me where " + m + " is.");
+        const std::string q = "Where is " + m + "?";
+        say("robot", q);
+        const std::string a = op_.answer(q);
+        say("operator", a);
+        if (dont_know(a)) {
+          say("robot", "All right: I will work out where " + m +
+                           " is from what I see and what you told me, and ask again if I cannot.");
+          break;
+        }
+        hear(a, first_look_, nullptr);
+        if (settled(m)) break;
       }
-      hear(a, *p, nullptr);
-      if (settled(m)) break;
     }
   }
-  perception::Belief belief = perception::complete_belief(*p, scene, dialogue.facts(), executor.holding(), options.insist);
-  for (const std::string& n : belief.notes) say("robot", n);
-  if (!belief.complete()) {
-    r.why = "I still do not know where these are: ";
-    for (std::size_t i = 0; i < belief.unplaced.size(); ++i) r.why += (i ? ", " : "") + belief.unplaced[i];
-    return r;
+
+  // Plans from `world` and executes, replanning after each surprise, until
+  // the goal holds or the run cannot go on (r_.why says why).
+  void plan_and_act(world::World world) {
+    while (true) {
+      r_.belief = world.facts();
+      if (goal_holds(world, goal_)) {
+        r_.reached = true;
+        say("robot", "The goal is reached.");
+        return;
+      }
+      if (cancelled()) return;
+      std::string note;
+      auto plan = plan_steps(options_.domain, world.facts(), goal_, options_.planning, options_.planner, &note);
+      if (!note.empty()) say("robot", note);
+      if (!plan) {
+        r_.why = "I cannot plan from what I believe: " + plan.error().message;
+        return;
+      }
+      say("robot", "My plan has " + std::to_string(plan->size()) + " steps.");
+      std::optional<bool> surprised = execute(plan.value(), world);
+      if (!surprised) return;
+      // A plan that ran as expected ends at the goal test above.
+      if (*surprised && ++r_.replans > options_.max_replans) {
+        r_.why = "I gave up after " + std::to_string(options_.max_replans) + " replans";
+        return;
+      }
+    }
   }
-  world::World world = belief.world;
-  while (true) {
-    r.belief = world.facts();
-    if (goal_holds(world, goal)) {
-      r.reached = true;
-      say("robot", "The goal is reached.");
-      return r;
-    }
-    if (cancelled()) return r;
-    std::string note;
-    auto plan = plan_steps(options.domain, world.facts(), goal, options.planning, options.planner, &note);
-    if (!note.empty()) say("robot", note);
-    if (!plan) {
-      r.why = "I cannot plan from what I believe: " + plan.error().message;
-      return r;
-    }
-    say("robot", "My plan has " + std::to_string(plan->size()) + " steps.");
-    bool replan = false;
-    for (const Command& step : plan.value()) {
-      if (cancelled()) return r;
-      CommandResult res = executor.execute(step);
+
+  // Executes `plan` from `world` step by step, looking after each; true when
+  // a step did not do what it should (`world` is then what the camera shows),
+  // false when all did, nullopt when the run ends.
+  std::optional<bool> execute(const std::vector<Command>& plan, world::World& world) {
+    for (const Command& step : plan) {
+      if (cancelled()) return std::nullopt;
+      CommandResult res = executor_.execute(step);
       say("robot", step.to_string() + ": " + res.message);
       world::World expected = world;
       const bool applies = static_cast<bool>(expected.apply(step.action, step.args));
-      auto seen = look();
+      auto seen = look_();
       if (!seen) {
-        r.why = "the camera failed: " + seen.error().message;
-        return r;
+        r_.why = "the camera failed: " + seen.error().message;
+        return std::nullopt;
       }
-      r.frames.push_back(frame());
-      r.frame_titles.push_back(std::to_string(r.frames.size() - 1) + ". " + step.to_string() + (res.ok ? "" : " (failed)"));
-      const bool as_expected = res.ok && applies && visible(expected) == visible(*seen) && expected.held == executor.holding();
-      if (options.on_step) options.on_step(step, res, as_expected);
+      r_.frames.push_back(frame());
+      r_.frame_titles.push_back(std::to_string(r_.frames.size() - 1) + ". " + step.to_string() +
+                                (res.ok ? "" : " (failed)"));
+      const bool as_expected =
+          res.ok && applies && visible(expected) == visible(*seen) && expected.held == executor_.holding();
+      if (options_.on_step) options_.on_step(step, res, as_expected);
       if (as_expected) {
         world = expected;
-        r.executed.push_back(step);
+        r_.executed.push_back(step);
         continue;
       }
       say("robot", "What I see is not what I expected; I look again and plan anew.");
-      if (res.ok) r.executed.push_back(step);
-      // What I believed is now a hint; the camera and the gripper decide.
-      std::vector<Fact> hints;
-      for (const Fact& f : (applies ? expected : world).facts()) {
-        if (f.predicate == "on") hints.push_back(f);
-      }
-      perception::Belief nb = perception::complete_belief(*seen, scene, hints, executor.holding());
-      for (int round = 0; !nb.complete() && round < 2; ++round) {
-        for (const std::string& n : nb.notes) say("robot", n);
-        for (const std::string& u : nb.unplaced) {
-          const std::string q = u.rfind("what is under ", 0) == 0 ? "What is under " + u.substr(14) + "?" : "Where is " + u + "?";
-          say("robot", q);
-          const std::string a = op.answer(q);
-          say("operator", a);
-          hear(a, *seen, &hints);
-        }
-        nb = perception::complete_belief(*seen, scene, hints, executor.holding());
-      }
-      for (const std::string& n : nb.notes) say("robot", n);
-      if (!nb.complete()) {
-        r.why = "after " + step.to_string() + " I no longer know where everything is";
-        return r;
-      }
-      world = nb.world;
-      replan = true;
-      break;
+      if (res.ok) r_.executed.push_back(step);
+      std::optional<world::World> now = recover(step, applies ? expected : world, *seen);
+      if (!now) return std::nullopt;
+      world = std::move(*now);
+      return true;
     }
-    // A plan that ran as expected ends at the goal test above.
-    if (replan && ++r.replans > options.max_replans) {
-      r.why = "I gave up after " + std::to_string(options.max_replans) + " replans";
-      return r;
-    }
+    return false;
   }
+
+  // The world after a surprise: what was believed is now a hint, the camera
+  // and the gripper decide, and the operator fills in what neither shows.
+  std::optional<world::World> recover(const Command& step, const world::World& believed,
+                                      const perception::Percept& seen) {
+    std::vector<Fact> hints;
+    for (const Fact& f : believed.facts()) {
+      if (f.predicate == "on") hints.push_back(f);
+    }
+    perception::Belief nb = perception::complete_belief(seen, scene_, hints, executor_.holding());
+    for (int round = 0; !nb.complete() && round < 2; ++round) {
+      for (const std::string& n : nb.notes) say("robot", n);
+      for (const std::string& u : nb.unplaced) {
+        const std::string q =
+            u.rfind("what is under ", 0) == 0 ? "What is under " + u.substr(14) + "?" : "Where is " + u + "?";
+        say("robot", q);
+        const std::string a = op_.answer(q);
+        say("operator", a);
+        hear(a, seen, &hints);
+      }
+      nb = perception::complete_belief(seen, scene_, hints, executor_.holding());
+    }
+    for (const std::string& n : nb.notes) say("robot", n);
+    if (!nb.complete()) {
+      r_.why = "after " + step.to_string() + " I no longer know where everything is";
+      return std::nullopt;
+    }
+    return nb.world;
+  }
+
+  const perception::Scene& scene_;
+  const std::vector<Fact>& goal_;
+  Manipulator& executor_;
+  Human& op_;
+  const std::function<Result<perception::Percept>()>& look_;
+  const std::function<world::World()>& truth_;
+  const LoopOptions& options_;
+  language::Dialogue dialogue_;
+  perception::Percept first_look_;
+  LoopReport r_;
+};
+
+}  // namespace
+
+LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goal, Manipulator& executor,
+                    Human& op, language::Interpreter& interpreter,
+                    const std::function<Result<perception::Percept>()>& look,
+                    const std::function<world::World()>& truth, const LoopOptions& options) {
+  return LoopRun(scene, goal, executor, op, interpreter, look, truth, options).run();
 }
 
 }  // namespace atomplan::robot

@@ -16,6 +16,10 @@
 #include "perception/perception.h"
 #include "robot/manipulator.h"
 
+namespace atomplan::persist {
+class Lessons;
+}
+
 namespace atomplan::robot {
 
 using language::Fact;
@@ -95,5 +99,17 @@ LoopReport run_loop(const perception::Scene& scene, const std::vector<Fact>& goa
                     Human& op, language::Interpreter& interpreter,
                     const std::function<Result<perception::Percept>()>& look,
                     const std::function<world::World()>& truth, const LoopOptions& options);
+
+// run_loop with what a knowledge base learnt (persist/lessons.h): the
+// objects that often fail are named at the start, a plan remembered for the
+// same task that still works from here is taken instead of planning (and a
+// new plan remembered), and every executed step's outcome is recorded. The
+// demo, `atomplan serve` and the ROS node all run the robot through it; with
+// `lessons` null (or a build without the knowledge base) it is run_loop.
+LoopReport run_with_lessons(const perception::Scene& scene, const std::vector<Fact>& goal, Manipulator& executor,
+                            Human& op, language::Interpreter& interpreter,
+                            const std::function<Result<perception::Percept>()>& look,
+                            const std::function<world::World()>& truth, LoopOptions options,
+                            persist::Lessons* lessons);
 
 }  // namespace atomplan::robot

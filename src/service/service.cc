@@ -403,20 +403,16 @@ class CoreImpl final : public Core {
       if (!why.empty()) return Error{"it contradicts what I was told before: " + why};
       return s;
     };
+    persist::Lessons* learnt = nullptr;
 #ifdef ATOMPLAN_HAVE_PERSIST
     std::optional<persist::Lessons> lessons;
     if (store_) {
       lessons.emplace(*store_, persist::agent_name(o_.agent));
-      loop.planner = [&](const planner::Task& task, const planner::PlanRequest& request, std::string& note) {
-        std::optional<persist::Lessons::Recalled> recalled;
-        planner::PlanResult r = persist::plan_with_lessons(*lessons, task, request, &recalled);
-        if (recalled) note = "I remember a plan for this (learnt by " + recalled->learnt_by + "); it still works.";
-        return r;
-      };
+      learnt = &*lessons;
     }
 #endif
-    robot::LoopReport r = robot::run_loop(*scene, goal, arm, op, interpreter_, look,
-                                          [] { return world::World{}; }, loop);
+    robot::LoopReport r = robot::run_with_lessons(*scene, goal, arm, op, interpreter_, look,
+                                                  [] { return world::World{}; }, loop, learnt);
     // What the robot believes at the end replaces what it was told: things moved.
     if (!r.belief.empty()) {
       facts::Belief now;
