@@ -13,27 +13,31 @@
 // an AbsentLink with a variable of its own, an evaluable clause that reads
 // the state) are reported by ground() as an error, and the planner keeps the
 // lifted engine for them.
+//
+// The phases, a file each: formula.h (formulas to DNF), reachability.h (the
+// relaxed fixpoint and the groundings), operators.cc (facts, operators and
+// the goal), mutexes.h and pruning.cc (h^2 mutexes; operators that never
+// apply or lead only to dead ends dropped), successors.cc (the successor
+// index, bit masks and packed states); grounded_task.cc runs them in order.
 #pragma once
 
-#include <absl/container/flat_hash_set.h>
-
-#include <optional>
-#include <string>
-#include <string_view>
-
-#include <functional>
-
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <absl/container/flat_hash_map.h>
+#include <absl/container/flat_hash_set.h>
 
-#include "planner/task/successors.h"
-#include "planner/task/task.h"
 #include "atomplan/result.h"
 #include "atomplan/stop.h"
+#include "planner/grounding/cost_type.h"
+#include "planner/grounding/reachability.h"
+#include "planner/task/successors.h"
+#include "planner/task/task.h"
 
 namespace atomplan::planner {
 
@@ -50,18 +54,6 @@ struct Operator {
   int cost = 1;  // Task::search_cost of the step
   std::vector<CondEffect> cond;
 };
-
-// Per action, per grounding: its conditional effects' groundings (the
-// effect's index, its pattern's values); the grounding's own (grounded.cc).
-using CondGroundings = std::vector<std::vector<std::vector<std::pair<int, std::vector<Handle>>>>>;
-
-// What a search or a heuristic counts for a step (LAMA's cost types):
-// its cost, 1 (the plan's length), or its cost plus one unit (so that a
-// step that costs nothing still counts).
-enum class CostType { kNormal, kOne, kPlusOne };
-std::string to_string(CostType t);
-// kNormal for "normal", and so on; nullopt for another word.
-std::optional<CostType> parse_cost_type(std::string_view text);
 
 class GroundedTask {
  public:
