@@ -22,6 +22,7 @@
 #include "atomplan/planner.h"
 #include "planner/search/registry.h"
 #include "planner/task/successors.h"
+#include "planner/task/diagnose.h"
 #include "planner/task/task.h"
 #include "planner/task/validate.h"
 #include "pddl_helpers.h"

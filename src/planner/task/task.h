@@ -121,9 +121,6 @@ Result<std::shared_ptr<Task>> make_task(std::shared_ptr<AtomSpace> kb, const std
 // irreflexive, acyclic, at-most-one.
 bool is_declaration(const AtomSpace& kb, Handle fact);
 
-// Explains why the task cannot be solved without searching, if it can tell:
-// contradictory facts, goal atoms naming unknown objects, goal facts that no
-// action adds and the initial state lacks. Empty when nothing is found.
-std::vector<Reason> diagnose(const Task& task);
+// diagnose() is diagnose.h's.
 
 }  // namespace atomplan::planner
