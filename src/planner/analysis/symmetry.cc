@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include <absl/container/flat_hash_map.h>
 #include <absl/container/flat_hash_set.h>
@@ -12,8 +13,11 @@
 namespace atomplan::planner {
 namespace {
 
+using NodeSet = absl::flat_hash_set<Handle>;
+using Signatures = absl::flat_hash_map<Handle, std::vector<std::string>>;
+
 // The nodes inside an atom.
-void nodes_of(const AtomSpace& kb, Handle h, absl::flat_hash_set<Handle>& out) {
+void nodes_of(const AtomSpace& kb, Handle h, NodeSet& out) {
   if (kb.is_node(h)) {
     out.insert(h);
     return;
@@ -30,40 +34,29 @@ std::string template_of(const AtomSpace& kb, Handle h, Handle x) {
   return s + ")";
 }
 
-}  // namespace
-
-ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g, bool byte_tables,
-                                        const StopFlag* stop) {
-  ObjectSymmetries sym;
-  sym.words_ = g.words();
-  if (g.has_conditional_effects()) return sym;  // the checks below read unconditional effects alone
+// The nodes that are no candidates: those the actions name, and the goal's
+// unless it is a set of facts (that must hold, or must not: then the goal's
+// facts about a candidate join its signature, so that a class's members are
+// wanted alike, gripper's balls all wanted in room b); and kinds (the targets
+// of InheritanceLinks: "object", a PDDL type), which relate every member of
+// a class.
+NodeSet named_nodes(const Task& task, bool goal_facts) {
   const AtomSpace& kb = *task.kb;
-
-  // Candidates: nodes of facts that the actions do not name, nor the goal
-  // unless it is a set of facts (that must hold, or must not): then the
-  // goal's facts about a candidate join its signature, so that a class's
-  // members are wanted alike (gripper's balls, all wanted in room b).
-  absl::flat_hash_set<Handle> named;
-  const bool goal_facts = g.goal_is_ground() && g.goal_reachable();
+  NodeSet named;
   if (!goal_facts) nodes_of(kb, task.goal_atom, named);
   for (const Action& a : task.actions) nodes_of(kb, a.query, named);
-  // Kinds (the targets of InheritanceLinks: "object", a PDDL type) are not
-  // objects: they relate every member of a class.
   for (Handle f : task.static_facts) {
     if (kb.type(f) == atomspace::types::kInheritanceLink && kb.outgoing(f).size() == 2) named.insert(kb.outgoing(f)[1]);
   }
-  std::vector<Handle> facts = task.static_facts;
-  for (std::uint32_t f = 0; f < g.num_facts(); ++f) facts.push_back(g.fact(f));
-  // A fact about two candidates entangles them (a class's signatures are
-  // facts about one member). Rather than give up both, as few as can be are
-  // taken as fixed objects (a greedy vertex cover of the entanglement
-  // graph: the candidate in most pairs first), and the others stay
-  // candidates: childsnack's trays are fixed, and its sandwiches, each on
-  // one of the trays, become a class.
-  absl::flat_hash_set<Handle> candidates, entangled;
-  absl::flat_hash_map<Handle, absl::flat_hash_set<Handle>> partners;
+  return named;
+}
+
+// The candidates (the other nodes of the facts), and for each the others a
+// fact holds it with.
+void candidates_of(const AtomSpace& kb, const std::vector<Handle>& facts, const NodeSet& named, NodeSet& candidates,
+                   absl::flat_hash_map<Handle, NodeSet>& partners) {
   for (Handle f : facts) {
-    absl::flat_hash_set<Handle> ns;
+    NodeSet ns;
     nodes_of(kb, f, ns);
     std::vector<Handle> here;
     for (Handle n : ns) {
@@ -76,332 +69,162 @@ ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g,
       }
     }
   }
-  if (stop_requested(stop)) return ObjectSymmetries{};
-  {
-    std::vector<std::pair<std::size_t, Handle>> by_degree;
-    for (const auto& [n, ps] : partners) by_degree.emplace_back(ps.size(), n);
-    std::sort(by_degree.begin(), by_degree.end(), [](const auto& x, const auto& y) {
-      return x.first != y.first ? x.first > y.first : x.second < y.second;
-    });
-    // Degrees fall as partners are fixed; a candidate whose partners are all
-    // fixed by its turn stays free.
-    for (const auto& [degree, n] : by_degree) {
-      const auto& ps = partners[n];
-      if (std::any_of(ps.begin(), ps.end(), [&](Handle p) { return !entangled.contains(p); })) entangled.insert(n);
+}
+
+// A fact about two candidates entangles them (a class's signatures are facts
+// about one member). Rather than give up both, as few as can be are taken as
+// fixed objects: a greedy vertex cover of the entanglement graph, the
+// candidate in most pairs first (childsnack's trays are fixed, and its
+// sandwiches, each on one of the trays, become a class). Degrees fall as
+// partners are fixed; a candidate whose partners are all fixed by its turn
+// stays free.
+NodeSet entangled_of(const absl::flat_hash_map<Handle, NodeSet>& partners) {
+  std::vector<std::pair<std::size_t, Handle>> by_degree;
+  for (const auto& [n, ps] : partners) by_degree.emplace_back(ps.size(), n);
+  std::sort(by_degree.begin(), by_degree.end(), [](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first > y.first : x.second < y.second;
+  });
+  NodeSet entangled;
+  for (const auto& [degree, n] : by_degree) {
+    const auto& ps = partners.at(n);
+    if (std::any_of(ps.begin(), ps.end(), [&](Handle p) { return !entangled.contains(p); })) entangled.insert(n);
+  }
+  return entangled;
+}
+
+// The static signature of each free candidate: the templates of the static
+// facts (and, with `goal_facts`, of the goal's facts) that hold it, one pass
+// over the facts. Nullopt when `stop` ends it.
+std::optional<Signatures> static_signatures(const Task& task, const GroundedTask& g, const NodeSet& candidates,
+                                            const NodeSet& entangled, bool goal_facts, const StopFlag* stop) {
+  const AtomSpace& kb = *task.kb;
+  Signatures sig;
+  auto free = [&](Handle n) { return candidates.contains(n) && !entangled.contains(n); };
+  NodeSet ns;
+  for (std::size_t i = 0; i < task.static_facts.size(); ++i) {
+    if ((i & 1023) == 0 && stop_requested(stop)) return std::nullopt;
+    Handle f = task.static_facts[i];
+    ns.clear();
+    nodes_of(kb, f, ns);
+    for (Handle n : ns) {
+      if (free(n)) sig[n].push_back(template_of(kb, f, n));
     }
   }
-  // Group by static signature: each static fact adds its template to the
-  // signature of every candidate it holds (one pass over the facts).
-  if (stop_requested(stop)) return ObjectSymmetries{};
-  absl::flat_hash_map<Handle, std::vector<std::string>> static_sig;
-  {
-    absl::flat_hash_set<Handle> ns;
-    for (std::size_t i = 0; i < task.static_facts.size(); ++i) {
-      if ((i & 1023) == 0 && stop_requested(stop)) return ObjectSymmetries{};
-      Handle f = task.static_facts[i];
+  if (!goal_facts) return sig;
+  for (const auto* list : {&g.goal_facts(), &g.goal_negative_facts()}) {
+    const std::string kind = list == &g.goal_facts() ? "goal " : "goal not ";
+    for (std::uint32_t f : *list) {
       ns.clear();
-      nodes_of(kb, f, ns);
+      nodes_of(kb, g.fact(f), ns);
       for (Handle n : ns) {
-        if (candidates.contains(n) && !entangled.contains(n)) static_sig[n].push_back(template_of(kb, f, n));
+        if (free(n)) sig[n].push_back(kind + template_of(kb, g.fact(f), n));
       }
     }
   }
-  if (goal_facts) {
-    absl::flat_hash_set<Handle> ns;
-    for (const auto* list : {&g.goal_facts(), &g.goal_negative_facts()}) {
-      const std::string kind = list == &g.goal_facts() ? "goal " : "goal not ";
-      for (std::uint32_t f : *list) {
-        ns.clear();
-        nodes_of(kb, g.fact(f), ns);
-        for (Handle n : ns) {
-          if (candidates.contains(n) && !entangled.contains(n)) static_sig[n].push_back(kind + template_of(kb, g.fact(f), n));
-        }
-      }
+  return sig;
+}
+
+}  // namespace
+
+std::optional<ObjectSymmetries::Class> ObjectSymmetries::make_class(const AtomSpace& kb, const GroundedTask& g,
+                                                                    const std::vector<Handle>& members,
+                                                                    const StopFlag* stop, bool& stopped) {
+  Class cl;
+  cl.members = members;
+  std::map<std::string, std::size_t> templ;
+  std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> per_member(members.size());
+  absl::flat_hash_map<Handle, std::size_t> member_index;
+  for (std::size_t i = 0; i < members.size(); ++i) member_index[members[i]] = i;
+  NodeSet ns;
+  std::vector<std::size_t> here;
+  for (std::uint32_t f = 0; f < g.num_facts(); ++f) {
+    if ((f & 1023) == 0 && stop_requested(stop)) {
+      stopped = true;
+      return std::nullopt;
+    }
+    ns.clear();
+    nodes_of(kb, g.fact(f), ns);
+    here.clear();
+    for (Handle n : ns) {
+      if (auto it = member_index.find(n); it != member_index.end()) here.push_back(it->second);
+    }
+    std::sort(here.begin(), here.end());  // in member order
+    for (std::size_t i : here) {
+      auto [it, fresh] = templ.try_emplace(template_of(kb, g.fact(f), members[i]), templ.size());
+      per_member[i].emplace_back(it->second, f);
     }
   }
+  cl.templates = templ.size();
+  // Nothing to reorder if no state fact is about the class; signatures are
+  // 64-bit masks, so wider classes are left alone.
+  if (cl.templates == 0 || cl.templates > 64) return std::nullopt;
+  cl.slot.assign(members.size() * cl.templates, -1);
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    for (auto [j, f] : per_member[i]) cl.slot[i * cl.templates + j] = static_cast<std::int32_t>(f);
+  }
+  return cl;
+}
+
+void ObjectSymmetries::finish(const GroundedTask& g, bool byte_tables) {
+  outside_.assign(words_, ~std::uint64_t{0});
+  std::size_t sig_bits = 0;
+  for (const Class& c : classes_) {
+    for (std::int32_t f : c.slot) {
+      if (f >= 0) outside_[f >> 6] &= ~(std::uint64_t{1} << (f & 63));
+    }
+    sig_bits += c.members.size() * c.templates;
+  }
+  sig_words_ = (sig_bits + 63) / 64;
+  key_words_ = words_ + sig_words_;
+  if (byte_tables) build_byte_tables();
+  if (classes_.empty()) return;
+  keeps_.reserve(g.operators().size());
+  auto in_class = [&](std::uint32_t f) { return ((outside_[f >> 6] >> (f & 63)) & 1U) == 0; };
+  for (const Operator& o : g.operators()) {
+    const bool moves = std::any_of(o.add.begin(), o.add.end(), in_class) || std::any_of(o.del.begin(), o.del.end(), in_class);
+    keeps_.push_back(moves ? 0 : 1);
+  }
+  build_steps(g);
+}
+
+ObjectSymmetries ObjectSymmetries::find(const Task& task, const GroundedTask& g, bool byte_tables,
+                                        const StopFlag* stop) {
+  ObjectSymmetries sym;
+  sym.words_ = g.words();
+  if (g.has_conditional_effects()) return sym;  // the checks below read unconditional effects alone
+  const AtomSpace& kb = *task.kb;
+  const bool goal_facts = g.goal_is_ground() && g.goal_reachable();
+  const NodeSet named = named_nodes(task, goal_facts);
+  std::vector<Handle> facts = task.static_facts;
+  for (std::uint32_t f = 0; f < g.num_facts(); ++f) facts.push_back(g.fact(f));
+  NodeSet candidates;
+  absl::flat_hash_map<Handle, NodeSet> partners;
+  candidates_of(kb, facts, named, candidates, partners);
+  if (stop_requested(stop)) return ObjectSymmetries{};
+  const NodeSet entangled = entangled_of(partners);
+  if (stop_requested(stop)) return ObjectSymmetries{};
+  std::optional<Signatures> static_sig = static_signatures(task, g, candidates, entangled, goal_facts, stop);
+  if (!static_sig) return ObjectSymmetries{};
+  // The classes: the free candidates of one type grouped by signature.
   std::map<std::vector<std::string>, std::vector<Handle>> by_signature;
   std::vector<Handle> sorted(candidates.begin(), candidates.end());
   std::sort(sorted.begin(), sorted.end());
   for (Handle c : sorted) {
     if (entangled.contains(c)) continue;
-    std::vector<std::string> sig = std::move(static_sig[c]);
+    std::vector<std::string> sig = std::move((*static_sig)[c]);
     std::sort(sig.begin(), sig.end());
     sig.push_back("type " + std::to_string(kb.type(c)));
     by_signature[sig].push_back(c);
   }
   for (auto& [sig, members] : by_signature) {
     if (members.size() < 2) continue;
-    Class cl;
-    cl.members = members;
-    std::map<std::string, std::size_t> templ;
-    std::vector<std::vector<std::pair<std::size_t, std::uint32_t>>> per_member(members.size());
-    absl::flat_hash_map<Handle, std::size_t> member_index;
-    for (std::size_t i = 0; i < members.size(); ++i) member_index[members[i]] = i;
-    absl::flat_hash_set<Handle> ns;
-    std::vector<std::size_t> here;
-    for (std::uint32_t f = 0; f < g.num_facts(); ++f) {
-      if ((f & 1023) == 0 && stop_requested(stop)) return ObjectSymmetries{};
-      ns.clear();
-      nodes_of(kb, g.fact(f), ns);
-      here.clear();
-      for (Handle n : ns) {
-        if (auto it = member_index.find(n); it != member_index.end()) here.push_back(it->second);
-      }
-      std::sort(here.begin(), here.end());  // in member order, as before
-      for (std::size_t i : here) {
-        auto [it, fresh] = templ.try_emplace(template_of(kb, g.fact(f), members[i]), templ.size());
-        per_member[i].emplace_back(it->second, f);
-      }
-    }
-    cl.templates = templ.size();
-    // Nothing to reorder if no state fact is about the class; signatures are
-    // 64-bit masks, so wider classes are left alone.
-    if (cl.templates == 0 || cl.templates > 64) continue;
-    cl.slot.assign(members.size() * cl.templates, -1);
-    for (std::size_t i = 0; i < members.size(); ++i) {
-      for (auto [j, f] : per_member[i]) cl.slot[i * cl.templates + j] = static_cast<std::int32_t>(f);
-    }
-    sym.classes_.push_back(std::move(cl));
+    bool stopped = false;
+    std::optional<Class> cl = make_class(kb, g, members, stop, stopped);
+    if (stopped) return ObjectSymmetries{};
+    if (cl) sym.classes_.push_back(std::move(*cl));
   }
-  sym.outside_.assign(sym.words_, ~std::uint64_t{0});
-  std::size_t sig_bits = 0;
-  for (const Class& c : sym.classes_) {
-    for (std::int32_t f : c.slot) {
-      if (f >= 0) sym.outside_[f >> 6] &= ~(std::uint64_t{1} << (f & 63));
-    }
-    sig_bits += c.members.size() * c.templates;
-  }
-  sym.sig_words_ = (sig_bits + 63) / 64;
-  sym.key_words_ = sym.words_ + sym.sig_words_;
-  if (byte_tables) sym.build_byte_tables();
-  if (!sym.classes_.empty()) {
-    sym.keeps_.reserve(g.operators().size());
-    auto in_class = [&](std::uint32_t f) { return ((sym.outside_[f >> 6] >> (f & 63)) & 1U) == 0; };
-    for (const Operator& o : g.operators()) {
-      const bool moves = std::any_of(o.add.begin(), o.add.end(), in_class) ||
-                         std::any_of(o.del.begin(), o.del.end(), in_class);
-      sym.keeps_.push_back(moves ? 0 : 1);
-    }
-    sym.build_steps(g);
-  }
+  sym.finish(g, byte_tables);
   return sym;
-}
-
-void ObjectSymmetries::build_steps(const GroundedTask& g) {
-  if (sig_words_ != 1 || lookups_.empty()) return;  // the one-word fast path only
-  // Where each class fact sits: class, member, template.
-  struct Place {
-    std::size_t cls, member, templ;
-  };
-  absl::flat_hash_map<std::uint32_t, Place> place;
-  for (std::size_t ci = 0; ci < classes_.size(); ++ci) {
-    const Class& c = classes_[ci];
-    for (std::size_t s = 0; s < c.slot.size(); ++s) {
-      if (c.slot[s] >= 0) place[static_cast<std::uint32_t>(c.slot[s])] = Place{ci, s / c.templates, s % c.templates};
-    }
-  }
-  steps_.assign(g.operators().size(), Step{});
-  for (std::size_t o = 0; o < g.operators().size(); ++o) {
-    const Operator& op = g.operators()[o];
-    Step st;
-    std::size_t cls = 0, member = 0;
-    bool one = true, any = false;
-    auto note = [&](std::uint32_t f, bool adds) {
-      auto it = place.find(f);
-      if (it == place.end()) return;
-      if (any && (it->second.cls != cls || it->second.member != member)) one = false;
-      any = true;
-      cls = it->second.cls;
-      member = it->second.member;
-      (adds ? st.set : st.clear) |= std::uint64_t{1} << it->second.templ;
-    };
-    for (std::uint32_t f : op.add) note(f, true);
-    for (std::uint32_t f : op.del) note(f, false);
-    if (!any || !one) continue;
-    std::size_t base = 0;
-    for (std::size_t ci = 0; ci < cls; ++ci) base += classes_[ci].members.size() * classes_[ci].templates;
-    st.k = static_cast<std::uint8_t>(classes_[cls].members.size());
-    st.t = static_cast<std::uint8_t>(classes_[cls].templates);
-    st.base = static_cast<std::uint8_t>(base);
-    st.member = static_cast<std::uint8_t>(member);
-    steps_[o] = st;
-  }
-}
-
-namespace {
-
-// A class of K members in one word: the members' t-bit signatures (from bit
-// `base` of `gathered`), sorted largest first by a branchless network (odd-even
-// transposition, unrolled), put back at the same place.
-template <std::size_t K>
-std::uint64_t sorted_class(std::uint64_t gathered, std::size_t base, std::size_t t, std::uint64_t mask) {
-  std::uint64_t m[K];
-  for (std::size_t i = 0; i < K; ++i) m[i] = (gathered >> (base + i * t)) & mask;
-  for (std::size_t pass = 0; pass < K; ++pass) {
-    for (std::size_t i = pass & 1; i + 1 < K; i += 2) {
-      const std::uint64_t a = m[i], b = m[i + 1];
-      m[i] = a > b ? a : b;
-      m[i + 1] = a > b ? b : a;
-    }
-  }
-  std::uint64_t key = 0;
-  for (std::size_t i = 0; i < K; ++i) key |= m[i] << (base + i * t);
-  return key;
-}
-
-// The same for any number of members (k * t <= 64): insertion sort.
-std::uint64_t sorted_class(std::uint64_t gathered, std::size_t k, std::size_t base, std::size_t t,
-                           std::uint64_t mask) {
-  switch (k) {
-    case 2: return sorted_class<2>(gathered, base, t, mask);
-    case 3: return sorted_class<3>(gathered, base, t, mask);
-    case 4: return sorted_class<4>(gathered, base, t, mask);
-    case 5: return sorted_class<5>(gathered, base, t, mask);
-    case 6: return sorted_class<6>(gathered, base, t, mask);
-    case 7: return sorted_class<7>(gathered, base, t, mask);
-    case 8: return sorted_class<8>(gathered, base, t, mask);
-    default: break;
-  }
-  std::uint64_t member[64];
-  for (std::size_t i = 0; i < k; ++i) {
-    const std::uint64_t s = (gathered >> (base + i * t)) & mask;
-    std::size_t p = i;
-    for (; p > 0 && member[p - 1] < s; --p) member[p] = member[p - 1];
-    member[p] = s;
-  }
-  std::uint64_t key = 0;
-  for (std::size_t i = 0; i < k; ++i) key |= member[i] << (base + i * t);
-  return key;
-}
-
-// `width` (at most 64) bits of `w` from bit `at`.
-std::uint64_t get_field(const std::uint64_t* w, std::size_t at, std::size_t width) {
-  const std::size_t shift = at % 64;
-  std::uint64_t v = w[at / 64] >> shift;
-  if (shift != 0 && shift + width > 64) v |= w[at / 64 + 1] << (64 - shift);
-  return width == 64 ? v : v & ((std::uint64_t{1} << width) - 1);
-}
-
-// ORs `value` (`width` bits) into `w` from bit `at`.
-void or_field(std::uint64_t* w, std::size_t at, std::size_t width, std::uint64_t value) {
-  const std::size_t shift = at % 64;
-  w[at / 64] |= value << shift;
-  if (shift != 0 && shift + width > 64) w[at / 64 + 1] |= value >> (64 - shift);
-}
-
-// Tables beyond this many bytes are not worth their cache misses.
-constexpr std::size_t kMaxTableBytes = std::size_t{1} << 20;
-
-}  // namespace
-
-void ObjectSymmetries::build_byte_tables() {
-  // Which signature bit each state bit of a class fact sets, by state byte.
-  std::map<std::uint32_t, std::vector<std::pair<unsigned, std::size_t>>> by_byte;
-  std::size_t base = 0;
-  for (const Class& c : classes_) {
-    for (std::size_t s = 0; s < c.slot.size(); ++s) {
-      const std::int32_t f = c.slot[s];
-      if (f >= 0) by_byte[static_cast<std::uint32_t>(f) >> 3].emplace_back(f & 7, base + s);
-    }
-    base += c.slot.size();
-  }
-  if (by_byte.size() * 256 * sig_words_ * sizeof(std::uint64_t) > kMaxTableBytes) return;
-  flat_.assign(by_byte.size() * 256 * sig_words_, 0);
-  for (const auto& [byte, targets] : by_byte) {
-    std::uint64_t* table = flat_.data() + lookups_.size() * 256 * sig_words_;
-    lookups_.push_back(Lookup{byte >> 3, (byte & 7) * 8});
-    for (unsigned v = 0; v < 256; ++v) {
-      for (auto [bit, target] : targets) {
-        if ((v >> bit) & 1U) table[v * sig_words_ + target / 64] |= std::uint64_t{1} << (target % 64);
-      }
-    }
-  }
-}
-
-void ObjectSymmetries::gather_by_bits(const std::uint64_t* bits, std::uint64_t* sig) const {
-  std::size_t base = 0;
-  for (const Class& c : classes_) {
-    for (std::size_t s = 0; s < c.slot.size(); ++s) {
-      const std::int32_t f = c.slot[s];
-      if (f >= 0 && ((bits[f >> 6] >> (f & 63)) & 1U)) sig[(base + s) / 64] |= std::uint64_t{1} << ((base + s) % 64);
-    }
-    base += c.slot.size();
-  }
-}
-
-void ObjectSymmetries::gather_by_bytes(const std::uint64_t* bits, std::uint64_t* sig) const {
-  const std::size_t n = sig_words_;
-  const std::uint64_t* table = flat_.data();
-  for (const Lookup& l : lookups_) {
-    const std::uint64_t* e = table + ((bits[l.word] >> l.shift) & 0xffU) * n;
-    for (std::size_t w = 0; w < n; ++w) sig[w] |= e[w];
-    table += 256 * n;
-  }
-}
-
-std::vector<std::vector<Handle>> ObjectSymmetries::classes() const {
-  std::vector<std::vector<Handle>> r;
-  for (const Class& c : classes_) r.push_back(c.members);
-  return r;
-}
-
-void ObjectSymmetries::canonicalize(const std::uint64_t* bits, std::uint64_t* out) const {
-  const std::size_t words = words_;  // a local: `out` may alias members of type std::size_t
-  const std::uint64_t* outside = outside_.data();
-  for (std::size_t w = 0; w < words; ++w) out[w] = bits[w] & outside[w];
-  if (sig_words_ == 1 && !lookups_.empty()) {  // the usual case, in registers
-    std::uint64_t gathered = 0;
-    const std::uint64_t* table = flat_.data();
-    for (const Lookup& l : lookups_) {
-      gathered |= table[(bits[l.word] >> l.shift) & 0xffU];
-      table += 256;
-    }
-    std::uint64_t key = 0;
-    std::size_t base = 0;
-    for (const Class& c : classes_) {  // k * t <= 64 bits
-      const std::size_t k = c.members.size();
-      const std::size_t t = c.templates;
-      const std::uint64_t mask = t == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << t) - 1;
-      key |= sorted_class(gathered, k, base, t, mask);
-      base += k * t;
-    }
-    out[words] = key;
-    return;
-  }
-  // Every member's signature, member after member, class after class ...
-  // Work space of this thread (the object is shared between searches).
-  thread_local std::vector<std::uint64_t> sig, members;
-  sig.resize(sig_words_);
-  std::uint64_t* gathered = sig.data();
-  std::fill(gathered, gathered + sig_words_, 0);
-  if (lookups_.empty()) {
-    gather_by_bits(bits, gathered);
-  } else {
-    gather_by_bytes(bits, gathered);
-  }
-  // ... then, per class, the signatures sorted (largest first).
-  std::uint64_t* key = out + words_;
-  std::fill(key, key + sig_words_, 0);
-  std::vector<std::uint64_t>& member = members;
-  std::size_t base = 0;
-  for (const Class& c : classes_) {
-    const std::size_t k = c.members.size();
-    const std::size_t t = c.templates;
-    member.resize(k);
-    for (std::size_t i = 0; i < k; ++i) member[i] = get_field(gathered, base + i * t, t);
-    if (k <= 16) {
-      for (std::size_t i = 1; i < k; ++i) {
-        const std::uint64_t s = member[i];
-        std::size_t p = i;
-        for (; p > 0 && member[p - 1] < s; --p) member[p] = member[p - 1];
-        member[p] = s;
-      }
-    } else {
-      std::sort(member.begin(), member.end(), std::greater<>());
-    }
-    for (std::size_t i = 0; i < k; ++i) or_field(key, base + i * t, t, member[i]);
-    base += k * t;
-  }
 }
 
 }  // namespace atomplan::planner

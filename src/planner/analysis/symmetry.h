@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "planner/grounding/grounded_task.h"
@@ -118,6 +119,12 @@ class ObjectSymmetries {
   };
   std::vector<Step> steps_;
   void build_steps(const GroundedTask& g);
+  // Detection (symmetry.cc): a class of `members`, nullopt when no state fact
+  // is about it or too many are (`stopped` when `stop` ended it); the tables
+  // made once the classes are known.
+  static std::optional<Class> make_class(const AtomSpace& kb, const GroundedTask& g, const std::vector<Handle>& members,
+                                         const StopFlag* stop, bool& stopped);
+  void finish(const GroundedTask& g, bool byte_tables);
   std::vector<std::uint64_t> outside_;      // the facts about no class member
 };
 
