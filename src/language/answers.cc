@@ -1,0 +1,111 @@
+#include "language/english.h"
+
+#include <map>
+
+#include <algorithm>
+#include <cctype>
+#include <initializer_list>
+
+#include "atomese/reader.h"
+#include "atomese/writer.h"
+#include "query/executor.h"
+#include "query/matcher.h"
+#include "query/pattern.h"
+
+namespace atomplan::language {
+
+namespace types = atomspace::types;
+using atomspace::AtomSpace;
+using atomspace::Handle;
+using facts::concept_node;
+using facts::evaluation;
+
+namespace {
+
+// The names that ground `var` in `body` (a pattern over the knowledge base).
+std::vector<std::string> ask(const std::shared_ptr<AtomSpace>& kb, Handle body, Handle var) {
+  std::vector<std::string> names;
+  auto pattern = query::Pattern::compile(*kb, Handle(), body);
+  if (!pattern) return names;
+  int i = pattern->variable_index(var);
+  for (const query::Grounding& g : query::find_groundings(*kb, *pattern)) {
+    if (i >= 0 && g.values[static_cast<std::size_t>(i)]) names.emplace_back(kb->name(g.values[static_cast<std::size_t>(i)]));
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::string list(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    s += names[i];
+    if (i + 2 < names.size()) s += ", ";
+    if (i + 2 == names.size()) s += " and ";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
+  // The question's pattern lives in a frame over the knowledge base, which
+  // it leaves unchanged.
+  std::shared_ptr<AtomSpace> f = AtomSpace::make_frame(kb);
+  AtomSpace& s = *f;
+  Handle x = s.add_node(types::kVariableNode, "$x");
+  auto on = [&](Handle a, Handle b) { return evaluation(s, "on", {a, b}); };
+  switch (q.type) {
+    case Question::Type::kWhere: {
+      auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
+      if (!below.empty()) return q.args[0] + " is on " + list(below) + ".";
+      if (ask(f, evaluation(s, "in-hand", {concept_node(s, q.args[0])}), x).size() == 1) {
+        return "The robot is holding " + q.args[0] + ".";
+      }
+      return "I do not know where " + q.args[0] + " is.";
+    }
+    case Question::Type::kWhatOn: {
+      auto above = ask(f, on(x, concept_node(s, q.args[0])), x);
+      if (above.empty()) return "Nothing is on " + q.args[0] + ".";
+      return list(above) + (above.size() == 1 ? " is on " : " are on ") + q.args[0] + ".";
+    }
+    case Question::Type::kIsOn: {
+      auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
+      if (std::find(below.begin(), below.end(), q.args[1]) != below.end()) return "Yes.";
+      if (!below.empty()) return "No: " + q.args[0] + " is on " + list(below) + ".";
+      return "No.";
+    }
+    case Question::Type::kHolding: {
+      auto held = ask(f, evaluation(s, "in-hand", {x}), x);
+      if (held.empty()) return "The robot is holding nothing.";
+      return "The robot is holding " + list(held) + ".";
+    }
+    case Question::Type::kWhichOn: {
+      Handle body = s.add_link(types::kAndLink, {s.add_link(types::kInheritanceLink, {x, concept_node(s, q.args[0])}),
+                                                 on(x, concept_node(s, q.args[1]))});
+      auto which = ask(f, body, x);
+      if (which.empty()) return "No " + q.args[0] + " is on " + q.args[1] + ".";
+      return list(which) + (which.size() == 1 ? " is on " : " are on ") + q.args[1] + ".";
+    }
+  }
+  return "";
+}
+
+std::string question_atomese(const Question& q) {
+  auto c = [](const std::string& n) { return "(Concept \"" + n + "\")"; };
+  auto on = [](const std::string& a, const std::string& b) {
+    return "(Evaluation (Predicate \"on\") (List " + a + " " + b + "))";
+  };
+  const std::string x = "(Variable \"$x\")";
+  switch (q.type) {
+    case Question::Type::kWhere: return "(Get " + on(c(q.args[0]), x) + ")";
+    case Question::Type::kWhatOn: return "(Get " + on(x, c(q.args[0])) + ")";
+    case Question::Type::kIsOn: return "(Satisfaction " + on(c(q.args[0]), c(q.args[1])) + ")";
+    case Question::Type::kHolding: return "(Get (Evaluation (Predicate \"in-hand\") " + x + "))";
+    case Question::Type::kWhichOn:
+      return "(Get (And (Inheritance " + x + " " + c(q.args[0]) + ") " + on(x, c(q.args[1])) + "))";
+  }
+  return "";
+}
+
+}  // namespace atomplan::language
