@@ -208,6 +208,34 @@ TEST(Store, ADatabaseThatIsNotAtomplansIsRefused) {
   EXPECT_NE(junk.error().message.find("not a database"), std::string::npos) << junk.error().message;
 }
 
+// A chain of links of any depth is read without recursion (a hand-edited
+// store of 100,000 nested ListLinks once overflowed the stack).
+TEST(Store, ADeepChainOfLinksIsRead) {
+  TempDir dir;
+  ASSERT_TRUE(Store::open(dir.url()));
+  constexpr int kDepth = 100'000;
+  std::string sql = "BEGIN; INSERT INTO atoms(id, type, body) VALUES (" + std::to_string(kDepth + 1000) +
+                    ", 'ConceptNode', 'deepleaf');";
+  for (int i = 0; i < kDepth; ++i) {
+    const int id = 1000 + i;
+    sql += "INSERT INTO atoms(id, type, body) VALUES (" + std::to_string(id) + ", 'ListLink', '" +
+           std::to_string(id + 1) + "');INSERT INTO incoming(target, link) VALUES (" + std::to_string(id + 1) +
+           ", " + std::to_string(id) + ");";
+  }
+  poke(dir, sql + "COMMIT;");
+  auto store = Store::open(dir.url());
+  ASSERT_TRUE(store) << store.error().message;
+  atomspace::AtomSpace space;
+  auto n = store.value()->load_atomspace(space);
+  ASSERT_TRUE(n) << n.error().message;
+  EXPECT_EQ(n.value(), static_cast<std::size_t>(kDepth + 1));
+  Handle leaf = space.find_node(atomspace::types::kConceptNode, "deepleaf");
+  ASSERT_TRUE(leaf.valid());
+  std::size_t depth = 0;
+  for (Handle h = leaf; !space.incoming(h).empty(); h = space.incoming(h)[0]) ++depth;
+  EXPECT_EQ(depth, static_cast<std::size_t>(kDepth));
+}
+
 TEST(Store, BadContentIsRefusedAndNothingIsRead) {
   for (const char* sql : {
            "INSERT INTO atoms(type, body) VALUES ('MysteryLink', '1')",

@@ -1,5 +1,7 @@
 #include "persist/store.h"
 
+#include "persist/store_read.h"
+
 #include <algorithm>
 #include <charconv>
 #include <set>
@@ -63,11 +65,6 @@ std::string bad(const std::string& url, const std::string& why) {
 // A truth value's columns: NULL for the default one.
 SqlValue strength_of(TruthValue tv) { return tv.is_default() ? SqlValue{} : SqlValue{tv.strength}; }
 SqlValue confidence_of(TruthValue tv) { return tv.is_default() ? SqlValue{} : SqlValue{tv.confidence}; }
-
-struct StagedValue {
-  std::int64_t key = 0;
-  nlohmann::json json;
-};
 
 }  // namespace
 
@@ -384,249 +381,16 @@ Result<std::size_t> Store::store_atomspace(const AtomSpace& space) {
 
 Result<std::vector<Handle>> Store::read_atoms(AtomSpace& space, const std::vector<std::int64_t>& wanted, bool all,
                                               std::optional<Type> only) {
-  struct Staged {
-    Type type;
-    bool node;
-    std::string name;
-    std::vector<std::int64_t> members;
-    std::optional<TruthValue> tv;
-  };
-  const auto& reg = TypeRegistry::instance();
-  absl::flat_hash_map<std::int64_t, Staged> staged;
-  std::string why;
-  auto stage = [&](std::int64_t id, std::string_view type, std::string_view body, const Row& r) {
-    auto t = reg.find(type);
-    if (!t || *t == atomspace::types::kAtom || *t == atomspace::types::kLink || *t == atomspace::types::kNode) {
-      if (why.empty()) why = "atom " + std::to_string(id) + " has the unknown type '" + std::string(type) + "'";
-      return;
-    }
-    Staged s{*t, reg.is_node(*t), {}, {}, {}};
-    if (s.node) {
-      s.name = body;
-    } else {
-      const char* p = body.data();
-      const char* end = body.data() + body.size();
-      while (p < end) {
-        std::int64_t m = 0;
-        auto res = std::from_chars(p, end, m);
-        if (res.ec != std::errc() || m <= 0) {
-          if (why.empty()) why = "atom " + std::to_string(id) + " (" + std::string(type) + ") has a bad member list";
-          return;
-        }
-        s.members.push_back(m);
-        p = res.ptr;
-        if (p < end && *p == ' ') ++p;
-      }
-    }
-    if (!r.null(2) && !r.null(3)) {
-      TruthValue tv{r.real(2), r.real(3)};
-      if (!(tv.strength >= 0 && tv.strength <= 1 && tv.confidence >= 0 && tv.confidence <= 1)) {
-        if (why.empty()) why = "atom " + std::to_string(id) + " has a truth value out of [0, 1]";
-        return;
-      }
-      s.tv = tv;
-    }
-    staged.emplace(id, std::move(s));
-  };
-  if (all) {
-    if (Status s = st_->all->run({}, [&](const Row& r) { stage(r.integer(4), r.text(0), r.text(1), r); }); !s) {
-      return s.error();
-    }
-  }
-  // Atoms by id, with what they hold (a partial read).
-  auto stage_ids = [&](std::vector<std::int64_t> queue) -> Status {
-    while (!queue.empty() && why.empty()) {
-      std::int64_t id = queue.back();
-      queue.pop_back();
-      if (staged.contains(id)) continue;
-      bool found = false;
-      if (Status s = st_->get->run({id}, [&](const Row& r) {
-            found = true;
-            stage(id, r.text(0), r.text(1), r);
-          });
-          !s) {
-        return s;
-      }
-      if (!found) {
-        why = "a link or value refers to atom " + std::to_string(id) + ", which is not stored";
-        break;
-      }
-      if (auto it = staged.find(id); it != staged.end()) {
-        for (std::int64_t m : it->second.members) queue.push_back(m);
-      }
-    }
-    return Ok{};
-  };
-  if (!all) {
-    if (Status s = stage_ids(wanted); !s) return s.error();
-  }
-  // Values, read and checked before anything is added too; a partial read
-  // reads the atoms they name as well.
-  struct RawValue {
-    std::int64_t atom, key;
-    nlohmann::json json;
-  };
-  std::vector<RawValue> raw;
-  auto keep_value = [&](std::int64_t atom, std::int64_t key, std::string_view text) {
-    raw.push_back({atom, key, nlohmann::json::parse(text, nullptr, false)});
-  };
-  if (all) {
-    if (Status s = st_->all_values->run({}, [&](const Row& r) { keep_value(r.integer(0), r.integer(1), r.text(2)); });
-        !s) {
-      return s.error();
-    }
-  } else {
-    std::vector<std::int64_t> named;
-    for (std::int64_t id : wanted) {
-      if (Status s = st_->values_of->run({id}, [&](const Row& r) { keep_value(id, r.integer(0), r.text(1)); }); !s) {
-        return s.error();
-      }
-    }
-    for (const RawValue& v : raw) {
-      named.push_back(v.key);
-      if (v.json.is_object() && v.json.contains("link") && v.json["link"].is_array()) {
-        for (const auto& x : v.json["link"]) {
-          if (x.is_number_integer()) named.push_back(x.get<std::int64_t>());
-        }
-      }
-    }
-    if (Status s = stage_ids(named); !s) return s.error();
-  }
-  if (!why.empty()) return Error{bad(url_, why)};
-  // Every member is staged and no link holds itself, before anything is added.
-  absl::flat_hash_map<std::int64_t, int> state;  // 1 visiting, 2 checked
-  std::vector<std::pair<std::int64_t, std::size_t>> stack;
-  for (const auto& [root, unused] : staged) {
-    if (state[root] == 2) continue;
-    stack.assign(1, {root, 0});
-    state[root] = 1;
-    while (!stack.empty()) {
-      auto& [id, next] = stack.back();
-      const Staged& s = staged.at(id);
-      if (next == s.members.size()) {
-        state[id] = 2;
-        stack.pop_back();
-        continue;
-      }
-      std::int64_t m = s.members[next++];
-      if (!staged.contains(m)) return Error{bad(url_, "atom " + std::to_string(id) + " holds atom " +
-                                                         std::to_string(m) + ", which is not stored")};
-      int& ms = state[m];
-      if (ms == 1) return Error{bad(url_, "atom " + std::to_string(id) + " holds itself")};
-      if (ms == 0) {
-        ms = 1;
-        stack.emplace_back(m, 0);
-      }
-    }
-  }
-  std::vector<std::pair<std::int64_t, StagedValue>> values;
-  for (RawValue& rv : raw) {
-    if (!staged.contains(rv.atom)) continue;  // a value of an atom deleted meanwhile
-    const nlohmann::json& j = rv.json;
-    bool ok = j.is_object() && j.size() == 1 && staged.contains(rv.key);
-    if (ok) {
-      const std::string& kind = j.begin().key();
-      const nlohmann::json& v = j.begin().value();
-      auto all_of = [&](auto pred) { return std::all_of(v.begin(), v.end(), pred); };
-      ok = v.is_array() &&
-           (kind == "stv"      ? v.size() == 2 && v[0].is_number() && v[1].is_number()
-            : kind == "float"  ? all_of([](const auto& x) { return x.is_number(); })
-            : kind == "string" ? all_of([](const auto& x) { return x.is_string(); })
-            : kind == "link"   ? all_of([&](const auto& x) {
-                                 return x.is_number_integer() && staged.contains(x.template get<std::int64_t>());
-                               })
-                               : false);
-    }
-    if (!ok) {
-      why = "a value of atom " + std::to_string(rv.atom) + " is malformed or names a missing atom";
-      break;
-    }
-    values.emplace_back(rv.atom, StagedValue{rv.key, std::move(rv.json)});
-  }
-  if (!why.empty()) return Error{bad(url_, why)};
-
-  // Now add, members first; undone if the space refuses an atom (e.g. a
-  // second definition of a name in a store edited by hand).
-  absl::flat_hash_map<std::int64_t, Handle> made;
-  std::vector<Handle> added;
-  auto undo = [&] {
-    for (auto it = added.rbegin(); it != added.rend(); ++it) space.remove(*it, true);
-  };
-  std::function<Handle(std::int64_t)> make = [&](std::int64_t id) -> Handle {
-    if (auto it = made.find(id); it != made.end()) return it->second;
-    const Staged& s = staged.at(id);
-    Handle h;
-    if (s.node) {
-      Handle old = space.find_node(s.type, s.name);
-      h = space.add_node(s.type, s.name);
-      if (!old) added.push_back(h);
-    } else {
-      std::vector<Handle> out;
-      for (std::int64_t m : s.members) out.push_back(make(m));
-      Handle old = space.find_link(s.type, out);
-      h = space.add_link(s.type, out);
-      if (!old && h) added.push_back(h);
-    }
-    made.emplace(id, h);
-    return h;
-  };
-  std::vector<std::int64_t> order;
-  if (all) {
-    for (const auto& [id, s] : staged) {
-      if (!only || s.type == *only) order.push_back(id);
-    }
-    std::sort(order.begin(), order.end());
-  } else {
-    order = wanted;
-  }
-  std::vector<Handle> result;
-  try {
-    for (std::int64_t id : order) result.push_back(make(id));
-  } catch (const atomspace::AtomSpaceError& e) {
-    undo();
-    return Error{bad(url_, e.what())};
-  }
-  for (const auto& [id, h] : made) {
-    if (!h) continue;
-    const Staged& s = staged.at(id);
-    if (s.tv) space.set_tv(h, *s.tv);
-  }
-  if (!all) {
-    for (std::int64_t id : wanted) {
-      Handle h = made.at(id);
-      if (!h) continue;
-      for (Handle k : space.keys(h)) space.set_value(h, k, Value::none());
-      const Staged& s = staged.at(id);
-      space.set_tv(h, s.tv.value_or(TruthValue::default_tv()));
-    }
-  }
-  for (auto& [atom, sv] : values) {
-    auto it = made.find(atom);
-    if (it == made.end() || !it->second) continue;  // not of the type asked for
-    Handle h = it->second;
-    Handle key = make(sv.key);
-    if (!key) continue;
-    const std::string& kind = sv.json.begin().key();
-    const nlohmann::json& v = sv.json.begin().value();
-    Value val;
-    if (kind == "stv") {
-      val = Value::truth(TruthValue{v[0].get<double>(), v[1].get<double>()});
-    } else if (kind == "float") {
-      val = Value::float_value(v.get<std::vector<double>>());
-    } else if (kind == "string") {
-      val = Value::string_value(v.get<std::vector<std::string>>());
-    } else {
-      std::vector<Handle> items;
-      for (const auto& x : v) items.push_back(make(x.get<std::int64_t>()));
-      val = Value::link_value(std::move(items));
-    }
-    space.set_value(h, key, std::move(val));
-  }
+  StagedAtoms staged({*st_->get, *st_->all, *st_->values_of, *st_->all_values}, url_);
+  if (Status s = all ? staged.stage_all() : staged.stage_wanted(wanted); !s) return s.error();
+  if (Status s = staged.check(); !s) return s.error();
+  Result<std::vector<Handle>> result = staged.add(space, all ? staged.ids(only) : wanted, !all);
+  if (!result) return result;
   if (ids_owner_.lock() != space.shared_table_ptr()) {
     ids_.clear();
     ids_owner_ = space.shared_table_ptr();
   }
-  for (const auto& [id, h] : made) {
+  for (const auto& [id, h] : staged.made()) {
     if (!h) continue;
     if (ids_.size() <= h.id) ids_.resize(h.id + 1, 0);
     ids_[h.id] = id;
