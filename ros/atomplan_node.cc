@@ -358,6 +358,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   ros::NodeHandle nh;
+  // What the plan service's `search` may name (the planner's registry), as
+  // private parameters: ~searches (their syntax), ~heuristics, ~aliases.
+  auto written = [](const std::vector<RegistryEntry>& entries) {
+    std::vector<std::string> out;
+    for (const RegistryEntry& e : entries) out.push_back(e.written);
+    return out;
+  };
+  pnh.setParam("searches", written(searches()));
+  pnh.setParam("heuristics", written(heuristics()));
+  std::vector<std::string> alias_names;
+  for (const RegistryEntry& a : aliases()) alias_names.push_back(a.name);
+  pnh.setParam("aliases", alias_names);
   RosNode node(nh, *core, answer_timeout);
   ROS_INFO("atomplan_node: serving");
   // Several threads: a service call waiting for an execution must not stop

@@ -28,6 +28,12 @@ def main():
     get_state = rospy.ServiceProxy("get_state", GetState)
     set_state = rospy.ServiceProxy("set_state", SetState)
 
+    # The registry the plan service's `search` names, as the node's parameters.
+    searches = rospy.get_param("atomplan/searches", [])
+    check("the searches are parameters", searches[:3] == ["bfs", "paper", "astar(H())"], searches)
+    check("the aliases are parameters", "optimal" in rospy.get_param("atomplan/aliases", []))
+    check("the heuristics are parameters", "lmcut()" in rospy.get_param("atomplan/heuristics", []))
+
     facts = open(os.path.join(example, "facts.txt")).read()
     goal = open(os.path.join(example, "goal.txt")).read()
     r = tell(facts)

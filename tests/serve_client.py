@@ -65,6 +65,11 @@ def main():
     events = EventReader()
     facts = open(os.path.join(EXAMPLE, "facts.txt")).read()
     goal = open(os.path.join(EXAMPLE, "goal.txt")).read()
+    # The registry the plan requests name: the public lists, as plan --help gives them.
+    st, b = call("GET", "/api/searches")
+    check("the searches listed", st == 200 and [s["name"] for s in b["searches"]][:3] == ["bfs", "paper", "astar"]
+          and any(a["name"] == "optimal" and a["search"] == "astar(lmcut())" for a in b["aliases"])
+          and any(h["name"] == "lmcut" and h["admissible"] for h in b["heuristics"]), b)
     st, b = call("POST", "/api/tell", {"sentence": facts})
     check("tell the paper's facts", st == 200 and b["understood"], b)
     check("events: the belief changed", events.wait_for(lambda e: e["event"] == "belief" and any(f == ["on", "SnapRing1", "SnapRing2"] for f in e["facts"]), 5) is not None)

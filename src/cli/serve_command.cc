@@ -1,6 +1,7 @@
 // `atomplan serve`: the operator's console in the browser and a JSON API,
 // over the robot as a service (service/service.h) on the simulated workcell.
 // README "The console in the browser" documents the API.
+#include <httplib.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -14,14 +15,13 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
 
-#include <httplib.h>
-#include <nlohmann/json.hpp>
-
+#include "atomplan/planner.h"
 #include "cli/commands.h"
 #include "perception/camera.h"
 #include "pictures/pictures.h"
@@ -204,6 +204,327 @@ std::string png_of(const service::ImageData& img) {
   return png_bytes([&](const std::string& path) { return static_cast<bool>(perception::write_png(g, path)); });
 }
 
+// The console's server: the page's files and the JSON API over one robot
+// (service::Core) on the simulated workcell, with the event stream the page
+// follows. Routes by group: the conversation, a run, the pictures, events.
+class Console {
+ public:
+  Console(std::unique_ptr<service::Core> core, std::unique_ptr<service::Workcell> cell)
+      : core_(std::move(core)), cell_(std::move(cell)), execution_(*cell_, events_) {
+    svr_.set_payload_max_length(64 * 1024);
+    // Enough workers that many clients at once wait for the knowledge base (one
+    // request at a time), not for a worker: an accepted connection that waits
+    // in the queue too long is dropped by the library.
+    svr_.new_task_queue = [] { return new httplib::ThreadPool(64); };
+  }
+
+  // Serves `web` and the API on host:port until SIGINT or SIGTERM.
+  int serve(const std::string& host, int port, const std::string& listen, const std::string& web) {
+    conversation_routes();
+    run_routes();
+    picture_routes();
+    event_route();
+    registry_route();
+    svr_.set_mount_point("/", web);
+    svr_.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
+      if (res.status == 413) return send(res, 413, {{"error", "the request is too large (64 KB at most)"}});
+      if (req.path.rfind("/api/", 0) == 0 && res.body.empty()) {
+        send(res, res.status, {{"error", "no such request: " + req.method + " " + req.path}});
+      }
+    });
+    return listen_until_stopped(host, port, listen);
+  }
+
+ private:
+  static void send(httplib::Response& res, int status, const json& body) {
+    res.status = status;
+    res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
+  }
+  // The request's JSON object, with only `allowed` fields; a 400 otherwise.
+  static std::optional<json> body(const httplib::Request& req, httplib::Response& res,
+                                  const std::set<std::string>& allowed) {
+    json j = req.body.empty() ? json::object() : json::parse(req.body, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) {
+      send(res, 400, {{"error", "the body must be a JSON object"}});
+      return std::nullopt;
+    }
+    for (const auto& [k, v] : j.items()) {
+      if (!allowed.contains(k)) {
+        send(res, 400, {{"error", "unknown field '" + k + "'"}});
+        return std::nullopt;
+      }
+      if (!v.is_string() && !(k == "time_limit" && v.is_number())) {
+        send(res, 400, {{"error", "field '" + k + "' must be a " + (k == "time_limit" ? "number" : "string")}});
+        return std::nullopt;
+      }
+    }
+    return j;
+  }
+  static std::string field(const json& j, const char* k) {
+    return j.contains(k) ? j[k].get<std::string>() : std::string();
+  }
+  static json tell_json(const service::TellData& d) {
+    return json{{"understood", d.understood},
+                {"replies", d.replies},
+                {"facts", facts_json(d.facts)},
+                {"goal", facts_json(d.goal)},
+                {"error", d.error}};
+  }
+  void belief_event() {
+    service::StateData s = core_->state();
+    events_.push({{"event", "belief"}, {"facts", facts_json(s.facts)}, {"goal", facts_json(s.goal)}});
+  }
+  bool busy(httplib::Response& res) {
+    if (!running_) return false;
+    send(res, 409, {{"error", "the robot is executing a plan: cancel it or wait for its end"}});
+    return true;
+  }
+
+  // tell, goal, ask, plan, undo, reset.
+  void conversation_routes() {
+    svr_.Post("/api/tell", [this](const httplib::Request& req, httplib::Response& res) {
+      auto j = body(req, res, {"sentence"});
+      if (!j) return;
+      if (busy(res)) return;
+      const std::string sentence = field(*j, "sentence");
+      if (sentence.empty()) return send(res, 400, {{"error", "no sentence"}});
+      service::TellData d = core_->tell(sentence);
+      events_.push({{"event", "told"}, {"text", sentence}, {"replies", d.replies}, {"understood", d.understood}});
+      if (d.understood) belief_event();
+      send(res, d.understood ? 200 : 422, tell_json(d));
+    });
+    svr_.Post("/api/goal", [this](const httplib::Request& req, httplib::Response& res) {
+      auto j = body(req, res, {"goal"});
+      if (!j) return;
+      if (busy(res)) return;
+      service::TellData d = core_->set_goal(field(*j, "goal"));
+      if (d.understood) belief_event();
+      send(res, d.understood ? 200 : 422, tell_json(d));
+    });
+    svr_.Post("/api/ask", [this](const httplib::Request& req, httplib::Response& res) {
+      auto j = body(req, res, {"question"});
+      if (!j) return;
+      if (busy(res)) return;
+      service::AskData d = core_->ask(field(*j, "question"));
+      send(res, d.understood ? 200 : 422, {{"answer", d.answer}, {"error", d.error}});
+    });
+    svr_.Post("/api/plan", [this](const httplib::Request& req, httplib::Response& res) {
+      auto j = body(req, res, {"goal", "search", "time_limit"});
+      if (!j) return;
+      if (busy(res)) return;
+      const double seconds = j->contains("time_limit") ? (*j)["time_limit"].get<double>() : 0;
+      if (!(seconds >= 0 && seconds <= 600)) return send(res, 400, {{"error", "time_limit must be from 0 to 600"}});
+      service::PlanData d = core_->plan(field(*j, "goal"), field(*j, "search"), seconds);
+      json steps = json::array();
+      for (const auto& s : d.steps) steps.push_back(step_json(s));
+      json out{{"solved", d.solved},
+               {"status", d.status},
+               {"steps", steps},
+               {"reasons", d.reasons},
+               {"reason_kinds", d.reason_kinds},
+               {"from_memory", d.from_memory},
+               {"seconds", d.seconds}};
+      if (d.solved) events_.push({{"event", "plan"}, {"steps", steps}});
+      const bool bad = d.status == "bad input" || d.status == "bad request";
+      send(res, d.solved ? 200 : bad ? 400 : 422, out);
+    });
+    svr_.Post("/api/undo", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!body(req, res, {})) return;
+      if (busy(res)) return;
+      std::string why;
+      if (!core_->undo(why)) return send(res, 409, {{"error", why.empty() ? "nothing to undo" : why}});
+      belief_event();
+      send(res, 200, {{"ok", true}});
+    });
+    svr_.Post("/api/reset", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!body(req, res, {})) return;
+      if (busy(res)) return;
+      core_->reset();
+      belief_event();
+      send(res, 200, {{"ok", true}});
+    });
+  }
+
+  // execute, answer, cancel.
+  void run_routes() {
+    svr_.Post("/api/execute", [this](const httplib::Request& req, httplib::Response& res) {
+      auto j = body(req, res, {"goal"});
+      if (!j) return;
+      std::lock_guard lock(run_m_);
+      if (busy(res)) return;
+      if (runner_.joinable()) runner_.join();
+      running_ = true;
+      execution_.set_cancel(false);
+      execution_.new_run();
+      const std::string goal = field(*j, "goal");
+      events_.push({{"event", "run-start"}, {"text", goal}});
+      runner_ = std::thread([this, goal] {
+        service::ExecuteData d = core_->execute(goal, execution_);
+        events_.push(
+            {{"event", "run-end"}, {"reached", d.reached}, {"why", d.why}, {"steps", d.steps}, {"replans", d.replans}});
+        belief_event();
+        running_ = false;
+      });
+      send(res, 202, {{"started", true}});
+    });
+    svr_.Post("/api/answer", [this](const httplib::Request& req, httplib::Response& res) {
+      auto j = body(req, res, {"answer"});
+      if (!j) return;
+      const std::string a = field(*j, "answer");
+      if (!execution_.answer(a)) return send(res, 409, {{"error", "the robot has asked nothing"}});
+      events_.push({{"event", "answer"}, {"text", a}});
+      send(res, 200, {{"ok", true}});
+    });
+    svr_.Post("/api/cancel", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!body(req, res, {})) return;
+      if (!running_) return send(res, 409, {{"error", "nothing is running"}});
+      execution_.set_cancel(true);
+      send(res, 200, {{"ok", true}});
+    });
+  }
+
+  // The belief, the camera, the storyboard's frames, the side view.
+  void picture_routes() {
+    svr_.Get("/api/belief", [this](const httplib::Request&, httplib::Response& res) {
+      service::StateData s = core_->state();
+      send(res, 200,
+           {{"facts", facts_json(s.facts)},
+            {"goal", facts_json(s.goal)},
+            {"atomese", s.atomese},
+            {"running", running_.load()},
+            {"question", execution_.pending().value_or("")}});
+    });
+    svr_.Get("/api/camera.png", [this](const httplib::Request&, httplib::Response& res) {
+      auto img = execution_.last_image();
+      std::string png = img ? png_of(*img) : "";
+      if (png.empty()) return send(res, 500, {{"error", "no camera image"}});
+      res.set_content(png, "image/png");
+    });
+    svr_.Get("/api/camera", [this](const httplib::Request&, httplib::Response& res) {
+      auto img = execution_.last_image();
+      std::vector<std::string> report;
+      json facts = img ? facts_json(core_->perceive(*img, report)) : json::array();
+      json tags = json::array();
+      if (img) {
+        for (const service::TagData& t : core_->tags(*img)) {
+          tags.push_back({{"id", t.id}, {"name", t.name}, {"x", t.x}, {"y", t.y}, {"size", t.size}});
+        }
+      }
+      send(res, 200,
+           {{"facts", facts},
+            {"report", report},
+            {"tags", tags},
+            {"width", img ? img->width : 0},
+            {"height", img ? img->height : 0}});
+    });
+    svr_.Get("/api/frames", [this](const httplib::Request&, httplib::Response& res) {
+      send(res, 200, {{"count", execution_.frame_count()}});
+    });
+    svr_.Get(R"(/api/frames/(\d+)\.png)", [this](const httplib::Request& req, httplib::Response& res) {
+      auto img = execution_.frame(static_cast<std::size_t>(std::stoul(req.matches[1].str())));
+      if (!img) return send(res, 404, {{"error", "no such frame"}});
+      res.set_content(png_of(*img), "image/png");
+    });
+    svr_.Get("/api/side_view.png", [this](const httplib::Request&, httplib::Response& res) {
+      int w = 0, h = 0;
+      std::vector<unsigned char> rgb;
+      if (!core_->side_view(w, h, rgb)) return send(res, 404, {{"error", "the belief is not a world of stacks yet"}});
+      pictures::RgbImage image{w, h, std::move(rgb)};
+      std::string png =
+          png_bytes([&](const std::string& path) { return static_cast<bool>(pictures::write_png(image, path)); });
+      if (png.empty()) return send(res, 500, {{"error", "cannot draw the side view"}});
+      res.set_content(png, "image/png");
+    });
+  }
+
+  // The event stream (Server-Sent Events), resumed after Last-Event-ID.
+  void event_route() {
+    svr_.Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+      long long after = 0;
+      if (req.has_header("Last-Event-ID")) after = std::atoll(req.get_header_value("Last-Event-ID").c_str());
+      if (req.has_param("after")) after = std::atoll(req.get_param_value("after").c_str());
+      res.set_header("Cache-Control", "no-cache");
+      res.set_chunked_content_provider("text/event-stream", [this, after](size_t, httplib::DataSink& sink) mutable {
+        if (events_.stopping()) return false;
+        for (const json& e : events_.since(after, std::chrono::milliseconds(1000))) {
+          after = e["id"].get<long long>();
+          std::string msg = "id: " + std::to_string(after) + "\ndata: " + e.dump() + "\n\n";
+          if (!sink.write(msg.data(), msg.size())) return false;
+        }
+        if (!sink.is_writable()) return false;
+        const std::string ping = ": ping\n\n";  // finds closed connections
+        return sink.write(ping.data(), ping.size());
+      });
+    });
+  }
+
+  // The searches, heuristics and aliases a plan request may name (the
+  // registry, as `plan --help` lists it).
+  void registry_route() {
+    svr_.Get("/api/searches", [](const httplib::Request&, httplib::Response& res) {
+      json searches = json::array(), heuristics = json::array(), aliases = json::array();
+      for (const planner::SearchInfo& s : planner::list_searches()) {
+        searches.push_back({{"name", s.name},
+                            {"syntax", s.syntax},
+                            {"description", s.description},
+                            {"optimal", s.properties.optimal},
+                            {"anytime", s.properties.anytime},
+                            {"takes_heuristic", s.properties.takes_heuristic}});
+      }
+      for (const planner::HeuristicInfo& h : planner::list_heuristics()) {
+        heuristics.push_back(
+            {{"name", h.name}, {"description", h.description}, {"admissible", h.properties.admissible}});
+      }
+      for (const planner::AliasInfo& a : planner::list_aliases()) {
+        aliases.push_back({{"name", a.name}, {"search", a.search}, {"purpose", a.purpose}});
+      }
+      send(res, 200, {{"searches", searches}, {"heuristics", heuristics}, {"aliases", aliases}});
+    });
+  }
+
+  int listen_until_stopped(const std::string& host, int port, const std::string& listen) {
+    if (!svr_.bind_to_port(host.c_str(), port)) {
+      std::cerr << "atomplan: cannot listen on " << listen << " (in use, or not an address of this machine)\n";
+      return kExitBadInput;
+    }
+    svr_.widen_backlog();
+    // SIGINT and SIGTERM, taken by one thread (blocked in all the others, which
+    // start after this): the event streams end, a run is cancelled, the server stops.
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    std::thread stopper([&] {
+      int sig = 0;
+      sigwait(&stop_signals, &sig);
+      if (sig == 0) return;
+      events_.stop();
+      execution_.set_cancel(true);
+      svr_.stop();
+    });
+    std::cout << "atomplan serve: http://" << listen << "/ (the API under /api/; Ctrl-C stops)" << std::endl;
+    svr_.listen_after_bind();
+    events_.stop();
+    execution_.set_cancel(true);
+    if (runner_.joinable()) runner_.join();
+    if (stopper.joinable()) {
+      pthread_kill(stopper.native_handle(), SIGTERM);  // a stop that did not come by signal
+      stopper.join();
+    }
+    return kExitOk;
+  }
+
+  std::unique_ptr<service::Core> core_;
+  std::unique_ptr<service::Workcell> cell_;
+  Events events_;
+  WebExecution execution_;
+  std::mutex run_m_;
+  std::thread runner_;
+  std::atomic<bool> running_{false};
+  WideServer svr_;
+};
+
 }  // namespace
 
 int run_serve(const ServeOptions& options) {
@@ -243,245 +564,8 @@ int run_serve(const ServeOptions& options) {
     std::cerr << "atomplan: " << error << "\n";
     return kExitBadInput;
   }
-  Events events;
-  WebExecution execution(*cell, events);
-  std::mutex run_m;
-  std::thread runner;
-  std::atomic<bool> running{false};
-
-  WideServer svr;
-  svr.set_payload_max_length(64 * 1024);
-  // Enough workers that many clients at once wait for the knowledge base (one
-  // request at a time), not for a worker: an accepted connection that waits
-  // in the queue too long is dropped by the library.
-  svr.new_task_queue = [] { return new httplib::ThreadPool(64); };
-  auto send = [](httplib::Response& res, int status, const json& body) {
-    res.status = status;
-    res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
-  };
-  // The request's JSON object, with only `allowed` fields; a 400 otherwise.
-  auto body = [&](const httplib::Request& req, httplib::Response& res,
-                  const std::set<std::string>& allowed) -> std::optional<json> {
-    json j = req.body.empty() ? json::object() : json::parse(req.body, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
-      send(res, 400, {{"error", "the body must be a JSON object"}});
-      return std::nullopt;
-    }
-    for (const auto& [k, v] : j.items()) {
-      if (!allowed.contains(k)) {
-        send(res, 400, {{"error", "unknown field '" + k + "'"}});
-        return std::nullopt;
-      }
-      if (!v.is_string() && !(k == "time_limit" && v.is_number())) {
-        send(res, 400, {{"error", "field '" + k + "' must be a " + (k == "time_limit" ? "number" : "string")}});
-        return std::nullopt;
-      }
-    }
-    return j;
-  };
-  auto field = [](const json& j, const char* k) { return j.contains(k) ? j[k].get<std::string>() : std::string(); };
-  auto tell_json = [](const service::TellData& d) {
-    return json{{"understood", d.understood}, {"replies", d.replies}, {"facts", facts_json(d.facts)},
-                {"goal", facts_json(d.goal)}, {"error", d.error}};
-  };
-  auto belief_event = [&] {
-    service::StateData s = core->state();
-    events.push({{"event", "belief"}, {"facts", facts_json(s.facts)}, {"goal", facts_json(s.goal)}});
-  };
-  auto busy = [&](httplib::Response& res) {
-    if (!running) return false;
-    send(res, 409, {{"error", "the robot is executing a plan: cancel it or wait for its end"}});
-    return true;
-  };
-
-  svr.Post("/api/tell", [&](const httplib::Request& req, httplib::Response& res) {
-    auto j = body(req, res, {"sentence"});
-    if (!j) return;
-    if (busy(res)) return;
-    const std::string sentence = field(*j, "sentence");
-    if (sentence.empty()) return send(res, 400, {{"error", "no sentence"}});
-    service::TellData d = core->tell(sentence);
-    events.push({{"event", "told"}, {"text", sentence}, {"replies", d.replies}, {"understood", d.understood}});
-    if (d.understood) belief_event();
-    send(res, d.understood ? 200 : 422, tell_json(d));
-  });
-  svr.Post("/api/goal", [&](const httplib::Request& req, httplib::Response& res) {
-    auto j = body(req, res, {"goal"});
-    if (!j) return;
-    if (busy(res)) return;
-    service::TellData d = core->set_goal(field(*j, "goal"));
-    if (d.understood) belief_event();
-    send(res, d.understood ? 200 : 422, tell_json(d));
-  });
-  svr.Post("/api/ask", [&](const httplib::Request& req, httplib::Response& res) {
-    auto j = body(req, res, {"question"});
-    if (!j) return;
-    if (busy(res)) return;
-    service::AskData d = core->ask(field(*j, "question"));
-    send(res, d.understood ? 200 : 422, {{"answer", d.answer}, {"error", d.error}});
-  });
-  svr.Post("/api/plan", [&](const httplib::Request& req, httplib::Response& res) {
-    auto j = body(req, res, {"goal", "search", "time_limit"});
-    if (!j) return;
-    if (busy(res)) return;
-    const double seconds = j->contains("time_limit") ? (*j)["time_limit"].get<double>() : 0;
-    if (!(seconds >= 0 && seconds <= 600)) return send(res, 400, {{"error", "time_limit must be from 0 to 600"}});
-    service::PlanData d = core->plan(field(*j, "goal"), field(*j, "search"), seconds);
-    json steps = json::array();
-    for (const auto& s : d.steps) steps.push_back(step_json(s));
-    json out{{"solved", d.solved},   {"status", d.status},           {"steps", steps},
-             {"reasons", d.reasons}, {"reason_kinds", d.reason_kinds}, {"from_memory", d.from_memory},
-             {"seconds", d.seconds}};
-    if (d.solved) events.push({{"event", "plan"}, {"steps", steps}});
-    const bool bad = d.status == "bad input" || d.status == "bad request";
-    send(res, d.solved ? 200 : bad ? 400 : 422, out);
-  });
-  svr.Post("/api/execute", [&](const httplib::Request& req, httplib::Response& res) {
-    auto j = body(req, res, {"goal"});
-    if (!j) return;
-    std::lock_guard lock(run_m);
-    if (busy(res)) return;
-    if (runner.joinable()) runner.join();
-    running = true;
-    execution.set_cancel(false);
-    execution.new_run();
-    const std::string goal = field(*j, "goal");
-    events.push({{"event", "run-start"}, {"text", goal}});
-    runner = std::thread([&, goal] {
-      service::ExecuteData d = core->execute(goal, execution);
-      events.push({{"event", "run-end"}, {"reached", d.reached}, {"why", d.why}, {"steps", d.steps},
-                   {"replans", d.replans}});
-      belief_event();
-      running = false;
-    });
-    send(res, 202, {{"started", true}});
-  });
-  svr.Post("/api/answer", [&](const httplib::Request& req, httplib::Response& res) {
-    auto j = body(req, res, {"answer"});
-    if (!j) return;
-    const std::string a = field(*j, "answer");
-    if (!execution.answer(a)) return send(res, 409, {{"error", "the robot has asked nothing"}});
-    events.push({{"event", "answer"}, {"text", a}});
-    send(res, 200, {{"ok", true}});
-  });
-  svr.Post("/api/cancel", [&](const httplib::Request& req, httplib::Response& res) {
-    if (!body(req, res, {})) return;
-    if (!running) return send(res, 409, {{"error", "nothing is running"}});
-    execution.set_cancel(true);
-    send(res, 200, {{"ok", true}});
-  });
-  svr.Post("/api/undo", [&](const httplib::Request& req, httplib::Response& res) {
-    if (!body(req, res, {})) return;
-    if (busy(res)) return;
-    std::string why;
-    if (!core->undo(why)) return send(res, 409, {{"error", why.empty() ? "nothing to undo" : why}});
-    belief_event();
-    send(res, 200, {{"ok", true}});
-  });
-  svr.Post("/api/reset", [&](const httplib::Request& req, httplib::Response& res) {
-    if (!body(req, res, {})) return;
-    if (busy(res)) return;
-    core->reset();
-    belief_event();
-    send(res, 200, {{"ok", true}});
-  });
-  svr.Get("/api/belief", [&](const httplib::Request&, httplib::Response& res) {
-    service::StateData s = core->state();
-    send(res, 200, {{"facts", facts_json(s.facts)}, {"goal", facts_json(s.goal)}, {"atomese", s.atomese},
-                    {"running", running.load()}, {"question", execution.pending().value_or("")}});
-  });
-  svr.Get("/api/camera.png", [&](const httplib::Request&, httplib::Response& res) {
-    auto img = execution.last_image();
-    std::string png = img ? png_of(*img) : "";
-    if (png.empty()) return send(res, 500, {{"error", "no camera image"}});
-    res.set_content(png, "image/png");
-  });
-  svr.Get("/api/camera", [&](const httplib::Request&, httplib::Response& res) {
-    auto img = execution.last_image();
-    std::vector<std::string> report;
-    json facts = img ? facts_json(core->perceive(*img, report)) : json::array();
-    json tags = json::array();
-    if (img) {
-      for (const service::TagData& t : core->tags(*img)) {
-        tags.push_back({{"id", t.id}, {"name", t.name}, {"x", t.x}, {"y", t.y}, {"size", t.size}});
-      }
-    }
-    send(res, 200, {{"facts", facts}, {"report", report}, {"tags", tags}, {"width", img ? img->width : 0},
-                    {"height", img ? img->height : 0}});
-  });
-  svr.Get("/api/frames", [&](const httplib::Request&, httplib::Response& res) {
-    send(res, 200, {{"count", execution.frame_count()}});
-  });
-  svr.Get(R"(/api/frames/(\d+)\.png)", [&](const httplib::Request& req, httplib::Response& res) {
-    auto img = execution.frame(static_cast<std::size_t>(std::stoul(req.matches[1].str())));
-    if (!img) return send(res, 404, {{"error", "no such frame"}});
-    res.set_content(png_of(*img), "image/png");
-  });
-  svr.Get("/api/side_view.png", [&](const httplib::Request&, httplib::Response& res) {
-    int w = 0, h = 0;
-    std::vector<unsigned char> rgb;
-    if (!core->side_view(w, h, rgb)) return send(res, 404, {{"error", "the belief is not a world of stacks yet"}});
-    pictures::RgbImage image{w, h, std::move(rgb)};
-    std::string png =
-        png_bytes([&](const std::string& path) { return static_cast<bool>(pictures::write_png(image, path)); });
-    if (png.empty()) return send(res, 500, {{"error", "cannot draw the side view"}});
-    res.set_content(png, "image/png");
-  });
-  svr.Get("/api/events", [&](const httplib::Request& req, httplib::Response& res) {
-    long long after = 0;
-    if (req.has_header("Last-Event-ID")) after = std::atoll(req.get_header_value("Last-Event-ID").c_str());
-    if (req.has_param("after")) after = std::atoll(req.get_param_value("after").c_str());
-    res.set_header("Cache-Control", "no-cache");
-    res.set_chunked_content_provider("text/event-stream", [&, after](size_t, httplib::DataSink& sink) mutable {
-      if (events.stopping()) return false;
-      for (const json& e : events.since(after, std::chrono::milliseconds(1000))) {
-        after = e["id"].get<long long>();
-        std::string msg = "id: " + std::to_string(after) + "\ndata: " + e.dump() + "\n\n";
-        if (!sink.write(msg.data(), msg.size())) return false;
-      }
-      if (!sink.is_writable()) return false;
-      const std::string ping = ": ping\n\n";  // finds closed connections
-      return sink.write(ping.data(), ping.size());
-    });
-  });
-  svr.set_mount_point("/", o.web);
-  svr.set_error_handler([&](const httplib::Request& req, httplib::Response& res) {
-    if (res.status == 413) return send(res, 413, {{"error", "the request is too large (64 KB at most)"}});
-    if (req.path.rfind("/api/", 0) == 0 && res.body.empty()) {
-      send(res, res.status, {{"error", "no such request: " + req.method + " " + req.path}});
-    }
-  });
-
-  if (!svr.bind_to_port(host.c_str(), port)) {
-    std::cerr << "atomplan: cannot listen on " << o.listen << " (in use, or not an address of this machine)\n";
-    return kExitBadInput;
-  }
-  svr.widen_backlog();
-  // SIGINT and SIGTERM, taken by one thread (blocked in all the others, which
-  // start after this): the event streams end, a run is cancelled, the server stops.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-  std::thread stopper([&] {
-    int sig = 0;
-    sigwait(&stop_signals, &sig);
-    if (sig == 0) return;
-    events.stop();
-    execution.set_cancel(true);
-    svr.stop();
-  });
-  std::cout << "atomplan serve: http://" << o.listen << "/ (the API under /api/; Ctrl-C stops)" << std::endl;
-  svr.listen_after_bind();
-  events.stop();
-  execution.set_cancel(true);
-  if (runner.joinable()) runner.join();
-  if (stopper.joinable()) {
-    pthread_kill(stopper.native_handle(), SIGTERM);  // a stop that did not come by signal
-    stopper.join();
-  }
-  return kExitOk;
+  Console console(std::move(core), std::move(cell));
+  return console.serve(host, port, o.listen, o.web);
 }
 
 }  // namespace atomplan::cli

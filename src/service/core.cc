@@ -326,4 +326,22 @@ std::unique_ptr<Core> Core::create(const Config& config, std::string& error) {
   return core;
 }
 
+std::vector<RegistryEntry> searches() {
+  std::vector<RegistryEntry> r;
+  for (const planner::SearchInfo& s : planner::list_searches()) r.push_back({s.name, s.syntax, s.description});
+  return r;
+}
+
+std::vector<RegistryEntry> heuristics() {
+  std::vector<RegistryEntry> r;
+  for (const planner::HeuristicInfo& h : planner::list_heuristics()) r.push_back({h.name, h.name + "()", h.description});
+  return r;
+}
+
+std::vector<RegistryEntry> aliases() {
+  std::vector<RegistryEntry> r;
+  for (const planner::AliasInfo& a : planner::list_aliases()) r.push_back({a.name, a.search, a.purpose});
+  return r;
+}
+
 }  // namespace atomplan::service

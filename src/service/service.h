@@ -55,6 +55,16 @@ struct SetStateData {
   std::string error;
 };
 
+// A search, heuristic or alias of the planner's registry (atomplan/planner.h's
+// list_searches, list_heuristics, list_aliases): its name, what it is written
+// as (a search's syntax, what an alias stands for) and what it does.
+struct RegistryEntry {
+  std::string name, written, description;
+};
+std::vector<RegistryEntry> searches();
+std::vector<RegistryEntry> heuristics();
+std::vector<RegistryEntry> aliases();
+
 // An image from the camera topic: 8-bit grey, row-major.
 struct ImageData {
   int width = 0, height = 0;
