@@ -362,6 +362,28 @@ class Translator {
     return kb_.add_link(negated ? types::kAbsentLink : types::kPresentLink, {fact(f, vars)});
   }
 
+  // (increase (total-cost) N) or (increase (total-cost) (f ?x ...)), f static.
+  void cost_effect(const Sexp& f) {
+    if (f.children.size() != 3 || f.children[1].kind != Sexp::Kind::kList || f.children[1].children.size() != 1 ||
+        f.children[1].head() != "total-cost") {
+      fail(f, "unsupported effect: atomplan increases (total-cost) alone (:numeric-fluents is not read)");
+    }
+    if (cost_.given) fail(f, "one (increase (total-cost) ...) an action");
+    cost_.given = true;
+    const Sexp& by = f.children[2];
+    if (by.kind == Sexp::Kind::kNumber) {
+      cost_.value = number_of(by);
+    } else if (by.kind == Sexp::Kind::kList && functions_.contains(std::string(by.head())) && by.head() != "total-cost") {
+      if (functions_[std::string(by.head())] != by.children.size() - 1) {
+        fail(by, "function " + std::string(by.head()) + " takes " + std::to_string(functions_[std::string(by.head())]) +
+                     " arguments");
+      }
+      cost_.term = &by;
+    } else {
+      fail(by, "a cost is a number or a static function's value, (name ?arg...)");
+    }
+  }
+
   // The variables and conditions that a conditional effect has gathered
   // from the forall and when around it.
   struct Scope {
@@ -415,25 +437,7 @@ class Translator {
       if (f.children.size() != 2) fail(f, "(not <atom>)");
       out.push_back(kb_.add_pending_delete(fact(f.children[1], vars)));
     } else if (h == "increase") {
-      // (increase (total-cost) N) or (increase (total-cost) (f ?x ...)), f static.
-      if (f.children.size() != 3 || f.children[1].kind != Sexp::Kind::kList || f.children[1].children.size() != 1 ||
-          f.children[1].head() != "total-cost") {
-        fail(f, "unsupported effect: atomplan increases (total-cost) alone (:numeric-fluents is not read)");
-      }
-      if (cost_.given) fail(f, "one (increase (total-cost) ...) an action");
-      cost_.given = true;
-      const Sexp& by = f.children[2];
-      if (by.kind == Sexp::Kind::kNumber) {
-        cost_.value = number_of(by);
-      } else if (by.kind == Sexp::Kind::kList && functions_.contains(std::string(by.head())) && by.head() != "total-cost") {
-        if (functions_[std::string(by.head())] != by.children.size() - 1) {
-          fail(by, "function " + std::string(by.head()) + " takes " + std::to_string(functions_[std::string(by.head())]) +
-                       " arguments");
-        }
-        cost_.term = &by;
-      } else {
-        fail(by, "a cost is a number or a static function's value, (name ?arg...)");
-      }
+      cost_effect(f);
     } else if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
       fail(f, "unsupported effect (" + std::string(h) + " ...): atomplan reads (increase (total-cost) ...) alone "
               "(:numeric-fluents is not read)");
@@ -442,79 +446,93 @@ class Translator {
     }
   }
 
+  // An action's parts: :parameters, :precondition, :effect (each optional).
+  struct ActionParts {
+    const Sexp* params = nullptr;
+    const Sexp* pre = nullptr;
+    const Sexp* eff = nullptr;
+  };
+  ActionParts action_parts(const Sexp& a) {
+    ActionParts parts;
+    for (std::size_t i = 2; i < a.children.size(); i += 2) {
+      const std::string& key = symbol(a.children[i], "an action key (:parameters, :precondition, :effect)");
+      if (i + 1 >= a.children.size()) fail(a.children[i], key + " needs a value");
+      const Sexp* v = &a.children[i + 1];
+      if (key == ":parameters") {
+        parts.params = v;
+      } else if (key == ":precondition") {
+        parts.pre = v;
+      } else if (key == ":effect") {
+        parts.eff = v;
+      } else {
+        fail(a.children[i], "unsupported action key " + key);
+      }
+    }
+    return parts;
+  }
+
+  // The parameters as typed variables, each with the clause of its type.
+  void parameters(const Sexp* params, std::map<std::string, Handle>& vars, std::vector<Handle>& decl,
+                  std::vector<Handle>& clauses, std::vector<Handle>& param_vars) {
+    if (params == nullptr) return;
+    if (params->kind != Sexp::Kind::kList) fail(*params, ":parameters takes a list");
+    for (auto& [v, ts] : typed_list(params->children, 0)) {
+      if (v.empty() || v[0] != '?') fail(*params, "parameter " + v + " must start with '?'");
+      Handle var = kb_.add_node(types::kVariableNode, v);
+      vars[v] = var;
+      param_vars.push_back(var);
+      decl.push_back(kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "ConceptNode")}));
+      clauses.push_back(kb_.add_link(
+          types::kPresentLink, {kb_.add_link(types::kInheritanceLink, {var, concept_node(type_name(ts))})}));
+    }
+  }
+
+  // With (:metric minimize (total-cost)) each action declares its cost: a
+  // number, or a variable that a precondition on the static function's
+  // fact binds, (Evaluation (Predicate "road-length") (List ?a ?b ?cost)).
+  // Without a metric the costs are ignored, as Fast Downward does.
+  Handle action_cost(const std::map<std::string, Handle>& vars, std::vector<Handle>& decl,
+                     std::vector<Handle>& clauses) {
+    if (!costs_) return Handle();
+    if (cost_.term == nullptr) return kb_.add_node(types::kNumberNode, atomese::format_number(cost_.given ? cost_.value : 0));
+    std::string vname = "?cost";
+    while (vars.contains(vname)) vname += "-";
+    Handle var = kb_.add_node(types::kVariableNode, vname);
+    decl.push_back(kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "NumberNode")}));
+    std::vector<Handle> args;
+    for (std::size_t i = 1; i < cost_.term->children.size(); ++i) args.push_back(argument(cost_.term->children[i], vars));
+    args.push_back(var);
+    clauses.push_back(kb_.add_link(
+        types::kPresentLink,
+        {kb_.add_link(types::kEvaluationLink, {kb_.add_node(types::kPredicateNode, std::string(cost_.term->head())),
+                                               kb_.add_link(types::kListLink, args)})}));
+    return var;
+  }
+
   void action(const Sexp& a) {
     if (a.children.size() < 2) fail(a, "(:action name ...)");
     const std::string& name = symbol(a.children[1], "an action name");
     if (auto [it, fresh] = action_lines_.try_emplace(name, a.line); !fresh) {
       fail(a.children[1], "action " + name + " is already defined (line " + std::to_string(it->second) + ")");
     }
-    const Sexp* params = nullptr;
-    const Sexp* pre = nullptr;
-    const Sexp* eff = nullptr;
-    for (std::size_t i = 2; i < a.children.size(); i += 2) {
-      const std::string& key = symbol(a.children[i], "an action key (:parameters, :precondition, :effect)");
-      if (i + 1 >= a.children.size()) fail(a.children[i], key + " needs a value");
-      const Sexp* v = &a.children[i + 1];
-      if (key == ":parameters") {
-        params = v;
-      } else if (key == ":precondition") {
-        pre = v;
-      } else if (key == ":effect") {
-        eff = v;
-      } else {
-        fail(a.children[i], "unsupported action key " + key);
-      }
-    }
+    const ActionParts parts = action_parts(a);
     std::map<std::string, Handle> vars;
     std::vector<Handle> decl, clauses, param_vars;
-    if (params != nullptr) {
-      if (params->kind != Sexp::Kind::kList) fail(*params, ":parameters takes a list");
-      for (auto& [v, ts] : typed_list(params->children, 0)) {
-        if (v.empty() || v[0] != '?') fail(*params, "parameter " + v + " must start with '?'");
-        Handle var = kb_.add_node(types::kVariableNode, v);
-        vars[v] = var;
-        param_vars.push_back(var);
-        decl.push_back(kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "ConceptNode")}));
-        clauses.push_back(kb_.add_link(
-            types::kPresentLink, {kb_.add_link(types::kInheritanceLink, {var, concept_node(type_name(ts))})}));
-      }
-    }
+    parameters(parts.params, vars, decl, clauses, param_vars);
     used_variables_.clear();
     for (const auto& [v, var] : vars) used_variables_.insert(v);
     existential_ = &decl;
-    if (pre != nullptr) condition(*pre, vars, clauses, false);
+    if (parts.pre != nullptr) condition(*parts.pre, vars, clauses, false);
     existential_ = nullptr;
     std::vector<Handle> effects;
     cost_ = {};
-    if (eff != nullptr) {
+    if (parts.eff != nullptr) {
       std::vector<Handle> conditional;
-      effect(*eff, vars, effects, conditional);
+      effect(*parts.eff, vars, effects, conditional);
       effects.insert(effects.end(), conditional.begin(), conditional.end());
     }
     if (effects.empty()) fail(a, "action " + name + " has no effects");
-    // With (:metric minimize (total-cost)) each action declares its cost: a
-    // number, or a variable that a precondition on the static function's
-    // fact binds, (Evaluation (Predicate "road-length") (List ?a ?b ?cost)).
-    // Without a metric the costs are ignored, as Fast Downward does.
-    Handle cost;
-    if (costs_) {
-      if (cost_.term != nullptr) {
-        std::string vname = "?cost";
-        while (vars.contains(vname)) vname += "-";
-        Handle var = kb_.add_node(types::kVariableNode, vname);
-        decl.push_back(kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "NumberNode")}));
-        std::vector<Handle> args;
-        for (std::size_t i = 1; i < cost_.term->children.size(); ++i) args.push_back(argument(cost_.term->children[i], vars));
-        args.push_back(var);
-        clauses.push_back(kb_.add_link(
-            types::kPresentLink,
-            {kb_.add_link(types::kEvaluationLink, {kb_.add_node(types::kPredicateNode, std::string(cost_.term->head())),
-                                                   kb_.add_link(types::kListLink, args)})}));
-        cost = var;
-      } else {
-        cost = kb_.add_node(types::kNumberNode, atomese::format_number(cost_.given ? cost_.value : 0));
-      }
-    }
+    const Handle cost = action_cost(vars, decl, clauses);
     std::vector<Handle> query{kb_.add_link(types::kVariableList, decl), kb_.add_link(types::kAndLink, clauses)};
     query.insert(query.end(), effects.begin(), effects.end());
     Handle schema = kb_.add_node(types::kDefinedSchemaNode, name);
