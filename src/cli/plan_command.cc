@@ -3,18 +3,17 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
-#include <limits>
-#include <optional>
 #include <iostream>
-#include <sstream>
-
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 
 #include "atomese/reader.h"
 #include "atomese/writer.h"
+#include "atomplan/planner.h"
 #include "cli/commands.h"
 #include "pddl/pddl.h"
-#include "atomplan/planner.h"
 #include "planner/task/task.h"
 #include "planner/task/validate.h"
 #ifdef ATOMPLAN_HAVE_PERSIST
@@ -41,7 +40,8 @@ std::string registry_help() {
        ": a type-based open list (by h and g, drawn at random: Xie, Muller & Holte 2014) beside the heuristics' "
        "(default: off in gbfs; ehc's and anytime's fallback runs with and without side by side)";
   s += "\nAliases (--alias):";
-  for (const planner::AliasInfo& a : planner::list_aliases()) s += "\n  " + a.name + " = " + a.search + ": " + a.purpose;
+  for (const planner::AliasInfo& a : planner::list_aliases())
+    s += "\n  " + a.name + " = " + a.search + ": " + a.purpose;
   return s;
 }
 
@@ -133,7 +133,8 @@ struct SignalStop {
     sigaction(SIGTERM, &old_term, nullptr);
     g_signal_stop = nullptr;
   }
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
 };
 
 }  // namespace
@@ -147,22 +148,22 @@ std::string step_line(const planner::Task& task, const planner::Transition& t, b
   return s + ")";
 }
 
-int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms) {
+namespace {
+
+// The planning request the options describe; SIGINT and SIGTERM (through
+// `cancel`) end it with the best plan so far.
+planner::PlanRequest request_of(const PlanOptions& o, const StopFlag& cancel) {
   planner::PlanRequest request;
   request.search = o.search;
   request.alias = o.alias;
-  request.engine = o.engine == "lifted" ? planner::Engine::kLifted
+  request.engine = o.engine == "lifted"     ? planner::Engine::kLifted
                    : o.engine == "grounded" ? planner::Engine::kGrounded
                                             : planner::Engine::kAuto;
   request.symmetry = !o.no_symmetry;
-  request.perimeter = o.perimeter == "auto" ? planner::kAutoPerimeter
-                                            : std::stoi(o.perimeter);  // checked: 0-64
+  request.perimeter = o.perimeter == "auto" ? planner::kAutoPerimeter : std::stoi(o.perimeter);  // checked: 0-64
   request.seconds = o.time_limit;
   request.memory_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024 * 1024);
   request.max_expansions = o.max_expansions;
-  // SIGINT and SIGTERM cancel the call: the best plan so far is printed.
-  StopFlag cancel;
-  SignalStop signals(cancel);
   request.cancel = &cancel;
   if (!o.quiet) {
     request.on_note = [](const std::string& text) { std::cerr << text << "\n"; };
@@ -176,21 +177,26 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       std::cerr << ", memory " << s.peak_bytes / (1024 * 1024) << " MB\n";
     };
   }
-  // With a knowledge base, a plan remembered for this task (by this robot or
-  // another) answers if it replays on the task as it is now.
+  return request;
+}
+
+// The plan: with a knowledge base, a plan remembered for this task (by this
+// robot or another) answers if it replays on the task as it is now; `memory`
+// then says whose it was. Null when the knowledge base cannot be opened.
+std::optional<planner::PlanResult> plan_with_memory(const planner::Task& task, const planner::PlanRequest& request,
+                                                    const PlanOptions& o, nlohmann::json& memory) {
   StorePtr own_store;
   persist::Store* store = o.store;
   if (store == nullptr && !o.kb.url.empty()) {
     own_store = open_kb(o.kb);
-    if (!own_store) return kExitBadInput;
+    if (!own_store) return std::nullopt;
     store = own_store.get();
   }
-  nlohmann::json memory;
 #ifdef ATOMPLAN_HAVE_PERSIST
   std::optional<persist::Lessons::Recalled> recalled;
   std::optional<persist::Lessons> lessons;
   if (store != nullptr) lessons.emplace(*store, o.kb.agent_name());
-  const planner::PlanResult r =
+  planner::PlanResult r =
       lessons ? persist::plan_with_lessons(*lessons, task, request, &recalled) : planner::plan(task, request);
   if (recalled) {
     memory = {{"age_seconds", recalled->age_seconds}, {"learnt_by", recalled->learnt_by}, {"uses", recalled->uses}};
@@ -203,12 +209,19 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
                 << " times before), replayed on this task: it reaches the goal\n";
     }
   }
+  return r;
 #else
-  const planner::PlanResult r = planner::plan(task, request);
+  (void)memory;
+  return planner::plan(task, request);
 #endif
+}
+
+// The statistics line on stderr, once a search ran.
+void print_statistics(const planner::PlanResult& r, double load_ms) {
   const planner::SearchStatistics& st = r.statistics;
   const bool searched = st.expanded > 0 || st.generated > 0 || r.solved();
-  if (!o.quiet && searched) {  // one write (std::cerr writes every piece at once)
+  if (!searched) return;
+  {  // one write (std::cerr writes every piece at once)
     std::ostringstream line;
     line << "search " << r.search << " (" << planner::to_string(r.engine);
     if (r.engine == planner::Engine::kGrounded) {
@@ -229,6 +242,73 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
          << " ms, grounding " << r.grounding_seconds * 1000 << " ms)\n";
     std::cerr << line.str();
   }
+}
+
+// The plan as JSON (`--json`).
+nlohmann::json plan_json(const planner::Task& task, const planner::PlanResult& r, const nlohmann::json& memory) {
+  const planner::SearchStatistics& st = r.statistics;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const planner::Transition& t : r.plan)
+    steps.push_back({{"action", planner::action_name(task, t)}, {"args", planner::step_arguments(task, t)}});
+  const double cost = task.cost(r.plan);
+  nlohmann::json j{
+      {"solved", true},
+      {"plan", steps},
+      {"length", r.plan.size()},
+      {"cost",
+       cost == std::floor(cost) && cost < 1e15 ? nlohmann::json(static_cast<long long>(cost)) : nlohmann::json(cost)},
+      {"expanded", st.expanded},
+      {"generated", st.generated},
+      {"states", st.states},
+      {"evaluated", st.evaluated},
+      {"seconds", st.seconds},
+      {"grounding_seconds", r.grounding_seconds},
+      {"peak_bytes", st.peak_bytes},
+      {"search", r.search},
+      {"engine", planner::to_string(r.engine)},
+      {"operators", r.operators},
+      {"dropped_operators", {{"never_applicable", r.inapplicable_operators}, {"dead_ends", r.dead_end_operators}}},
+      {"facts", r.facts},
+      {"interchangeable", r.interchangeable},
+      {"perimeter", st.perimeter},
+      {"perimeter_states", st.perimeter_states},
+      {"found_length", r.found_length}};
+  if (!memory.is_null()) j["from_memory"] = memory;
+  // The best plan so far, not necessarily the search's last word.
+  if (r.status == planner::PlanStatus::kInterrupted) j["interrupted"] = true;
+  return j;
+}
+
+// No plan: why, on stderr (and as JSON), and the exit code.
+int no_plan(const planner::PlanResult& r, const PlanOptions& o) {
+  std::vector<std::string> reasons;
+  for (const planner::Reason& why : r.reasons) reasons.push_back(why.message);
+  if (o.json) {
+    nlohmann::json j{{"solved", false},
+                     {"status", planner::to_string(r.status)},
+                     {"reasons", reasons},
+                     {"plan", nlohmann::json::array()},
+                     {"expanded", r.statistics.expanded},
+                     {"generated", r.statistics.generated},
+                     {"seconds", r.statistics.seconds}};
+    std::cout << j.dump() << "\n";
+  }
+  std::cerr << "atomplan: no plan: " << planner::to_string(r.status) << "\n";
+  for (const std::string& why : reasons) std::cerr << "  " << why << "\n";
+  return exit_code(r.status);
+}
+
+}  // namespace
+
+int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, double load_ms) {
+  StopFlag cancel;
+  SignalStop signals(cancel);
+  const planner::PlanRequest request = request_of(o, cancel);
+  nlohmann::json memory;
+  std::optional<planner::PlanResult> planned = plan_with_memory(task, request, o, memory);
+  if (!planned) return kExitBadInput;
+  const planner::PlanResult& r = *planned;
+  if (!o.quiet) print_statistics(r, load_ms);
   if (r.status == planner::PlanStatus::kBadRequest) {
     for (const planner::Reason& why : r.reasons) std::cerr << "atomplan: " << why.message << "\n";
     return kExitBadInput;
@@ -239,61 +319,12 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     }
     return kExitInternal;
   }
-  if (r.plan.empty() && !r.solved()) {
-    std::vector<std::string> reasons;
-    for (const planner::Reason& why : r.reasons) reasons.push_back(why.message);
-    if (o.json) {
-      nlohmann::json j{{"solved", false},   {"status", planner::to_string(r.status)}, {"reasons", reasons},
-                       {"plan", nlohmann::json::array()}, {"expanded", st.expanded}, {"generated", st.generated},
-                       {"seconds", st.seconds}};
-      std::cout << j.dump() << "\n";
-    }
-    std::cerr << "atomplan: no plan: " << planner::to_string(r.status) << "\n";
-    for (const std::string& why : reasons) std::cerr << "  " << why << "\n";
-    return exit_code(r.status);
-  }
+  if (r.plan.empty() && !r.solved()) return no_plan(r, o);
   std::string text;
-  nlohmann::json steps = nlohmann::json::array();
-  for (const planner::Transition& t : r.plan) {
-    const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
-    text += step_line(task, t, pddl_style) + "\n";
-    nlohmann::json args = nlohmann::json::array();
-    for (atomspace::Handle h : task.step_args(a, t.values)) args.push_back(std::string(task.kb->name(h)));
-    steps.push_back({{"action", a.name}, {"args", args}});
-  }
+  for (const planner::Transition& t : r.plan) text += step_line(task, t, pddl_style) + "\n";
   // With action costs, the plan's cost closes it, as Fast Downward writes it.
-  const double cost = task.cost(r.plan);
-  if (task.has_costs) text += "; cost = " + planner::cost_text(cost) + " (general cost)\n";
-  const bool interrupted = r.status == planner::PlanStatus::kInterrupted;
-  if (o.json) {
-    nlohmann::json j{{"solved", true},
-                     {"plan", steps},
-                     {"length", r.plan.size()},
-                     {"cost", cost == std::floor(cost) && cost < 1e15 ? nlohmann::json(static_cast<long long>(cost))
-                                                                        : nlohmann::json(cost)},
-                     {"expanded", st.expanded},
-                     {"generated", st.generated},
-                     {"states", st.states},
-                     {"evaluated", st.evaluated},
-                     {"seconds", st.seconds},
-                     {"grounding_seconds", r.grounding_seconds},
-                     {"peak_bytes", st.peak_bytes},
-                     {"search", r.search},
-                     {"engine", planner::to_string(r.engine)},
-                     {"operators", r.operators},
-                     {"dropped_operators", {{"never_applicable", r.inapplicable_operators},
-                                            {"dead_ends", r.dead_end_operators}}},
-                     {"facts", r.facts},
-                     {"interchangeable", r.interchangeable},
-                     {"perimeter", st.perimeter},
-                     {"perimeter_states", st.perimeter_states},
-                     {"found_length", r.found_length}};
-    if (!memory.is_null()) j["from_memory"] = memory;
-    if (interrupted) j["interrupted"] = true;  // the best plan so far, not necessarily the search's last word
-    std::cout << j.dump() << "\n";
-  } else {
-    std::cout << text;
-  }
+  if (task.has_costs) text += "; cost = " + planner::cost_text(task.cost(r.plan)) + " (general cost)\n";
+  std::cout << (o.json ? plan_json(task, r, memory).dump() + "\n" : text);
   if (!o.plan_file.empty()) {
     std::ofstream out(o.plan_file);
     out << text;
@@ -302,7 +333,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       return kExitBadInput;
     }
   }
-  if (interrupted) {
+  if (r.status == planner::PlanStatus::kInterrupted) {
     std::cerr << "atomplan: interrupted: the best plan found so far (" << r.plan.size() << " steps) is printed\n";
   }
   return exit_code(r.status);
