@@ -1,24 +1,23 @@
 // `atomplan parse`, `atomplan shell`, and English problems for `atomplan plan`.
+#include <editline/readline.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
-
-#include <editline/readline.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "atomese/reader.h"
 #include "atomese/writer.h"
-#include "query/executor.h"
 #include "cli/commands.h"
 #include "language/dialogue.h"
 #include "language/english.h"
 #include "language/link_parser.h"
-#include "planner/task/task.h"
 #include "language/shared_belief.h"
+#include "planner/task/task.h"
+#include "query/executor.h"
 
 namespace atomplan::cli {
 namespace {
@@ -112,8 +111,7 @@ Result<std::shared_ptr<planner::Task>> english_task(const std::string& domain, c
     for (const Dialogue::Reply& r : dialogue.tell_text(text, as_goal)) {
       ++n;
       const auto kind = r.interpretation.kind;
-      if (!r.understood || r.contradiction ||
-          kind == language::SentenceKind::kQuestion) {
+      if (!r.understood || r.contradiction || kind == language::SentenceKind::kQuestion) {
         std::string why = kind == language::SentenceKind::kQuestion ? "a question is not a fact or a goal" : r.text;
         std::cerr << "atomplan: " << (as_goal ? "goal" : "facts") << ", sentence " << n << " (\""
                   << r.interpretation.sentence << "\"): " << why << "\n";
@@ -159,6 +157,182 @@ int run_parse(const ParseOptions& o) {
   return code;
 }
 
+namespace {
+
+// The shell: a line at a time, a command (help, show, goal, reset, undo,
+// save, load, plan, quit) or sentences told, each change committed to the
+// knowledge base (with --kb) before the answer.
+class Shell {
+ public:
+  Shell(const ShellOptions& o, Dialogue& dialogue, language::SharedBelief& belief, persist::Store* store)
+      : o_(o), dialogue_(dialogue), belief_(belief), store_(store) {}
+
+  // One line; false once it says quit.
+  bool line(const std::string& line) {
+    std::string cmd = line;
+    while (!cmd.empty() && std::isspace(static_cast<unsigned char>(cmd.back()))) cmd.pop_back();
+    cmd.erase(0, cmd.find_first_not_of(" \t"));
+    if (cmd.empty() || cmd[0] == '#') return true;
+    const std::string word = cmd.substr(0, cmd.find(' '));
+    const std::string arg = cmd.size() > word.size() ? cmd.substr(cmd.find_first_not_of(' ', word.size())) : "";
+    if (word == "quit" || word == "exit") return false;
+    if (word == "help") {
+      help();
+    } else if (word == "show") {
+      if (fresh()) std::cout << dialogue_.to_atomese();
+    } else if (word == "goal" && arg.empty()) {
+      show_goal();
+    } else if (word == "goal" || word == "reset") {
+      new_goal(word == "reset", arg);
+    } else if (word == "undo") {
+      undo();
+    } else if (word == "save") {
+      save(arg);
+    } else if (word == "load") {
+      load(arg);
+    } else if (word == "plan") {
+      plan();
+    } else {
+      tell(cmd);
+    }
+    std::cout.flush();
+    return true;
+  }
+
+ private:
+  // Reads what other shells and robots said since; false (and a message)
+  // when the store cannot be read.
+  bool fresh() {
+    Status s = belief_.refresh();
+    if (!s) std::cout << "I cannot read the knowledge base: " << s.error().message << "\n";
+    return s.ok();
+  }
+
+  static void help() {
+    std::cout << "Say facts (\"SnapRing1 is on SnapRing2.\"), goals (\"Put SnapRing1 on the workbench.\"),\n"
+                 "corrections (\"SnapRing1 is not on SnapRing2.\") and questions (\"Where is SnapRing1?\").\n"
+                 "A new goal that contradicts the goal changes it.\n"
+                 "Commands: plan, show (the facts), goal (show it), goal SENTENCES (a new goal),\n"
+                 "goal clear, reset (forget every fact and the goal), undo, save FILE, load FILE, quit.\n";
+  }
+
+  void show_goal() {
+    if (!fresh()) return;
+    if (dialogue_.goal().empty()) std::cout << "No goal yet.\n";
+    for (const Fact& f : dialogue_.goal()) std::cout << f.to_string() << "\n";
+  }
+
+  void new_goal(bool reset, const std::string& arg) {
+    // goal clear, goal SENTENCES (the goal they state, in place of the
+    // old one: all of it or nothing), reset: as one change, undoable.
+    const bool clear = reset || arg == "clear";
+    std::vector<Dialogue::Reply> replies;
+    std::string refused;
+    Status s = belief_.change([&] {
+      dialogue_.replace(reset ? std::vector<Fact>{} : dialogue_.facts(), {});
+      if (clear) return;
+      replies = dialogue_.tell_text(arg, true);
+      for (const Dialogue::Reply& r : replies) {
+        if (refused.empty() &&
+            (!r.understood || r.contradiction || r.interpretation.kind != language::SentenceKind::kGoal)) {
+          refused = r.text.empty() ? "\"" + r.interpretation.sentence + "\" is not a goal" : r.text;
+        }
+      }
+      if (!refused.empty() || dialogue_.goal().empty()) {  // all or nothing: every change taken back
+        const auto changes = std::count_if(replies.begin(), replies.end(), [](const auto& r) { return r.changed; });
+        for (long i = 0; i <= changes; ++i) dialogue_.undo();
+      }
+    });
+    if (!s) {
+      std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
+    } else if (reset) {
+      std::cout << "Everything forgotten: no facts, no goal.\n";
+    } else if (clear) {
+      std::cout << "No goal now.\n";
+    } else if (!refused.empty() || dialogue_.goal().empty()) {
+      std::cout << "Not a new goal: " << (refused.empty() ? "no goal in \"" + arg + "\"" : refused)
+                << " The goal is unchanged.\n";
+    } else {
+      std::string list;
+      for (const Fact& f : dialogue_.goal()) list += (list.empty() ? "" : ", ") + f.to_string();
+      std::cout << "New goal: " << list << ".\n";
+    }
+  }
+
+  void undo() {
+    std::string why;
+    if (belief_.undo(why)) {
+      std::cout << "Undone.\n";
+    } else {
+      std::cout << (why.empty() ? "Nothing to undo.\n" : "Cannot undo: " + why + ". Nothing changed.\n");
+    }
+  }
+
+  void save(const std::string& arg) {
+    std::ofstream out(arg);
+    out << dialogue_.to_atomese(true);
+    std::cout << (out && !arg.empty() ? "Saved to " + arg + ".\n" : "Cannot write '" + arg + "'.\n");
+  }
+
+  void load(const std::string& arg) {
+    auto file = language::read_fact_file(arg);
+    if (!file) {
+      std::cout << "Cannot load: " << file.error().to_string() << "\n";
+      return;
+    }
+    std::vector<Fact> facts = std::move(file->facts), goal = std::move(file->goal);
+    std::string why;
+    Status s = belief_.change([&] { why = dialogue_.replace(std::move(facts), std::move(goal)); });
+    if (!why.empty()) {
+      std::cout << "Cannot load " << arg << ": it contradicts itself: " << why << ". Nothing changed.\n";
+      return;
+    }
+    if (!s) {
+      std::cout << "Cannot load " << arg << ": the knowledge base refused it: " << s.error().message
+                << ". Nothing changed.\n";
+      return;
+    }
+    std::cout << "Loaded " << dialogue_.facts().size() << " facts and a goal of " << dialogue_.goal().size()
+              << " facts from " << arg << ".\n";
+  }
+
+  void plan() {
+    if (!fresh()) return;
+    auto task = dialogue_task(o_.domain, dialogue_);  // a clean knowledge base for each plan
+    if (!task) {
+      std::cout << "Cannot plan: " << task.error().message << "\n";
+      return;
+    }
+    PlanOptions po;
+    po.quiet = true;
+    po.memory_note = true;  // with a knowledge base, say whether the plan came from memory
+    po.domain = o_.domain;
+    po.kb = o_.kb;
+    po.store = store_;
+    std::cout.flush();
+    int rc = plan_task(*task.value(), po, false, 0);
+    if (rc != kExitOk) std::cout << "No plan (exit code " << rc << "; see the message above).\n";
+  }
+
+  void tell(const std::string& cmd) {
+    // Committed (with --kb) before the answer.
+    std::vector<Dialogue::Reply> replies;
+    Status s = belief_.change([&] { replies = dialogue_.tell_text(cmd); });
+    if (!s) {
+      std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
+    } else {
+      for (const Dialogue::Reply& r : replies) std::cout << r.text << "\n";
+    }
+  }
+
+  const ShellOptions& o_;
+  Dialogue& dialogue_;
+  language::SharedBelief& belief_;
+  persist::Store* store_;
+};
+
+}  // namespace
+
 int run_shell(const ShellOptions& options) {
   ShellOptions o = options;
   o.domain = data_file(o.domain);
@@ -189,12 +363,6 @@ int run_shell(const ShellOptions& options) {
     std::cout << "The knowledge base " << o.kb.url << " holds " << dialogue.facts().size() << " facts and a goal of "
               << dialogue.goal().size() << " facts.\n";
   }
-  // Reads what other shells and robots said since; false (and a message) when the store cannot be read.
-  auto fresh = [&] {
-    Status s = belief.refresh();
-    if (!s) std::cout << "I cannot read the knowledge base: " << s.error().message << "\n";
-    return s.ok();
-  };
   auto next_line = [&](std::string& line) {
     if (tty) {
       char* l = readline("> ");
@@ -206,119 +374,9 @@ int run_shell(const ShellOptions& options) {
     }
     return static_cast<bool>(std::getline(std::cin, line));
   };
+  Shell shell(o, dialogue, belief, store.get());
   std::string line;
-  while (next_line(line)) {
-    std::string cmd = line;
-    while (!cmd.empty() && std::isspace(static_cast<unsigned char>(cmd.back()))) cmd.pop_back();
-    cmd.erase(0, cmd.find_first_not_of(" \t"));
-    if (cmd.empty() || cmd[0] == '#') continue;
-    const std::string word = cmd.substr(0, cmd.find(' '));
-    const std::string arg = cmd.size() > word.size() ? cmd.substr(cmd.find_first_not_of(' ', word.size())) : "";
-    if (word == "quit" || word == "exit") break;
-    if (word == "help") {
-      std::cout << "Say facts (\"SnapRing1 is on SnapRing2.\"), goals (\"Put SnapRing1 on the workbench.\"),\n"
-                   "corrections (\"SnapRing1 is not on SnapRing2.\") and questions (\"Where is SnapRing1?\").\n"
-                   "A new goal that contradicts the goal changes it.\n"
-                   "Commands: plan, show (the facts), goal (show it), goal SENTENCES (a new goal),\n"
-                   "goal clear, reset (forget every fact and the goal), undo, save FILE, load FILE, quit.\n";
-    } else if (word == "show") {
-      if (fresh()) std::cout << dialogue.to_atomese();
-    } else if (word == "goal" && arg.empty()) {
-      if (!fresh()) continue;
-      if (dialogue.goal().empty()) std::cout << "No goal yet.\n";
-      for (const Fact& f : dialogue.goal()) std::cout << f.to_string() << "\n";
-    } else if (word == "goal" || word == "reset") {
-      // goal clear, goal SENTENCES (the goal they state, in place of the
-      // old one: all of it or nothing), reset: as one change, undoable.
-      const bool reset = word == "reset", clear = reset || arg == "clear";
-      std::vector<Dialogue::Reply> replies;
-      std::string refused;
-      Status s = belief.change([&] {
-        dialogue.replace(reset ? std::vector<Fact>{} : dialogue.facts(), {});
-        if (clear) return;
-        replies = dialogue.tell_text(arg, true);
-        for (const Dialogue::Reply& r : replies) {
-          if (refused.empty() && (!r.understood || r.contradiction || r.interpretation.kind != language::SentenceKind::kGoal)) {
-            refused = r.text.empty() ? "\"" + r.interpretation.sentence + "\" is not a goal" : r.text;
-          }
-        }
-        if (!refused.empty() || dialogue.goal().empty()) {  // all or nothing: every change taken back
-          const auto changes = std::count_if(replies.begin(), replies.end(), [](const auto& r) { return r.changed; });
-          for (long i = 0; i <= changes; ++i) dialogue.undo();
-        }
-      });
-      if (!s) {
-        std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
-      } else if (reset) {
-        std::cout << "Everything forgotten: no facts, no goal.\n";
-      } else if (clear) {
-        std::cout << "No goal now.\n";
-      } else if (!refused.empty() || dialogue.goal().empty()) {
-        std::cout << "Not a new goal: " << (refused.empty() ? "no goal in \"" + arg + "\"" : refused)
-                  << " The goal is unchanged.\n";
-      } else {
-        std::string list;
-        for (const Fact& f : dialogue.goal()) list += (list.empty() ? "" : ", ") + f.to_string();
-        std::cout << "New goal: " << list << ".\n";
-      }
-    } else if (word == "undo") {
-      std::string why;
-      if (belief.undo(why)) {
-        std::cout << "Undone.\n";
-      } else {
-        std::cout << (why.empty() ? "Nothing to undo.\n" : "Cannot undo: " + why + ". Nothing changed.\n");
-      }
-    } else if (word == "save") {
-      std::ofstream out(arg);
-      out << dialogue.to_atomese(true);
-      std::cout << (out && !arg.empty() ? "Saved to " + arg + ".\n" : "Cannot write '" + arg + "'.\n");
-    } else if (word == "load") {
-      auto file = language::read_fact_file(arg);
-      if (!file) {
-        std::cout << "Cannot load: " << file.error().to_string() << "\n";
-        continue;
-      }
-      std::vector<Fact> facts = std::move(file->facts), goal = std::move(file->goal);
-      std::string why;
-      Status s = belief.change([&] { why = dialogue.replace(std::move(facts), std::move(goal)); });
-      if (!why.empty()) {
-        std::cout << "Cannot load " << arg << ": it contradicts itself: " << why << ". Nothing changed.\n";
-        continue;
-      }
-      if (!s) {
-        std::cout << "Cannot load " << arg << ": the knowledge base refused it: " << s.error().message
-                  << ". Nothing changed.\n";
-        continue;
-      }
-      std::cout << "Loaded " << dialogue.facts().size() << " facts and a goal of " << dialogue.goal().size()
-                << " facts from " << arg << ".\n";
-    } else if (word == "plan") {
-      if (!fresh()) continue;
-      auto task = dialogue_task(o.domain, dialogue);  // a clean knowledge base for each plan
-      if (!task) {
-        std::cout << "Cannot plan: " << task.error().message << "\n";
-        continue;
-      }
-      PlanOptions po;
-      po.quiet = true;
-      po.memory_note = true;  // with a knowledge base, say whether the plan came from memory
-      po.domain = o.domain;
-      po.kb = o.kb;
-      po.store = store.get();
-      std::cout.flush();
-      int rc = plan_task(*task.value(), po, false, 0);
-      if (rc != kExitOk) std::cout << "No plan (exit code " << rc << "; see the message above).\n";
-    } else {
-      // Committed (with --kb) before the answer.
-      std::vector<Dialogue::Reply> replies;
-      Status s = belief.change([&] { replies = dialogue.tell_text(cmd); });
-      if (!s) {
-        std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
-      } else {
-        for (const Dialogue::Reply& r : replies) std::cout << r.text << "\n";
-      }
-    }
-    std::cout.flush();
+  while (next_line(line) && shell.line(line)) {
   }
   return kExitOk;
 }
