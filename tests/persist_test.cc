@@ -330,8 +330,12 @@ TEST(StorageVerbs, AnOpenCogStorageScriptRuns) {
   }
   Kb b;
   auto session = persist::install_storage_verbs(b.eval);
+  EXPECT_EQ(b.value("(cog-storage-node)").kind, atomspace::Value::Kind::kNone);
+  EXPECT_EQ(b.value("(cog-connected? " + node + ")").tv, atomspace::TruthValue::false_tv());
   b.load("(cog-open " + node + ")");
   EXPECT_EQ(b.space.size(), 1U);  // the storage node only
+  EXPECT_EQ(b.value("(cog-storage-node)").atom, b.atom(node));
+  EXPECT_EQ(b.value("(cog-connected? " + node + ")").tv, atomspace::TruthValue::true_tv());
   b.load(R"((fetch-incoming-set (ConceptNode "SnapRing2")))");
   EXPECT_TRUE(b.space.find_node(atomspace::types::kConceptNode, "SnapRing1"));
   b.load("(fetch-atom (ConceptNode \"SnapRing1\"))");
