@@ -74,29 +74,35 @@ struct Form {
   absl::flat_hash_map<Handle, std::size_t> index;
 };
 
-Form make_form(const Task& task) {
+// A fact of the task's form: static, initial or of the goal, with the
+// objects it holds (indices into the object list).
+struct Item {
+  Handle atom;
+  char kind;  // s static, i initial, g goal
+  std::vector<std::size_t> objects;
+};
+
+// The domain: every action as written, sorted; `in_actions` gets the nodes
+// the actions name (constants, not objects).
+std::string domain_text(const Task& task, std::vector<Handle>& in_actions) {
   const atomspace::AtomSpace& kb = *task.kb;
-  Form f;
-  // The domain: every action as written.
   std::vector<std::string> actions;
-  std::vector<Handle> in_actions;
   for (const planner::Action& a : task.actions) {
     actions.push_back(a.name + " " + atomese::write_compact(kb, a.query));
     collect_nodes(kb, a.query, in_actions);
   }
   std::sort(actions.begin(), actions.end());
+  std::sort(in_actions.begin(), in_actions.end());
   std::string domain;
   for (const std::string& a : actions) domain += a + "\n";
-  f.form.domain = hex(fnv(domain));
-  std::sort(in_actions.begin(), in_actions.end());
-  auto constant = [&](Handle h) { return std::binary_search(in_actions.begin(), in_actions.end(), h); };
+  return domain;
+}
 
-  // The facts: static, initial, and the goal's parts.
-  struct Item {
-    Handle atom;
-    char kind;  // s static, i initial, g goal
-    std::vector<std::size_t> objects;
-  };
+// The facts (static, initial, the goal's parts), each with its objects: the
+// ConceptNodes the actions do not name, numbered in `objects`.
+std::vector<Item> items_of(const Task& task, const std::vector<Handle>& in_actions, std::vector<Handle>& objects,
+                           absl::flat_hash_map<Handle, std::size_t>& at) {
+  const atomspace::AtomSpace& kb = *task.kb;
   std::vector<Item> items;
   for (Handle h : task.static_facts) items.push_back({h, 's', {}});
   for (Handle h : task.initial) items.push_back({h, 'i', {}});
@@ -107,8 +113,7 @@ Form make_form(const Task& task) {
       items.push_back({task.goal_atom, 'g', {}});
     }
   }
-  std::vector<Handle> objects;
-  absl::flat_hash_map<Handle, std::size_t> at;
+  auto constant = [&](Handle h) { return std::binary_search(in_actions.begin(), in_actions.end(), h); };
   for (Item& it : items) {
     std::vector<Handle> nodes;
     collect_nodes(kb, it.atom, nodes);
@@ -121,10 +126,16 @@ Form make_form(const Task& task) {
       }
     }
   }
-  // Colour refinement: an object's colour is its old colour and the facts it
-  // is in, each written with the object as @ and the others by colour.
-  std::vector<std::uint64_t> colour(objects.size(), 0);
-  std::vector<std::vector<std::size_t>> facts_of(objects.size());
+  return items;
+}
+
+// Colour refinement: an object's colour is its old colour and the facts it
+// is in, each written with the object as @ and the others by colour, until
+// the colours stop splitting (at most 8 rounds).
+std::vector<std::uint64_t> colours(const atomspace::AtomSpace& kb, const std::vector<Item>& items,
+                                   std::size_t n_objects, const absl::flat_hash_map<Handle, std::size_t>& at) {
+  std::vector<std::uint64_t> colour(n_objects, 0);
+  std::vector<std::vector<std::size_t>> facts_of(n_objects);
   for (std::size_t i = 0; i < items.size(); ++i) {
     for (std::size_t o : items[i].objects) facts_of[o].push_back(i);
   }
@@ -133,9 +144,9 @@ Form make_form(const Task& task) {
     return static_cast<std::size_t>(std::unique(c.begin(), c.end()) - c.begin());
   };
   std::size_t classes = distinct(colour);
-  for (int round = 0; round < 8 && classes < objects.size(); ++round) {
-    std::vector<std::uint64_t> next(objects.size());
-    for (std::size_t o = 0; o < objects.size(); ++o) {
+  for (int round = 0; round < 8 && classes < n_objects; ++round) {
+    std::vector<std::uint64_t> next(n_objects);
+    for (std::size_t o = 0; o < n_objects; ++o) {
       std::vector<std::string> sig;
       for (std::size_t i : facts_of[o]) {
         sig.push_back(items[i].kind + render(kb, items[i].atom, [&](Handle h) -> std::string {
@@ -154,6 +165,31 @@ Form make_form(const Task& task) {
     if (now == classes) break;
     classes = now;
   }
+  return colour;
+}
+
+// The goal as the operator would say it.
+std::string goal_summary(const atomspace::AtomSpace& kb, const std::vector<Item>& items) {
+  std::string summary;
+  for (const Item& it : items) {
+    if (it.kind != 'g') continue;
+    auto fact = facts::atom_fact(kb, it.atom);
+    summary += (summary.empty() ? "" : ", ") + (fact ? fact->to_string() : atomese::write_compact(kb, it.atom));
+  }
+  return summary;
+}
+
+Form make_form(const Task& task) {
+  const atomspace::AtomSpace& kb = *task.kb;
+  Form f;
+  std::vector<Handle> in_actions;
+  const std::string domain = domain_text(task, in_actions);
+  f.form.domain = hex(fnv(domain));
+  std::vector<Handle> objects;
+  absl::flat_hash_map<Handle, std::size_t> at;
+  const std::vector<Item> items = items_of(task, in_actions, objects, at);
+  const std::vector<std::uint64_t> colour = colours(kb, items, objects.size(), at);
+  // The objects in canonical order: by colour, then by name.
   std::vector<std::size_t> order(objects.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -175,14 +211,7 @@ Form make_form(const Task& task) {
   std::string text = domain;
   for (const std::string& l : lines) text += l + "\n";
   f.form.key = hex(fnv(text)) + hex(fnv(text, 0x84222325cbf29ce4ULL));
-  // The goal as the operator would say it.
-  std::string summary;
-  for (const Item& it : items) {
-    if (it.kind != 'g') continue;
-    auto fact = facts::atom_fact(kb, it.atom);
-    summary += (summary.empty() ? "" : ", ") + (fact ? fact->to_string() : atomese::write_compact(kb, it.atom));
-  }
-  f.form.summary = summary;
+  f.form.summary = goal_summary(kb, items);
   return f;
 }
 
