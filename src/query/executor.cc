@@ -259,6 +259,131 @@ Handle instantiate(AtomSpace& space, const Pattern& pattern, const Grounding& g,
   return r;
 }
 
+namespace {
+
+// One execution of a Get, Bind, Query or Meet link: its groundings found in
+// OpenCog's way, then turned into its result.
+class QueryRun {
+ public:
+  QueryRun(AtomSpace& space, Type type, QueryParts parts, Pattern pattern)
+      : space_(space), type_(type), parts_(std::move(parts)), pat_(std::move(pattern)), n_(pat_.variables().size()) {}
+
+  Result<Value> run() {
+    find();
+    if (type_ == types::kMeetLink && n_ != 1) return meet_rows();
+    std::vector<Handle> results = type_ == types::kGetLink || type_ == types::kMeetLink ? groundings() : rewrites();
+    // Results are sets: each distinct atom once, in the order first found.
+    // Distinct groundings of a GetLink are distinct atoms already. A MeetLink's
+    // QueueValue holds a member per grounding OpenCog reports, one per
+    // ChoiceLink branch that finds it (a QueryLink's results are a set).
+    bool distinct = (type_ == types::kGetLink && !pat_.needs_dedup()) || type_ == types::kMeetLink;
+    if (!distinct) {
+      absl::flat_hash_set<Handle> seen;
+      std::erase_if(results, [&](Handle r) { return !seen.insert(r).second; });
+    }
+    if (type_ == types::kQueryLink || type_ == types::kMeetLink) return Value::queue(std::move(results));
+    return Value::of(space_.add_link(types::kSetLink, std::move(results)));
+  }
+
+ private:
+  // The groundings: as Grounding objects where globs, AlwaysLinks, ChoiceLinks
+  // or deleting rewrites need them, else kept flat (one value per variable
+  // per grounding, no allocation per grounding). Nothing is added to the
+  // space during the search.
+  void find() {
+    const bool finds_nothing = type_ == types::kGetLink && only_absent_variables(pat_);
+    // OpenCog runs a rewrite as soon as it finds the grounding: a DeleteLink in
+    // it acts on the search still going on.
+    rewrite_deletes_ = std::any_of(parts_.rewrites.begin(), parts_.rewrites.end(),
+                                   [&](Handle rw) { return deletes(space_, rw); });
+    // Where OpenCog's search starts: what its AlwaysLinks, its order of
+    // deleting rewrites and its ChoiceLinks turn on.
+    const bool has_choice = std::any_of(pat_.clauses().begin(), pat_.clauses().end(),
+                                        [](const Clause& cl) { return cl.alternatives.size() > 1; });
+    if (pat_.has_always() || rewrite_deletes_ || has_choice) {
+      start_ = opencog_search_start(space_, pat_, parts_.body);
+    }
+    if (pat_.has_always() || pat_.has_globs() || n_ == 0 || rewrite_deletes_ || has_choice) {
+      std::vector<Grounding> found;
+      if (!finds_nothing) found = find_groundings(space_, pat_);
+      if (start_ && start_->from_choice) {
+        // OpenCog searches from the ChoiceLink's alternatives alone.
+        std::erase_if(found, [&](const Grounding& g) { return neighbourhoods(space_, pat_, *start_, g).empty(); });
+      }
+      gs_ = apply_always(space_, pat_, std::move(found), start_);
+      count_ = gs_.size();
+      return;
+    }
+    GroundingSink sink = [&](const Grounding& g) {
+      flat_.insert(flat_.end(), g.values.begin(), g.values.end());
+      return true;
+    };
+    if (!finds_nothing) match(space_, pat_, {}, sink);
+    count_ = flat_.size() / n_;
+  }
+
+  const Grounding& grounding(std::size_t i) {
+    if (!gs_.empty()) return gs_[i];
+    cur_.values.assign(flat_.begin() + static_cast<long>(i * n_), flat_.begin() + static_cast<long>((i + 1) * n_));
+    return cur_;
+  }
+
+  // OpenCog's MeetLink of several variables (or none): a LinkValue per grounding.
+  Result<Value> meet_rows() {
+    std::vector<std::vector<Handle>> rows;
+    for (std::size_t i = 0; i < count_; ++i) {
+      HandleBuffer items = grounding_items(space_, pat_, grounding(i));
+      rows.emplace_back(items.begin(), items.end());  // a member per grounding OpenCog reports
+    }
+    return Value::queue_of_rows(std::move(rows));
+  }
+
+  std::vector<Handle> groundings() {
+    std::vector<Handle> results;
+    results.reserve(count_);
+    for (std::size_t i = 0; i < count_; ++i) results.push_back(grounding_atom(space_, pat_, grounding(i)));
+    return results;
+  }
+
+  // The rewrite instantiated per grounding; where it deletes, in OpenCog's
+  // order, each grounding checked again on the space the earlier ones changed.
+  std::vector<Handle> rewrites() {
+    std::vector<Handle> results;
+    results.reserve(count_);
+    auto instantiate_all = [&](const Grounding& g) {
+      for (Handle rw : parts_.rewrites) {
+        Handle r = instantiate(space_, pat_, g, rw);
+        if (r) results.push_back(r);
+      }
+    };
+    if (!rewrite_deletes_) {
+      for (std::size_t i = 0; i < count_; ++i) instantiate_all(grounding(i));
+      return results;
+    }
+    absl::flat_hash_set<Handle> remembered;
+    Matcher check(pat_);
+    for (auto [i, held] : in_search_order(space_, pat_, gs_, start_)) {
+      remember_clauses(space_, pat_, gs_[i], remembered);
+      if (still_holds(check, space_, pat_, gs_[i], held, remembered)) instantiate_all(gs_[i]);
+    }
+    return results;
+  }
+
+  AtomSpace& space_;
+  const Type type_;
+  const QueryParts parts_;
+  const Pattern pat_;
+  const std::size_t n_;
+  bool rewrite_deletes_ = false;
+  std::optional<SearchStart> start_;
+  std::vector<Grounding> gs_;
+  std::vector<Handle> flat_;
+  std::size_t count_ = 0;
+  Grounding cur_;
+};
+
+}  // namespace
+
 Result<Value> execute(AtomSpace& space, Handle h) {
   Type t = space.type(h);
   if (space.is_node(h)) {
@@ -279,92 +404,7 @@ Result<Value> execute(AtomSpace& space, Handle h) {
   if (!parts) return parts.error();
   Result<Pattern> pat = Pattern::compile_as_opencog(space, parts->vardecl, parts->body, parts->rewrites);
   if (!pat) return pat.error();
-  // The groundings: as Grounding objects where globs or AlwaysLinks need them,
-  // else kept flat (one value per variable per grounding, no allocation per
-  // grounding). Nothing is added to the space during the search.
-  std::vector<Grounding> gs;
-  std::vector<Handle> flat;
-  const std::size_t n = pat->variables().size();
-  std::size_t count = 0;
-  const bool finds_nothing = t == types::kGetLink && only_absent_variables(pat.value());
-  // OpenCog runs a rewrite as soon as it finds the grounding: a DeleteLink in
-  // it acts on the search still going on.
-  const bool rewrite_deletes = std::any_of(parts->rewrites.begin(), parts->rewrites.end(),
-                                           [&](Handle rw) { return deletes(space, rw); });
-  // Where OpenCog's search starts: what its AlwaysLinks, its order of
-  // deleting rewrites and its ChoiceLinks turn on.
-  const bool has_choice = std::any_of(pat->clauses().begin(), pat->clauses().end(),
-                                      [](const Clause& cl) { return cl.alternatives.size() > 1; });
-  std::optional<SearchStart> start;
-  if (pat->has_always() || rewrite_deletes || has_choice) start = opencog_search_start(space, pat.value(), parts->body);
-  if (pat->has_always() || pat->has_globs() || n == 0 || rewrite_deletes || has_choice) {
-    std::vector<Grounding> found;
-    if (!finds_nothing) found = find_groundings(space, pat.value());
-    if (start && start->from_choice) {
-      // OpenCog searches from the ChoiceLink's alternatives alone.
-      std::erase_if(found, [&](const Grounding& g) { return neighbourhoods(space, pat.value(), *start, g).empty(); });
-    }
-    gs = apply_always(space, pat.value(), std::move(found), start);
-    count = gs.size();
-  } else {
-    GroundingSink sink = [&](const Grounding& g) {
-      flat.insert(flat.end(), g.values.begin(), g.values.end());
-      return true;
-    };
-    if (!finds_nothing) match(space, pat.value(), {}, sink);
-    count = flat.size() / n;
-  }
-  Grounding cur;
-  auto grounding = [&](std::size_t i) -> const Grounding& {
-    if (!gs.empty()) return gs[i];
-    cur.values.assign(flat.begin() + static_cast<long>(i * n), flat.begin() + static_cast<long>((i + 1) * n));
-    return cur;
-  };
-
-  if (t == types::kMeetLink && n != 1) {
-    // OpenCog's MeetLink of several variables (or none): a LinkValue per grounding.
-    std::vector<std::vector<Handle>> rows;
-    for (std::size_t i = 0; i < count; ++i) {
-      HandleBuffer items = grounding_items(space, pat.value(), grounding(i));
-      rows.emplace_back(items.begin(), items.end());  // a member per grounding OpenCog reports (see below)
-    }
-    return Value::queue_of_rows(std::move(rows));
-  }
-  std::vector<Handle> results;
-  results.reserve(count);
-  if (t == types::kGetLink || t == types::kMeetLink) {
-    for (std::size_t i = 0; i < count; ++i) results.push_back(grounding_atom(space, pat.value(), grounding(i)));
-  } else if (rewrite_deletes) {
-    absl::flat_hash_set<Handle> remembered;
-    Matcher check(pat.value());
-    for (auto [i, held] : in_search_order(space, pat.value(), gs, start)) {
-      remember_clauses(space, pat.value(), gs[i], remembered);
-      if (!still_holds(check, space, pat.value(), gs[i], held, remembered)) continue;
-      for (Handle rw : parts->rewrites) {
-        Handle r = instantiate(space, pat.value(), gs[i], rw);
-        if (r) results.push_back(r);
-      }
-    }
-  } else {
-    for (std::size_t i = 0; i < count; ++i) {
-      const Grounding& g = grounding(i);
-      for (Handle rw : parts->rewrites) {
-        Handle r = instantiate(space, pat.value(), g, rw);
-        if (r) results.push_back(r);
-      }
-    }
-  }
-  // Results are sets: each distinct atom once, in the order first found.
-  // Distinct groundings of a GetLink are distinct atoms already. A MeetLink's
-  // QueueValue holds a member per grounding OpenCog reports, one per
-  // ChoiceLink branch that finds it (a QueryLink's results are a set).
-  bool distinct = (t == types::kGetLink && !pat->needs_dedup()) || t == types::kMeetLink;
-  if (!distinct) {
-    absl::flat_hash_set<Handle> seen;
-    std::erase_if(results, [&](Handle r) { return !seen.insert(r).second; });
-  }
-  if (t == types::kQueryLink || t == types::kMeetLink) return Value::queue(std::move(results));
-  return Value::of(space.add_link(types::kSetLink, std::move(results)));
+  return QueryRun(space, t, std::move(parts.value()), std::move(pat.value())).run();
 }
 
 CogExecute cog_execute() {
