@@ -12,6 +12,8 @@ add_executable(atomplan_tests
   planner_api_test.cc
   search_space_test.cc
   pddl_test.cc
+  heuristics_test.cc
+  landmarks_test.cc
   export_test.cc
   differential_test.cc
   costs_test.cc
