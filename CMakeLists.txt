@@ -155,8 +155,8 @@ endif()
 # live in modules beside it, atomplan-language.so and atomplan-perception.so,
 # loaded only by the commands that need them: planning does not load Link
 # Grammar, cairo and their thirty libraries.
-add_library(atomplan_cli STATIC src/cli/app.cc src/cli/plan_command.cc src/cli/export_command.cc src/cli/kb_command.cc
-  src/cli/component_options.cc)
+add_library(atomplan_cli STATIC src/cli/app.cc src/cli/options.cc src/cli/plan_command.cc src/cli/export_command.cc
+  src/cli/kb_command.cc)
 target_link_libraries(atomplan_cli PUBLIC atomplan_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(ATOMPLAN_WITH_PERSIST)
   target_link_libraries(atomplan_cli PUBLIC atomplan_persist)

@@ -23,25 +23,27 @@ $(BUILD)/build.ninja:
 build: $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: deps
-	$(MAKE) build
+# The demo builds the program and the modules it loads, nothing else (no
+# tests, benchmarks or ROS nodes: `make test` builds those).
+demo: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS) --target atomplan
 	@echo "== The knowledge base: facts and queries (examples/facts-and-queries.scm)"
-	./$(BUILD)/atomplan run examples/facts-and-queries.scm
+	$(BUILD)/atomplan run examples/facts-and-queries.scm
 	@echo
 	@echo "== The paper's 5-object assembly task (examples/paper-assembly/problem.scm)"
-	./$(BUILD)/atomplan plan domains/manipulation.scm examples/paper-assembly/problem.scm --plan-file $(BUILD)/paper-assembly.plan
-	./$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-assembly.plan
+	$(BUILD)/atomplan plan domains/manipulation.scm examples/paper-assembly/problem.scm --plan-file $(BUILD)/paper-assembly.plan
+	$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-assembly.plan
 	@echo
 	@echo "== The same task told in English (examples/paper-assembly/facts.txt and goal.txt, the paper's sentences)"
-	./$(BUILD)/atomplan parse "$$(cat examples/paper-assembly/goal.txt)"
-	./$(BUILD)/atomplan plan domains/manipulation.scm --facts examples/paper-assembly/facts.txt --goal examples/paper-assembly/goal.txt --plan-file $(BUILD)/paper-english.plan
-	./$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-english.plan
+	$(BUILD)/atomplan parse "$$(cat examples/paper-assembly/goal.txt)"
+	$(BUILD)/atomplan plan domains/manipulation.scm --facts examples/paper-assembly/facts.txt --goal examples/paper-assembly/goal.txt --plan-file $(BUILD)/paper-english.plan
+	$(BUILD)/atomplan validate domains/manipulation.scm examples/paper-assembly/problem.scm $(BUILD)/paper-english.plan
 	@echo
 	@echo "== Sense, plan, act: camera, the operator's two sentences, plan, execution with monitoring"
-	./$(BUILD)/atomplan demo --out $(BUILD)/demo
+	$(BUILD)/atomplan demo --out $(BUILD)/demo
 	@echo
 	@echo "== The same with faults: failed grasps and drops are seen, and the robot replans"
-	./$(BUILD)/atomplan demo --out $(BUILD)/demo-faults --fault-rate 0.3 --seed 3
+	$(BUILD)/atomplan demo --out $(BUILD)/demo-faults --fault-rate 0.3 --seed 3
 
 test: deps
 	$(MAKE) build
@@ -94,11 +96,11 @@ fuzz: deps $(FUZZ_BUILD)/build.ninja
 	./fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 bench: build
-	./$(BUILD)/bench/atomspace_bench ../shared/benchmarks/atomspace
-	./$(BUILD)/bench/persist_bench ../shared/benchmarks/atomspace
+	$(BUILD)/bench/atomspace_bench ../shared/benchmarks/atomspace
+	$(BUILD)/bench/persist_bench ../shared/benchmarks/atomspace
 	./bench/kb_sentences.sh $(BUILD)/atomplan
-	./$(BUILD)/bench/search_bench
-	./$(BUILD)/bench/language_bench
+	$(BUILD)/bench/search_bench
+	$(BUILD)/bench/language_bench
 	./bench/planner_bench.sh $(BUILD)/atomplan
 	./bench/versus_reference.sh $(BUILD)/atomplan fast
 

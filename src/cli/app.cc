@@ -13,7 +13,7 @@
 #include "atomese/reader.h"
 #include "atomese/writer.h"
 #include "atomspace/atomspace.h"
-#include "cli/commands.h"
+#include "cli/options.h"
 #include "query/alpha.h"
 #include "query/executor.h"
 #ifdef ATOMPLAN_HAVE_PERSIST

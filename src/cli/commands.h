@@ -1,18 +1,19 @@
 // The subcommands of the atomplan program, and the exit-code contract.
 #pragma once
 
-#include <cmath>
-#include <cstdlib>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "atomese/reader.h"
 #include "util/data_file.h"
 #include "atomplan/planner.h"
 #include "planner/task/task.h"
+
+namespace CLI {
+class App;
+}
 
 namespace atomplan::persist {
 class Store;
@@ -37,20 +38,6 @@ using StorePtr = std::unique_ptr<persist::Store, StoreDeleter>;
 // persistent knowledge base).
 StorePtr open_kb(const KbOptions& o);
 
-// A number option's check: finite (NaN and infinities refused, which
-// CLI::Range lets through) and within [lo, hi].
-inline CLI::Validator finite_range(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& s) -> std::string {
-        char* end = nullptr;
-        const double d = std::strtod(s.c_str(), &end);
-        if (end == s.c_str() || *end != '\0' || !std::isfinite(d) || d < lo || d > hi) {
-          return "'" + s + "' is not a number from " + CLI::detail::to_string(lo) + " to " + CLI::detail::to_string(hi);
-        }
-        return {};
-      },
-      "FLOAT in [" + CLI::detail::to_string(lo) + " - " + CLI::detail::to_string(hi) + "]");
-}
 
 // Exit codes (README "Exit codes").
 inline constexpr int kExitOk = 0;                 // success / plan found / plan valid

@@ -9,17 +9,6 @@
 
 namespace atomplan::cli {
 
-CLI::App* add_export_command(CLI::App& app, ExportOptions& o) {
-  CLI::App* c = app.add_subcommand(
-      "export-pddl", "Write an Atomese domain and problem as PDDL (domain.pddl, problem.pddl), for FF, Fast Downward or VAL");
-  c->add_option("domain", o.domain, "Atomese domain (.scm), or PDDL (.pddl: written back as atomplan reads it)")->required()->check(CLI::ExistingFile);
-  c->add_option("problem", o.problem, "Atomese problem (.scm), or PDDL (.pddl)")->required()->check(CLI::ExistingFile);
-  c->add_option("outdir", o.outdir, "Folder to write domain.pddl and problem.pddl into (created if missing)")
-      ->required();
-  c->footer("Exit codes: 0 written, 2 bad input or a construct PDDL cannot express (the message names it).");
-  return c;
-}
-
 int run_export(const ExportOptions& o) {
   auto task = planner::read_task(o.domain, o.problem);
   if (!task) {

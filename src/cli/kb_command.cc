@@ -21,13 +21,6 @@ std::string KbOptions::agent_name() const {
 #endif
 }
 
-void add_kb_options(CLI::App* c, KbOptions& o) {
-  c->add_option("--kb", o.url,
-                "A persistent knowledge base: sqlite:///path/kb.db (created if absent) or postgresql://host/db "
-                "(shared by several robots)");
-  c->add_option("--agent", o.agent, "The name this process records its lessons under (default: the host's name)");
-}
-
 #ifdef ATOMPLAN_HAVE_PERSIST
 void StoreDeleter::operator()(persist::Store* s) const { delete s; }
 
@@ -48,16 +41,6 @@ StorePtr open_kb(const KbOptions&) {
   return nullptr;
 }
 #endif
-
-CLI::App* add_lessons_command(CLI::App& app, LessonsOptions& o) {
-  CLI::App* c = app.add_subcommand("lessons", "List what a knowledge base learnt: tasks and their plans, and the "
-                                              "outcomes of executed steps per action and object");
-  add_kb_options(c, o.kb);
-  c->get_option("--kb")->required();
-  c->add_flag("--json", o.json, "One JSON object: plans, outcomes, troublesome");
-  c->footer("Exit codes: 0 listed, 2 bad input (a knowledge base that cannot be opened or read).");
-  return c;
-}
 
 #ifdef ATOMPLAN_HAVE_PERSIST
 namespace {

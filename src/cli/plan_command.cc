@@ -24,27 +24,6 @@
 namespace atomplan::cli {
 
 namespace {
-// The searches, heuristics and aliases, a line each, from the registry.
-std::string registry_help() {
-  std::string s = "Searches:";
-  std::string typed;
-  for (const planner::SearchInfo& i : planner::list_searches()) {
-    s += "\n  " + i.syntax + ": " + i.description;
-    if (i.properties.type_based_option) typed += (typed.empty() ? "" : ", ") + i.name;
-  }
-  s += "\nHeuristics H:";
-  for (const planner::HeuristicInfo& h : planner::list_heuristics()) s += "\n  " + h.name + "(): " + h.description;
-  s += "\nOptions, after the heuristics, e.g. gbfs(hff(), lmcount(), types=on, cost=one):";
-  s += "\n  cost=normal|one|plusone: what a step counts for the search and its heuristics (LAMA's cost types)";
-  s += "\n  types=on|off: " + typed +
-       ": a type-based open list (by h and g, drawn at random: Xie, Muller & Holte 2014) beside the heuristics' "
-       "(default: off in gbfs; ehc's and anytime's fallback runs with and without side by side)";
-  s += "\nAliases (--alias):";
-  for (const planner::AliasInfo& a : planner::list_aliases())
-    s += "\n  " + a.name + " = " + a.search + ": " + a.purpose;
-  return s;
-}
-
 // Whether the search that ran (`text`, its syntax) counts iterations as its
 // expansions (the paper's).
 bool counts_iterations(const std::string& text) {
@@ -56,60 +35,6 @@ bool counts_iterations(const std::string& text) {
 }
 }  // namespace
 
-CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
-  CLI::App* c = app.add_subcommand("plan", "Find a plan: the shortest sequence of actions from the facts to the goal");
-  c->add_option("domain", o.domain,
-                "Atomese domain (.scm): actions as (DefineLink (DefinedSchemaNode ...) (QueryLink ...)); or a PDDL "
-                "domain (.pddl)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  c->add_option("problem", o.problem,
-                "Atomese problem: facts, and (DefineLink (DefinedPredicateNode \"goal\") ...); or a PDDL problem")
-      ->check(CLI::ExistingFile);
-  c->add_option("--facts", o.facts, "The facts in English instead of a PROBLEM file: a text file (- for stdin)");
-  c->add_option("--goal", o.goal, "The goal in English: a text file, or the sentences themselves");
-  c->add_option("--search", o.search, "The search: bfs (default), paper, or ALGORITHM(H()); listed below")
-      ->capture_default_str();
-  std::vector<std::string> aliases;
-  for (const planner::AliasInfo& a : planner::list_aliases()) aliases.push_back(a.name);
-  c->add_option("--alias", o.alias, "A named configuration, listed below; overrides --search")
-      ->check(CLI::IsMember(aliases));
-  c->add_option("--engine", o.engine,
-                "Successor generation for bfs: lifted (the matcher runs the QueryLinks on each state), grounded "
-                "(operators ground once, packed states), auto (grounded where the domain allows it)")
-      ->check(CLI::IsMember({"auto", "lifted", "grounded"}))
-      ->capture_default_str();
-  c->add_flag("--no-symmetry", o.no_symmetry,
-              "Grounded bfs: do not merge states that differ only by interchangeable objects (e.g. empty bins)");
-  c->add_option("--perimeter", o.perimeter,
-                "Grounded bfs: test new states against partial states found by regressing the goal (perimeter "
-                "search; the same shortest plans): auto grows it a level whenever its deepest level is smaller "
-                "than the layer of states about to be expanded (bidirectional search); K: K levels from the start; "
-                "0: the goal alone, a plain breadth-first search")
-      ->check(CLI::IsMember({"auto"}) | CLI::Range(0, 64))
-      ->capture_default_str();
-  c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
-  c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
-  c->add_option("--time-limit", o.time_limit,
-                "Seconds the whole call may take (loading aside): grounding, symmetries, search, shortening")
-      ->check(finite_range(0.001, 1e6))
-      ->capture_default_str();
-  c->add_option("--memory-limit", o.memory_limit_mb, "Megabytes of memory grounding and search may use")
-      ->check(finite_range(1, 1e7))
-      ->capture_default_str();
-  c->add_option("--max-expansions", o.max_expansions, "Expansions before the search gives up (-1: no limit)")
-      ->check(CLI::Range(-1LL, std::numeric_limits<long long>::max()))
-      ->capture_default_str();
-  c->add_flag("-q,--quiet", o.quiet, "No statistics or progress on stderr");
-  add_kb_options(c, o.kb);
-  // Written only when help is asked for (the registries' listing is long).
-  c->footer([] {
-    return registry_help() +
-           "\nExit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
-           "4 a limit was reached without a plan, 70 internal error (a plan found did not replay).";
-  });
-  return c;
-}
 
 namespace {
 
@@ -374,17 +299,6 @@ int run_plan(const PlanOptions& o, const Components& components) {
   }
   const double load_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_load).count();
   return plan_task(*loaded.value(), o, pddl::is_pddl_file(o.domain), load_ms);
-}
-
-CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o) {
-  CLI::App* c = app.add_subcommand("validate", "Replay a plan through the matcher and say whether it reaches the goal");
-  c->add_option("domain", o.domain, "Atomese domain")->required()->check(CLI::ExistingFile);
-  c->add_option("problem", o.problem, "Atomese problem")->required()->check(CLI::ExistingFile);
-  c->add_option("plan", o.plan, "The plan, a step a line: (stack (ConceptNode \"a\") (ConceptNode \"b\"))")
-      ->required()
-      ->check(CLI::ExistingFile);
-  c->footer("Exit codes: 0 the plan is valid, 2 bad input, 5 the plan fails (the message says where).");
-  return c;
 }
 
 int run_validate(const ValidateOptions& o) {
