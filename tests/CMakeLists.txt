@@ -95,3 +95,13 @@ add_test(NAME install_and_consume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CXX_COMPILER} "${ATOMPLAN_CONSUMER_FLAGS}")
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
+
+# The scripts say 77 when they could not run a part of themselves (a build
+# without a component, a clone without ../shared): ctest reports them skipped.
+set_tests_properties(cli_end_to_end regressions_right_or_refused PROPERTIES SKIP_RETURN_CODE 77)
+if(ATOMPLAN_WITH_PERSIST)
+  set_tests_properties(kb_end_to_end PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+if(ATOMPLAN_WITH_PERCEPTION)
+  set_tests_properties(serve_api_and_browser PROPERTIES SKIP_RETURN_CODE 77)
+endif()

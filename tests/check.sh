@@ -2,7 +2,17 @@
 #   check NAME EXPECTED_EXIT CMD...   runs CMD (stdout in $tmp/out, stderr in $tmp/err)
 #   contains NAME FILE TEXT           FILE holds TEXT
 #   lacks NAME FILE TEXT              FILE does not hold TEXT
-fails=0; passes=0
+#   skip WHAT                         a part not run (WHAT says why)
+#   finish                            the summary; exits 1 on a failure, else 77 (ctest's SKIP_RETURN_CODE)
+#                                     when a part was skipped, else 0
+fails=0; passes=0; skips=0
+skip() { echo "skipped: $*"; skips=$((skips+1)); }
+finish() {
+  echo "$passes passed, $fails failed, $skips parts skipped"
+  [ "$fails" -eq 0 ] || exit 1
+  [ "$skips" -eq 0 ] || exit 77
+  exit 0
+}
 check() {
   local name=$1 want=$2; shift 2
   "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?

@@ -33,7 +33,7 @@ if diff -u "$tmp/want" "$tmp/out"; then passes=$((passes+1)); else echo "FAIL tw
 if [ -e "$shared/opencog-corpus/ex-atomspace__bindlink.scm" ]; then
   check corpus-getlink 0 "$bin" run "$shared/opencog-corpus/ex-atomspace__bindlink.scm"
 else
-  echo "skipped: corpus-getlink ($shared/opencog-corpus is absent: ../shared beside the project)"
+  skip "corpus-getlink ($shared/opencog-corpus is absent: ../shared beside the project)"
 fi
 
 # Planning.
@@ -165,12 +165,12 @@ if [ "$have_language" = 0 ]; then
   check parse-missing 2 "$bin" parse "SnapRing1 is on SnapRing2."
   contains parse-missing "$tmp/err" "needs the English component"
   check plan-english-missing 2 "$bin" plan "$dom" --facts "$src/examples/paper-assembly/facts.txt" --goal "x"
-  echo "skipped: the English tests (this build has no English component)"
+  skip "the English tests (this build has no English component)"
 fi
 if [ "$have_perception" = 0 ]; then
   check demo-missing 2 "$bin" demo
   contains demo-missing "$tmp/err" "needs the perception component"
-  echo "skipped: the perception tests (this build has no perception component)"
+  skip "the perception tests (this build has no perception component)"
 fi
 
 # English.
@@ -285,8 +285,7 @@ if [ -e "$shared/benchmarks/ipc/elevators-sat08-strips/p01.pddl" ]; then
   contains costs-export-domain "$tmp/elevators/domain.pddl" "(increase (total-cost) (travel-slow"
   check costs-reexported 0 "$bin" plan "$tmp/elevators/domain.pddl" "$tmp/elevators/problem.pddl" --alias optimal && contains costs-reexported "$tmp/out" "; cost = 52 (general cost)"
 else
-  echo "skipped: costs ($shared/benchmarks/ipc is absent: ../shared beside the project)"
+  skip "costs ($shared/benchmarks/ipc is absent: ../shared beside the project)"
 fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

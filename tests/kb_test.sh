@@ -14,8 +14,8 @@ trap cleanup EXIT
 . "$src/tests/check.sh"
 
 if "$bin" lessons --kb "sqlite://$tmp/probe.db" 2>&1 | grep -q "leaves out"; then
-  echo "skipped: this build has no persistent knowledge base"
-  exit 0
+  skip "this build has no persistent knowledge base"
+  finish
 fi
 have() {  # have COMMAND...: the command's component is there
   "$bin" "$@" >"$tmp/probe" 2>&1
@@ -232,5 +232,4 @@ if [ "$have_perception" = 1 ]; then
   contains demo-lessons "$tmp/out" "Troublesome:"
 fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

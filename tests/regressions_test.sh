@@ -5,7 +5,7 @@
 set -u
 bin=$1; src=$2; shared=$3
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0; passes=0; skipped=0
+. "$src/tests/check.sh"  # contains, lacks, skip, finish; check is this file's own (with a timeout)
 check() {  # check NAME EXPECTED_EXIT CMD... ; stdout in $tmp/out, stderr in $tmp/err
   local name=$1 want=$2; shift 2
   timeout 120 "$@" >"$tmp/out" 2>"$tmp/err"; local got=$?
@@ -62,9 +62,9 @@ check fuzz-atomese-bracket 2 "$bin" run "$tmp/bracket.scm" && contains fuzz-atom
 
 # ---- The defects of ../shared/regressions/inputs (README there).
 reg="$shared/regressions/inputs"
-[ "$have_components" = 0 ] && { echo "skipped: $reg (it needs every component; this build lacks one)"; reg=/nonexistent; }
+[ "$have_components" = 0 ] && { skip "$reg (it needs every component; this build lacks one)"; reg=/nonexistent; }
 if [ ! -d "$reg" ]; then
-  echo "skipped: $reg is absent (../shared beside the project)"; skipped=1
+  skip "$reg is absent (../shared beside the project)"
 else
   cd "$reg" || exit 1
   dom="$src/domains/manipulation.scm"
@@ -200,5 +200,4 @@ else
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"
 fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

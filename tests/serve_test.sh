@@ -9,7 +9,7 @@ pid=
 cleanup() { [ -n "$pid" ] && kill "$pid" 2>/dev/null && wait "$pid" 2>/dev/null; rm -rf "$tmp"; }
 trap cleanup EXIT
 if "$bin" serve --help 2>&1 | grep -q "component, which is not available"; then
-  echo "skipped: this build has no perception component"; exit 0
+  echo "skipped: this build has no perception component"; exit 77
 fi
 start() {  # start ARGS...: the server on a free port; sets $url
   local attempt
