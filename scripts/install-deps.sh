@@ -13,6 +13,7 @@ packages=(
   libcpp-httplib-dev         # atomplan serve
   chromium chromium-driver python3-selenium   # its browser tests (headless Chromium)
   postgresql sqlite3         # its tests: a real PostgreSQL server, and sqlite3 to edit a store by hand
+  groff-base                 # its test that the man page renders
   libroscpp-dev libactionlib-dev libstd-msgs-dev libsensor-msgs-dev   # the ROS 1 nodes
   ros-message-generation catkin python3-rospy python3-actionlib python3-sensor-msgs python3-std-msgs   # messages, rospy
   python3-roslaunch rosbash python3-rosnode python3-rostopic python3-rosservice   # roscore, roslaunch

@@ -96,6 +96,9 @@ add_test(NAME install_and_consume
           ${CMAKE_CXX_COMPILER} "${ATOMPLAN_CONSUMER_FLAGS}")
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
 
+add_test(NAME man_page_renders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR})
+set_tests_properties(man_page_renders PROPERTIES SKIP_RETURN_CODE 77)
+
 # The scripts say 77 when they could not run a part of themselves (a build
 # without a component, a clone without ../shared): ctest reports them skipped.
 set_tests_properties(cli_end_to_end regressions_right_or_refused PROPERTIES SKIP_RETURN_CODE 77)
