@@ -204,7 +204,7 @@ if(ATOMPLAN_WITH_PERCEPTION)
 endif()
 
 # ROS 1 (Debian's roscpp, actionlib, genmsg/gencpp/genpy): atomplan_node and
-# atomplan_sim_node, built when ROS is found (ros/README in README.md "ROS").
+# atomplan_sim_node, built when ROS is found (docs/ros.md).
 option(ATOMPLAN_WITH_ROS "The ROS 1 nodes (roscpp, actionlib), when ROS is installed" ON)
 set(ATOMPLAN_ROS_BUILT OFF)
 if(ATOMPLAN_WITH_ROS AND ATOMPLAN_WITH_PERCEPTION)

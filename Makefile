@@ -104,7 +104,7 @@ bench: build
 	./bench/planner_bench.sh $(BUILD)/atomplan
 	./bench/versus_reference.sh $(BUILD)/atomplan fast
 
-# The whole benchmark suite (about 40 minutes): bench/suite.sh.
+# The whole benchmark suite (about 15 minutes): bench/suite.sh.
 bench-suite: build
 	./bench/suite.sh $(BUILD)/atomplan 60
 

@@ -93,7 +93,7 @@ BENCHMARK(BM_BfsPaperTaskNoSymmetry)->Arg(0)->Arg(-1)->Unit(benchmark::kMillisec
 
 // The whole planning call a robot makes (planner::plan: checks, grounding,
 // symmetries, search, replay), repeated in one process on one loaded task.
-// Aim (issue 15): at most 0.3 ms a call on the paper's task.
+// Aim: at most 0.3 ms a call on the paper's task.
 void plan_call(benchmark::State& state, const std::string& domain, const std::string& problem,
                const std::string& alias) {
   auto t = load(domain, problem);

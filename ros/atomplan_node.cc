@@ -1,7 +1,7 @@
 // atomplan_node: the knowledge base and the planner behind ROS 1 interfaces
 // (atomplan_msgs): services tell, ask, plan, get_state and set_state, the
 // action execute (the paper's loop over the arm's action, the camera's topic
-// and the operator's topics), and a latched topic `belief` (in Atomese). README "ROS" has the
+// and the operator's topics), and a latched topic `belief` (in Atomese). docs/ros.md has the
 // table of interfaces. This file only converts messages (C++17, as ROS 1's
 // headers need); src/service/service.h does the work.
 //
@@ -344,7 +344,7 @@ int main(int argc, char** argv) {
           "as ROS services (tell, ask, plan, get_state, set_state), the action `execute` (sense, plan, act over\n"
           "the `arm` action, `camera/image` and the operator's `question`/`answer` topics) and a latched topic\n"
           "`belief`; the options are also the private parameters ~domain, ~scene, ~kb, ~agent (and\n"
-          "~answer_timeout, seconds). README \"ROS\" lists the interfaces.\n");
+          "~answer_timeout, seconds). docs/ros.md lists the interfaces.\n");
       return 0;
     } else {
       std::fprintf(stderr, "atomplan_node: unknown option '%s' (see --help)\n", a.c_str());

@@ -27,7 +27,7 @@ using atomese::Sexp;
 
 fs::path corpus_dir() { return fs::path(ATOMPLAN_SHARED_DIR) / "opencog-differential"; }
 
-// Where atomplan does not answer as OpenCog 2023 (README, "Differences from
+// Where atomplan does not answer as OpenCog 2023 (docs/matcher.md, "Differences from
 // OpenCog"): by choice, where OpenCog's answer contradicts its own semantics,
 // or as a difference not yet resolved, named by the mechanism it turns on.
 // scenario (its path under ../shared) -> why. These are skipped with the reason named, and a listed case

@@ -1,4 +1,4 @@
-// The planner's entry point (planner/planner.h): requests, typed reasons,
+// The planner's entry point (atomplan/planner.h): requests, typed reasons,
 // limits in every phase, cancellation from another thread, the registry's
 // checks, and calls on different tasks at once.
 #include <gtest/gtest.h>

@@ -70,7 +70,7 @@ Outcome solve(const Task& task, const std::string& algo, SearchLimits limits = {
   return {st, s->plan(), s->statistics()};
 }
 
-// The manipulation semantics of issue 3, replayed over names.
+// The manipulation semantics (pickup, place, stack, unstack), replayed over names.
 class ManipulationReplay {
  public:
   explicit ManipulationReplay(const Task& t) : t_(t) {

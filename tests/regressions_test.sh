@@ -136,8 +136,8 @@ else
     passes=$((passes+1))
   }
   within D14-perimeter 8 4 "$bin" plan -q "$blocks/domain.pddl" "$blocks/track2/probblocks-50-0.pddl" --search bfs --time-limit 1
-  # The landmarks of ehc's goal agenda count against the limit too (issue 15: satellite p36 with
-  # --alias fast --time-limit 30 ran past 35 s); the IPC file is in ../shared only.
+  # The landmarks of ehc's goal agenda count against the limit too (satellite p36 with
+  # --alias fast --time-limit 30 must end by 35 s); the IPC file is in ../shared only.
   sat="$shared/benchmarks/ipc/satellite"
   if [ -e "$sat/p36-HC-pfile16.pddl" ]; then
     within D18-landmarks 6 4 "$bin" plan -q "$sat/domain.pddl" "$sat/p36-HC-pfile16.pddl" --alias fast --time-limit 2

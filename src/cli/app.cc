@@ -1,5 +1,5 @@
 // The atomplan command line: every subcommand, parsed with CLI11. Each is a
-// thin layer over the library; exit codes are a contract (README "Exit codes").
+// thin layer over the library; exit codes are a contract (README.md, docs/command-line.md).
 #include <algorithm>
 #include <cstdio>
 #include <iterator>

@@ -39,7 +39,7 @@ using StorePtr = std::unique_ptr<persist::Store, StoreDeleter>;
 StorePtr open_kb(const KbOptions& o);
 
 
-// Exit codes (README "Exit codes").
+// Exit codes (README.md, docs/command-line.md).
 inline constexpr int kExitOk = 0;                 // success / plan found / plan valid
 inline constexpr int kExitBadInput = 2;           // malformed input or usage
 inline constexpr int kExitUnsolvable = 3;         // proven: no plan exists

@@ -210,7 +210,7 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
       ->capture_default_str();
   c->add_option("--seed", o.seed, "Seed of the faults and the camera noise")->capture_default_str();
   add_kb_options(c, o.kb);
-  c->footer("The API is under /api/ (README \"The console in the browser\").\n"
+  c->footer("The API is under /api/ (docs/console.md).\n"
             "Exit codes: 0 stopped by SIGINT or SIGTERM, 2 bad input (an address in use, a missing file).");
   return c;
 }

@@ -1,6 +1,6 @@
 // `atomplan serve`: the operator's console in the browser and a JSON API,
 // over the robot as a service (service/service.h) on the simulated workcell.
-// README "The console in the browser" documents the API.
+// docs/console.md documents the API.
 #include <httplib.h>
 #include <signal.h>
 #include <sys/socket.h>

@@ -68,96 +68,14 @@ class Exporter {
       actions.push_back(std::move(text.value()));
     }
     constants_ = objects_;
-    // The problem: facts and goal.
-    std::vector<std::string> init;
-    std::vector<Handle> facts = task_.initial;
-    for (Handle f : task_.static_facts) {
-      if (!planner::is_declaration(kb_, f)) facts.push_back(f);
-    }
-    for (Handle f : facts) {
-      if (auto value = function_value(f)) {
-        init.push_back(*value);
-        continue;
-      }
-      auto lit = literal(f, {});
-      if (!lit) return Error{"fact " + show(f) + ": " + lit.error().message};
-      init.push_back(lit.value());
-    }
-    std::sort(init.begin(), init.end());
+    auto init = init_facts();
+    if (!init) return init.error();
     auto g = goal();
     if (!g) return g.error();
-
-    const bool typed = use_types();
-    auto typed_list = [&](const std::vector<Handle>& nodes) {
-      std::map<std::string, std::vector<std::string>> by_type;
-      for (Handle n : nodes) by_type[typed ? type_name(kb_.type(n)) : ""].push_back(object(n));
-      std::string s;
-      for (auto& [t, names] : by_type) {
-        for (const std::string& n : names) s += " " + n;
-        if (typed) s += " - " + t;
-      }
-      return s;
-    };
-    auto of = [&](const absl::flat_hash_set<Handle>& set, const absl::flat_hash_set<Handle>& minus) {
-      std::vector<Handle> v;
-      for (Handle h : set) {
-        if (!minus.contains(h)) v.push_back(h);
-      }
-      std::sort(v.begin(), v.end(), [&](Handle x, Handle y) { return object(x) < object(y); });
-      return v;
-    };
-
-    std::string header = ";; Written by atomplan export-pddl.\n";
-    for (const Names* n : {&names_, &objects_names_}) {
-      for (const auto& [from, to] : n->renamed()) header += ";; \"" + from + "\" is written " + to + "\n";
-    }
-    std::string d = header;
-    d += "(define (domain " + dname + ")\n  (:requirements :strips";
-    if (typed) d += " :typing";
-    if (negative_) d += " :negative-preconditions";
-    if (equality_) d += " :equality";
-    if (existential_) d += " :existential-preconditions";
-    if (disjunctive_) d += " :disjunctive-preconditions";
-    if (task_.has_costs) d += " :action-costs";
-    if (conditional_) d += " :conditional-effects";
-    d += ")\n";
-    if (typed) {
-      d += "  (:types";
-      for (const std::string& t : type_names_) d += " " + t;
-      d += ")\n";
-    }
-    std::vector<Handle> constants = of(constants_, {});
-    if (!constants.empty()) d += "  (:constants" + typed_list(constants) + ")\n";
-    d += "  (:predicates";
-    for (const auto& [p, arity] : predicates_) {
-      d += "\n    (" + p;
-      for (std::size_t i = 0; i < arity; ++i) d += " ?a" + std::to_string(i + 1);
-      d += ")";
-    }
-    d += ")\n";
-    if (task_.has_costs) {
-      d += "  (:functions (total-cost) - number";
-      for (const auto& [f, arity] : functions_) {
-        d += "\n    (" + f;
-        for (std::size_t i = 0; i < arity; ++i) d += " ?a" + std::to_string(i + 1);
-        d += ") - number";
-      }
-      d += ")\n";
-    }
-    for (const ActionText& a : actions) d += render(a, typed);
-    d += ")\n";
-
-    std::string p = header + "(define (problem " + pddl_name(problem_name) +
-                    ")\n  (:domain " + dname + ")\n";
-    std::vector<Handle> objects = of(objects_, constants_);
-    if (!objects.empty()) p += "  (:objects" + typed_list(objects) + ")\n";
-    p += "  (:init";
-    for (const std::string& f : init) p += "\n    " + f;
-    if (task_.has_costs) p += "\n    (= (total-cost) 0)";
-    p += ")\n  (:goal " + g.value() + ")";
-    if (task_.has_costs) p += "\n  (:metric minimize (total-cost))";
-    p += ")\n";
-    return PddlTask{d, p};
+    typed_ = use_types();
+    const std::string header = renaming_header();
+    return PddlTask{header + domain_text(dname, actions),
+                    header + problem_text(dname, pddl_name(problem_name), init.value(), g.value())};
   }
 
  private:
@@ -611,6 +529,110 @@ class Exporter {
     return true;
   }
 
+  // The problem's :init: the fluent and static facts (declarations left
+  // out) and the cost functions' values, sorted.
+  Result<std::vector<std::string>> init_facts() {
+    std::vector<std::string> init;
+    std::vector<Handle> facts = task_.initial;
+    for (Handle f : task_.static_facts) {
+      if (!planner::is_declaration(kb_, f)) facts.push_back(f);
+    }
+    for (Handle f : facts) {
+      if (auto value = function_value(f)) {
+        init.push_back(*value);
+        continue;
+      }
+      auto lit = literal(f, {});
+      if (!lit) return Error{"fact " + show(f) + ": " + lit.error().message};
+      init.push_back(lit.value());
+    }
+    std::sort(init.begin(), init.end());
+    return init;
+  }
+
+  // " a b - type1 c - type2" (or " a b c" untyped).
+  std::string typed_list(const std::vector<Handle>& nodes) {
+    std::map<std::string, std::vector<std::string>> by_type;
+    for (Handle n : nodes) by_type[typed_ ? type_name(kb_.type(n)) : ""].push_back(object(n));
+    std::string s;
+    for (auto& [t, names] : by_type) {
+      for (const std::string& n : names) s += " " + n;
+      if (typed_) s += " - " + t;
+    }
+    return s;
+  }
+
+  // The objects of `set` not in `minus`, by their PDDL names.
+  std::vector<Handle> sorted_objects(const absl::flat_hash_set<Handle>& set, const absl::flat_hash_set<Handle>& minus) {
+    std::vector<Handle> v;
+    for (Handle h : set) {
+      if (!minus.contains(h)) v.push_back(h);
+    }
+    std::sort(v.begin(), v.end(), [&](Handle x, Handle y) { return object(x) < object(y); });
+    return v;
+  }
+
+  std::string renaming_header() const {
+    std::string header = ";; Written by atomplan export-pddl.\n";
+    for (const Names* n : {&names_, &objects_names_}) {
+      for (const auto& [from, to] : n->renamed()) header += ";; \"" + from + "\" is written " + to + "\n";
+    }
+    return header;
+  }
+
+  std::string requirements() const {
+    std::string r = "  (:requirements :strips";
+    if (typed_) r += " :typing";
+    if (negative_) r += " :negative-preconditions";
+    if (equality_) r += " :equality";
+    if (existential_) r += " :existential-preconditions";
+    if (disjunctive_) r += " :disjunctive-preconditions";
+    if (task_.has_costs) r += " :action-costs";
+    if (conditional_) r += " :conditional-effects";
+    return r + ")\n";
+  }
+
+  // "(name ?a1 ... ?aN)": a predicate's or function's declaration.
+  static std::string schema(const std::string& name, std::size_t arity) {
+    std::string s = "(" + name;
+    for (std::size_t i = 0; i < arity; ++i) s += " ?a" + std::to_string(i + 1);
+    return s + ")";
+  }
+
+  std::string domain_text(const std::string& dname, const std::vector<ActionText>& actions) {
+    std::string d = "(define (domain " + dname + ")\n" + requirements();
+    if (typed_) {
+      d += "  (:types";
+      for (const std::string& t : type_names_) d += " " + t;
+      d += ")\n";
+    }
+    std::vector<Handle> constants = sorted_objects(constants_, {});
+    if (!constants.empty()) d += "  (:constants" + typed_list(constants) + ")\n";
+    d += "  (:predicates";
+    for (const auto& [p, arity] : predicates_) d += "\n    " + schema(p, arity);
+    d += ")\n";
+    if (task_.has_costs) {
+      d += "  (:functions (total-cost) - number";
+      for (const auto& [f, arity] : functions_) d += "\n    " + schema(f, arity) + " - number";
+      d += ")\n";
+    }
+    for (const ActionText& a : actions) d += render(a, typed_);
+    return d + ")\n";
+  }
+
+  std::string problem_text(const std::string& dname, const std::string& pname, const std::vector<std::string>& init,
+                           const std::string& goal_text) {
+    std::string p = "(define (problem " + pname + ")\n  (:domain " + dname + ")\n";
+    std::vector<Handle> objects = sorted_objects(objects_, constants_);
+    if (!objects.empty()) p += "  (:objects" + typed_list(objects) + ")\n";
+    p += "  (:init";
+    for (const std::string& f : init) p += "\n    " + f;
+    if (task_.has_costs) p += "\n    (= (total-cost) 0)";
+    p += ")\n  (:goal " + goal_text + ")";
+    if (task_.has_costs) p += "\n  (:metric minimize (total-cost))";
+    return p + ")\n";
+  }
+
   const planner::Task& task_;
   const AtomSpace& kb_;
   Names names_;          // predicates and actions
@@ -622,6 +644,7 @@ class Exporter {
   std::vector<std::string> type_names_;
   std::vector<std::vector<atomspace::Type>> declared_types_;
   bool negative_ = false, equality_ = false, existential_ = false, disjunctive_ = false, conditional_ = false;
+  bool typed_ = false;  // the export uses :typing (use_types)
   Names effect_names_;  // the variables of conditional effects
 };
 

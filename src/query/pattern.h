@@ -1,7 +1,7 @@
 // Pattern: a query body compiled for the matcher.
 //
 // compile() reads a variable declaration and a body the way OpenCog's
-// PatternLink does (see README "Pattern matcher semantics"):
+// PatternLink does (see docs/matcher.md):
 //   - variables come from the declaration (VariableNode, GlobNode,
 //     TypedVariableLink with TypeNode / TypeChoice, VariableList,
 //     VariableSet); without one, every free variable of the body; with one, an

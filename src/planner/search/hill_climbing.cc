@@ -109,40 +109,37 @@ void HillClimbing::start_phase(StateSpace& from, std::uint32_t root) {
   next_ = 0;
 }
 
-SearchStatus HillClimbing::step() {
-  if (falling_back_) {
-    SearchStatus s = fallback_->advance();
-    combine_statistics(before_fallback_, fallback_->statistics());
-    if (s == SearchStatus::kSolved) plan_ = fallback_->plan();
-    return s;
-  }
-  auto fall_back = [&]() {
-    falling_back_ = true;
-    before_fallback_ = stats_;
-    plan_.clear();
-    phase_.reset();
-    helpful_.clear();
-    return SearchStatus::kInProgress;
-  };
-  if (!started_) {
-    started_ = true;
-    start_->start();
-    if (!start_->goal_reachable()) return SearchStatus::kUnsolvable;
-    start_phase(*start_, 0);
-    const std::uint64_t* init = phase_->facts(0);
-    reached_.assign(init, init + phase_->words());
-    if (advance_agenda(0)) return SearchStatus::kSolved;
-    best_h_ = h_->compute(phase_->facts(0));
-    if (best_h_ == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
-    stats_.best_h = best_h_;
-    stats_.states = 1;
-    helpful_.assign(1, h_->preferred());
-    phase_h_.assign(1, best_h_);
-  }
+SearchStatus HillClimbing::fall_back() {
+  falling_back_ = true;
+  before_fallback_ = stats_;
+  plan_.clear();
+  phase_.reset();
+  helpful_.clear();
+  return SearchStatus::kInProgress;
+}
+
+std::optional<SearchStatus> HillClimbing::start_climb() {
+  started_ = true;
+  start_->start();
+  if (!start_->goal_reachable()) return SearchStatus::kUnsolvable;
+  start_phase(*start_, 0);
+  const std::uint64_t* init = phase_->facts(0);
+  reached_.assign(init, init + phase_->words());
+  if (advance_agenda(0)) return SearchStatus::kSolved;
+  best_h_ = h_->compute(phase_->facts(0));
+  if (best_h_ == Heuristic::kInfinity) return SearchStatus::kUnsolvable;
+  stats_.best_h = best_h_;
+  stats_.states = 1;
+  helpful_.assign(1, h_->preferred());
+  phase_h_.assign(1, best_h_);
+  return std::nullopt;
+}
+
+bool HillClimbing::out_of_budget() {
   // The climb may take a third of the time limit; the fallback, complete,
   // gets the rest (on parking the phases' evaluations, a millisecond each,
   // used all 30 s that greedy search needs half of).
-  if (stats_.seconds > limits_.seconds * caps_.climb_share) return fall_back();
+  if (stats_.seconds > limits_.seconds * caps_.climb_share) return true;
   if (next_ > kPhaseBudget && !on_plateau_) {  // a wide plateau: best-first from here
     on_plateau_ = true;
     plateau_started_ = stats_.seconds;
@@ -150,65 +147,84 @@ SearchStatus HillClimbing::step() {
       if (phase_h_[i] != Heuristic::kInfinity) plateau_.emplace(phase_h_[i], static_cast<std::uint32_t>(i));
     }
   }
-  if (on_plateau_ ? plateau_expanded_ > kPlateauBudget || plateau_.empty() ||
-                        stats_.seconds - plateau_started_ > std::min(limits_.seconds * 2 / 3, caps_.plateau_seconds)
-                  : next_ > kPhaseBudget) {
-    return fall_back();
+  return on_plateau_ ? plateau_expanded_ > kPlateauBudget || plateau_.empty() ||
+                           stats_.seconds - plateau_started_ > std::min(limits_.seconds * 2 / 3, caps_.plateau_seconds)
+                     : next_ > kPhaseBudget;
+}
+
+std::uint32_t HillClimbing::next_state() {
+  if (on_plateau_) {
+    const std::uint32_t id = plateau_.top().second;
+    plateau_.pop();
+    ++plateau_expanded_;
+    return id;
   }
+  return static_cast<std::uint32_t>(next_++);
+}
+
+std::vector<std::uint32_t> HillClimbing::phase_operators(std::uint32_t id) {
+  phase_->applicable(id, applicable_);
+  if (all_operators_) return applicable_;
+  std::vector<std::uint32_t> ops;
+  std::vector<std::uint32_t> helpful = helpful_[id];
+  std::sort(helpful.begin(), helpful.end());
+  for (std::uint32_t o : applicable_) {
+    if (std::binary_search(helpful.begin(), helpful.end(), o)) ops.push_back(o);
+  }
+  return ops;
+}
+
+std::optional<SearchStatus> HillClimbing::try_successor(std::uint32_t id, std::uint32_t o) {
+  ++stats_.generated;
+  phase_->generate(id, o);
+  auto [sid, fresh] = phase_->insert_pending(id, o);
+  if (!fresh) return std::nullopt;
+  ++stats_.states;
+  const std::uint64_t* bits = phase_->facts(sid);
+  const bool goal = reaches_pending(bits) || at_current_goal(sid);  // the aim, or a step of it
+  int h = goal ? 0 : h_->compute(bits);
+  helpful_.push_back(h_->preferred());
+  phase_h_.push_back(h);
+  if (h == Heuristic::kInfinity) return std::nullopt;
+  if (on_plateau_) plateau_.emplace(h, sid);
+  if (!goal && h >= best_h_) return std::nullopt;
+  // Better: the path joins the plan and a new phase starts here.
+  std::vector<Transition> path = phase_->path(sid);
+  plan_.insert(plan_.end(), path.begin(), path.end());
+  note_reached(sid);
+  if (goal) {
+    if (advance_agenda(sid)) return SearchStatus::kSolved;
+    h = h_->compute(bits);  // towards the agenda's next entry
+    if (h == Heuristic::kInfinity) return fall_back();
+  }
+  best_h_ = h;
+  stats_.best_h = h;
+  all_operators_ = false;
+  start_phase(*phase_, sid);
+  return SearchStatus::kInProgress;
+}
+
+SearchStatus HillClimbing::step() {
+  if (falling_back_) {
+    SearchStatus s = fallback_->advance();
+    combine_statistics(before_fallback_, fallback_->statistics());
+    if (s == SearchStatus::kSolved) plan_ = fallback_->plan();
+    return s;
+  }
+  if (!started_) {
+    if (auto s = start_climb()) return *s;
+  }
+  if (out_of_budget()) return fall_back();
   if (!on_plateau_ && next_ >= phase_->size()) {
     if (all_operators_) return fall_back();  // stuck: no better state reachable from here
     all_operators_ = true;                   // retry the phase with every operator
     h_->compute(phase_->facts(0));
     start_phase(*phase_, 0);
   }
-  std::uint32_t id = 0;
-  if (on_plateau_) {
-    id = plateau_.top().second;
-    plateau_.pop();
-    ++plateau_expanded_;
-  } else {
-    id = static_cast<std::uint32_t>(next_++);
-  }
+  const std::uint32_t id = next_state();
   ++stats_.expanded;
-  phase_->applicable(id, applicable_);
-  std::vector<std::uint32_t> ops;
-  if (all_operators_) {
-    ops = applicable_;
-  } else {
-    std::vector<std::uint32_t> helpful = helpful_[id];
-    std::sort(helpful.begin(), helpful.end());
-    for (std::uint32_t o : applicable_) {
-      if (std::binary_search(helpful.begin(), helpful.end(), o)) ops.push_back(o);
-    }
-  }
-  for (std::uint32_t o : ops) {
-    ++stats_.generated;
-    phase_->generate(id, o);
-    auto [sid, fresh] = phase_->insert_pending(id, o);
-    if (!fresh) continue;
-    ++stats_.states;
-    const std::uint64_t* bits = phase_->facts(sid);
-    const bool goal = reaches_pending(bits) || at_current_goal(sid);  // the aim, or a step of it
-    int h = goal ? 0 : h_->compute(bits);
-    helpful_.push_back(h_->preferred());
-    phase_h_.push_back(h);
-    if (h == Heuristic::kInfinity) continue;
-    if (on_plateau_) plateau_.emplace(h, sid);
-    if (goal || h < best_h_) {  // better: the path joins the plan and a new phase starts here
-      std::vector<Transition> path = phase_->path(sid);
-      plan_.insert(plan_.end(), path.begin(), path.end());
-      note_reached(sid);
-      if (goal) {
-        if (advance_agenda(sid)) return SearchStatus::kSolved;
-        h = h_->compute(bits);  // towards the agenda's next entry
-        if (h == Heuristic::kInfinity) return fall_back();
-      }
-      best_h_ = h;
-      stats_.best_h = h;
-      all_operators_ = false;
-      start_phase(*phase_, sid);
-      return SearchStatus::kInProgress;
-    }
+  for (std::uint32_t o : phase_operators(id)) {
+    if (auto s = try_successor(id, o)) return *s;
   }
   return SearchStatus::kInProgress;
 }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -62,6 +63,17 @@ class HillClimbing : public SearchAlgorithm {
  private:
   // A new phase from state `root` of `from` (whose space it replaces).
   void start_phase(StateSpace& from, std::uint32_t root);
+  // The phases of a step: the first phase from the start; whether the climb
+  // has spent its budget (a wide plateau turns best-first first); the state
+  // to expand; its operators (the helpful ones, or all on a retry); one
+  // successor, which ends the step when it is better than the phase's root.
+  std::optional<SearchStatus> start_climb();
+  bool out_of_budget();
+  std::uint32_t next_state();
+  std::vector<std::uint32_t> phase_operators(std::uint32_t id);
+  std::optional<SearchStatus> try_successor(std::uint32_t id, std::uint32_t o);
+  // Hands the search to the complete fallback.
+  SearchStatus fall_back();
   // Whether phase state `id` is at the current goal: the agenda's prefix
   // (its entry's landmarks all reached), or the task's goal.
   bool at_current_goal(std::uint32_t id);

@@ -21,7 +21,7 @@ struct SearchLimits {
   std::size_t memory_bytes = std::size_t{4} << 30;
   long long max_expansions = -1;  // negative: none
   // Polled every step and inside long steps: a time limit over every phase
-  // (its deadline), a signal, or the caller ends the search (see util/stop.h).
+  // (its deadline), a signal, or the caller ends the search (see atomplan/stop.h).
   const StopFlag* stop = nullptr;
 };
 
