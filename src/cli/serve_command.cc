@@ -226,7 +226,7 @@ class Console {
     event_route();
     registry_route();
     svr_.set_mount_point("/", web);
-    svr_.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
+    svr_.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
       if (res.status == 413) return send(res, 413, {{"error", "the request is too large (64 KB at most)"}});
       if (req.path.rfind("/api/", 0) == 0 && res.body.empty()) {
         send(res, res.status, {{"error", "no such request: " + req.method + " " + req.path}});
