@@ -35,7 +35,7 @@ gtest_discover_tests(atomplan_persist_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 if(ATOMPLAN_WITH_LANGUAGE)
-add_executable(atomplan_language_tests language_test.cc)
+add_executable(atomplan_language_tests language_test.cc english_table_test.cc)
 target_link_libraries(atomplan_language_tests PRIVATE atomplan_language GTest::gtest_main)
 gtest_discover_tests(atomplan_language_tests DISCOVERY_TIMEOUT 60)
 target_compile_definitions(atomplan_language_tests PRIVATE ATOMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -223,6 +223,24 @@ contains shell-script "$tmp/out" '(stack (ConceptNode "Shaft2") (ConceptNode "Ge
 contains shell-script "$tmp/out" "No goal yet."
 contains shell-script "$tmp/saved.scm" '(ConceptNode "Gear7")'
 if grep -q "Noted: clear" "$tmp/out"; then echo "FAIL shell went on after quit"; fails=$((fails+1)); else passes=$((passes+1)); fi
+# The operator's conversation: a misspelt name offered and confirmed, a
+# misspelt new name kept as new, a correction, a multi-sentence input taken
+# whole or not at all, and its undo said in words.
+printf '%s\n' "SnapRing1 and SnapRing2 are objects." "The workbench is a fixed-object." \
+  "SnapRnig1 is on the workbench." "yes" "SnapRing2 is on SnapRing1." "No, SnapRing2 is on the workbench." \
+  "Put SnapRing1 on SnapRing2. Then put SnapRing2 near SnapRing1." "goal" \
+  "Put SnapRing2 on SnapRing1. The gripper is empty." "undo" "goal" \
+  "SnapRimg1 is an object." "no" "show" >"$tmp/talk.txt"
+check shell-conversation 0 "$bin" shell "$dom" <"$tmp/talk.txt"
+contains shell-conversation "$tmp/out" "SnapRnig1 is new to me. Did you mean SnapRing1? (yes or no)"
+contains shell-conversation "$tmp/out" "(SnapRing1) Noted: on(SnapRing1, workbench)."
+contains shell-conversation "$tmp/out" "Corrected: on(SnapRing2, workbench) instead of on(SnapRing2, SnapRing1)."
+contains shell-conversation "$tmp/out" "Sentence 2 of 2: I did not understand"
+contains shell-conversation "$tmp/out" "'near' is not a relation I plan with"
+contains shell-conversation "$tmp/out" "No goal yet."
+contains shell-conversation "$tmp/out" "Undone: the goal on(SnapRing2, SnapRing1); hand-free()."
+contains shell-conversation "$tmp/out" "(SnapRimg1 is a new object) Noted: is-a(SnapRimg1, object)."
+lacks shell-conversation "$tmp/out" '(ConceptNode "SnapRnig1")'
 # Changing the goal, a new goal, clearing it, reset and undo in the shell.
 printf '%s\n' "SnapRing1 and SnapRing2 are objects." "The workbench is a fixed-object." \
   "SnapRing1 is on the workbench." "SnapRing2 is on the workbench." "Put SnapRing1 on SnapRing2." \

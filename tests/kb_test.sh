@@ -99,7 +99,7 @@ if [ "$have_language" = 1 ]; then
   contains shell-kb-two "$tmp/out" "That contradicts what I know: Gear7 is already on Shaft2"
   printf 'Gear7 is not on Shaft2.\nundo\nundo\nWhere is Gear7?\n' >"$tmp/three.txt"
   check shell-kb-undo 0 "$bin" shell "$dom" --kb "$kb" <"$tmp/three.txt"
-  contains shell-kb-undo "$tmp/out" "Undone."
+  contains shell-kb-undo "$tmp/out" "Undone: on(Gear7, Shaft2) is back."
   contains shell-kb-undo "$tmp/out" "Nothing to undo."
   contains shell-kb-undo "$tmp/out" "Gear7 is on Shaft2."
 

@@ -108,7 +108,8 @@ Result<std::shared_ptr<planner::Task>> english_task(const std::string& domain, c
   }
   for (auto [text, as_goal, name] : {std::tuple{facts_text.value(), false, facts}, std::tuple{goal_text, true, goal}}) {
     int n = 0;
-    for (const Dialogue::Reply& r : dialogue.tell_text(text, as_goal)) {
+    for (const std::string& sentence : language::split_sentences(text)) {  // a file: the first refusal ends it
+      const Dialogue::Reply r = dialogue.tell(sentence, as_goal);
       ++n;
       const auto kind = r.interpretation.kind;
       if (!r.understood || r.contradiction || kind == language::SentenceKind::kQuestion) {
@@ -131,8 +132,19 @@ int run_parse(const ParseOptions& o) {
   auto parser = open_parser(code);
   if (!parser) return code;
   language::Interpreter interpreter(*parser);
+  // Through a conversation of its own, so that the input is checked as the
+  // shell checks it: a sentence that contradicts itself or an earlier one is
+  // refused with the reason.
+  Dialogue dialogue(interpreter);
   atomspace::AtomSpace kb;
-  for (const language::Interpretation& in : interpreter.interpret_text(text)) {
+  for (const std::string& sentence : language::split_sentences(text)) {
+    const Dialogue::Reply reply = dialogue.tell(sentence);
+    language::Interpretation in = reply.interpretation;
+    if (reply.contradiction) {
+      in.kind = language::SentenceKind::kUnknown;
+      in.facts.clear();
+      in.error = "it contradicts what the input says: " + reply.reason;
+    }
     std::vector<std::string> atoms;
     for (const Fact& f : in.facts) atoms.push_back(atomese::write_compact(kb, language::fact_atom(kb, f)));
     if (in.question) atoms.push_back(language::question_atomese(*in.question));
@@ -144,14 +156,17 @@ int run_parse(const ParseOptions& o) {
                        {"kind", language::to_string(in.kind)},
                        {"facts", facts},
                        {"atoms", atoms},
-                       {"error", in.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.error)}};
+                       {"error", in.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.error)},
+                       {"notes", in.notes}};
+      if (in.suggestion) j["did_you_mean"] = {{"word", in.suggestion->word}, {"instead", in.suggestion->instead}};
       std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
       continue;
     }
     std::cout << language::to_string(in.kind) << ": " << in.sentence << "\n";
     if (in.kind == language::SentenceKind::kUnknown) {
-      std::cout << "  I did not understand it: " << in.error << ".\n";
+      std::cout << "  I did not understand it: " << language::with_full_stop(in.error) << "\n";
     }
+    for (const std::string& n : in.notes) std::cout << "  (" << n << ".)\n";
     for (const std::string& a : atoms) std::cout << "  " << a << "\n";
   }
   return code;
@@ -238,10 +253,9 @@ class Shell {
           refused = r.text.empty() ? "\"" + r.interpretation.sentence + "\" is not a goal" : r.text;
         }
       }
-      if (!refused.empty() || dialogue_.goal().empty()) {  // all or nothing: every change taken back
-        const auto changes = std::count_if(replies.begin(), replies.end(), [](const auto& r) { return r.changed; });
-        for (long i = 0; i <= changes; ++i) dialogue_.undo();
-      }
+      // All or nothing: a refused input left the goal as replace() made it,
+      // which is taken back too.
+      if (!refused.empty() || dialogue_.goal().empty()) dialogue_.undo();
     });
     if (!s) {
       std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
@@ -261,8 +275,10 @@ class Shell {
 
   void undo() {
     std::string why;
+    const facts::Belief before = dialogue_.state();
     if (belief_.undo(why)) {
-      std::cout << "Undone.\n";
+      const std::string what = Dialogue::describe_change(before, dialogue_.state());
+      std::cout << (what.empty() ? std::string("Undone.") : "Undone: " + what + ".") << "\n";
     } else {
       std::cout << (why.empty() ? "Nothing to undo.\n" : "Cannot undo: " + why + ". Nothing changed.\n");
     }

@@ -1,9 +1,11 @@
 #include "language/dialogue.h"
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "atomese/writer.h"
+#include "language/words.h"
 
 namespace atomplan::language {
 namespace {
@@ -62,12 +64,12 @@ std::string Dialogue::conflict(const Fact& f, const std::vector<Fact>& facts,
                                const std::vector<std::string>& said) const {
   auto earlier = [&](std::size_t i) { return " (you said: \"" + said[i] + "\")"; };
   const std::string& x = f.args.empty() ? std::string() : f.args[0];
+  if (f.predicate == "on" && x == f.args[1]) return x + " cannot be on itself";
   for (std::size_t i = 0; i < facts.size(); ++i) {
     const Fact& g = facts[i];
     if (g == f) continue;
     if (f.predicate == "on") {
       const std::string& y = f.args[1];
-      if (x == y) return x + " cannot be on itself";
       if (g.predicate == "on" && g.args[0] == x) return x + " is already on " + g.args[1] + earlier(i);
       if (g.predicate == "in-hand" && (g.args[0] == x || g.args[0] == y)) {
         return "the robot is holding " + g.args[0] + earlier(i);
@@ -153,13 +155,76 @@ bool Dialogue::undo() {
   return true;
 }
 
+namespace {
+
+// `sentence` with each whole word `word` written `instead`.
+std::string replace_word(const std::string& sentence, const std::string& word, const std::string& instead) {
+  std::string out;
+  std::size_t i = 0;
+  auto part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; };
+  while (i < sentence.size()) {
+    const bool starts = sentence.compare(i, word.size(), word) == 0 && (i == 0 || !part(sentence[i - 1])) &&
+                        (i + word.size() == sentence.size() || !part(sentence[i + word.size()]));
+    if (starts) {
+      out += instead;
+      i += word.size();
+    } else {
+      out += sentence[i++];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Dialogue::Reply> Dialogue::confirm(const std::string& sentence) {
+  if (!pending_) return std::nullopt;
+  Pending p = std::move(*pending_);
+  pending_.reset();
+  const std::string k = key(sentence);
+  const bool yes = k == "yes" || k == "y" || k == "yeah" || k == "yep" || k == "right" || k == "correct" ||
+                   k == "yesplease" || k == "yesidid" || k == "thatsright" || k == "sure" || k == "ok" || k == "okay";
+  const bool no = k == "no" || k == "n" || k == "nope" || k == "noidid" || k == "noitsnew" || k == "noitisnew";
+  if (yes) {
+    Reply r = interpret_and_apply(replace_word(p.sentence, p.suggestion.word, p.suggestion.instead), p.as_goal);
+    r.text = "(" + p.suggestion.instead + ") " + r.text;
+    return r;
+  }
+  if (no && p.suggestion.name) {
+    interpreter_.accept_new_name(p.suggestion.word);
+    Reply r = interpret_and_apply(p.sentence, p.as_goal);
+    r.text = "(" + p.suggestion.word + " is a new object) " + r.text;
+    return r;
+  }
+  if (no) {
+    Reply r;
+    r.interpretation.sentence = sentence;
+    r.understood = true;
+    r.text = "Then I cannot use '" + p.suggestion.word + "': I know on, in, on top of and under.";
+    return r;
+  }
+  return std::nullopt;  // another sentence: the question lapses
+}
+
 Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
+  if (auto r = confirm(sentence)) return *r;
+  return interpret_and_apply(sentence, as_goal);
+}
+
+Dialogue::Reply Dialogue::interpret_and_apply(const std::string& sentence, bool as_goal) {
   Reply r;
   r.interpretation = interpreter_.interpret(sentence, as_goal);
   const Interpretation& in = r.interpretation;
+  std::string notes;
+  for (const std::string& n : in.notes) notes += " (" + n + ".)";
   switch (in.kind) {
     case SentenceKind::kUnknown:
-      r.text = "I did not understand \"" + sentence + "\": " + in.error + ".";
+      if (in.suggestion) {
+        pending_ = Pending{sentence, as_goal, *in.suggestion};
+        r.text = with_full_stop(in.error) + " (yes or no)";
+        return r;
+      }
+      r.text = "I did not understand \"" + sentence + "\": " + with_full_stop(in.error);
       return r;
     case SentenceKind::kQuestion:
       r.understood = true;
@@ -195,7 +260,7 @@ Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
       for (const Fact& f : in.facts) {
         if (holds(next, f)) continue;
         std::string why = conflict(f, next, next_said);
-        if (!why.empty() && goal) {
+        if (!why.empty() && (goal || in.correction)) {
           // A goal the operator changes: the goal facts it contradicts one by
           // one (SnapRing1 on the workbench, not on SnapRing2 any more) give
           // way; what it contradicts only with several is still refused.
@@ -214,6 +279,7 @@ Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
         }
         if (!why.empty()) {
           r.contradiction = true;
+          r.reason = why;
           r.text = "That contradicts what I know: " + why + ". Nothing changed.";
           return r;
         }
@@ -233,7 +299,8 @@ Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
       for (const Fact& f : in.facts) list += (list.empty() ? "" : ", ") + f.to_string();
       for (const Fact& f : replaced) instead += (instead.empty() ? "" : ", ") + f.to_string();
       r.text = replaced.empty() ? (goal ? "Goal: " : "Noted: ") + list + "."
-                                : "Goal changed: " + list + " instead of " + instead + ".";
+                                : (goal ? "Goal changed: " : "Corrected: ") + list + " instead of " + instead + ".";
+      r.text += notes;
       refresh_names();
       return r;
     }
@@ -242,8 +309,45 @@ Dialogue::Reply Dialogue::tell(const std::string& sentence, bool as_goal) {
 }
 
 std::vector<Dialogue::Reply> Dialogue::tell_text(const std::string& text, bool as_goal) {
+  const std::vector<std::string> sentences = split_sentences(text);
+  if (sentences.size() == 1) return {tell(sentences[0], as_goal)};
+  // One input, one decision: every sentence is taken, or none.
+  const Change before{facts_, goal_, said_, goal_said_};
+  const std::size_t history = history_.size();
   std::vector<Reply> out;
-  for (const std::string& s : split_sentences(text)) out.push_back(tell(s, as_goal));
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    Reply r = tell(sentences[i], as_goal);
+    if (!r.understood || r.contradiction) {
+      facts_ = before.facts, goal_ = before.goal, said_ = before.said, goal_said_ = before.goal_said;
+      history_.resize(history);
+      refresh_names();
+      r.changed = false;
+      r.text = "Sentence " + std::to_string(i + 1) + " of " + std::to_string(sentences.size()) + ": " + r.text +
+               (r.contradiction ? "" : " Nothing of what you said changed.");
+      return {r};
+    }
+    out.push_back(std::move(r));
+  }
+  // Undo takes the whole input back.
+  if (history_.size() > history + 1) history_.resize(history + 1);
+  return out;
+}
+
+std::string Dialogue::describe_change(const facts::Belief& from, const facts::Belief& to) {
+  std::string out;
+  auto list = [&](const std::vector<facts::SaidFact>& a, const std::vector<facts::SaidFact>& b, const char* before,
+                  const char* after) {
+    std::string s;
+    for (const facts::SaidFact& f : a) {
+      const bool kept = std::any_of(b.begin(), b.end(), [&](const facts::SaidFact& g) { return g.fact == f.fact; });
+      if (!kept) s += (s.empty() ? "" : ", ") + f.fact.to_string();
+    }
+    if (!s.empty()) out += (out.empty() ? "" : "; ") + std::string(before) + s + after;
+  };
+  list(from.goal, to.goal, "the goal ", "");
+  list(from.facts, to.facts, "", "");
+  list(to.goal, from.goal, "the goal ", " is back");
+  list(to.facts, from.facts, "", " is back");
   return out;
 }
 

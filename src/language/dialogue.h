@@ -15,6 +15,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,17 @@ class Dialogue {
     bool understood = false;
     bool changed = false;        // the facts or the goal changed
     bool contradiction = false;  // refused: it contradicts an earlier fact
+    std::string reason;          // a contradiction: what it contradicts
   };
   // One sentence. `as_goal`: a declarative sentence states a goal.
   Reply tell(const std::string& sentence, bool as_goal = false);
-  // Every sentence of a text.
+  // Every sentence of a text, as one input: when one is refused (not
+  // understood, or a contradiction) nothing of the input is kept and the one
+  // reply says which sentence failed; undo() takes a whole input back.
   std::vector<Reply> tell_text(const std::string& text, bool as_goal = false);
+  // What `to` lacks of `from` and `from` of `to`, in words ("the goal
+  // on(A, B); on(C, D) is back"), to say what an undo took back.
+  static std::string describe_change(const facts::Belief& from, const facts::Belief& to);
   // Takes back the last change; false if there is none.
   bool undo();
 
@@ -72,6 +79,9 @@ class Dialogue {
   };
   void remember();
   void refresh_names();
+  // "yes" or "no" to the last reply's "Did you mean ...?", if one was asked.
+  std::optional<Reply> confirm(const std::string& sentence);
+  Reply interpret_and_apply(const std::string& sentence, bool as_goal);
   bool holds(const std::vector<Fact>& facts, const Fact& f) const;
 
   Interpreter& interpreter_;
@@ -79,6 +89,12 @@ class Dialogue {
   std::vector<std::string> said_, goal_said_;  // the sentence each fact came from
   std::vector<Change> history_;
   std::vector<std::string> domain_names_;
+  struct Pending {  // a sentence refused with a suggestion, until the next one
+    std::string sentence;
+    bool as_goal = false;
+    Suggestion suggestion;
+  };
+  std::optional<Pending> pending_;
 };
 
 }  // namespace atomplan::language

@@ -14,6 +14,7 @@
 
 #include "language/meaning.h"
 #include "language/text_guards.h"
+#include "language/vocabulary.h"
 
 namespace atomplan::language {
 
@@ -28,7 +29,14 @@ std::string to_string(SentenceKind k) {
   return "unknown";
 }
 
+std::string with_full_stop(std::string text) {
+  if (text.empty() || (text.back() != '.' && text.back() != '?' && text.back() != '!')) text += '.';
+  return text;
+}
+
 void Interpreter::set_known_names(std::vector<std::string> names) { known_ = std::move(names); }
+void Interpreter::set_known_kinds(std::vector<std::string> kinds) { kinds_ = std::move(kinds); }
+void Interpreter::accept_new_name(const std::string& name) { accepted_.push_back(name); }
 
 std::string Interpreter::resolve(const std::string& name) const {
   const std::string k = key(name);
@@ -38,7 +46,127 @@ std::string Interpreter::resolve(const std::string& name) const {
   return name;
 }
 
-std::optional<Interpretation> Interpreter::explain(const Linkage& l, bool as_goal, std::string& why) const {
+bool Interpreter::known(const std::string& name) const {
+  const std::string k = key(name);
+  return std::any_of(known_.begin(), known_.end(), [&](const std::string& n) { return key(n) == k; });
+}
+
+namespace {
+
+std::string quoted(const std::string& w) { return "'" + w + "'"; }
+
+std::string listing(const std::vector<std::string>& xs) {
+  std::string s;
+  for (std::size_t i = 0; i < xs.size(); ++i) s += (i == 0 ? "" : i + 1 == xs.size() ? " and " : ", ") + xs[i];
+  return s;
+}
+
+// Why a word that a reading took for part of a name or a kind cannot be one.
+std::string stray_word_error(const std::string& word, std::optional<Suggestion>& suggestion) {
+  const std::string k = key(word);
+  if (is_unmodelled_relation(k)) {
+    return quoted(word) + " is not a relation I plan with; I know on, in, on top of and under";
+  }
+  if (std::string r = relation_misspelling_of(word); !r.empty()) {
+    suggestion = Suggestion{word, r, false};
+    return quoted(word) + " is not a word I know. Did you mean " + quoted(r) + "?";
+  }
+  return "";
+}
+
+// The empty forms: "Nothing is on X" says X is clear, "The robot is holding
+// nothing" that the hand is free.
+void read_empty_forms(Interpretation& in) {
+  for (Fact& f : in.facts) {
+    if (f.predicate == "on" && key(f.args[0]) == "nothing") f = Fact{"clear", {f.args[1]}};
+    if (f.predicate == "in-hand" && key(f.args[0]) == "nothing") f = Fact{"hand-free", {}};
+  }
+}
+
+}  // namespace
+
+std::string Interpreter::kind_error(const std::string& kind, const std::vector<std::string>& words,
+                                    std::optional<Suggestion>& suggestion) const {
+  const std::string k = key(kind);
+  for (const std::string& known_kind : kinds_) {
+    if (key(known_kind) == k || key(known_kind) + "s" == k) return "";
+  }
+  // The word of the sentence that made the kind: its first part, or the
+  // first word glued onto it.
+  std::string stray;
+  if (!written_as_name(kind, words, stray) && !stray.empty()) {
+    if (std::string why = stray_word_error(stray, suggestion); !why.empty()) return why;
+  }
+  const std::string first = kind.substr(0, kind.find('-'));
+  if (std::string why = stray_word_error(first, suggestion); !why.empty()) return why;
+  return quoted(stray.empty() ? kind : stray) + " is not a kind I know (I know " + listing(kinds_) +
+         "); I can tell where things are (on, in, on top of, under), what the robot holds and what is clear";
+}
+
+std::string Interpreter::object_error(const std::string& name, const std::vector<std::string>& words,
+                                      std::optional<Suggestion>& suggestion) const {
+  if (is_robot(name)) return "";
+  const std::string k = key(name);
+  for (const std::string& kind : kinds_) {
+    if (key(kind) == k || key(kind) + "s" == k) {
+      return quoted(name) + " is a kind, not an object: name the objects one by one (Cube1, Cube2 ...)";
+    }
+  }
+  std::string part;
+  for (std::size_t at = 0; at <= name.size(); ++at) {
+    if (at == name.size() || name[at] == '-') {
+      if (is_function_word(key(part))) {
+        return quoted(part) + " does not name an object: say which one (Cube1, the red gear ...)";
+      }
+      part.clear();
+    } else {
+      part += name[at];
+    }
+  }
+  if (known(name)) return "";
+  std::string stray;
+  if (!written_as_name(name, words, stray)) {
+    if (!stray.empty()) {
+      if (std::string why = stray_word_error(stray, suggestion); !why.empty()) return why;
+      return quoted(stray) + " is not part of a name I can read in \"" + name + "\"";
+    }
+    return "I cannot find the name \"" + name + "\" as written";
+  }
+  if (std::find(accepted_.begin(), accepted_.end(), name) != accepted_.end()) return "";
+  std::vector<std::string> objects;
+  for (const std::string& n : known_) {
+    const bool kind = std::any_of(kinds_.begin(), kinds_.end(), [&](const std::string& x) { return key(x) == key(n); });
+    if (!kind && !is_robot(n)) objects.push_back(n);
+  }
+  if (std::string meant = misspelling_of(name, objects); !meant.empty()) {
+    suggestion = Suggestion{name, meant, true};
+    return name + " is new to me. Did you mean " + meant + "?";
+  }
+  return "";
+}
+
+std::string Interpreter::vocabulary_error(const Interpretation& in, const std::vector<std::string>& words,
+                                          std::optional<Suggestion>& suggestion) const {
+  for (const Fact& f : in.facts) {
+    for (std::size_t i = 0; i < f.args.size(); ++i) {
+      const bool kind = f.predicate == "is-a" && i == 1;
+      std::string why = kind ? kind_error(f.args[i], words, suggestion) : object_error(f.args[i], words, suggestion);
+      if (!why.empty()) return why;
+    }
+  }
+  if (in.question) {
+    for (std::size_t i = 0; i < in.question->args.size(); ++i) {
+      const bool kind = in.question->type == Question::Type::kWhichOn && i == 0;
+      const std::string& a = in.question->args[i];
+      std::string why = kind ? kind_error(a, words, suggestion) : object_error(a, words, suggestion);
+      if (!why.empty()) return why;
+    }
+  }
+  return "";
+}
+
+std::optional<Interpretation> Interpreter::explain(const Linkage& l, bool as_goal, const std::vector<std::string>& words,
+                                                   Why& why) const {
   using Rule = std::optional<Meaning> (*)(Reader&, bool);
   static const Rule rules[] = {
       [](Reader& r, bool) { return question(r); },
@@ -51,13 +179,19 @@ std::optional<Interpretation> Interpreter::explain(const Linkage& l, bool as_goa
     if (!m) continue;
     std::string left = r.unexplained();
     if (!left.empty()) {
-      if (why.empty()) why = "the word '" + left + "' is not part of anything I understand";
+      if (why.unexplained.empty()) why.unexplained = "the word '" + left + "' is not part of anything I understand";
       continue;
     }
     Interpretation in;
     in.kind = m->kind;
     in.facts = m->facts;
     in.question = m->question;
+    if (in.kind != SentenceKind::kRetraction) read_empty_forms(in);
+    std::optional<Suggestion> suggestion;
+    if (std::string bad = vocabulary_error(in, words, suggestion); !bad.empty()) {
+      if (why.vocabulary.empty()) why.vocabulary = bad, why.suggestion = suggestion;
+      continue;
+    }
     for (Fact& f : in.facts) {
       for (std::string& a : f.args) a = resolve(a);
     }
@@ -76,8 +210,14 @@ Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
     result.error = why;
     return result;
   }
+  const Normalized normal = normalize(sentence);
   std::map<std::string, Interpretation> memo;
-  Interpretation in = interpret_clauses(sentence, as_goal, memo);
+  Interpretation in = normal.text.empty() ? Interpretation{}
+                                          : interpret_clauses(normal.text, as_goal || normal.goal, memo);
+  if (normal.text.empty()) in.error = "it says nothing I can act on";
+  in.sentence = std::string(sentence);
+  in.notes.insert(in.notes.begin(), normal.notes.begin(), normal.notes.end());
+  in.correction = normal.correction && in.kind == SentenceKind::kFact;
   // Never a fact about a name the operator did not write: every name is in
   // the sentence (ignoring case, spaces and the '-' that joins a modifier).
   auto squeeze = [](std::string_view s) {
@@ -115,9 +255,10 @@ Interpretation Interpreter::interpret_once(std::string_view sentence, bool as_go
   Interpretation result;
   result.sentence = std::string(sentence);
   std::vector<Linkage> linkages = parser_.parse(sentence);
-  std::string why;
+  const std::vector<std::string> words = words_of(sentence);
+  Why why;
   for (const Linkage& l : linkages) {
-    if (auto in = explain(l, as_goal, why)) {
+    if (auto in = explain(l, as_goal, words, why)) {
       in->sentence = result.sentence;
       return *in;
     }
@@ -128,7 +269,7 @@ Interpretation Interpreter::interpret_once(std::string_view sentence, bool as_go
   // spelling (the words' text is taken from the sentence as written).
   if (std::string named = capitalize_names(sentence); named != sentence) {
     for (const Linkage& l : parser_.parse(named, 20, sentence)) {
-      if (auto in = explain(l, as_goal, why)) {
+      if (auto in = explain(l, as_goal, words, why)) {
         in->sentence = result.sentence;
         return *in;
       }
@@ -173,8 +314,30 @@ Interpretation Interpreter::interpret_once(std::string_view sentence, bool as_go
       return x;
     }
   }
+  if (!why.vocabulary.empty()) {
+    result.error = why.vocabulary;
+    result.suggestion = why.suggestion;
+    return result;
+  }
+  // No reading: a word the vocabulary knows as one it cannot use says why.
+  for (const std::string& w : words) {
+    std::optional<Suggestion> suggestion;
+    if (std::string bad = stray_word_error(w, suggestion); !bad.empty()) {
+      result.error = bad;
+      result.suggestion = suggestion;
+      return result;
+    }
+  }
+  // "X is ADJ": a property the planner does not know.
+  if (words.size() >= 3 && one_of(lower(words[words.size() - 2]), {"is", "are"}) &&
+      std::none_of(words.begin(), words.end(), [](const std::string& w) { return one_of(lower(w), {"not", "what", "where", "which", "who"}); })) {
+    result.error = quoted(words.back()) + " is not something I know of an object; I can tell where things are (on, in, " +
+                   "on top of, under), what the robot holds and what is clear";
+    return result;
+  }
   result.error = linkages.empty() ? "the sentence does not parse"
-                                  : (why.empty() ? "it is not a statement, a command or a question I know" : why);
+                                  : (why.unexplained.empty() ? "it is not a statement, a command or a question I know"
+                                                             : why.unexplained);
   return result;
 }
 

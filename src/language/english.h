@@ -10,7 +10,8 @@
 // names the knowledge base knows, ignoring case, spaces and hyphens ("the
 // blue bin" is BlueBin when BlueBin is known); articles are dropped.
 //
-// The shapes understood (X, Y objects or surfaces, K a kind):
+// The shapes understood (X, Y objects or surfaces, K a kind), besides the
+// everyday forms that normalize() (text_guards.h) rewrites into them:
 //   X is on / in / on top of Y, Y is under X          on(X, Y)
 //   X is a K, X, Y and Z are Ks                        is-a(X, K)
 //   The robot is holding X, The robot holds X          in-hand(X)
@@ -56,13 +57,27 @@ struct Question {
   std::vector<std::string> args;  // kWhere: X; kWhatOn: Y; kIsOn: X, Y; kWhichOn: K, Y
 };
 
+// A word of the sentence the interpreter would read as another, if the
+// operator agrees ("SnapRnig1" as SnapRing1, "onn" as "on").
+struct Suggestion {
+  std::string word, instead;
+  bool name = true;  // a misspelt name (false: a misspelt relation word)
+};
+
 struct Interpretation {
   std::string sentence;
   SentenceKind kind = SentenceKind::kUnknown;
   std::vector<Fact> facts;          // what a fact, goal or retraction says
   std::optional<Question> question;
   std::string error;                // kUnknown: why
+  std::optional<Suggestion> suggestion;  // kUnknown: what the operator may have meant
+  std::vector<std::string> notes;   // words set aside ("carefully"), forms read as others
+  bool correction = false;          // "No, X is on Y": replaces the facts it contradicts
 };
+
+// `text` as the end of a sentence: a full stop added unless it ends with one
+// ('.', '?' or '!').
+std::string with_full_stop(std::string text);
 
 // Sentences of a text: split after '.', '?' or '!' (and at line ends).
 std::vector<std::string> split_sentences(std::string_view text);
@@ -72,6 +87,10 @@ class Interpreter {
   explicit Interpreter(LinkParser& parser) : parser_(parser) {}
   // Names are matched against these (the knowledge base's concept names).
   void set_known_names(std::vector<std::string> names);
+  // The kinds "X is a K" may name (by default object and fixed-object).
+  void set_known_kinds(std::vector<std::string> kinds);
+  // A name the operator confirmed as new although it looks like a known one.
+  void accept_new_name(const std::string& name);
   // `as_goal`: declarative sentences state the goal, not facts.
   Interpretation interpret(std::string_view sentence, bool as_goal = false);
   // Limits on what is handed to Link Grammar (longer input is refused with
@@ -82,13 +101,31 @@ class Interpreter {
   std::vector<Interpretation> interpret_text(std::string_view text, bool as_goal = false);
 
  private:
+  // Why a reading is refused: the first linkage's unexplained word, or a
+  // name or kind the vocabulary refuses (which wins: it says more).
+  struct Why {
+    std::string unexplained, vocabulary;
+    std::optional<Suggestion> suggestion;
+  };
   Interpretation interpret_clauses(std::string_view sentence, bool as_goal, std::map<std::string, Interpretation>& memo);
   Interpretation interpret_once(std::string_view sentence, bool as_goal, std::map<std::string, Interpretation>& memo);
-  std::optional<Interpretation> explain(const Linkage& l, bool as_goal, std::string& why) const;
+  std::optional<Interpretation> explain(const Linkage& l, bool as_goal, const std::vector<std::string>& words,
+                                        Why& why) const;
   std::string resolve(const std::string& name) const;
+  bool known(const std::string& name) const;
+  // The closed vocabulary on a reading (vocabulary.h): empty when every name
+  // and kind may stand; else why, and perhaps what was meant.
+  std::string vocabulary_error(const Interpretation& in, const std::vector<std::string>& words,
+                               std::optional<Suggestion>& suggestion) const;
+  std::string object_error(const std::string& name, const std::vector<std::string>& words,
+                           std::optional<Suggestion>& suggestion) const;
+  std::string kind_error(const std::string& kind, const std::vector<std::string>& words,
+                         std::optional<Suggestion>& suggestion) const;
 
   LinkParser& parser_;
   std::vector<std::string> known_;
+  std::vector<std::string> kinds_{"object", "fixed-object"};
+  std::vector<std::string> accepted_;
 };
 
 // Answers a question from the knowledge base with the pattern matcher, in

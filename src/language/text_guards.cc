@@ -1,9 +1,12 @@
 #include "language/text_guards.h"
 
 #include "language/english.h"
+#include "language/vocabulary.h"
+#include "language/words.h"
 
 #include <algorithm>
 #include <cctype>
+#include <regex>
 
 namespace atomplan::language {
 
@@ -98,6 +101,195 @@ std::string capitalize_names(std::string_view sentence) {
     i = j;
   }
   return out;
+}
+
+namespace {
+
+// `s` starts with `prefix`, ignoring case.
+bool starts_with_nocase(std::string_view s, std::string_view prefix) {
+  if (s.size() < prefix.size()) return false;
+  for (std::size_t i = 0; i < prefix.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(s[i])) != std::tolower(static_cast<unsigned char>(prefix[i]))) return false;
+  }
+  return true;
+}
+
+std::string trimmed(std::string s) {
+  std::size_t a = s.find_first_not_of(" \t,");
+  if (a == std::string::npos) return {};
+  std::size_t b = s.find_last_not_of(" \t");
+  return s.substr(a, b - a + 1);
+}
+
+// The sentence without the words of manner and politeness (vocabulary.h),
+// and the commas they leave; `notes` says which were set aside.
+std::string without_manner(std::string_view sentence, std::vector<std::string>& notes) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < sentence.size()) {
+    std::size_t j = i;
+    while (j < sentence.size() && (std::isalnum(static_cast<unsigned char>(sentence[j])) || sentence[j] == '-')) ++j;
+    if (j == i) {
+      out += sentence[i++];
+      continue;
+    }
+    const std::string word(sentence.substr(i, j - i));
+    if (is_manner_word(key(word))) {
+      if (key(word) != "please") notes.push_back("I take '" + word + "' as how to do it; the plan is the same");
+      while (!out.empty() && (out.back() == ' ' || out.back() == ',')) out.pop_back();
+      while (j < sentence.size() && sentence[j] == ',') ++j;
+      if (!out.empty() && j < sentence.size() && std::isalnum(static_cast<unsigned char>(sentence[j]))) out += ' ';
+      i = j;
+      continue;
+    }
+    out += word;
+    i = j;
+  }
+  return trimmed(out);
+}
+
+}  // namespace
+
+namespace {
+
+// A rewrite of an everyday form into one the rules read: a pattern (matched
+// on the whole sentence, ignoring case), what it becomes, and what the form
+// says beyond its words.
+struct Rewrite {
+  std::regex pattern;
+  std::string into;
+  enum Says { kSame, kGoal, kCorrection, kSteps } says = kSame;
+};
+
+const std::vector<Rewrite>& rewrites() {
+  using R = Rewrite;
+  auto re = [](const char* p) { return std::regex(p, std::regex::ECMAScript | std::regex::icase | std::regex::optimize); };
+  // The subject and objects: anything but the sentence's end.
+  static const std::vector<Rewrite> kRewrites = {
+      // Corrections with a lead-in: "No, X is on Y", "Actually, ...".
+      R{re(R"(^(?:no|actually|correction|sorry|wait|oops|in fact)\s*[,:;]?\s+(.+)$)"), "$1", R::kCorrection},
+      R{re(R"(^(.+?) isn't (.+)$)"), "$1 is not $2"},
+      R{re(R"(^(.+?) aren't (.+)$)"), "$1 are not $2"},
+      R{re(R"(^(.+?) (is|are) no longer (.+)$)"), "$1 $2 not $3"},
+      // The hand.
+      R{re(R"(^(?:the )?(?:robot|gripper|hand) (?:holds|is holding|has|carries|is carrying) nothing([.!]?)$)"),
+        "The gripper is empty$1"},
+      R{re(R"(^(.+?) (is|are) (?:held|carried|grasped|gripped) by the (?:robot|gripper|hand)([.!]?)$)"),
+        "The robot is holding $1$3"},
+      // Support in other words.
+      R{re(R"(^(.+?) (?:sits|rests|lies|stands|sit|rest|lie|stand|is sitting|is resting|is lying|is standing|are sitting|are resting|are lying|are standing) (on top of|on|in|inside|under|onto) (.+)$)"),
+        "$1 is $2 $3"},
+      R{re(R"(^(.+?) (?:supports|holds up|carries) ((?!nothing)[^ .!?]+(?: [^ .!?]+){0,2})([.!]?)$)"), "$2 is on $1$3"},
+      R{re(R"(^there is nothing (on|in|on top of) (.+)$)"), "Nothing is $1 $2"},
+      R{re(R"(^(.+?) (?:has|holds|contains) nothing(?: on (?:it|top))?([.!]?)$)"), "Nothing is on $1$2"},
+      R{re(R"(^(?:there is|there's) (.+?) (on|in|on top of) (.+)$)"), "$1 is $2 $3"},
+      // Questions in other words.
+      R{re(R"(^(?:can|could) you tell me where (.+?) is\??$)"), "Where is $1?"},
+      R{re(R"(^(?:do you know|tell me) where (.+?) is[.?]?$)"), "Where is $1?"},
+      R{re(R"(^what is (?!on\b|under\b|the robot\b|in\b)(.+?) (?:on|in|sitting on|lying on)\?$)"), "Where is $1?"},
+      R{re(R"(^what is under (.+?)\?$)"), "Where is $1?"},
+      R{re(R"(^is (?:the )?(?:gripper|hand|robot) (?:empty|free)\?$)"), "What is the robot holding?"},
+      R{re(R"(^is (.+?) clear\?$)"), "What is on $1?"},
+      // Commands in other words.
+      R{re(R"(^(?:take|bring|carry) (.+?) (?:over )?(?:to|onto) (.+)$)"), "Put $1 on $2"},
+      R{re(R"(^(?:put|set|place|lay) down (.+?) (on|onto|in|into) (.+)$)"), "Put $1 $2 $3"},
+      R{re(R"(^(?:put|set|place|lay) (.+?) down (on|onto|in|into) (.+)$)"), "Put $1 $2 $3"},
+      R{re(R"(^(?:grab|take|lift|grasp|get|seize|hold) (.+?)(?: up)?([.!]?)$)"), "Pick up $1$2"},
+      R{re(R"(^unstack (.+?) from (.+?)([.!]?)$)"), "Pick up $1$3"},
+      R{re(R"(^(?:take|lift|pick) (.+?) (?:off|from) (.+?)([.!]?)$)"), "Pick up $1$3"},
+      R{re(R"(^clear (.+?)([.!]?)$)"), "$1 is clear$2", R::kGoal},
+      R{re(R"(^(?:empty|free) the (?:gripper|hand)([.!]?)$)"), "The gripper is empty$1", R::kGoal},
+      // Several steps: "First A, then B", "A and then B", "Then B".
+      R{re(R"(^first,? (.+?),? (?:and )?then,? (.+)$)"), "$1 and $2", R::kSteps},
+      R{re(R"(^(.+?),? and then,? (.+)$)"), "$1 and $2", R::kSteps},
+      R{re(R"(^(?:then|next|after that|afterwards|finally),? (.+)$)"), "$1", R::kSteps},
+      // The verb left out after "and": "Stack A on B and B on C."
+      R{re(R"(^(put|stack|place|set|move|lay) (.+?) (on top of|onto|on|into|in) (.+?),? and (?!then\b)(?!put\b|stack\b|place\b|set\b|move\b|lay\b)(.+?) (on top of|onto|on|into|in) (.+)$)"),
+        "$1 $2 $3 $4 and $1 $5 $6 $7"},
+  };
+  return kRewrites;
+}
+
+// "Cube 3" as the name Cube3: a capitalised word and the number after it.
+std::string joined_numbers(std::string s) {
+  static const std::regex kSpaced(R"(\b([A-Z][A-Za-z]*) ([0-9]+)\b)");
+  return std::regex_replace(s, kSpaced, "$1$2");
+}
+
+}  // namespace
+
+Normalized normalize(std::string_view sentence) {
+  Normalized n;
+  std::string s = joined_numbers(without_manner(sentence, n.notes));
+  for (const Rewrite& r : rewrites()) {
+    if (!std::regex_match(s, r.pattern)) continue;
+    s = std::regex_replace(s, r.pattern, r.into, std::regex_constants::format_first_only);
+    if (r.says == Rewrite::kGoal) n.goal = true;
+    if (r.says == Rewrite::kCorrection) n.correction = true;
+    if (r.says == Rewrite::kSteps) {
+      n.notes.push_back("the steps become one goal; the plan reaches them together, in the order it finds best");
+    }
+    if (!s.empty() && r.into[0] != '$') s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+    // An article moved from the start into the sentence is written small.
+    for (const char* article : {" The ", " A ", " An "}) {
+      for (std::size_t at = s.find(article); at != std::string::npos; at = s.find(article, at + 1)) {
+        s[at + 1] = static_cast<char>(std::tolower(static_cast<unsigned char>(s[at + 1])));
+      }
+    }
+  }
+  bool restarted = false;  // the sentence's beginning was cut: its new first word starts it
+  auto cut = [&](std::string_view prefix) {
+    if (!starts_with_nocase(s, prefix)) return false;
+    s = trimmed(s.substr(prefix.size()));
+    restarted = true;
+    return true;
+  };
+  // A request put as a question is a command: "Could you put X on Y?".
+  for (std::string_view p : {"could you ", "can you ", "would you ", "will you ", "i want you to ",
+                             "i would like you to ", "i'd like you to "}) {
+    if (cut(p)) {
+      if (!s.empty() && s.back() == '?') s.back() = '.';
+      break;
+    }
+  }
+  for (std::string_view p : {"i'd like ", "i would like ", "i wish ", "i need "}) {
+    if (starts_with_nocase(s, p)) {
+      s = "I want " + trimmed(s.substr(p.size()));
+      break;
+    }
+  }
+  // "The goal is to have X on Y", "The goal is X on Y": a wish; "The goal is
+  // that X is on Y", "Make sure X is on Y": the goal stated.
+  for (std::string_view p : {"the goal is to have ", "the goal is to get ", "the goal is to put ", "the goal is that ",
+                             "the goal is: ", "the goal is ", "make sure that ", "make sure ", "ensure that "}) {
+    if (!cut(p)) continue;
+    std::string lowered = " " + s + " ";
+    for (char& c : lowered) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool stated = lowered.find(" is ") != std::string::npos || lowered.find(" are ") != std::string::npos;
+    if (p == std::string_view("the goal is to put ")) {
+      s = "Put " + s;
+    } else if (stated) {
+      n.goal = true;
+    } else {
+      s = "I want " + s;
+    }
+    break;
+  }
+  // "X should be on Y", "X must be on Y", "X needs to be on Y": the goal.
+  for (std::string_view modal : {" should be ", " must be ", " needs to be ", " need to be ", " has to be ",
+                                 " have to be "}) {
+    std::string lowered = s;
+    for (char& c : lowered) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::size_t at = lowered.find(modal); at != std::string::npos) {
+      const bool plural = modal == std::string_view(" need to be ") || modal == std::string_view(" have to be ");
+      s = s.substr(0, at) + (plural ? " are " : " is ") + s.substr(at + modal.size());
+      n.goal = true;
+      break;
+    }
+  }
+  if (restarted && !s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  n.text = s;
+  return n;
 }
 
 bool valid_utf8(std::string_view s) {

@@ -18,6 +18,19 @@ std::vector<std::string> list_as_pairs(std::string_view sentence);
 // pronouns, the robot's own nouns) capitalized; of the same length.
 std::string capitalize_names(std::string_view sentence);
 bool valid_utf8(std::string_view s);
+
+// A sentence in the forms the meaning rules read: words of manner and
+// politeness set aside ("Put Gear1 on Gear2 carefully, please."), polite and
+// modal commands as plain ones ("Could you put ...?", "I'd like X on Y",
+// "I want you to put ..."), wishes about the state as goals ("X should be on
+// Y", "The goal is to have X on Y", "Make sure X is on Y").
+struct Normalized {
+  std::string text;
+  bool goal = false;               // a declarative sentence that states the goal
+  bool correction = false;         // "No, ...", "Actually, ...": it replaces what it contradicts
+  std::vector<std::string> notes;  // what was set aside, for the operator
+};
+Normalized normalize(std::string_view sentence);
 // Why a sentence is refused before Link Grammar sees it (its tokenizer has
 // fixed-size buffers), or empty.
 std::string refusal(std::string_view s);
