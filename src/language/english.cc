@@ -78,9 +78,28 @@ std::string stray_word_error(const std::string& word, std::optional<Suggestion>&
 // nothing" that the hand is free.
 void read_empty_forms(Interpretation& in) {
   for (Fact& f : in.facts) {
+    // "X is in the gripper": the robot holds it.
+    if (f.predicate == "on" && is_robot(f.args[1])) f = Fact{"in-hand", {f.args[0]}};
     if (f.predicate == "on" && key(f.args[0]) == "nothing") f = Fact{"clear", {f.args[1]}};
     if (f.predicate == "in-hand" && key(f.args[0]) == "nothing") f = Fact{"hand-free", {}};
   }
+}
+
+// A noun phrase with a quantifier or a number ("all disks", "two cubes",
+// "every gear") is not one object's name.
+bool quantified(const std::string& name, const std::vector<std::string>& words) {
+  static const std::vector<std::string> kQuantifiers = {"all", "every", "each", "any", "some", "both", "several",
+                                                        "many", "few", "two", "three", "four", "five", "most"};
+  const std::string head = key(name.substr(name.rfind('-') == std::string::npos ? 0 : name.rfind('-') + 1));
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if (key(words[i]) != head) continue;
+    for (std::size_t j = i; j-- > 0 && i - j <= 3;) {
+      const std::string w = lower(words[j]);
+      if (std::find(kQuantifiers.begin(), kQuantifiers.end(), w) != kQuantifiers.end()) return true;
+      if (one_of(w, {"the", "a", "an", "on", "in", "is", "are", "put", "move", "place", "stack"})) break;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -124,6 +143,9 @@ std::string Interpreter::object_error(const std::string& name, const std::vector
     }
   }
   if (known(name)) return "";
+  if (quantified(name, words)) {
+    return "\"" + name + "\" is several objects or none in particular: name each one (Cube1, Cube2 ...)";
+  }
   std::string stray;
   if (!written_as_name(name, words, stray)) {
     if (!stray.empty()) {
@@ -319,10 +341,18 @@ Interpretation Interpreter::interpret_once(std::string_view sentence, bool as_go
     result.suggestion = why.suggestion;
     return result;
   }
-  // No reading: a word the vocabulary knows as one it cannot use says why.
+  // No reading: a relation the planner does not model says why, or a
+  // misspelt relation word where one belongs (after "is").
   for (const std::string& w : words) {
+    if (is_unmodelled_relation(key(w))) {
+      result.error = quoted(w) + " is not a relation I plan with; I know on, in, on top of and under";
+      return result;
+    }
+  }
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if (!one_of(lower(words[i - 1]), {"is", "are", "was", "were"})) continue;
     std::optional<Suggestion> suggestion;
-    if (std::string bad = stray_word_error(w, suggestion); !bad.empty()) {
+    if (std::string bad = stray_word_error(words[i], suggestion); !bad.empty()) {
       result.error = bad;
       result.suggestion = suggestion;
       return result;

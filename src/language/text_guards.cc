@@ -174,6 +174,9 @@ const std::vector<Rewrite>& rewrites() {
       // The hand.
       R{re(R"(^(?:the )?(?:robot|gripper|hand) (?:holds|is holding|has|carries|is carrying) nothing([.!]?)$)"),
         "The gripper is empty$1"},
+      R{re(R"(^(?:the )?(?:robot|gripper|hand) (?:is not|isn't|does not|doesn't) (?:holding|hold|have|carrying|carry) anything([.!]?)$)"),
+        "The gripper is empty$1"},
+      R{re(R"(^nothing is (?:in|held by) the (?:robot|gripper|hand)([.!]?)$)"), "The gripper is empty$1"},
       R{re(R"(^(.+?) (is|are) (?:held|carried|grasped|gripped) by the (?:robot|gripper|hand)([.!]?)$)"),
         "The robot is holding $1$3"},
       // Support in other words.
@@ -189,14 +192,15 @@ const std::vector<Rewrite>& rewrites() {
       R{re(R"(^what is (?!on\b|under\b|the robot\b|in\b)(.+?) (?:on|in|sitting on|lying on)\?$)"), "Where is $1?"},
       R{re(R"(^what is under (.+?)\?$)"), "Where is $1?"},
       R{re(R"(^is (?:the )?(?:gripper|hand|robot) (?:empty|free)\?$)"), "What is the robot holding?"},
+      R{re(R"(^is there (?:anything|something) (on|in|on top of) (.+?)\?$)"), "What is $1 $2?"},
       R{re(R"(^is (.+?) clear\?$)"), "What is on $1?"},
       // Commands in other words.
       R{re(R"(^(?:take|bring|carry) (.+?) (?:over )?(?:to|onto) (.+)$)"), "Put $1 on $2"},
       R{re(R"(^(?:put|set|place|lay) down (.+?) (on|onto|in|into) (.+)$)"), "Put $1 $2 $3"},
       R{re(R"(^(?:put|set|place|lay) (.+?) down (on|onto|in|into) (.+)$)"), "Put $1 $2 $3"},
-      R{re(R"(^(?:grab|take|lift|grasp|get|seize|hold) (.+?)(?: up)?([.!]?)$)"), "Pick up $1$2"},
       R{re(R"(^unstack (.+?) from (.+?)([.!]?)$)"), "Pick up $1$3"},
-      R{re(R"(^(?:take|lift|pick) (.+?) (?:off|from) (.+?)([.!]?)$)"), "Pick up $1$3"},
+      R{re(R"(^(?:take|lift|pick|grab|get) (.+?) (?:off|from|out of) (.+?)([.!]?)$)"), "Pick up $1$3"},
+      R{re(R"(^(?:grab|take|lift|grasp|get|seize|hold) (.+?)(?: up)?([.!]?)$)"), "Pick up $1$2"},
       R{re(R"(^clear (.+?)([.!]?)$)"), "$1 is clear$2", R::kGoal},
       R{re(R"(^(?:empty|free) the (?:gripper|hand)([.!]?)$)"), "The gripper is empty$1", R::kGoal},
       // Several steps: "First A, then B", "A and then B", "Then B".
@@ -245,6 +249,22 @@ Normalized normalize(std::string_view sentence) {
     return true;
   };
   // A request put as a question is a command: "Could you put X on Y?".
+  // "Would you mind putting X on Y?": the verb's plain form.
+  for (std::string_view p : {"would you mind ", "do you mind "}) {
+    if (!starts_with_nocase(s, p)) continue;
+    static const std::vector<std::pair<std::string_view, std::string_view>> kGerunds = {
+        {"putting ", "put "}, {"placing ", "place "}, {"stacking ", "stack "}, {"moving ", "move "},
+        {"picking ", "pick "}, {"taking ", "take "}, {"setting ", "set "}};
+    std::string rest = trimmed(s.substr(p.size()));
+    for (const auto& [ing, plain] : kGerunds) {
+      if (starts_with_nocase(rest, ing)) {
+        s = std::string(plain) + rest.substr(ing.size());
+        if (!s.empty() && s.back() == '?') s.back() = '.';
+        restarted = true;
+        break;
+      }
+    }
+  }
   for (std::string_view p : {"could you ", "can you ", "would you ", "will you ", "i want you to ",
                              "i would like you to ", "i'd like you to "}) {
     if (cut(p)) {

@@ -157,7 +157,12 @@ std::string misspelling_of(const std::string& name, const std::vector<std::strin
 
 std::string relation_misspelling_of(std::string_view word) {
   const std::string w = lower(std::string(word));
-  if (w.size() < 2) return {};
+  // Words of their own that are one letter from a relation word.
+  static const std::vector<std::string> kWords = {"to", "too", "two", "one", "no", "not", "an", "at", "it", "its",
+                                                   "bin", "box", "tin", "ten", "top", "tip", "ton", "own", "now",
+                                                   "our", "out", "up", "upon", "onto", "into", "off", "of", "or",
+                                                   "and", "under", "clean", "place", "plate", "puts", "stick"};
+  if (w.size() < 2 || std::find(kWords.begin(), kWords.end(), w) != kWords.end()) return {};
   for (const std::string& r : relation_words()) {
     if (r != w && edit_distance(w, r) == 1 && (r.size() > 2 || w.size() == 3)) return r;
   }
