@@ -82,6 +82,8 @@ TEST(AtomSpace, IncomingSetsAndTypeIndex) {
   EXPECT_EQ(as.of_type(kNode, true), (std::vector<Handle>{a, b, on}));
   EXPECT_EQ(as.find_link(kListLink, {a, b}), l);
   EXPECT_FALSE(as.find_link(kListLink, {b, a}).valid());
+  // A member that is no atom (a name never added): no such link, no crash.
+  EXPECT_FALSE(as.find_link(kListLink, {a, as.find_node(kConceptNode, "absent")}).valid());
 }
 
 TEST(AtomSpace, RemovalRefusedWhileIncomingUnlessRecursive) {

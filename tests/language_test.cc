@@ -172,9 +172,25 @@ TEST(Dialogue, QuestionsAreAnsweredFromTheKnowledgeBase) {
   EXPECT_EQ(s.say("What is on Shaft2?"), "Gear7 is on Shaft2.");
   EXPECT_EQ(s.say("What is on Gear7?"), "Nothing is on Gear7.");
   EXPECT_EQ(s.say("Is Gear7 on Nut5?"), "No: Gear7 is on Shaft2.");
-  EXPECT_EQ(s.say("Which objects are in the blue crate?"), "Nut5 and Shaft2 are on BlueCrate.");
+  // Fixed objects are said as a person says them, with the preposition of
+  // their kind: in a crate, on the workbench.
+  EXPECT_EQ(s.say("Which objects are in the blue crate?"), "Nut5 and Shaft2 are in the blue crate.");
+  EXPECT_EQ(s.say("Where is Nut5?"), "Nut5 is in the blue crate.");
+  EXPECT_EQ(s.say("Is Nut5 on the workbench?"), "No: Nut5 is in the blue crate.");
+  EXPECT_EQ(s.say("What is on the workbench?"), "Nothing is on the workbench.");
   EXPECT_EQ(s.say("What is the robot holding?"), "The robot is holding nothing.");
   EXPECT_EQ(s.say("Where is Bolt9?"), "I do not know where Bolt9 is.");
+  s.say("The red gear is an object. The red gear is on the workbench.");
+  EXPECT_EQ(s.say("Where is the red gear?"), "The red gear is on the workbench.");
+}
+
+TEST(Dialogue, SpokenNames) {
+  EXPECT_EQ(spoken_name("RedBin", true), "the red bin");
+  EXPECT_EQ(spoken_name("workbench", true), "the workbench");
+  EXPECT_EQ(spoken_name("red-gear", false), "the red gear");
+  EXPECT_EQ(spoken_name("SnapRing1", false), "SnapRing1");
+  EXPECT_EQ(spoken_name("Tray4", true), "Tray4");
+  EXPECT_EQ(spoken_name("BoltA", false), "BoltA");
 }
 
 TEST(Dialogue, GoalsAccumulateAndSaveAsAtomese) {

@@ -44,7 +44,7 @@ def main():
     img = rospy.wait_for_message("belief/side_view", Image, timeout=10)
     check("the side view is an rgb8 image", img.encoding == "rgb8" and img.width > 100 and len(img.data) == img.height * img.step, (img.encoding, img.width, img.height))
     r = ask("Where is SnapRing2?")
-    check("ask where SnapRing2 is", r.understood and "RedBin" in r.answer, r.answer + r.error)
+    check("ask where SnapRing2 is", r.understood and "in the red bin" in r.answer, r.answer + r.error)
     r = plan(goal, "", 0)
     check("plan the paper's goal", r.solved and r.status == "solved" and len(r.steps) == 10, (r.status, r.reasons, len(r.steps)))
     check("plan: typed steps", r.steps and r.steps[0].action == "unstack" and list(r.steps[0].args) == ["SnapRing1", "SnapRing2"] and r.steps[0].atomese.startswith("(unstack"), r.steps[:1])

@@ -91,7 +91,7 @@ def main():
     st, b = call("GET", "/api/nothing")
     check("an unknown path is a 404 with a message", st == 404 and "no such request" in b.get("error", ""), (st, b))
     st, b = call("POST", "/api/ask", {"question": "Where is SnapRing2?"})
-    check("ask where SnapRing2 is", st == 200 and "RedBin" in b["answer"], b)
+    check("ask where SnapRing2 is", st == 200 and "in the red bin" in b["answer"], b)
     st, b = call("POST", "/api/goal", {"goal": goal})
     check("set the goal", st == 200 and len(b["goal"]) == 5, b)
     st, b = call("POST", "/api/plan", {})

@@ -40,6 +40,10 @@ Handle AtomView::find_node(Type type, std::string_view name) const {
 }
 
 Handle AtomView::find_link(Type type, std::vector<Handle> outgoing) const {
+  // A member that is no atom: no such link (and nothing to hash).
+  for (Handle h : outgoing) {
+    if (!h || h.id >= table_->size()) return Handle();
+  }
   canonicalize(type, outgoing);
   Handle h = table_->find_link(type, outgoing);
   return h && contains(h) ? h : Handle();

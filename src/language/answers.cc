@@ -12,6 +12,8 @@
 #include "query/matcher.h"
 #include "query/pattern.h"
 
+#include "language/words.h"
+
 namespace atomplan::language {
 
 namespace types = atomspace::types;
@@ -46,7 +48,36 @@ std::string list(const std::vector<std::string>& names) {
   return s;
 }
 
+// Nouns of containers: what is on them is in them.
+bool container(const std::string& spoken_name) {
+  const std::size_t at = spoken_name.rfind(' ');
+  const std::string last = spoken_name.substr(at == std::string::npos ? 0 : at + 1);
+  return one_of(last, {"bin", "box", "crate", "basket", "drawer", "bag", "container", "bowl", "cup", "tray"});
+}
+
 }  // namespace
+
+std::string spoken_name(const std::string& name, bool fixed) {
+  const bool identifier = std::any_of(name.begin(), name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  const bool lower_word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) || c == '-';
+  });
+  if (identifier || (!fixed && !lower_word)) return name;
+  // RedBin -> "the red bin", red-gear -> "the red gear", workbench -> "the workbench".
+  std::string words;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if (c == '-' || c == '_') {
+      words += ' ';
+    } else if (std::isupper(static_cast<unsigned char>(c))) {
+      if (i > 0 && words.back() != ' ') words += ' ';
+      words += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else {
+      words += c;
+    }
+  }
+  return "the " + words;
+}
 
 std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
   // The question's pattern lives in a frame over the knowledge base, which
@@ -55,37 +86,59 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
   AtomSpace& s = *f;
   Handle x = s.add_node(types::kVariableNode, "$x");
   auto on = [&](Handle a, Handle b) { return evaluation(s, "on", {a, b}); };
+  // Names as a person says them, with the preposition their place takes.
+  auto say = [&](const std::string& n) {
+    const Handle node = kb->find_node(types::kConceptNode, n);
+    const Handle kind = kb->find_node(types::kConceptNode, "fixed-object");
+    const bool fixed = node.valid() && kind.valid() && kb->find_link(types::kInheritanceLink, {node, kind}).valid();
+    return spoken_name(n, fixed);
+  };
+  auto capital = [](std::string s) {
+    if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+    return s;
+  };
+  auto place = [&](const std::string& n) {
+    const std::string w = say(n);
+    return (container(w) ? "in " : "on ") + w;
+  };
+  auto said = [&](const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const std::string& n : names) out.push_back(say(n));
+    return list(out);
+  };
   switch (q.type) {
     case Question::Type::kWhere: {
       auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
-      if (!below.empty()) return q.args[0] + " is on " + list(below) + ".";
+      if (below.size() == 1) return capital(say(q.args[0])) + " is " + place(below[0]) + ".";
+      if (!below.empty()) return capital(say(q.args[0])) + " is on " + said(below) + ".";
       if (ask(f, evaluation(s, "in-hand", {concept_node(s, q.args[0])}), x).size() == 1) {
-        return "The robot is holding " + q.args[0] + ".";
+        return "The robot is holding " + say(q.args[0]) + ".";
       }
-      return "I do not know where " + q.args[0] + " is.";
+      return "I do not know where " + say(q.args[0]) + " is.";
     }
     case Question::Type::kWhatOn: {
       auto above = ask(f, on(x, concept_node(s, q.args[0])), x);
-      if (above.empty()) return "Nothing is on " + q.args[0] + ".";
-      return list(above) + (above.size() == 1 ? " is on " : " are on ") + q.args[0] + ".";
+      if (above.empty()) return "Nothing is " + place(q.args[0]) + ".";
+      return capital(said(above)) + (above.size() == 1 ? " is " : " are ") + place(q.args[0]) + ".";
     }
     case Question::Type::kIsOn: {
       auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
       if (std::find(below.begin(), below.end(), q.args[1]) != below.end()) return "Yes.";
-      if (!below.empty()) return "No: " + q.args[0] + " is on " + list(below) + ".";
+      if (below.size() == 1) return "No: " + say(q.args[0]) + " is " + place(below[0]) + ".";
+      if (!below.empty()) return "No: " + say(q.args[0]) + " is on " + said(below) + ".";
       return "No.";
     }
     case Question::Type::kHolding: {
       auto held = ask(f, evaluation(s, "in-hand", {x}), x);
       if (held.empty()) return "The robot is holding nothing.";
-      return "The robot is holding " + list(held) + ".";
+      return "The robot is holding " + said(held) + ".";
     }
     case Question::Type::kWhichOn: {
       Handle body = s.add_link(types::kAndLink, {s.add_link(types::kInheritanceLink, {x, concept_node(s, q.args[0])}),
                                                  on(x, concept_node(s, q.args[1]))});
       auto which = ask(f, body, x);
-      if (which.empty()) return "No " + q.args[0] + " is on " + q.args[1] + ".";
-      return list(which) + (which.size() == 1 ? " is on " : " are on ") + q.args[1] + ".";
+      if (which.empty()) return "No " + q.args[0] + " is " + place(q.args[1]) + ".";
+      return capital(said(which)) + (which.size() == 1 ? " is " : " are ") + place(q.args[1]) + ".";
     }
   }
   return "";
