@@ -57,6 +57,7 @@ atomplan_msgs::Step to_msg(const StepData& s) {
   m.action = s.action;
   m.args = s.args;
   m.atomese = s.atomese;
+  m.english = s.english;
   return m;
 }
 
@@ -252,13 +253,7 @@ class RosNode {
     PlanData d = core_.plan(req.goal, req.search, req.time_limit);
     res.solved = d.solved;
     res.status = d.status;
-    for (const StepData& s : d.steps) {
-      atomplan_msgs::Step m;
-      m.action = s.action;
-      m.args = s.args;
-      m.atomese = s.atomese;
-      res.steps.push_back(m);
-    }
+    for (const StepData& s : d.steps) res.steps.push_back(to_msg(s));
     res.reason_kinds = d.reason_kinds;
     res.reasons = d.reasons;
     res.from_memory = d.from_memory;

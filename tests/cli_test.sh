@@ -220,6 +220,7 @@ contains shell-script "$tmp/out" "Noted: on(Gear7, Shaft2)."
 contains shell-script "$tmp/out" "That contradicts what I know: Gear7 is already on Shaft2"
 contains shell-script "$tmp/out" "Gear7 is on Shaft2."
 contains shell-script "$tmp/out" '(stack (ConceptNode "Shaft2") (ConceptNode "Gear7"))'
+contains shell-script "$tmp/out" '3. Take Shaft2 out of the blue crate.   (pickup (ConceptNode "Shaft2") (ConceptNode "BlueCrate"))'
 contains shell-script "$tmp/out" "No goal yet."
 contains shell-script "$tmp/saved.scm" '(ConceptNode "Gear7")'
 if grep -q "Noted: clear" "$tmp/out"; then echo "FAIL shell went on after quit"; fails=$((fails+1)); else passes=$((passes+1)); fi

@@ -48,6 +48,7 @@ def main():
     r = plan(goal, "", 0)
     check("plan the paper's goal", r.solved and r.status == "solved" and len(r.steps) == 10, (r.status, r.reasons, len(r.steps)))
     check("plan: typed steps", r.steps and r.steps[0].action == "unstack" and list(r.steps[0].args) == ["SnapRing1", "SnapRing2"] and r.steps[0].atomese.startswith("(unstack"), r.steps[:1])
+    check("plan: steps in English", r.steps and r.steps[0].english == "Take SnapRing1 off SnapRing2.", r.steps[:1])
     # The goal told as commands ("Put SnapRing1 on the workbench.").
     commands = " ".join("Put " + s.strip().replace(" is on ", " on ") + "." for s in goal.split(".") if s.strip())
     r = tell(commands)

@@ -96,6 +96,8 @@ def main():
     check("set the goal", st == 200 and len(b["goal"]) == 5, b)
     st, b = call("POST", "/api/plan", {})
     check("plan the paper's task", st == 200 and b["solved"] and len(b["steps"]) == 10, b)
+    check("plan: each step in English", st == 200 and b["steps"][0]["english"] == "Take SnapRing1 off SnapRing2."
+          and any(s["english"] == "Take SnapRing2 out of the red bin." for s in b["steps"]), b)
     st, b = call("POST", "/api/plan", {"goal": "Put Gear9 on the workbench."})
     check("an impossible goal is a 422 with its reason", st == 422 and "unknown-object" in b["reason_kinds"], (st, b))
     st, b = call("POST", "/api/plan", {"search": "nonsense(("})

@@ -54,7 +54,7 @@ function setRunning(r) {
   $("plan").disabled = r;
 }
 function showSteps(steps) {
-  $("steps").replaceChildren(...steps.map((s) => { const li = document.createElement("li"); li.textContent = s.action + " " + s.args.join(" "); li.dataset.step = s.action + " " + s.args.join(" "); return li; }));
+  $("steps").replaceChildren(...steps.map((s) => { const li = document.createElement("li"); li.textContent = s.english ? s.english + "  (" + s.action + " " + s.args.join(" ") + ")" : s.action + " " + s.args.join(" "); li.dataset.step = s.action + " " + s.args.join(" "); return li; }));
 }
 
 $("say").addEventListener("submit", async (ev) => {

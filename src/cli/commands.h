@@ -85,6 +85,7 @@ struct PlanOptions {
   KbOptions kb;                      // plans are remembered and recalled (persist/lessons.h)
   persist::Store* store = nullptr;   // an open store to use instead of opening kb.url
   bool memory_note = false;          // say on stdout, even when quiet, that the plan came from memory
+  bool english = false;              // each step numbered and in English beside its Atomese (the shell)
 };
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o);
 struct Components;

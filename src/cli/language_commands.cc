@@ -322,6 +322,7 @@ class Shell {
     PlanOptions po;
     po.quiet = true;
     po.memory_note = true;  // with a knowledge base, say whether the plan came from memory
+    po.english = true;
     po.domain = o_.domain;
     po.kb = o_.kb;
     po.store = store_;

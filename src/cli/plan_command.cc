@@ -13,6 +13,7 @@
 #include "atomese/writer.h"
 #include "atomplan/planner.h"
 #include "cli/commands.h"
+#include "facts/fact.h"
 #include "pddl/pddl.h"
 #include "planner/task/task.h"
 #include "planner/task/validate.h"
@@ -249,7 +250,22 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   for (const planner::Transition& t : r.plan) text += step_line(task, t, pddl_style) + "\n";
   // With action costs, the plan's cost closes it, as Fast Downward writes it.
   if (task.has_costs) text += "; cost = " + planner::cost_text(task.cost(r.plan)) + " (general cost)\n";
-  std::cout << (o.json ? plan_json(task, r, memory).dump() + "\n" : text);
+  if (o.json) {
+    std::cout << plan_json(task, r, memory).dump() << "\n";
+  } else if (o.english) {
+    // Numbered, in English, each beside its Atomese (the plan file keeps the Atomese alone).
+    const auto fixed = facts::fixed_objects_in(*task.kb);
+    for (std::size_t i = 0; i < r.plan.size(); ++i) {
+      const planner::Action& a = task.actions[static_cast<std::size_t>(r.plan[i].action)];
+      std::vector<std::string> args;
+      for (atomspace::Handle h : task.step_args(a, r.plan[i].values)) args.emplace_back(task.kb->name(h));
+      std::cout << i + 1 << ". " << facts::step_sentence(a.name, args, fixed) << "   "
+                << step_line(task, r.plan[i], pddl_style) << "\n";
+    }
+    if (task.has_costs) std::cout << "; cost = " << planner::cost_text(task.cost(r.plan)) << " (general cost)\n";
+  } else {
+    std::cout << text;
+  }
   if (!o.plan_file.empty()) {
     std::ofstream out(o.plan_file);
     out << text;

@@ -53,7 +53,9 @@ json facts_json(const std::vector<service::FactData>& facts) {
   return j;
 }
 
-json step_json(const service::StepData& s) { return {{"action", s.action}, {"args", s.args}, {"atomese", s.atomese}}; }
+json step_json(const service::StepData& s) {
+  return {{"action", s.action}, {"args", s.args}, {"atomese", s.atomese}, {"english", s.english}};
+}
 
 // Events for the page (Server-Sent Events): each has an id; a client that
 // reconnects gets what it missed (the last 1,000).

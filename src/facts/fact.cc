@@ -1,5 +1,8 @@
 #include "facts/fact.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include "atomese/reader.h"
 #include "atomese/writer.h"
 #include "atomspace/types.h"
@@ -16,6 +19,63 @@ Handle evaluation(AtomSpace& kb, const std::string& predicate, std::vector<Handl
   Handle p = kb.add_node(types::kPredicateNode, predicate);
   Handle arg = args.size() == 1 ? args[0] : kb.add_link(types::kListLink, std::move(args));
   return kb.add_link(types::kEvaluationLink, {p, arg});
+}
+
+std::string spoken_name(const std::string& name, bool fixed) {
+  const bool identifier =
+      std::any_of(name.begin(), name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  const bool lower_word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) || c == '-';
+  });
+  if (identifier || (!fixed && !lower_word)) return name;
+  // RedBin -> "the red bin", red-gear -> "the red gear", workbench -> "the workbench".
+  std::string words;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if (c == '-' || c == '_') {
+      words += ' ';
+    } else if (std::isupper(static_cast<unsigned char>(c))) {
+      if (i > 0 && words.back() != ' ') words += ' ';
+      words += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    } else {
+      words += c;
+    }
+  }
+  return "the " + words;
+}
+
+std::string preposition_of(const std::string& spoken) {
+  const std::size_t at = spoken.rfind(' ');
+  const std::string last = spoken.substr(at == std::string::npos ? 0 : at + 1);
+  for (const char* c : {"bin", "box", "crate", "basket", "drawer", "bag", "container", "bowl", "cup", "tray"}) {
+    if (last == c) return "in";
+  }
+  return "on";
+}
+
+std::string step_sentence(const std::string& action, const std::vector<std::string>& args,
+                          const std::function<bool(const std::string&)>& fixed) {
+  auto say = [&](std::size_t i) { return spoken_name(args[i], fixed(args[i])); };
+  if (args.size() == 2 && (action == "unstack" || action == "pickup")) {
+    const std::string from = say(1);
+    return "Take " + say(0) + (action == "unstack" ? " off " : preposition_of(from) == "in" ? " out of " : " off ") +
+           from + ".";
+  }
+  if (args.size() == 2 && (action == "place" || action == "stack")) {
+    const std::string to = say(1);
+    return std::string(action == "stack" ? "Stack " : "Put ") + say(0) + " " + preposition_of(to) + " " + to + ".";
+  }
+  std::string s = action + "(";
+  for (std::size_t i = 0; i < args.size(); ++i) s += (i ? ", " : "") + args[i];
+  return s + ")";
+}
+
+std::function<bool(const std::string&)> fixed_objects_in(const AtomSpace& kb) {
+  return [&kb](const std::string& name) {
+    const Handle x = kb.find_node(types::kConceptNode, name);
+    const Handle kind = kb.find_node(types::kConceptNode, "fixed-object");
+    return x.valid() && kind.valid() && kb.find_link(types::kInheritanceLink, {x, kind}).valid();
+  };
 }
 
 std::string Fact::to_string() const {

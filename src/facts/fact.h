@@ -5,6 +5,7 @@
 // needs the others for it.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,6 +62,24 @@ struct FactFile {
 Result<FactFile> read_fact_file(const std::string& path);
 // The same from text; `name` is used in error messages.
 Result<FactFile> read_fact_text(std::string_view text, const std::string& name);
+
+// A name as a person says it: "the red bin" for RedBin when it is a fixed
+// object, "the red gear" for red-gear, "the workbench"; identifiers with
+// digits (SnapRing1) and other proper names as written.
+std::string spoken_name(const std::string& name, bool fixed);
+// The preposition of a place by its spoken name: "in" a bin, box, crate,
+// basket, tray ...; "on" anything else.
+std::string preposition_of(const std::string& spoken);
+// A plan step in English ("Take SnapRing1 off SnapRing2.", "Put BearingSleeve1
+// in the green bin."), for the manipulation actions (pickup, place, stack,
+// unstack); another action as "name(args)". `fixed` says which names are fixed
+// objects.
+std::string step_sentence(const std::string& action, const std::vector<std::string>& args,
+                          const std::function<bool(const std::string&)>& fixed);
+
+// Which names `kb` says are fixed objects, (Inheritance (Concept X) (Concept
+// "fixed-object")), for step_sentence. `kb` must outlive the function.
+std::function<bool(const std::string&)> fixed_objects_in(const atomspace::AtomSpace& kb);
 
 // A planning task: the Atomese `domain` file's actions, `facts` as the
 // initial state and `goal` as (DefineLink (DefinedPredicate "goal") (And ...)).

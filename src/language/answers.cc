@@ -48,36 +48,7 @@ std::string list(const std::vector<std::string>& names) {
   return s;
 }
 
-// Nouns of containers: what is on them is in them.
-bool container(const std::string& spoken_name) {
-  const std::size_t at = spoken_name.rfind(' ');
-  const std::string last = spoken_name.substr(at == std::string::npos ? 0 : at + 1);
-  return one_of(last, {"bin", "box", "crate", "basket", "drawer", "bag", "container", "bowl", "cup", "tray"});
-}
-
 }  // namespace
-
-std::string spoken_name(const std::string& name, bool fixed) {
-  const bool identifier = std::any_of(name.begin(), name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
-  const bool lower_word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::islower(static_cast<unsigned char>(c)) || c == '-';
-  });
-  if (identifier || (!fixed && !lower_word)) return name;
-  // RedBin -> "the red bin", red-gear -> "the red gear", workbench -> "the workbench".
-  std::string words;
-  for (std::size_t i = 0; i < name.size(); ++i) {
-    const char c = name[i];
-    if (c == '-' || c == '_') {
-      words += ' ';
-    } else if (std::isupper(static_cast<unsigned char>(c))) {
-      if (i > 0 && words.back() != ' ') words += ' ';
-      words += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    } else {
-      words += c;
-    }
-  }
-  return "the " + words;
-}
 
 std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
   // The question's pattern lives in a frame over the knowledge base, which
@@ -99,7 +70,7 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
   };
   auto place = [&](const std::string& n) {
     const std::string w = say(n);
-    return (container(w) ? "in " : "on ") + w;
+    return facts::preposition_of(w) + " " + w;
   };
   auto said = [&](const std::vector<std::string>& names) {
     std::vector<std::string> out;

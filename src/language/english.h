@@ -47,6 +47,7 @@ using facts::atom_fact;
 using facts::fact_atom;
 using facts::fact_task;
 using facts::read_fact_file;
+using facts::spoken_name;
 
 enum class SentenceKind { kFact, kGoal, kQuestion, kRetraction, kUnknown };
 std::string to_string(SentenceKind k);
@@ -131,10 +132,6 @@ class Interpreter {
 // Answers a question from the knowledge base with the pattern matcher, in
 // English ("SnapRing1 is on SnapRing2.", "Nothing is on BearingSleeve1.").
 std::string answer(const Question& q, const std::shared_ptr<atomspace::AtomSpace>& kb);
-// A name as a person says it: "the red bin" for RedBin when it is a fixed
-// object, "the red gear" for red-gear, "the workbench"; identifiers with digits
-// (SnapRing1) as written.
-std::string spoken_name(const std::string& name, bool fixed);
 // The question's pattern in Atomese, for display: a GetLink.
 std::string question_atomese(const Question& q);
 

@@ -253,12 +253,14 @@ PlanData CoreImpl::plan(const std::string& goal_text, const std::string& search,
     res.reasons.push_back(why.message);
   }
   const planner::Task& tk = *task.value();
+  const auto fixed = facts::fixed_objects_in(*tk.kb);
   for (const planner::Transition& t : r.plan) {
     const planner::Action& a = tk.actions[static_cast<std::size_t>(t.action)];
     StepData step;
     step.action = a.name;
     for (atomspace::Handle h : tk.step_args(a, t.values)) step.args.emplace_back(tk.kb->name(h));
     step.atomese = tk.step_text(a, t.values);
+    step.english = facts::step_sentence(step.action, step.args, fixed);
     res.steps.push_back(std::move(step));
   }
   return done();

@@ -20,6 +20,7 @@ struct StepData {
   std::string action;
   std::vector<std::string> args;
   std::string atomese;
+  std::string english;  // "Take SnapRing1 off SnapRing2." (facts::step_sentence)
 };
 struct TellData {
   bool understood = false;
