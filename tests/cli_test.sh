@@ -242,6 +242,15 @@ contains shell-conversation "$tmp/out" "No goal yet."
 contains shell-conversation "$tmp/out" "Undone: the goal on(SnapRing2, SnapRing1); hand-free()."
 contains shell-conversation "$tmp/out" "(SnapRimg1 is a new object) Noted: is-a(SnapRimg1, object)."
 lacks shell-conversation "$tmp/out" '(ConceptNode "SnapRnig1")'
+# Why and why not: the plan's causal links, and what blocked a refusal.
+{ cat "$ex/facts.txt"; echo "Why?"; echo "goal $(tr '\n' ' ' <"$ex/goal.txt")"; echo plan
+  echo "Why did you unstack SnapRing1?"; echo "Why take RecirculatingBallSleeve out of the green bin?"
+  echo "SnapRing1 is on SnapRing1."; echo "Why not?"; } >"$tmp/why.txt"
+check shell-why 0 "$bin" shell "$dom" <"$tmp/why.txt"
+contains shell-why "$tmp/out" "I have no plan to explain yet"
+contains shell-why "$tmp/out" "Step 1, Take SnapRing1 off SnapRing2. To clear SnapRing2, which must go on BearingSleeve2."
+contains shell-why "$tmp/out" "Step 5, Take RecirculatingBallSleeve out of the green bin. To put RecirculatingBallSleeve on BearingSleeve1, as the goal says."
+contains shell-why "$tmp/out" "Because SnapRing1 cannot be on itself."
 # Changing the goal, a new goal, clearing it, reset and undo in the shell.
 printf '%s\n' "SnapRing1 and SnapRing2 are objects." "The workbench is a fixed-object." \
   "SnapRing1 is on the workbench." "SnapRing2 is on the workbench." "Put SnapRing1 on SnapRing2." \

@@ -7,6 +7,7 @@
 #include <cctype>
 
 #include "language/dialogue.h"
+#include "language/explain.h"
 #include "language/english.h"
 #include "language/link_parser.h"
 
@@ -221,6 +222,58 @@ TEST(Facts, AtomsRoundTrip) {
     ASSERT_TRUE(back);
     EXPECT_EQ(*back, f);
   }
+}
+
+}  // namespace
+}  // namespace atomplan::language
+
+namespace atomplan::language {
+namespace {
+
+// Why a step: the goal it serves, or the later step that needs what it makes
+// true, on the paper's plan and on two other tasks.
+TEST(Explain, StepsByTheirCausalLinks) {
+  const std::vector<Fact> goal = {{"on", {"SnapRing1", "workbench"}},       {"on", {"BearingSleeve1", "SnapRing1"}},
+                                  {"on", {"RecirculatingBallSleeve", "BearingSleeve1"}},
+                                  {"on", {"BearingSleeve2", "RecirculatingBallSleeve"}},
+                                  {"on", {"SnapRing2", "BearingSleeve2"}}};
+  const std::vector<PlanStep> paper = {{"unstack", {"SnapRing1", "SnapRing2"}},
+                                       {"place", {"SnapRing1", "workbench"}},
+                                       {"unstack", {"BearingSleeve1", "BearingSleeve2"}},
+                                       {"stack", {"BearingSleeve1", "SnapRing1"}},
+                                       {"pickup", {"RecirculatingBallSleeve", "GreenBin"}},
+                                       {"stack", {"RecirculatingBallSleeve", "BearingSleeve1"}},
+                                       {"pickup", {"BearingSleeve2", "BlueBin"}},
+                                       {"stack", {"BearingSleeve2", "RecirculatingBallSleeve"}},
+                                       {"pickup", {"SnapRing2", "RedBin"}},
+                                       {"stack", {"SnapRing2", "BearingSleeve2"}}};
+  auto fixed = [](const std::string& n) { return n == "workbench" || n.find("Bin") != std::string::npos; };
+  EXPECT_EQ(why_step(paper, 0, goal, fixed), "To clear SnapRing2, which must go on BearingSleeve2.");
+  EXPECT_EQ(why_step(paper, 1, goal, fixed), "To have SnapRing1 on the workbench, as the goal says.");
+  EXPECT_EQ(why_step(paper, 4, goal, fixed), "To put RecirculatingBallSleeve on BearingSleeve1, as the goal says.");
+  EXPECT_EQ(asked_step(paper, "Why did you unstack SnapRing1?"), 0u);
+  EXPECT_EQ(asked_step(paper, "Why take SnapRing2 out of the red bin?"), 8u);
+  EXPECT_EQ(asked_step(paper, "Why?"), 0u);
+  EXPECT_EQ(asked_step(paper, "Why did you unstack Gear9?"), paper.size());
+
+  // Two cubes swapped: the top one is set aside so that the other can be taken.
+  const std::vector<PlanStep> swap = {{"unstack", {"Cube1", "Cube2"}}, {"place", {"Cube1", "table"}},
+                                      {"pickup", {"Cube2", "table"}}, {"stack", {"Cube2", "Cube1"}}};
+  const std::vector<Fact> swapped = {{"on", {"Cube2", "Cube1"}}};
+  auto table = [](const std::string& n) { return n == "table"; };
+  EXPECT_EQ(why_step(swap, 0, swapped, table), "To clear Cube2, which must go on Cube1.");
+  EXPECT_EQ(why_step(swap, 1, swapped, table), "To clear Cube1, on which Cube2 must go.");
+  EXPECT_EQ(why_step(swap, 2, swapped, table), "To put Cube2 on Cube1, as the goal says.");
+
+  // A tower built on a cleared base: the block on the base moves away first.
+  const std::vector<PlanStep> tower = {{"unstack", {"A", "Base"}}, {"place", {"A", "Shelf"}},
+                                       {"pickup", {"B", "Shelf"}}, {"stack", {"B", "Base"}}};
+  const std::vector<Fact> built = {{"on", {"B", "Base"}}};
+  EXPECT_EQ(why_step(tower, 0, built, table), "To clear Base, on which B must go.");
+  EXPECT_EQ(why_step(tower, 3, built, table), "To have B on Base, as the goal says.");
+  EXPECT_TRUE(asks_why_not("Why not?"));
+  EXPECT_FALSE(asks_why("Why not?"));
+  EXPECT_TRUE(asks_why("Why did you stack B on Base?"));
 }
 
 }  // namespace

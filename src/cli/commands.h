@@ -66,6 +66,14 @@ inline int exit_code(planner::PlanStatus s) {
 }
 
 
+// What a planning call gave, for a caller that explains it (the shell's
+// "Why?"): the steps by name, or the reasons there is no plan.
+struct PlanOutcome {
+  bool solved = false;
+  std::vector<std::pair<std::string, std::vector<std::string>>> steps;  // action, objects
+  std::vector<std::string> reasons;
+};
+
 struct PlanOptions {
   std::string domain;
   std::string problem;
@@ -86,6 +94,7 @@ struct PlanOptions {
   persist::Store* store = nullptr;   // an open store to use instead of opening kb.url
   bool memory_note = false;          // say on stdout, even when quiet, that the plan came from memory
   bool english = false;              // each step numbered and in English beside its Atomese (the shell)
+  PlanOutcome* outcome = nullptr;    // filled with what the call gave
 };
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o);
 struct Components;

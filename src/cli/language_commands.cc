@@ -13,6 +13,7 @@
 #include "atomese/writer.h"
 #include "cli/commands.h"
 #include "language/dialogue.h"
+#include "language/explain.h"
 #include "language/english.h"
 #include "language/link_parser.h"
 #include "language/shared_belief.h"
@@ -323,22 +324,64 @@ class Shell {
     po.quiet = true;
     po.memory_note = true;  // with a knowledge base, say whether the plan came from memory
     po.english = true;
+    po.outcome = &last_plan_;
     po.domain = o_.domain;
     po.kb = o_.kb;
     po.store = store_;
     std::cout.flush();
     int rc = plan_task(*task.value(), po, false, 0);
-    if (rc != kExitOk) std::cout << "No plan (exit code " << rc << "; see the message above).\n";
+    planned_ = true;
+    if (rc != kExitOk) {
+      std::cout << "No plan (exit code " << rc << "; see the message above).\n";
+      std::string why;
+      for (const std::string& r : last_plan_.reasons) why += (why.empty() ? "" : "; ") + r;
+      last_refusal_ = why.empty() ? "no plan was found" : why;
+    }
+  }
+
+  // "Why?", "Why did you unstack SnapRing1?": the plan's causal links;
+  // "Why not?": what blocked the last refusal or plan.
+  bool explain(const std::string& cmd) {
+    if (language::asks_why_not(cmd)) {
+      std::cout << (last_refusal_.empty() ? std::string("Nothing was refused.")
+                                          : language::with_full_stop("Because " + last_refusal_))
+                << "\n";
+      return true;
+    }
+    if (!language::asks_why(cmd)) return false;
+    if (!planned_ || last_plan_.steps.empty()) {
+      std::cout << "I have no plan to explain yet: say plan.\n";
+      return true;
+    }
+    std::vector<language::PlanStep> steps;
+    for (const auto& [action, args] : last_plan_.steps) steps.push_back({action, args});
+    const std::vector<Fact> facts = dialogue_.facts();
+    auto fixed = [&](const std::string& n) {
+      return std::find(facts.begin(), facts.end(), Fact{"is-a", {n, "fixed-object"}}) != facts.end();
+    };
+    const std::size_t i = language::asked_step(steps, cmd);
+    if (i >= steps.size()) {
+      std::cout << "No step of the plan does that.\n";
+      return true;
+    }
+    std::cout << "Step " << i + 1 << ", " << facts::step_sentence(steps[i].action, steps[i].args, fixed) << " "
+              << language::why_step(steps, i, dialogue_.goal(), fixed) << "\n";
+    return true;
   }
 
   void tell(const std::string& cmd) {
+    if (explain(cmd)) return;
     // Committed (with --kb) before the answer.
     std::vector<Dialogue::Reply> replies;
     Status s = belief_.change([&] { replies = dialogue_.tell_text(cmd); });
     if (!s) {
       std::cout << "I could not keep that: " << s.error().message << ". Nothing changed.\n";
     } else {
-      for (const Dialogue::Reply& r : replies) std::cout << r.text << "\n";
+      for (const Dialogue::Reply& r : replies) {
+        std::cout << r.text << "\n";
+        if (r.contradiction) last_refusal_ = r.reason;
+        else if (!r.understood) last_refusal_ = r.interpretation.error;
+      }
     }
   }
 
@@ -346,6 +389,9 @@ class Shell {
   Dialogue& dialogue_;
   language::SharedBelief& belief_;
   persist::Store* store_;
+  PlanOutcome last_plan_;
+  bool planned_ = false;
+  std::string last_refusal_;  // why the last sentence or plan was refused
 };
 
 }  // namespace

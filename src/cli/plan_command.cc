@@ -234,6 +234,17 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   std::optional<planner::PlanResult> planned = plan_with_memory(task, request, o, memory);
   if (!planned) return kExitBadInput;
   const planner::PlanResult& r = *planned;
+  if (o.outcome != nullptr) {
+    *o.outcome = PlanOutcome{};
+    o.outcome->solved = r.solved();
+    for (const planner::Reason& why : r.reasons) o.outcome->reasons.push_back(why.message);
+    for (const planner::Transition& t : r.plan) {
+      const planner::Action& a = task.actions[static_cast<std::size_t>(t.action)];
+      std::vector<std::string> args;
+      for (atomspace::Handle h : task.step_args(a, t.values)) args.emplace_back(task.kb->name(h));
+      o.outcome->steps.emplace_back(a.name, std::move(args));
+    }
+  }
   if (!o.quiet) print_statistics(r, load_ms);
   if (r.status == planner::PlanStatus::kBadRequest) {
     for (const planner::Reason& why : r.reasons) std::cerr << "atomplan: " << why.message << "\n";
