@@ -94,7 +94,7 @@ endif()
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CXX_COMPILER} "${ATOMPLAN_CONSUMER_FLAGS}")
-set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 add_test(NAME man_page_renders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_test.sh $<TARGET_FILE:atomplan> ${PROJECT_SOURCE_DIR})
 set_tests_properties(man_page_renders PROPERTIES SKIP_RETURN_CODE 77)

@@ -10,7 +10,7 @@ set -uo pipefail
 build=$1 src=$2 cxx=${3:-c++} cxxflags=${4:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-fails=0 passes=0
+fails=0 passes=0 skipped=0
 ok() { passes=$((passes+1)); }
 bad() { echo "FAIL $1"; fails=$((fails+1)); }
 prefix="$work/prefix"
@@ -24,8 +24,13 @@ ls "$prefix"/lib*/cmake/atomplan/atomplanConfig.cmake >/dev/null 2>&1 && ok || b
 headers=$(cd "$prefix/include" && find . -type f | sort | tr '\n' ' ')
 [ "$headers" = "./atomplan/handle.h ./atomplan/planner.h ./atomplan/result.h ./atomplan/stop.h " ] && ok ||
   bad "installed headers: $headers"
-# No installed file names the source or the build tree.
-if grep -rlF -e "$src" -e "$(cd "$build" && pwd)" "$prefix" >"$work/paths" 2>/dev/null; then
+# No installed file names the source or the build tree (but a sanitizer
+# build's instrumentation names every source file in its diagnostics: there
+# the check is skipped, and said so).
+if [[ "$cxxflags" == *-fsanitize* ]]; then
+  echo "SKIP the installed tree's paths: a sanitizer build names its source files"
+  skipped=1
+elif grep -rlF -e "$src" -e "$(cd "$build" && pwd)" "$prefix" >"$work/paths" 2>/dev/null; then
   bad "installed files name the source or build tree: $(tr '\n' ' ' <"$work/paths")"
 else
   ok
@@ -64,5 +69,6 @@ if ls "$prefix"/lib*/atomplan/atomplan-language.so >/dev/null 2>&1; then
     { bad "installed shell"; tail -5 "$work/out"; }
   grep -q "SnapRing1" "$work/out" && ok || { bad "shell answer"; cat "$work/out"; }
 fi
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+echo "$passes passed, $fails failed, $skipped parts skipped"
+[ "$fails" -eq 0 ] || exit 1
+[ "$skipped" -eq 0 ] || exit 77  # ctest: SKIP (SKIP_RETURN_CODE)

@@ -45,7 +45,7 @@ def main():
     rospy.sleep(0.5)  # the subscriptions connect
     events = []
     goal = open(os.path.join(example, "goal.txt")).read()
-    client.send_goal(ExecuteGoal(goal=goal), feedback_cb=lambda f: events.append((f.event, f.text, f.step.action, f.ok)))
+    client.send_goal(ExecuteGoal(goal=goal), feedback_cb=lambda f: events.append((f.event, f.text, f.step.action, f.ok, f.step.english)))
     check("the run ends", client.wait_for_result(rospy.Duration(180)))
     r = client.get_result()
     check("the goal is reached", r is not None and r.reached, r)
@@ -54,6 +54,7 @@ def main():
     check("feedback: what the camera showed", "camera" in kinds, kinds[:10])
     check("feedback: the questions", "question" in kinds, kinds[:10])
     starts = [e for e in events if e[0] == "step-start"]
+    check("feedback: each step in English", starts and all(e[4].endswith(".") and " " in e[4] for e in starts), starts[:2])
     ends = [e for e in events if e[0] == "step-end"]
     check("feedback: each step starts and ends", len(starts) == len(ends) and len(starts) >= r.steps, (len(starts), len(ends), r.steps))
     order_ok = all(kinds.index("step-start") < i for i, k in enumerate(kinds) if k == "step-end") if starts else False

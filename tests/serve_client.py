@@ -132,6 +132,8 @@ def main():
         got = list(events.events)
     kinds = [e["event"] for _, e in got]
     check("events: questions, camera lines, steps", "question" in kinds and "camera" in kinds and "step-start" in kinds and "step-end" in kinds, kinds[:30])
+    starts = [e for _, e in got if e["event"] == "step-start"]
+    check("events: each step in English", starts and all(e["step"]["english"].endswith(".") for e in starts), starts[:2])
     failed = [e for _, e in got if e["event"] == "step-end" and not e["ok"]]
     check("events: faults are seen and replanned", not failed or "replan" in kinds, (len(failed), kinds.count("replan")))
     lags = [t - e["time"] for t, e in got if e["event"] == "step-end"]

@@ -142,7 +142,8 @@ Result<std::optional<Handle>> beta_reduce(AtomSpace& space, const Scope& s, cons
 
 // PutLink::do_reduce: the values applied to the body.
 Result<Handle> do_reduce(AtomSpace& space, Handle put) {
-  auto out = space.outgoing(put);
+  // A copy: executing the values adds atoms, which may move the table's storage.
+  const std::vector<Handle> out(space.outgoing(put).begin(), space.outgoing(put).end());
   if (out.size() != 2 && out.size() != 3) return bad(space, "PutLink takes [variables] body values", put);
   Handle args = out.back();
   if (is_query(space.type(args))) {  // the values computed first
@@ -161,7 +162,8 @@ Result<Handle> do_reduce(AtomSpace& space, Handle put) {
     if (n != 1) {
       if (at != types::kListLink) return bad(space, "PutLink needs " + std::to_string(n) + " values (a ListLink) for", args);
       seq.clear();
-      for (Handle a : space.outgoing(args)) {
+      const std::vector<Handle> members(space.outgoing(args).begin(), space.outgoing(args).end());
+      for (Handle a : members) {  // a copy: expanding may add atoms
         Result<Handle> e = expand(space, a);
         if (!e) return e.error();
         seq.push_back(e.value());

@@ -2,6 +2,8 @@
 // and operator (ExecutionIO), with the lessons of its knowledge base.
 #include "service/core_impl.h"
 
+#include <algorithm>
+
 namespace atomplan::service {
 namespace {
 
@@ -9,9 +11,16 @@ namespace {
 // step's start and end are feedback.
 class Arm final : public robot::Manipulator {
  public:
-  explicit Arm(ExecutionIO& io) : io_(io), holding_(io.holding()) {}
+  // `fixed`: the scene's fixed objects, for the steps told in English.
+  Arm(ExecutionIO& io, const perception::Scene& scene) : io_(io), holding_(io.holding()) {
+    for (const facts::Fact& f : scene.kinds) {
+      if (f.predicate == "is-a" && f.args.size() == 2 && f.args[1] == "fixed-object") fixed_.push_back(f.args[0]);
+    }
+  }
   robot::CommandResult execute(const robot::Command& step) override {
-    io_.feedback("step-start", step.to_string(), {step.action, step.args, ""}, true);
+    auto fixed = [&](const std::string& n) { return std::find(fixed_.begin(), fixed_.end(), n) != fixed_.end(); };
+    const StepData data{step.action, step.args, "", facts::step_sentence(step.action, step.args, fixed)};
+    io_.feedback("step-start", step.to_string(), data, true);
     ExecutionIO::ArmResult a = io_.arm(step.action, step.args);
     using F = robot::CommandResult::Fault;
     robot::CommandResult r{a.ok, a.reached ? a.message : "the arm did not answer", {}, {},
@@ -20,7 +29,7 @@ class Arm final : public robot::Manipulator {
                            : a.fault == "refused"    ? F::kRefused
                                                      : F::kNone};
     holding_ = a.holding;
-    io_.feedback("step-end", r.message, {step.action, step.args, ""}, r.ok);
+    io_.feedback("step-end", r.message, data, r.ok);
     return r;
   }
   std::optional<std::string> holding() const override {
@@ -30,6 +39,7 @@ class Arm final : public robot::Manipulator {
  private:
   ExecutionIO& io_;
   std::string holding_;
+  std::vector<std::string> fixed_;
 };
 
 // The operator behind the front end: each question is feedback, then asked.
@@ -90,7 +100,7 @@ ExecuteData CoreImpl::execute(const std::string& goal_text, ExecutionIO& io) {
     return res;
   }
   const perception::Scene scene = current_scene();
-  Arm arm(io);
+  Arm arm(io, scene);
   Operator op(io);
   auto look = [&]() -> Result<perception::Percept> {
     ImageData img;
