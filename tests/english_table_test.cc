@@ -99,7 +99,9 @@ TEST(OperatorSentences, EveryRowMeansWhatItSays) {
       if (!ok && in.kind == SentenceKind::kUnknown) got += ": " + in.error;
     }
     EXPECT_TRUE(ok) << "line " << r.line << ": \"" << r.sentence << "\"\n  wanted: " << r.want << "\n  got:    " << got;
-    if (in.kind == SentenceKind::kUnknown) EXPECT_TRUE(in.facts.empty()) << "line " << r.line << ": a refusal with facts";
+    if (in.kind == SentenceKind::kUnknown) {
+      EXPECT_TRUE(in.facts.empty()) << "line " << r.line << ": a refusal with facts";
+    }
     right += ok;
   }
   EXPECT_GE(refusals, 60) << "rows that must be refused";

@@ -64,9 +64,9 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
     const bool fixed = node.valid() && kind.valid() && kb->find_link(types::kInheritanceLink, {node, kind}).valid();
     return spoken_name(n, fixed);
   };
-  auto capital = [](std::string s) {
-    if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
-    return s;
+  auto capital = [](std::string text) {
+    if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+    return text;
   };
   auto place = [&](const std::string& n) {
     const std::string w = say(n);
