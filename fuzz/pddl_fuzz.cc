@@ -8,6 +8,7 @@
 
 #include "atomspace/atomspace.h"
 #include "pddl/pddl.h"
+#include "planner/task/diagnose.h"
 #include "planner/task/task.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

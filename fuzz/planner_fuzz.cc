@@ -34,6 +34,7 @@
 #include "planner/search/state_space.h"
 #include "planner/search/registry.h"
 #include "planner/analysis/symmetry.h"
+#include "planner/task/diagnose.h"
 #include "planner/task/successors.h"
 #include "planner/task/task.h"
 #include "planner/task/validate.h"
