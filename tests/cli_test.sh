@@ -251,6 +251,18 @@ contains shell-why "$tmp/out" "I have no plan to explain yet"
 contains shell-why "$tmp/out" "Step 1, Take SnapRing1 off SnapRing2. To clear SnapRing2, which must go on BearingSleeve2."
 contains shell-why "$tmp/out" "Step 5, Take RecirculatingBallSleeve out of the green bin. To put RecirculatingBallSleeve on BearingSleeve1, as the goal says."
 contains shell-why "$tmp/out" "Because SnapRing1 cannot be on itself."
+# A goal in order: each part planned from where the one before ends, the
+# steps numbered on; the move the first part needs is undone by the second.
+printf '%s\n' "Cube1, Cube2 and Cube3 are objects." "The table is a fixed-object." \
+  "Cube1 is on the table. Cube2 is on the table. Cube3 is on the table." \
+  "Put Cube1 on Cube3. Then put Cube1 on Cube2. Then put Cube2 on Cube3." plan "Why did you stack Cube2?" >"$tmp/order.txt"
+check shell-ordered 0 "$bin" shell "$dom" <"$tmp/order.txt"
+contains shell-ordered "$tmp/out" "Goal, after what comes before it: on(Cube1, Cube2)."
+contains shell-ordered "$tmp/out" "Part 1 of 3 of the goal: on(Cube1, Cube3)."
+contains shell-ordered "$tmp/out" "2. Stack Cube1 on Cube3."
+contains shell-ordered "$tmp/out" "Part 3 of 3 of the goal: on(Cube1, Cube2), on(Cube2, Cube3)."
+contains shell-ordered "$tmp/out" "10. Stack Cube1 on Cube2."
+lacks shell-ordered "$tmp/out" "No plan"
 # Changing the goal, a new goal, clearing it, reset and undo in the shell.
 printf '%s\n' "SnapRing1 and SnapRing2 are objects." "The workbench is a fixed-object." \
   "SnapRing1 is on the workbench." "SnapRing2 is on the workbench." "Put SnapRing1 on SnapRing2." \

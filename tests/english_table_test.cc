@@ -5,6 +5,7 @@
 // right; a refusal must never come with facts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -50,7 +51,17 @@ std::string described(const Interpretation& in) {
   }
   std::string s = to_string(in.kind);
   if (in.question) return s + " " + question_text(*in.question);
-  for (std::size_t i = 0; i < in.facts.size(); ++i) s += (i ? " | " : " ") + in.facts[i].to_string();
+  // An ordered goal: " then " between its steps; "then" first when the
+  // sentence follows the one before it ("Then put ...").
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 0, at = 0; i < in.steps.size(); at += in.steps[i++]) {
+    if (i > 0) starts.push_back(at);
+  }
+  if (in.continues) s += " then";
+  for (std::size_t i = 0; i < in.facts.size(); ++i) {
+    const bool later = std::find(starts.begin(), starts.end(), i) != starts.end();
+    s += (i == 0 ? " " : later ? " then " : " | ") + in.facts[i].to_string();
+  }
   return s;
 }
 

@@ -4,8 +4,10 @@
 // knowledge base.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 
+#include "facts/ordered.h"
 #include "language/dialogue.h"
 #include "language/explain.h"
 #include "language/english.h"
@@ -232,6 +234,82 @@ namespace {
 
 // Why a step: the goal it serves, or the later step that needs what it makes
 // true, on the paper's plan and on two other tasks.
+TEST(Dialogue, AnOrderedRequestKeepsItsStepsInTurn) {
+  Session s;
+  s.say("A, B and C are objects. The workbench is a fixed-object.");
+  s.say("A is on B. B is on the workbench. C is on the workbench.");
+  // The first step's fact gives way to the second's in the final goal, but
+  // is reached first.
+  EXPECT_EQ(s.say("Put A on the workbench and then put A on C."),
+            "Goal, in this order: on(A, workbench); then on(A, C).");
+  using Goals = std::vector<std::vector<Fact>>;
+  EXPECT_EQ(s.d.goal_steps(), (Goals{{{"on", {"A", "workbench"}}}, {{"on", {"A", "C"}}}}));
+  EXPECT_EQ(s.d.goal(), (std::vector<Fact>{{"on", {"A", "C"}}}));
+  EXPECT_TRUE(s.d.undo());
+  EXPECT_TRUE(s.d.goal_steps().empty());
+  // "Then ..." continues the sentence before it: what came before is kept.
+  auto replies = s.d.tell_text("Put C on B. Then put A on C.");
+  ASSERT_EQ(replies.size(), 2u);
+  EXPECT_EQ(replies[1].text, "Goal, after what comes before it: on(A, C).");
+  EXPECT_EQ(s.d.goal_steps(), (Goals{{{"on", {"C", "B"}}}, {{"on", {"C", "B"}}, {"on", {"A", "C"}}}}));
+  // Undo takes the whole input back, its order too.
+  EXPECT_TRUE(s.d.undo());
+  EXPECT_TRUE(s.d.goal_steps().empty());
+  // A refused input changes nothing, not the order either.
+  s.say("First put C on B, then put A on C.");
+  const Goals before = s.d.goal_steps();
+  EXPECT_NE(s.say("Put B on C. Then put A on A.").find("Sentence 2 of 2"), std::string::npos);
+  EXPECT_EQ(s.d.goal_steps(), before);
+  // A goal not told (one given to plan) is read the same way.
+  std::string why;
+  Interpreter in(parser());
+  in.set_known_names({"A", "B", "C", "workbench"});
+  const Goals given = Dialogue::ordered_goal(in.interpret_text("First put A on C, then put A on B.", true), why);
+  EXPECT_EQ(why, "");
+  EXPECT_EQ(given, (Goals{{{"on", {"A", "C"}}}, {{"on", {"A", "B"}}}}));
+  // A step that is not something to do is refused.
+  EXPECT_EQ(in.interpret("First put A on C, then A is heavy.").kind, SentenceKind::kUnknown);
+}
+
+TEST(Facts, AnOrderedGoalIsPlannedStepByStep) {
+  const std::string domain = std::string(ATOMPLAN_SOURCE_DIR) + "/domains/manipulation.scm";
+  std::vector<Fact> facts = {{"is-a", {"A", "object"}},     {"is-a", {"B", "object"}},
+                             {"is-a", {"C", "object"}},     {"is-a", {"workbench", "fixed-object"}},
+                             {"is-a", {"robot", "robot"}},  {"on", {"A", "workbench"}},
+                             {"on", {"B", "workbench"}},    {"on", {"C", "workbench"}},
+                             {"clear", {"A"}},              {"clear", {"B"}},
+                             {"clear", {"C"}},              {"hand-free", {}}};
+  const std::vector<std::vector<Fact>> goals = {
+      {{"on", {"A", "C"}}}, {{"on", {"A", "B"}}}, {{"on", {"A", "B"}}, {"on", {"B", "C"}}}};
+  auto parts = facts::plan_in_order(domain, facts, goals, [](const planner::Task& t) {
+    planner::PlanRequest r;
+    r.seconds = 30;
+    return planner::plan(t, r);
+  });
+  ASSERT_TRUE(parts.ok()) << parts.error().message;
+  ASSERT_EQ(parts->size(), 3u);
+  std::vector<Fact> now = facts;
+  for (std::size_t k = 0; k < parts->size(); ++k) {
+    const facts::StepPlan& part = (*parts)[k];
+    ASSERT_TRUE(part.result.solved()) << "part " << k + 1;
+    EXPECT_FALSE(part.result.plan.empty()) << "part " << k + 1;
+    // Each part ends where its own goal holds, and the next starts there.
+    now = facts::facts_after(*part.task, now, part.result.plan);
+    for (const Fact& f : goals[k]) EXPECT_NE(std::find(now.begin(), now.end(), f), now.end()) << f.to_string();
+  }
+  // What no action changes stays; the moved block is no longer where it was.
+  EXPECT_NE(std::find(now.begin(), now.end(), Fact{"is-a", {"A", "object"}}), now.end());
+  EXPECT_EQ(std::find(now.begin(), now.end(), Fact{"on", {"A", "C"}}), now.end());
+  EXPECT_EQ(std::find(now.begin(), now.end(), Fact{"on", {"B", "workbench"}}), now.end());
+  // A part that cannot be planned ends the sequence with its reason.
+  auto stuck = facts::plan_in_order(domain, facts, {{{"on", {"A", "B"}}}, {{"on", {"workbench", "A"}}}},
+                                    [](const planner::Task& t) { return planner::plan(t, planner::PlanRequest{}); });
+  ASSERT_TRUE(stuck.ok());
+  ASSERT_EQ(stuck->size(), 2u);
+  EXPECT_TRUE((*stuck)[0].result.solved());
+  EXPECT_FALSE((*stuck)[1].result.solved());
+}
+
 TEST(Explain, StepsByTheirCausalLinks) {
   const std::vector<Fact> goal = {{"on", {"SnapRing1", "workbench"}},       {"on", {"BearingSleeve1", "SnapRing1"}},
                                   {"on", {"RecirculatingBallSleeve", "BearingSleeve1"}},

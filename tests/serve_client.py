@@ -98,6 +98,12 @@ def main():
     check("plan the paper's task", st == 200 and b["solved"] and len(b["steps"]) == 10, b)
     check("plan: each step in English", st == 200 and b["steps"][0]["english"] == "Take SnapRing1 off SnapRing2."
           and any(s["english"] == "Take SnapRing2 out of the red bin." for s in b["steps"]), b)
+    st, b = call("POST", "/api/plan", {"goal": "Put SnapRing1 on the workbench and then put SnapRing1 on BearingSleeve2."})
+    acts = [(s["action"], s["args"]) for s in b.get("steps", [])]
+    check("plan: an ordered goal's steps in turn (the workbench first, then the sleeve)",
+          st == 200 and b["solved"] and ("place", ["SnapRing1", "workbench"]) in acts
+          and acts[-1] == ("stack", ["SnapRing1", "BearingSleeve2"])
+          and acts.index(("place", ["SnapRing1", "workbench"])) < len(acts) - 1, (st, acts))
     st, b = call("POST", "/api/plan", {"goal": "Put Gear9 on the workbench."})
     check("an impossible goal is a 422 with its reason", st == 422 and "unknown-object" in b["reason_kinds"], (st, b))
     st, b = call("POST", "/api/plan", {"search": "nonsense(("})

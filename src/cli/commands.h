@@ -72,6 +72,7 @@ struct PlanOutcome {
   bool solved = false;
   std::vector<std::pair<std::string, std::vector<std::string>>> steps;  // action, objects
   std::vector<std::string> reasons;
+  std::vector<planner::Transition> plan;  // the steps as the task's transitions
 };
 
 struct PlanOptions {
@@ -94,6 +95,7 @@ struct PlanOptions {
   persist::Store* store = nullptr;   // an open store to use instead of opening kb.url
   bool memory_note = false;          // say on stdout, even when quiet, that the plan came from memory
   bool english = false;              // each step numbered and in English beside its Atomese (the shell)
+  std::size_t first_step = 1;        // with `english`: the first step's number
   PlanOutcome* outcome = nullptr;    // filled with what the call gave
 };
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o);

@@ -12,6 +12,7 @@
 #include "atomese/reader.h"
 #include "atomese/writer.h"
 #include "cli/commands.h"
+#include "facts/ordered.h"
 #include "language/dialogue.h"
 #include "language/explain.h"
 #include "language/english.h"
@@ -313,30 +314,54 @@ class Shell {
               << " facts from " << arg << ".\n";
   }
 
+  // The goal planned, its steps in turn when it was given in order (each
+  // from where the one before ends, numbered on).
   void plan() {
     if (!fresh()) return;
-    auto task = dialogue_task(o_.domain, dialogue_);  // a clean knowledge base for each plan
-    if (!task) {
-      std::cout << "Cannot plan: " << task.error().message << "\n";
+    const std::vector<std::vector<Fact>> goals = dialogue_.goal_steps();
+    if (goals.empty()) {
+      std::cout << "Cannot plan: no goal yet: say what you want, e.g. \"Put SnapRing1 on the workbench.\"\n";
       return;
     }
     PlanOptions po;
     po.quiet = true;
     po.memory_note = true;  // with a knowledge base, say whether the plan came from memory
     po.english = true;
-    po.outcome = &last_plan_;
     po.domain = o_.domain;
     po.kb = o_.kb;
     po.store = store_;
-    std::cout.flush();
-    int rc = plan_task(*task.value(), po, false, 0);
+    last_plan_ = PlanOutcome{};
     planned_ = true;
-    if (rc != kExitOk) {
-      std::cout << "No plan (exit code " << rc << "; see the message above).\n";
-      std::string why;
-      for (const std::string& r : last_plan_.reasons) why += (why.empty() ? "" : "; ") + r;
-      last_refusal_ = why.empty() ? "no plan was found" : why;
+    std::vector<Fact> now = dialogue_.completed_facts();
+    for (std::size_t k = 0; k < goals.size(); ++k) {
+      auto task = facts::fact_task(o_.domain, now, goals[k]);  // a clean knowledge base for each plan
+      if (!task) {
+        std::cout << "Cannot plan: " << task.error().message << "\n";
+        return;
+      }
+      if (goals.size() > 1) {
+        std::string list;
+        for (const Fact& f : goals[k]) list += (list.empty() ? "" : ", ") + f.to_string();
+        std::cout << "Part " << k + 1 << " of " << goals.size() << " of the goal: " << list << ".\n";
+      }
+      PlanOutcome part;
+      po.outcome = &part;
+      po.first_step = last_plan_.steps.size() + 1;
+      std::cout.flush();
+      const int rc = plan_task(*task.value(), po, false, 0);
+      last_plan_.steps.insert(last_plan_.steps.end(), part.steps.begin(), part.steps.end());
+      if (rc != kExitOk) {
+        last_plan_.solved = false;
+        std::cout << "No plan (exit code " << rc << "; see the message above).\n";
+        std::string why;
+        for (const std::string& r : part.reasons) why += (why.empty() ? "" : "; ") + r;
+        last_refusal_ = why.empty() ? "no plan was found" : why;
+        last_plan_.reasons = std::move(part.reasons);
+        return;
+      }
+      now = facts::facts_after(*task.value(), now, part.plan);
     }
+    last_plan_.solved = true;
   }
 
   // "Why?", "Why did you unstack SnapRing1?": the plan's causal links;
@@ -365,8 +390,19 @@ class Shell {
       return true;
     }
     std::cout << "Step " << i + 1 << ", " << facts::step_sentence(steps[i].action, steps[i].args, fixed) << " "
-              << language::why_step(steps, i, dialogue_.goal(), fixed) << "\n";
+              << language::why_step(steps, i, every_goal_fact(), fixed) << "\n";
     return true;
+  }
+
+  // The facts of every part of the goal (an ordered goal's steps too).
+  std::vector<Fact> every_goal_fact() const {
+    std::vector<Fact> all;
+    for (const std::vector<Fact>& g : dialogue_.goal_steps()) {
+      for (const Fact& f : g) {
+        if (std::find(all.begin(), all.end(), f) == all.end()) all.push_back(f);
+      }
+    }
+    return all;
   }
 
   void tell(const std::string& cmd) {

@@ -244,6 +244,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       for (atomspace::Handle h : task.step_args(a, t.values)) args.emplace_back(task.kb->name(h));
       o.outcome->steps.emplace_back(a.name, std::move(args));
     }
+    o.outcome->plan = r.plan;
   }
   if (!o.quiet) print_statistics(r, load_ms);
   if (r.status == planner::PlanStatus::kBadRequest) {
@@ -270,7 +271,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       const planner::Action& a = task.actions[static_cast<std::size_t>(r.plan[i].action)];
       std::vector<std::string> args;
       for (atomspace::Handle h : task.step_args(a, r.plan[i].values)) args.emplace_back(task.kb->name(h));
-      std::cout << i + 1 << ". " << facts::step_sentence(a.name, args, fixed) << "   "
+      std::cout << o.first_step + i << ". " << facts::step_sentence(a.name, args, fixed) << "   "
                 << step_line(task, r.plan[i], pddl_style) << "\n";
     }
     if (task.has_costs) std::cout << "; cost = " << planner::cost_text(task.cost(r.plan)) << " (general cost)\n";

@@ -56,12 +56,12 @@ void Dialogue::refresh_names() {
   interpreter_.set_known_names(std::vector<std::string>(names.begin(), names.end()));
 }
 
-bool Dialogue::holds(const std::vector<Fact>& facts, const Fact& f) const {
+bool Dialogue::holds(const std::vector<Fact>& facts, const Fact& f) {
   return std::find(facts.begin(), facts.end(), f) != facts.end();
 }
 
 std::string Dialogue::conflict(const Fact& f, const std::vector<Fact>& facts,
-                               const std::vector<std::string>& said) const {
+                               const std::vector<std::string>& said) {
   auto earlier = [&](std::size_t i) { return " (you said: \"" + said[i] + "\")"; };
   const std::string& x = f.args.empty() ? std::string() : f.args[0];
   if (f.predicate == "on" && x == f.args[1]) return x + " cannot be on itself";
@@ -113,6 +113,62 @@ std::string Dialogue::conflict(const Fact& f, const std::vector<Fact>& facts,
   return "";
 }
 
+std::string Dialogue::join(std::vector<Fact>& facts, std::vector<std::string>& said, const Fact& f,
+                           const std::string& sentence, bool give_way, std::vector<Fact>& replaced) {
+  std::string why = conflict(f, facts, said);
+  if (!why.empty() && give_way) {
+    // A goal the operator changes: the goal facts it contradicts one by one
+    // (SnapRing1 on the workbench, not on SnapRing2 any more) give way; what
+    // it contradicts only with several is still refused.
+    std::vector<Fact> kept, gone;
+    std::vector<std::string> kept_said;
+    for (std::size_t i = 0; i < facts.size(); ++i) {
+      const bool clash = !conflict(f, {facts[i]}, {said[i]}).empty();
+      (clash ? gone : kept).push_back(facts[i]);
+      if (!clash) kept_said.push_back(said[i]);
+    }
+    if (conflict(f, kept, kept_said).empty()) {
+      facts = std::move(kept);
+      said = std::move(kept_said);
+      replaced.insert(replaced.end(), gone.begin(), gone.end());
+      why.clear();
+    }
+  }
+  if (!why.empty()) return why;
+  facts.push_back(f);
+  said.push_back(sentence);
+  return "";
+}
+
+std::vector<std::vector<Fact>> Dialogue::goal_steps() const {
+  std::vector<std::vector<Fact>> steps = waypoints_;
+  if (!goal_.empty()) steps.push_back(goal_);
+  return steps;
+}
+
+std::vector<std::vector<Fact>> Dialogue::ordered_goal(const std::vector<Interpretation>& sentences, std::string& why) {
+  std::vector<std::vector<Fact>> steps(1);
+  std::vector<std::string> said;
+  std::vector<Fact> replaced;
+  for (const Interpretation& in : sentences) {
+    std::size_t step = 0, left = in.steps.empty() ? in.facts.size() : in.steps[0];
+    if (in.continues && !steps.back().empty()) steps.push_back(steps.back());
+    for (const Fact& f : in.facts) {
+      while (left == 0 && step + 1 < in.steps.size()) {
+        left = in.steps[++step];
+        if (!steps.back().empty()) steps.push_back(steps.back());
+      }
+      --left;
+      if (holds(steps.back(), f)) continue;
+      why = join(steps.back(), said, f, in.sentence, true, replaced);
+      if (!why.empty()) return {};
+    }
+    said.resize(steps.back().size(), in.sentence);
+  }
+  if (steps.back().empty()) steps.pop_back();
+  return steps;
+}
+
 facts::Belief Dialogue::state() const {
   facts::Belief b;
   for (std::size_t i = 0; i < facts_.size(); ++i) b.facts.push_back({facts_[i], said_[i]});
@@ -133,6 +189,7 @@ std::string Dialogue::restore(const facts::Belief& belief, bool undoable) {
     }
   }
   if (undoable) remember();
+  if (goal != goal_) waypoints_.clear();  // the order belongs to the goal it was said with
   facts_ = std::move(facts);
   goal_ = std::move(goal);
   said_ = std::move(said);
@@ -141,7 +198,7 @@ std::string Dialogue::restore(const facts::Belief& belief, bool undoable) {
   return "";
 }
 
-void Dialogue::remember() { history_.push_back(Change{facts_, goal_, said_, goal_said_}); }
+void Dialogue::remember() { history_.push_back(Change{facts_, goal_, said_, goal_said_, waypoints_}); }
 
 bool Dialogue::undo() {
   if (history_.empty()) return false;
@@ -151,6 +208,7 @@ bool Dialogue::undo() {
   goal_ = std::move(c.goal);
   said_ = std::move(c.said);
   goal_said_ = std::move(c.goal_said);
+  waypoints_ = std::move(c.waypoints);
   refresh_names();
   return true;
 }
@@ -255,51 +313,55 @@ Dialogue::Reply Dialogue::interpret_and_apply(const std::string& sentence, bool 
       const bool goal = in.kind == SentenceKind::kGoal;
       std::vector<Fact> next = goal ? goal_ : facts_;
       std::vector<std::string> next_said = goal ? goal_said_ : said_;
+      std::vector<std::vector<Fact>> waypoints = waypoints_;
       std::size_t added = 0;
       std::vector<Fact> replaced;  // goal facts the new ones take the place of
-      for (const Fact& f : in.facts) {
-        if (holds(next, f)) continue;
-        std::string why = conflict(f, next, next_said);
-        if (!why.empty() && (goal || in.correction)) {
-          // A goal the operator changes: the goal facts it contradicts one by
-          // one (SnapRing1 on the workbench, not on SnapRing2 any more) give
-          // way; what it contradicts only with several is still refused.
-          std::vector<Fact> kept;
-          std::vector<std::string> kept_said;
-          for (std::size_t i = 0; i < next.size(); ++i) {
-            const bool clash = !conflict(f, {next[i]}, {next_said[i]}).empty();
-            (clash ? replaced : kept).push_back(next[i]);
-            if (!clash) kept_said.push_back(next_said[i]);
-          }
-          if (conflict(f, kept, kept_said).empty()) {
-            next = std::move(kept);
-            next_said = std::move(kept_said);
-            why.clear();
-          }
+      // An ordered request: the goal so far is reached first, then each step
+      // in turn (a step's facts give way to the ones of a later step).
+      std::vector<std::size_t> starts;  // where each later step begins in in.facts
+      for (std::size_t i = 0, at = 0; i < in.steps.size(); at += in.steps[i++]) {
+        if (i > 0) starts.push_back(at);
+      }
+      if (goal && in.continues && !next.empty()) starts.insert(starts.begin(), 0);
+      for (std::size_t i = 0; i < in.facts.size(); ++i) {
+        const Fact& f = in.facts[i];
+        if (std::find(starts.begin(), starts.end(), i) != starts.end() && !next.empty()) {
+          if (waypoints.empty() || waypoints.back() != next) waypoints.push_back(next);
         }
+        if (holds(next, f)) continue;
+        std::string why = join(next, next_said, f, sentence, goal || in.correction, replaced);
         if (!why.empty()) {
           r.contradiction = true;
           r.reason = why;
           r.text = "That contradicts what I know: " + why + ". Nothing changed.";
           return r;
         }
-        next.push_back(f);
-        next_said.push_back(sentence);
         ++added;
       }
-      if (added == 0) {
+      const bool ordered = waypoints != waypoints_;
+      if (added == 0 && !ordered) {
         r.text = goal ? "That is already part of the goal." : "I know.";
         return r;
       }
       remember();
       (goal ? goal_ : facts_) = std::move(next);
       (goal ? goal_said_ : said_) = std::move(next_said);
+      if (goal) waypoints_ = std::move(waypoints);
       r.changed = true;
       std::string list, instead;
-      for (const Fact& f : in.facts) list += (list.empty() ? "" : ", ") + f.to_string();
+      for (std::size_t i = 0; i < in.facts.size(); ++i) {
+        const bool later = std::find(starts.begin(), starts.end(), i) != starts.end();
+        list += (list.empty() ? "" : later ? "; then " : ", ") + in.facts[i].to_string();
+      }
       for (const Fact& f : replaced) instead += (instead.empty() ? "" : ", ") + f.to_string();
-      r.text = replaced.empty() ? (goal ? "Goal: " : "Noted: ") + list + "."
-                                : (goal ? "Goal changed: " : "Corrected: ") + list + " instead of " + instead + ".";
+      const bool after = !starts.empty() && starts.front() == 0;  // "Then ...": after the goal so far
+      const std::string what = after ? "Goal, after what comes before it: "
+                               : ordered ? "Goal, in this order: "
+                               : goal    ? "Goal: "
+                                         : "Noted: ";
+      r.text = replaced.empty() || ordered
+                   ? what + list + "."
+                   : (goal ? "Goal changed: " : "Corrected: ") + list + " instead of " + instead + ".";
       r.text += notes;
       refresh_names();
       return r;
@@ -312,13 +374,14 @@ std::vector<Dialogue::Reply> Dialogue::tell_text(const std::string& text, bool a
   const std::vector<std::string> sentences = split_sentences(text);
   if (sentences.size() == 1) return {tell(sentences[0], as_goal)};
   // One input, one decision: every sentence is taken, or none.
-  const Change before{facts_, goal_, said_, goal_said_};
+  const Change before{facts_, goal_, said_, goal_said_, waypoints_};
   const std::size_t history = history_.size();
   std::vector<Reply> out;
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     Reply r = tell(sentences[i], as_goal);
     if (!r.understood || r.contradiction) {
       facts_ = before.facts, goal_ = before.goal, said_ = before.said, goal_said_ = before.goal_said;
+      waypoints_ = before.waypoints;
       history_.resize(history);
       refresh_names();
       r.changed = false;
@@ -400,6 +463,7 @@ std::string Dialogue::replace(std::vector<Fact> facts, std::vector<Fact> goal) {
   remember();
   facts_ = std::move(facts);
   goal_ = std::move(goal);
+  waypoints_.clear();
   said_.assign(facts_.size(), "loaded from a file");
   goal_said_.assign(goal_.size(), "loaded from a file");
   refresh_names();

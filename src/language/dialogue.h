@@ -50,12 +50,21 @@ class Dialogue {
 
   const std::vector<Fact>& facts() const { return facts_; }
   const std::vector<Fact>& goal() const { return goal_; }
+  // The goals to reach in turn: after an ordered request ("First put A on B,
+  // then put C on A.") each step's goal (the step's facts, with those of the
+  // steps before that it does not contradict), the last being goal(); else
+  // goal() alone. The order lives in the conversation: save, load and the
+  // knowledge base keep the goal.
+  std::vector<std::vector<Fact>> goal_steps() const;
+  // The same for sentences that are not told (a goal given to plan or
+  // execute); empty with `why` set when a step contradicts itself.
+  static std::vector<std::vector<Fact>> ordered_goal(const std::vector<Interpretation>& sentences, std::string& why);
   // The facts with what follows from them (see above).
   std::vector<Fact> completed_facts() const;
   // A knowledge base of the completed facts (for questions).
   std::shared_ptr<atomspace::AtomSpace> knowledge() const;
   // Why `f` cannot join `facts` (a goal joins the goal's facts); empty if it can.
-  std::string conflict(const Fact& f, const std::vector<Fact>& facts, const std::vector<std::string>& said) const;
+  static std::string conflict(const Fact& f, const std::vector<Fact>& facts, const std::vector<std::string>& said);
   // Facts and goal in Atomese, and back (save / load); `completed`: with
   // what follows under the closed world, so that the file can be planned from.
   std::string to_atomese(bool completed = false) const;
@@ -76,17 +85,24 @@ class Dialogue {
   struct Change {
     std::vector<Fact> facts, goal;
     std::vector<std::string> said, goal_said;
+    std::vector<std::vector<Fact>> waypoints;
   };
   void remember();
   void refresh_names();
   // "yes" or "no" to the last reply's "Did you mean ...?", if one was asked.
   std::optional<Reply> confirm(const std::string& sentence);
   Reply interpret_and_apply(const std::string& sentence, bool as_goal);
-  bool holds(const std::vector<Fact>& facts, const Fact& f) const;
+  static bool holds(const std::vector<Fact>& facts, const Fact& f);
+  // Adds `f` (said in `sentence`) to `facts`; with `give_way`, the facts it
+  // contradicts one by one make way for it (into `replaced`). The
+  // contradiction that remains, or empty.
+  static std::string join(std::vector<Fact>& facts, std::vector<std::string>& said, const Fact& f,
+                          const std::string& sentence, bool give_way, std::vector<Fact>& replaced);
 
   Interpreter& interpreter_;
   std::vector<Fact> facts_, goal_;
   std::vector<std::string> said_, goal_said_;  // the sentence each fact came from
+  std::vector<std::vector<Fact>> waypoints_;    // goal_steps() before goal_
   std::vector<Change> history_;
   std::vector<std::string> domain_names_;
   struct Pending {  // a sentence refused with a suggestion, until the next one

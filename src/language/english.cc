@@ -237,6 +237,8 @@ Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
   Interpretation in = normal.text.empty() ? Interpretation{}
                                           : interpret_clauses(normal.text, as_goal || normal.goal, memo);
   if (normal.text.empty()) in.error = "it says nothing I can act on";
+  if (!normal.then.empty() && in.kind != SentenceKind::kUnknown) in = ordered(in, normal, as_goal, memo);
+  in.continues = normal.continues && in.kind == SentenceKind::kGoal;
   in.sentence = std::string(sentence);
   in.notes.insert(in.notes.begin(), normal.notes.begin(), normal.notes.end());
   in.correction = normal.correction && in.kind == SentenceKind::kFact;
@@ -258,6 +260,28 @@ Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
       refused.error = "a reading of it names \"" + name + "\", which it does not say";
       return refused;
     }
+  }
+  return in;
+}
+
+// The steps of an ordered request, each a goal, in one interpretation.
+Interpretation Interpreter::ordered(const Interpretation& first, const Normalized& normal, bool as_goal,
+                                    std::map<std::string, Interpretation>& memo) {
+  Interpretation in = first;
+  in.steps = {in.facts.size()};
+  for (std::size_t i = 0; i <= normal.then.size(); ++i) {
+    const Interpretation step = i == 0 ? first : interpret_clauses(normal.then[i - 1], as_goal || normal.goal, memo);
+    if (step.kind == SentenceKind::kUnknown) return step;
+    if (step.kind != SentenceKind::kGoal) {
+      Interpretation refused;
+      refused.error = "step " + std::to_string(i + 1) + " (\"" + (i == 0 ? normal.text : normal.then[i - 1]) +
+                      "\") is not something to do; in a request of several steps each one says what to do";
+      return refused;
+    }
+    if (i == 0) continue;
+    in.facts.insert(in.facts.end(), step.facts.begin(), step.facts.end());
+    in.notes.insert(in.notes.end(), step.notes.begin(), step.notes.end());
+    in.steps.push_back(step.facts.size());
   }
   return in;
 }

@@ -65,6 +65,8 @@ struct Suggestion {
   bool name = true;  // a misspelt name (false: a misspelt relation word)
 };
 
+struct Normalized;  // text_guards.h
+
 struct Interpretation {
   std::string sentence;
   SentenceKind kind = SentenceKind::kUnknown;
@@ -74,6 +76,11 @@ struct Interpretation {
   std::optional<Suggestion> suggestion;  // kUnknown: what the operator may have meant
   std::vector<std::string> notes;   // words set aside ("carefully"), forms read as others
   bool correction = false;          // "No, X is on Y": replaces the facts it contradicts
+  // A goal of several steps in order ("First put A on B, then put C on A."):
+  // how many of `facts` each step holds (empty: one step, no order);
+  // `continues`: "Then ..." follows the sentence before it as its next step.
+  std::vector<std::size_t> steps;
+  bool continues = false;
 };
 
 // `text` as the end of a sentence: a full stop added unless it ends with one
@@ -109,6 +116,8 @@ class Interpreter {
     std::optional<Suggestion> suggestion;
   };
   Interpretation interpret_clauses(std::string_view sentence, bool as_goal, std::map<std::string, Interpretation>& memo);
+  Interpretation ordered(const Interpretation& first, const Normalized& normal, bool as_goal,
+                         std::map<std::string, Interpretation>& memo);
   Interpretation interpret_once(std::string_view sentence, bool as_goal, std::map<std::string, Interpretation>& memo);
   std::optional<Interpretation> explain(const Linkage& l, bool as_goal, const std::vector<std::string>& words,
                                         Why& why) const;

@@ -158,7 +158,7 @@ namespace {
 struct Rewrite {
   std::regex pattern;
   std::string into;
-  enum Says { kSame, kGoal, kCorrection, kSteps } says = kSame;
+  enum Says { kSame, kGoal, kCorrection } says = kSame;
 };
 
 const std::vector<Rewrite>& rewrites() {
@@ -203,10 +203,6 @@ const std::vector<Rewrite>& rewrites() {
       R{re(R"(^(?:grab|take|lift|grasp|get|seize|hold) (.+?)(?: up)?([.!]?)$)"), "Pick up $1$2"},
       R{re(R"(^clear (.+?)([.!]?)$)"), "$1 is clear$2", R::kGoal},
       R{re(R"(^(?:empty|free) the (?:gripper|hand)([.!]?)$)"), "The gripper is empty$1", R::kGoal},
-      // Several steps: "First A, then B", "A and then B", "Then B".
-      R{re(R"(^first,? (.+?),? (?:and )?then,? (.+)$)"), "$1 and $2", R::kSteps},
-      R{re(R"(^(.+?),? and then,? (.+)$)"), "$1 and $2", R::kSteps},
-      R{re(R"(^(?:then|next|after that|afterwards|finally),? (.+)$)"), "$1", R::kSteps},
       // The verb left out after "and": "Stack A on B and B on C."
       R{re(R"(^(put|stack|place|set|move|lay) (.+?) (on top of|onto|on|into|in) (.+?),? and (?!then\b)(?!put\b|stack\b|place\b|set\b|move\b|lay\b)(.+?) (on top of|onto|on|into|in) (.+)$)"),
         "$1 $2 $3 $4 and $1 $5 $6 $7"},
@@ -222,7 +218,65 @@ std::string joined_numbers(std::string s) {
 
 }  // namespace
 
+namespace {
+
+// Several steps in order: "First A, then B", "A and then B", "A, then B"
+// (the parts), or "Then B" (`continues`: it follows the sentence before).
+struct Steps {
+  std::vector<std::string> parts;
+  bool continues = false;
+};
+
+Steps ordered_steps(std::string_view sentence) {
+  auto re = [](const char* p) { return std::regex(p, std::regex::ECMAScript | std::regex::icase | std::regex::optimize); };
+  static const std::regex kFirstThen = re(R"(^\s*first,? (.+?),? (?:and )?then,? (.+)$)");
+  static const std::regex kAndThen = re(R"(^(.+?)(?:,? and then|, then|; then),? (.+)$)");
+  static const std::regex kLeading = re(R"(^\s*(?:and )?(?:then|next|after that|afterwards|finally),? (.+)$)");
+  static const std::regex kCommand = re(R"(^\s*(put|stack|place|set|move|lay) .+ (?:on top of|onto|on|into|in) .+$)");
+  static const std::regex kBare = re(R"(^(?!(?:put|stack|place|set|move|lay|pick|take|grab|lift|unstack|clear|empty)\b)(?:(?!\b(?:is|are)\b).)+ (?:on top of|onto|on|into|in) .+$)");
+  Steps st;
+  std::smatch m;
+  const std::string s(sentence);
+  if (std::regex_match(s, m, kFirstThen) || std::regex_match(s, m, kAndThen)) {
+    st.parts = {trimmed(m[1].str()), trimmed(m[2].str())};
+    // "Put A on B and then C on A": the second step's verb is the first's.
+    std::smatch verb;
+    if (std::regex_match(st.parts[0], verb, kCommand) && std::regex_match(st.parts[1], kBare)) {
+      st.parts[1] = verb[1].str() + " " + st.parts[1];
+    }
+    if (!st.parts[0].empty()) st.parts[0][0] = static_cast<char>(std::toupper(static_cast<unsigned char>(st.parts[0][0])));
+  } else if (std::regex_match(s, m, kLeading)) {
+    st.parts = {trimmed(m[1].str())};
+    st.continues = true;
+  }
+  for (std::string& p : st.parts) {
+    if (!p.empty()) p[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(p[0])));
+  }
+  return st;
+}
+
+Normalized normalize_step(std::string_view sentence);
+
+}  // namespace
+
 Normalized normalize(std::string_view sentence) {
+  const Steps st = ordered_steps(sentence);
+  if (st.parts.empty()) return normalize_step(sentence);
+  Normalized n = normalize(st.parts[0]);
+  n.continues = n.continues || st.continues;
+  for (std::size_t i = 1; i < st.parts.size(); ++i) {
+    Normalized later = normalize(st.parts[i]);
+    n.goal = n.goal || later.goal;
+    n.notes.insert(n.notes.end(), later.notes.begin(), later.notes.end());
+    n.then.push_back(later.text);
+    n.then.insert(n.then.end(), later.then.begin(), later.then.end());
+  }
+  return n;
+}
+
+namespace {
+
+Normalized normalize_step(std::string_view sentence) {
   Normalized n;
   std::string s = joined_numbers(without_manner(sentence, n.notes));
   for (const Rewrite& r : rewrites()) {
@@ -230,9 +284,6 @@ Normalized normalize(std::string_view sentence) {
     s = std::regex_replace(s, r.pattern, r.into, std::regex_constants::format_first_only);
     if (r.says == Rewrite::kGoal) n.goal = true;
     if (r.says == Rewrite::kCorrection) n.correction = true;
-    if (r.says == Rewrite::kSteps) {
-      n.notes.push_back("the steps become one goal; the plan reaches them together, in the order it finds best");
-    }
     if (!s.empty() && r.into[0] != '$') s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
     // An article moved from the start into the sentence is written small.
     for (const char* article : {" The ", " A ", " An "}) {
@@ -311,6 +362,8 @@ Normalized normalize(std::string_view sentence) {
   n.text = s;
   return n;
 }
+
+}  // namespace
 
 bool valid_utf8(std::string_view s) {
   for (std::size_t i = 0; i < s.size();) {

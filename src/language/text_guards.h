@@ -29,6 +29,11 @@ struct Normalized {
   bool goal = false;               // a declarative sentence that states the goal
   bool correction = false;         // "No, ...", "Actually, ...": it replaces what it contradicts
   std::vector<std::string> notes;  // what was set aside, for the operator
+  // Several steps in order ("First A, then B", "A and then B"): `text` is the
+  // first, `then` the others, each normalized; `continues`: the sentence
+  // starts with "Then" and follows the one before it.
+  std::vector<std::string> then;
+  bool continues = false;
 };
 Normalized normalize(std::string_view sentence);
 // Why a sentence is refused before Link Grammar sees it (its tokenizer has

@@ -1,6 +1,8 @@
 // The served robot's knowledge base, conversation and planner (CoreImpl).
 #include "service/core_impl.h"
 
+#include "facts/ordered.h"
+
 namespace atomplan::service {
 
 std::vector<FactData> to_data(const std::vector<Fact>& facts) {
@@ -170,12 +172,12 @@ AskData CoreImpl::ask(const std::string& question) {
   return res;
 }
 
-Result<std::vector<Fact>> CoreImpl::goal_of(const std::string& text) {
+Result<std::vector<std::vector<Fact>>> CoreImpl::goal_of(const std::string& text) {
   std::string t = text;
   t.erase(0, t.find_first_not_of(" \t\n"));
   if (t.empty()) {
     if (dialogue_.goal().empty()) return Error{"no goal: tell one (\"Put SnapRing1 on the workbench.\") or give one"};
-    return dialogue_.goal();
+    return dialogue_.goal_steps();
   }
   if (t[0] == '(') {
     // An (And ...) of facts, facts, or a goal's DefineLink.
@@ -185,17 +187,19 @@ Result<std::vector<Fact>> CoreImpl::goal_of(const std::string& text) {
     auto file = facts::read_fact_text(wrapped, "goal");
     if (!file) return file.error();
     if (file->goal.empty()) return Error{"the goal holds no fact"};
-    return file->goal;
+    return std::vector<std::vector<Fact>>{file->goal};
   }
-  std::vector<Fact> goal;
-  for (const auto& in : interpreter_.interpret_text(t, true)) {
+  const std::vector<language::Interpretation> said = interpreter_.interpret_text(t, true);
+  for (const auto& in : said) {
     if (in.kind != language::SentenceKind::kGoal && in.kind != language::SentenceKind::kFact) {
       return Error{"I did not understand \"" + in.sentence + "\" as a goal" + (in.error.empty() ? "" : ": " + in.error)};
     }
-    goal.insert(goal.end(), in.facts.begin(), in.facts.end());
   }
-  if (goal.empty()) return Error{"no goal in \"" + text + "\""};
-  return goal;
+  std::string why;
+  std::vector<std::vector<Fact>> goals = language::Dialogue::ordered_goal(said, why);
+  if (!why.empty()) return Error{"that goal contradicts itself: " + why};
+  if (goals.empty()) return Error{"no goal in \"" + text + "\""};
+  return goals;
 }
 
 PlanData CoreImpl::plan(const std::string& goal_text, const std::string& search, double seconds) {
@@ -223,45 +227,57 @@ PlanData CoreImpl::plan(const std::string& goal_text, const std::string& search,
     res.reasons.push_back(goal.error().to_string());
     return done();
   }
-  auto task = facts::fact_task(o_.domain, dialogue_.completed_facts(), goal.value());
-  if (!task) {
-    res.status = "bad input";
-    res.reason_kinds.push_back("bad-input");
-    res.reasons.push_back(task.error().to_string());
-    return done();
-  }
   planner::PlanRequest request;
   request.seconds = req.time_limit > 0 ? req.time_limit : 30;
   if (!req.search.empty()) (planner::is_alias(req.search) ? request.alias : request.search) = req.search;
-  planner::PlanResult r;
+  // An ordered goal: its steps in turn, each from where the one before ends.
+  auto plan_one = [&](const planner::Task& task) {
 #ifdef ATOMPLAN_HAVE_PERSIST
-  std::optional<persist::Lessons::Recalled> recalled;
-  if (store_) {
-    persist::Lessons lessons(*store_, persist::agent_name(o_.agent));
-    r = persist::plan_with_lessons(lessons, *task.value(), request, &recalled);
-  } else {
-    r = planner::plan(*task.value(), request);
-  }
-  res.from_memory = recalled.has_value();
-#else
-  r = planner::plan(*task.value(), request);
+    if (store_) {
+      std::optional<persist::Lessons::Recalled> recalled;
+      persist::Lessons lessons(*store_, persist::agent_name(o_.agent));
+      planner::PlanResult r = persist::plan_with_lessons(lessons, task, request, &recalled);
+      res.from_memory = res.from_memory || recalled.has_value();
+      return r;
+    }
 #endif
-  res.solved = r.solved();
-  res.status = planner::to_string(r.status);
-  for (const planner::Reason& why : r.reasons) {
+    return planner::plan(task, request);
+  };
+  auto parts = facts::plan_in_order(o_.domain, dialogue_.completed_facts(), goal.value(), plan_one);
+  if (!parts) {
+    res.status = "bad input";
+    res.reason_kinds.push_back("bad-input");
+    res.reasons.push_back(parts.error().to_string());
+    return done();
+  }
+  const planner::PlanResult& last = parts->back().result;
+  res.solved = last.solved();
+  res.status = planner::to_string(last.status);
+  for (const planner::Reason& why : last.reasons) {
     res.reason_kinds.push_back(planner::to_string(why.kind));
     res.reasons.push_back(why.message);
   }
-  const planner::Task& tk = *task.value();
-  const auto fixed = facts::fixed_objects_in(*tk.kb);
-  for (const planner::Transition& t : r.plan) {
-    const planner::Action& a = tk.actions[static_cast<std::size_t>(t.action)];
-    StepData step;
-    step.action = a.name;
-    for (atomspace::Handle h : tk.step_args(a, t.values)) step.args.emplace_back(tk.kb->name(h));
-    step.atomese = tk.step_text(a, t.values);
-    step.english = facts::step_sentence(step.action, step.args, fixed);
-    res.steps.push_back(std::move(step));
+  if (!res.solved && goal->size() > 1) {
+    // No step of an ordered goal is given unless all of it is planned.
+    std::string list;
+    for (const Fact& f : parts->back().goal) list += (list.empty() ? "" : ", ") + f.to_string();
+    res.reasons.insert(res.reasons.begin(), "part " + std::to_string(parts->size()) + " of " +
+                                                std::to_string(goal->size()) + " of the goal (" + list + ") has no plan");
+    res.reason_kinds.insert(res.reason_kinds.begin(), res.reason_kinds.empty() ? "unsolvable" : res.reason_kinds.front());
+    return done();
+  }
+  for (const facts::StepPlan& part : parts.value()) {
+    const planner::Task& tk = *part.task;
+    const auto fixed = facts::fixed_objects_in(*tk.kb);
+    for (const planner::Transition& t : part.result.plan) {
+      const planner::Action& a = tk.actions[static_cast<std::size_t>(t.action)];
+      StepData step;
+      step.action = a.name;
+      for (atomspace::Handle h : tk.step_args(a, t.values)) step.args.emplace_back(tk.kb->name(h));
+      step.atomese = tk.step_text(a, t.values);
+      step.english = facts::step_sentence(step.action, step.args, fixed);
+      res.steps.push_back(std::move(step));
+    }
   }
   return done();
 }

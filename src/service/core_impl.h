@@ -69,7 +69,8 @@ class CoreImpl final : public Core {
   // The domain's names, which sentences may use besides the facts' own.
   std::vector<std::string> domain_names();
   // The goal of a plan request: English, Atomese, or the stored one.
-  Result<std::vector<Fact>> goal_of(const std::string& text);
+  // The goals to reach in turn (one unless the goal was given in order).
+  Result<std::vector<std::vector<Fact>>> goal_of(const std::string& text);
   // The scene with the camera's calibration, if one came.
   perception::Scene current_scene();
   // During a run (execution.cc): the operator's answers kept, and at its

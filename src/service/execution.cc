@@ -125,13 +125,25 @@ ExecuteData CoreImpl::execute(const std::string& goal_text, ExecutionIO& io) {
     learnt = &*lessons;
   }
 #endif
-  robot::LoopReport r = robot::run_with_lessons(scene, goal.value(), arm, op, interpreter_, look,
-                                                [] { return world::World{}; }, loop, learnt);
-  keep_final_belief(r, io);
-  res.reached = r.reached;
-  res.why = r.why;
-  res.steps = static_cast<int>(r.executed.size());
-  res.replans = r.replans;
+  // An ordered goal: each of its steps reached in turn, each run starting
+  // from what the run before it left.
+  for (std::size_t k = 0; k < goal->size(); ++k) {
+    if (goal->size() > 1) {
+      std::string list;
+      for (const Fact& f : (*goal)[k]) list += (list.empty() ? "" : ", ") + f.to_string();
+      io.feedback("robot", "Part " + std::to_string(k + 1) + " of " + std::to_string(goal->size()) + " of the goal: " +
+                               list + ".", {}, true);
+    }
+    robot::LoopReport r = robot::run_with_lessons(scene, (*goal)[k], arm, op, interpreter_, look,
+                                                  [] { return world::World{}; }, loop, learnt);
+    keep_final_belief(r, io);
+    loop.told = dialogue_.state();
+    res.reached = r.reached;
+    res.why = r.why;
+    res.steps += static_cast<int>(r.executed.size());
+    res.replans += r.replans;
+    if (!r.reached) break;
+  }
   return res;
 }
 
