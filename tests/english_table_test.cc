@@ -41,7 +41,13 @@ std::string question_text(const Question& q) {
   static const char* const kNames[] = {"where", "what-on", "is-on", "holding", "which-on"};
   std::string s = kNames[static_cast<int>(q.type)] + std::string("(");
   for (std::size_t i = 0; i < q.args.size(); ++i) s += (i ? ", " : "") + q.args[i];
-  return s + ")";
+  s += ")";
+  for (const std::string& x : q.also) {  // "Are A and B on C?": is-on(A, C) & is-on(B, C)
+    std::vector<std::string> args = q.args;
+    args[0] = x;
+    s += " & " + question_text(Question{q.type, args, {}});
+  }
+  return s;
 }
 
 // What an interpretation says, in the table's notation.

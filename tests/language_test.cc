@@ -185,6 +185,12 @@ TEST(Dialogue, QuestionsAreAnsweredFromTheKnowledgeBase) {
   EXPECT_EQ(s.say("Where is Bolt9?"), "I do not know where Bolt9 is.");
   s.say("The red gear is an object. The red gear is on the workbench.");
   EXPECT_EQ(s.say("Where is the red gear?"), "The red gear is on the workbench.");
+  // About several objects at once.
+  EXPECT_EQ(s.say("Are Shaft2 and Nut5 in the blue crate?"),
+            "Yes. Shaft2 is in the blue crate. Nut5 is in the blue crate.");
+  EXPECT_EQ(s.say("Are Shaft2, Nut5 and Gear7 in the blue crate?"),
+            "No. Shaft2 is in the blue crate. Nut5 is in the blue crate. Gear7 is on Shaft2.");
+  EXPECT_EQ(s.say("Where are Gear7 and the red gear?"), "Gear7 is on Shaft2. The red gear is on the workbench.");
 }
 
 TEST(Dialogue, SpokenNames) {
@@ -234,6 +240,17 @@ namespace {
 
 // Why a step: the goal it serves, or the later step that needs what it makes
 // true, on the paper's plan and on two other tasks.
+TEST(Dialogue, AGoalThatCanNeverHoldIsRefusedWithItsReason) {
+  Session s;
+  s.say("Cup1 is an object. The table is a fixed-object. Cup1 is on the table.");
+  EXPECT_EQ(s.say("Put the table on Cup1."),
+            "That goal can never hold: table is a fixed object, which rests on nothing (you said: \"The table is a "
+            "fixed-object.\"). Nothing changed.");
+  EXPECT_NE(s.say("Pick up the table.").find("which cannot be held"), std::string::npos);
+  EXPECT_NE(s.say("Put Cup1 on Cup1.").find("That goal can never hold: Cup1 cannot be on itself"), std::string::npos);
+  EXPECT_TRUE(s.d.goal().empty());
+}
+
 TEST(Dialogue, AnOrderedRequestKeepsItsStepsInTurn) {
   Session s;
   s.say("A, B and C are objects. The workbench is a fixed-object.");

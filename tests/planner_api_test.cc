@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "pddl/pddl.h"
@@ -122,6 +124,32 @@ TEST(PlanCall, TypedReasonsGiveTheStatus) {
   PlanResult c = plan(*cycle, {});
   EXPECT_EQ(c.status, PlanStatus::kUnsolvable);
   EXPECT_TRUE(has_kind(c, Reason::Kind::kSearchExhausted) || has_kind(c, Reason::Kind::kGoalUnreachable));
+}
+
+TEST(PlanCall, AnUnreachableGoalFactIsNamed) {
+  std::ifstream in(src("domains/manipulation.scm"));
+  std::stringstream domain;
+  domain << in.rdbuf();
+  const std::string problem = R"((Inheritance (Concept "robot") (Concept "robot"))
+(Evaluation (Predicate "hand-free") (Concept "robot"))
+(Inheritance (Concept "A") (Concept "object"))
+(Inheritance (Concept "table") (Concept "fixed-object"))
+(Evaluation (Predicate "on") (List (Concept "A") (Concept "table")))
+(Evaluation (Predicate "clear") (Concept "A"))
+(DefineLink (DefinedPredicate "goal") (And (Evaluation (Predicate "on") (List (Concept "table") (Concept "A")))))
+)";
+  auto task = parse_task(domain.str(), problem, Syntax::kAtomese);
+  ASSERT_TRUE(task) << task.error().message;
+  PlanRequest grounded;
+  grounded.engine = Engine::kGrounded;
+  PlanResult r = plan(*task.value(), grounded);
+  EXPECT_EQ(r.status, PlanStatus::kUnsolvable);
+  ASSERT_TRUE(has_kind(r, Reason::Kind::kGoalUnreachable));
+  bool named = false;
+  for (const Reason& why : r.reasons) {
+    named = named || why.message.find(R"((ConceptNode "table") (ConceptNode "A"))") != std::string::npos;
+  }
+  EXPECT_TRUE(named) << r.reasons.front().message;
 }
 
 TEST(PlanCall, LimitsBelongToTheCall) {

@@ -51,6 +51,21 @@ std::string list(const std::vector<std::string>& names) {
 }  // namespace
 
 std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
+  if (!q.also.empty()) {
+    // About several objects: each one's answer; "Are A and B in the bin?"
+    // is yes only when it is yes for every one.
+    std::vector<std::string> subjects = {q.args[0]};
+    subjects.insert(subjects.end(), q.also.begin(), q.also.end());
+    std::string each;
+    bool all = true;
+    for (const std::string& x : subjects) {
+      Question one{Question::Type::kWhere, {x}, {}};
+      each += (each.empty() ? "" : " ") + answer(one, kb);
+      if (q.type == Question::Type::kIsOn) all = all && answer(Question{q.type, {x, q.args[1]}, {}}, kb) == "Yes.";
+    }
+    if (q.type != Question::Type::kIsOn) return each;
+    return (all ? "Yes. " : "No. ") + each;
+  }
   // The question's pattern lives in a frame over the knowledge base, which
   // it leaves unchanged.
   std::shared_ptr<AtomSpace> f = AtomSpace::make_frame(kb);
@@ -116,6 +131,15 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
 }
 
 std::string question_atomese(const Question& q) {
+  if (!q.also.empty()) {
+    std::string all = question_atomese(Question{q.type, q.args, {}});
+    for (const std::string& x : q.also) {
+      std::vector<std::string> args = q.args;
+      args[0] = x;
+      all += " " + question_atomese(Question{q.type, args, {}});
+    }
+    return all;
+  }
   auto c = [](const std::string& n) { return "(Concept \"" + n + "\")"; };
   auto on = [](const std::string& a, const std::string& b) {
     return "(Evaluation (Predicate \"on\") (List " + a + " " + b + "))";

@@ -329,6 +329,21 @@ Dialogue::Reply Dialogue::interpret_and_apply(const std::string& sentence, bool 
           if (waypoints.empty() || waypoints.back() != next) waypoints.push_back(next);
         }
         if (holds(next, f)) continue;
+        if (goal) {
+          // A goal against what the objects are (a fixed object moved) can
+          // never hold, whatever the plan.
+          std::vector<Fact> kinds;
+          std::vector<std::string> kinds_said;
+          for (std::size_t k = 0; k < facts_.size(); ++k) {
+            if (facts_[k].predicate == "is-a") kinds.push_back(facts_[k]), kinds_said.push_back(said_[k]);
+          }
+          if (std::string never = conflict(f, kinds, kinds_said); !never.empty()) {
+            r.contradiction = true;
+            r.reason = f.to_string() + " can never hold: " + never;
+            r.text = "That goal can never hold: " + never + ". Nothing changed.";
+            return r;
+          }
+        }
         std::string why = join(next, next_said, f, sentence, goal || in.correction, replaced);
         if (!why.empty()) {
           r.contradiction = true;

@@ -1,6 +1,7 @@
 #include "language/english.h"
 
 #include <map>
+#include <regex>
 
 #include <algorithm>
 #include <cctype>
@@ -232,8 +233,12 @@ Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
     result.error = why;
     return result;
   }
-  const Normalized normal = normalize(sentence);
   std::map<std::string, Interpretation> memo;
+  if (auto q = plural_question(sentence, memo)) {
+    q->sentence = std::string(sentence);
+    return *q;
+  }
+  const Normalized normal = normalize(sentence);
   Interpretation in = normal.text.empty() ? Interpretation{}
                                           : interpret_clauses(normal.text, as_goal || normal.goal, memo);
   if (normal.text.empty()) in.error = "it says nothing I can act on";
@@ -262,6 +267,46 @@ Interpretation Interpreter::interpret(std::string_view sentence, bool as_goal) {
     }
   }
   return in;
+}
+
+// "Where are A and B?", "Are A, B and C in the red bin?": the question
+// about each object, asked as one; nullopt for any other sentence.
+std::optional<Interpretation> Interpreter::plural_question(std::string_view sentence,
+                                                           std::map<std::string, Interpretation>& memo) {
+  auto re = [](const char* p) { return std::regex(p, std::regex::ECMAScript | std::regex::icase | std::regex::optimize); };
+  static const std::regex kWhere = re(R"(^\s*where are (.+?)\s*\?\s*$)");
+  static const std::regex kAre = re(R"(^\s*are (.+?) (on top of|on|in|inside) (.+?)\s*\?\s*$)");
+  static const std::regex kSeparator = re(R"(\s*,\s*(?:and\s+)?|\s+and\s+)");
+  const std::string s(sentence);
+  std::smatch m;
+  const bool where = std::regex_match(s, m, kWhere);
+  if (!where && !std::regex_match(s, m, kAre)) return std::nullopt;
+  std::vector<std::string> names;
+  const std::string list = m[1].str();
+  for (std::sregex_token_iterator it(list.begin(), list.end(), kSeparator, -1), end; it != end; ++it) {
+    if (!it->str().empty()) names.push_back(it->str());
+  }
+  if (names.size() < 2) return std::nullopt;
+  Interpretation all;
+  for (const std::string& n : names) {
+    const std::string one = where ? "Where is " + n + "?" : "Is " + n + " " + m[2].str() + " " + m[3].str() + "?";
+    Interpretation in = interpret_clauses(one, false, memo);
+    const Question::Type want = where ? Question::Type::kWhere : Question::Type::kIsOn;
+    if (in.kind == SentenceKind::kUnknown) return in;
+    if (in.kind != SentenceKind::kQuestion || !in.question || in.question->type != want ||
+        (all.question && !where && in.question->args[1] != all.question->args[1])) {
+      Interpretation refused;
+      refused.error = "I can answer it about one object at a time: \"" + one + "\" is not a question I know";
+      return refused;
+    }
+    if (!all.question) {
+      all = in;
+    } else {
+      all.question->also.push_back(in.question->args[0]);
+      all.notes.insert(all.notes.end(), in.notes.begin(), in.notes.end());
+    }
+  }
+  return all;
 }
 
 // The steps of an ordered request, each a goal, in one interpretation.

@@ -56,6 +56,9 @@ struct Question {
   enum class Type { kWhere, kWhatOn, kIsOn, kHolding, kWhichOn };
   Type type = Type::kWhere;
   std::vector<std::string> args;  // kWhere: X; kWhatOn: Y; kIsOn: X, Y; kWhichOn: K, Y
+  // kWhere, kIsOn about several objects ("Where are A and B?", "Are A and B
+  // in the bin?"): the others after args[0].
+  std::vector<std::string> also;
 };
 
 // A word of the sentence the interpreter would read as another, if the
@@ -119,6 +122,7 @@ class Interpreter {
   Interpretation ordered(const Interpretation& first, const Normalized& normal, bool as_goal,
                          std::map<std::string, Interpretation>& memo);
   Interpretation interpret_once(std::string_view sentence, bool as_goal, std::map<std::string, Interpretation>& memo);
+  std::optional<Interpretation> plural_question(std::string_view sentence, std::map<std::string, Interpretation>& memo);
   std::optional<Interpretation> explain(const Linkage& l, bool as_goal, const std::vector<std::string>& words,
                                         Why& why) const;
   std::string resolve(const std::string& name) const;

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <optional>
 
+#include "atomese/writer.h"
 #include "planner/grounding/grounded_task.h"
 #include "planner/search/plan_shortening.h"
 #include "planner/search/registry.h"
@@ -255,9 +256,14 @@ class PlanCall {
     result_.status = status_of(status);
     if (status == SearchStatus::kUnsolvable) {
       if (grounded_ && !grounded_->goal_reachable()) {
+        std::string facts;
+        for (Handle h : grounded_->unreachable_goal()) {
+          facts += (facts.empty() ? " " : ", ") + atomese::write_compact(*task_.kb, h);
+        }
         result_.reasons.push_back({Reason::Kind::kGoalUnreachable,
-                                   "a goal fact can never hold: no action sequence from the initial state makes it "
-                                   "true, even with deletes ignored"});
+                                   "a goal fact can never hold" + facts +
+                                       ": no action sequence from the initial state makes it true, even with "
+                                       "deletes ignored"});
       } else {
         result_.reasons.push_back({Reason::Kind::kSearchExhausted, "the search space is exhausted: " +
                                                                        std::to_string(result_.statistics.states) +

@@ -146,6 +146,9 @@ class GroundedTask {
   bool is_goal(const std::uint64_t* bits);
   // False when some fact the goal needs can never hold.
   bool goal_reachable() const { return goal_reachable_; }
+  // The goal's facts that can never hold (some may be unknown: a goal that
+  // contradicts itself).
+  const std::vector<Handle>& unreachable_goal() const { return unreachable_goal_; }
   // A goal without variables: facts that must hold (goal_facts) and must not.
   bool goal_is_ground() const { return goal_is_ground_; }
   const std::vector<std::uint32_t>& goal_facts() const { return goal_pos_; }
@@ -200,6 +203,7 @@ class GroundedTask {
   std::vector<std::uint32_t> keyless_;                   // operators with no precondition
   bool goal_is_ground_ = false;
   bool goal_reachable_ = true;
+  std::vector<Handle> unreachable_goal_;
   bool unit_costs_ = true;
   int cost_unit_ = 1;  // the task's cost_scale: 1 in search costs
   std::vector<std::uint32_t> goal_pos_, goal_neg_;

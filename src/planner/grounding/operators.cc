@@ -236,6 +236,7 @@ void GroundedTask::set_goal(const Task& task, const query::Pattern& goal, const 
       goal_pos_.push_back(it->second);
     } else {
       goal_reachable_ = false;  // a fluent never reached (the static ones were folded)
+      unreachable_goal_.push_back(h);
     }
   }
   for (Handle h : alternatives[0].neg) {
@@ -249,6 +250,7 @@ void GroundedTask::set_goal(const Task& task, const query::Pattern& goal, const 
         goal_pos_.push_back(it->second);
       } else if (!statics.contains(h)) {
         goal_reachable_ = false;
+        unreachable_goal_.push_back(h);
       }
     }
     for (const query::Check& ch : goal.checks()) {
