@@ -49,6 +49,9 @@ def main():
     check("plan the paper's goal", r.solved and r.status == "solved" and len(r.steps) == 10, (r.status, r.reasons, len(r.steps)))
     check("plan: typed steps", r.steps and r.steps[0].action == "unstack" and list(r.steps[0].args) == ["SnapRing1", "SnapRing2"] and r.steps[0].atomese.startswith("(unstack"), r.steps[:1])
     check("plan: steps in English", r.steps and r.steps[0].english == "Take SnapRing1 off SnapRing2.", r.steps[:1])
+    r = tell("Why did you unstack SnapRing1?")
+    check("tell: why, from the last plan's causal links", r.understood and list(r.replies) ==
+          ["Step 1, Take SnapRing1 off SnapRing2. To clear SnapRing2, which must go on BearingSleeve2."], (r.replies, r.error))
     # The goal told as commands ("Put SnapRing1 on the workbench.").
     commands = " ".join("Put " + s.strip().replace(" is on ", " on ") + "." for s in goal.split(".") if s.strip())
     r = tell(commands)
@@ -69,6 +72,8 @@ def main():
     check("plan: an unknown object", not r.solved and "unknown-object" in r.reason_kinds, (r.status, r.reason_kinds, r.reasons))
     r = plan("Put the workbench on SnapRing1.", "", 0)
     check("plan: an unreachable goal", not r.solved and r.status in ("unsolvable", "bad input"), (r.status, r.reasons))
+    r = tell("Why not?")
+    check("tell: why not, what blocked the last plan", r.understood and r.replies and r.replies[0].startswith("Because "), (r.replies, r.error))
     r = plan("", "nonsense(()", 0)
     check("plan: a bad search", not r.solved and r.status == "bad request", (r.status, r.reasons))
     r = set_state('(Evaluation (Predicate "on")')

@@ -98,6 +98,9 @@ def main():
     check("plan the paper's task", st == 200 and b["solved"] and len(b["steps"]) == 10, b)
     check("plan: each step in English", st == 200 and b["steps"][0]["english"] == "Take SnapRing1 off SnapRing2."
           and any(s["english"] == "Take SnapRing2 out of the red bin." for s in b["steps"]), b)
+    st, b = call("POST", "/api/tell", {"sentence": "Why did you unstack SnapRing1?"})
+    check("why: a step of the last plan explained by its causal links", st == 200
+          and b["replies"] == ["Step 1, Take SnapRing1 off SnapRing2. To clear SnapRing2, which must go on BearingSleeve2."], (st, b))
     st, b = call("POST", "/api/plan", {"goal": "Put SnapRing1 on the workbench and then put SnapRing1 on BearingSleeve2."})
     acts = [(s["action"], s["args"]) for s in b.get("steps", [])]
     check("plan: an ordered goal's steps in turn (the workbench first, then the sleeve)",
@@ -106,6 +109,9 @@ def main():
           and acts.index(("place", ["SnapRing1", "workbench"])) < len(acts) - 1, (st, acts))
     st, b = call("POST", "/api/plan", {"goal": "Put Gear9 on the workbench."})
     check("an impossible goal is a 422 with its reason", st == 422 and "unknown-object" in b["reason_kinds"], (st, b))
+    st, b = call("POST", "/api/tell", {"sentence": "Why not?"})
+    check("why not: what blocked the last plan", st == 200 and b["replies"][0].startswith("Because ")
+          and "Gear9" in b["replies"][0], (st, b))
     st, b = call("POST", "/api/plan", {"search": "nonsense(("})
     check("a bad search is a 400", st == 400 and b["status"] == "bad request", (st, b))
     st, b = call("POST", "/api/tell", {"sentence": "Gear7 is on the workbench."})

@@ -367,31 +367,16 @@ class Shell {
   // "Why?", "Why did you unstack SnapRing1?": the plan's causal links;
   // "Why not?": what blocked the last refusal or plan.
   bool explain(const std::string& cmd) {
-    if (language::asks_why_not(cmd)) {
-      std::cout << (last_refusal_.empty() ? std::string("Nothing was refused.")
-                                          : language::with_full_stop("Because " + last_refusal_))
-                << "\n";
-      return true;
-    }
-    if (!language::asks_why(cmd)) return false;
-    if (!planned_ || last_plan_.steps.empty()) {
-      std::cout << "I have no plan to explain yet: say plan.\n";
-      return true;
-    }
-    std::vector<language::PlanStep> steps;
-    for (const auto& [action, args] : last_plan_.steps) steps.push_back({action, args});
-    const std::vector<Fact> facts = dialogue_.facts();
-    auto fixed = [&](const std::string& n) {
-      return std::find(facts.begin(), facts.end(), Fact{"is-a", {n, "fixed-object"}}) != facts.end();
-    };
-    const std::size_t i = language::asked_step(steps, cmd);
-    if (i >= steps.size()) {
-      std::cout << "No step of the plan does that.\n";
-      return true;
-    }
-    std::cout << "Step " << i + 1 << ", " << facts::step_sentence(steps[i].action, steps[i].args, fixed) << " "
-              << language::why_step(steps, i, every_goal_fact(), fixed) << "\n";
-    return true;
+    language::ExplanationContext c;
+    c.planned = planned_;
+    for (const auto& [action, args] : last_plan_.steps) c.plan.push_back({action, args});
+    if (!last_plan_.solved) c.plan.clear();
+    c.goal = every_goal_fact();
+    c.facts = dialogue_.facts();
+    c.last_refusal = last_refusal_;
+    auto answer = language::explain(cmd, c);
+    if (answer) std::cout << *answer << "\n";
+    return answer.has_value();
   }
 
   // The facts of every part of the goal (an ordered goal's steps too).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "language/english.h"
 #include "language/vocabulary.h"
 #include "language/words.h"
 
@@ -120,6 +121,21 @@ bool asks_why(const std::string& sentence) {
 bool asks_why_not(const std::string& sentence) {
   const std::vector<std::string> words = words_of(sentence);
   return words.size() >= 2 && key(words[0]) == "why" && key(words[1]) == "not";
+}
+
+std::optional<std::string> explain(const std::string& sentence, const ExplanationContext& c) {
+  if (asks_why_not(sentence)) {
+    return c.last_refusal.empty() ? std::string("Nothing was refused.") : with_full_stop("Because " + c.last_refusal);
+  }
+  if (!asks_why(sentence)) return std::nullopt;
+  if (!c.planned || c.plan.empty()) return std::string("I have no plan to explain yet: say plan.");
+  auto fixed = [&](const std::string& n) {
+    return std::find(c.facts.begin(), c.facts.end(), Fact{"is-a", {n, "fixed-object"}}) != c.facts.end();
+  };
+  const std::size_t i = asked_step(c.plan, sentence);
+  if (i >= c.plan.size()) return std::string("No step of the plan does that.");
+  return "Step " + std::to_string(i + 1) + ", " + facts::step_sentence(c.plan[i].action, c.plan[i].args, fixed) +
+         " " + why_step(c.plan, i, c.goal, fixed);
 }
 
 }  // namespace atomplan::language

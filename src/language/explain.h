@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,5 +41,18 @@ std::size_t asked_step(const std::vector<PlanStep>& plan, const std::string& que
 // not?").
 bool asks_why(const std::string& sentence);
 bool asks_why_not(const std::string& sentence);
+
+// What the robot remembers to explain itself: the last plan (empty when
+// none was made or it failed), the goal it served, the facts it started
+// from, and why the last sentence or plan was refused.
+struct ExplanationContext {
+  bool planned = false;
+  std::vector<PlanStep> plan;
+  std::vector<facts::Fact> goal, facts;
+  std::string last_refusal;
+};
+// The answer to "Why?", "Why did you ...?" or "Why not?" (the shell's, the
+// console's and the ROS node's); nullopt when `sentence` asks neither.
+std::optional<std::string> explain(const std::string& sentence, const ExplanationContext& c);
 
 }  // namespace atomplan::language

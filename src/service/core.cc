@@ -1,6 +1,8 @@
 // The served robot's knowledge base, conversation and planner (CoreImpl).
 #include "service/core_impl.h"
 
+#include <algorithm>
+
 #include "facts/ordered.h"
 
 namespace atomplan::service {
@@ -89,6 +91,14 @@ TellData CoreImpl::tell(const std::string& text) {
     std::string text;
   } req{text};
   TellData res;
+  explained_.facts = dialogue_.facts();
+  if (auto why = language::explain(req.text, explained_)) {
+    res.understood = true;
+    res.replies.push_back(*why);
+    res.facts = to_data(dialogue_.facts());
+    res.goal = to_data(dialogue_.goal());
+    return res;
+  }
   std::vector<language::Dialogue::Reply> replies;
   Status s = belief_->change([&] { replies = dialogue_.tell_text(req.text); });
   res.understood = s.ok() && !replies.empty();
@@ -99,6 +109,7 @@ TellData CoreImpl::tell(const std::string& text) {
     if (!r.understood || r.contradiction) {
       res.understood = false;
       if (res.error.empty()) res.error = r.text;
+      explained_.last_refusal = r.contradiction ? r.reason : r.interpretation.error;
     }
   }
   res.facts = to_data(dialogue_.facts());
@@ -252,10 +263,23 @@ PlanData CoreImpl::plan(const std::string& goal_text, const std::string& search,
   }
   const planner::PlanResult& last = parts->back().result;
   res.solved = last.solved();
+  explained_.planned = true;
+  explained_.plan.clear();
+  explained_.goal.clear();
+  for (const std::vector<Fact>& g : goal.value()) {
+    for (const Fact& f : g) {
+      if (std::find(explained_.goal.begin(), explained_.goal.end(), f) == explained_.goal.end()) explained_.goal.push_back(f);
+    }
+  }
   res.status = planner::to_string(last.status);
   for (const planner::Reason& why : last.reasons) {
     res.reason_kinds.push_back(planner::to_string(why.kind));
     res.reasons.push_back(why.message);
+  }
+  if (!res.solved) {
+    std::string why;
+    for (const std::string& r : res.reasons) why += (why.empty() ? "" : "; ") + r;
+    explained_.last_refusal = why.empty() ? "no plan was found" : why;
   }
   if (!res.solved && goal->size() > 1) {
     // No step of an ordered goal is given unless all of it is planned.
@@ -276,6 +300,7 @@ PlanData CoreImpl::plan(const std::string& goal_text, const std::string& search,
       for (atomspace::Handle h : tk.step_args(a, t.values)) step.args.emplace_back(tk.kb->name(h));
       step.atomese = tk.step_text(a, t.values);
       step.english = facts::step_sentence(step.action, step.args, fixed);
+      if (res.solved) explained_.plan.push_back({step.action, step.args});
       res.steps.push_back(std::move(step));
     }
   }

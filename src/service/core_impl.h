@@ -18,6 +18,7 @@
 #include "util/data_file.h"
 #include "facts/fact.h"
 #include "language/dialogue.h"
+#include "language/explain.h"
 #include "language/english.h"
 #include "language/link_parser.h"
 #include "pictures/pictures.h"
@@ -95,6 +96,7 @@ class CoreImpl final : public Core {
 #endif
   std::optional<language::SharedBelief> belief_;
   std::vector<std::string> names_;
+  language::ExplanationContext explained_;  // the last plan and refusal, for "Why?" and "Why not?"
   std::recursive_mutex mutex_;  // execute holds it for the run; its on_told takes it again
 };
 
