@@ -30,6 +30,12 @@ stop() { kill "$pid" 2>/dev/null; wait "$pid"; local rc=$?; pid=; return $rc; }
 rc=0
 start --fault-rate 0.3 --seed 3 || exit 1
 /usr/bin/python3 "$src/tests/serve_client.py" "$url" "$src/examples/paper-assembly" || rc=1
+# A second server on the same port is refused (exit 2), and the first keeps serving.
+timeout 20 "$bin" serve --listen "127.0.0.1:$port" >"$tmp/second.log" 2>&1; second=$?
+if [ "$second" -eq 2 ] && grep -q "cannot listen" "$tmp/second.log"; then echo "ok   a second server on the port is refused (exit 2)"
+else echo "FAIL a second server on the port exited $second:"; cat "$tmp/second.log"; rc=1; fi
+if /usr/bin/python3 -c "import sys, urllib.request; urllib.request.urlopen(sys.argv[1] + '/api/belief', timeout=10)" "$url"; then
+  echo "ok   the first server still answers"; else echo "FAIL the first server stopped answering"; rc=1; fi
 stop; code=$?
 if [ "$code" -eq 0 ]; then echo "ok   SIGTERM stops the server (exit 0)"; else echo "FAIL the server exited $code on SIGTERM"; rc=1; fi
 if "$bin" serve --listen 127.0.0.1:notaport >"$tmp/o" 2>&1; then echo "FAIL a bad --listen"; rc=1; else echo "ok   a bad --listen is refused"; fi

@@ -485,6 +485,15 @@ class Console {
   }
 
   int listen_until_stopped(const std::string& host, int port, const std::string& listen) {
+    // cpp-httplib's default sets SO_REUSEPORT, with which a second server
+    // binds the same port and the two split the requests: SO_REUSEADDR only
+    // (a restart need not wait for TIME_WAIT), so the second one is refused.
+    svr_.set_socket_options([](socket_t sock) {
+      int yes = 1;
+      ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    });
+    // Each answer leaves at once (no Nagle delay against the client's delayed ACK).
+    svr_.set_tcp_nodelay(true);
     if (!svr_.bind_to_port(host.c_str(), port)) {
       std::cerr << "atomplan: cannot listen on " << listen << " (in use, or not an address of this machine)\n";
       return kExitBadInput;
