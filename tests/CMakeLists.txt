@@ -22,6 +22,7 @@ add_executable(atomplan_tests
   plan_neighbourhood_test.cc
   pruning_test.cc
   symmetry_test.cc
+  causal_links_test.cc
 )
 target_link_libraries(atomplan_tests PRIVATE atomplan_core GTest::gtest_main)
 

@@ -44,6 +44,13 @@ check plan-paper-task 0 "$bin" plan "$dom" "$paper" --plan-file "$tmp/plan.txt"
 contains plan-paper-task "$tmp/out" '(unstack (ConceptNode "SnapRing1") (ConceptNode "SnapRing2"))'
 [ "$(wc -l <"$tmp/out")" -eq 10 ] && passes=$((passes+1)) || { echo "FAIL plan length"; fails=$((fails+1)); }
 cmp -s "$tmp/out" "$tmp/plan.txt" && passes=$((passes+1)) || { echo "FAIL plan-file differs"; fails=$((fails+1)); }
+# Why each step is there, from the plan's causal links, in another domain; the plan file keeps the plan alone.
+bw="$src/tests/data/benchmarks/ipc2000-blocks"
+check plan-explain 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl" --explain -q --plan-file "$tmp/bw.plan"
+contains plan-explain "$tmp/out" "; why 1, (pick-up b): It makes (holding b) true, which step 2, (stack b a), needs; step 2 makes (on b a) true, which the goal needs."
+[ "$(grep -c '^; why' "$tmp/out")" -eq "$(wc -l <"$tmp/bw.plan")" ] && ! grep -q why "$tmp/bw.plan" && passes=$((passes+1)) || { echo "FAIL plan-explain: a why per step, none in the plan file"; fails=$((fails+1)); }
+check plan-explain-json 0 "$bin" plan "$bw/domain.pddl" "$bw/track1/probBLOCKS-4-0.pddl" --explain -q --json
+contains plan-explain-json "$tmp/out" '{"action":"stack","args":["b","a"],"why":"It makes (on b a) true, which the goal needs."}'
 # The statistics, read from --json (the human line on stderr is for people).
 json_number() { grep -o "\"$1\":[0-9]*" "$tmp/out" | head -1 | cut -d: -f2; }
 # The default perimeter grows as needed: fewer expansions than plain breadth-first search's 4,039.
@@ -251,6 +258,13 @@ contains shell-why "$tmp/out" "I have no plan to explain yet"
 contains shell-why "$tmp/out" "Step 1, Take SnapRing1 off SnapRing2. To clear SnapRing2, which must go on BearingSleeve2."
 contains shell-why "$tmp/out" "Step 5, Take RecirculatingBallSleeve out of the green bin. To put RecirculatingBallSleeve on BearingSleeve1, as the goal says."
 contains shell-why "$tmp/out" "Because SnapRing1 cannot be on itself."
+# A domain of other actions: its steps explained from the plan's causal links.
+printf '%s\n' "Cube1, Cube2, Cube3 and Cube4 are objects." "The table is a fixed-object." "Cube1 is on Cube2." \
+  "Cube2 is on the table." "Cube3 is on the table." "Cube4 is on the table." "Put Cube2 on Cube3." plan "Why?" \
+  "Why did you move Cube2?" >"$tmp/why-move.txt"
+check shell-why-other-domain 0 "$bin" shell "$src/tests/data/move-domain.scm" <"$tmp/why-move.txt"
+contains shell-why-other-domain "$tmp/out" "Step 1, move(Cube1, Cube2, Cube4): It makes (clear Cube2) true, which step 2, (move Cube2 table Cube3), needs; step 2 makes (on Cube2 Cube3) true, which the goal needs."
+contains shell-why-other-domain "$tmp/out" "Step 2, move(Cube2, table, Cube3): It makes (on Cube2 Cube3) true, which the goal needs."
 # A goal in order: each part planned from where the one before ends, the
 # steps numbered on; the move the first part needs is undone by the second.
 printf '%s\n' "Cube1, Cube2 and Cube3 are objects." "The table is a fixed-object." \

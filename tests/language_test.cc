@@ -371,5 +371,22 @@ TEST(Explain, StepsByTheirCausalLinks) {
   EXPECT_TRUE(asks_why("Why did you stack B on Base?"));
 }
 
+TEST(Explain, AStepOfAnotherDomainByThePlannersLinks) {
+  // An action that is none of the four: the answer is the planner's causal
+  // links, and the step is found by the action's own name.
+  ExplanationContext c;
+  c.planned = true;
+  c.plan = {{"pickup", {"A", "table"}, ""},
+            {"drive", {"Van", "Depot"}, "It makes (at Van Depot) true, which the goal needs."}};
+  c.facts = {{"is-a", {"table", "fixed-object"}}};
+  EXPECT_EQ(asked_step(c.plan, "Why did you drive Van?"), 1u);
+  EXPECT_EQ(explain("Why did you drive Van?", c),
+            "Step 2, drive(Van, Depot): It makes (at Van Depot) true, which the goal needs.");
+  // Without links, the step is not explained rather than explained wrongly.
+  c.plan[1].links.clear();
+  EXPECT_EQ(why_step(c.plan, 1, {}, [](const std::string&) { return false; }),
+            "I can explain only the steps pickup, place, stack and unstack.");
+}
+
 }  // namespace
 }  // namespace atomplan::language

@@ -142,6 +142,13 @@ std::string action_name(const Task& task, const Transition& step);
 std::vector<std::string> step_arguments(const Task& task, const Transition& step);
 // What the plan costs (its length where the actions declare no costs).
 double plan_cost(const Task& task, const std::vector<Transition>& plan);
+// Why step `i` (from 0) of a valid plan is in it, from the plan's causal
+// links: the facts it makes true and the later steps, up to the goal, that
+// need them ("It makes (clear a) true, which step 3, (pickup a), needs; step
+// 3 makes (holding a) true, which step 4, (stack a b), needs; step 4 makes
+// (on a b) true, which the goal needs."). A fact the step makes false is
+// linked to a later step or goal that needs it absent.
+std::string why_step(const Task& task, const std::vector<Transition>& plan, std::size_t i);
 
 // ----------------------------------------------------------------- planning
 

@@ -73,6 +73,7 @@ struct PlanOutcome {
   std::vector<std::pair<std::string, std::vector<std::string>>> steps;  // action, objects
   std::vector<std::string> reasons;
   std::vector<planner::Transition> plan;  // the steps as the task's transitions
+  std::vector<std::string> why;  // each step's causal links to the goal (planner::why_steps)
 };
 
 struct PlanOptions {
@@ -84,6 +85,7 @@ struct PlanOptions {
   bool no_symmetry = false;
   std::string perimeter = "auto";  // or a depth, 0-64
   bool json = false;
+  bool explain = false;  // why each step is in the plan (its causal links)
   std::string plan_file;
   double time_limit = 60;
   double memory_limit_mb = 4096;

@@ -350,6 +350,7 @@ class Shell {
       std::cout.flush();
       const int rc = plan_task(*task.value(), po, false, 0);
       last_plan_.steps.insert(last_plan_.steps.end(), part.steps.begin(), part.steps.end());
+      last_plan_.why.insert(last_plan_.why.end(), part.why.begin(), part.why.end());
       if (rc != kExitOk) {
         last_plan_.solved = false;
         std::cout << "No plan (exit code " << rc << "; see the message above).\n";
@@ -369,7 +370,10 @@ class Shell {
   bool explain(const std::string& cmd) {
     language::ExplanationContext c;
     c.planned = planned_;
-    for (const auto& [action, args] : last_plan_.steps) c.plan.push_back({action, args});
+    for (std::size_t i = 0; i < last_plan_.steps.size(); ++i) {
+      const auto& [action, args] = last_plan_.steps[i];
+      c.plan.push_back({action, args, i < last_plan_.why.size() ? last_plan_.why[i] : std::string()});
+    }
     if (!last_plan_.solved) c.plan.clear();
     c.goal = every_goal_fact();
     c.facts = dialogue_.facts();

@@ -66,6 +66,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
       ->check(CLI::IsMember({"auto"}) | CLI::Range(0, 64))
       ->capture_default_str();
   c->add_flag("--json", o.json, "Print one JSON object: solved, plan, length, expanded, generated, seconds");
+  c->add_flag("--explain", o.explain,
+              "After the plan, why each step is in it, from the plan's causal links (comment lines '; why N: ...'; "
+              "with --json, each step's \"why\")");
   c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
   c->add_option("--time-limit", o.time_limit,
                 "Seconds the whole call may take (loading aside): grounding, symmetries, search, shortening")

@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "facts/fact.h"
 #include "pddl/pddl.h"
+#include "planner/task/causal_links.h"
 #include "planner/task/task.h"
 #include "planner/task/validate.h"
 #ifdef ATOMPLAN_HAVE_PERSIST
@@ -171,11 +172,16 @@ void print_statistics(const planner::PlanResult& r, double load_ms) {
 }
 
 // The plan as JSON (`--json`).
-nlohmann::json plan_json(const planner::Task& task, const planner::PlanResult& r, const nlohmann::json& memory) {
+nlohmann::json plan_json(const planner::Task& task, const planner::PlanResult& r, const nlohmann::json& memory,
+                         bool explain) {
   const planner::SearchStatistics& st = r.statistics;
   nlohmann::json steps = nlohmann::json::array();
-  for (const planner::Transition& t : r.plan)
+  const std::vector<std::string> why = explain ? planner::why_steps(task, r.plan) : std::vector<std::string>{};
+  for (std::size_t i = 0; i < r.plan.size(); ++i) {
+    const planner::Transition& t = r.plan[i];
     steps.push_back({{"action", planner::action_name(task, t)}, {"args", planner::step_arguments(task, t)}});
+    if (explain) steps.back()["why"] = why[i];
+  }
   const double cost = task.cost(r.plan);
   nlohmann::json j{
       {"solved", true},
@@ -245,6 +251,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
       o.outcome->steps.emplace_back(a.name, std::move(args));
     }
     o.outcome->plan = r.plan;
+    if (r.solved()) o.outcome->why = planner::why_steps(task, r.plan, o.first_step);
   }
   if (!o.quiet) print_statistics(r, load_ms);
   if (r.status == planner::PlanStatus::kBadRequest) {
@@ -263,7 +270,7 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
   // With action costs, the plan's cost closes it, as Fast Downward writes it.
   if (task.has_costs) text += "; cost = " + planner::cost_text(task.cost(r.plan)) + " (general cost)\n";
   if (o.json) {
-    std::cout << plan_json(task, r, memory).dump() << "\n";
+    std::cout << plan_json(task, r, memory, o.explain).dump() << "\n";
   } else if (o.english) {
     // Numbered, in English, each beside its Atomese (the plan file keeps the Atomese alone).
     const auto fixed = facts::fixed_objects_in(*task.kb);
@@ -277,6 +284,12 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     if (task.has_costs) std::cout << "; cost = " << planner::cost_text(task.cost(r.plan)) << " (general cost)\n";
   } else {
     std::cout << text;
+  }
+  if (o.explain && !o.json) {
+    const std::vector<std::string> why = planner::why_steps(task, r.plan);
+    for (std::size_t i = 0; i < r.plan.size(); ++i) {
+      std::cout << "; why " << i + 1 << ", " << planner::step_words(task, r.plan[i]) << ": " << why[i] << "\n";
+    }
   }
   if (!o.plan_file.empty()) {
     std::ofstream out(o.plan_file);

@@ -53,7 +53,10 @@ std::string why_step(const std::vector<PlanStep>& plan, std::size_t i, const std
     return facts::preposition_of(w) + " " + w;
   };
   const std::vector<Fact> made = step_achieves(plan[i]);
-  if (made.empty()) return "I can explain only the steps pickup, place, stack and unstack.";
+  if (made.empty()) {
+    return plan[i].links.empty() ? "I can explain only the steps pickup, place, stack and unstack."
+                                 : plan[i].links;
+  }
   // The goal it serves directly.
   for (const Fact& f : made) {
     if (f.predicate == "on" && holds(goal, f)) {
@@ -105,6 +108,13 @@ std::size_t asked_step(const std::vector<PlanStep>& plan, const std::string& que
     if (one_of(k, {"stack", "stacked"})) actions = {"stack"};
     if (!actions.empty()) break;
   }
+  // An action of another domain is named by its own name ("Why did you move Cube2?").
+  for (const PlanStep& step : plan) {
+    if (std::find(keys.begin(), keys.end(), key(step.action)) != keys.end() &&
+        std::find(actions.begin(), actions.end(), step.action) == actions.end()) {
+      actions.push_back(step.action);
+    }
+  }
   for (std::size_t i = 0; i < plan.size(); ++i) {
     if (!actions.empty() && std::find(actions.begin(), actions.end(), plan[i].action) == actions.end()) continue;
     const std::string object = key(plan[i].args.empty() ? "" : plan[i].args[0]);
@@ -134,8 +144,10 @@ std::optional<std::string> explain(const std::string& sentence, const Explanatio
   };
   const std::size_t i = asked_step(c.plan, sentence);
   if (i >= c.plan.size()) return std::string("No step of the plan does that.");
-  return "Step " + std::to_string(i + 1) + ", " + facts::step_sentence(c.plan[i].action, c.plan[i].args, fixed) +
-         " " + why_step(c.plan, i, c.goal, fixed);
+  // A step of another domain is said as its action, "move(Cube1, Cube2, Cube4)", without a full stop.
+  const std::string said = facts::step_sentence(c.plan[i].action, c.plan[i].args, fixed);
+  return "Step " + std::to_string(i + 1) + ", " + said + (said.ends_with('.') ? " " : ": ") +
+         why_step(c.plan, i, c.goal, fixed);
 }
 
 }  // namespace atomplan::language

@@ -17,6 +17,10 @@ namespace atomplan::language {
 struct PlanStep {
   std::string action;
   std::vector<std::string> args;
+  // Why the step is in the plan in the task's own words, from the planner's
+  // causal links (planner/task/causal_links.h): the answer for an action of
+  // another domain. May be empty.
+  std::string links;
 };
 
 // What a step makes true and what it needs, as facts (empty for an action

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "facts/ordered.h"
+#include "planner/task/causal_links.h"
 
 namespace atomplan::service {
 
@@ -293,14 +294,17 @@ PlanData CoreImpl::plan(const std::string& goal_text, const std::string& search,
   for (const facts::StepPlan& part : parts.value()) {
     const planner::Task& tk = *part.task;
     const auto fixed = facts::fixed_objects_in(*tk.kb);
-    for (const planner::Transition& t : part.result.plan) {
+    const std::vector<std::string> why =
+        res.solved ? planner::why_steps(tk, part.result.plan, res.steps.size() + 1) : std::vector<std::string>{};
+    for (std::size_t i = 0; i < part.result.plan.size(); ++i) {
+      const planner::Transition& t = part.result.plan[i];
       const planner::Action& a = tk.actions[static_cast<std::size_t>(t.action)];
       StepData step;
       step.action = a.name;
       for (atomspace::Handle h : tk.step_args(a, t.values)) step.args.emplace_back(tk.kb->name(h));
       step.atomese = tk.step_text(a, t.values);
       step.english = facts::step_sentence(step.action, step.args, fixed);
-      if (res.solved) explained_.plan.push_back({step.action, step.args});
+      if (res.solved) explained_.plan.push_back({step.action, step.args, why[i]});
       res.steps.push_back(std::move(step));
     }
   }
