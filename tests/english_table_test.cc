@@ -38,7 +38,7 @@ const std::map<std::string, std::vector<std::string>>& contexts() {
 }
 
 std::string question_text(const Question& q) {
-  static const char* const kNames[] = {"where", "what-on", "is-on", "holding", "which-on"};
+  static const char* const kNames[] = {"where", "what-on", "is-on", "holding", "which-on", "is-held"};
   std::string s = kNames[static_cast<int>(q.type)] + std::string("(");
   for (std::size_t i = 0; i < q.args.size(); ++i) s += (i ? ", " : "") + q.args[i];
   s += ")";

@@ -191,6 +191,13 @@ TEST(Dialogue, QuestionsAreAnsweredFromTheKnowledgeBase) {
   EXPECT_EQ(s.say("Are Shaft2, Nut5 and Gear7 in the blue crate?"),
             "No. Shaft2 is in the blue crate. Nut5 is in the blue crate. Gear7 is on Shaft2.");
   EXPECT_EQ(s.say("Where are Gear7 and the red gear?"), "Gear7 is on Shaft2. The red gear is on the workbench.");
+  // Held, asked of the hand: never a thing called "gripper" that Gear7 is on.
+  EXPECT_EQ(s.say("Is Gear7 in the gripper?"), "No: the robot is holding nothing.");
+  s.say("Gear7 is not on Shaft2. The robot is holding Gear7.");
+  EXPECT_EQ(s.say("Is the robot holding Gear7?"), "Yes.");
+  EXPECT_EQ(s.say("Does the robot have Shaft2?"), "No: the robot is holding Gear7.");
+  EXPECT_EQ(s.say("Where is Gear7?"), "The robot is holding Gear7.");
+  EXPECT_EQ(s.say("Are Gear7 and Shaft2 in the gripper?"), "No. The robot is holding Gear7. Shaft2 is in the blue crate.");
 }
 
 TEST(Dialogue, SpokenNames) {

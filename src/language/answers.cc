@@ -62,8 +62,9 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
       Question one{Question::Type::kWhere, {x}, {}};
       each += (each.empty() ? "" : " ") + answer(one, kb);
       if (q.type == Question::Type::kIsOn) all = all && answer(Question{q.type, {x, q.args[1]}, {}}, kb) == "Yes.";
+      if (q.type == Question::Type::kIsHeld) all = all && answer(Question{q.type, {x}, {}}, kb) == "Yes.";
     }
-    if (q.type != Question::Type::kIsOn) return each;
+    if (q.type == Question::Type::kWhere) return each;
     return (all ? "Yes. " : "No. ") + each;
   }
   // The question's pattern lives in a frame over the knowledge base, which
@@ -97,7 +98,8 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
       auto below = ask(f, on(concept_node(s, q.args[0]), x), x);
       if (below.size() == 1) return capital(say(q.args[0])) + " is " + place(below[0]) + ".";
       if (!below.empty()) return capital(say(q.args[0])) + " is on " + said(below) + ".";
-      if (ask(f, evaluation(s, "in-hand", {concept_node(s, q.args[0])}), x).size() == 1) {
+      const auto held = ask(f, evaluation(s, "in-hand", {x}), x);
+      if (std::find(held.begin(), held.end(), q.args[0]) != held.end()) {
         return "The robot is holding " + say(q.args[0]) + ".";
       }
       return "I do not know where " + say(q.args[0]) + " is.";
@@ -118,6 +120,12 @@ std::string answer(const Question& q, const std::shared_ptr<AtomSpace>& kb) {
       auto held = ask(f, evaluation(s, "in-hand", {x}), x);
       if (held.empty()) return "The robot is holding nothing.";
       return "The robot is holding " + said(held) + ".";
+    }
+    case Question::Type::kIsHeld: {
+      auto held = ask(f, evaluation(s, "in-hand", {x}), x);
+      if (std::find(held.begin(), held.end(), q.args[0]) != held.end()) return "Yes.";
+      if (held.empty()) return "No: the robot is holding nothing.";
+      return "No: the robot is holding " + said(held) + ".";
     }
     case Question::Type::kWhichOn: {
       Handle body = s.add_link(types::kAndLink, {s.add_link(types::kInheritanceLink, {x, concept_node(s, q.args[0])}),
@@ -150,6 +158,7 @@ std::string question_atomese(const Question& q) {
     case Question::Type::kWhatOn: return "(Get " + on(x, c(q.args[0])) + ")";
     case Question::Type::kIsOn: return "(Satisfaction " + on(c(q.args[0]), c(q.args[1])) + ")";
     case Question::Type::kHolding: return "(Get (Evaluation (Predicate \"in-hand\") " + x + "))";
+    case Question::Type::kIsHeld: return "(Satisfaction (Evaluation (Predicate \"in-hand\") " + c(q.args[0]) + "))";
     case Question::Type::kWhichOn:
       return "(Get (And (Inheritance " + x + " " + c(q.args[0]) + ") " + on(x, c(q.args[1])) + "))";
   }

@@ -291,10 +291,16 @@ std::optional<Interpretation> Interpreter::plural_question(std::string_view sent
   for (const std::string& n : names) {
     const std::string one = where ? "Where is " + n + "?" : "Is " + n + " " + m[2].str() + " " + m[3].str() + "?";
     Interpretation in = interpret_clauses(one, false, memo);
-    const Question::Type want = where ? Question::Type::kWhere : Question::Type::kIsOn;
     if (in.kind == SentenceKind::kUnknown) return in;
-    if (in.kind != SentenceKind::kQuestion || !in.question || in.question->type != want ||
-        (all.question && !where && in.question->args[1] != all.question->args[1])) {
+    // Each object's question of one kind: where, on the same Y, or held.
+    using T = Question::Type;
+    const bool asked = in.kind == SentenceKind::kQuestion && in.question;
+    const T type = asked ? in.question->type : T::kWhatOn;
+    bool fits = asked && (where ? type == T::kWhere : type == T::kIsOn || type == T::kIsHeld);
+    if (fits && all.question) {
+      fits = type == all.question->type && (type != T::kIsOn || in.question->args[1] == all.question->args[1]);
+    }
+    if (!fits) {
       Interpretation refused;
       refused.error = "I can answer it about one object at a time: \"" + one + "\" is not a question I know";
       return refused;

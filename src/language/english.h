@@ -53,10 +53,12 @@ enum class SentenceKind { kFact, kGoal, kQuestion, kRetraction, kUnknown };
 std::string to_string(SentenceKind k);
 
 struct Question {
-  enum class Type { kWhere, kWhatOn, kIsOn, kHolding, kWhichOn };
+  enum class Type { kWhere, kWhatOn, kIsOn, kHolding, kWhichOn, kIsHeld };
   Type type = Type::kWhere;
-  std::vector<std::string> args;  // kWhere: X; kWhatOn: Y; kIsOn: X, Y; kWhichOn: K, Y
-  // kWhere, kIsOn about several objects ("Where are A and B?", "Are A and B
+  // kWhere: X; kWhatOn: Y; kIsOn: X, Y; kWhichOn: K, Y; kIsHeld: X ("Is X in
+  // the gripper?", "Is the robot holding X?")
+  std::vector<std::string> args;
+  // kWhere, kIsOn, kIsHeld about several objects ("Where are A and B?", "Are A and B
   // in the bin?"): the others after args[0].
   std::vector<std::string> also;
 };

@@ -190,6 +190,11 @@ std::optional<Meaning> question(Reader& r) {
       r.use(p);
       auto y = prep_object(r, p);
       if (!y) return std::nullopt;
+      if (is_robot(*y)) {  // "Is X in the gripper?": held, not on a thing called gripper
+        if (s != Support::kOn) return std::nullopt;
+        m.question = Question{Question::Type::kIsHeld, {*x}};
+        return m;
+      }
       m.question = s == Support::kOn ? Question{Question::Type::kIsOn, {*x, *y}}
                                      : Question{Question::Type::kIsOn, {*y, *x}};
       return m;

@@ -171,7 +171,16 @@ const std::vector<Rewrite>& rewrites() {
       R{re(R"(^(.+?) isn't (.+)$)"), "$1 is not $2"},
       R{re(R"(^(.+?) aren't (.+)$)"), "$1 are not $2"},
       R{re(R"(^(.+?) (is|are) no longer (.+)$)"), "$1 $2 not $3"},
-      // The hand.
+      // The hand: "the robot's hand" is the gripper.
+      R{re(R"(^(?:the )?(?:robot's|robots|robot) (?:hand|gripper) (.+)$)"), "The gripper $1"},
+      R{re(R"(^(.+?) (?:the )?(?:robot's|robots|the robot) (?:hand|gripper)(.*)$)"), "$1 the gripper$2"},
+      R{re(R"(^(?:nobody|no one|nothing) is (?:holding|carrying) (.+?)([.!]?)$)"), "The robot is not holding $1$2"},
+      R{re(R"(^(?:is|are) (?:the )?(?:robot|gripper|hand) (?:holding|carrying|gripping|grasping) (.+?)\?$)"),
+        "Is $1 in the gripper?"},
+      R{re(R"(^(?:does|do) (?:the )?(?:robot|gripper|hand) (?:hold|have|carry) (.+?)\?$)"), "Is $1 in the gripper?"},
+      R{re(R"(^(is|are) (.+?) (?:held|carried|grasped|gripped|in hand)(?: by the (?:robot|gripper|hand))?\?$)"),
+        "$1 $2 in the gripper?"},
+      R{re(R"(^what does (?:the )?(?:robot|gripper|hand) (?:hold|have|carry)\?$)"), "What is the robot holding?"},
       R{re(R"(^(?:the )?(?:robot|gripper|hand) (?:holds|is holding|has|carries|is carrying) nothing([.!]?)$)"),
         "The gripper is empty$1"},
       R{re(R"(^(?:the )?(?:robot|gripper|hand) (?:is not|isn't|does not|doesn't) (?:holding|hold|have|carrying|carry) anything([.!]?)$)"),
@@ -182,6 +191,14 @@ const std::vector<Rewrite>& rewrites() {
       // Support in other words.
       R{re(R"(^(.+?) (?:sits|rests|lies|stands|sit|rest|lie|stand|is sitting|is resting|is lying|is standing|are sitting|are resting|are lying|are standing) (on top of|on|in|inside|under|onto) (.+)$)"),
         "$1 is $2 $3"},
+      // Where something was put is where it is; where it is to be put, the goal.
+      R{re(R"(^(.+?) (?:was|has been|had been|is|gets|got|is now|was just) (?:put|placed|set|stacked|laid|dropped|moved|left|kept|stored|located|positioned|seated|mounted) (?:down )?(on top of|onto|on|into|in|inside|under|beneath|underneath|below) (.+)$)"),
+        "$1 is $2 $3"},
+      R{re(R"(^(.+?) (?:were|have been|had been|are|get|are now) (?:put|placed|set|stacked|laid|dropped|moved|left|kept|stored|located|positioned|seated|mounted) (?:down )?(on top of|onto|on|into|in|inside|under|beneath|underneath|below) (.+)$)"),
+        "$1 are $2 $3"},
+      R{re(R"(^(.+?) (should|must|ought to|has to|have to|needs to|need to|is to|are to) (?:be|go|get) (?:put|placed|set|stacked|laid|moved|positioned|seated|mounted) (?:down )?(on top of|onto|on|into|in|inside|under) (.+)$)"),
+        "$1 $2 be $3 $4"},
+      R{re(R"(^(.+?) (?:is|are) (?:at|on) the top of (.+)$)"), "$1 is on top of $2"},
       R{re(R"(^(.+?) (?:supports|holds up|carries) ((?!nothing)[^ .!?]+(?: [^ .!?]+){0,2})([.!]?)$)"), "$2 is on $1$3"},
       R{re(R"(^there is nothing (on|in|on top of) (.+)$)"), "Nothing is $1 $2"},
       R{re(R"(^(.+?) (?:has|holds|contains) nothing(?: on (?:it|top))?([.!]?)$)"), "Nothing is on $1$2"},
@@ -194,10 +211,13 @@ const std::vector<Rewrite>& rewrites() {
       R{re(R"(^is (?:the )?(?:gripper|hand|robot) (?:empty|free)\?$)"), "What is the robot holding?"},
       R{re(R"(^is there (?:anything|something) (on|in|on top of) (.+?)\?$)"), "What is $1 $2?"},
       R{re(R"(^is (.+?) clear\?$)"), "What is on $1?"},
+      R{re(R"(^(?:is|are) (?:anything|something) (on|in|on top of) (.+?)\?$)"), "What is $1 $2?"},
       // Commands in other words.
-      R{re(R"(^(?:take|bring|carry) (.+?) (?:over )?(?:to|onto) (.+)$)"), "Put $1 on $2"},
+      R{re(R"(^(?:take|bring|carry|return|send|deliver) (.+?) (?:over |back )?(?:to|onto) (.+)$)"), "Put $1 on $2"},
       R{re(R"(^(?:put|set|place|lay) down (.+?) (on|onto|in|into) (.+)$)"), "Put $1 $2 $3"},
       R{re(R"(^(?:put|set|place|lay) (.+?) down (on|onto|in|into) (.+)$)"), "Put $1 $2 $3"},
+      R{re(R"(^(?:drop|release|deposit|transfer|lower|insert|load|return) (.+?) (?:in|into|inside) (.+)$)"), "Put $1 in $2"},
+      R{re(R"(^(?:drop|release|deposit|transfer|lower|return) (.+?) (on top of|onto|on) (.+)$)"), "Put $1 $2 $3"},
       R{re(R"(^unstack (.+?) from (.+?)([.!]?)$)"), "Pick up $1$3"},
       R{re(R"(^(?:take|lift|pick|grab|get) (.+?) (?:off|from|out of) (.+?)([.!]?)$)"), "Pick up $1$3"},
       R{re(R"(^(?:grab|take|lift|grasp|get|seize|hold) (.+?)(?: up)?([.!]?)$)"), "Pick up $1$2"},
@@ -331,6 +351,17 @@ Normalized normalize_step(std::string_view sentence) {
   }
   // "The goal is to have X on Y", "The goal is X on Y": a wish; "The goal is
   // that X is on Y", "Make sure X is on Y": the goal stated.
+  // "The goal is for X to be on Y": X on Y, the goal.
+  {
+    static const std::regex kFor(R"(^(?:the goal is|the aim is|the idea is|i want|i would like|i'd like) for (.+?) to (?:be|end up|sit|rest|lie) (.+)$)",
+                                 std::regex::ECMAScript | std::regex::icase);
+    std::smatch m;
+    if (std::regex_match(s, m, kFor)) {
+      s = m[1].str() + " is " + m[2].str();
+      n.goal = true;
+      restarted = true;
+    }
+  }
   for (std::string_view p : {"the goal is to have ", "the goal is to get ", "the goal is to put ", "the goal is that ",
                              "the goal is: ", "the goal is ", "make sure that ", "make sure ", "ensure that "}) {
     if (!cut(p)) continue;
@@ -347,12 +378,16 @@ Normalized normalize_step(std::string_view sentence) {
     break;
   }
   // "X should be on Y", "X must be on Y", "X needs to be on Y": the goal.
-  for (std::string_view modal : {" should be ", " must be ", " needs to be ", " need to be ", " has to be ",
-                                 " have to be "}) {
+  // "X should go on Y", "X ought to be on Y", "X is supposed to be on Y" as well.
+  for (std::string_view modal :
+       {" should be ", " must be ", " needs to be ", " need to be ", " has to be ", " have to be ", " ought to be ",
+        " is supposed to be ", " are supposed to be ", " is to be ", " are to be ", " should go ", " must go ",
+        " needs to go ", " need to go ", " has to go ", " have to go ", " ought to go ", " is to go ", " are to go "}) {
     std::string lowered = s;
     for (char& c : lowered) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (std::size_t at = lowered.find(modal); at != std::string::npos) {
-      const bool plural = modal == std::string_view(" need to be ") || modal == std::string_view(" have to be ");
+      const bool plural = one_of(std::string(modal), {" need to be ", " have to be ", " are supposed to be ", " are to be ",
+                                              " need to go ", " have to go ", " are to go "});
       s = s.substr(0, at) + (plural ? " are " : " is ") + s.substr(at + modal.size());
       n.goal = true;
       break;
