@@ -79,8 +79,9 @@ std::string stray_word_error(const std::string& word, std::optional<Suggestion>&
 // nothing" that the hand is free.
 void read_empty_forms(Interpretation& in) {
   for (Fact& f : in.facts) {
-    // "X is in the gripper": the robot holds it.
+    // "X is (not) in the gripper": the robot holds it (or not).
     if (f.predicate == "on" && is_robot(f.args[1])) f = Fact{"in-hand", {f.args[0]}};
+    if (in.kind == SentenceKind::kRetraction) continue;
     if (f.predicate == "on" && key(f.args[0]) == "nothing") f = Fact{"clear", {f.args[1]}};
     if (f.predicate == "in-hand" && key(f.args[0]) == "nothing") f = Fact{"hand-free", {}};
   }
@@ -209,7 +210,7 @@ std::optional<Interpretation> Interpreter::explain(const Linkage& l, bool as_goa
     in.kind = m->kind;
     in.facts = m->facts;
     in.question = m->question;
-    if (in.kind != SentenceKind::kRetraction) read_empty_forms(in);
+    read_empty_forms(in);
     std::optional<Suggestion> suggestion;
     if (std::string bad = vocabulary_error(in, words, suggestion); !bad.empty()) {
       if (why.vocabulary.empty()) why.vocabulary = bad, why.suggestion = suggestion;
@@ -430,6 +431,17 @@ Interpretation Interpreter::interpret_once(std::string_view sentence, bool as_go
     if (std::string bad = stray_word_error(words[i], suggestion); !bad.empty()) {
       result.error = bad;
       result.suggestion = suggestion;
+      return result;
+    }
+  }
+  // A goal that something must not hold ("Don't put X on Y", "X must not be
+  // on Y"): the planner's goals say what must hold.
+  {
+    static const std::regex kNegativeGoal(
+        R"(^\s*(?:please,? )?(?:(?:do not|don't|never|stop|avoid) |(?:could|can|would|will) you not |i (?:do not|don't) want |.+ (?:should|must|need|needs|has|have|ought) ?(?:not|n't) (?:to )?(?:be|go) ).*$)",
+        std::regex::ECMAScript | std::regex::icase);
+    if (std::regex_match(result.sentence, kNegativeGoal)) {
+      result.error = "I plan for what must hold, not for what must not: say where it should be instead";
       return result;
     }
   }

@@ -121,10 +121,16 @@ std::string trimmed(std::string s) {
   return s.substr(a, b - a + 1);
 }
 
-// The sentence without the words of manner and politeness (vocabulary.h),
-// and the commas they leave; `notes` says which were set aside.
+// The sentence without the words of manner, politeness and time
+// (vocabulary.h), and the commas and "and"s they leave ("quickly and
+// carefully"); `notes` says which were set aside.
 std::string without_manner(std::string_view sentence, std::vector<std::string>& notes) {
+  static const std::regex kTimePhrases(R"(,?\s*\b(?:right now|at the moment|at present|for now|just now)\b)",
+                                       std::regex::ECMAScript | std::regex::icase);
+  const std::string plain = std::regex_replace(std::string(sentence), kTimePhrases, "");
+  sentence = plain;
   std::string out;
+  std::size_t removed_at = std::string::npos;  // where out ended after the last word set aside
   std::size_t i = 0;
   while (i < sentence.size()) {
     std::size_t j = i;
@@ -134,9 +140,18 @@ std::string without_manner(std::string_view sentence, std::vector<std::string>& 
       continue;
     }
     const std::string word(sentence.substr(i, j - i));
-    if (is_manner_word(key(word))) {
-      if (key(word) != "please") notes.push_back("I take '" + word + "' as how to do it; the plan is the same");
+    if (is_manner_word(key(word)) || is_time_word(key(word))) {
+      if (is_manner_word(key(word)) && key(word) != "please") {
+        notes.push_back("I take '" + word + "' as how to do it; the plan is the same");
+      }
       while (!out.empty() && (out.back() == ' ' || out.back() == ',')) out.pop_back();
+      // "quickly and carefully": the "and" between two words set aside goes too.
+      for (std::string_view joint : {" and", " or"}) {
+        if (removed_at != std::string::npos && out.size() == removed_at + joint.size() && out.ends_with(joint)) {
+          out.resize(removed_at);
+        }
+      }
+      removed_at = out.size();
       while (j < sentence.size() && sentence[j] == ',') ++j;
       if (!out.empty() && j < sentence.size() && std::isalnum(static_cast<unsigned char>(sentence[j]))) out += ' ';
       i = j;
@@ -219,7 +234,7 @@ const std::vector<Rewrite>& rewrites() {
       R{re(R"(^(?:drop|release|deposit|transfer|lower|insert|load|return) (.+?) (?:in|into|inside) (.+)$)"), "Put $1 in $2"},
       R{re(R"(^(?:drop|release|deposit|transfer|lower|return) (.+?) (on top of|onto|on) (.+)$)"), "Put $1 $2 $3"},
       R{re(R"(^unstack (.+?) from (.+?)([.!]?)$)"), "Pick up $1$3"},
-      R{re(R"(^(?:take|lift|pick|grab|get) (.+?) (?:off|from|out of) (.+?)([.!]?)$)"), "Pick up $1$3"},
+      R{re(R"(^(?:take|lift|pick|grab|get|remove) (.+?) (?:off|from|out of) (.+?)([.!]?)$)"), "Pick up $1$3"},
       R{re(R"(^(?:grab|take|lift|grasp|get|seize|hold) (.+?)(?: up)?([.!]?)$)"), "Pick up $1$2"},
       R{re(R"(^clear (.+?)([.!]?)$)"), "$1 is clear$2", R::kGoal},
       R{re(R"(^(?:empty|free) the (?:gripper|hand)([.!]?)$)"), "The gripper is empty$1", R::kGoal},

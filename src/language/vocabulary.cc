@@ -22,9 +22,11 @@ constexpr std::array<std::string_view, 46> kFunctionWords = {
     "other",   "others",    "both",     "either",     "neither", "thing",    "things",  "stuff",
     "me",      "you",       "we",       "us",         "him",     "her"};
 
-constexpr std::array<std::string_view, 17> kMannerWords = {
+constexpr std::array<std::string_view, 16> kMannerWords = {
     "carefully", "slowly", "gently",  "quickly", "softly",   "firmly",  "gingerly",   "smoothly", "safely",
-    "please",    "kindly", "now",     "fast",    "precisely", "steadily", "immediately", "again"};
+    "please",    "kindly", "fast",    "precisely", "steadily", "immediately", "again"};
+
+constexpr std::array<std::string_view, 5> kTimeWords = {"now", "currently", "still", "already", "presently"};
 
 constexpr std::array<std::string_view, 27> kUnmodelledRelations = {
     "near",    "next",   "beside",  "besides", "behind", "left",   "right",   "above",  "over",
@@ -61,6 +63,7 @@ std::string digits(std::string_view s) {
 
 bool is_function_word(std::string_view k) { return listed(kFunctionWords, k); }
 bool is_manner_word(std::string_view k) { return listed(kMannerWords, k); }
+bool is_time_word(std::string_view k) { return listed(kTimeWords, k); }
 bool is_unmodelled_relation(std::string_view k) { return listed(kUnmodelledRelations, k); }
 
 const std::vector<std::string>& relation_words() {

@@ -19,6 +19,9 @@ bool is_function_word(std::string_view key);
 // Adverbs of manner and politeness ("carefully", "please"): how to act, not
 // what; they are set aside with a note.
 bool is_manner_word(std::string_view key);
+// Adverbs of time that say the state is so now ("currently", "still",
+// "already", "now"): set aside without a note.
+bool is_time_word(std::string_view key);
 // Relations a person may name that the planner does not model ("near",
 // "next", "behind", "left").
 bool is_unmodelled_relation(std::string_view key);
