@@ -126,19 +126,25 @@ def main():
     st, b = call("POST", "/api/goal", {"goal": goal})
     answers = [s.strip() + "." for s in open(os.path.join(EXAMPLE, "answers.txt")).read().split(".") if s.strip()]
     seen_questions = set()
+    def run_to_end(first_event):
+        """Answers the robot's questions until the run that began after event `first_event` ends."""
+        deadline = time.time() + 180
+        end = None
+        while time.time() < deadline and end is None:
+            q = events.wait_for(lambda e: e["event"] == "question" and e["id"] not in seen_questions, 0.2)
+            if q:
+                seen_questions.add(q["id"])
+                name = q["text"].replace("Where is ", "").replace("What is under ", "").rstrip("?")
+                call("POST", "/api/answer", {"answer": next((a for a in answers if name in a), "I do not know.")})
+            with events.lock:
+                end = next((e for _, e in events.events[first_event:] if e["event"] == "run-end"), None)
+        return end
+
     st, b = call("POST", "/api/execute", {})
     check("execute starts", st == 202, (st, b))
     st, b = call("POST", "/api/execute", {})
     check("a second execute while running is a 409", st == 409, (st, b))
-    deadline = time.time() + 180
-    end = None
-    while time.time() < deadline and end is None:
-        q = events.wait_for(lambda e: e["event"] == "question" and e["id"] not in seen_questions, 0.2)
-        if q:
-            seen_questions.add(q["id"])
-            name = q["text"].replace("Where is ", "").replace("What is under ", "").rstrip("?")
-            call("POST", "/api/answer", {"answer": next((a for a in answers if name in a), "I do not know.")})
-        end = events.wait_for(lambda e: e["event"] == "run-end", 0.05)
+    end = run_to_end(0)
     check("the run ends with the goal reached", end is not None and end["reached"], end)
     with events.lock:
         got = list(events.events)
@@ -152,6 +158,27 @@ def main():
     lags.sort()
     check("a step's end reaches the client within 50 ms (median)", lags and lags[len(lags) // 2] < 0.05, lags[:5])
     print(f"     step-end event lag: median {lags[len(lags) // 2] * 1000:.1f} ms, max {lags[-1] * 1000:.1f} ms over {len(lags)} steps", flush=True)
+
+    # An ordered goal executed: each part reached in turn, from where the one before left the cell.
+    first = len(got)
+    st, b = call("POST", "/api/execute", {"goal": "Put SnapRing2 on the workbench. Then put SnapRing2 on BearingSleeve2."})
+    check("execute an ordered goal starts", st == 202, (st, b))
+    end = run_to_end(first)
+    check("the ordered run ends with its last part reached", end is not None and end["reached"], end)
+    with events.lock:
+        run = [e for _, e in events.events[first:]]
+    texts = [e.get("text", "") for e in run]
+    part1 = next((i for i, t in enumerate(texts) if t.startswith("Part 1 of 2 of the goal: on(SnapRing2, workbench)")), None)
+    part2 = next((i for i, t in enumerate(texts) if t.startswith("Part 2 of 2 of the goal:")), None)
+    done = [(i, e["step"]["action"], e["step"]["args"]) for i, e in enumerate(run)
+            if e["event"] == "step-end" and e.get("ok") and "step" in e]
+    check("ordered: part 1, its steps, then part 2 and its steps",
+          part1 is not None and part2 is not None and part1 < part2
+          and any(part1 < i < part2 and a == "place" and args == ["SnapRing2", "workbench"] for i, a, args in done)
+          and any(i > part2 and a == "stack" and args == ["SnapRing2", "BearingSleeve2"] for i, a, args in done),
+          (part1, part2, done))
+    check("ordered: the belief ends with SnapRing2 on BearingSleeve2",
+          ["on", "SnapRing2", "BearingSleeve2"] in call("GET", "/api/belief")[1]["facts"])
 
     # Load: 50 concurrent clients, 100 requests each; no error, no lost sentence.
     call("POST", "/api/reset", {})
