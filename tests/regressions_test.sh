@@ -198,6 +198,25 @@ else
   # D17: a duplicate PDDL action names file:line:column.
   check D17 2 "$bin" plan pddl-dup-action-domain.pddl pddl-dup-action-problem.pddl &&
     contains D17 "$tmp/err" "pddl-dup-action-domain.pddl:1:165: action a is already defined"
+
+  # ---- The second attack (attack-2/, rows D18-D38 of the README there).
+  a2="$reg/attack-2"
+  # D23: the paper's search steps as every other search does (deletes before adds, conditions read before the step).
+  cd "$a2/06-paper-search-false-unsolvable" || exit 1
+  check D23-adddel 0 "$bin" plan -q --search paper domain.pddl problem.pddl && contains D23-adddel "$tmp/out" "(move o o)"
+  for p in problem-r problem-q-not-r; do
+    "$bin" plan -q seqwhen-domain.pddl "$p.pddl" >"$tmp/bfs.plan" 2>/dev/null
+    check "D23-$p" 0 "$bin" plan -q --search paper seqwhen-domain.pddl "$p.pddl" &&
+      { cmp -s "$tmp/out" "$tmp/bfs.plan" && passes=$((passes+1)) || { echo "FAIL D23-$p: not bfs's plan"; fails=$((fails+1)); }; }
+  done
+  # D32: each quantifier's variable is its own.
+  cd "$a2/15-exists-forall-variable-capture" || exit 1
+  for s in "${searches[@]}"; do
+    # shellcheck disable=SC2086
+    check "D32 $s" 0 "$bin" plan -q $s domain.pddl problem.pddl && contains "D32 $s" "$tmp/out" "(drop l1)"
+  done
+  check D32-validate 0 "$bin" validate domain.pddl problem.pddl drop.plan
+  check D32-when-not 0 "$bin" plan -q domain2.pddl problem2.pddl && { [ "$(wc -l <"$tmp/out")" -eq 2 ] && passes=$((passes+1)) || { echo "FAIL D32-when-not: not 2 steps"; fails=$((fails+1)); }; }
 fi
 
 finish

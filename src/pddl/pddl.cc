@@ -408,7 +408,12 @@ class Translator {
         if (f.children[1].kind != Sexp::Kind::kList) fail(f.children[1], "forall takes a list of variables");
         for (auto& [v, ts] : typed_list(f.children[1].children, 0)) {
           if (v.empty() || v[0] != '?') fail(f.children[1], "variable " + v + " must start with '?'");
-          Handle var = kb_.add_node(types::kVariableNode, v);
+          // Each quantifier's variable is its own: a name the action already
+          // binds (a parameter, a precondition's exists) is renamed.
+          std::string name = v;
+          while (used_variables_.contains(name)) name += "'";
+          used_variables_.insert(name);
+          Handle var = kb_.add_node(types::kVariableNode, name);
           inner_vars[v] = var;
           inner.decl.push_back(
               kb_.add_link(types::kTypedVariableLink, {var, kb_.add_node(types::kTypeNode, "ConceptNode")}));

@@ -36,19 +36,16 @@ std::size_t PaperSearch::memory_bytes() const {
   return nodes_.capacity() * sizeof(Node) + (values_.capacity() + fluents_.capacity()) * sizeof(Handle);
 }
 
-void PaperSearch::apply_with_parameters(AtomSpace& frame, const Action& a, const std::vector<Handle>& values) {
-  // "With parameters": the query runs with its variables bound in advance...
-  query::Grounding g;
-  bool found = false;
-  query::GroundingSink sink = [&](const query::Grounding& x) {
-    g = x;
-    found = true;
-    return false;
-  };
-  query::match(frame, a.pattern, values, sink);
-  if (!found) return;
-  // ... and its rewrite terms are instantiated in the node's own space.
-  for (Handle rw : a.rewrites) query::instantiate(frame, a.pattern, g, rw);
+void PaperSearch::hold_successor(AtomSpace& frame, const State& before, const State& after) {
+  // The child space holds the step's successor as every search and the
+  // validator compute it (LiftedSuccessorGenerator::apply: deletes before
+  // adds, every condition read in the state before the step), not the
+  // rewrite terms instantiated one after another.
+  std::vector<Handle> gone, made;
+  std::set_difference(before.begin(), before.end(), after.begin(), after.end(), std::back_inserter(gone));
+  std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(made));
+  for (Handle h : gone) frame.remove(h, true);
+  for (Handle h : made) frame.add(h);
 }
 
 std::shared_ptr<AtomSpace> PaperSearch::frame_of(std::size_t node) {
@@ -61,14 +58,16 @@ std::shared_ptr<AtomSpace> PaperSearch::frame_of(std::size_t node) {
   std::shared_ptr<AtomSpace> frame = base_;
   for (auto it = branch.rbegin(); it != branch.rend(); ++it) {
     const Node& nd = nodes_[*it];
-    const Action& a = task_.actions[static_cast<std::size_t>(nd.action)];
-    std::vector<Handle> values(values_.begin() + nd.values_begin,
-                               values_.begin() + nd.values_begin + static_cast<long>(a.pattern.variables().size()));
     auto child = AtomSpace::make_frame(frame);
-    apply_with_parameters(*child, a, values);
+    hold_successor(*child, fluents_of(static_cast<std::size_t>(nd.parent)), fluents_of(*it));
     frame = child;
   }
   return frame;
+}
+
+State PaperSearch::fluents_of(std::size_t node) const {
+  const Node& nd = nodes_[node];
+  return State(fluents_.begin() + nd.fluents_begin, fluents_.begin() + nd.fluents_end);
 }
 
 bool PaperSearch::repeats_branch(const State& s, std::int32_t parent) const {
@@ -88,7 +87,7 @@ SearchStatus PaperSearch::step() {
   const std::size_t id = next_++;
   std::shared_ptr<AtomSpace> frame = frame_of(id);
   const Node node = nodes_[id];
-  State fluents(fluents_.begin() + node.fluents_begin, fluents_.begin() + node.fluents_end);
+  const State fluents = fluents_of(id);
   ++stats_.expanded;
 
   std::vector<int> allowed;
@@ -108,10 +107,10 @@ SearchStatus PaperSearch::step() {
     }
     for (const query::Grounding& g : objects) {
       ++stats_.generated;
-      auto child = AtomSpace::make_frame(frame);
-      apply_with_parameters(*child, a, g.values);
       State next = lifted_.apply(fluents, Transition{ai, g.values});
       if (repeats_branch(next, static_cast<std::int32_t>(id))) continue;
+      auto child = AtomSpace::make_frame(frame);
+      hold_successor(*child, fluents, next);
       nodes_.push_back(Node{static_cast<std::int32_t>(id), ai, static_cast<std::uint32_t>(values_.size()),
                             static_cast<std::uint32_t>(fluents_.size()),
                             static_cast<std::uint32_t>(fluents_.size() + next.size())});

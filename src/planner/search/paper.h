@@ -3,7 +3,9 @@
 // their parents; each action is executed "without parameters" in a temporary
 // child space to find its objects, then applied object by object "with
 // parameters" in a new child; actions follow the domain's `follows`
-// alternation; a node that repeats a state of its own branch is dropped. It
+// alternation; a node that repeats a state of its own branch is dropped.
+// Each child space holds the successor as PDDL defines it (the other
+// searches' and the validator's semantics). It
 // exists to reproduce the paper and to measure the gain.
 #pragma once
 
@@ -32,7 +34,9 @@ class PaperSearch : public SearchAlgorithm {
     std::uint32_t fluents_begin, fluents_end;
   };
   std::shared_ptr<AtomSpace> frame_of(std::size_t node);
-  void apply_with_parameters(AtomSpace& frame, const Action& a, const std::vector<Handle>& values);
+  // Makes `frame` (a child of the space holding `before`) hold `after`.
+  static void hold_successor(AtomSpace& frame, const State& before, const State& after);
+  State fluents_of(std::size_t node) const;
   bool repeats_branch(const State& s, std::int32_t parent) const;
 
   LiftedSuccessorGenerator& lifted_;
