@@ -472,6 +472,43 @@ TEST(Lessons, AStalePlanIsNotUsed) {
   EXPECT_EQ(persist::plan_with_lessons(lessons, *task, {}).search, "memory");
 }
 
+TEST(Lessons, ARememberedPlanAnswersOnlyARequestWhosePromiseItKeeps) {
+  using persist::Promise;
+  EXPECT_EQ(persist::promise_of("bfs", false), Promise::kShortest);
+  EXPECT_EQ(persist::promise_of("astar(lmcut())", false), Promise::kCheapest);
+  EXPECT_EQ(persist::promise_of("astar(blind(), cost=one)", false), Promise::kShortest);
+  EXPECT_EQ(persist::promise_of("gbfs(hff())", false), Promise::kNone);
+  EXPECT_EQ(persist::promise_of("optimal", true), Promise::kCheapest);
+  EXPECT_EQ(persist::promise_of("fast", true), Promise::kNone);
+  EXPECT_TRUE(persist::keeps(Promise::kNone, Promise::kNone, true));
+  EXPECT_FALSE(persist::keeps(Promise::kNone, Promise::kShortest, false));
+  EXPECT_FALSE(persist::keeps(Promise::kShortest, Promise::kCheapest, true));
+  EXPECT_TRUE(persist::keeps(Promise::kShortest, Promise::kCheapest, false));  // steps are the cost
+  EXPECT_TRUE(persist::keeps(Promise::kCheapest, Promise::kNone, true));
+
+  TempDir dir;
+  auto store = Store::open(dir.url());
+  persist::Lessons lessons(*store.value(), "robot1");
+  auto task = tower();
+  planner::PlanRequest fast;
+  fast.alias = "fast";
+  ASSERT_TRUE(persist::plan_with_lessons(lessons, *task, fast).solved());
+  // A satisficing plan does not answer bfs, which promises the fewest steps;
+  // bfs's plan, remembered with its promise, then answers both.
+  std::vector<std::string> notes;
+  planner::PlanRequest shortest;
+  shortest.on_note = [&](const std::string& n) { notes.push_back(n); };
+  EXPECT_NE(persist::plan_with_lessons(lessons, *task, shortest).search, "memory");
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("promises no bound, this search the fewest steps"), std::string::npos) << notes[0];
+  EXPECT_EQ(persist::plan_with_lessons(lessons, *task, shortest).search, "memory");
+  EXPECT_EQ(persist::plan_with_lessons(lessons, *task, fast).search, "memory");
+  auto listed = lessons.plans();
+  ASSERT_TRUE(listed);
+  ASSERT_EQ(listed->size(), 1u);
+  EXPECT_EQ(listed->front().promise, "shortest");
+}
+
 TEST(Lessons, OutcomesAreCountedPerActionAndObject) {
   TempDir dir;
   auto store = Store::open(dir.url());

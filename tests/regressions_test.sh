@@ -217,6 +217,26 @@ else
   done
   check D32-validate 0 "$bin" validate domain.pddl problem.pddl drop.plan
   check D32-when-not 0 "$bin" plan -q domain2.pddl problem2.pddl && { [ "$(wc -l <"$tmp/out")" -eq 2 ] && passes=$((passes+1)) || { echo "FAIL D32-when-not: not 2 steps"; fails=$((fails+1)); }; }
+  # D24: a remembered plan answers only a request whose promise it keeps.
+  cd "$a2/07-kb-memory-ignores-optimality" || exit 1
+  kb="sqlite://$tmp/d24.db"
+  check D24-bfs 0 "$bin" plan -q --search bfs --kb "$kb" domain.pddl problem.pddl && contains D24-bfs "$tmp/out" "(fly home away)"
+  check D24-optimal 0 "$bin" plan --alias optimal --kb "$kb" domain.pddl problem.pddl &&
+    contains D24-optimal "$tmp/out" "; cost = 2" && contains D24-optimal "$tmp/err" "the remembered plan promises the fewest steps"
+  check D24-optimal-recalled 0 "$bin" plan --alias optimal --kb "$kb" domain.pddl problem.pddl &&
+    contains D24-optimal-recalled "$tmp/out" "; cost = 2" && contains D24-optimal-recalled "$tmp/err" "from memory"
+  check D24-fast-recalls 0 "$bin" plan --alias fast --kb "$kb" domain.pddl problem.pddl &&
+    contains D24-fast-recalls "$tmp/err" "from memory"
+  check D24-bfs-shortest 0 "$bin" plan -q --search bfs --kb "$kb" domain.pddl problem.pddl &&
+    contains D24-bfs-shortest "$tmp/out" "(fly home away)"
+  # D31: a remembered step's malformed argument is bad content, read within bounds.
+  /usr/bin/python3 - "$tmp/d24.db" <<'PY'
+import sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+db.execute("""UPDATE lesson_plans SET plan='[{"action": "pickup", "args": [["ConceptNode"]]}]'""")
+db.commit()
+PY
+  check D31 2 "$bin" lessons --kb "$kb" && contains D31 "$tmp/err" "bad content"
 fi
 
 finish

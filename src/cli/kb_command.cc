@@ -73,7 +73,8 @@ int run_lessons(const LessonsOptions& o) {
     nlohmann::json jp = nlohmann::json::array(), jo = nlohmann::json::array();
     for (const persist::PlanLesson& p : plans.value()) {
       jp.push_back({{"task", p.task_key}, {"domain", p.domain}, {"goal", p.summary}, {"plan", p.steps},
-                    {"learnt_at", p.learnt_at}, {"learnt_by", p.learnt_by}, {"uses", p.uses}});
+                    {"learnt_at", p.learnt_at}, {"learnt_by", p.learnt_by}, {"uses", p.uses},
+                    {"promise", p.promise}});
     }
     for (const persist::OutcomeCount& c : outcomes.value()) {
       jo.push_back({{"action", c.action}, {"object", c.object}, {"done", c.done}, {"failed_grasp", c.grasp_failed},
@@ -85,7 +86,8 @@ int run_lessons(const LessonsOptions& o) {
   std::cout << plans->size() << " task" << (plans->size() == 1 ? "" : "s") << " solved:\n";
   for (const persist::PlanLesson& p : plans.value()) {
     std::cout << "- " << p.summary << " (task " << p.task_key.substr(0, 12) << ", learnt " << age(now - p.learnt_at)
-              << " by " << p.learnt_by << ", reused " << p.uses << " times): " << p.steps.size() << " steps\n";
+              << " by " << p.learnt_by << ", reused " << p.uses << " times): " << p.steps.size() << " steps"
+              << (p.promise == "none" ? "" : " (" + p.promise + ")") << "\n";
     for (const std::string& s : p.steps) std::cout << "    " << s << "\n";
   }
   std::cout << "Outcomes of executed steps:\n";

@@ -6,12 +6,14 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include <absl/container/flat_hash_map.h>
 #include <nlohmann/json.hpp>
 
 #include "atomese/writer.h"
 #include "facts/fact.h"
+#include "planner/search/registry.h"
 #include "planner/task/validate.h"
 
 namespace atomplan::persist {
@@ -215,22 +217,85 @@ Form make_form(const Task& task) {
   return f;
 }
 
-std::string step_text(const nlohmann::json& step, const std::vector<std::string>& names) {
+Promise promise_from(const std::string& s) {
+  return s == "cheapest" ? Promise::kCheapest : s == "shortest" ? Promise::kShortest : Promise::kNone;
+}
+
+// A remembered step as Atomese; nullopt when it is malformed (every field
+// checked before it is read: the store's content is not trusted).
+std::optional<std::string> step_text(const nlohmann::json& step, const std::vector<std::string>& names) {
+  if (!step.is_object() || !step.contains("action") || !step["action"].is_string() || !step.contains("args") ||
+      !step["args"].is_array()) {
+    return std::nullopt;
+  }
   std::string s = "(" + step["action"].get<std::string>();
   for (const auto& a : step["args"]) {
-    if (a.is_number_integer()) {
+    if (a.is_number_unsigned()) {
       auto k = a.get<std::size_t>();
       s += " (ConceptNode " + atomese::quote_string(k < names.size() ? names[k] : "?") + ")";
-    } else {
+    } else if (a.is_array() && a.size() == 2 && a[0].is_string() && a[1].is_string()) {
       s += " (" + a[0].get<std::string>() + " " + atomese::quote_string(a[1].get<std::string>()) + ")";
+    } else {
+      return std::nullopt;
     }
   }
   return s + ")";
 }
 
+// The stored plan: {"promise": P, "steps": [...]}, or the steps alone (a
+// plan remembered without its promise, which promises nothing). Null when
+// it is neither.
+const nlohmann::json* stored_steps(const nlohmann::json& plan, Promise* promise) {
+  *promise = Promise::kNone;
+  if (plan.is_array()) return &plan;
+  if (!plan.is_object() || !plan.contains("steps") || !plan["steps"].is_array()) return nullptr;
+  if (plan.contains("promise") && plan["promise"].is_string()) *promise = promise_from(plan["promise"].get<std::string>());
+  return &plan["steps"];
+}
+
 }  // namespace
 
 TaskForm canonical_form(const Task& task) { return make_form(task).form; }
+
+const char* to_string(Promise p) {
+  switch (p) {
+    case Promise::kNone: return "none";
+    case Promise::kShortest: return "shortest";
+    case Promise::kCheapest: return "cheapest";
+  }
+  return "none";
+}
+
+const char* describe(Promise p) {
+  switch (p) {
+    case Promise::kNone: return "no bound";
+    case Promise::kShortest: return "the fewest steps";
+    case Promise::kCheapest: return "the least cost";
+  }
+  return "no bound";
+}
+
+Promise promise_of(const std::string& search, bool is_alias) {
+  std::string text = search;
+  if (is_alias) {
+    auto expanded = planner::expand_alias(search);
+    if (!expanded) return Promise::kNone;
+    text = expanded.value();
+  }
+  auto spec = planner::parse_search(text);
+  if (!spec) return Promise::kNone;
+  const planner::SearchEntry* e = planner::find_search(spec->algorithm);
+  if (e == nullptr || !e->info.properties.optimal) return Promise::kNone;
+  // Breadth-first searches count steps; A* counts what its cost type says.
+  if (!e->info.properties.takes_heuristic || spec->cost == planner::CostType::kOne) return Promise::kShortest;
+  return spec->cost == planner::CostType::kNormal ? Promise::kCheapest : Promise::kNone;
+}
+
+bool keeps(Promise remembered, Promise asked, bool has_costs) {
+  if (asked == Promise::kNone || remembered == asked) return true;
+  // Without action costs the fewest steps are the least cost.
+  return !has_costs && remembered != Promise::kNone;
+}
 
 const char* to_string(Outcome o) {
   switch (o) {
@@ -272,9 +337,12 @@ Result<std::optional<Lessons::Recalled>> Lessons::recall(const Task& task, std::
     return s.error();
   }
   if (!plan_json) return std::optional<Recalled>{};
-  nlohmann::json plan = nlohmann::json::parse(*plan_json, nullptr, false);
+  const nlohmann::json stored = nlohmann::json::parse(*plan_json, nullptr, false);
+  const nlohmann::json* found = stored_steps(stored, &r.promise);
+  const nlohmann::json empty = nlohmann::json::array();
+  const nlohmann::json& plan = found != nullptr ? *found : empty;
   std::vector<planner::PlanStep> steps;
-  bool ok = plan.is_array();
+  bool ok = found != nullptr;
   for (std::size_t i = 0; ok && i < plan.size(); ++i) {
     const nlohmann::json& st = plan[i];
     ok = st.is_object() && st.contains("action") && st["action"].is_string() && st.contains("args") &&
@@ -312,7 +380,7 @@ Result<std::optional<Lessons::Recalled>> Lessons::recall(const Task& task, std::
   return std::optional<Recalled>(std::move(r));
 }
 
-Status Lessons::remember(const Task& task, const std::vector<planner::Transition>& plan) {
+Status Lessons::remember(const Task& task, const std::vector<planner::Transition>& plan, Promise promise) {
   Form f = make_form(task);
   nlohmann::json steps = nlohmann::json::array();
   for (const planner::Transition& t : plan) {
@@ -338,7 +406,7 @@ Status Lessons::remember(const Task& task, const std::vector<planner::Transition
                              f.form.domain,
                              f.form.summary,
                              nlohmann::json(f.form.objects).dump(),
-                             steps.dump(),
+                             nlohmann::json{{"promise", to_string(promise)}, {"steps", steps}}.dump(),
                              static_cast<std::int64_t>(plan.size()),
                              now_seconds(),
                              agent_};
@@ -372,7 +440,7 @@ Result<std::vector<PlanLesson>> Lessons::plans() {
   std::vector<PlanLesson> r;
   std::string why;
   if (Status s = q.value()->run({}, [&](const Row& row) {
-        PlanLesson p{std::string(row.text(0)), std::string(row.text(1)), std::string(row.text(2)), {},
+        PlanLesson p{std::string(row.text(0)), std::string(row.text(1)), std::string(row.text(2)), {}, {},
                      row.real(5),            std::string(row.text(6)), row.integer(7)};
         nlohmann::json names = nlohmann::json::parse(row.text(3), nullptr, false);
         nlohmann::json plan = nlohmann::json::parse(row.text(4), nullptr, false);
@@ -380,21 +448,20 @@ Result<std::vector<PlanLesson>> Lessons::plans() {
         if (names.is_array()) {
           for (const auto& x : names) n.push_back(x.is_string() ? x.get<std::string>() : "?");
         }
-        if (!plan.is_array()) {
+        Promise promise = Promise::kNone;
+        const nlohmann::json* steps = stored_steps(plan, &promise);
+        if (steps == nullptr) {
           why = "the plan of task " + p.task_key + " is malformed";
           return;
         }
-        for (const auto& st : plan) {
-          if (!st.is_object() || !st.contains("action") || !st.contains("args")) {
+        p.promise = to_string(promise);
+        for (const auto& st : *steps) {
+          std::optional<std::string> text = step_text(st, n);
+          if (!text) {
             why = "a step of task " + p.task_key + " is malformed";
             return;
           }
-          try {
-            p.steps.push_back(step_text(st, n));
-          } catch (const nlohmann::json::exception&) {
-            why = "a step of task " + p.task_key + " is malformed";
-            return;
-          }
+          p.steps.push_back(std::move(*text));
         }
         r.push_back(std::move(p));
       });
@@ -459,7 +526,11 @@ planner::PlanResult plan_with_lessons(Lessons& lessons, const Task& task, const 
   };
   std::string stale;
   auto r = lessons.recall(task, &stale);
-  if (!r) {
+  const Promise asked = promise_of(request.alias.empty() ? request.search : request.alias, !request.alias.empty());
+  if (r && r.value() && !keeps(r.value()->promise, asked, task.has_costs)) {
+    note(std::string("lessons: the remembered plan promises ") + describe(r.value()->promise) + ", this search " +
+         describe(asked) + "; planning");
+  } else if (!r) {
     note("lessons: cannot read the knowledge base: " + r.error().message + "; planning");
   } else if (r.value()) {
     planner::PlanResult res;
@@ -474,7 +545,10 @@ planner::PlanResult plan_with_lessons(Lessons& lessons, const Task& task, const 
   }
   planner::PlanResult res = planner::plan(task, request);
   if (res.solved() && !res.best_so_far) {
-    if (Status s = lessons.remember(task, res.plan); !s) note("lessons: cannot remember the plan: " + s.error().message);
+    // Remembered with what the search that ran promises (an alias expanded).
+    if (Status s = lessons.remember(task, res.plan, promise_of(res.search, false)); !s) {
+      note("lessons: cannot remember the plan: " + s.error().message);
+    }
   }
   return res;
 }

@@ -36,8 +36,22 @@ TaskForm canonical_form(const planner::Task& task);
 enum class Outcome { kDone, kGraspFailed, kDropped, kFailed };
 const char* to_string(Outcome o);
 
+// What the search that found a plan promised of it: nothing, the fewest
+// steps (bfs, astar with cost=one) or the least cost (astar with an
+// admissible heuristic). A remembered plan answers a request only when it
+// keeps the request's promise.
+enum class Promise { kNone, kShortest, kCheapest };
+const char* to_string(Promise p);   // "none", "shortest", "cheapest"
+const char* describe(Promise p);    // "no bound", "the fewest steps", "the least cost"
+// What a search (or, with `is_alias`, an alias) promises.
+Promise promise_of(const std::string& search, bool is_alias);
+// Whether a plan found with promise `remembered` answers a request that asks
+// `asked` (without action costs, the fewest steps are the least cost).
+bool keeps(Promise remembered, Promise asked, bool has_costs);
+
 struct PlanLesson {
   std::string task_key, domain, summary;
+  std::string promise;  // to_string(Promise) of the search that found it
   std::vector<std::string> steps;  // in the names of the task it was learnt on
   double learnt_at = 0;            // seconds since the epoch
   std::string learnt_by;
@@ -65,12 +79,14 @@ class Lessons {
     double age_seconds = 0;
     std::string learnt_by;
     long long uses = 0;  // before this one
+    Promise promise = Promise::kNone;
   };
   // The remembered plan of `task`, replayed on it; nullopt when none is
   // remembered, or (with `stale` set to why) when it no longer replays.
   Result<std::optional<Recalled>> recall(const planner::Task& task, std::string* stale = nullptr);
   // Remembers a plan that solves `task` (replacing an older one).
-  Status remember(const planner::Task& task, const std::vector<planner::Transition>& plan);
+  Status remember(const planner::Task& task, const std::vector<planner::Transition>& plan,
+                  Promise promise = Promise::kNone);
   // One executed step: its action, its objects (the first is the one moved)
   // and how it ended.
   Status record(const std::string& action, const std::vector<std::string>& args, Outcome outcome,
@@ -94,9 +110,9 @@ class Lessons {
   std::map<std::string, std::unique_ptr<Statement>, std::less<>> statements_;
 };
 
-// Plans through memory: a remembered plan that replays is the answer
-// (`recalled` says how old and whose); otherwise the planner's, which is
-// then remembered. `note` receives what the memory did (stale, remembered).
+// Plans through memory: a remembered plan that replays and keeps the
+// request's promise is the answer (`recalled` says how old and whose);
+// otherwise the planner's, which is then remembered with its promise. `note` receives what the memory did (stale, remembered).
 planner::PlanResult plan_with_lessons(Lessons& lessons, const planner::Task& task,
                                       const planner::PlanRequest& request,
                                       std::optional<Lessons::Recalled>* recalled = nullptr);
