@@ -217,6 +217,17 @@ else
   done
   check D32-validate 0 "$bin" validate domain.pddl problem.pddl drop.plan
   check D32-when-not 0 "$bin" plan -q domain2.pddl problem2.pddl && { [ "$(wc -l <"$tmp/out")" -eq 2 ] && passes=$((passes+1)) || { echo "FAIL D32-when-not: not 2 steps"; fails=$((fails+1)); }; }
+  # D36: a quantifier over an undeclared type is refused at the type's word.
+  cd "$a2/19-pddl-undefined-type-accepted" || exit 1
+  check D36-pre 2 "$bin" plan -q pre-undef-type-domain.pddl pre-undef-type-problem.pddl &&
+    contains D36-pre "$tmp/err" "pre-undef-type-domain.pddl:2:62: unknown type nosuchtype"
+  check D36-eff 2 "$bin" plan -q eff-forall-undef-type-domain.pddl eff-forall-undef-type-problem.pddl &&
+    contains D36-eff "$tmp/err" "unknown type nope"
+  # D37: the shell's load gets the checks a sentence gets.
+  cd "$a2/20-load-accepts-on-itself" || exit 1
+  printf 'load self-on.scm\nshow\n' >"$tmp/d37.in"
+  check D37 0 "$bin" shell "$dom" <"$tmp/d37.in" && contains D37 "$tmp/out" "A cannot be on itself. Nothing changed." &&
+    lacks D37 "$tmp/out" '(ConceptNode "A")'
   # D24: a remembered plan answers only a request whose promise it keeps.
   cd "$a2/07-kb-memory-ignores-optimality" || exit 1
   kb="sqlite://$tmp/d24.db"

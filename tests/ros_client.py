@@ -78,6 +78,8 @@ def main():
     check("plan: a bad search", not r.solved and r.status == "bad request", (r.status, r.reasons))
     r = set_state('(Evaluation (Predicate "on")')
     check("set_state: malformed Atomese", not r.ok and "state:1:1" in r.error, r.error)
+    r = set_state('(Evaluation (Predicate "on") (List (Concept "A") (Concept "A")))')
+    check("set_state: A on A refused as the sentence is", not r.ok and "cannot be on itself" in r.error, r.error)
     s = get_state()
     check("get_state", "SnapRing1" in s.atomese and len(s.goal) == 5, (len(s.goal), s.atomese[-300:]))
     r = set_state(s.atomese)

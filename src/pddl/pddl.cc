@@ -190,6 +190,19 @@ class Translator {
     return all;
   }
 
+  // Refuses a type the domain does not declare, at the word in `list` (a
+  // variable list) that names it.
+  void check_types(const Sexp& list, const std::vector<std::string>& ts) {
+    for (const std::string& t : ts) {
+      if (t == "object" || parent_.contains(t)) continue;
+      const Sexp* at = &list;
+      for (const Sexp& c : list.children) {
+        if (c.kind == Sexp::Kind::kSymbol && c.text == t) at = &c;
+      }
+      fail(*at, "unknown type " + t);
+    }
+  }
+
   // An `either` type is a type of its own: the union of its members.
   std::string type_name(const std::vector<std::string>& ts) {
     if (ts.size() == 1) return ts[0];
@@ -263,6 +276,7 @@ class Translator {
       std::map<std::string, Handle> inner = vars;
       for (auto& [v, ts] : typed_list(f.children[1].children, 0)) {
         if (v.empty() || v[0] != '?') fail(f.children[1], "variable " + v + " must start with '?'");
+        check_types(f.children[1], ts);
         std::string name = v;
         while (used_variables_.contains(name)) name += "'";
         used_variables_.insert(name);
@@ -340,6 +354,7 @@ class Translator {
         }
         const auto& [v, ts] = declared[i];
         if (v.empty() || v[0] != '?') fail(f.children[1], "variable " + v + " must start with '?'");
+        check_types(f.children[1], ts);
         const std::string t = type_name(ts);
         for (const auto& [obj, type] : typed_) {
           if (type != t) continue;
@@ -408,6 +423,7 @@ class Translator {
         if (f.children[1].kind != Sexp::Kind::kList) fail(f.children[1], "forall takes a list of variables");
         for (auto& [v, ts] : typed_list(f.children[1].children, 0)) {
           if (v.empty() || v[0] != '?') fail(f.children[1], "variable " + v + " must start with '?'");
+          check_types(f.children[1], ts);
           // Each quantifier's variable is its own: a name the action already
           // binds (a parameter, a precondition's exists) is renamed.
           std::string name = v;
@@ -483,6 +499,7 @@ class Translator {
     if (params->kind != Sexp::Kind::kList) fail(*params, ":parameters takes a list");
     for (auto& [v, ts] : typed_list(params->children, 0)) {
       if (v.empty() || v[0] != '?') fail(*params, "parameter " + v + " must start with '?'");
+      check_types(*params, ts);
       Handle var = kb_.add_node(types::kVariableNode, v);
       vars[v] = var;
       param_vars.push_back(var);
