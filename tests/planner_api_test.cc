@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -104,6 +106,18 @@ TEST(PlanCall, RefusesBadRequestsWithTheirReason) {
   PlanRequest alias;
   alias.alias = "slow";
   EXPECT_EQ(plan(*task, alias).status, PlanStatus::kBadRequest);
+  // A time limit is a number of seconds, at least 0; infinity and limits
+  // longer than the clock counts are none (they overflowed into "at once").
+  for (double bad : {std::nan(""), -1.0, -std::numeric_limits<double>::infinity()}) {
+    PlanRequest r;
+    r.seconds = bad;
+    EXPECT_EQ(plan(*task, r).status, PlanStatus::kBadRequest) << bad;
+  }
+  for (double long_limit : {std::numeric_limits<double>::infinity(), 1e300, 1e10}) {
+    PlanRequest r;
+    r.seconds = long_limit;
+    EXPECT_TRUE(plan(*task, r).solved()) << long_limit;
+  }
 }
 
 TEST(PlanCall, TypedReasonsGiveTheStatus) {

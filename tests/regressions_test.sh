@@ -248,6 +248,13 @@ db.execute("""UPDATE lesson_plans SET plan='[{"action": "pickup", "args": [["Con
 db.commit()
 PY
   check D31 2 "$bin" lessons --kb "$kb" && contains D31 "$tmp/err" "bad content"
+  # D27: a belief_version that is not a count is bad content (exit 2), for every kind of bad text.
+  printf 'A is an object.\n' | "$bin" shell --kb "sqlite://$tmp/d27.db" >/dev/null 2>&1
+  for v in abc "" 99999999999999999999999 -5; do
+    /usr/bin/python3 -c 'import sqlite3, sys; db = sqlite3.connect(sys.argv[1]); db.execute("UPDATE atomplan_meta SET value = ? WHERE key = '"'"'belief_version'"'"'", (sys.argv[2],)); db.commit()' "$tmp/d27.db" "$v"
+    printf 'show\n' >"$tmp/d27.in"
+    check "D27 '$v'" 2 "$bin" shell --kb "sqlite://$tmp/d27.db" <"$tmp/d27.in" && contains "D27 '$v'" "$tmp/err" "is not a count; nothing was read"
+  done
 fi
 
 finish

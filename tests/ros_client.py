@@ -74,6 +74,10 @@ def main():
     check("plan: an unreachable goal", not r.solved and r.status in ("unsolvable", "bad input"), (r.status, r.reasons))
     r = tell("Why not?")
     check("tell: why not, what blocked the last plan", r.understood and r.replies and r.replies[0].startswith("Because "), (r.replies, r.error))
+    for limit in (float("inf"), 1e10, float("nan"), -1.0):
+        r = plan("Put SnapRing1 on the workbench.", "", limit)
+        check(f"plan: a time limit of {limit} is a bad request", not r.solved and r.status == "bad request"
+              and "time limit" in " ".join(r.reasons), (r.status, r.reasons))
     r = plan("", "nonsense(()", 0)
     check("plan: a bad search", not r.solved and r.status == "bad request", (r.status, r.reasons))
     r = set_state('(Evaluation (Predicate "on")')

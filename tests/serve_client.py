@@ -112,6 +112,9 @@ def main():
     st, b = call("POST", "/api/tell", {"sentence": "Why not?"})
     check("why not: what blocked the last plan", st == 200 and b["replies"][0].startswith("Because ")
           and "Gear9" in b["replies"][0], (st, b))
+    for limit, words in [("5", "must be a number"), (1e10, "from 0 to 600"), (-1, "from 0 to 600")]:
+        st, b = call("POST", "/api/plan", {"time_limit": limit})
+        check(f"a time_limit of {limit!r} is a 400 naming the field", st == 400 and words in b.get("error", ""), (st, b))
     st, b = call("POST", "/api/plan", {"search": "nonsense(("})
     check("a bad search is a 400", st == 400 and b["status"] == "bad request", (st, b))
     st, b = call("POST", "/api/tell", {"sentence": "Gear7 is on the workbench."})

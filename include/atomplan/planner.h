@@ -206,7 +206,7 @@ struct PlanRequest {
   // Limits of this call. `seconds` counts every phase; `memory_bytes` what the
   // grounding and the search hold (their own structures and the atoms they
   // add), not the process's resident set.
-  double seconds = 60;
+  double seconds = 60;  // at least 0; infinity (or a year and more): no limit
   std::size_t memory_bytes = std::size_t{4} << 30;
   long long max_expansions = -1;  // negative: none
   const StopFlag* cancel = nullptr;

@@ -28,8 +28,16 @@ class StopFlag {
     int none = 0;
     v_.compare_exchange_strong(none, static_cast<int>(why));
   }
-  // A stop with kTime once `seconds` from now have passed.
+  // A stop with kTime once `seconds` from now have passed. A limit longer
+  // than the clock can count (a year and more, infinity) is no limit; NaN or
+  // a negative number stops at once.
   void set_deadline(double seconds) {
+    constexpr double kYear = 365.0 * 24 * 3600;
+    if (seconds >= kYear) {
+      has_deadline_ = false;
+      return;
+    }
+    if (!(seconds > 0)) seconds = 0;
     deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     has_deadline_ = true;
   }

@@ -255,7 +255,7 @@ class Console {
         send(res, 400, {{"error", "unknown field '" + k + "'"}});
         return std::nullopt;
       }
-      if (!v.is_string() && !(k == "time_limit" && v.is_number())) {
+      if (k == "time_limit" ? !v.is_number() : !v.is_string()) {
         send(res, 400, {{"error", "field '" + k + "' must be a " + (k == "time_limit" ? "number" : "string")}});
         return std::nullopt;
       }
@@ -315,7 +315,9 @@ class Console {
       if (!j) return;
       if (busy(res)) return;
       const double seconds = j->contains("time_limit") ? (*j)["time_limit"].get<double>() : 0;
-      if (!(seconds >= 0 && seconds <= 600)) return send(res, 400, {{"error", "time_limit must be from 0 to 600"}});
+      if (!(seconds >= 0 && seconds <= service::kMaxPlanSeconds)) {
+        return send(res, 400, {{"error", "time_limit must be from 0 to 600"}});
+      }
       service::PlanData d = core_->plan(field(*j, "goal"), field(*j, "search"), seconds);
       json steps = json::array();
       for (const auto& s : d.steps) steps.push_back(step_json(s));

@@ -1,6 +1,8 @@
 #include "persist/belief.h"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 
 namespace atomplan::persist {
 
@@ -85,8 +87,21 @@ Result<std::int64_t> belief_version(Store& store) {
   auto q = store.database().prepare("SELECT value FROM atomplan_meta WHERE key = 'belief_version'");
   if (!q) return q.error();
   std::int64_t v = 0;
-  if (Status s = q.value()->run({}, [&](const Row& r) { v = std::stoll(std::string(r.text(0))); }); !s) {
+  bool number = true;
+  std::string text;
+  if (Status s = q.value()->run({}, [&](const Row& r) {
+        text = std::string(r.text(0));
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        number = ec == std::errc() && end == text.data() + text.size() && v >= 0;
+      });
+      !s) {
     return s.error();
+  }
+  if (!number) {
+    std::string shown;  // printable, and short
+    for (char c : text.substr(0, 40)) shown += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+    return Error{"the knowledge base " + store.url() + " has bad content: its belief_version \"" + shown +
+                 "\" is not a count; nothing was read"};
   }
   return v;
 }

@@ -148,6 +148,12 @@ class PlanCall {
 
   // The search: an alias, or the registry's syntax, parsed and checked.
   std::optional<PlanResult> choose_search() {
+    // A time limit is a number of seconds, at least 0 (infinity: none).
+    if (!(request_.seconds >= 0)) {
+      return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest,
+                     "the time limit must be a number of seconds, at least 0 (it is " +
+                         std::to_string(request_.seconds) + ")");
+    }
     search_text_ = request_.search;
     if (!request_.alias.empty()) {
       Result<std::string> expanded = expand_alias(request_.alias);

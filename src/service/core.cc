@@ -226,6 +226,15 @@ PlanData CoreImpl::plan(const std::string& goal_text, const std::string& search,
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
   };
+  // The console's rule for every front end: 0 is the default (30 s), at most
+  // kMaxPlanSeconds; NaN, a negative or a larger number is a bad request.
+  if (!(req.time_limit >= 0 && req.time_limit <= kMaxPlanSeconds)) {
+    res.status = "bad request";
+    res.reason_kinds.push_back("bad-request");
+    res.reasons.push_back("the time limit must be from 0 (the default, 30 s) to " +
+                          std::to_string(static_cast<int>(kMaxPlanSeconds)) + " seconds");
+    return done();
+  }
   if (Status s = belief_->refresh(); !s) {
     res.status = "bad input";
     res.reason_kinds.push_back("bad-input");

@@ -75,6 +75,9 @@ struct ImageData {
 // What the ROS layer gives the robot's loop during an execution: the arm (an
 // action client), the camera (a subscription), the operator (a topic), the
 // feedback (the action's), and whether the goal was cancelled.
+// The longest time limit a plan request may ask for, in seconds (HTTP, ROS).
+inline constexpr double kMaxPlanSeconds = 600;
+
 class ExecutionIO {
  public:
   virtual ~ExecutionIO() = default;
@@ -128,7 +131,8 @@ class Core {
   virtual void reset() = 0;
   virtual AskData ask(const std::string& question) = 0;
   // `goal`: English, Atomese, or empty for the stored goal; `search`: an alias
-  // or a search as on the command line; `seconds` <= 0: 30.
+  // or a search as on the command line; `seconds`: 0 for 30, at most
+  // kMaxPlanSeconds (NaN, negative or more: status "bad request").
   virtual PlanData plan(const std::string& goal, const std::string& search, double seconds) = 0;
   // During an execution: the state as last read before it (no wait).
   virtual StateData state() = 0;
