@@ -109,7 +109,7 @@ TEST(ConditionalEffects, LmCutIsRefusedAndTheOptimalAliasTakesHmax) {
   auto task = load(kLift, kLiftProblem);
   ASSERT_TRUE(task);
   PlanResult refused = plan_with(*task, "astar(lmcut())");
-  EXPECT_EQ(refused.status, PlanStatus::kBadRequest);
+  EXPECT_EQ(refused.status, PlanStatus::kUnsupported);
   ASSERT_FALSE(refused.reasons.empty());
   EXPECT_NE(refused.reasons[0].message.find("astar(hmax())"), std::string::npos) << refused.reasons[0].message;
   PlanRequest r;
@@ -181,7 +181,7 @@ TEST(Formulas, QuantifiedAndDisjunctiveConditionsOnBothEngines) {
     EXPECT_TRUE(validate_transitions(*task, r.plan).valid) << search;
   }
   PlanResult refused = plan_with(*task, "astar(hmax())");
-  EXPECT_EQ(refused.status, PlanStatus::kBadRequest);
+  EXPECT_EQ(refused.status, PlanStatus::kUnsupported);
   ASSERT_FALSE(refused.reasons.empty());
   EXPECT_NE(refused.reasons[0].message.find("blind()"), std::string::npos) << refused.reasons[0].message;
   // A plain item first is refused: the box holds nothing and w1 is not red.

@@ -139,7 +139,7 @@ contains plan-heuristic-lifted "$tmp/out" '"engine":"lifted"'
 choice=("$src/tests/data/choice-domain.scm" "$src/tests/data/lights-problem.scm")
 check plan-goalcount-ungroundable 0 "$bin" plan "${choice[@]}" --search "gbfs(goalcount())" --plan-file "$tmp/lights.plan"
 check plan-goalcount-ungroundable-valid 0 "$bin" validate "${choice[@]}" "$tmp/lights.plan"
-check plan-hff-ungroundable 2 "$bin" plan "${choice[@]}" --search "gbfs(hff())"
+check plan-hff-ungroundable 7 "$bin" plan "${choice[@]}" --search "gbfs(hff())"
 contains plan-hff-ungroundable "$tmp/err" "goalcount()"
 check plan-help-registry 0 "$bin" plan --help
 for word in "astar(H())" "ehc(H())" "anytime(H())" "lmcut()" "optimal = astar(lmcut())"; do contains plan-help-registry "$tmp/out" "$word"; done

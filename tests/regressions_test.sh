@@ -217,6 +217,17 @@ else
   done
   check D32-validate 0 "$bin" validate domain.pddl problem.pddl drop.plan
   check D32-when-not 0 "$bin" plan -q domain2.pddl problem2.pddl && { [ "$(wc -l <"$tmp/out")" -eq 2 ] && passes=$((passes+1)) || { echo "FAIL D32-when-not: not 2 steps"; fails=$((fails+1)); }; }
+  # D35: an alias runs a search that can on a valid task its heuristic cannot serve; a search named
+  # outright says it cannot (exit 7), never "bad input".
+  cd "$a2/18-aliases-refuse-valid-adl/t05012" || exit 1
+  for a in fast optimal anytime; do
+    check "D35 $a" 0 "$bin" plan --alias "$a" --plan-file "$tmp/d35.plan" domain.pddl problem.pddl &&
+      contains "D35 $a" "$tmp/err" "cannot run this task" &&
+      check "D35 $a valid" 0 "$bin" validate domain.pddl problem.pddl "$tmp/d35.plan"
+  done
+  for s in "gbfs(hff())" "astar(hmax())" "astar(lmcut())"; do
+    check "D35 $s" 7 "$bin" plan -q --search "$s" domain.pddl problem.pddl && contains "D35 $s" "$tmp/err" "use blind()"
+  done
   # D36: a quantifier over an undeclared type is refused at the type's word.
   cd "$a2/19-pddl-undefined-type-accepted" || exit 1
   check D36-pre 2 "$bin" plan -q pre-undef-type-domain.pddl pre-undef-type-problem.pddl &&

@@ -522,11 +522,11 @@ TEST(LiftedEngine, ADomainThatCannotBeGroundedGetsTheGoalsHeuristics) {
   PlanRequest bfs, astar;
   astar.search = "astar(blind())";
   EXPECT_EQ(plan(*task.value(), astar).plan.size(), plan(*task.value(), bfs).plan.size());
-  // A heuristic that needs the grounding is refused, naming those that do not.
+  // A heuristic that needs the grounding cannot run it: the reason names those that can.
   PlanRequest hff;
   hff.search = "gbfs(hff())";
   const PlanResult refused = plan(*task.value(), hff);
-  EXPECT_EQ(refused.status, PlanStatus::kBadRequest);
+  EXPECT_EQ(refused.status, PlanStatus::kUnsupported);
   ASSERT_FALSE(refused.reasons.empty());
   EXPECT_NE(refused.reasons[0].message.find("goalcount()"), std::string::npos) << refused.reasons[0].message;
 }

@@ -163,6 +163,7 @@ struct Reason {
     kSearchExhausted,     // every reachable state was searched
     kLimit,               // a limit or the cancel flag ended the call
     kBadRequest,          // the request: the message says what to change
+    kUnsupported,         // the search cannot run this task: the message says which can
     kReplayFailed,        // internal: the plan found does not replay
   };
   Kind kind;
@@ -229,6 +230,8 @@ enum class PlanStatus {
   kExpansionLimit,
   kInterrupted,    // the caller's cancel flag (or a signal through it)
   kInternalError,  // a plan was found that does not replay: a bug, never a plan
+  kUnsupported,    // a valid task this search cannot run (its heuristic needs a ground goal or a
+                   // grounded task): the reason names a search that can; an alias runs one itself
 };
 std::string to_string(PlanStatus s);
 

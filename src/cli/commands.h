@@ -47,6 +47,7 @@ inline constexpr int kExitLimit = 4;              // a time/memory/expansion lim
 inline constexpr int kExitInvalidPlan = 5;        // validate: the plan does not reach the goal
 inline constexpr int kExitNotUnderstood = 1;      // parse: some sentence was not understood
 inline constexpr int kExitNotReached = 6;         // demo: the run ended without reaching the goal
+inline constexpr int kExitUnsupported = 7;       // the search cannot run this valid task (the message names one that can)
 inline constexpr int kExitInternal = 70;          // internal error (EX_SOFTWARE): e.g. a plan that does not replay
 
 // The exit code of a planning call, from its status alone.
@@ -56,6 +57,7 @@ inline int exit_code(planner::PlanStatus s) {
     case planner::PlanStatus::kUnsolvable: return kExitUnsolvable;
     case planner::PlanStatus::kBadInput:
     case planner::PlanStatus::kBadRequest: return kExitBadInput;
+    case planner::PlanStatus::kUnsupported: return kExitUnsupported;
     case planner::PlanStatus::kInternalError: return kExitInternal;
     case planner::PlanStatus::kTimeLimit:
     case planner::PlanStatus::kMemoryLimit:

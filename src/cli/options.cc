@@ -86,7 +86,8 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   c->footer([] {
     return registry_help() +
            "\nExit codes: 0 plan found, 2 bad input (incl. contradictory facts), 3 proven unsolvable, "
-           "4 a limit was reached without a plan, 70 internal error (a plan found did not replay).";
+           "4 a limit was reached without a plan, 7 the search cannot run this task (the message names one that "
+           "can; an alias runs one itself), 70 internal error (a plan found did not replay).";
   });
   return c;
 }

@@ -254,9 +254,9 @@ int plan_task(const planner::Task& task, const PlanOptions& o, bool pddl_style, 
     if (r.solved()) o.outcome->why = planner::why_steps(task, r.plan, o.first_step);
   }
   if (!o.quiet) print_statistics(r, load_ms);
-  if (r.status == planner::PlanStatus::kBadRequest) {
+  if (r.status == planner::PlanStatus::kBadRequest || r.status == planner::PlanStatus::kUnsupported) {
     for (const planner::Reason& why : r.reasons) std::cerr << "atomplan: " << why.message << "\n";
-    return kExitBadInput;
+    return exit_code(r.status);
   }
   if (r.status == planner::PlanStatus::kInternalError) {
     for (const planner::Reason& why : r.reasons) {

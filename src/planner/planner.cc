@@ -82,6 +82,7 @@ std::string to_string(Reason::Kind kind) {
     case K::kLimit: return "limit";
     case K::kBadRequest: return "bad-request";
     case K::kReplayFailed: return "replay-failed";
+    case K::kUnsupported: return "unsupported";
   }
   return "bad-request";
 }
@@ -97,6 +98,7 @@ std::string to_string(PlanStatus s) {
     case PlanStatus::kExpansionLimit: return "expansion limit";
     case PlanStatus::kInterrupted: return "interrupted";
     case PlanStatus::kInternalError: return "internal error";
+    case PlanStatus::kUnsupported: return "not supported by this search";
   }
   return "?";
 }
@@ -241,9 +243,20 @@ class PlanCall {
     if (on_lifted) lifted = std::make_unique<LiftedSuccessorGenerator>(task_);
     SearchLimits limits{std::max(0.0, request_.seconds - seconds_since(start_)), request_.memory_bytes,
                         request_.max_expansions, &stop_};
-    auto made = make_search(spec_, {task_, grounded_.get(), lifted.get(), &symmetries_, limits, request_.perimeter,
-                                    on_lifted});
-    if (!made) return refused(PlanStatus::kBadRequest, Reason::Kind::kBadRequest, made.error().message, search_text_);
+    const SearchContext context{task_, grounded_.get(), lifted.get(), &symmetries_, limits, request_.perimeter, on_lifted};
+    auto made = make_search(spec_, context);
+    if (!made && !request_.alias.empty()) {
+      // An alias runs a search that can: the cheapest plans stay cheapest.
+      const std::string fallback = info_.optimal ? "astar(blind())" : "bfs";
+      note("--alias " + request_.alias + " (" + search_text_ + ") cannot run this task: " + made.error().message +
+           "; it runs " + fallback);
+      search_text_ = fallback;
+      result_.search = fallback;
+      spec_ = parse_search(fallback).value();
+      info_ = find_search(spec_.algorithm)->info.properties;
+      made = make_search(spec_, context);
+    }
+    if (!made) return refused(PlanStatus::kUnsupported, Reason::Kind::kUnsupported, made.error().message, search_text_);
     std::unique_ptr<SearchAlgorithm> search = std::move(made.value());
     if (request_.on_plan) search->set_on_plan(request_.on_plan);
     if (request_.on_progress) search->set_progress(request_.on_progress);
