@@ -217,6 +217,17 @@ else
   done
   check D32-validate 0 "$bin" validate domain.pddl problem.pddl drop.plan
   check D32-when-not 0 "$bin" plan -q domain2.pddl problem2.pddl && { [ "$(wc -l <"$tmp/out")" -eq 2 ] && passes=$((passes+1)) || { echo "FAIL D32-when-not: not 2 steps"; fails=$((fails+1)); }; }
+  # D25: the lifted engine's limits hold inside one state's expansion (24 M groundings); D26: and while
+  # PDDL's quantifiers expand or a forall effect over 20,000 objects grounds. Slack for loaded machines.
+  cd "$a2/08-lifted-engine-limits-ignored" || exit 1
+  within D25-memory 8 4 "$bin" plan -q domain.pddl problem.pddl --engine lifted --time-limit 1 --memory-limit 100
+  within D25-time 8 4 "$bin" plan -q domain.pddl problem.pddl --engine lifted --time-limit 1 --memory-limit 100000 &&
+    contains D25-time "$tmp/err" "time limit"
+  cd "$a2/09-pddl-translation-limits" || exit 1
+  within D26-deep-forall 6 4 "$bin" plan -q deep-forall-500-domain.pddl deep-forall-500-problem.pddl --time-limit 0.5 &&
+    contains D26-deep-forall "$tmp/err" "the time limit ended the expansion of the quantifiers"
+  /usr/bin/python3 -c 'print("(define (problem bp) (:domain be20000) (:objects %s - t) (:init %s) (:goal (q o5)))" % (" ".join("o%d" % i for i in range(20000)), " ".join("(p o%d)" % i for i in range(20000))))' >"$tmp/big-forall-problem.pddl"
+  within D26-big-forall 6 4 "$bin" plan -q big-forall-eff-20000-domain.pddl "$tmp/big-forall-problem.pddl" --time-limit 0.5
   # D35: an alias runs a search that can on a valid task its heuristic cannot serve; a search named
   # outright says it cannot (exit 7), never "bad input".
   cd "$a2/18-aliases-refuse-valid-adl/t05012" || exit 1

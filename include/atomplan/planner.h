@@ -78,8 +78,10 @@ struct Transition {
 // knowledge base.
 Result<std::shared_ptr<Task>> load_task(const std::vector<std::string>& atomese_files);
 // A domain and a problem file, each Atomese or PDDL by its extension
-// (.pddl: PDDL; anything else: Atomese).
-Result<std::shared_ptr<Task>> read_task(const std::string& domain_file, const std::string& problem_file);
+// (.pddl: PDDL; anything else: Atomese). `stop` (optional) ends PDDL's
+// quantifier expansion with an error whose `limit` is set.
+Result<std::shared_ptr<Task>> read_task(const std::string& domain_file, const std::string& problem_file,
+                                        const StopFlag* stop = nullptr);
 
 enum class Syntax { kAtomese, kPddl };
 // The same from texts; `domain_name` and `problem_name` name them in errors

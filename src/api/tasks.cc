@@ -12,12 +12,13 @@
 
 namespace atomplan::planner {
 
-Result<std::shared_ptr<Task>> read_task(const std::string& domain_file, const std::string& problem_file) {
+Result<std::shared_ptr<Task>> read_task(const std::string& domain_file, const std::string& problem_file,
+                                        const StopFlag* stop) {
   if (!pddl::is_pddl_file(domain_file) && !pddl::is_pddl_file(problem_file)) {
     return load_task({domain_file, problem_file});
   }
   auto kb = std::make_shared<atomspace::AtomSpace>();
-  auto top = pddl::translate(*kb, domain_file, problem_file);
+  auto top = pddl::translate(*kb, domain_file, problem_file, stop);
   if (!top) return top.error();
   return make_task(std::move(kb), top.value());
 }

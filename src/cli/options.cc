@@ -71,7 +71,7 @@ CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
               "with --json, each step's \"why\")");
   c->add_option("--plan-file", o.plan_file, "Also write the plan to this file");
   c->add_option("--time-limit", o.time_limit,
-                "Seconds the whole call may take (loading aside): grounding, symmetries, search, shortening")
+                "Seconds the whole call may take: grounding, symmetries, search, shortening (reading PDDL, whose quantifiers may expand for long, has the same limit of its own)")
       ->check(finite_range(0.001, 1e6))
       ->capture_default_str();
   c->add_option("--memory-limit", o.memory_limit_mb, "Megabytes of memory grounding and search may use")

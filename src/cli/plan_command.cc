@@ -332,10 +332,13 @@ int run_plan(const PlanOptions& o, const Components& components) {
       std::cerr << "atomplan: plan needs a PROBLEM file (or --facts and --goal); see plan --help\n";
       return kExitBadInput;
     }
-    loaded = planner::read_task(o.domain, o.problem);
+    // Reading holds the time limit too (PDDL's quantifiers may expand for long).
+    StopFlag reading;
+    reading.set_deadline(o.time_limit);
+    loaded = planner::read_task(o.domain, o.problem, &reading);
     if (!loaded) {
       std::cerr << "atomplan: " << loaded.error().to_string() << "\n";
-      return kExitBadInput;
+      return loaded.error().limit ? kExitLimit : kExitBadInput;
     }
   }
   const double load_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_load).count();

@@ -25,6 +25,7 @@ namespace types = atomspace::types;
 struct Failure {
   std::string message;
   int line, column;
+  bool limit = false;  // a stop request ended the translation
 };
 [[noreturn]] void fail(const Sexp& at, std::string msg) { throw Failure{std::move(msg), at.line, at.column}; }
 
@@ -62,7 +63,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> typed_list(const s
 
 class Translator {
  public:
-  Translator(AtomSpace& kb) : kb_(kb) {}
+  Translator(AtomSpace& kb, const StopFlag* stop) : kb_(kb), stop_(stop) {}
 
   void domain(const Sexp& d) {
     expect_define(d, "domain");
@@ -318,6 +319,11 @@ class Translator {
     if (++formula_nodes_ > kMaxFormulaNodes) {
       fail(f, "the quantifiers expand into more than " + std::to_string(kMaxFormulaNodes) +
                   " terms over the problem's objects");
+    }
+    if (stop_ != nullptr && formula_nodes_ % 1024 == 0 && stop_->requested()) {
+      throw Failure{"the " + std::string(stop_->reason() == StopReason::kTime ? "time limit" : "stop request") +
+                        " ended the expansion of the quantifiers (" + std::to_string(formula_nodes_) + " terms so far)",
+                    f.line, f.column, true};
     }
     std::string_view h = f.head();
     auto junction = [&](bool all, std::vector<Handle> parts) {
@@ -626,6 +632,7 @@ class Translator {
   std::set<std::string> used_variables_;
   static constexpr std::size_t kMaxFormulaNodes = 1'000'000;
   std::size_t formula_nodes_ = 0;
+  const StopFlag* stop_ = nullptr;
   std::vector<const Sexp*> actions_;
   std::vector<Handle> top_;
   std::map<std::string, int> action_lines_;  // action name -> the line of its (:action ...)
@@ -677,21 +684,23 @@ bool is_pddl_file(const std::string& path) {
   return path.size() > 5 && path.substr(path.size() - 5) == ".pddl";
 }
 
-Result<std::vector<Handle>> translate(AtomSpace& kb, const std::string& domain_file, const std::string& problem_file) {
+Result<std::vector<Handle>> translate(AtomSpace& kb, const std::string& domain_file, const std::string& problem_file,
+                                      const StopFlag* stop) {
   Result<std::string> d = atomese::read_file(domain_file);
   if (!d) return d.error();
   Result<std::string> p = atomese::read_file(problem_file);
   if (!p) return p.error();
-  return translate_text(kb, d.value(), p.value(), domain_file, problem_file);
+  return translate_text(kb, d.value(), p.value(), domain_file, problem_file, stop);
 }
 
 Result<std::vector<Handle>> translate_text(AtomSpace& kb, std::string dtext, std::string ptext,
-                                           const std::string& domain_file, const std::string& problem_file) {
+                                           const std::string& domain_file, const std::string& problem_file,
+                                           const StopFlag* stop) {
   Result<Sexp> d = parse_one(domain_file, dtext);
   if (!d) return d.error();
   Result<Sexp> p = parse_one(problem_file, ptext);
   if (!p) return p.error();
-  Translator tr(kb);
+  Translator tr(kb, stop);
   const std::string* at = &domain_file;
   try {
     tr.domain(d.value());
@@ -700,7 +709,7 @@ Result<std::vector<Handle>> translate_text(AtomSpace& kb, std::string dtext, std
     at = &domain_file;
     tr.actions();
   } catch (const Failure& f) {
-    return Error{f.message, *at, f.line, f.column};
+    return Error{f.message, *at, f.line, f.column, f.limit};
   } catch (const atomspace::AtomSpaceError& e) {
     return Error{e.what(), *at};
   }

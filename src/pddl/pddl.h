@@ -18,19 +18,22 @@
 
 #include "atomspace/atomspace.h"
 #include "atomplan/result.h"
+#include "atomplan/stop.h"
 
 namespace atomplan::pddl {
 
 // Reads `domain_file` and `problem_file` into `kb`; returns the top-level
-// atoms (facts, definitions, declarations) for planner::make_task.
+// atoms (facts, definitions, declarations) for planner::make_task. `stop`
+// (optional) is polled while quantifiers expand: a stop is an Error whose
+// `limit` is set.
 Result<std::vector<atomspace::Handle>> translate(atomspace::AtomSpace& kb, const std::string& domain_file,
-                                                 const std::string& problem_file);
+                                                 const std::string& problem_file, const StopFlag* stop = nullptr);
 
 // True when `path` names a PDDL file (by its extension).
 // The same from the files' texts; the names are for messages.
 Result<std::vector<atomspace::Handle>> translate_text(atomspace::AtomSpace& kb, std::string domain_text,
                                                       std::string problem_text, const std::string& domain_name,
-                                                      const std::string& problem_name);
+                                                      const std::string& problem_name, const StopFlag* stop = nullptr);
 
 bool is_pddl_file(const std::string& path);
 

@@ -240,7 +240,10 @@ class PlanCall {
   PlanResult search() {
     const bool on_lifted = result_.engine == Engine::kLifted;
     std::unique_ptr<LiftedSuccessorGenerator> lifted;
-    if (on_lifted) lifted = std::make_unique<LiftedSuccessorGenerator>(task_);
+    if (on_lifted) {
+      lifted = std::make_unique<LiftedSuccessorGenerator>(task_);
+      lifted->set_limits(&stop_, request_.memory_bytes);
+    }
     SearchLimits limits{std::max(0.0, request_.seconds - seconds_since(start_)), request_.memory_bytes,
                         request_.max_expansions, &stop_};
     const SearchContext context{task_, grounded_.get(), lifted.get(), &symmetries_, limits, request_.perimeter, on_lifted};

@@ -78,6 +78,14 @@ SearchStatus SearchAlgorithm::run() {
       }
     }
     status = step();
+    // A step that a stop cut short (a lifted expansion under the limits)
+    // proves nothing: the limit ended the search.
+    if (status == SearchStatus::kUnsolvable && limits_.stop != nullptr && limits_.stop->flagged()) {
+      const StopReason why = limits_.stop->reason();
+      status = limit(why == StopReason::kTime     ? SearchStatus::kTimeLimit
+                     : why == StopReason::kMemory ? SearchStatus::kMemoryLimit
+                                                  : SearchStatus::kInterrupted);
+    }
   }
   stats_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   stats_.peak_bytes = std::max(stats_.peak_bytes, held());

@@ -18,14 +18,31 @@ void LiftedSuccessorGenerator::expand(const State& s, std::vector<Transition>& t
                                       std::vector<State>& next) {
   view_.load(s);
   const std::size_t first = transitions.size();
-  for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+  // What the expansion holds, polled every 256 successors against the limits.
+  std::size_t bytes = 0;
+  auto stopped = [&](std::size_t count, std::size_t each) {
+    bytes += each;
+    if (stop_ == nullptr || count % 256 != 0) return false;
+    if (max_bytes_ > 0 && bytes > max_bytes_) stop_->request(StopReason::kMemory);
+    return stop_->requested();
+  };
+  bool halted = false;
+  for (std::size_t a = 0; a < task_.actions.size() && !halted; ++a) {
     query::GroundingSink sink = [&](const query::Grounding& g) {
       transitions.push_back(Transition{static_cast<int>(a), g.values});
-      return true;
+      halted = stopped(transitions.size(), sizeof(Transition) + g.values.size() * sizeof(Handle));
+      return !halted;
     };
     actions_[a].run(view_, {}, sink);
   }
-  for (std::size_t i = first; i < transitions.size(); ++i) next.push_back(apply(s, transitions[i]));
+  for (std::size_t i = first; i < transitions.size(); ++i) {
+    next.push_back(apply(s, transitions[i]));
+    if (!halted && stopped(i + 1, sizeof(State) + next.back().size() * sizeof(Handle))) halted = true;
+    if (halted && stop_->flagged()) {
+      transitions.resize(next.size());  // the successors made so far, each with its transition
+      break;
+    }
+  }
 }
 
 bool LiftedSuccessorGenerator::is_goal(const State& s) {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "atomplan/stop.h"
 #include "planner/task/state_view.h"
 #include "query/matcher.h"
 #include "planner/task/task.h"
@@ -35,6 +36,14 @@ class LiftedSuccessorGenerator : public SuccessorGenerator {
   std::vector<std::vector<Handle>> groundings(const State& s, int action, const std::vector<Handle>& prebound = {});
   // Makes the structure inside a fluent made elsewhere (e.g. by grounding) visible.
   void add_structure(Handle fluent) { view_.add_structure(fluent); }
+  // The call's limits inside one expansion (a state of millions of
+  // groundings): `stop` is polled as they come, and one expansion holding
+  // more than `max_bytes` requests a stop for memory. A stopped expansion
+  // gives the successors found so far; the search sees the stop.
+  void set_limits(const StopFlag* stop, std::size_t max_bytes) {
+    stop_ = stop;
+    max_bytes_ = max_bytes;
+  }
 
  private:
   const Task& task_;
@@ -44,6 +53,8 @@ class LiftedSuccessorGenerator : public SuccessorGenerator {
   std::vector<Handle> adds_;
   query::Matcher goal_;
   std::vector<Handle> scratch_;
+  const StopFlag* stop_ = nullptr;
+  std::size_t max_bytes_ = 0;
 };
 
 }  // namespace atomplan::planner
