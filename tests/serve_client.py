@@ -19,9 +19,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from checks import check, finish  # noqa: E402
 
 
-def call(method, path, body=None, raw=None):
+def call(method, path, body=None, raw=None, headers=None):
     data = raw if raw is not None else (json.dumps(body).encode() if body is not None else None)
-    req = urllib.request.Request(BASE + path, data=data, method=method, headers={"Content-Type": "application/json"})
+    req = urllib.request.Request(BASE + path, data=data, method=method,
+                                 headers=headers if headers is not None else {"Content-Type": "application/json"})
     try:
         with urllib.request.urlopen(req, timeout=60) as r:
             return r.status, json.loads(r.read() or b"{}")
@@ -86,6 +87,22 @@ def main():
         st, b = call("POST", "/api/tell", raw=raw)
         check("refused: " + name, st == code and words in json.dumps(b), (st, b))
     check("refusals changed nothing", call("GET", "/api/belief")[1]["facts"] == before["facts"])
+    # The server's rules: what a page of another site, or a rebound DNS name, can send is refused.
+    goal_before = call("GET", "/api/belief")[1]["goal"]
+    for name, path, headers, code in [
+        ("a text/plain POST (no CORS preflight)", "/api/goal", {"Content-Type": "text/plain"}, 415),
+        ("a POST from another origin", "/api/goal", {"Content-Type": "application/json", "Origin": "http://evil.example"}, 403),
+        ("a form POST", "/api/execute", {"Content-Type": "application/x-www-form-urlencoded"}, 415),
+        ("a gzip body", "/api/goal", {"Content-Type": "application/json", "Content-Encoding": "gzip"}, 415),
+    ]:
+        st, b = call("POST", path, raw=json.dumps({"goal": "Put SnapRing1 on the workbench."}).encode(), headers=headers)
+        check("refused: " + name, st == code and b.get("error"), (st, b))
+    st, b = call("GET", "/api/belief", headers={"Host": "attacker.example:80"})
+    check("refused: a Host that names another server (DNS rebinding)", st == 403 and "facts" not in b, (st, b))
+    st, b = call("GET", "/api/belief", headers={"Host": "localhost:" + BASE.rsplit(":", 1)[1]})
+    check("localhost is this server", st == 200 and "facts" in b, (st, b))
+    check("the rules' refusals changed nothing", call("GET", "/api/belief")[1]["goal"] == goal_before
+          and call("GET", "/api/belief")[1]["facts"] == before["facts"])
     st, b = call("GET", "/api/camera")
     check("the camera's tags, named", st == 200 and {"SnapRing1", "RecirculatingBallSleeve"} <= {t["name"] for t in b["tags"]}, b.get("tags"))
     st, b = call("GET", "/api/nothing")

@@ -222,6 +222,13 @@ class Console {
 
   // Serves `web` and the API on host:port until SIGINT or SIGTERM.
   int serve(const std::string& host, int port, const std::string& listen, const std::string& web) {
+    listen_host_ = host;
+    svr_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      const std::string why = refused_by_rules(req);
+      if (why.empty()) return httplib::Server::HandlerResponse::Unhandled;
+      send(res, why.rfind("415 ", 0) == 0 ? 415 : 403, {{"error", why.substr(4)}});
+      return httplib::Server::HandlerResponse::Handled;
+    });
     conversation_routes();
     run_routes();
     picture_routes();
@@ -242,6 +249,49 @@ class Console {
     res.status = status;
     res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
   }
+  // The server's rules for a robot that moves (docs/console.md): the Host must
+  // name this server (a name that is not an address, other than localhost
+  // and the --listen host, is DNS rebinding); a request from a page of
+  // another origin is refused; a POST's body is JSON, sent as
+  // application/json (a "simple" cross-site request cannot be), and not
+  // compressed (the size limit holds on what is read). Empty when allowed,
+  // else "403 why" or "415 why".
+  std::string refused_by_rules(const httplib::Request& req) const {
+    const std::string host = req.get_header_value("Host");
+    std::string name = host;
+    if (!name.empty() && name[0] == '[') {
+      name = name.substr(0, name.find(']') + 1);
+    } else if (auto colon = name.rfind(':'); colon != std::string::npos) {
+      name = name.substr(0, colon);
+    }
+    const bool address = !name.empty() && (name[0] == '[' || std::all_of(name.begin(), name.end(), [](char c) {
+                                              return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
+                                            }));
+    if (!address && name != "localhost" && name != listen_host_) {
+      return "403 this server answers requests addressed to it by its address or localhost, not to '" +
+             host.substr(0, 100) + "'";
+    }
+    const std::string origin = req.get_header_value("Origin");
+    if (!origin.empty() && origin != "http://" + host) {
+      return "403 a request from another origin (" + origin.substr(0, 100) + ") is refused: the console's page is "
+             "served from http://" + host + "/";
+    }
+    if (req.method == "POST") {
+      const std::string encoding = req.get_header_value("Content-Encoding");
+      if (!encoding.empty() && encoding != "identity") {
+        return "415 a compressed body (Content-Encoding: " + encoding.substr(0, 40) + ") is refused: send it as is";
+      }
+      const bool body = req.has_header("Transfer-Encoding") ||
+                        (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0");
+      const std::string type = req.get_header_value("Content-Type");
+      if (body && type.rfind("application/json", 0) != 0) {
+        return "415 a request body must be JSON sent as Content-Type: application/json, not '" + type.substr(0, 60) +
+               "'";
+      }
+    }
+    return "";
+  }
+
   // The request's JSON object, with only `allowed` fields; a 400 otherwise.
   static std::optional<json> body(const httplib::Request& req, httplib::Response& res,
                                   const std::set<std::string>& allowed) {
@@ -535,6 +585,7 @@ class Console {
   std::mutex run_m_;
   std::thread runner_;
   std::atomic<bool> running_{false};
+  std::string listen_host_;  // --listen's host, a name the Host header may give
   WideServer svr_;
 };
 
