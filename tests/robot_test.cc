@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <set>
 #include <tuple>
@@ -128,6 +130,12 @@ TEST(Perception, PngFilesRoundTrip) {
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->pixels, img->pixels);
   EXPECT_FALSE(perception::read_png(src("README.md")).ok());
+  // Encoded in memory (the server sends it without a file): the same bytes as the file.
+  auto png = perception::encode_png(img.value());
+  ASSERT_TRUE(png.ok());
+  std::ifstream in(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(png.value(), file);
 }
 
 TEST(Belief, TheOperatorsAnswersCompleteTheHiddenStacks) {

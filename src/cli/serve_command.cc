@@ -185,25 +185,11 @@ class WebExecution final : public service::ExecutionIO {
   bool cancel_ = false;
 };
 
-// The PNG bytes a writer puts in a file of its own (the image writers write
-// files), or empty when it fails.
-template <typename Write>
-std::string png_bytes(Write&& write) {
-  const std::string path =
-      (fs::temp_directory_path() / ("atomplan-serve-" + std::to_string(getpid()) + "-" +
-                                    std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) + ".png"))
-          .string();
-  if (!write(path)) return "";
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  fs::remove(path);
-  return ss.str();
-}
-
+// The PNG of a camera image, encoded in memory (empty when it fails).
 std::string png_of(const service::ImageData& img) {
   perception::GrayImage g{img.width, img.height, std::vector<std::uint8_t>(img.pixels.begin(), img.pixels.end())};
-  return png_bytes([&](const std::string& path) { return static_cast<bool>(perception::write_png(g, path)); });
+  auto png = perception::encode_png(g);
+  return png ? std::move(png.value()) : std::string();
 }
 
 // The console's server: the page's files and the JSON API over one robot
@@ -484,10 +470,9 @@ class Console {
       std::vector<unsigned char> rgb;
       if (!core_->side_view(w, h, rgb)) return send(res, 404, {{"error", "the belief is not a world of stacks yet"}});
       pictures::RgbImage image{w, h, std::move(rgb)};
-      std::string png =
-          png_bytes([&](const std::string& path) { return static_cast<bool>(pictures::write_png(image, path)); });
-      if (png.empty()) return send(res, 500, {{"error", "cannot draw the side view"}});
-      res.set_content(png, "image/png");
+      auto png = pictures::encode_png(image);
+      if (!png) return send(res, 500, {{"error", "cannot draw the side view: " + png.error().message}});
+      res.set_content(png.value(), "image/png");
     });
   }
 

@@ -107,7 +107,9 @@ Result<GrayImage> render_camera(const world::World& world, const Scene& scene, c
   return img;
 }
 
-Status write_png(const GrayImage& image, const std::string& path) {
+namespace {
+
+cairo_surface_t* surface_of(const GrayImage& image) {
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height);
   cairo_surface_flush(surf);
   unsigned char* data = cairo_image_surface_get_data(surf);
@@ -121,10 +123,31 @@ Status write_png(const GrayImage& image, const std::string& path) {
     }
   }
   cairo_surface_mark_dirty(surf);
+  return surf;
+}
+
+cairo_status_t append_bytes(void* out, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+Status write_png(const GrayImage& image, const std::string& path) {
+  cairo_surface_t* surf = surface_of(image);
   cairo_status_t st = cairo_surface_write_to_png(surf, path.c_str());
   cairo_surface_destroy(surf);
   if (st != CAIRO_STATUS_SUCCESS) return Error{"cannot write " + path + ": " + cairo_status_to_string(st)};
   return Ok{};
+}
+
+Result<std::string> encode_png(const GrayImage& image) {
+  cairo_surface_t* surf = surface_of(image);
+  std::string out;
+  cairo_status_t st = cairo_surface_write_to_png_stream(surf, append_bytes, &out);
+  cairo_surface_destroy(surf);
+  if (st != CAIRO_STATUS_SUCCESS) return Error{std::string("cannot encode the image: ") + cairo_status_to_string(st)};
+  return out;
 }
 
 namespace {

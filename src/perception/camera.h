@@ -30,6 +30,8 @@ struct CameraOptions {
 // Renders `world`; an error if an object has no tag or a surface no region.
 Result<GrayImage> render_camera(const world::World& world, const Scene& scene, const CameraOptions& options = {});
 Status write_png(const GrayImage& image, const std::string& path);
+// The same PNG in memory (no file: a server sends it as it is).
+Result<std::string> encode_png(const GrayImage& image);
 // Images the detector takes: apriltag needs some pixels to work on, and a
 // camera frame larger than this is refused rather than decoded.
 inline constexpr std::uint32_t kMinImageSide = 16;

@@ -148,9 +148,12 @@ Result<RgbImage> render_state(const world::World& world, const std::string& titl
   return img;
 }
 
-Status write_png(const RgbImage& img, const std::string& path) {
+namespace {
+
+// The image on a cairo surface (null when it is not an RGB image).
+cairo_surface_t* surface_of(const RgbImage& img) {
   if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<std::size_t>(img.width) * img.height * 3) {
-    return Error{"not an RGB image"};
+    return nullptr;
   }
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, img.width, img.height);
   cairo_surface_flush(surf);
@@ -164,7 +167,30 @@ Status write_png(const RgbImage& img, const std::string& path) {
     }
   }
   cairo_surface_mark_dirty(surf);
+  return surf;
+}
+
+cairo_status_t append_bytes(void* out, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+Status write_png(const RgbImage& img, const std::string& path) {
+  cairo_surface_t* surf = surface_of(img);
+  if (surf == nullptr) return Error{"not an RGB image"};
   return write(surf, path);
+}
+
+Result<std::string> encode_png(const RgbImage& img) {
+  cairo_surface_t* surf = surface_of(img);
+  if (surf == nullptr) return Error{"not an RGB image"};
+  std::string out;
+  cairo_status_t st = cairo_surface_write_to_png_stream(surf, append_bytes, &out);
+  cairo_surface_destroy(surf);
+  if (st != CAIRO_STATUS_SUCCESS) return Error{std::string("cannot encode the image: ") + cairo_status_to_string(st)};
+  return out;
 }
 
 Status draw_storyboard(const std::vector<world::World>& frames, const std::vector<std::string>& titles,

@@ -20,6 +20,8 @@ struct RgbImage {
 };
 Result<RgbImage> render_state(const world::World& world, const std::string& title);
 Status write_png(const RgbImage& image, const std::string& path);
+// The same PNG in memory (no file: a server sends it as it is).
+Result<std::string> encode_png(const RgbImage& image);
 // Frames in a grid, `columns` wide, each with its title.
 Status draw_storyboard(const std::vector<world::World>& frames, const std::vector<std::string>& titles,
                        const std::string& path, int columns = 3);
