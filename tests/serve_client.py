@@ -5,6 +5,7 @@ Prints a line per check; exits 1 if any fails.
 
     serve_client.py BASE_URL EXAMPLE_DIR
 """
+import http.client
 import json
 import os
 import sys
@@ -87,6 +88,11 @@ def main():
         st, b = call("POST", "/api/tell", raw=raw)
         check("refused: " + name, st == code and words in json.dumps(b), (st, b))
     check("refusals changed nothing", call("GET", "/api/belief")[1]["facts"] == before["facts"])
+    # What an event keeps of a long input is bounded (every page that joins later receives it).
+    call("POST", "/api/tell", {"sentence": "Flurble " * 8000})
+    told = events.wait_for(lambda e: e["event"] == "told" and "bytes)" in e["text"], 5)
+    check("events: a long input kept as an excerpt", told is not None and len(json.dumps(told)) < 3000,
+          len(json.dumps(told)) if told else None)
     # The server's rules: what a page of another site, or a rebound DNS name, can send is refused.
     goal_before = call("GET", "/api/belief")[1]["goal"]
     for name, path, headers, code in [
@@ -105,6 +111,17 @@ def main():
           and call("GET", "/api/belief")[1]["facts"] == before["facts"])
     st, b = call("GET", "/api/camera")
     check("the camera's tags, named", st == 200 and {"SnapRing1", "RecirculatingBallSleeve"} <= {t["name"] for t in b["tags"]}, b.get("tags"))
+    # A POST with no body and no Content-Length (curl -X POST) reaches its route.
+    host, port = BASE.split("//")[1].rsplit(":", 1)
+    conn = http.client.HTTPConnection(host, int(port), timeout=30)
+    conn.putrequest("POST", "/api/cancel")
+    conn.endheaders()
+    r = conn.getresponse()
+    check("a bodyless POST without Content-Length reaches its route (cancel: nothing is running)",
+          r.status == 409 and "nothing is running" in json.loads(r.read() or b"{}").get("error", ""), r.status)
+    conn.close()
+    st, b = call("GET", "/api/frames/99999999999999999999999.png")
+    check("a frame number past any count is a 404", st == 404 and "no such frame" in b.get("error", ""), (st, b))
     st, b = call("GET", "/api/nothing")
     check("an unknown path is a 404 with a message", st == 404 and "no such request" in b.get("error", ""), (st, b))
     st, b = call("POST", "/api/ask", {"question": "Where is SnapRing2?"})

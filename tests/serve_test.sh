@@ -38,7 +38,17 @@ if /usr/bin/python3 -c "import sys, urllib.request; urllib.request.urlopen(sys.a
   echo "ok   the first server still answers"; else echo "FAIL the first server stopped answering"; rc=1; fi
 stop; code=$?
 if [ "$code" -eq 0 ]; then echo "ok   SIGTERM stops the server (exit 0)"; else echo "FAIL the server exited $code on SIGTERM"; rc=1; fi
-if "$bin" serve --listen 127.0.0.1:notaport >"$tmp/o" 2>&1; then echo "FAIL a bad --listen"; rc=1; else echo "ok   a bad --listen is refused"; fi
+for bad in 127.0.0.1:notaport 127.0.0.1:18801abc "127.0.0.1: 18806" 127.0.0.1:+80 :8080 127.0.0.1:70000; do
+  if "$bin" serve --listen "$bad" >"$tmp/o" 2>&1; then echo "FAIL a bad --listen '$bad'"; rc=1
+  elif grep -q "wants HOST:PORT" "$tmp/o"; then echo "ok   a bad --listen '$bad' is refused"; else echo "FAIL '$bad': $(cat "$tmp/o")"; rc=1; fi
+done
+# Port 0: the port the system picked is printed; a non-loopback address is served with a warning.
+timeout 5 "$bin" serve --listen 127.0.0.1:0 >"$tmp/zero.log" 2>&1
+if grep -Eq "http://127\.0\.0\.1:[1-9][0-9]*/" "$tmp/zero.log"; then echo "ok   --listen :0 prints the bound port"
+else echo "FAIL --listen :0 printed: $(cat "$tmp/zero.log")"; rc=1; fi
+timeout 5 "$bin" serve --listen 0.0.0.0:0 >"$tmp/any.log" 2>&1
+if grep -q "warning: 0.0.0.0 is not a loopback address" "$tmp/any.log"; then echo "ok   every interface: a warning"
+else echo "FAIL no warning for 0.0.0.0: $(cat "$tmp/any.log")"; rc=1; fi
 
 if [ -x /usr/bin/chromium ] && [ -x /usr/bin/chromedriver ] && /usr/bin/python3 -c "import selenium" 2>/dev/null; then
   mkdir -p "$artefacts"

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
+#include <map>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -192,6 +194,30 @@ std::string png_of(const service::ImageData& img) {
   return png ? std::move(png.value()) : std::string();
 }
 
+// What an event keeps of an operator's text: every event is kept for pages
+// that join later, so a long input is cut (at a character's start) and said
+// to be.
+constexpr std::size_t kEventTextBytes = 500;
+std::string excerpt(const std::string& text) {
+  if (text.size() <= kEventTextBytes) return text;
+  std::size_t cut = kEventTextBytes;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut) + " ... (" + std::to_string(text.size()) + " bytes)";
+}
+std::vector<std::string> excerpts(const std::vector<std::string>& texts) {
+  std::vector<std::string> out;
+  std::size_t bytes = 0;
+  for (const std::string& t : texts) {
+    if (bytes > 4 * kEventTextBytes) {
+      out.push_back("... (" + std::to_string(texts.size() - out.size()) + " more replies)");
+      break;
+    }
+    out.push_back(excerpt(t));
+    bytes += out.back().size();
+  }
+  return out;
+}
+
 // The console's server: the page's files and the JSON API over one robot
 // (service::Core) on the simulated workcell, with the event stream the page
 // follows. Routes by group: the conversation, a run, the pictures, events.
@@ -211,9 +237,19 @@ class Console {
     listen_host_ = host;
     svr_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       const std::string why = refused_by_rules(req);
-      if (why.empty()) return httplib::Server::HandlerResponse::Unhandled;
-      send(res, why.rfind("415 ", 0) == 0 ? 415 : 403, {{"error", why.substr(4)}});
-      return httplib::Server::HandlerResponse::Handled;
+      if (!why.empty()) {
+        send(res, why.rfind("415 ", 0) == 0 ? 415 : 403, {{"error", why.substr(4)}});
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      // A POST without a body and without a Content-Length (curl -X POST
+      // .../api/cancel), which the library refuses: its route, with no body.
+      if (req.method == "POST" && !req.has_header("Content-Length") && !req.has_header("Transfer-Encoding")) {
+        if (auto it = posts_.find(req.path); it != posts_.end()) {
+          it->second(req, res);
+          return httplib::Server::HandlerResponse::Handled;
+        }
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
     });
     conversation_routes();
     run_routes();
@@ -235,6 +271,12 @@ class Console {
     res.status = status;
     res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
   }
+  // A POST route, kept for the bodyless requests too (the pre-routing handler).
+  void post(const std::string& path, httplib::Server::Handler handler) {
+    posts_[path] = handler;
+    svr_.Post(path, std::move(handler));
+  }
+
   // The server's rules for a robot that moves (docs/console.md): the Host must
   // name this server (a name that is not an address, other than localhost
   // and the --listen host, is DNS rebinding); a request from a page of
@@ -320,18 +362,19 @@ class Console {
 
   // tell, goal, ask, plan, undo, reset.
   void conversation_routes() {
-    svr_.Post("/api/tell", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/tell", [this](const httplib::Request& req, httplib::Response& res) {
       auto j = body(req, res, {"sentence"});
       if (!j) return;
       if (busy(res)) return;
       const std::string sentence = field(*j, "sentence");
       if (sentence.empty()) return send(res, 400, {{"error", "no sentence"}});
       service::TellData d = core_->tell(sentence);
-      events_.push({{"event", "told"}, {"text", sentence}, {"replies", d.replies}, {"understood", d.understood}});
+      events_.push({{"event", "told"}, {"text", excerpt(sentence)}, {"replies", excerpts(d.replies)},
+                    {"understood", d.understood}});
       if (d.understood) belief_event();
       send(res, d.understood ? 200 : 422, tell_json(d));
     });
-    svr_.Post("/api/goal", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/goal", [this](const httplib::Request& req, httplib::Response& res) {
       auto j = body(req, res, {"goal"});
       if (!j) return;
       if (busy(res)) return;
@@ -339,14 +382,14 @@ class Console {
       if (d.understood) belief_event();
       send(res, d.understood ? 200 : 422, tell_json(d));
     });
-    svr_.Post("/api/ask", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/ask", [this](const httplib::Request& req, httplib::Response& res) {
       auto j = body(req, res, {"question"});
       if (!j) return;
       if (busy(res)) return;
       service::AskData d = core_->ask(field(*j, "question"));
       send(res, d.understood ? 200 : 422, {{"answer", d.answer}, {"error", d.error}});
     });
-    svr_.Post("/api/plan", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/plan", [this](const httplib::Request& req, httplib::Response& res) {
       auto j = body(req, res, {"goal", "search", "time_limit"});
       if (!j) return;
       if (busy(res)) return;
@@ -368,7 +411,7 @@ class Console {
       const bool bad = d.status == "bad input" || d.status == "bad request";
       send(res, d.solved ? 200 : bad ? 400 : 422, out);
     });
-    svr_.Post("/api/undo", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/undo", [this](const httplib::Request& req, httplib::Response& res) {
       if (!body(req, res, {})) return;
       if (busy(res)) return;
       std::string why;
@@ -376,7 +419,7 @@ class Console {
       belief_event();
       send(res, 200, {{"ok", true}});
     });
-    svr_.Post("/api/reset", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/reset", [this](const httplib::Request& req, httplib::Response& res) {
       if (!body(req, res, {})) return;
       if (busy(res)) return;
       core_->reset();
@@ -387,7 +430,7 @@ class Console {
 
   // execute, answer, cancel.
   void run_routes() {
-    svr_.Post("/api/execute", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/execute", [this](const httplib::Request& req, httplib::Response& res) {
       auto j = body(req, res, {"goal"});
       if (!j) return;
       std::lock_guard lock(run_m_);
@@ -397,7 +440,7 @@ class Console {
       execution_.set_cancel(false);
       execution_.new_run();
       const std::string goal = field(*j, "goal");
-      events_.push({{"event", "run-start"}, {"text", goal}});
+      events_.push({{"event", "run-start"}, {"text", excerpt(goal)}});
       runner_ = std::thread([this, goal] {
         service::ExecuteData d = core_->execute(goal, execution_);
         events_.push(
@@ -407,15 +450,15 @@ class Console {
       });
       send(res, 202, {{"started", true}});
     });
-    svr_.Post("/api/answer", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/answer", [this](const httplib::Request& req, httplib::Response& res) {
       auto j = body(req, res, {"answer"});
       if (!j) return;
       const std::string a = field(*j, "answer");
       if (!execution_.answer(a)) return send(res, 409, {{"error", "the robot has asked nothing"}});
-      events_.push({{"event", "answer"}, {"text", a}});
+      events_.push({{"event", "answer"}, {"text", excerpt(a)}});
       send(res, 200, {{"ok", true}});
     });
-    svr_.Post("/api/cancel", [this](const httplib::Request& req, httplib::Response& res) {
+    post("/api/cancel", [this](const httplib::Request& req, httplib::Response& res) {
       if (!body(req, res, {})) return;
       if (!running_) return send(res, 409, {{"error", "nothing is running"}});
       execution_.set_cancel(true);
@@ -461,7 +504,10 @@ class Console {
       send(res, 200, {{"count", execution_.frame_count()}});
     });
     svr_.Get(R"(/api/frames/(\d+)\.png)", [this](const httplib::Request& req, httplib::Response& res) {
-      auto img = execution_.frame(static_cast<std::size_t>(std::stoul(req.matches[1].str())));
+      const std::string n = req.matches[1].str();
+      std::size_t k = 0;
+      const auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), k);
+      auto img = ec == std::errc() && end == n.data() + n.size() ? execution_.frame(k) : std::nullopt;
       if (!img) return send(res, 404, {{"error", "no such frame"}});
       res.set_content(png_of(*img), "image/png");
     });
@@ -531,10 +577,19 @@ class Console {
     });
     // Each answer leaves at once (no Nagle delay against the client's delayed ACK).
     svr_.set_tcp_nodelay(true);
-    if (!svr_.bind_to_port(host.c_str(), port)) {
+    // Port 0: the one the system picks, which the address printed below gives.
+    const int bound = port == 0 ? svr_.bind_to_any_port(host) : (svr_.bind_to_port(host, port) ? port : -1);
+    if (bound <= 0) {
       std::cerr << "atomplan: cannot listen on " << listen << " (in use, or not an address of this machine)\n";
       return kExitBadInput;
     }
+    const bool loopback = host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+    if (!loopback) {
+      std::cerr << "atomplan: warning: " << host << " is not a loopback address: anyone who can reach it may "
+                << "drive the robot (the console has no log-in)\n";
+    }
+    const std::string address =
+        (host.find(':') != std::string::npos ? "[" + host + "]" : host) + ":" + std::to_string(bound);
     svr_.widen_backlog();
     // SIGINT and SIGTERM, taken by one thread (blocked in all the others, which
     // start after this): the event streams end, a run is cancelled, the server stops.
@@ -551,7 +606,7 @@ class Console {
       execution_.set_cancel(true);
       svr_.stop();
     });
-    std::cout << "atomplan serve: http://" << listen << "/ (the API under /api/; Ctrl-C stops)" << std::endl;
+    std::cout << "atomplan serve: http://" << address << "/ (the API under /api/; Ctrl-C stops)" << std::endl;
     svr_.listen_after_bind();
     events_.stop();
     execution_.set_cancel(true);
@@ -571,6 +626,7 @@ class Console {
   std::thread runner_;
   std::atomic<bool> running_{false};
   std::string listen_host_;  // --listen's host, a name the Host header may give
+  std::map<std::string, httplib::Server::Handler> posts_;
   WideServer svr_;
 };
 
@@ -578,20 +634,22 @@ class Console {
 
 int run_serve(const ServeOptions& options) {
   ServeOptions o = options;
+  // HOST:PORT, the port all digits (0: one the system picks); an IPv6 host in brackets, [::1]:8080.
   const auto colon = o.listen.rfind(':');
   int port = -1;
-  if (colon != std::string::npos) {
-    try {
-      port = std::stoi(o.listen.substr(colon + 1));
-    } catch (...) {
-      port = -1;
-    }
+  if (colon != std::string::npos && colon + 1 < o.listen.size()) {
+    const char* first = o.listen.data() + colon + 1;
+    const char* last = o.listen.data() + o.listen.size();
+    const auto [end, ec] = std::from_chars(first, last, port);
+    if (ec != std::errc() || end != last || *first == '+' || *first == '-') port = -1;
   }
-  if (colon == std::string::npos || port < 0 || port > 65535) {
-    std::cerr << "atomplan: --listen wants HOST:PORT, e.g. 127.0.0.1:8080, not '" << o.listen << "'\n";
+  std::string host = colon == std::string::npos ? std::string() : o.listen.substr(0, colon);
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  if (colon == std::string::npos || port < 0 || port > 65535 || host.empty() ||
+      host.find_first_of(" \t[]") != std::string::npos) {
+    std::cerr << "atomplan: --listen wants HOST:PORT, e.g. 127.0.0.1:8080 or [::1]:8080, not '" << o.listen << "'\n";
     return kExitBadInput;
   }
-  const std::string host = o.listen.substr(0, colon);
   o.web = data_file(o.web);
   if (!fs::is_regular_file(fs::path(o.web) / "index.html")) {
     std::cerr << "atomplan: no index.html in " << o.web << " (--web)\n";
