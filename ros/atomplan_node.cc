@@ -149,12 +149,18 @@ class RosExecution final : public ExecutionIO {
       ROS_WARN_THROTTLE(10, "atomplan_node: camera/image must be mono8, not %s", msg->encoding.c_str());
       return;
     }
+    // The image's fields checked against its bytes before one is read (any
+    // node on the graph may publish).
+    if (const std::string why = image_refusal(msg->width, msg->height, msg->step, msg->data.size()); !why.empty()) {
+      ROS_WARN_THROTTLE(10, "atomplan_node: camera/image refused: %s", why.c_str());
+      return;
+    }
     ImageData img;
     img.width = static_cast<int>(msg->width);
     img.height = static_cast<int>(msg->height);
     img.pixels.resize(static_cast<std::size_t>(msg->width) * msg->height);
     for (std::uint32_t y = 0; y < msg->height; ++y) {
-      std::copy_n(msg->data.begin() + static_cast<std::ptrdiff_t>(y * msg->step), msg->width,
+      std::copy_n(msg->data.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * msg->step), msg->width,
                   img.pixels.begin() + static_cast<std::ptrdiff_t>(y * msg->width));
     }
     // What the image shows, as facts (as `atomplan perceive`).

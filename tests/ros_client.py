@@ -80,6 +80,18 @@ def main():
               and "time limit" in " ".join(r.reasons), (r.status, r.reasons))
     r = plan("", "nonsense(()", 0)
     check("plan: a bad search", not r.solved and r.status == "bad request", (r.status, r.reasons))
+    # Camera images whose fields lie about their bytes (or would need 40 GB): refused, the node keeps serving.
+    camera = rospy.Publisher("camera/image", Image, queue_size=5, latch=False)
+    deadline = rospy.Time.now() + rospy.Duration(10)
+    while camera.get_num_connections() == 0 and rospy.Time.now() < deadline:
+        rospy.sleep(0.05)
+    for width, height, step, size in [(640, 480, 640, 0), (640, 480, 640, 100), (200000, 200000, 200000, 100),
+                                      (640, 480, 10, 6400)]:
+        camera.publish(Image(width=width, height=height, step=step, encoding="mono8", data=bytes(size)))
+    rospy.sleep(0.5)
+    r = ask("Where is SnapRing1?")
+    check("bad camera images are refused and the node keeps serving", r.understood and "SnapRing2" in r.answer,
+          r.answer + r.error)
     r = set_state('(Evaluation (Predicate "on")')
     check("set_state: malformed Atomese", not r.ok and "state:1:1" in r.error, r.error)
     r = set_state('(Evaluation (Predicate "on") (List (Concept "A") (Concept "A")))')

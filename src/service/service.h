@@ -6,6 +6,8 @@
 // messages and call this, compiled as C++20 with the rest of atomplan.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,12 +74,17 @@ struct ImageData {
   std::vector<unsigned char> pixels;
 };
 
-// What the ROS layer gives the robot's loop during an execution: the arm (an
-// action client), the camera (a subscription), the operator (a topic), the
-// feedback (the action's), and whether the goal was cancelled.
+// Why a camera image of these fields cannot be taken (empty when it can):
+// sides the detector takes, a row step of at least the width, every row
+// inside the `bytes` of data. Checked before a byte is read.
+std::string image_refusal(std::uint32_t width, std::uint32_t height, std::uint32_t step, std::size_t bytes);
+
 // The longest time limit a plan request may ask for, in seconds (HTTP, ROS).
 inline constexpr double kMaxPlanSeconds = 600;
 
+// What the ROS layer gives the robot's loop during an execution: the arm (an
+// action client), the camera (a subscription), the operator (a topic), the
+// feedback (the action's), and whether the goal was cancelled.
 class ExecutionIO {
  public:
   virtual ~ExecutionIO() = default;

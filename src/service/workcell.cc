@@ -4,6 +4,21 @@
 
 namespace atomplan::service {
 
+std::string image_refusal(std::uint32_t width, std::uint32_t height, std::uint32_t step, std::size_t bytes) {
+  using perception::kMaxImageSide;
+  using perception::kMinImageSide;
+  if (width < kMinImageSide || height < kMinImageSide || width > kMaxImageSide || height > kMaxImageSide) {
+    return "an image of " + std::to_string(width) + "x" + std::to_string(height) + " (each side from " +
+           std::to_string(kMinImageSide) + " to " + std::to_string(kMaxImageSide) + ")";
+  }
+  if (step < width) return "a row step of " + std::to_string(step) + " bytes, under the width " + std::to_string(width);
+  if (bytes < static_cast<std::size_t>(step) * height) {
+    return std::to_string(bytes) + " bytes of data, not the " + std::to_string(static_cast<std::size_t>(step) * height) +
+           " its step and height say";
+  }
+  return "";
+}
+
 class WorkcellImpl final : public Workcell {
  public:
   WorkcellImpl(perception::Scene scene, world::World truth, double fault_rate, unsigned seed)
