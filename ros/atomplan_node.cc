@@ -125,8 +125,11 @@ class RosExecution final : public ExecutionIO {
     q.data = question;
     question_pub_.publish(q);
     std::unique_lock<std::mutex> lock(m_);
-    cv_.wait_for(lock, std::chrono::duration<double>(answer_timeout_),
-                 [&] { return !answers_.empty() || !ros::ok() || cancelled(); });
+    // In slices: a preempt request notifies nothing, so it is polled.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(answer_timeout_);
+    while (answers_.empty() && ros::ok() && !cancelled() && std::chrono::steady_clock::now() < until) {
+      cv_.wait_for(lock, std::chrono::milliseconds(50));
+    }
     if (answers_.empty()) return "";
     std::string a = answers_.front();
     answers_.erase(answers_.begin());

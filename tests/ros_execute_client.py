@@ -25,10 +25,13 @@ def main():
     rospy.init_node("atomplan_execute_client", anonymous=True)
     answers = [s.strip() + "." for s in open(os.path.join(example, "answers.txt")).read().split(".") if s.strip()]
     asked = []
+    answering = [True]
     pub = rospy.Publisher("answer", String, queue_size=10, latch=False)
 
     def on_question(msg):
         asked.append(msg.data)
+        if not answering[0]:
+            return
         name = msg.data.replace("Where is ", "").replace("What is under ", "").rstrip("?")
         reply = next((a for a in answers if name in a), "I do not know.")
         pub.publish(String(reply))
@@ -81,6 +84,24 @@ def main():
     client.cancel_goal()
     check("the cancelled run ends", client.wait_for_result(rospy.Duration(60)))
     check("it ends as preempted", client.get_state() == GoalStatus.PREEMPTED, client.get_state())
+
+    # A third run, cancelled while the robot waits for an answer: preempted at once, no question after it.
+    from atomplan_msgs.srv import SetState
+    rospy.wait_for_service("set_state", timeout=30)
+    check("the belief forgotten", rospy.ServiceProxy("set_state", SetState)("").ok)
+    answering[0] = False
+    questioned = threading.Event()
+    client.send_goal(ExecuteGoal(goal="Put SnapRing1 on the workbench."),
+                     feedback_cb=lambda f: questioned.set() if f.event == "question" else None)
+    check("the third run asks", questioned.wait(60), asked[-3:])
+    before = len(asked)
+    t0 = rospy.get_time()
+    client.cancel_goal()
+    check("cancelled while asking, the run ends within 2 s", client.wait_for_result(rospy.Duration(10))
+          and rospy.get_time() - t0 < 2.0, rospy.get_time() - t0)
+    check("it ends as preempted", client.get_state() == GoalStatus.PREEMPTED, client.get_state())
+    rospy.sleep(0.5)
+    check("no question after the cancel", len(asked) == before, asked[before:])
     finish()
 
 

@@ -129,6 +129,7 @@ class LoopRun {
     for (const std::string& n : options_.notes) say("robot", n);
     remember_what_was_told();
     ask_about_the_missing();
+    if (cancelled()) return std::move(r_);
     perception::Belief belief =
         perception::complete_belief(first_look_, scene_, dialogue_.facts(), executor_.holding(), options_.insist);
     for (const std::string& n : belief.notes) say("robot", n);
@@ -148,7 +149,9 @@ class LoopRun {
   }
 
   bool cancelled() {
+    if (stopped_) return true;
     if (!options_.cancelled || !options_.cancelled()) return false;
+    stopped_ = true;
     r_.why = "cancelled";
     say("robot", "Cancelled: I stop here.");
     return true;
@@ -215,10 +218,12 @@ class LoopRun {
       });
       if (placed) continue;
       for (int attempt = 0; attempt < 2; ++attempt) {
+        if (cancelled()) return;  // no question after a cancel
         if (attempt > 0) say("robot", "That does not tell me where " + m + " is.");
         const std::string q = "Where is " + m + "?";
         say("robot", q);
         const std::string a = op_.answer(q);
+        if (cancelled()) return;  // an answer a cancel cut short is no answer
         say("operator", a);
         if (dont_know(a)) {
           say("robot", "All right: I will work out where " + m +
@@ -310,8 +315,10 @@ class LoopRun {
       for (const std::string& u : nb.unplaced) {
         const std::string q =
             u.rfind("what is under ", 0) == 0 ? "What is under " + u.substr(14) + "?" : "Where is " + u + "?";
+        if (cancelled()) return std::nullopt;
         say("robot", q);
         const std::string a = op_.answer(q);
+        if (cancelled()) return std::nullopt;
         say("operator", a);
         hear(a, seen, &hints);
       }
@@ -325,6 +332,7 @@ class LoopRun {
     return nb.world;
   }
 
+  bool stopped_ = false;  // cancelled (said once)
   const perception::Scene& scene_;
   const std::vector<Fact>& goal_;
   Manipulator& executor_;
