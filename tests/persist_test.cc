@@ -295,6 +295,39 @@ TEST(Store, TwoConnectionsToOneFileWaitForEachOther) {
   EXPECT_EQ(first.value()->size().value(), 2U);
 }
 
+TEST(Store, ConnectionsOpeningANewFileAtOnceAllOpenIt) {
+  // Each opening switches the new file to WAL: the others wait for it,
+  // within the busy timeout, instead of failing with "database is locked".
+  TempDir dir;
+  for (int round = 0; round < 10; ++round) {
+    const std::string url = dir.url("race" + std::to_string(round) + ".db");
+    std::atomic<int> opened{0};
+    std::vector<std::thread> openers;
+    for (int k = 0; k < 4; ++k) {
+      openers.emplace_back([&] {
+        auto s = Store::open(url);
+        EXPECT_TRUE(s) << (s ? "" : s.error().message);
+        if (s) ++opened;
+      });
+    }
+    for (std::thread& t : openers) t.join();
+    EXPECT_EQ(opened.load(), 4) << url;
+  }
+  // A file another connection holds exclusively: the opening waits for it.
+  const std::string path = (dir.path / "held.db").string();
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "BEGIN EXCLUSIVE; CREATE TABLE t(x);", nullptr, nullptr, nullptr), SQLITE_OK);
+  std::thread release([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sqlite3_exec(raw, "ROLLBACK;", nullptr, nullptr, nullptr);
+  });
+  auto held = Store::open("sqlite://" + path);
+  release.join();
+  sqlite3_close(raw);
+  EXPECT_TRUE(held) << (held ? "" : held.error().message);
+}
+
 TEST(Store, AnUncommittedTransactionLeavesTheStoreUnchanged) {
   TempDir dir;
   auto store = Store::open(dir.url());

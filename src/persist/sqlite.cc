@@ -2,6 +2,8 @@
 #include <sqlite3.h>
 
 #include <charconv>
+#include <chrono>
+#include <thread>
 #include <vector>
 
 #include "persist/sql.h"
@@ -124,7 +126,19 @@ Result<std::unique_ptr<Database>> open_sqlite(const std::string& path, int busy_
   // 16 MB of page cache: a whole-space store does not spill to the file mid-transaction.
   std::string pragmas = "PRAGMA journal_mode=WAL; PRAGMA cache_size=-16384; PRAGMA synchronous=";
   pragmas += sync_full ? "FULL" : "NORMAL";
-  if (Status s = d->exec(pragmas); !s) return Error{"cannot open the knowledge base " + path + ": " + s.error().message};
+  // Switching a new file to WAL takes its lock; SQLite may answer "locked" at
+  // once, without its busy handler, while another connection creates the
+  // same file (it would deadlock): retried here within the busy timeout.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(busy_ms);
+  for (;;) {
+    Status s = d->exec(pragmas);
+    if (s) break;
+    const int code = sqlite3_errcode(db);
+    if ((code != SQLITE_BUSY && code != SQLITE_LOCKED) || std::chrono::steady_clock::now() >= until) {
+      return Error{"cannot open the knowledge base " + path + ": " + s.error().message};
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   return std::unique_ptr<Database>(std::move(d));
 }
 
