@@ -141,6 +141,10 @@ def main():
           st == 200 and b["solved"] and ("place", ["SnapRing1", "workbench"]) in acts
           and acts[-1] == ("stack", ["SnapRing1", "BearingSleeve2"])
           and acts.index(("place", ["SnapRing1", "workbench"])) < len(acts) - 1, (st, acts))
+    st, b = call("POST", "/api/plan", {"goal": '(cog-execute! (Get (And (Present (Variable "$a")) (Present (Variable "$b"))))) '
+                                               '(Evaluation (Predicate "on") (List (Concept "SnapRing1") (Concept "workbench")))'})
+    check("a goal is atoms: a query in it is refused, not run", st == 400 and "not run here" in json.dumps(b)
+          and b.get("seconds", 9) < 1, (st, b))
     st, b = call("POST", "/api/plan", {"goal": "Put Gear9 on the workbench."})
     check("an impossible goal is a 422 with its reason", st == 422 and "unknown-object" in b["reason_kinds"], (st, b))
     st, b = call("POST", "/api/tell", {"sentence": "Why not?"})

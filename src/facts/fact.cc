@@ -132,7 +132,11 @@ Result<FactFile> read_fact_file(const std::string& path) {
 
 Result<FactFile> read_fact_text(std::string_view text, const std::string& path) {
   AtomSpace kb;
-  atomese::Evaluator eval(kb, query::cog_execute());
+  // Facts and a goal are atoms: nothing in them is run (a query there would
+  // run without the request's limits, under the service's lock).
+  atomese::Evaluator eval(kb, [](AtomSpace&, Handle, bool) -> Result<atomspace::Value> {
+    return Error{"facts and goals are atoms: (cog-execute! ...) and (cog-evaluate! ...) are not run here"};
+  });
   std::vector<Handle> top;
   eval.set_top_level_sink([&](Handle h) { top.push_back(h); });
   if (Status st = eval.load_string(text, path); !st) return st.error();
