@@ -221,6 +221,26 @@ def main():
     check("ordered: the belief ends with SnapRing2 on BearingSleeve2",
           ["on", "SnapRing2", "BearingSleeve2"] in call("GET", "/api/belief")[1]["facts"])
 
+    # Event streams are capped: many open ones get 503, and the API keeps answering.
+    host, port = BASE.split("//")[1].rsplit(":", 1)
+    streams, statuses = [], []
+    for _ in range(20):
+        c = http.client.HTTPConnection(host, int(port), timeout=10)
+        c.request("GET", "/api/events")
+        statuses.append(c.getresponse().status)
+        streams.append(c)
+    t = time.time()
+    st, b = call("GET", "/api/belief")
+    check("event streams past the cap get 503, the API still answers at once",
+          503 in statuses and statuses.count(200) >= 10 and st == 200 and time.time() - t < 1, (statuses, st))
+    for c in streams:
+        c.close()
+    time.sleep(1.5)  # each closed stream notices at its next ping
+    c = http.client.HTTPConnection(host, int(port), timeout=10)
+    c.request("GET", "/api/events")
+    check("a stream closed frees its place", c.getresponse().status == 200)
+    c.close()
+
     # Load: 50 concurrent clients, 100 requests each; no error, no lost sentence.
     call("POST", "/api/reset", {})
     errors, latencies, lock = [], [], threading.Lock()

@@ -525,6 +525,13 @@ class Console {
   // The event stream (Server-Sent Events), resumed after Last-Event-ID.
   void event_route() {
     svr_.Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+      // Each stream holds a worker for as long as it is open: a few at most,
+      // so that the API keeps workers of its own.
+      if (streams_.fetch_add(1) >= kMaxEventStreams) {
+        streams_.fetch_sub(1);
+        return send(res, 503, {{"error", "too many event streams are open (" + std::to_string(kMaxEventStreams) +
+                                             "): close one"}});
+      }
       long long after = 0;
       if (req.has_header("Last-Event-ID")) after = std::atoll(req.get_header_value("Last-Event-ID").c_str());
       if (req.has_param("after")) after = std::atoll(req.get_param_value("after").c_str());
@@ -539,7 +546,7 @@ class Console {
         if (!sink.is_writable()) return false;
         const std::string ping = ": ping\n\n";  // finds closed connections
         return sink.write(ping.data(), ping.size());
-      });
+      }, [this](bool) { streams_.fetch_sub(1); });
     });
   }
 
@@ -627,6 +634,8 @@ class Console {
   std::atomic<bool> running_{false};
   std::string listen_host_;  // --listen's host, a name the Host header may give
   std::map<std::string, httplib::Server::Handler> posts_;
+  static constexpr int kMaxEventStreams = 16;  // of the 64 workers
+  std::atomic<int> streams_{0};
   WideServer svr_;
 };
 
