@@ -7,7 +7,8 @@
 // "unsolvable" must agree with the lifted engine's exhaustive search; and the
 // two shortest plans must have one length. Actions cost 0 to 3: A* with
 // LM-cut (grounded) and blind A* (lifted) must agree on the cheapest cost
-// (h_max where an action has a conditional effect, which LM-cut refuses).
+// (h_max where an action has a conditional effect, which LM-cut refuses);
+// the paper's tree search agrees with bfs where it ends within its budget.
 // Preconditions may hold a disjunction or a forall, effects a when. The
 // satisficing searches (the fast and anytime aliases, gbfs with a type-based
 // list), on states merged by symmetry: plans that replay, never cheaper than
@@ -143,6 +144,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (decided && a == SearchStatus::kSolved &&
       grounded_bfs.value()->plan().size() != lifted_bfs.value()->plan().size()) {
     __builtin_trap();  // both are shortest plans
+  }
+  // The paper's tree search (the lifted engine, a breadth-first tree): where
+  // it ends within its budget it agrees with bfs, and its plans are shortest.
+  {
+    SearchLimits tree = limits;
+    tree.max_expansions = 5000;
+    auto paper = make_search(parse_search("paper").value(), {task, nullptr, &lifted, nullptr, tree, 0});
+    if (!paper) __builtin_trap();
+    const SearchStatus p = paper.value()->run();
+    if (p == SearchStatus::kSolved) {
+      if (!validate_transitions(task, paper.value()->plan()).valid) __builtin_trap();
+      if (a == SearchStatus::kUnsolvable) __builtin_trap();
+      if (a == SearchStatus::kSolved && paper.value()->plan().size() != grounded_bfs.value()->plan().size()) {
+        __builtin_trap();
+      }
+    }
+    if (p == SearchStatus::kUnsolvable && a == SearchStatus::kSolved) __builtin_trap();
   }
   // A* by cost: LM-cut on the grounded engine and blind search on the lifted
   // one find plans of one cost, the cheapest (so no dearer than bfs's).

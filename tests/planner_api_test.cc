@@ -107,7 +107,7 @@ TEST(PlanCall, RefusesBadRequestsWithTheirReason) {
   alias.alias = "slow";
   EXPECT_EQ(plan(*task, alias).status, PlanStatus::kBadRequest);
   // A time limit is a number of seconds, at least 0; infinity and limits
-  // longer than the clock counts are none (they overflowed into "at once").
+  // longer than the clock counts are none, never "at once".
   for (double bad : {std::nan(""), -1.0, -std::numeric_limits<double>::infinity()}) {
     PlanRequest r;
     r.seconds = bad;

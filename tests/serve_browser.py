@@ -98,6 +98,8 @@ try:
     check("the side view is drawn", driver.execute_script("const i = document.getElementById('sideview'); return i.complete && i.naturalWidth > 0;"))
     facts = [li.text for li in driver.find_elements(By.CSS_SELECTOR, "#facts li")]
     check("the belief after the run is the tower", "on(SnapRing2, BearingSleeve2)" in facts, facts)
+    label = driver.find_element(By.ID, "sentence-label").text
+    check("no question is open after the run", label == "Say something to the robot", label)
     type_line("Where is SnapRing2?")
     wait.until(lambda d: any("BearingSleeve2" in t for t in conversation()[-1:]))
     check("a question after the run is answered from the new belief", True)

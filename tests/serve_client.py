@@ -41,6 +41,7 @@ class EventReader(threading.Thread):
     def __init__(self):
         super().__init__(daemon=True)
         self.events = []
+        self.kinds = []  # the streams' `event:` fields, in order
         self.lock = threading.Lock()
         self.start()
 
@@ -48,6 +49,9 @@ class EventReader(threading.Thread):
         with urllib.request.urlopen(BASE + "/api/events", timeout=600) as r:
             for line in r:
                 line = line.decode().rstrip("\n")
+                if line.startswith("event: "):
+                    with self.lock:
+                        self.kinds.append(line[7:])
                 if line.startswith("data: "):
                     with self.lock:
                         self.events.append((time.time(), json.loads(line[6:])))
@@ -75,6 +79,9 @@ def main():
     st, b = call("POST", "/api/tell", {"sentence": facts})
     check("tell the paper's facts", st == 200 and b["understood"], b)
     check("events: the belief changed", events.wait_for(lambda e: e["event"] == "belief" and any(f == ["on", "SnapRing1", "SnapRing2"] for f in e["facts"]), 5) is not None)
+    with events.lock:
+        check("events: each with its kind in the `event:` field", "told" in events.kinds and "belief" in events.kinds
+              and len(events.kinds) == len(events.events), (events.kinds[:5], len(events.events)))
     before = call("GET", "/api/belief")[1]
     # Refusals: a 4xx with a message, and nothing changed.
     for name, raw, code, words in [

@@ -64,11 +64,11 @@ $("say").addEventListener("submit", async (ev) => {
   $("sentence").value = "";
   say("operator", text);
   if (question !== null) {                       // an answer to the robot's question
-    question = null;
-    $("sentence-label").textContent = "Say something to the robot";
+    clearQuestion();
     const r = await post("answer", {answer: text});
-    if (!r.ok) say("robot", r.body.error, "error");
-    return;
+    if (r.ok) return;
+    // The question was answered elsewhere, or the run ended: the text is a sentence, not a lost answer.
+    if (r.status !== 409) { say("robot", r.body.error, "error"); return; }
   }
   const path = /\?\s*$/.test(text) ? "ask" : "tell";
   const r = await post(path, path === "ask" ? {question: text} : {sentence: text});
@@ -126,8 +126,13 @@ async function showStoryboard() {
   }
   $("storyboard").replaceChildren(...figures);
 }
+function clearQuestion() {
+  question = null;
+  $("sentence-label").textContent = "Say something to the robot";
+}
+// Each event comes with its kind in the stream's `event:` field.
 const source = new EventSource("api/events");
-source.onmessage = (m) => {
+const onEvent = (m) => {
   const e = JSON.parse(m.data);
   switch (e.event) {
     case "belief": showList("facts", e.facts); showList("goal", e.goal); refreshPictures(); break;
@@ -136,8 +141,10 @@ source.onmessage = (m) => {
       setRunning(true); $("run").replaceChildren(); $("storyboard").replaceChildren(); stepsDone = [];
       $("outcome").textContent = "Executing...";
       break;
+    case "answer": clearQuestion(); break;        // answered here or in another page
     case "run-end":
       setRunning(false);
+      clearQuestion();
       $("outcome").textContent = e.reached ? "The goal was reached (" + e.steps + " steps, " + e.replans + " replans)." : "The goal was not reached: " + e.why;
       say("robot", $("outcome").textContent);
       refreshPictures();
@@ -164,6 +171,8 @@ source.onmessage = (m) => {
     }
   }
 };
+["belief", "told", "plan", "run-start", "camera", "robot", "question", "answer", "step-start", "step-end", "replan",
+ "run-end"].forEach((kind) => source.addEventListener(kind, onEvent));
 fetch("api/belief").then((r) => r.json()).then((b) => {
   showList("facts", b.facts); showList("goal", b.goal); setRunning(b.running);
   if (b.question) { question = b.question; say("robot", b.question, "question"); }

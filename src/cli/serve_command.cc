@@ -540,7 +540,9 @@ class Console {
         if (events_.stopping()) return false;
         for (const json& e : events_.since(after, std::chrono::milliseconds(1000))) {
           after = e["id"].get<long long>();
-          std::string msg = "id: " + std::to_string(after) + "\ndata: " + e.dump() + "\n\n";
+          // The kind as the `event:` field too: addEventListener("step-end", ...) receives it.
+          std::string msg = "id: " + std::to_string(after) + "\nevent: " + e["event"].get<std::string>() +
+                            "\ndata: " + e.dump() + "\n\n";
           if (!sink.write(msg.data(), msg.size())) return false;
         }
         if (!sink.is_writable()) return false;
