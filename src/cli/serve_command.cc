@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <charconv>
+#include <functional>
 #include <map>
 #include <chrono>
 #include <condition_variable>
@@ -140,8 +141,7 @@ class WebExecution final : public service::ExecutionIO {
   }
   std::string ask_operator(const std::string& question) override {
     std::unique_lock lock(m_);
-    pending_ = question;
-    answer_.reset();
+    pending_ = question;  // already so since its "question" feedback (below)
     // The question reaches the page as the loop's feedback ("question").
     cv_.wait_for(lock, std::chrono::minutes(10), [&] { return answer_.has_value() || cancel_; });
     pending_.reset();
@@ -149,10 +149,14 @@ class WebExecution final : public service::ExecutionIO {
     answer_.reset();
     return a;
   }
-  // An answer to the question asked; false when none is pending.
-  bool answer(const std::string& a) {
+  // Gives the robot the answer to its open question (false when none is
+  // open); `announce` runs first, under the lock the asking thread waits on,
+  // so that what it announces (the `answer` event) comes before anything
+  // the robot does next (its next question).
+  bool answer(const std::string& a, const std::function<void()>& announce) {
     std::lock_guard lock(m_);
     if (!pending_) return false;
+    announce();
     answer_ = a;
     cv_.notify_all();
     return true;
@@ -162,6 +166,12 @@ class WebExecution final : public service::ExecutionIO {
     return pending_;
   }
   void feedback(const std::string& event, const std::string& text, const service::StepData& step, bool ok) override {
+    if (event == "question") {
+      // Open before the page hears of it: an answer as fast as the event is taken.
+      std::lock_guard lock(m_);
+      pending_ = text;
+      answer_.reset();
+    }
     json e{{"event", event}, {"text", text}, {"ok", ok}};
     if (!step.action.empty()) e["step"] = step_json(step);
     events_.push(std::move(e));
@@ -454,8 +464,9 @@ class Console {
       auto j = body(req, res, {"answer"});
       if (!j) return;
       const std::string a = field(*j, "answer");
-      if (!execution_.answer(a)) return send(res, 409, {{"error", "the robot has asked nothing"}});
-      events_.push({{"event", "answer"}, {"text", excerpt(a)}});
+      if (!execution_.answer(a, [&] { events_.push({{"event", "answer"}, {"text", excerpt(a)}}); })) {
+        return send(res, 409, {{"error", "the robot has asked nothing"}});
+      }
       send(res, 200, {{"ok", true}});
     });
     post("/api/cancel", [this](const httplib::Request& req, httplib::Response& res) {
