@@ -246,9 +246,8 @@ class Console {
   int serve(const std::string& host, int port, const std::string& listen, const std::string& web) {
     listen_host_ = host;
     svr_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-      const std::string why = refused_by_rules(req);
-      if (!why.empty()) {
-        send(res, why.rfind("415 ", 0) == 0 ? 415 : 403, {{"error", why.substr(4)}});
+      if (std::optional<Refusal> no = refused_by_rules(req)) {
+        send(res, no->status, {{"error", no->why}});
         return httplib::Server::HandlerResponse::Handled;
       }
       // A POST without a body and without a Content-Length (curl -X POST
@@ -292,9 +291,12 @@ class Console {
   // and the --listen host, is DNS rebinding); a request from a page of
   // another origin is refused; a POST's body is JSON, sent as
   // application/json (a "simple" cross-site request cannot be), and not
-  // compressed (the size limit holds on what is read). Empty when allowed,
-  // else "403 why" or "415 why".
-  std::string refused_by_rules(const httplib::Request& req) const {
+  // compressed (the size limit holds on what is read). Nullopt when allowed.
+  struct Refusal {
+    int status;  // 403 (who asks), 415 (how the body is sent)
+    std::string why;
+  };
+  std::optional<Refusal> refused_by_rules(const httplib::Request& req) const {
     const std::string host = req.get_header_value("Host");
     std::string name = host;
     if (!name.empty() && name[0] == '[') {
@@ -303,31 +305,32 @@ class Console {
       name = name.substr(0, colon);
     }
     const bool address = !name.empty() && (name[0] == '[' || std::all_of(name.begin(), name.end(), [](char c) {
-                                              return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
-                                            }));
+                                             return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
+                                           }));
     if (!address && name != "localhost" && name != listen_host_) {
-      return "403 this server answers requests addressed to it by its address or localhost, not to '" +
-             host.substr(0, 100) + "'";
+      return Refusal{403, "this server answers requests addressed to it by its address or localhost, not to '" +
+                              host.substr(0, 100) + "'"};
     }
     const std::string origin = req.get_header_value("Origin");
     if (!origin.empty() && origin != "http://" + host) {
-      return "403 a request from another origin (" + origin.substr(0, 100) + ") is refused: the console's page is "
-             "served from http://" + host + "/";
+      return Refusal{403, "a request from another origin (" + origin.substr(0, 100) +
+                              ") is refused: the console's page is served from http://" + host + "/"};
     }
     if (req.method == "POST") {
       const std::string encoding = req.get_header_value("Content-Encoding");
       if (!encoding.empty() && encoding != "identity") {
-        return "415 a compressed body (Content-Encoding: " + encoding.substr(0, 40) + ") is refused: send it as is";
+        return Refusal{
+            415, "a compressed body (Content-Encoding: " + encoding.substr(0, 40) + ") is refused: send it as is"};
       }
       const bool body = req.has_header("Transfer-Encoding") ||
                         (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0");
       const std::string type = req.get_header_value("Content-Type");
       if (body && type.rfind("application/json", 0) != 0) {
-        return "415 a request body must be JSON sent as Content-Type: application/json, not '" + type.substr(0, 60) +
-               "'";
+        return Refusal{415, "a request body must be JSON sent as Content-Type: application/json, not '" +
+                                type.substr(0, 60) + "'"};
       }
     }
-    return "";
+    return std::nullopt;
   }
 
   // The request's JSON object, with only `allowed` fields; a 400 otherwise.

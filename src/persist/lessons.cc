@@ -249,7 +249,9 @@ const nlohmann::json* stored_steps(const nlohmann::json& plan, Promise* promise)
   *promise = Promise::kNone;
   if (plan.is_array()) return &plan;
   if (!plan.is_object() || !plan.contains("steps") || !plan["steps"].is_array()) return nullptr;
-  if (plan.contains("promise") && plan["promise"].is_string()) *promise = promise_from(plan["promise"].get<std::string>());
+  if (plan.contains("promise") && plan["promise"].is_string()) {
+    *promise = promise_from(plan["promise"].get<std::string>());
+  }
   return &plan["steps"];
 }
 

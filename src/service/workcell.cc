@@ -13,8 +13,8 @@ std::string image_refusal(std::uint32_t width, std::uint32_t height, std::uint32
   }
   if (step < width) return "a row step of " + std::to_string(step) + " bytes, under the width " + std::to_string(width);
   if (bytes < static_cast<std::size_t>(step) * height) {
-    return std::to_string(bytes) + " bytes of data, not the " + std::to_string(static_cast<std::size_t>(step) * height) +
-           " its step and height say";
+    const std::size_t wanted = static_cast<std::size_t>(step) * height;
+    return std::to_string(bytes) + " bytes of data, not the " + std::to_string(wanted) + " its step and height say";
   }
   return "";
 }
